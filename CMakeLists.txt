@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(vdt VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VDT_WERROR "Treat warnings in vdt's own targets as errors" OFF)
+option(VDT_BUILD_TESTS "Build the tests" ON)
+option(VDT_BUILD_BENCH "Build the benchmarks (needs CGAL)" ON)
+
+# Warnings for the project's own targets only (third-party headers are SYSTEM).
+add_library(vdt_warnings INTERFACE)
+target_compile_options(vdt_warnings INTERFACE -Wall -Wextra -Wshadow -Wconversion)
+if(VDT_WERROR)
+  target_compile_options(vdt_warnings INTERFACE -Werror)
+endif()
+
+find_package(OpenMesh REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(glm REQUIRED)
+
+add_subdirectory(src/core)
+add_subdirectory(src/optim)
+add_subdirectory(src/app)
+
+if(VDT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VDT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
