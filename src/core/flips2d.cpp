@@ -1,0 +1,73 @@
+#include "flips2d.h"
+
+#include "predicates.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace vdt {
+
+using predicates::incircle;
+using predicates::orient2d;
+
+bool isIllegalEdge(const Mesh2& mesh, Mesh2::EdgeHandle e) {
+  if (mesh.is_boundary(e)) return false;
+  const auto h = mesh.halfedge_handle(e, 0);
+  const auto a = pos2(mesh, mesh.from_vertex_handle(h));
+  const auto b = pos2(mesh, mesh.to_vertex_handle(h));
+  const auto c = pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
+  const auto d = pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h))));
+  return incircle(a, b, c, d) > 0;
+}
+
+bool isFlipConvex(const Mesh2& mesh, Mesh2::EdgeHandle e) {
+  if (mesh.is_boundary(e)) return false;
+  const auto h = mesh.halfedge_handle(e, 0);
+  const auto a = pos2(mesh, mesh.from_vertex_handle(h));
+  const auto b = pos2(mesh, mesh.to_vertex_handle(h));
+  const auto c = pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
+  const auto d = pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h))));
+  // After the flip the triangles are (c, a, d) and (d, b, c).
+  return orient2d(c, a, d) > 0 && orient2d(d, b, c) > 0;
+}
+
+FlipResult lawsonFlips(Mesh2& mesh, std::span<const Mesh2::EdgeHandle> seeds) {
+  FlipResult result;
+  // No "already queued" marks: they would cost O(edges) per call, and the
+  // thesis scheme calls this once per vertex. A duplicate costs one test.
+  std::vector<Mesh2::EdgeHandle> stack(seeds.begin(), seeds.end());
+  while (!stack.empty()) {
+    const auto e = stack.back();
+    stack.pop_back();
+    // An illegal edge of a valid triangulation always bounds a strictly
+    // convex quadrilateral; the convexity test guards the invariant anyway.
+    if (!isIllegalEdge(mesh, e) || !isFlipConvex(mesh, e)) continue;
+    mesh.flip(e);
+    ++result.flips;
+    result.flippedEdges.push_back(e.idx());
+    const auto h = mesh.halfedge_handle(e, 0);
+    const auto o = mesh.opposite_halfedge_handle(h);
+    for (auto k : {mesh.next_halfedge_handle(h), mesh.prev_halfedge_handle(h), mesh.next_halfedge_handle(o),
+                   mesh.prev_halfedge_handle(o)})
+      stack.push_back(mesh.edge_handle(k));
+  }
+  return result;
+}
+
+std::vector<Mesh2::EdgeHandle> illegalEdges(const Mesh2& mesh) {
+  std::vector<char> illegal(mesh.n_edges(), 0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(mesh.n_edges()), 4096), [&](const auto& r) {
+    for (int e = r.begin(); e != r.end(); ++e) illegal[static_cast<std::size_t>(e)] = isIllegalEdge(mesh, Mesh2::EdgeHandle(e));
+  });
+  std::vector<Mesh2::EdgeHandle> result;
+  for (std::size_t e = 0; e < illegal.size(); ++e)
+    if (illegal[e]) result.emplace_back(static_cast<int>(e));
+  return result;
+}
+
+FlipResult lawsonFlipsAll(Mesh2& mesh) {
+  const std::vector<Mesh2::EdgeHandle> seeds = illegalEdges(mesh);
+  return lawsonFlips(mesh, seeds);
+}
+
+} // namespace vdt

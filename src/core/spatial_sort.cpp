@@ -1,0 +1,71 @@
+#include "spatial_sort.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+#include <numeric>
+#include <random>
+
+namespace vdt {
+
+std::uint64_t hilbertIndex2(std::uint32_t x, std::uint32_t y, int order) {
+  // The classic iterative conversion: at each level pick the quadrant, then
+  // rotate/reflect the coordinates so the sub-curve has the standard shape.
+  std::uint64_t d = 0;
+  for (std::uint32_t s = 1u << (order - 1); s > 0; s >>= 1) {
+    const std::uint32_t rx = (x & s) ? 1u : 0u;
+    const std::uint32_t ry = (y & s) ? 1u : 0u;
+    d += static_cast<std::uint64_t>(s) * s * ((3u * rx) ^ ry);
+    if (ry == 0) {
+      if (rx == 1) {
+        x = s - 1 - (x & (s - 1)) + (x & ~(s - 1));
+        y = s - 1 - (y & (s - 1)) + (y & ~(s - 1));
+      }
+      std::swap(x, y);
+    }
+  }
+  return d;
+}
+
+std::vector<std::uint32_t> brioHilbertOrder(std::span<const glm::dvec2> points, std::uint64_t seed) {
+  const std::size_t n = points.size();
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  if (n < 2) return order;
+
+  glm::dvec2 lo = points[0], hi = points[0];
+  for (const auto& p : points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  constexpr int kOrder = 20; // 2^20 cells per axis: finer than any realistic point spacing
+  const double cells = double(1u << kOrder) - 1.0;
+  const double span = std::max(hi.x - lo.x, hi.y - lo.y);
+  const double scale = span > 0 ? cells / span : 0.0;
+  std::vector<std::uint64_t> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto qx = static_cast<std::uint32_t>((points[i].x - lo.x) * scale);
+    const auto qy = static_cast<std::uint32_t>((points[i].y - lo.y) * scale);
+    key[i] = hilbertIndex2(qx, qy, kOrder);
+  }
+
+  std::mt19937_64 rng(seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  // Rounds are [0, n/2^k), ..., [n/4, n/2), [n/2, n): each twice the last.
+  std::size_t end = n;
+  std::vector<std::size_t> bounds{end};
+  while (end > 256) {
+    end /= 2;
+    bounds.push_back(end);
+  }
+  bounds.push_back(0);
+  std::reverse(bounds.begin(), bounds.end());
+  for (std::size_t r = 0; r + 1 < bounds.size(); ++r) {
+    std::sort(order.begin() + static_cast<std::ptrdiff_t>(bounds[r]),
+              order.begin() + static_cast<std::ptrdiff_t>(bounds[r + 1]),
+              [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  }
+  return order;
+}
+
+} // namespace vdt

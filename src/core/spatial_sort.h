@@ -1,0 +1,21 @@
+#pragma once
+// Insertion order for incremental Delaunay construction: a biased randomized
+// insertion order (BRIO, Amenta–Choi–Rote) whose rounds are each sorted along a
+// Hilbert curve. Randomness between rounds keeps the expected work optimal;
+// Hilbert order inside a round keeps consecutive points close, so walking
+// point location from the previous insertion takes few steps.
+#include <cstdint>
+#include <glm/vec2.hpp>
+#include <span>
+#include <vector>
+
+namespace vdt {
+
+// Hilbert index of (x, y) in [0, 2^order)^2 (order <= 31).
+std::uint64_t hilbertIndex2(std::uint32_t x, std::uint32_t y, int order);
+
+// A permutation of 0..points.size()-1 in BRIO + Hilbert order, reproducible
+// for a given seed.
+std::vector<std::uint32_t> brioHilbertOrder(std::span<const glm::dvec2> points, std::uint64_t seed);
+
+} // namespace vdt
