@@ -7,16 +7,23 @@
 
 namespace vdt {
 
-// A temporary path in the same directory as `target` that keeps its
-// extension (writers such as OpenMesh's pick the format from it).
+// A hidden, unique path in the same directory as `target` (so the rename
+// stays on one filesystem) that keeps its extension (writers such as
+// OpenMesh's pick the format from it): "dir/name.off" gives
+// "dir/.name.tmp-<pid>-<counter>.off".
 std::string temporarySibling(const std::string& target);
 
-// Calls write(tmpPath); on success renames tmpPath to target, on any
-// exception removes tmpPath and rethrows. write() returns false to signal a
-// failure that has no exception; that throws InputError naming the target.
+// Creates the temporary (exclusively, so a missing or unwritable directory is
+// reported with its reason before write runs), calls write(tmpPath), flushes
+// it to disk and renames it over target, keeping target's permissions when it
+// existed. write() may overwrite the empty file it is given. On any exception
+// the temporary is removed and the exception rethrown unchanged; write()
+// returning false, or a failing create/flush/rename, throws InputError
+// "cannot write TARGET: REASON".
 void writeAtomically(const std::string& target, const std::function<bool(const std::string&)>& write);
 
-// Convenience: the whole text content at once.
+// The whole content at once, bytes as given (binary-safe). Short writes and a
+// failing close (full disk, file size limit) throw InputError with the reason.
 void writeTextAtomically(const std::string& target, const std::string& content);
 
 } // namespace vdt
