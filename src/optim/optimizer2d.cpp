@@ -1,0 +1,303 @@
+#include "optimizer2d.h"
+
+#include "core/errors.h"
+#include "core/flips2d.h"
+#include "core/predicates.h"
+#include "triangle_energy.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <glm/geometric.hpp>
+
+namespace vdt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double dot(const std::vector<glm::dvec2>& a, const std::vector<glm::dvec2>& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += glm::dot(a[i], b[i]);
+  return s;
+}
+
+constexpr std::size_t kMemory = 8;      // L-BFGS pairs kept
+constexpr double kMaxRelativeMove = 0.5; // cap per vertex, in units of its mean edge length
+constexpr double kArmijo = 1e-4;
+// Per-vertex cap, as a fraction of the smallest altitude among the vertex's
+// triangles: if every vertex keeps within it, no triangle can flatten (up to
+// obtuse-angle slack, which the exact inversion check covers).
+constexpr double kReach = 0.3;
+constexpr int kMaxTrials = 40;
+
+} // namespace
+
+Scheme2 parseScheme(const std::string& name) {
+  if (name == "fast") return Scheme2::Fast;
+  if (name == "thesis") return Scheme2::Thesis;
+  throw InputError("unknown scheme '" + name + "' (expected fast or thesis)");
+}
+
+Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options) : mesh_(std::move(mesh)), options_(options) {
+  if (options_.step <= 0.0) options_.step = options_.scheme == Scheme2::Thesis ? 1e-3 : 0.1;
+  arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
+                                : std::make_unique<tbb::task_arena>();
+  soup_ = TriangleSoup2::fromMesh(mesh_);
+  for (std::uint32_t v = 0; v < soup_.numVertices(); ++v)
+    if (!soup_.fixed[v]) interior_.push_back(v);
+  arena_->execute([&] { energy_ = meshEnergy(soup_, soup_.pos, ws_); });
+}
+
+Optimizer2::~Optimizer2() = default;
+
+IterationRecord Optimizer2::iterate() {
+  IterationRecord rec;
+  arena_->execute([&] { rec = options_.scheme == Scheme2::Fast ? iterateFast() : iterateThesis(); });
+  return rec;
+}
+
+void Optimizer2::localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const {
+  meanEdge.assign(soup_.numVertices(), 0.0);
+  reach.assign(soup_.numVertices(), 0.0);
+  for (std::uint32_t v : interior_) {
+    double sum = 0.0, minAltitude = std::numeric_limits<double>::infinity();
+    const std::uint32_t n = soup_.incStart[v + 1] - soup_.incStart[v];
+    for (std::uint32_t i = soup_.incStart[v]; i < soup_.incStart[v + 1]; ++i) {
+      const auto& tri = soup_.tris[soup_.incCorner[i] / 3];
+      const glm::dvec2 &a = soup_.pos[tri[0]], &b = soup_.pos[tri[1]], &c = soup_.pos[tri[2]];
+      const double lab = glm::length(b - a), lbc = glm::length(c - b), lca = glm::length(a - c);
+      const double area2 = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+      minAltitude = std::min(minAltitude, area2 / std::max({lab, lbc, lca}));
+      const std::uint32_t k = soup_.incCorner[i] % 3;
+      sum += k == 0 ? lab + lca : k == 1 ? lab + lbc : lbc + lca; // the two edges at v
+    }
+    meanEdge[v] = n > 0 ? sum / (2.0 * n) : 0.0;
+    reach[v] = kReach * minAltitude;
+  }
+}
+
+void Optimizer2::writeBack() {
+  for (std::uint32_t v : interior_) {
+    const auto& p = soup_.pos[v];
+    mesh_.set_point(Mesh2::VertexHandle(static_cast<int>(v)), {p.x, p.y, 0.0});
+  }
+}
+
+IterationRecord Optimizer2::iterateFast() {
+  IterationRecord rec;
+  const auto start = Clock::now();
+  const std::size_t m = interior_.size();
+
+  auto tick = Clock::now();
+  std::vector<glm::dvec2> grad;
+  const double e0 = meshEnergyGradient(soup_, soup_.pos, ws_, grad);
+  rec.secondsEnergy += since(tick);
+
+  tick = Clock::now();
+  // Work in the interior subspace, with f = −E minimised (textbook L-BFGS).
+  std::vector<glm::dvec2> gf(m), g(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    g[i] = grad[interior_[i]];
+    gf[i] = -g[i];
+  }
+  if (haveLastStep_) {
+    Pair pair{lastStep_, std::vector<glm::dvec2>(m), 0.0};
+    for (std::size_t i = 0; i < m; ++i) pair.y[i] = gf[i] - lastGrad_[i];
+    const double sy = dot(pair.s, pair.y);
+    // Curvature condition; flips can break it, then the pair is skipped.
+    if (sy > 1e-12 * std::sqrt(dot(pair.s, pair.s) * dot(pair.y, pair.y))) {
+      pair.rho = 1.0 / sy;
+      memory_.push_back(std::move(pair));
+      if (memory_.size() > kMemory) memory_.pop_front();
+    }
+  }
+  // Preconditioner: steps scaled to the local edge length h (the gradient
+  // scales as 1/h, so h²·g has the units of a displacement).
+  std::vector<double> h, reach;
+  localScales(h, reach);
+  std::vector<double> precond(m);
+  for (std::size_t i = 0; i < m; ++i) precond[i] = h[interior_[i]] * h[interior_[i]];
+
+  auto gradientDirection = [&] {
+    std::vector<glm::dvec2> p(m);
+    double maxRel = 0.0;
+    for (std::size_t i = 0; i < m; ++i) {
+      p[i] = precond[i] * g[i];
+      maxRel = std::max(maxRel, glm::length(p[i]) / h[interior_[i]]);
+    }
+    if (maxRel > 0.0)
+      for (auto& pi : p) pi *= options_.step / maxRel;
+    return p;
+  };
+  auto lbfgsDirection = [&] {
+    std::vector<glm::dvec2> q = gf;
+    std::vector<double> alpha(memory_.size());
+    for (std::size_t j = memory_.size(); j-- > 0;) {
+      alpha[j] = memory_[j].rho * dot(memory_[j].s, q);
+      for (std::size_t i = 0; i < m; ++i) q[i] -= alpha[j] * memory_[j].y[i];
+    }
+    const Pair& last = memory_.back();
+    double yPy = 0.0;
+    for (std::size_t i = 0; i < m; ++i) yPy += precond[i] * glm::dot(last.y[i], last.y[i]);
+    const double gamma = 1.0 / (last.rho * yPy);
+    for (std::size_t i = 0; i < m; ++i) q[i] *= gamma * precond[i];
+    for (std::size_t j = 0; j < memory_.size(); ++j) {
+      const double beta = memory_[j].rho * dot(memory_[j].y, q);
+      for (std::size_t i = 0; i < m; ++i) q[i] += (alpha[j] - beta) * memory_[j].s[i];
+    }
+    for (auto& qi : q) qi = -qi;
+    return q;
+  };
+
+  std::vector<glm::dvec2> trial(soup_.pos), step(m);
+  double searchEnergySeconds = 0.0;
+  double accepted = -1.0, e1 = e0;
+  std::vector<glm::dvec2> p;
+  for (int attempt = 0; attempt < 2 && accepted < 0.0; ++attempt) {
+    p = memory_.empty() ? gradientDirection() : lbfgsDirection();
+    double slope = dot(p, g);
+    if (!(slope > 0.0)) { // not an ascent direction: forget the curvature history
+      memory_.clear();
+      p = gradientDirection();
+      slope = dot(p, g);
+    }
+    if (!(slope > 0.0)) break; // zero gradient: nothing to do
+    double maxRel = 0.0;
+    for (std::size_t i = 0; i < m; ++i) maxRel = std::max(maxRel, glm::length(p[i]) / h[interior_[i]]);
+    double alpha = maxRel > kMaxRelativeMove ? kMaxRelativeMove / maxRel : 1.0;
+    for (int t = 0; t < kMaxTrials; ++t, alpha *= 0.5) {
+      ++rec.lineSearchTrials;
+      // Each vertex goes at most a fraction of the smallest altitude of its
+      // triangles, so one needle cannot shrink everybody's step.
+      double stepSlope = 0.0;
+      for (std::size_t i = 0; i < m; ++i) {
+        glm::dvec2 si = alpha * p[i];
+        const double len = glm::length(si), r = reach[interior_[i]];
+        if (len > r) si *= r / len;
+        step[i] = si;
+        stepSlope += glm::dot(si, g[i]);
+        trial[interior_[i]] = soup_.pos[interior_[i]] + si;
+      }
+      if (!allTrianglesPositive(soup_, trial)) continue;
+      const auto te = Clock::now();
+      const double e = meshEnergy(soup_, trial, ws_);
+      searchEnergySeconds += since(te);
+      if (e >= e0 + kArmijo * stepSlope) {
+        accepted = alpha;
+        e1 = e;
+        break;
+      }
+    }
+    if (accepted < 0.0) memory_.clear(); // retry once along the plain gradient
+  }
+  rec.secondsMove = since(tick) - searchEnergySeconds;
+  rec.secondsEnergy += searchEnergySeconds;
+
+  if (accepted > 0.0) {
+    lastStep_.resize(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      lastStep_[i] = step[i];
+      rec.maxDisplacement = std::max(rec.maxDisplacement, glm::length(lastStep_[i]));
+    }
+    lastGrad_ = gf;
+    haveLastStep_ = true;
+    soup_.pos.swap(trial);
+    writeBack();
+
+    tick = Clock::now();
+    FlipResult flips = lawsonFlipsAll(mesh_);
+    if (flips.flips > 0) soup_.updateConnectivity(mesh_);
+    rec.flips = flips.flips;
+    rec.flippedEdges = std::move(flips.flippedEdges);
+    rec.secondsRepair = since(tick);
+    if (flips.flips > 0) {
+      const auto te = Clock::now();
+      e1 = meshEnergy(soup_, soup_.pos, ws_);
+      rec.secondsEnergy += since(te);
+    }
+  } else {
+    haveLastStep_ = false;
+  }
+
+  ++iteration_;
+  const double rel = std::abs(e1 - e0) / std::max(std::abs(e0), 1e-300);
+  // Two small changes in a row: one can come from a short line-search step.
+  smallChanges_ = (accepted < 0.0 || rel < options_.tol) ? smallChanges_ + 1 : 0;
+  converged_ = accepted < 0.0 || smallChanges_ >= 2;
+  energy_ = e1;
+  rec.iteration = iteration_;
+  rec.energy = e1;
+  rec.seconds = since(start);
+  return rec;
+}
+
+IterationRecord Optimizer2::iterateThesis() {
+  IterationRecord rec;
+  const auto start = Clock::now();
+  const double e0 = energy_;
+  const double eps = options_.step;
+  std::vector<Mesh2::EdgeHandle> seeds;
+
+  for (std::uint32_t vi : interior_) {
+    const Mesh2::VertexHandle v(static_cast<int>(vi));
+    auto tick = Clock::now();
+    glm::dvec2 g(0.0);
+    for (auto fh : mesh_.vf_range(v)) {
+      glm::dvec2 p[3];
+      int k = 0, self = 0;
+      for (auto u : mesh_.fv_range(fh)) {
+        if (u == v) self = k;
+        p[k++] = pos2(mesh_, u);
+      }
+      g += triangleEnergyGradient(p[0], p[1], p[2]).grad[static_cast<std::size_t>(self)];
+    }
+    rec.secondsEnergy += since(tick);
+
+    tick = Clock::now();
+    const double len = glm::length(g);
+    if (!(len > 0.0)) continue;
+    const glm::dvec2 old = pos2(mesh_, v);
+    const glm::dvec2 moved = old + (eps / len) * g;
+    // The thesis moves unconditionally; a move that would invert a triangle
+    // is skipped here so the mesh stays valid (counted in rejectedMoves).
+    bool ok = true;
+    for (auto fh : mesh_.vf_range(v)) {
+      glm::dvec2 p[3];
+      int k = 0;
+      for (auto u : mesh_.fv_range(fh)) p[k++] = u == v ? moved : pos2(mesh_, u);
+      if (predicates::orient2d(p[0], p[1], p[2]) <= 0) ok = false;
+    }
+    rec.secondsMove += since(tick);
+    if (!ok) {
+      ++rec.rejectedMoves;
+      continue;
+    }
+    mesh_.set_point(v, {moved.x, moved.y, 0.0});
+    rec.maxDisplacement = std::max(rec.maxDisplacement, eps);
+
+    tick = Clock::now();
+    seeds.clear();
+    for (auto fh : mesh_.vf_range(v))
+      for (auto e : mesh_.fe_range(fh)) seeds.push_back(e);
+    FlipResult flips = lawsonFlips(mesh_, seeds);
+    rec.flips += flips.flips;
+    rec.flippedEdges.insert(rec.flippedEdges.end(), flips.flippedEdges.begin(), flips.flippedEdges.end());
+    rec.secondsRepair += since(tick);
+  }
+
+  const auto tick = Clock::now();
+  soup_ = TriangleSoup2::fromMesh(mesh_);
+  energy_ = meshEnergy(soup_, soup_.pos, ws_);
+  rec.secondsEnergy += since(tick);
+  ++iteration_;
+  const double rel = std::abs(energy_ - e0) / std::max(std::abs(e0), 1e-300);
+  converged_ = rel < options_.tol;
+  rec.iteration = iteration_;
+  rec.energy = energy_;
+  rec.seconds = since(start);
+  return rec;
+}
+
+} // namespace vdt

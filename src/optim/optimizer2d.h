@@ -1,0 +1,95 @@
+#pragma once
+// Gradient ascent of the hyperbolic energy over the interior vertices of a 2D
+// Delaunay mesh (SPEC §1.5). One call of iterate() is one iteration; the
+// optimiser owns its mesh and has no global state, so a worker thread can
+// drive it and publish snapshots between iterations.
+#include "core/mesh2d.h"
+#include "mesh_energy2d.h"
+#include "triangle_soup2d.h"
+
+#include <deque>
+#include <tbb/task_arena.h>
+#include <memory>
+#include <string>
+#include <vector>
+
+
+namespace vdt {
+
+enum class Scheme2 {
+  Fast,   // all vertices at once, preconditioned L-BFGS, line search, Lawson repair
+  Thesis, // the thesis' Algorithm 2: per vertex, normalised gradient, step ε, flips
+};
+
+Scheme2 parseScheme(const std::string& name); // "fast" | "thesis"; throws InputError
+
+struct Optimizer2Options {
+  Scheme2 scheme = Scheme2::Fast;
+  // Thesis: the step ε in the mesh's units. Fast: the first trial step as a
+  // fraction of each vertex's mean edge length. <= 0 picks the default
+  // (1e-3 for the thesis scheme, 0.1 for fast).
+  double step = 0.0;
+  double tol = 1e-10; // stop when the relative energy change falls below it
+  int threads = 0;    // 0: all hardware threads
+};
+
+struct IterationRecord {
+  int iteration = 0;           // 1-based number of the iteration just done
+  double energy = 0.0;         // after the iteration
+  double maxDisplacement = 0.0;
+  std::size_t flips = 0;
+  double seconds = 0.0;        // wall time of the whole iteration
+  double secondsEnergy = 0.0;  // energy + gradient evaluations
+  double secondsMove = 0.0;    // direction, line search, inversion checks
+  double secondsRepair = 0.0;  // Lawson flips and array rebuild
+  int lineSearchTrials = 0;    // fast scheme
+  std::size_t rejectedMoves = 0; // thesis scheme: moves skipped because they would invert a triangle
+  std::vector<int> flippedEdges; // edge indices flipped in this iteration
+};
+
+class Optimizer2 {
+public:
+  Optimizer2(Mesh2 mesh, Optimizer2Options options);
+  ~Optimizer2();
+  Optimizer2(const Optimizer2&) = delete;
+  Optimizer2& operator=(const Optimizer2&) = delete;
+
+  IterationRecord iterate();
+
+  const Mesh2& mesh() const { return mesh_; }
+  double energy() const { return energy_; }
+  int iterations() const { return iteration_; }
+  // The last iteration changed the energy by less than tol (relative), or
+  // no ascent step exists any more.
+  bool converged() const { return converged_; }
+  const Optimizer2Options& options() const { return options_; }
+
+private:
+  IterationRecord iterateFast();
+  IterationRecord iterateThesis();
+  void writeBack();
+  // Per interior vertex: mean incident edge length, and how far it may move.
+  void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
+
+  Mesh2 mesh_;
+  Optimizer2Options options_;
+  std::unique_ptr<tbb::task_arena> arena_;
+  TriangleSoup2 soup_;
+  EnergyWorkspace2 ws_;
+  std::vector<std::uint32_t> interior_;
+  double energy_ = 0.0;
+  int iteration_ = 0;
+  bool converged_ = false;
+  int smallChanges_ = 0;
+
+  // L-BFGS memory over the interior vertices (pairs s, y of -E's gradient).
+  struct Pair {
+    std::vector<glm::dvec2> s, y;
+    double rho;
+  };
+  std::deque<Pair> memory_;
+  std::vector<glm::dvec2> lastStep_, lastGrad_;
+  bool haveLastStep_ = false;
+};
+
+} // namespace vdt
