@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Set up and build with warnings as errors, then run every test.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh -DVDT_WERROR=ON
+cd build
+ctest --output-on-failure -j "$(nproc)"

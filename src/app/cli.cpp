@@ -1,0 +1,97 @@
+#include "cli.h"
+
+#include "commands.h"
+#include "core/errors.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+namespace vdt {
+namespace {
+
+constexpr const char* kNoWindowYet =
+    "vdt — variational Delaunay triangulation\n"
+    "\n"
+    "The interactive visualiser (a live window over the optimiser, on the disk-ring\n"
+    "scene with 1000 points) is not part of this build yet. Everything it will show\n"
+    "is available headless now:\n"
+    "\n"
+    "  vdt triangulate --random 1000 --domain disk-ring --out mesh.off\n"
+    "  vdt optimize    --random 1000 --domain disk-ring --out result/\n"
+    "  vdt eval        result/after.off\n"
+    "\n"
+    "Run `vdt --help` or `vdt SUBCOMMAND --help` for all options.\n";
+
+} // namespace
+
+int runCli(int argc, char** argv) {
+  CLI::App app{"vdt: Delaunay meshes optimised by the hyperbolic-volume energy"};
+  app.require_subcommand(0, 1);
+
+  SceneOptions scene;
+  std::string out, file;
+  OptimizeOptions opt;
+
+  auto* gui = app.add_subcommand("gui", "The visualiser (not in this build yet)");
+  addSceneOptions(*gui, scene);
+
+  auto* tri = app.add_subcommand("triangulate", "Delaunay mesh of the scene's points");
+  addSceneOptions(*tri, scene);
+  tri->add_option("--out", out, "Output mesh (.off .obj .ply)")->required();
+
+  auto* optimize = app.add_subcommand("optimize", "Run the optimiser headless and write results to a directory");
+  addSceneOptions(*optimize, scene);
+  optimize->add_option("--out", out, "Output directory")->required();
+  optimize->add_option("--energy", opt.energy, "hyperbolic | odt | cvt")->capture_default_str()
+      ->check(CLI::IsMember({"hyperbolic", "odt", "cvt"}));
+  optimize->add_option("--scheme", opt.scheme, "fast | thesis")->capture_default_str()
+      ->check(CLI::IsMember({"fast", "thesis"}));
+  optimize->add_option("--step", opt.step,
+                       "Thesis: step ε in mesh units (default 1e-3). Fast: first trial step as a fraction of the "
+                       "local edge length (default 0.1)")
+      ->check(CLI::PositiveNumber);
+  optimize->add_option("--iters", opt.iters, "Maximum number of iterations")->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  optimize->add_option("--tol", opt.tol, "Stop when the relative energy change falls below this")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  optimize->add_option("--threads", opt.threads, "Worker threads (0: all cores)")->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  optimize->add_option("--boundary", opt.boundary, "fixed | slide")->capture_default_str()
+      ->check(CLI::IsMember({"fixed", "slide"}));
+  optimize->add_option("--delaunay", opt.delaunay, "3D construction: incremental | quickhull")
+      ->capture_default_str()->check(CLI::IsMember({"incremental", "quickhull"}));
+  optimize->add_option("--format", opt.format, "Mesh format of before.* and after.*: off | obj | ply")
+      ->capture_default_str()->check(CLI::IsMember({"off", "obj", "ply"}));
+  optimize->add_flag("--quiet", opt.quiet, "No progress lines on stderr");
+  optimize->add_flag("--check", opt.check, "Validate the mesh exactly after every iteration (slow; for debugging)");
+
+  auto* eval = app.add_subcommand("eval", "Energy and quality of a mesh as it is, JSON on stdout");
+  eval->add_option("FILE", file, "Mesh (.off .obj .ply) or point file")->required();
+
+  auto* render = app.add_subcommand("render", "Offscreen picture (not in this build yet)");
+  render->allow_extras();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e); // prints help or the error
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*tri) return runTriangulate(scene, out);
+    if (*optimize) return runOptimize(scene, opt, out);
+    if (*eval) return runEval(file);
+    if (*render) throw NotImplementedError("vdt render: the offscreen renderer is not in this build yet");
+    std::cout << kNoWindowYet;
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "vdt: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "vdt: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+} // namespace vdt

@@ -1,0 +1,22 @@
+#include "report_json.h"
+
+namespace vdt {
+
+nlohmann::json toJson(const Quality2& q) {
+  return {
+      {"simplices", q.simplices},
+      {"energy", q.energy},
+      {"energy_ratio", q.energyRatio},
+      {"delaunay", q.delaunay},
+      {"inverted", q.inverted},
+      {"angle_min_deg", q.angleMinDeg},
+      {"angle_max_deg", q.angleMaxDeg},
+      {"frac_min_angle_lt_30", q.fracMinAngleLt30},
+      {"frac_angles_50_70", q.fracAngles50to70},
+      {"cross_ratio_frac_0_9_1_1", q.crossRatioFrac09to11},
+      {"radius_ratio_min", q.radiusRatioMin},
+      {"angle_histogram", q.angleHistogram},
+  };
+}
+
+} // namespace vdt

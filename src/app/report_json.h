@@ -1,0 +1,11 @@
+#pragma once
+// JSON forms of the reports, with the key names fixed by SPEC §3.
+#include "optim/evaluate2d.h"
+
+#include <nlohmann/json.hpp>
+
+namespace vdt {
+
+nlohmann::json toJson(const Quality2& q);
+
+} // namespace vdt

@@ -1,0 +1,150 @@
+// The command-line contract of SPEC §3, exercised through the real `vdt`
+// executable: outputs, JSON keys, exit codes and messages, atomic writes.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunResult {
+  int code = -1;
+  std::string out; // stdout and stderr together
+};
+
+RunResult runVdt(const std::string& args) {
+  const std::string cmd = std::string(VDT_EXECUTABLE) + " " + args + " 2>&1";
+  RunResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() /
+          ("vdt_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string path(const std::string& name) const { return (dir / name).string(); }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(dir / name) << text; }
+  static std::string read(const std::string& p) {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  }
+  fs::path dir;
+};
+
+TEST_F(Cli, NoArgumentsExplainsAndSucceeds) {
+  const RunResult r = runVdt("");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("vdt optimize"), std::string::npos);
+}
+
+TEST_F(Cli, TriangulateWritesAMesh) {
+  const RunResult r = runVdt("triangulate --random 500 --domain disk-ring --seed 3 --out " + path("m.off"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string off = read(path("m.off"));
+  EXPECT_EQ(off.rfind("OFF", 0), 0u);
+}
+
+TEST_F(Cli, OptimizeWritesTheContractFiles) {
+  const RunResult r = runVdt("optimize --random 300 --domain disk-ring --iters 50 --quiet --out " + path("res"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"before.off", "after.off", "stats.json", "history.csv"})
+    EXPECT_TRUE(fs::exists(dir / "res" / f)) << f;
+  const auto stats = nlohmann::json::parse(read(path("res/stats.json")));
+  for (const char* k : {"dim", "vertices", "boundary_vertices", "iterations", "seconds", "converged", "before", "after"})
+    EXPECT_TRUE(stats.contains(k)) << k;
+  EXPECT_EQ(stats["dim"], 2);
+  EXPECT_EQ(stats["vertices"], 300);
+  EXPECT_EQ(stats["boundary_vertices"], 61); // round(2π·√(300/π))
+  for (const char* q : {"before", "after"})
+    for (const char* k : {"simplices", "energy", "energy_ratio", "delaunay", "inverted", "angle_min_deg",
+                          "angle_max_deg", "frac_min_angle_lt_30", "frac_angles_50_70", "cross_ratio_frac_0_9_1_1",
+                          "angle_histogram"})
+      EXPECT_TRUE(stats[q].contains(k)) << q << "." << k;
+  EXPECT_EQ(stats["after"]["delaunay"], true);
+  EXPECT_EQ(stats["after"]["inverted"], 0);
+  EXPECT_EQ(stats["after"]["angle_histogram"].size(), 180u);
+  EXPECT_GT(stats["after"]["energy"].get<double>(), stats["before"]["energy"].get<double>());
+
+  // history.csv: a header, iteration 0, then one row per iteration.
+  std::istringstream csv(read(path("res/history.csv")));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "iteration,energy,max_displacement,flips,seconds");
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, stats["iterations"].get<int>() + 1);
+}
+
+TEST_F(Cli, EvalPrintsTheQualityOfAMeshAsItIs) {
+  ASSERT_EQ(runVdt("triangulate --random 200 --out " + path("m.ply")).code, 0);
+  const RunResult r = runVdt("eval " + path("m.ply"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto q = nlohmann::json::parse(r.out);
+  EXPECT_EQ(q["delaunay"], true);
+  EXPECT_EQ(q["inverted"], 0);
+  EXPECT_GT(q["simplices"].get<int>(), 300);
+  EXPECT_LE(q["energy_ratio"].get<double>(), 1.0);
+}
+
+TEST_F(Cli, UsersPointFileWithCommentsAndDuplicates) {
+  write("p.xyz", "# my points\n0 0\n1, 0\n0\t1\n1 1 # corner\n0.4 0.6\n0.4 0.6\n");
+  const RunResult r = runVdt("optimize --in " + path("p.xyz") + " --quiet --out " + path("res"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("merged 1 duplicate point"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, BadLineNamesFileAndLineWithExit2) {
+  write("bad.xyz", "0 0\n1 0\n0 one\n");
+  const RunResult r = runVdt("triangulate --in " + path("bad.xyz") + " --out " + path("m.off"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("bad.xyz:3"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "m.off"));
+}
+
+TEST_F(Cli, CollinearPointsAreAnErrorAndKeepAnExistingOutput) {
+  write("line.txt", "0 0\n1 1\n2 2\n");
+  write("m.off", "precious");
+  const RunResult r = runVdt("triangulate --in " + path("line.txt") + " --out " + path("m.off"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("collinear"), std::string::npos) << r.out;
+  EXPECT_EQ(read(path("m.off")), "precious");
+}
+
+TEST_F(Cli, MissingFileAndBadUsageExit2) {
+  EXPECT_EQ(runVdt("eval " + path("nope.off")).code, 2);
+  EXPECT_EQ(runVdt("triangulate --random 10").code, 2);              // --out missing
+  EXPECT_EQ(runVdt("optimize --random 10 --scheme newton --out x").code, 2);
+  EXPECT_EQ(runVdt("frobnicate").code, 2);
+  EXPECT_EQ(runVdt("triangulate --random 100 --dim 3 --out " + path("m.off")).code, 2);
+}
+
+TEST_F(Cli, ThesisSchemeRunsFromTheCommandLine) {
+  const RunResult r = runVdt("optimize --random 100 --scheme thesis --step 0.001 --iters 5 --check --quiet --out " + path("res"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto stats = nlohmann::json::parse(read(path("res/stats.json")));
+  EXPECT_EQ(stats["iterations"], 5);
+  EXPECT_GT(stats["after"]["energy"].get<double>(), stats["before"]["energy"].get<double>());
+}
+
+} // namespace
