@@ -8,22 +8,25 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <glm/geometric.hpp>
+#include <limits>
 
 namespace vdt {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 double dot(const std::vector<glm::dvec2>& a, const std::vector<glm::dvec2>& b) {
   double s = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += glm::dot(a[i], b[i]);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    s += glm::dot(a[i], b[i]);
   return s;
 }
 
-constexpr std::size_t kMemory = 8;      // L-BFGS pairs kept
+constexpr std::size_t kMemory = 8;       // L-BFGS pairs kept
 constexpr double kMaxRelativeMove = 0.5; // cap per vertex, in units of its mean edge length
 constexpr double kArmijo = 1e-4;
 // Per-vertex cap, as a fraction of the smallest altitude among the vertex's
@@ -35,18 +38,22 @@ constexpr int kMaxTrials = 40;
 } // namespace
 
 Scheme2 parseScheme(const std::string& name) {
-  if (name == "fast") return Scheme2::Fast;
-  if (name == "thesis") return Scheme2::Thesis;
+  if (name == "fast")
+    return Scheme2::Fast;
+  if (name == "thesis")
+    return Scheme2::Thesis;
   throw InputError("unknown scheme '" + name + "' (expected fast or thesis)");
 }
 
 Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options) : mesh_(std::move(mesh)), options_(options) {
-  if (options_.step <= 0.0) options_.step = options_.scheme == Scheme2::Thesis ? 1e-3 : 0.1;
+  if (options_.step <= 0.0)
+    options_.step = options_.scheme == Scheme2::Thesis ? 1e-3 : 0.1;
   arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
                                 : std::make_unique<tbb::task_arena>();
   soup_ = TriangleSoup2::fromMesh(mesh_);
   for (std::uint32_t v = 0; v < soup_.numVertices(); ++v)
-    if (!soup_.fixed[v]) interior_.push_back(v);
+    if (!soup_.fixed[v])
+      interior_.push_back(v);
   arena_->execute([&] { energy_ = meshEnergy(soup_, soup_.pos, ws_); });
 }
 
@@ -94,6 +101,10 @@ IterationRecord Optimizer2::iterateFast() {
   std::vector<glm::dvec2> grad;
   const double e0 = meshEnergyGradient(soup_, soup_.pos, ws_, grad);
   rec.secondsEnergy += since(tick);
+  if (cancelRequested()) {
+    rec.cancelled = true;
+    return rec;
+  }
 
   tick = Clock::now();
   // Work in the interior subspace, with f = −E minimised (textbook L-BFGS).
@@ -104,13 +115,15 @@ IterationRecord Optimizer2::iterateFast() {
   }
   if (haveLastStep_) {
     Pair pair{lastStep_, std::vector<glm::dvec2>(m), 0.0};
-    for (std::size_t i = 0; i < m; ++i) pair.y[i] = gf[i] - lastGrad_[i];
+    for (std::size_t i = 0; i < m; ++i)
+      pair.y[i] = gf[i] - lastGrad_[i];
     const double sy = dot(pair.s, pair.y);
     // Curvature condition; flips can break it, then the pair is skipped.
     if (sy > 1e-12 * std::sqrt(dot(pair.s, pair.s) * dot(pair.y, pair.y))) {
       pair.rho = 1.0 / sy;
       memory_.push_back(std::move(pair));
-      if (memory_.size() > kMemory) memory_.pop_front();
+      if (memory_.size() > kMemory)
+        memory_.pop_front();
     }
   }
   // Preconditioner: steps scaled to the local edge length h (the gradient
@@ -118,7 +131,8 @@ IterationRecord Optimizer2::iterateFast() {
   std::vector<double> h, reach;
   localScales(h, reach);
   std::vector<double> precond(m);
-  for (std::size_t i = 0; i < m; ++i) precond[i] = h[interior_[i]] * h[interior_[i]];
+  for (std::size_t i = 0; i < m; ++i)
+    precond[i] = h[interior_[i]] * h[interior_[i]];
 
   auto gradientDirection = [&] {
     std::vector<glm::dvec2> p(m);
@@ -128,7 +142,8 @@ IterationRecord Optimizer2::iterateFast() {
       maxRel = std::max(maxRel, glm::length(p[i]) / h[interior_[i]]);
     }
     if (maxRel > 0.0)
-      for (auto& pi : p) pi *= options_.step / maxRel;
+      for (auto& pi : p)
+        pi *= options_.step / maxRel;
     return p;
   };
   auto lbfgsDirection = [&] {
@@ -136,18 +151,23 @@ IterationRecord Optimizer2::iterateFast() {
     std::vector<double> alpha(memory_.size());
     for (std::size_t j = memory_.size(); j-- > 0;) {
       alpha[j] = memory_[j].rho * dot(memory_[j].s, q);
-      for (std::size_t i = 0; i < m; ++i) q[i] -= alpha[j] * memory_[j].y[i];
+      for (std::size_t i = 0; i < m; ++i)
+        q[i] -= alpha[j] * memory_[j].y[i];
     }
     const Pair& last = memory_.back();
     double yPy = 0.0;
-    for (std::size_t i = 0; i < m; ++i) yPy += precond[i] * glm::dot(last.y[i], last.y[i]);
+    for (std::size_t i = 0; i < m; ++i)
+      yPy += precond[i] * glm::dot(last.y[i], last.y[i]);
     const double gamma = 1.0 / (last.rho * yPy);
-    for (std::size_t i = 0; i < m; ++i) q[i] *= gamma * precond[i];
+    for (std::size_t i = 0; i < m; ++i)
+      q[i] *= gamma * precond[i];
     for (std::size_t j = 0; j < memory_.size(); ++j) {
       const double beta = memory_[j].rho * dot(memory_[j].y, q);
-      for (std::size_t i = 0; i < m; ++i) q[i] += (alpha[j] - beta) * memory_[j].s[i];
+      for (std::size_t i = 0; i < m; ++i)
+        q[i] += (alpha[j] - beta) * memory_[j].s[i];
     }
-    for (auto& qi : q) qi = -qi;
+    for (auto& qi : q)
+      qi = -qi;
     return q;
   };
 
@@ -163,11 +183,17 @@ IterationRecord Optimizer2::iterateFast() {
       p = gradientDirection();
       slope = dot(p, g);
     }
-    if (!(slope > 0.0)) break; // zero gradient: nothing to do
+    if (!(slope > 0.0))
+      break; // zero gradient: nothing to do
     double maxRel = 0.0;
-    for (std::size_t i = 0; i < m; ++i) maxRel = std::max(maxRel, glm::length(p[i]) / h[interior_[i]]);
+    for (std::size_t i = 0; i < m; ++i)
+      maxRel = std::max(maxRel, glm::length(p[i]) / h[interior_[i]]);
     double alpha = maxRel > kMaxRelativeMove ? kMaxRelativeMove / maxRel : 1.0;
     for (int t = 0; t < kMaxTrials; ++t, alpha *= 0.5) {
+      if (cancelRequested()) {
+        rec.cancelled = true;
+        return rec;
+      }
       ++rec.lineSearchTrials;
       // Each vertex goes at most a fraction of the smallest altitude of its
       // triangles, so one needle cannot shrink everybody's step.
@@ -175,12 +201,14 @@ IterationRecord Optimizer2::iterateFast() {
       for (std::size_t i = 0; i < m; ++i) {
         glm::dvec2 si = alpha * p[i];
         const double len = glm::length(si), r = reach[interior_[i]];
-        if (len > r) si *= r / len;
+        if (len > r)
+          si *= r / len;
         step[i] = si;
         stepSlope += glm::dot(si, g[i]);
         trial[interior_[i]] = soup_.pos[interior_[i]] + si;
       }
-      if (!allTrianglesPositive(soup_, trial)) continue;
+      if (!allTrianglesPositive(soup_, trial))
+        continue;
       const auto te = Clock::now();
       const double e = meshEnergy(soup_, trial, ws_);
       searchEnergySeconds += since(te);
@@ -190,7 +218,8 @@ IterationRecord Optimizer2::iterateFast() {
         break;
       }
     }
-    if (accepted < 0.0) memory_.clear(); // retry once along the plain gradient
+    if (accepted < 0.0)
+      memory_.clear(); // retry once along the plain gradient
   }
   rec.secondsMove = since(tick) - searchEnergySeconds;
   rec.secondsEnergy += searchEnergySeconds;
@@ -208,7 +237,8 @@ IterationRecord Optimizer2::iterateFast() {
 
     tick = Clock::now();
     FlipResult flips = lawsonFlipsAll(mesh_);
-    if (flips.flips > 0) soup_.updateConnectivity(mesh_);
+    if (flips.flips > 0)
+      soup_.updateConnectivity(mesh_);
     rec.flips = flips.flips;
     rec.flippedEdges = std::move(flips.flippedEdges);
     rec.secondsRepair = since(tick);
@@ -241,6 +271,10 @@ IterationRecord Optimizer2::iterateThesis() {
   std::vector<Mesh2::EdgeHandle> seeds;
 
   for (std::uint32_t vi : interior_) {
+    if (cancelRequested()) {
+      rec.cancelled = true;
+      break;
+    }
     const Mesh2::VertexHandle v(static_cast<int>(vi));
     auto tick = Clock::now();
     glm::dvec2 g(0.0);
@@ -248,7 +282,8 @@ IterationRecord Optimizer2::iterateThesis() {
       glm::dvec2 p[3];
       int k = 0, self = 0;
       for (auto u : mesh_.fv_range(fh)) {
-        if (u == v) self = k;
+        if (u == v)
+          self = k;
         p[k++] = pos2(mesh_, u);
       }
       g += triangleEnergyGradient(p[0], p[1], p[2]).grad[static_cast<std::size_t>(self)];
@@ -257,7 +292,8 @@ IterationRecord Optimizer2::iterateThesis() {
 
     tick = Clock::now();
     const double len = glm::length(g);
-    if (!(len > 0.0)) continue;
+    if (!(len > 0.0))
+      continue;
     const glm::dvec2 old = pos2(mesh_, v);
     const glm::dvec2 moved = old + (eps / len) * g;
     // The thesis moves unconditionally; a move that would invert a triangle
@@ -266,8 +302,10 @@ IterationRecord Optimizer2::iterateThesis() {
     for (auto fh : mesh_.vf_range(v)) {
       glm::dvec2 p[3];
       int k = 0;
-      for (auto u : mesh_.fv_range(fh)) p[k++] = u == v ? moved : pos2(mesh_, u);
-      if (predicates::orient2d(p[0], p[1], p[2]) <= 0) ok = false;
+      for (auto u : mesh_.fv_range(fh))
+        p[k++] = u == v ? moved : pos2(mesh_, u);
+      if (predicates::orient2d(p[0], p[1], p[2]) <= 0)
+        ok = false;
     }
     rec.secondsMove += since(tick);
     if (!ok) {
@@ -280,7 +318,8 @@ IterationRecord Optimizer2::iterateThesis() {
     tick = Clock::now();
     seeds.clear();
     for (auto fh : mesh_.vf_range(v))
-      for (auto e : mesh_.fe_range(fh)) seeds.push_back(e);
+      for (auto e : mesh_.fe_range(fh))
+        seeds.push_back(e);
     FlipResult flips = lawsonFlips(mesh_, seeds);
     rec.flips += flips.flips;
     rec.flippedEdges.insert(rec.flippedEdges.end(), flips.flippedEdges.begin(), flips.flippedEdges.end());

@@ -7,6 +7,7 @@
 #include "mesh_energy2d.h"
 #include "triangle_soup2d.h"
 
+#include <atomic>
 #include <deque>
 #include <tbb/task_arena.h>
 #include <memory>
@@ -45,6 +46,7 @@ struct IterationRecord {
   int lineSearchTrials = 0;    // fast scheme
   std::size_t rejectedMoves = 0; // thesis scheme: moves skipped because they would invert a triangle
   std::vector<int> flippedEdges; // edge indices flipped in this iteration
+  bool cancelled = false;        // abandoned through the cancel flag (see setCancelFlag)
 };
 
 class Optimizer2 {
@@ -55,6 +57,13 @@ public:
   Optimizer2& operator=(const Optimizer2&) = delete;
 
   IterationRecord iterate();
+
+  // A flag another thread may set to abandon the iteration in progress. The
+  // fast scheme checks it between evaluations and returns before any vertex
+  // moves (record.cancelled); the thesis scheme checks it between vertices
+  // and stops there. The mesh stays valid and Delaunay either way, but the
+  // iteration is partial, so cancel only when the state will be discarded.
+  void setCancelFlag(const std::atomic<bool>* cancel) { cancel_ = cancel; }
 
   const Mesh2& mesh() const { return mesh_; }
   double energy() const { return energy_; }
@@ -71,8 +80,11 @@ private:
   // Per interior vertex: mean incident edge length, and how far it may move.
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
 
+  bool cancelRequested() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
+
   Mesh2 mesh_;
   Optimizer2Options options_;
+  const std::atomic<bool>* cancel_ = nullptr;
   std::unique_ptr<tbb::task_arena> arena_;
   TriangleSoup2 soup_;
   EnergyWorkspace2 ws_;
