@@ -1,6 +1,7 @@
 #include "delaunay2d.h"
 
 #include "errors.h"
+#include "flips2d.h"
 #include "predicates.h"
 #include "spatial_sort.h"
 
@@ -128,7 +129,7 @@ private:
       const HH o = mesh_.opposite_halfedge_handle(h);
       const VH d = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(o));
       if (!illegal(x, y, v, d)) continue;
-      mesh_.flip(mesh_.edge_handle(h));
+      flipEdge(mesh_, mesh_.edge_handle(h));
       ++stats_.flips;
       // The edge now joins v and d; find its v→d half.
       HH vd = mesh_.halfedge_handle(mesh_.edge_handle(h), 0);

@@ -31,6 +31,33 @@ bool isFlipConvex(const Mesh2& mesh, Mesh2::EdgeHandle e) {
   return orient2d(c, a, d) > 0 && orient2d(d, b, c) > 0;
 }
 
+void flipEdge(Mesh2& mesh, Mesh2::EdgeHandle e) {
+  // a0 a1 a2 cycle one triangle and b0 b1 b2 the other; a0, b0 are the halves of e.
+  const auto a0 = mesh.halfedge_handle(e, 0), b0 = mesh.halfedge_handle(e, 1);
+  const auto a1 = mesh.next_halfedge_handle(a0), a2 = mesh.next_halfedge_handle(a1);
+  const auto b1 = mesh.next_halfedge_handle(b0), b2 = mesh.next_halfedge_handle(b1);
+  const auto va0 = mesh.to_vertex_handle(a0), va1 = mesh.to_vertex_handle(a1);
+  const auto vb0 = mesh.to_vertex_handle(b0), vb1 = mesh.to_vertex_handle(b1);
+  const auto fa = mesh.face_handle(a0), fb = mesh.face_handle(b0);
+
+  mesh.set_vertex_handle(a0, va1);
+  mesh.set_vertex_handle(b0, vb1);
+  mesh.set_next_halfedge_handle(a0, a2);
+  mesh.set_next_halfedge_handle(a2, b1);
+  mesh.set_next_halfedge_handle(b1, a0);
+  mesh.set_next_halfedge_handle(b0, b2);
+  mesh.set_next_halfedge_handle(b2, a1);
+  mesh.set_next_halfedge_handle(a1, b0);
+  mesh.set_face_handle(a1, fb);
+  mesh.set_face_handle(b1, fa);
+  mesh.set_halfedge_handle(fa, a0);
+  mesh.set_halfedge_handle(fb, b0);
+  // The old endpoints may have pointed at a half of e; both halves were
+  // interior, so any other outgoing interior halfedge keeps boundary flags right.
+  if (mesh.halfedge_handle(va0) == b0) mesh.set_halfedge_handle(va0, a1);
+  if (mesh.halfedge_handle(vb0) == a0) mesh.set_halfedge_handle(vb0, b1);
+}
+
 FlipResult lawsonFlips(Mesh2& mesh, std::span<const Mesh2::EdgeHandle> seeds) {
   FlipResult result;
   // No "already queued" marks: they would cost O(edges) per call, and the
@@ -42,7 +69,7 @@ FlipResult lawsonFlips(Mesh2& mesh, std::span<const Mesh2::EdgeHandle> seeds) {
     // An illegal edge of a valid triangulation always bounds a strictly
     // convex quadrilateral; the convexity test guards the invariant anyway.
     if (!isIllegalEdge(mesh, e) || !isFlipConvex(mesh, e)) continue;
-    mesh.flip(e);
+    flipEdge(mesh, e);
     ++result.flips;
     result.flippedEdges.push_back(e.idx());
     const auto h = mesh.halfedge_handle(e, 0);

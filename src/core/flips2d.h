@@ -17,6 +17,12 @@ bool isIllegalEdge(const Mesh2& mesh, Mesh2::EdgeHandle e);
 // quadrilateral, so the flip gives two positively oriented triangles.
 bool isFlipConvex(const Mesh2& mesh, Mesh2::EdgeHandle e);
 
+// Flips interior edge e of a triangle mesh in place: the edge of triangles
+// (a, b, c) and (b, a, d) becomes c–d. No checks: the caller guarantees a
+// strictly convex quadrilateral. (OpenMesh's own flip re-checks is_flip_ok
+// through assertions left on in Debian's build, a third of the flip cost.)
+void flipEdge(Mesh2& mesh, Mesh2::EdgeHandle e);
+
 struct FlipResult {
   std::size_t flips = 0;
   std::vector<int> flippedEdges; // edge indices flipped (an edge flipped twice appears twice)
