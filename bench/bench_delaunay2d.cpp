@@ -32,17 +32,21 @@ template <class F> double bestOf(int runs, F&& f) {
 
 int main(int argc, char** argv) {
   std::vector<std::size_t> sizes;
-  for (int i = 1; i < argc; ++i) sizes.push_back(std::strtoull(argv[i], nullptr, 10));
-  if (sizes.empty()) sizes = {100000, 1000000};
+  for (int i = 1; i < argc; ++i)
+    sizes.push_back(std::strtoull(argv[i], nullptr, 10));
+  if (sizes.empty())
+    sizes = {100000, 1000000};
   std::printf("%10s %12s %12s %8s %10s\n", "points", "vdt [s]", "CGAL [s]", "ratio", "triangles");
   for (std::size_t n : sizes) {
     std::mt19937_64 rng(42);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::vector<glm::dvec2> pts(n);
-    for (auto& p : pts) p = {u(rng), u(rng)};
+    for (auto& p : pts)
+      p = {u(rng), u(rng)};
     std::vector<K::Point_2> cgalPts;
     cgalPts.reserve(n);
-    for (const auto& p : pts) cgalPts.emplace_back(p.x, p.y);
+    for (const auto& p : pts)
+      cgalPts.emplace_back(p.x, p.y);
 
     const int runs = n <= 200000 ? 3 : 1;
     std::size_t ours = 0, theirs = 0;

@@ -17,5 +17,6 @@ endfunction()
 
 vdt_test(test_core core vdt_core CGAL::CGAL)
 vdt_test(test_optim optim vdt_optim nlohmann_json::nlohmann_json)
+vdt_test(test_render render vdt_render)
 vdt_test(test_app app vdt_app nlohmann_json::nlohmann_json)
 add_dependencies(test_app vdt)

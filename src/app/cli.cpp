@@ -39,31 +39,42 @@ int runCli(int argc, char** argv) {
   addSceneOptions(*tri, scene);
   tri->add_option("--out", out, "Output mesh (.off .obj .ply)")->required();
 
-  auto* optimize = app.add_subcommand("optimize", "Run the optimiser headless and write results to a directory");
+  auto* optimize =
+      app.add_subcommand("optimize", "Run the optimiser headless and write results to a directory");
   addSceneOptions(*optimize, scene);
   optimize->add_option("--out", out, "Output directory")->required();
-  optimize->add_option("--energy", opt.energy, "hyperbolic | odt | cvt")->capture_default_str()
+  optimize->add_option("--energy", opt.energy, "hyperbolic | odt | cvt")
+      ->capture_default_str()
       ->check(CLI::IsMember({"hyperbolic", "odt", "cvt"}));
-  optimize->add_option("--scheme", opt.scheme, "fast | thesis")->capture_default_str()
+  optimize->add_option("--scheme", opt.scheme, "fast | thesis")
+      ->capture_default_str()
       ->check(CLI::IsMember({"fast", "thesis"}));
-  optimize->add_option("--step", opt.step,
-                       "Thesis: step ε in mesh units (default 1e-3). Fast: first trial step as a fraction of the "
-                       "local edge length (default 0.1)")
+  optimize
+      ->add_option("--step", opt.step,
+                   "Thesis: step ε in mesh units (default 1e-3). Fast: first trial step as a fraction of the "
+                   "local edge length (default 0.1)")
       ->check(CLI::PositiveNumber);
-  optimize->add_option("--iters", opt.iters, "Maximum number of iterations")->capture_default_str()
+  optimize->add_option("--iters", opt.iters, "Maximum number of iterations")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   optimize->add_option("--tol", opt.tol, "Stop when the relative energy change falls below this")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  optimize->add_option("--threads", opt.threads, "Worker threads (0: all cores)")->capture_default_str()
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  optimize->add_option("--boundary", opt.boundary, "fixed | slide")->capture_default_str()
+  optimize->add_option("--threads", opt.threads, "Worker threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  optimize->add_option("--boundary", opt.boundary, "fixed | slide")
+      ->capture_default_str()
       ->check(CLI::IsMember({"fixed", "slide"}));
   optimize->add_option("--delaunay", opt.delaunay, "3D construction: incremental | quickhull")
-      ->capture_default_str()->check(CLI::IsMember({"incremental", "quickhull"}));
+      ->capture_default_str()
+      ->check(CLI::IsMember({"incremental", "quickhull"}));
   optimize->add_option("--format", opt.format, "Mesh format of before.* and after.*: off | obj | ply")
-      ->capture_default_str()->check(CLI::IsMember({"off", "obj", "ply"}));
+      ->capture_default_str()
+      ->check(CLI::IsMember({"off", "obj", "ply"}));
   optimize->add_flag("--quiet", opt.quiet, "No progress lines on stderr");
-  optimize->add_flag("--check", opt.check, "Validate the mesh exactly after every iteration (slow; for debugging)");
+  optimize->add_flag("--check", opt.check,
+                     "Validate the mesh exactly after every iteration (slow; for debugging)");
 
   auto* eval = app.add_subcommand("eval", "Energy and quality of a mesh as it is, JSON on stdout");
   eval->add_option("FILE", file, "Mesh (.off .obj .ply) or point file")->required();
@@ -79,10 +90,14 @@ int runCli(int argc, char** argv) {
   }
 
   try {
-    if (*tri) return runTriangulate(scene, out);
-    if (*optimize) return runOptimize(scene, opt, out);
-    if (*eval) return runEval(file);
-    if (*render) throw NotImplementedError("vdt render: the offscreen renderer is not in this build yet");
+    if (*tri)
+      return runTriangulate(scene, out);
+    if (*optimize)
+      return runOptimize(scene, opt, out);
+    if (*eval)
+      return runEval(file);
+    if (*render)
+      throw NotImplementedError("vdt render: the offscreen renderer is not in this build yet");
     std::cout << kNoWindowYet;
     return 0;
   } catch (const InputError& e) {

@@ -16,20 +16,27 @@
 namespace vdt {
 namespace {
 
-std::string historyRow(int iteration, double energy, double maxDisplacement, std::size_t flips, double seconds) {
+std::string historyRow(int iteration, double energy, double maxDisplacement, std::size_t flips,
+                       double seconds) {
   char line[160];
-  std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%zu,%.6f\n", iteration, energy, maxDisplacement, flips, seconds);
+  std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%zu,%.6f\n", iteration, energy, maxDisplacement, flips,
+                seconds);
   return line;
 }
 
 void checkOptions(const OptimizeOptions& o) {
   if (o.energy != "hyperbolic")
-    throw NotImplementedError("--energy " + o.energy + " is not available yet; only hyperbolic is implemented");
+    throw NotImplementedError("--energy " + o.energy +
+                              " is not available yet; only hyperbolic is implemented");
   if (o.boundary != "fixed")
-    throw NotImplementedError("--boundary " + o.boundary + " is not available yet; boundary vertices stay fixed");
-  if (o.iters < 0) throw InputError("--iters must be >= 0");
-  if (!(o.tol >= 0.0)) throw InputError("--tol must be >= 0");
-  if (o.threads < 0) throw InputError("--threads must be >= 0");
+    throw NotImplementedError("--boundary " + o.boundary +
+                              " is not available yet; boundary vertices stay fixed");
+  if (o.iters < 0)
+    throw InputError("--iters must be >= 0");
+  if (!(o.tol >= 0.0))
+    throw InputError("--tol must be >= 0");
+  if (o.threads < 0)
+    throw InputError("--threads must be >= 0");
 }
 
 } // namespace
@@ -45,16 +52,19 @@ int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const st
 
   std::error_code ec;
   std::filesystem::create_directories(outDir, ec);
-  if (ec) throw InputError("cannot create output directory " + outDir + ": " + ec.message());
+  if (ec)
+    throw InputError("cannot create output directory " + outDir + ": " + ec.message());
   const std::filesystem::path dir(outDir);
 
   SceneMesh s = loadScene(scene);
   if (opts.delaunay != "incremental")
-    std::cerr << "note: --delaunay " << opts.delaunay << " applies to 3D; 2D meshes are built incrementally\n";
+    std::cerr << "note: --delaunay " << opts.delaunay
+              << " applies to 3D; 2D meshes are built incrementally\n";
   writeMesh2(s.mesh, (dir / ("before" + ext)).string());
   const Quality2 before = evaluate2d(s.mesh);
   std::size_t boundary = 0;
-  for (auto v : s.mesh.vertices()) boundary += s.mesh.is_boundary(v) ? 1 : 0;
+  for (auto v : s.mesh.vertices())
+    boundary += s.mesh.is_boundary(v) ? 1 : 0;
   const std::size_t vertices = s.mesh.n_vertices();
 
   Optimizer2 optimizer(std::move(s.mesh), o);
@@ -67,11 +77,13 @@ int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const st
     if (opts.check) {
       const Validation2 v = validateMesh2(optimizer.mesh());
       if (!v.valid)
-        throw std::logic_error("mesh invalid after iteration " + std::to_string(r.iteration) + ": " + v.problem);
+        throw std::logic_error("mesh invalid after iteration " + std::to_string(r.iteration) + ": " +
+                               v.problem);
     }
     history += historyRow(r.iteration, r.energy, r.maxDisplacement, r.flips, r.seconds);
     const auto now = std::chrono::steady_clock::now();
-    if (!opts.quiet && (now - lastReport > std::chrono::seconds(1) || optimizer.converged() || k + 1 == opts.iters)) {
+    if (!opts.quiet &&
+        (now - lastReport > std::chrono::seconds(1) || optimizer.converged() || k + 1 == opts.iters)) {
       std::fprintf(stderr, "iteration %d  energy %.12g  max move %.3g  flips %zu\n", r.iteration, r.energy,
                    r.maxDisplacement, r.flips);
       lastReport = now;

@@ -8,7 +8,8 @@
 namespace vdt {
 
 int runTriangulate(const SceneOptions& scene, const std::string& out) {
-  if (!isMesh2Path(out)) throw InputError("--out " + out + ": a 2D mesh is written as .off, .obj or .ply");
+  if (!isMesh2Path(out))
+    throw InputError("--out " + out + ": a 2D mesh is written as .off, .obj or .ply");
   SceneMesh s = loadScene(scene);
   writeMesh2(s.mesh, out);
   std::cout << "wrote " << out << ": " << s.mesh.n_vertices() << " vertices, " << s.mesh.n_faces()

@@ -13,10 +13,10 @@ class App;
 namespace vdt {
 
 struct SceneOptions {
-  std::string in;      // point or mesh file
+  std::string in; // point or mesh file
   std::size_t random = 0;
-  int dim = 0;         // 0: follow the input
-  std::string domain;  // empty: disk (2D) or cube (3D)
+  int dim = 0;        // 0: follow the input
+  std::string domain; // empty: disk (2D) or cube (3D)
   std::uint64_t seed = 1;
 };
 

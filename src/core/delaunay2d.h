@@ -11,10 +11,10 @@ namespace vdt {
 
 struct Delaunay2Stats {
   std::size_t inputPoints = 0;
-  std::size_t duplicates = 0;   // points merged into an earlier identical one
-  std::size_t flips = 0;        // Lawson flips during insertion
-  std::size_t walkSteps = 0;    // faces visited by point location
-  std::size_t edgeSplits = 0;   // points that landed exactly on an edge
+  std::size_t duplicates = 0; // points merged into an earlier identical one
+  std::size_t flips = 0;      // Lawson flips during insertion
+  std::size_t walkSteps = 0;  // faces visited by point location
+  std::size_t edgeSplits = 0; // points that landed exactly on an edge
 };
 
 struct Delaunay2Result {

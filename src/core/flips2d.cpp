@@ -11,22 +11,26 @@ using predicates::incircle;
 using predicates::orient2d;
 
 bool isIllegalEdge(const Mesh2& mesh, Mesh2::EdgeHandle e) {
-  if (mesh.is_boundary(e)) return false;
+  if (mesh.is_boundary(e))
+    return false;
   const auto h = mesh.halfedge_handle(e, 0);
   const auto a = pos2(mesh, mesh.from_vertex_handle(h));
   const auto b = pos2(mesh, mesh.to_vertex_handle(h));
   const auto c = pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
-  const auto d = pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h))));
+  const auto d =
+      pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h))));
   return incircle(a, b, c, d) > 0;
 }
 
 bool isFlipConvex(const Mesh2& mesh, Mesh2::EdgeHandle e) {
-  if (mesh.is_boundary(e)) return false;
+  if (mesh.is_boundary(e))
+    return false;
   const auto h = mesh.halfedge_handle(e, 0);
   const auto a = pos2(mesh, mesh.from_vertex_handle(h));
   const auto b = pos2(mesh, mesh.to_vertex_handle(h));
   const auto c = pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
-  const auto d = pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h))));
+  const auto d =
+      pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h))));
   // After the flip the triangles are (c, a, d) and (d, b, c).
   return orient2d(c, a, d) > 0 && orient2d(d, b, c) > 0;
 }
@@ -54,8 +58,10 @@ void flipEdge(Mesh2& mesh, Mesh2::EdgeHandle e) {
   mesh.set_halfedge_handle(fb, b0);
   // The old endpoints may have pointed at a half of e; both halves were
   // interior, so any other outgoing interior halfedge keeps boundary flags right.
-  if (mesh.halfedge_handle(va0) == b0) mesh.set_halfedge_handle(va0, a1);
-  if (mesh.halfedge_handle(vb0) == a0) mesh.set_halfedge_handle(vb0, b1);
+  if (mesh.halfedge_handle(va0) == b0)
+    mesh.set_halfedge_handle(va0, a1);
+  if (mesh.halfedge_handle(vb0) == a0)
+    mesh.set_halfedge_handle(vb0, b1);
 }
 
 FlipResult lawsonFlips(Mesh2& mesh, std::span<const Mesh2::EdgeHandle> seeds) {
@@ -68,7 +74,8 @@ FlipResult lawsonFlips(Mesh2& mesh, std::span<const Mesh2::EdgeHandle> seeds) {
     stack.pop_back();
     // An illegal edge of a valid triangulation always bounds a strictly
     // convex quadrilateral; the convexity test guards the invariant anyway.
-    if (!isIllegalEdge(mesh, e) || !isFlipConvex(mesh, e)) continue;
+    if (!isIllegalEdge(mesh, e) || !isFlipConvex(mesh, e))
+      continue;
     flipEdge(mesh, e);
     ++result.flips;
     result.flippedEdges.push_back(e.idx());
@@ -84,11 +91,13 @@ FlipResult lawsonFlips(Mesh2& mesh, std::span<const Mesh2::EdgeHandle> seeds) {
 std::vector<Mesh2::EdgeHandle> illegalEdges(const Mesh2& mesh) {
   std::vector<char> illegal(mesh.n_edges(), 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(mesh.n_edges()), 4096), [&](const auto& r) {
-    for (int e = r.begin(); e != r.end(); ++e) illegal[static_cast<std::size_t>(e)] = isIllegalEdge(mesh, Mesh2::EdgeHandle(e));
+    for (int e = r.begin(); e != r.end(); ++e)
+      illegal[static_cast<std::size_t>(e)] = isIllegalEdge(mesh, Mesh2::EdgeHandle(e));
   });
   std::vector<Mesh2::EdgeHandle> result;
   for (std::size_t e = 0; e < illegal.size(); ++e)
-    if (illegal[e]) result.emplace_back(static_cast<int>(e));
+    if (illegal[e])
+      result.emplace_back(static_cast<int>(e));
   return result;
 }
 

@@ -10,15 +10,19 @@
 namespace vdt {
 
 int sceneDimension(const std::string& domain) {
-  if (domain == "disk" || domain == "disk-ring" || domain == "square") return 2;
-  if (domain == "cube" || domain == "cube-shell") return 3;
+  if (domain == "disk" || domain == "disk-ring" || domain == "square")
+    return 2;
+  if (domain == "cube" || domain == "cube-shell")
+    return 3;
   throw InputError("unknown domain '" + domain + "' (expected disk, disk-ring, square, cube or cube-shell)");
 }
 
 std::vector<glm::dvec3> makeScene(const SceneSpec& spec) {
   if (sceneDimension(spec.domain) == 3)
-    throw NotImplementedError("3D domain '" + spec.domain + "' is not available yet: 3D meshing is still being built");
-  if (spec.n < 3) throw InputError("a scene needs at least 3 points, got " + std::to_string(spec.n));
+    throw NotImplementedError("3D domain '" + spec.domain +
+                              "' is not available yet: 3D meshing is still being built");
+  if (spec.n < 3)
+    throw InputError("a scene needs at least 3 points, got " + std::to_string(spec.n));
 
   // A fixed generator and hand-rolled uniform draws: std::uniform_real_distribution
   // is implementation-defined, and scenes must be identical everywhere.
@@ -31,12 +35,14 @@ std::vector<glm::dvec3> makeScene(const SceneSpec& spec) {
   auto insideDisk = [&] {
     for (;;) { // rejection sampling keeps the density exactly uniform
       const double x = 2 * uniform() - 1, y = 2 * uniform() - 1;
-      if (x * x + y * y < 1.0) return glm::dvec3(x, y, 0.0);
+      if (x * x + y * y < 1.0)
+        return glm::dvec3(x, y, 0.0);
     }
   };
 
   if (spec.domain == "disk") {
-    while (pts.size() < spec.n) pts.push_back(insideDisk());
+    while (pts.size() < spec.n)
+      pts.push_back(insideDisk());
   } else if (spec.domain == "disk-ring") {
     // round(2π·√(N/π)) points on the circle: their spacing matches the
     // interior's mean spacing √(π/N).
@@ -57,7 +63,8 @@ std::vector<glm::dvec3> makeScene(const SceneSpec& spec) {
     };
     while (pts.size() < spec.n) {
       const glm::dvec3 q = insideDisk();
-      if (insideRingPolygon(q)) pts.push_back(q);
+      if (insideRingPolygon(q))
+        pts.push_back(q);
     }
   } else { // square: the boundary sampled evenly at the interior's spacing
     auto perSide = static_cast<std::size_t>(std::lround(std::sqrt(double(spec.n))));
@@ -66,15 +73,24 @@ std::vector<glm::dvec3> makeScene(const SceneSpec& spec) {
       for (std::size_t k = 0; k < perSide; ++k) {
         const double t = double(k) / double(perSide);
         switch (side) {
-        case 0: pts.emplace_back(t, 0.0, 0.0); break;
-        case 1: pts.emplace_back(1.0, t, 0.0); break;
-        case 2: pts.emplace_back(1.0 - t, 1.0, 0.0); break;
-        default: pts.emplace_back(0.0, 1.0 - t, 0.0); break;
+        case 0:
+          pts.emplace_back(t, 0.0, 0.0);
+          break;
+        case 1:
+          pts.emplace_back(1.0, t, 0.0);
+          break;
+        case 2:
+          pts.emplace_back(1.0 - t, 1.0, 0.0);
+          break;
+        default:
+          pts.emplace_back(0.0, 1.0 - t, 0.0);
+          break;
         }
       }
     while (pts.size() < spec.n) {
       const double x = uniform(), y = uniform();
-      if (x > 0.0 && y > 0.0) pts.emplace_back(x, y, 0.0);
+      if (x > 0.0 && y > 0.0)
+        pts.emplace_back(x, y, 0.0);
     }
   }
   return pts;

@@ -14,8 +14,8 @@ namespace vdt {
 struct Snapshot2 {
   // Geometry and connectivity.
   std::vector<glm::dvec2> positions;
-  std::vector<std::array<std::uint32_t, 3>> triangles; // counter-clockwise
-  std::vector<char> fixed;                              // per vertex: boundary, never moves
+  std::vector<std::array<std::uint32_t, 3>> triangles;    // counter-clockwise
+  std::vector<char> fixed;                                // per vertex: boundary, never moves
   std::vector<std::array<std::uint32_t, 2>> flippedEdges; // vertex pairs flipped in the last iteration
 
   // Per-triangle quantities for colouring and the inspector.

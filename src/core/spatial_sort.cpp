@@ -31,7 +31,8 @@ std::vector<std::uint32_t> brioHilbertOrder(std::span<const glm::dvec2> points, 
   const std::size_t n = points.size();
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
-  if (n < 2) return order;
+  if (n < 2)
+    return order;
 
   glm::dvec2 lo = points[0], hi = points[0];
   for (const auto& p : points) {

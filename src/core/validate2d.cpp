@@ -43,7 +43,8 @@ std::vector<int> hullPointsWithCollinear(const std::vector<glm::dvec2>& pts) {
 Validation2 validateMesh2(const Mesh2& mesh, bool requireDelaunay) {
   Validation2 r;
   auto fail = [&](const std::string& what) {
-    if (r.valid) r.problem = what;
+    if (r.valid)
+      r.problem = what;
     r.valid = false;
   };
 
@@ -52,21 +53,27 @@ Validation2 validateMesh2(const Mesh2& mesh, bool requireDelaunay) {
     return r;
   }
   for (auto h : mesh.halfedges()) {
-    if (mesh.opposite_halfedge_handle(mesh.opposite_halfedge_handle(h)) != h) fail("opposite of opposite differs");
-    if (mesh.prev_halfedge_handle(mesh.next_halfedge_handle(h)) != h) fail("prev of next differs");
+    if (mesh.opposite_halfedge_handle(mesh.opposite_halfedge_handle(h)) != h)
+      fail("opposite of opposite differs");
+    if (mesh.prev_halfedge_handle(mesh.next_halfedge_handle(h)) != h)
+      fail("prev of next differs");
     if (mesh.from_vertex_handle(h) != mesh.to_vertex_handle(mesh.opposite_halfedge_handle(h)))
       fail("halfedge endpoints disagree with its opposite");
     if (!mesh.is_boundary(h)) {
       auto n3 = mesh.next_halfedge_handle(mesh.next_halfedge_handle(mesh.next_halfedge_handle(h)));
-      if (n3 != h) fail("a face is not a triangle");
-      if (mesh.face_handle(mesh.next_halfedge_handle(h)) != mesh.face_handle(h)) fail("face cycle leaves its face");
+      if (n3 != h)
+        fail("a face is not a triangle");
+      if (mesh.face_handle(mesh.next_halfedge_handle(h)) != mesh.face_handle(h))
+        fail("face cycle leaves its face");
     }
   }
   for (auto v : mesh.vertices())
-    if (mesh.is_isolated(v)) fail("isolated vertex " + std::to_string(v.idx()));
+    if (mesh.is_isolated(v))
+      fail("isolated vertex " + std::to_string(v.idx()));
 
   std::vector<glm::dvec2> pts(mesh.n_vertices());
-  for (auto v : mesh.vertices()) pts[static_cast<std::size_t>(v.idx())] = pos2(mesh, v);
+  for (auto v : mesh.vertices())
+    pts[static_cast<std::size_t>(v.idx())] = pos2(mesh, v);
 
   double area = 0.0;
   for (auto f : mesh.faces()) {
@@ -86,22 +93,27 @@ Validation2 validateMesh2(const Mesh2& mesh, bool requireDelaunay) {
   std::size_t loops = 0;
   std::vector<char> seen(mesh.n_halfedges(), 0);
   for (auto h : mesh.halfedges()) {
-    if (!mesh.is_boundary(h) || seen[static_cast<std::size_t>(h.idx())]) continue;
+    if (!mesh.is_boundary(h) || seen[static_cast<std::size_t>(h.idx())])
+      continue;
     ++loops;
     for (auto k = h; !seen[static_cast<std::size_t>(k.idx())]; k = mesh.next_halfedge_handle(k)) {
       seen[static_cast<std::size_t>(k.idx())] = 1;
       onBoundary[static_cast<std::size_t>(mesh.from_vertex_handle(k).idx())] = 1;
     }
   }
-  if (loops != 1) fail("expected one boundary loop, found " + std::to_string(loops));
+  if (loops != 1)
+    fail("expected one boundary loop, found " + std::to_string(loops));
   const std::vector<int> hull = hullPointsWithCollinear(pts);
   std::vector<char> onHull(pts.size(), 0);
-  for (int i : hull) onHull[static_cast<std::size_t>(i)] = 1;
-  if (onHull != onBoundary) fail("boundary vertices differ from the convex hull's points");
+  for (int i : hull)
+    onHull[static_cast<std::size_t>(i)] = 1;
+  if (onHull != onBoundary)
+    fail("boundary vertices differ from the convex hull's points");
 
   const long euler = static_cast<long>(mesh.n_vertices()) - static_cast<long>(mesh.n_edges()) +
                      static_cast<long>(mesh.n_faces());
-  if (euler != 1) fail("Euler characteristic " + std::to_string(euler) + ", a disk has 1");
+  if (euler != 1)
+    fail("Euler characteristic " + std::to_string(euler) + ", a disk has 1");
 
   // Hull area by the shoelace formula over the hull vertices in angular
   // order (strict hull corners suffice; collinear points add no area).
@@ -117,7 +129,8 @@ Validation2 validateMesh2(const Mesh2& mesh, bool requireDelaunay) {
       const std::size_t base = h.size();
       for (std::size_t k = 0; k < idx.size(); ++k) {
         const int i = pass == 0 ? idx[k] : idx[idx.size() - 1 - k];
-        while (h.size() >= base + 2 && orient2d(pts[h[h.size() - 2]], pts[h.back()], pts[i]) <= 0) h.pop_back();
+        while (h.size() >= base + 2 && orient2d(pts[h[h.size() - 2]], pts[h.back()], pts[i]) <= 0)
+          h.pop_back();
         h.push_back(i);
       }
       h.pop_back();
@@ -137,11 +150,13 @@ Validation2 validateMesh2(const Mesh2& mesh, bool requireDelaunay) {
 
   if (requireDelaunay) {
     for (auto e : mesh.edges()) {
-      if (mesh.is_boundary(e)) continue;
+      if (mesh.is_boundary(e))
+        continue;
       const auto h = mesh.halfedge_handle(e, 0);
       const auto& a = pts[static_cast<std::size_t>(mesh.from_vertex_handle(h).idx())];
       const auto& b = pts[static_cast<std::size_t>(mesh.to_vertex_handle(h).idx())];
-      const auto& c = pts[static_cast<std::size_t>(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)).idx())];
+      const auto& c =
+          pts[static_cast<std::size_t>(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)).idx())];
       const auto& d = pts[static_cast<std::size_t>(
           mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h))).idx())];
       if (incircle(a, b, c, d) > 0) {

@@ -8,8 +8,8 @@
 namespace vdt {
 
 struct Validation2 {
-  bool valid = true;            // everything below holds
-  std::string problem;          // the first violation found, for a readable failure
+  bool valid = true;   // everything below holds
+  std::string problem; // the first violation found, for a readable failure
   std::size_t nonDelaunayEdges = 0;
   std::size_t nonPositiveTriangles = 0;
 };

@@ -25,8 +25,10 @@ Quality2 evaluate2d(const Mesh2& mesh) {
   for (auto f : mesh.faces()) {
     glm::dvec2 p[3];
     int k = 0;
-    for (auto v : mesh.fv_range(f)) p[k++] = pos2(mesh, v);
-    if (predicates::orient2d(p[0], p[1], p[2]) <= 0) ++q.inverted;
+    for (auto v : mesh.fv_range(f))
+      p[k++] = pos2(mesh, v);
+    if (predicates::orient2d(p[0], p[1], p[2]) <= 0)
+      ++q.inverted;
     energies.push_back(triangleEnergy(p[0], p[1], p[2]));
     const auto a = angles2(p[0], p[1], p[2]);
     double smallest = 180.0;
@@ -35,14 +37,17 @@ Quality2 evaluate2d(const Mesh2& mesh) {
       degrees.push_back(d);
       smallest = std::min(smallest, d);
       q.angleMaxDeg = std::max(q.angleMaxDeg, d);
-      if (d >= 50.0 && d <= 70.0) ++in50to70;
+      if (d >= 50.0 && d <= 70.0)
+        ++in50to70;
     }
     q.angleMinDeg = std::min(q.angleMinDeg, smallest);
-    if (smallest < 30.0) ++minBelow30;
+    if (smallest < 30.0)
+      ++minBelow30;
     q.radiusRatioMin = std::min(q.radiusRatioMin, radiusRatio2(p[0], p[1], p[2]));
   }
   double sum = 0.0;
-  for (double e : energies) sum += e;
+  for (double e : energies)
+    sum += e;
   q.energy = sum;
   if (q.simplices > 0) {
     q.energyRatio = q.energy / (double(q.simplices) * kTriangleEnergyMax);

@@ -44,7 +44,8 @@ double meshEnergyGradient(const TriangleSoup2& soup, std::span<const glm::dvec2>
       const auto& tri = soup.tris[t];
       const TriangleEnergyGradient eg = triangleEnergyGradient(pos[tri[0]], pos[tri[1]], pos[tri[2]]);
       ws.faceEnergy[t] = eg.energy;
-      for (std::size_t k = 0; k < 3; ++k) ws.cornerGrad[3 * t + k] = eg.grad[k];
+      for (std::size_t k = 0; k < 3; ++k)
+        ws.cornerGrad[3 * t + k] = eg.grad[k];
     }
   });
   // Gather per vertex in incidence order: deterministic, no atomics.
@@ -52,7 +53,8 @@ double meshEnergyGradient(const TriangleSoup2& soup, std::span<const glm::dvec2>
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, soup.numVertices(), kGrain), [&](const auto& r) {
     for (std::size_t v = r.begin(); v != r.end(); ++v) {
       glm::dvec2 g(0.0);
-      for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i) g += ws.cornerGrad[soup.incCorner[i]];
+      for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i)
+        g += ws.cornerGrad[soup.incCorner[i]];
       grad[v] = g;
     }
   });
@@ -64,7 +66,8 @@ bool allTrianglesPositive(const TriangleSoup2& soup, std::span<const glm::dvec2>
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, soup.tris.size(), kGrain), [&](const auto& r) {
     for (std::size_t t = r.begin(); t != r.end() && ok.load(std::memory_order_relaxed); ++t) {
       const auto& tri = soup.tris[t];
-      if (predicates::orient2d(pos[tri[0]], pos[tri[1]], pos[tri[2]]) <= 0) ok.store(false, std::memory_order_relaxed);
+      if (predicates::orient2d(pos[tri[0]], pos[tri[1]], pos[tri[2]]) <= 0)
+        ok.store(false, std::memory_order_relaxed);
     }
   });
   return ok.load();

@@ -9,11 +9,10 @@
 
 #include <atomic>
 #include <deque>
-#include <tbb/task_arena.h>
 #include <memory>
 #include <string>
+#include <tbb/task_arena.h>
 #include <vector>
-
 
 namespace vdt {
 
@@ -35,15 +34,15 @@ struct Optimizer2Options {
 };
 
 struct IterationRecord {
-  int iteration = 0;           // 1-based number of the iteration just done
-  double energy = 0.0;         // after the iteration
+  int iteration = 0;   // 1-based number of the iteration just done
+  double energy = 0.0; // after the iteration
   double maxDisplacement = 0.0;
   std::size_t flips = 0;
-  double seconds = 0.0;        // wall time of the whole iteration
-  double secondsEnergy = 0.0;  // energy + gradient evaluations
-  double secondsMove = 0.0;    // direction, line search, inversion checks
-  double secondsRepair = 0.0;  // Lawson flips and array rebuild
-  int lineSearchTrials = 0;    // fast scheme
+  double seconds = 0.0;          // wall time of the whole iteration
+  double secondsEnergy = 0.0;    // energy + gradient evaluations
+  double secondsMove = 0.0;      // direction, line search, inversion checks
+  double secondsRepair = 0.0;    // Lawson flips and array rebuild
+  int lineSearchTrials = 0;      // fast scheme
   std::size_t rejectedMoves = 0; // thesis scheme: moves skipped because they would invert a triangle
   std::vector<int> flippedEdges; // edge indices flipped in this iteration
   bool cancelled = false;        // abandoned through the cancel flag (see setCancelFlag)

@@ -13,6 +13,7 @@ inline constexpr double kTriangleEnergyMax = 1.014941606409653625;
 // they stay accurate on nearly degenerate triangles. Orientation-independent.
 std::array<double, 3> triangleAngles(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c);
 
+// 0 exactly for collinear or coincident points (the limit of a flattening triangle).
 double triangleEnergy(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c);
 
 struct TriangleEnergyGradient {
@@ -21,9 +22,9 @@ struct TriangleEnergyGradient {
 };
 
 // Energy and gradient with respect to each vertex (SPEC §1.2). Independent of
-// orientation. For a degenerate triangle (zero area) the gradient is not
-// defined; the result is then finite but meaningless and callers must not
-// produce such triangles.
+// orientation; the three gradients sum to zero. For a degenerate triangle (zero
+// area) E has a kink (E ≥ 0, the one-sided gradients are opposite): the result
+// is E = 0 and a zero gradient, finite, but callers should not rely on it.
 TriangleEnergyGradient triangleEnergyGradient(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c);
 
 } // namespace vdt

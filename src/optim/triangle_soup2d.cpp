@@ -25,12 +25,15 @@ void TriangleSoup2::updateConnectivity(const Mesh2& mesh) {
   const std::size_t nv = pos.size();
   incStart.assign(nv + 1, 0);
   for (const auto& t : tris)
-    for (auto v : t) ++incStart[v + 1];
-  for (std::size_t v = 0; v < nv; ++v) incStart[v + 1] += incStart[v];
+    for (auto v : t)
+      ++incStart[v + 1];
+  for (std::size_t v = 0; v < nv; ++v)
+    incStart[v + 1] += incStart[v];
   incCorner.resize(3 * tris.size());
   std::vector<std::uint32_t> fill(incStart.begin(), incStart.end() - 1);
   for (std::size_t t = 0; t < tris.size(); ++t)
-    for (std::uint32_t k = 0; k < 3; ++k) incCorner[fill[tris[t][k]]++] = static_cast<std::uint32_t>(3 * t + k);
+    for (std::uint32_t k = 0; k < 3; ++k)
+      incCorner[fill[tris[t][k]]++] = static_cast<std::uint32_t>(3 * t + k);
 }
 
 } // namespace vdt

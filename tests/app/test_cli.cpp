@@ -23,10 +23,12 @@ RunResult runVdt(const std::string& args) {
   const std::string cmd = std::string(VDT_EXECUTABLE) + " " + args + " 2>&1";
   RunResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
+  if (!pipe)
+    return r;
   std::array<char, 4096> buf{};
   std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+    r.out.append(buf.data(), n);
   const int status = pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
@@ -66,20 +68,22 @@ TEST_F(Cli, TriangulateWritesAMesh) {
 }
 
 TEST_F(Cli, OptimizeWritesTheContractFiles) {
-  const RunResult r = runVdt("optimize --random 300 --domain disk-ring --iters 50 --quiet --out " + path("res"));
+  const RunResult r =
+      runVdt("optimize --random 300 --domain disk-ring --iters 50 --quiet --out " + path("res"));
   ASSERT_EQ(r.code, 0) << r.out;
   for (const char* f : {"before.off", "after.off", "stats.json", "history.csv"})
     EXPECT_TRUE(fs::exists(dir / "res" / f)) << f;
   const auto stats = nlohmann::json::parse(read(path("res/stats.json")));
-  for (const char* k : {"dim", "vertices", "boundary_vertices", "iterations", "seconds", "converged", "before", "after"})
+  for (const char* k :
+       {"dim", "vertices", "boundary_vertices", "iterations", "seconds", "converged", "before", "after"})
     EXPECT_TRUE(stats.contains(k)) << k;
   EXPECT_EQ(stats["dim"], 2);
   EXPECT_EQ(stats["vertices"], 300);
   EXPECT_EQ(stats["boundary_vertices"], 61); // round(2π·√(300/π))
   for (const char* q : {"before", "after"})
-    for (const char* k : {"simplices", "energy", "energy_ratio", "delaunay", "inverted", "angle_min_deg",
-                          "angle_max_deg", "frac_min_angle_lt_30", "frac_angles_50_70", "cross_ratio_frac_0_9_1_1",
-                          "angle_histogram"})
+    for (const char* k :
+         {"simplices", "energy", "energy_ratio", "delaunay", "inverted", "angle_min_deg", "angle_max_deg",
+          "frac_min_angle_lt_30", "frac_angles_50_70", "cross_ratio_frac_0_9_1_1", "angle_histogram"})
       EXPECT_TRUE(stats[q].contains(k)) << q << "." << k;
   EXPECT_EQ(stats["after"]["delaunay"], true);
   EXPECT_EQ(stats["after"]["inverted"], 0);
@@ -92,7 +96,8 @@ TEST_F(Cli, OptimizeWritesTheContractFiles) {
   std::getline(csv, line);
   EXPECT_EQ(line, "iteration,energy,max_displacement,flips,seconds");
   int rows = 0;
-  while (std::getline(csv, line)) ++rows;
+  while (std::getline(csv, line))
+    ++rows;
   EXPECT_EQ(rows, stats["iterations"].get<int>() + 1);
 }
 
@@ -133,14 +138,15 @@ TEST_F(Cli, CollinearPointsAreAnErrorAndKeepAnExistingOutput) {
 
 TEST_F(Cli, MissingFileAndBadUsageExit2) {
   EXPECT_EQ(runVdt("eval " + path("nope.off")).code, 2);
-  EXPECT_EQ(runVdt("triangulate --random 10").code, 2);              // --out missing
+  EXPECT_EQ(runVdt("triangulate --random 10").code, 2); // --out missing
   EXPECT_EQ(runVdt("optimize --random 10 --scheme newton --out x").code, 2);
   EXPECT_EQ(runVdt("frobnicate").code, 2);
   EXPECT_EQ(runVdt("triangulate --random 100 --dim 3 --out " + path("m.off")).code, 2);
 }
 
 TEST_F(Cli, ThesisSchemeRunsFromTheCommandLine) {
-  const RunResult r = runVdt("optimize --random 100 --scheme thesis --step 0.001 --iters 5 --check --quiet --out " + path("res"));
+  const RunResult r = runVdt(
+      "optimize --random 100 --scheme thesis --step 0.001 --iters 5 --check --quiet --out " + path("res"));
   ASSERT_EQ(r.code, 0) << r.out;
   const auto stats = nlohmann::json::parse(read(path("res/stats.json")));
   EXPECT_EQ(stats["iterations"], 5);

@@ -24,7 +24,8 @@ std::vector<glm::dvec2> randomPoints(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<glm::dvec2> p(n);
-  for (auto& q : p) q = {u(rng), u(rng)};
+  for (auto& q : p)
+    q = {u(rng), u(rng)};
   return p;
 }
 
@@ -33,7 +34,8 @@ std::vector<glm::dvec2> lattice(int m, double jitter = 0.0, std::uint64_t seed =
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<glm::dvec2> p;
   for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j) p.push_back({i + jitter * u(rng), j + jitter * u(rng)});
+    for (int j = 0; j < m; ++j)
+      p.push_back({i + jitter * u(rng), j + jitter * u(rng)});
   return p;
 }
 
@@ -55,7 +57,8 @@ std::set<Triangle> trianglesOf(const Mesh2& mesh) {
   for (auto f : mesh.faces()) {
     Triangle t{};
     int k = 0;
-    for (auto v : mesh.fv_range(f)) t[static_cast<std::size_t>(k++)] = v.idx();
+    for (auto v : mesh.fv_range(f))
+      t[static_cast<std::size_t>(k++)] = v.idx();
     s.insert(canonical(t));
   }
   return s;
@@ -84,9 +87,11 @@ TEST(Delaunay2, SameTrianglesAsCgalInGeneralPosition) {
   const auto r = delaunay2d(pts);
   DT dt;
   std::vector<std::pair<K::Point_2, int>> input;
-  for (std::size_t i = 0; i < pts.size(); ++i) input.emplace_back(K::Point_2(pts[i].x, pts[i].y), int(i));
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    input.emplace_back(K::Point_2(pts[i].x, pts[i].y), int(i));
   std::map<DT::Vertex_handle, int> index;
-  for (const auto& [p, i] : input) index[dt.insert(p)] = i;
+  for (const auto& [p, i] : input)
+    index[dt.insert(p)] = i;
   std::set<Triangle> expected;
   for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
     expected.insert(canonical({index[f->vertex(0)], index[f->vertex(1)], index[f->vertex(2)]}));
@@ -120,15 +125,16 @@ TEST(Delaunay2, CircleAndCentreGiveAFan) {
   const auto centre = Mesh2::VertexHandle(500);
   for (auto f : r.mesh.faces()) {
     bool hasCentre = false;
-    for (auto v : r.mesh.fv_range(f)) hasCentre |= v == centre;
+    for (auto v : r.mesh.fv_range(f))
+      hasCentre |= v == centre;
     EXPECT_TRUE(hasCentre);
   }
 }
 
 TEST(Delaunay2, ExactlyCocircularPointsOnly) {
   // Points on an integer circle x²+y²=25 are exactly cocircular.
-  std::vector<glm::dvec2> pts{{5, 0}, {4, 3}, {3, 4}, {0, 5}, {-3, 4}, {-4, 3}, {-5, 0}, {-4, -3},
-                              {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
+  std::vector<glm::dvec2> pts{{5, 0},  {4, 3},   {3, 4},   {0, 5},  {-3, 4}, {-4, 3},
+                              {-5, 0}, {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
   const auto r = delaunay2d(pts);
   EXPECT_EQ(r.mesh.n_faces(), pts.size() - 2);
   expectValid(r.mesh);
@@ -137,30 +143,35 @@ TEST(Delaunay2, ExactlyCocircularPointsOnly) {
 TEST(Delaunay2, DuplicatesAreMergedAndCounted) {
   auto pts = randomPoints(1000, 4);
   const auto original = pts.size();
-  for (std::size_t i = 0; i < 100; ++i) pts.push_back(pts[i * 7]);
+  for (std::size_t i = 0; i < 100; ++i)
+    pts.push_back(pts[i * 7]);
   pts.push_back(pts[0]);
   const auto r = delaunay2d(pts);
   EXPECT_EQ(r.stats.duplicates, 101u);
   EXPECT_EQ(r.mesh.n_vertices(), original);
-  for (std::size_t i = 0; i < 100; ++i) EXPECT_EQ(r.vertexOfInput[original + i], r.vertexOfInput[i * 7]);
+  for (std::size_t i = 0; i < 100; ++i)
+    EXPECT_EQ(r.vertexOfInput[original + i], r.vertexOfInput[i * 7]);
   expectValid(r.mesh);
 }
 
 TEST(Delaunay2, CollinearHullPointsStayOnTheBoundary) {
   std::vector<glm::dvec3> p3 = makeScene({"square", 2000, 5});
   std::vector<glm::dvec2> pts;
-  for (const auto& p : p3) pts.push_back({p.x, p.y});
+  for (const auto& p : p3)
+    pts.push_back({p.x, p.y});
   const auto r = delaunay2d(pts);
   expectValid(r.mesh); // includes: boundary vertices == hull points, collinear ones too
   std::size_t boundary = 0;
-  for (auto v : r.mesh.vertices()) boundary += r.mesh.is_boundary(v);
+  for (auto v : r.mesh.vertices())
+    boundary += r.mesh.is_boundary(v);
   EXPECT_EQ(boundary, 4u * 45); // round(sqrt(2000)) = 45 per side
 }
 
 TEST(Delaunay2, PointsOnALineThenOffIt) {
   // Many collinear points first in any order, one point off the line: a fan.
   std::vector<glm::dvec2> pts;
-  for (int i = 0; i < 50; ++i) pts.push_back({double(i), 2.0 * i});
+  for (int i = 0; i < 50; ++i)
+    pts.push_back({double(i), 2.0 * i});
   pts.push_back({10.0, -3.0});
   const auto r = delaunay2d(pts);
   EXPECT_EQ(r.mesh.n_faces(), 49u);
@@ -183,17 +194,20 @@ TEST(LawsonFlips, RestoreDelaunayAfterVerticesMove) {
   std::mt19937_64 rng(9);
   std::normal_distribution<double> n(0.0, 0.004);
   for (auto v : mesh.vertices()) {
-    if (mesh.is_boundary(v)) continue;
+    if (mesh.is_boundary(v))
+      continue;
     const auto old = mesh.point(v);
     mesh.set_point(v, old + Mesh2::Point(n(rng), n(rng), 0.0));
     bool ok = true;
     for (auto f : mesh.vf_range(v)) {
       glm::dvec2 p[3];
       int k = 0;
-      for (auto u : mesh.fv_range(f)) p[k++] = pos2(mesh, u);
+      for (auto u : mesh.fv_range(f))
+        p[k++] = pos2(mesh, u);
       ok &= predicates::orient2d(p[0], p[1], p[2]) > 0;
     }
-    if (!ok) mesh.set_point(v, old);
+    if (!ok)
+      mesh.set_point(v, old);
   }
   ASSERT_FALSE(validateMesh2(mesh).valid) << "the perturbation should have broken the Delaunay property";
   EXPECT_TRUE(validateMesh2(mesh, false).valid);

@@ -15,13 +15,15 @@ namespace {
 
 Mesh2 sceneMesh(const std::string& domain, std::size_t n, std::uint64_t seed) {
   std::vector<glm::dvec2> pts;
-  for (const auto& p : makeScene({domain, n, seed})) pts.push_back({p.x, p.y});
+  for (const auto& p : makeScene({domain, n, seed}))
+    pts.push_back({p.x, p.y});
   return delaunay2d(pts).mesh;
 }
 
 std::vector<glm::dvec2> positions(const Mesh2& m) {
   std::vector<glm::dvec2> p;
-  for (auto v : m.vertices()) p.push_back(pos2(m, v));
+  for (auto v : m.vertices())
+    p.push_back(pos2(m, v));
   return p;
 }
 
@@ -42,7 +44,8 @@ TEST(FastScheme, EnergyNeverDecreasesAndMeshStaysDelaunay) {
   // Boundary vertices did not move.
   const auto after = positions(opt.mesh());
   for (auto v : opt.mesh().vertices()) {
-    if (!opt.mesh().is_boundary(v)) continue;
+    if (!opt.mesh().is_boundary(v))
+      continue;
     EXPECT_EQ(after[std::size_t(v.idx())], boundaryBefore[std::size_t(v.idx())]);
   }
 }
@@ -59,7 +62,8 @@ TEST_P(DiskRing1000, ReproducesTheThesisFindings) {
   Mesh2 mesh = sceneMesh("disk-ring", 1000, GetParam());
   const Quality2 before = evaluate2d(mesh);
   Optimizer2 opt(std::move(mesh), {});
-  for (int k = 0; k < 3000 && !opt.converged(); ++k) opt.iterate();
+  for (int k = 0; k < 3000 && !opt.converged(); ++k)
+    opt.iterate();
   ASSERT_TRUE(opt.converged()) << "no convergence in " << opt.iterations() << " iterations";
   const Quality2 after = evaluate2d(opt.mesh());
   ASSERT_TRUE(validateMesh2(opt.mesh()).valid);
@@ -67,14 +71,15 @@ TEST_P(DiskRing1000, ReproducesTheThesisFindings) {
   EXPECT_EQ(after.inverted, 0u);
   EXPECT_GT(after.energy, before.energy);
   EXPECT_GT(after.angleMinDeg, 20.0);
-  EXPECT_LE(after.fracMinAngleLt30 * double(after.simplices), 20.0) << "few triangles keep an angle below 30°";
+  EXPECT_LE(after.fracMinAngleLt30 * double(after.simplices), 20.0)
+      << "few triangles keep an angle below 30°";
   EXPECT_GT(after.fracAngles50to70, before.fracAngles50to70 + 0.25);
   // At the optimum most, not all, interior edges have ρ near 1 (SPEC §1.2).
   EXPECT_GT(after.crossRatioFrac09to11, 0.8);
   std::printf("disk-ring 1000 seed %llu: %d iterations, min angle %.2f -> %.2f, [50,70] %.3f -> %.3f, "
               "rho in [0.9,1.1] %.3f\n",
-              static_cast<unsigned long long>(GetParam()), opt.iterations(), before.angleMinDeg, after.angleMinDeg,
-              before.fracAngles50to70, after.fracAngles50to70, after.crossRatioFrac09to11);
+              static_cast<unsigned long long>(GetParam()), opt.iterations(), before.angleMinDeg,
+              after.angleMinDeg, before.fracAngles50to70, after.fracAngles50to70, after.crossRatioFrac09to11);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, DiskRing1000, ::testing::Values(1, 2, 3, 4));
@@ -83,7 +88,8 @@ TEST(FastScheme, StopsAtAStationaryPointNotAtASmallStep) {
   // Convergence means the gradient vanishes, measured scale-free as
   // |∇_v E|·h_v with h_v the vertex's mean edge length.
   Optimizer2 opt(sceneMesh("disk-ring", 1000, 2), {});
-  for (int k = 0; k < 3000 && !opt.converged(); ++k) opt.iterate();
+  for (int k = 0; k < 3000 && !opt.converged(); ++k)
+    opt.iterate();
   ASSERT_TRUE(opt.converged());
   const TriangleSoup2 soup = TriangleSoup2::fromMesh(opt.mesh());
   EnergyWorkspace2 ws;
@@ -91,7 +97,8 @@ TEST(FastScheme, StopsAtAStationaryPointNotAtASmallStep) {
   meshEnergyGradient(soup, soup.pos, ws, grad);
   double worst = 0.0;
   for (auto v : opt.mesh().vertices()) {
-    if (opt.mesh().is_boundary(v)) continue;
+    if (opt.mesh().is_boundary(v))
+      continue;
     double h = 0.0;
     int n = 0;
     for (auto u : opt.mesh().vv_range(v)) {
