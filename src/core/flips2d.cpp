@@ -11,28 +11,16 @@ using predicates::incircle;
 using predicates::orient2d;
 
 bool isIllegalEdge(const Mesh2& mesh, Mesh2::EdgeHandle e) {
-  if (mesh.is_boundary(e))
-    return false;
-  const auto h = mesh.halfedge_handle(e, 0);
-  const auto a = pos2(mesh, mesh.from_vertex_handle(h));
-  const auto b = pos2(mesh, mesh.to_vertex_handle(h));
-  const auto c = pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
-  const auto d =
-      pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h))));
-  return incircle(a, b, c, d) > 0;
+  if (mesh.is_boundary(e)) return false;
+  const EdgeQuad q = edgeQuad(mesh, e);
+  return incircle(q.a, q.b, q.c, q.d) > 0;
 }
 
 bool isFlipConvex(const Mesh2& mesh, Mesh2::EdgeHandle e) {
-  if (mesh.is_boundary(e))
-    return false;
-  const auto h = mesh.halfedge_handle(e, 0);
-  const auto a = pos2(mesh, mesh.from_vertex_handle(h));
-  const auto b = pos2(mesh, mesh.to_vertex_handle(h));
-  const auto c = pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
-  const auto d =
-      pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h))));
+  if (mesh.is_boundary(e)) return false;
+  const EdgeQuad q = edgeQuad(mesh, e);
   // After the flip the triangles are (c, a, d) and (d, b, c).
-  return orient2d(c, a, d) > 0 && orient2d(d, b, c) > 0;
+  return orient2d(q.c, q.a, q.d) > 0 && orient2d(q.d, q.b, q.c) > 0;
 }
 
 void flipEdge(Mesh2& mesh, Mesh2::EdgeHandle e) {

@@ -24,4 +24,18 @@ inline glm::dvec2 pos2(const Mesh2& mesh, Mesh2::VertexHandle v) {
   return {p[0], p[1]};
 }
 
+// The quadrilateral around interior edge e: a→b is the edge's first
+// halfedge, c the apex of the triangle on its left, d the apex on its right.
+struct EdgeQuad {
+  glm::dvec2 a, b, c, d;
+};
+
+inline EdgeQuad edgeQuad(const Mesh2& mesh, Mesh2::EdgeHandle e) {
+  const auto h = mesh.halfedge_handle(e, 0);
+  const auto o = mesh.opposite_halfedge_handle(h);
+  return {pos2(mesh, mesh.from_vertex_handle(h)), pos2(mesh, mesh.to_vertex_handle(h)),
+          pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(h))),
+          pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(o)))};
+}
+
 } // namespace vdt

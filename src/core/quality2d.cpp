@@ -39,13 +39,8 @@ std::vector<double> interiorCrossRatios(const Mesh2& mesh) {
   for (auto e : mesh.edges()) {
     if (mesh.is_boundary(e))
       continue;
-    const auto h = mesh.halfedge_handle(e, 0);
-    const auto a = pos2(mesh, mesh.from_vertex_handle(h));
-    const auto b = pos2(mesh, mesh.to_vertex_handle(h));
-    const auto c = pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
-    const auto d =
-        pos2(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h))));
-    rho.push_back(crossRatio(a, b, c, d));
+    const EdgeQuad q = edgeQuad(mesh, e);
+    rho.push_back(crossRatio(q.a, q.b, q.c, q.d));
   }
   return rho;
 }
