@@ -73,14 +73,24 @@ int runCli(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"off", "obj", "ply"}));
   optimize->add_flag("--quiet", opt.quiet, "No progress lines on stderr");
+  optimize->add_flag("!--no-pictures", opt.pictures, "Skip before.png and after.png");
   optimize->add_flag("--check", opt.check,
                      "Validate the mesh exactly after every iteration (slow; for debugging)");
 
   auto* eval = app.add_subcommand("eval", "Energy and quality of a mesh as it is, JSON on stdout");
   eval->add_option("FILE", file, "Mesh (.off .obj .ply) or point file")->required();
 
-  auto* render = app.add_subcommand("render", "Offscreen picture (not in this build yet)");
-  render->allow_extras();
+  auto* render = app.add_subcommand("render", "Offscreen picture of a mesh, point file or scene (no display needed)");
+  std::string size = "1280x800";
+  PictureOptions picture;
+  render->add_option("FILE", file, "Mesh (.off .obj .ply, drawn as it is) or point file (triangulated)");
+  addSceneOptions(*render, scene);
+  render->add_option("--out", out, "Output picture (.png)")->required();
+  render->add_option("--size", size, "Picture size WIDTHxHEIGHT")->capture_default_str();
+  render->add_option("--color-by", picture.colorBy, "energy-ratio | min-angle | radius-ratio")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"energy-ratio", "min-angle", "radius-ratio"}));
+  render->add_option("--title", picture.title, "Title line (default: the input's name)");
 
   try {
     app.parse(argc, argv);
@@ -96,8 +106,10 @@ int runCli(int argc, char** argv) {
       return runOptimize(scene, opt, out);
     if (*eval)
       return runEval(file);
-    if (*render)
-      throw NotImplementedError("vdt render: the offscreen renderer is not in this build yet");
+    if (*render) {
+      parseSize(size, picture.width, picture.height);
+      return runRender(scene, file, picture, out);
+    }
     std::cout << kNoWindowYet;
     return 0;
   } catch (const InputError& e) {

@@ -4,6 +4,7 @@
 #include "core/errors.h"
 #include "core/mesh_io2d.h"
 #include "core/validate2d.h"
+#include "picture.h"
 #include "optim/optimizer2d.h"
 #include "report_json.h"
 
@@ -61,6 +62,16 @@ int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const st
     std::cerr << "note: --delaunay " << opts.delaunay
               << " applies to 3D; 2D meshes are built incrementally\n";
   writeMesh2(s.mesh, (dir / ("before" + ext)).string());
+  auto picture = [&](const Mesh2& mesh, int iteration, double energy, const char* name) {
+    if (!opts.pictures) return;
+    PictureOptions p;
+    p.title = s.description + ", " + name + ": iteration " + std::to_string(iteration);
+    try {
+      writeMeshPicture(mesh, iteration, energy, p, (dir / (std::string(name) + ".png")).string());
+    } catch (const std::runtime_error& e) { // no GL context: the numbers are still worth having
+      std::cerr << "warning: " << name << ".png not written: " << e.what() << "\n";
+    }
+  };
   const Quality2 before = evaluate2d(s.mesh);
   std::size_t boundary = 0;
   for (auto v : s.mesh.vertices())
@@ -68,6 +79,7 @@ int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const st
   const std::size_t vertices = s.mesh.n_vertices();
 
   Optimizer2 optimizer(std::move(s.mesh), o);
+  picture(optimizer.mesh(), 0, optimizer.energy(), "before");
   std::string history = "iteration,energy,max_displacement,flips,seconds\n";
   history += historyRow(0, optimizer.energy(), 0.0, 0, 0.0);
   const auto start = std::chrono::steady_clock::now();
@@ -93,6 +105,7 @@ int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const st
   const Quality2 after = evaluate2d(optimizer.mesh());
 
   writeMesh2(optimizer.mesh(), (dir / ("after" + ext)).string());
+  picture(optimizer.mesh(), optimizer.iterations(), optimizer.energy(), "after");
   writeTextAtomically((dir / "history.csv").string(), history);
   nlohmann::json stats = {
       {"dim", 2},

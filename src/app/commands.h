@@ -1,6 +1,7 @@
 #pragma once
 // The headless subcommands. Each returns the process exit code and throws
 // InputError for bad input (the CLI maps it to exit 2).
+#include "picture.h"
 #include "scene_input.h"
 
 #include <string>
@@ -19,10 +20,13 @@ struct OptimizeOptions {
   std::string format = "off";
   bool quiet = false;
   bool check = false; // validate the mesh (exactly) after every iteration
+  bool pictures = true; // before.png and after.png
 };
 
 int runTriangulate(const SceneOptions& scene, const std::string& out);
 int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir);
 int runEval(const std::string& file);
+int runRender(const SceneOptions& scene, const std::string& file, const PictureOptions& picture,
+              const std::string& out);
 
 } // namespace vdt

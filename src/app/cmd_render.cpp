@@ -1,0 +1,40 @@
+#include "commands.h"
+
+#include "core/errors.h"
+#include "core/mesh_io2d.h"
+#include "optim/mesh_energy2d.h"
+#include "optim/triangle_soup2d.h"
+#include "picture.h"
+
+#include <iostream>
+
+namespace vdt {
+
+int runRender(const SceneOptions& scene, const std::string& file, const PictureOptions& picture,
+              const std::string& out) {
+  if (out.size() < 4 || out.substr(out.size() - 4) != ".png") throw InputError("--out " + out + ": expected a .png file");
+  if (!file.empty() && (!scene.in.empty() || scene.random != 0))
+    throw InputError("give a FILE or a SCENE (--in/--random), not both");
+  Mesh2 mesh;
+  std::string what;
+  if (!file.empty() && isMesh2Path(file)) {
+    mesh = readMesh2(file); // drawn as it is
+    what = file;
+  } else {
+    SceneOptions s = scene;
+    if (!file.empty()) s.in = file;
+    SceneMesh sm = loadScene(s);
+    mesh = std::move(sm.mesh);
+    what = sm.description;
+  }
+  const TriangleSoup2 soup = TriangleSoup2::fromMesh(mesh);
+  EnergyWorkspace2 ws;
+  const double energy = meshEnergy(soup, soup.pos, ws);
+  PictureOptions p = picture;
+  if (p.title.empty()) p.title = what;
+  writeMeshPicture(mesh, 0, energy, p, out);
+  std::cout << "wrote " << out << " (" << p.width << "x" << p.height << ", " << what << ")\n";
+  return 0;
+}
+
+} // namespace vdt

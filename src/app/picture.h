@@ -1,0 +1,23 @@
+#pragma once
+// Offscreen pictures for the headless subcommands (`vdt render`, the PNGs
+// of `vdt optimize`), drawn by the same renderer as the window.
+#include "core/mesh2d.h"
+
+#include <string>
+
+namespace vdt {
+
+struct PictureOptions {
+  int width = 1280;
+  int height = 800;
+  std::string colorBy = "energy-ratio"; // energy-ratio | min-angle | radius-ratio
+  std::string title;                    // empty: "iteration K   E = ..."
+};
+
+// Parses "WxH" (e.g. 1920x1080); throws InputError naming the option.
+void parseSize(const std::string& text, int& width, int& height);
+
+void writeMeshPicture(const Mesh2& mesh, int iteration, double energy, const PictureOptions& options,
+                      const std::string& path);
+
+} // namespace vdt
