@@ -71,7 +71,7 @@ TEST_F(Cli, OptimizeWritesTheContractFiles) {
   const RunResult r =
       runVdt("optimize --random 300 --domain disk-ring --iters 50 --quiet --out " + path("res"));
   ASSERT_EQ(r.code, 0) << r.out;
-  for (const char* f : {"before.off", "after.off", "stats.json", "history.csv"})
+  for (const char* f : {"before.off", "after.off", "stats.json", "history.csv", "before.png", "after.png"})
     EXPECT_TRUE(fs::exists(dir / "res" / f)) << f;
   const auto stats = nlohmann::json::parse(read(path("res/stats.json")));
   for (const char* k :
@@ -151,6 +151,36 @@ TEST_F(Cli, ThesisSchemeRunsFromTheCommandLine) {
   const auto stats = nlohmann::json::parse(read(path("res/stats.json")));
   EXPECT_EQ(stats["iterations"], 5);
   EXPECT_GT(stats["after"]["energy"].get<double>(), stats["before"]["energy"].get<double>());
+}
+
+// Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23).
+std::pair<unsigned, unsigned> pngSize(const std::string& bytes) {
+  if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0) return {0, 0};
+  auto be32 = [&](std::size_t i) {
+    return (unsigned(std::uint8_t(bytes[i])) << 24) | (unsigned(std::uint8_t(bytes[i + 1])) << 16) |
+           (unsigned(std::uint8_t(bytes[i + 2])) << 8) | unsigned(std::uint8_t(bytes[i + 3]));
+  };
+  return {be32(16), be32(20)};
+}
+
+TEST_F(Cli, RenderDrawsASceneOffscreenAtTheRequestedSize) {
+  const RunResult r = runVdt("render --random 300 --domain square --size 640x400 --out " + path("s.png"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(pngSize(read(path("s.png"))), std::make_pair(640u, 400u));
+}
+
+TEST_F(Cli, RenderDrawsAMeshFileAsItIs) {
+  ASSERT_EQ(runVdt("triangulate --random 200 --out " + path("m.obj")).code, 0);
+  const RunResult r = runVdt("render " + path("m.obj") + " --color-by min-angle --out " + path("m.png"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(pngSize(read(path("m.png"))), std::make_pair(1280u, 800u));
+}
+
+TEST_F(Cli, RenderRejectsBadSizesAndNonPngOutputs) {
+  EXPECT_EQ(runVdt("render --random 100 --size 12x34x --out " + path("x.png")).code, 2);
+  EXPECT_EQ(runVdt("render --random 100 --size 0x10 --out " + path("x.png")).code, 2);
+  EXPECT_EQ(runVdt("render --random 100 --out " + path("x.jpg")).code, 2);
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
 
 } // namespace
