@@ -27,6 +27,7 @@ find_package(glm REQUIRED)
 
 add_subdirectory(src/core)
 add_subdirectory(src/optim)
+add_subdirectory(src/ui)
 add_subdirectory(src/render)
 add_subdirectory(src/app)
 

@@ -1,0 +1,70 @@
+#include "panel_energy.h"
+
+#include "panel_common.h"
+#include "plot_widget.h"
+
+#include <algorithm>
+
+namespace vdt::ui {
+
+void energySeries(const WorkerStatus2& status, std::span<const IterationSummary2> history, bool deficit,
+                  std::vector<double>& x, std::vector<double>& y) {
+  x.clear();
+  y.clear();
+  if (!status.hasScene)
+    return;
+  x.push_back(0.0);
+  y.push_back(status.initialEnergy);
+  for (const auto& row : history) {
+    x.push_back(double(row.iteration));
+    y.push_back(row.energy);
+  }
+  if (deficit) {
+    const double best = *std::max_element(y.begin(), y.end());
+    for (double& e : y)
+      e = best - e;
+  }
+}
+
+void drawEnergyPanel(const WorkerStatus2& status, std::span<const IterationSummary2> history,
+                     const RunHistoryView& run, const Snapshot2* current, EnergyPanelState& state) {
+  ImGui::Checkbox("log deficit", &state.logDeficit);
+  itemTooltip("Plot E_best - E_k on a log scale (E_best: the largest energy so far), "
+              "which shows the convergence rate.");
+  ImGui::SameLine();
+  ImGui::Checkbox("min angle", &state.showMinAngle);
+
+  std::vector<double> x, y;
+  energySeries(status, history, state.logDeficit, x, y);
+  LinePlot plot;
+  plot.xLabel = "iteration";
+  plot.yLabel = state.logDeficit ? "E_best - E (log)" : "energy";
+  plot.logY = state.logDeficit;
+  plot.series.push_back({state.logDeficit ? "deficit" : "energy", x, y, 0});
+  if (current && !x.empty()) {
+    plot.hasMarker = true;
+    plot.markerX = double(current->iteration);
+    // In the deficit view y[0] = E_best − E_0, which gives E_best back.
+    const double best = y.front() + status.initialEnergy;
+    plot.markerY = state.logDeficit ? best - current->energy : current->energy;
+  }
+  const float avail = ImGui::GetContentRegionAvail().y;
+  const float spacing = ImGui::GetStyle().ItemSpacing.y;
+  const float h = state.showMinAngle ? 0.5f * (avail - spacing) : avail;
+  drawLinePlot("##energy", plot, ImVec2(-1.0f, std::max(h, 80.0f)));
+
+  if (state.showMinAngle) {
+    LinePlot angle;
+    angle.xLabel = "iteration";
+    angle.yLabel = "min angle (deg)";
+    angle.series.push_back({"min angle", run.iterations(), run.minAngleDeg(), 0});
+    if (current && !run.iterations().empty()) {
+      angle.hasMarker = true;
+      angle.markerX = run.iterations().back();
+      angle.markerY = run.minAngleDeg().back();
+    }
+    drawLinePlot("##minangle", angle, ImVec2(-1.0f, std::max(h, 80.0f)));
+  }
+}
+
+} // namespace vdt::ui
