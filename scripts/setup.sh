@@ -9,7 +9,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libopenmesh-dev libglm-dev libtbb-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libcgal-dev libgmp-dev libmpfr-dev
-  libosmesa6-dev python3-glad libstb-dev libimgui-dev
+  libosmesa6-dev python3-glad libstb-dev libimgui-dev libglfw3-dev xvfb xauth
 )
 missing=()
 for p in "${packages[@]}"; do

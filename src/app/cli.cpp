@@ -2,27 +2,12 @@
 
 #include "commands.h"
 #include "core/errors.h"
+#include "viewer.h"
 
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 namespace vdt {
-namespace {
-
-constexpr const char* kNoWindowYet =
-    "vdt — variational Delaunay triangulation\n"
-    "\n"
-    "The interactive visualiser (a live window over the optimiser, on the disk-ring\n"
-    "scene with 1000 points) is not part of this build yet. Everything it will show\n"
-    "is available headless now:\n"
-    "\n"
-    "  vdt triangulate --random 1000 --domain disk-ring --out mesh.off\n"
-    "  vdt optimize    --random 1000 --domain disk-ring --out result/\n"
-    "  vdt eval        result/after.off\n"
-    "\n"
-    "Run `vdt --help` or `vdt SUBCOMMAND --help` for all options.\n";
-
-} // namespace
 
 int runCli(int argc, char** argv) {
   CLI::App app{"vdt: Delaunay meshes optimised by the hyperbolic-volume energy"};
@@ -32,8 +17,14 @@ int runCli(int argc, char** argv) {
   std::string out, file;
   OptimizeOptions opt;
 
-  auto* gui = app.add_subcommand("gui", "The visualiser (not in this build yet)");
+  auto* gui = app.add_subcommand("gui", "The visualiser (the default): a live window over the optimiser");
   addSceneOptions(*gui, scene);
+  ViewerOptions viewer;
+  std::string windowSize = "1280x800";
+  gui->add_option("--frames", viewer.frames, "Run this many frames, then exit (for scripts)")->check(CLI::PositiveNumber);
+  gui->add_option("--screenshot", viewer.screenshot, "With --frames: save the window as this PNG before exiting");
+  gui->add_flag("--play", viewer.play, "Start the optimiser at once");
+  gui->add_option("--size", windowSize, "Window size WIDTHxHEIGHT")->capture_default_str();
 
   auto* tri = app.add_subcommand("triangulate", "Delaunay mesh of the scene's points");
   addSceneOptions(*tri, scene);
@@ -110,8 +101,12 @@ int runCli(int argc, char** argv) {
       parseSize(size, picture.width, picture.height);
       return runRender(scene, file, picture, out);
     }
-    std::cout << kNoWindowYet;
-    return 0;
+    // `vdt` alone, or `vdt gui`: the visualiser.
+    if (!viewer.screenshot.empty() && viewer.frames == 0)
+      throw InputError("--screenshot needs --frames N (the frame to save)");
+    parseSize(windowSize, viewer.width, viewer.height);
+    viewer.scene = scene;
+    return runViewer(viewer);
   } catch (const InputError& e) {
     std::cerr << "vdt: error: " << e.what() << "\n";
     return 2;

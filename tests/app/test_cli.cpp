@@ -3,7 +3,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb/stb_image.h>
+
 #include <array>
+#include <set>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,8 +24,8 @@ struct RunResult {
   std::string out; // stdout and stderr together
 };
 
-RunResult runVdt(const std::string& args) {
-  const std::string cmd = std::string(VDT_EXECUTABLE) + " " + args + " 2>&1";
+RunResult runVdt(const std::string& args, const std::string& prefix = "") {
+  const std::string cmd = prefix + std::string(VDT_EXECUTABLE) + " " + args + " 2>&1";
   RunResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe)
@@ -32,6 +37,16 @@ RunResult runVdt(const std::string& args) {
   const int status = pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23).
+std::pair<unsigned, unsigned> pngSize(const std::string& bytes) {
+  if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0) return {0, 0};
+  auto be32 = [&](std::size_t i) {
+    return (unsigned(std::uint8_t(bytes[i])) << 24) | (unsigned(std::uint8_t(bytes[i + 1])) << 16) |
+           (unsigned(std::uint8_t(bytes[i + 2])) << 8) | unsigned(std::uint8_t(bytes[i + 3]));
+  };
+  return {be32(16), be32(20)};
 }
 
 class Cli : public ::testing::Test {
@@ -54,10 +69,41 @@ protected:
   fs::path dir;
 };
 
-TEST_F(Cli, NoArgumentsExplainsAndSucceeds) {
-  const RunResult r = runVdt("");
-  EXPECT_EQ(r.code, 0);
+TEST_F(Cli, WithoutADisplayTheViewerSaysSoAndNamesTheHeadlessCommands) {
+  const RunResult r = runVdt("", "env -u DISPLAY -u WAYLAND_DISPLAY ");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("no display"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("vdt render"), std::string::npos);
   EXPECT_NE(r.out.find("vdt optimize"), std::string::npos);
+}
+
+// The real window under a virtual X server: the README's run command, as a
+// script would drive it. The screenshot must show the mesh (viridis colours
+// in the middle) and the panels (ImGui's dark window background at the left).
+TEST_F(Cli, ViewerWindowUnderXvfbShowsMeshAndPanels) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run not installed";
+  const RunResult r = runVdt("gui --play --frames 60 --screenshot " + path("w.png"),
+                             "xvfb-run -a -s '-screen 0 1280x800x24' ");
+  ASSERT_EQ(r.code, 0) << r.out;
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load(path("w.png").c_str(), &w, &h, &n, 3);
+  ASSERT_NE(px, nullptr);
+  ASSERT_EQ(w, 1280);
+  ASSERT_EQ(h, 800);
+  auto at = [&](int x, int y) {
+    const unsigned char* p = px + 3 * (y * w + x);
+    return std::array<int, 3>{p[0], p[1], p[2]};
+  };
+  // Panels: ImGui's dark theme at the bottom of the left column.
+  const auto panel = at(150, 760);
+  EXPECT_LT(panel[0] + panel[1] + panel[2], 3 * 80) << "panel pixel " << panel[0] << "," << panel[1] << "," << panel[2];
+  // Mesh: the middle of the view holds many distinct colours (viridis fill
+  // and dark edges), not a flat background.
+  std::set<std::array<int, 3>> colours;
+  for (int y = 200; y < 320; y += 3)
+    for (int x = 560; x < 720; x += 3) colours.insert(at(x, y));
+  EXPECT_GT(colours.size(), 30u);
+  stbi_image_free(px);
 }
 
 TEST_F(Cli, TriangulateWritesAMesh) {
@@ -151,16 +197,6 @@ TEST_F(Cli, ThesisSchemeRunsFromTheCommandLine) {
   const auto stats = nlohmann::json::parse(read(path("res/stats.json")));
   EXPECT_EQ(stats["iterations"], 5);
   EXPECT_GT(stats["after"]["energy"].get<double>(), stats["before"]["energy"].get<double>());
-}
-
-// Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23).
-std::pair<unsigned, unsigned> pngSize(const std::string& bytes) {
-  if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0) return {0, 0};
-  auto be32 = [&](std::size_t i) {
-    return (unsigned(std::uint8_t(bytes[i])) << 24) | (unsigned(std::uint8_t(bytes[i + 1])) << 16) |
-           (unsigned(std::uint8_t(bytes[i + 2])) << 8) | unsigned(std::uint8_t(bytes[i + 3]));
-  };
-  return {be32(16), be32(20)};
 }
 
 TEST_F(Cli, RenderDrawsASceneOffscreenAtTheRequestedSize) {

@@ -1,0 +1,24 @@
+#pragma once
+// The interactive visualiser: a GLFW window over the optimisation thread,
+// the mesh drawn by the render layer and the ImGui panels of the ui layer.
+// One Viewer owns the window, the worker, the renderer and the panels; all GL
+// work happens on the thread that runs it.
+#include "scene_input.h"
+
+#include <string>
+
+namespace vdt {
+
+struct ViewerOptions {
+  SceneOptions scene;     // empty: disk-ring, 1000 points, seed 1
+  int frames = 0;         // > 0: run this many frames, then exit (scripts, tests)
+  std::string screenshot; // with frames: save the window (panels included) here first
+  bool play = false;      // start the optimiser at once
+  int width = 1280;
+  int height = 800;
+};
+
+// Returns the exit code. Without a display it says so and returns 2.
+int runViewer(const ViewerOptions& options);
+
+} // namespace vdt
