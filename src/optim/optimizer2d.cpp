@@ -263,71 +263,74 @@ IterationRecord Optimizer2::iterateFast() {
   return rec;
 }
 
-IterationRecord Optimizer2::iterateThesis() {
-  IterationRecord rec;
-  const auto start = Clock::now();
-  const double e0 = energy_;
-  const double eps = options_.step;
-  std::vector<Mesh2::EdgeHandle> seeds;
-
-  for (std::uint32_t vi : interior_) {
-    if (cancelRequested()) {
-      rec.cancelled = true;
-      break;
+bool Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord& rec, VertexStep* step) {
+  const Mesh2::VertexHandle v(static_cast<int>(vi));
+  auto tick = Clock::now();
+  glm::dvec2 g(0.0);
+  for (auto fh : mesh_.vf_range(v)) {
+    glm::dvec2 p[3];
+    int k = 0, self = 0;
+    for (auto u : mesh_.fv_range(fh)) {
+      if (u == v)
+        self = k;
+      p[k++] = pos2(mesh_, u);
     }
-    const Mesh2::VertexHandle v(static_cast<int>(vi));
-    auto tick = Clock::now();
-    glm::dvec2 g(0.0);
-    for (auto fh : mesh_.vf_range(v)) {
-      glm::dvec2 p[3];
-      int k = 0, self = 0;
-      for (auto u : mesh_.fv_range(fh)) {
-        if (u == v)
-          self = k;
-        p[k++] = pos2(mesh_, u);
-      }
-      g += triangleEnergyGradient(p[0], p[1], p[2]).grad[static_cast<std::size_t>(self)];
-    }
-    rec.secondsEnergy += since(tick);
-
-    tick = Clock::now();
-    const double len = glm::length(g);
-    if (!(len > 0.0))
-      continue;
-    const glm::dvec2 old = pos2(mesh_, v);
-    const glm::dvec2 moved = old + (eps / len) * g;
-    // The thesis moves unconditionally; a move that would invert a triangle
-    // is skipped here so the mesh stays valid (counted in rejectedMoves).
-    bool ok = true;
-    for (auto fh : mesh_.vf_range(v)) {
-      glm::dvec2 p[3];
-      int k = 0;
-      for (auto u : mesh_.fv_range(fh))
-        p[k++] = u == v ? moved : pos2(mesh_, u);
-      if (predicates::orient2d(p[0], p[1], p[2]) <= 0)
-        ok = false;
-    }
-    rec.secondsMove += since(tick);
-    if (!ok) {
-      ++rec.rejectedMoves;
-      continue;
-    }
-    mesh_.set_point(v, {moved.x, moved.y, 0.0});
-    rec.maxDisplacement = std::max(rec.maxDisplacement, eps);
-
-    tick = Clock::now();
-    seeds.clear();
-    for (auto fh : mesh_.vf_range(v))
-      for (auto e : mesh_.fe_range(fh))
-        seeds.push_back(e);
-    FlipResult flips = lawsonFlips(mesh_, seeds);
-    rec.flips += flips.flips;
-    rec.flippedEdges.insert(rec.flippedEdges.end(), flips.flippedEdges.begin(), flips.flippedEdges.end());
-    rec.secondsRepair += since(tick);
+    g += triangleEnergyGradient(p[0], p[1], p[2]).grad[static_cast<std::size_t>(self)];
   }
+  rec.secondsEnergy += since(tick);
 
+  tick = Clock::now();
+  const double len = glm::length(g);
+  const glm::dvec2 old = pos2(mesh_, v);
+  if (step) {
+    step->vertex = static_cast<int>(vi);
+    step->from = step->to = old;
+  }
+  if (!(len > 0.0))
+    return false;
+  const glm::dvec2 moved = old + (options_.step / len) * g;
+  // The thesis moves unconditionally; a move that would invert a triangle
+  // is skipped here so the mesh stays valid (counted in rejectedMoves).
+  bool ok = true;
+  for (auto fh : mesh_.vf_range(v)) {
+    glm::dvec2 p[3];
+    int k = 0;
+    for (auto u : mesh_.fv_range(fh))
+      p[k++] = u == v ? moved : pos2(mesh_, u);
+    if (predicates::orient2d(p[0], p[1], p[2]) <= 0)
+      ok = false;
+  }
+  rec.secondsMove += since(tick);
+  if (!ok) {
+    ++rec.rejectedMoves;
+    return false;
+  }
+  mesh_.set_point(v, {moved.x, moved.y, 0.0});
+  rec.maxDisplacement = std::max(rec.maxDisplacement, options_.step);
+
+  tick = Clock::now();
+  std::vector<Mesh2::EdgeHandle> seeds;
+  for (auto fh : mesh_.vf_range(v))
+    for (auto e : mesh_.fe_range(fh))
+      seeds.push_back(e);
+  FlipResult flips = lawsonFlips(mesh_, seeds);
+  rec.flips += flips.flips;
+  rec.flippedEdges.insert(rec.flippedEdges.end(), flips.flippedEdges.begin(), flips.flippedEdges.end());
+  rec.secondsRepair += since(tick);
+  if (step) {
+    step->to = moved;
+    step->moved = true;
+    step->flippedEdges = std::move(flips.flippedEdges);
+  }
+  return true;
+}
+
+IterationRecord Optimizer2::finishThesisIteration() {
+  IterationRecord rec = std::move(pending_);
+  pending_ = {};
   const auto tick = Clock::now();
   soup_ = TriangleSoup2::fromMesh(mesh_);
+  const double e0 = energy_;
   energy_ = meshEnergy(soup_, soup_.pos, ws_);
   rec.secondsEnergy += since(tick);
   ++iteration_;
@@ -335,8 +338,43 @@ IterationRecord Optimizer2::iterateThesis() {
   converged_ = rel < options_.tol;
   rec.iteration = iteration_;
   rec.energy = energy_;
-  rec.seconds = since(start);
+  rec.seconds += since(tick);
+  cursor_ = 0;
   return rec;
+}
+
+IterationRecord Optimizer2::iterateThesis() {
+  // Goes on from where stepVertex() left off, so any mix of vertex steps
+  // and iterations visits the vertices in the same order.
+  const auto start = Clock::now();
+  for (; cursor_ < interior_.size(); ++cursor_) {
+    if (cancelRequested()) {
+      IterationRecord rec = std::move(pending_);
+      pending_ = {};
+      rec.cancelled = true;
+      return rec;
+    }
+    moveVertexThesis(interior_[cursor_], pending_, nullptr);
+  }
+  pending_.seconds += since(start);
+  return finishThesisIteration();
+}
+
+VertexStep Optimizer2::stepVertex() {
+  if (options_.scheme != Scheme2::Thesis)
+    throw InputError("stepping one vertex needs the thesis scheme; the fast scheme moves all vertices at once");
+  VertexStep step;
+  arena_->execute([&] {
+    const auto start = Clock::now();
+    if (cursor_ < interior_.size())
+      moveVertexThesis(interior_[cursor_++], pending_, &step);
+    pending_.seconds += since(start);
+    if (cursor_ >= interior_.size()) {
+      step.iterationDone = true;
+      step.iteration = finishThesisIteration();
+    }
+  });
+  return step;
 }
 
 } // namespace vdt

@@ -48,6 +48,16 @@ struct IterationRecord {
   bool cancelled = false;        // abandoned through the cancel flag (see setCancelFlag)
 };
 
+// One vertex of the thesis scheme, for stepping through an iteration.
+struct VertexStep {
+  int vertex = -1;                // the vertex visited (-1: none)
+  glm::dvec2 from{0.0}, to{0.0};  // its position before and after
+  bool moved = false;             // false: zero gradient, or the move would invert a triangle
+  std::vector<int> flippedEdges;  // edges the flips after this move changed
+  bool iterationDone = false;     // this vertex was the last of an iteration
+  IterationRecord iteration;      // that iteration's record, when iterationDone
+};
+
 class Optimizer2 {
 public:
   Optimizer2(Mesh2 mesh, Optimizer2Options options);
@@ -56,6 +66,13 @@ public:
   Optimizer2& operator=(const Optimizer2&) = delete;
 
   IterationRecord iterate();
+
+  // Thesis scheme only (throws InputError otherwise): moves the next interior
+  // vertex and repairs around it. Finishing the last vertex completes an
+  // iteration, so n·(interior vertices) steps equal n iterations exactly.
+  VertexStep stepVertex();
+  // Interior vertices already visited in the current thesis iteration.
+  std::size_t verticesDoneThisIteration() const { return cursor_; }
 
   // A flag another thread may set to abandon the iteration in progress. The
   // fast scheme checks it between evaluations and returns before any vertex
@@ -75,6 +92,8 @@ public:
 private:
   IterationRecord iterateFast();
   IterationRecord iterateThesis();
+  bool moveVertexThesis(std::uint32_t vertex, IterationRecord& rec, VertexStep* step);
+  IterationRecord finishThesisIteration();
   void writeBack();
   // Per interior vertex: mean incident edge length, and how far it may move.
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
@@ -92,6 +111,8 @@ private:
   int iteration_ = 0;
   bool converged_ = false;
   int smallChanges_ = 0;
+  std::size_t cursor_ = 0;   // thesis: next interior vertex of the current iteration
+  IterationRecord pending_;  // thesis: the current iteration's record so far
 
   // L-BFGS memory over the interior vertices (pairs s, y of -E's gradient).
   struct Pair {

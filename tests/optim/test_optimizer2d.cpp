@@ -138,6 +138,45 @@ TEST(ThesisScheme, RaisesTheEnergyOn100Points) {
   EXPECT_GT(opt.energy(), e0);
 }
 
+TEST(ThesisScheme, VertexStepsAddUpToIterationsExactly) {
+  Optimizer2Options o;
+  o.scheme = Scheme2::Thesis;
+  o.step = 2e-3;
+  Optimizer2 byIteration(sceneMesh("disk", 150, 4), o), byVertex(sceneMesh("disk", 150, 4), o);
+  std::size_t interior = 0;
+  for (auto v : byVertex.mesh().vertices())
+    interior += byVertex.mesh().is_boundary(v) ? 0 : 1;
+  for (int k = 0; k < 3; ++k)
+    byIteration.iterate();
+  std::size_t steps = 0, moved = 0;
+  int completed = 0;
+  // One and a half iterations by vertex, then whole iterations: the mix must
+  // visit vertices in the same order.
+  for (; steps < interior + interior / 2; ++steps) {
+    const VertexStep s = byVertex.stepVertex();
+    ASSERT_GE(s.vertex, 0);
+    moved += s.moved ? 1 : 0;
+    if (s.moved) {
+      EXPECT_NEAR(glm::length(s.to - s.from), o.step, 1e-12);
+    }
+    completed += s.iterationDone ? 1 : 0;
+    ASSERT_TRUE(validateMesh2(byVertex.mesh()).valid);
+  }
+  EXPECT_EQ(completed, 1);
+  EXPECT_EQ(byVertex.verticesDoneThisIteration(), interior / 2);
+  EXPECT_GT(moved, interior);
+  byVertex.iterate(); // finishes the second iteration
+  byVertex.iterate();
+  EXPECT_EQ(byVertex.iterations(), 3);
+  EXPECT_EQ(positions(byVertex.mesh()), positions(byIteration.mesh()));
+  EXPECT_EQ(byVertex.energy(), byIteration.energy());
+}
+
+TEST(FastScheme, RefusesVertexSteps) {
+  Optimizer2 opt(sceneMesh("disk", 50, 1), {});
+  EXPECT_ANY_THROW(opt.stepVertex());
+}
+
 TEST(Optimizer2, ParseScheme) {
   EXPECT_EQ(parseScheme("fast"), Scheme2::Fast);
   EXPECT_EQ(parseScheme("thesis"), Scheme2::Thesis);
