@@ -49,9 +49,11 @@ std::string timestampedName() {
 
 Mesh2 meshOfSnapshot(const Snapshot2& s) {
   Mesh2 m;
-  for (const auto& p : s.positions) m.add_vertex({p.x, p.y, 0.0});
+  for (const auto& p : s.positions)
+    m.add_vertex({p.x, p.y, 0.0});
   for (const auto& t : s.triangles)
-    m.add_face(Mesh2::VertexHandle(int(t[0])), Mesh2::VertexHandle(int(t[1])), Mesh2::VertexHandle(int(t[2])));
+    m.add_face(Mesh2::VertexHandle(int(t[0])), Mesh2::VertexHandle(int(t[1])),
+               Mesh2::VertexHandle(int(t[2])));
   return m;
 }
 
@@ -60,7 +62,8 @@ public:
   Viewer(GLFWwindow* window, const ViewerOptions& options) : window_(window), options_(options) {
     glfwSetWindowUserPointer(window_, this);
     glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
-      if (count > 0) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->dropped_ = paths[0];
+      if (count > 0)
+        static_cast<Viewer*>(glfwGetWindowUserPointer(w))->dropped_ = paths[0];
     });
     glfwSetScrollCallback(window_, [](GLFWwindow* w, double dx, double dy) {
       ImGui_ImplGlfw_ScrollCallback(w, dx, dy); // the backend's own, chained
@@ -76,16 +79,19 @@ public:
       scene.domain = "disk-ring";
       scene.seed = 1;
     }
-    if (scene.in.empty()) panels_.scene.spec = {scene.domain.empty() ? "disk" : scene.domain, scene.random, scene.seed};
+    if (scene.in.empty())
+      panels_.scene.spec = {scene.domain.empty() ? "disk" : scene.domain, scene.random, scene.seed};
     load(loadScene(scene));
-    if (options_.play) worker_.play();
+    if (options_.play)
+      worker_.play();
   }
 
   int run() {
     for (int frame = 0; !glfwWindowShouldClose(window_); ++frame) {
       const ui::UiCommands commands = drawFrame();
       if (options_.frames > 0 && frame + 1 >= options_.frames) {
-        if (!options_.screenshot.empty()) saveScreenshot(1, true, options_.screenshot);
+        if (!options_.screenshot.empty())
+          saveScreenshot(1, true, options_.screenshot);
         break;
       }
       apply(commands);
@@ -107,7 +113,8 @@ private:
     snapshot_ = worker_.latest();
     status_ = worker_.status();
     history_ = worker_.history();
-    if (snapshot_) renderer_.update(*snapshot_);
+    if (snapshot_)
+      renderer_.update(*snapshot_);
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -117,6 +124,7 @@ private:
     ui::drawPanels(in, panels_, commands);
     handleMouse();
     drawGradientArrows();
+    drawVertexStep();
     ImGui::Render();
 
     int fbw = 0, fbh = 0;
@@ -168,11 +176,14 @@ private:
   // Draws the mesh view into the bound framebuffer `target` (0: the
   // window), whose size is targetW x targetH, at `scale` times the window.
   void drawMeshInto(GLuint target, double scale, int /*targetW*/, int targetH) {
-    if (!snapshot_) return;
+    if (!snapshot_)
+      return;
     const render::PixelRect r = meshRect(scale);
     const int w = int(r.width), h = int(r.height);
-    if (w < 16 || h < 16) return;
-    if (!meshFbo_ || meshFbo_->width() != w || meshFbo_->height() != h) meshFbo_.emplace(w, h);
+    if (w < 16 || h < 16)
+      return;
+    if (!meshFbo_ || meshFbo_->width() != w || meshFbo_->height() != h)
+      meshFbo_.emplace(w, h);
     if (needFit_ && scale == 1.0) {
       view_ = render::fitView(renderer_.bounds(), style(), w, h);
       needFit_ = false;
@@ -198,9 +209,10 @@ private:
     const double s = contentScale();
     const glm::dvec2 cursor((io.MousePos.x - area.min.x) * s, (io.MousePos.y - area.min.y) * s);
     const render::PixelRect r = meshRect(1.0);
-    const bool inside = io.MousePos.x >= area.min.x && io.MousePos.x < area.max.x && io.MousePos.y >= area.min.y &&
-                        io.MousePos.y < area.max.y;
-    if (inside && wheel != 0.0) view_.zoomAbout(cursor, std::pow(1.15, wheel), int(r.width), int(r.height));
+    const bool inside = io.MousePos.x >= area.min.x && io.MousePos.x < area.max.x &&
+                        io.MousePos.y >= area.min.y && io.MousePos.y < area.max.y;
+    if (inside && wheel != 0.0)
+      view_.zoomAbout(cursor, std::pow(1.15, wheel), int(r.width), int(r.height));
     if (ImGui::IsMouseClicked(0) && inside) {
       dragging_ = true;
       pressAt_ = cursor;
@@ -210,7 +222,8 @@ private:
     }
     if (dragging_ && ImGui::IsMouseReleased(0)) {
       dragging_ = false;
-      if (glm::length(cursor - pressAt_) < 3.0) pick(view_.pixelToMesh(cursor, int(r.width), int(r.height)));
+      if (glm::length(cursor - pressAt_) < 3.0)
+        pick(view_.pixelToMesh(cursor, int(r.width), int(r.height)));
     }
   }
 
@@ -233,17 +246,20 @@ private:
   // scaled so the longest is 40% of the triangle's longest edge.
   void drawGradientArrows() {
     const int t = panels_.view.selectedTriangle;
-    if (!snapshot_ || !panels_.view.showGradients || t < 0 || std::size_t(t) >= snapshot_->triangles.size()) return;
+    if (!snapshot_ || !panels_.view.showGradients || t < 0 || std::size_t(t) >= snapshot_->triangles.size())
+      return;
     const auto& tri = snapshot_->triangles[std::size_t(t)];
     glm::dvec2 p[3];
-    for (int k = 0; k < 3; ++k) p[k] = snapshot_->positions[tri[std::size_t(k)]];
+    for (int k = 0; k < 3; ++k)
+      p[k] = snapshot_->positions[tri[std::size_t(k)]];
     const TriangleEnergyGradient g = triangleEnergyGradient(p[0], p[1], p[2]);
     double longestEdge = 0.0, longestGrad = 0.0;
     for (int k = 0; k < 3; ++k) {
       longestEdge = std::max(longestEdge, glm::length(p[(k + 1) % 3] - p[k]));
       longestGrad = std::max(longestGrad, glm::length(g.grad[std::size_t(k)]));
     }
-    if (!(longestGrad > 0.0)) return;
+    if (!(longestGrad > 0.0))
+      return;
     const render::PixelRect r = meshRect(1.0);
     const ui::PanelRect& area = panels_.layout.mesh;
     const double s = contentScale();
@@ -259,13 +275,36 @@ private:
       dl->AddLine(a, b, colour, 2.5f);
       const glm::dvec2 d = glm::dvec2(b.x - a.x, b.y - a.y);
       const double len = glm::length(d);
-      if (len < 4.0) continue;
+      if (len < 4.0)
+        continue;
       const glm::dvec2 u = d / len, n(-u.y, u.x);
       auto at = [&](double back, double side) {
         return ImVec2(float(b.x - u.x * back + n.x * side), float(b.y - u.y * back + n.y * side));
       };
       dl->AddTriangleFilled(b, at(10, 5), at(10, -5), colour);
     }
+  }
+
+  // A thesis vertex step: where the vertex was, where it went.
+  void drawVertexStep() {
+    if (!snapshot_ || snapshot_->movedVertex < 0)
+      return;
+    const render::PixelRect r = meshRect(1.0);
+    const ui::PanelRect& area = panels_.layout.mesh;
+    const double s = contentScale();
+    auto toScreen = [&](const glm::dvec2& q) {
+      const glm::dvec2 px = view_.meshToPixel(q, int(r.width), int(r.height));
+      return ImVec2(float(area.min.x + px.x / s), float(area.min.y + px.y / s));
+    };
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    const ImVec2 from = toScreen(snapshot_->movedFrom), to = toScreen(snapshot_->movedTo);
+    dl->AddCircle(from, 6.0f, IM_COL32(120, 120, 120, 255), 16, 2.0f);
+    dl->AddLine(from, to, IM_COL32(220, 20, 60, 255), 2.0f);
+    dl->AddCircleFilled(to, 5.0f, IM_COL32(220, 20, 60, 255));
+    char label[64];
+    std::snprintf(label, sizeof label, "vertex %d (%d done)", snapshot_->movedVertex,
+                  snapshot_->verticesDone);
+    dl->AddText(ImVec2(to.x + 8.0f, to.y - 8.0f), IM_COL32(20, 20, 20, 255), label);
   }
 
   void apply(const ui::UiCommands& commands) {
@@ -289,6 +328,7 @@ private:
   void applyOne(const ui::Play&) { worker_.play(); }
   void applyOne(const ui::Pause&) { worker_.pause(); }
   void applyOne(const ui::Step& s) { worker_.step(s.n); }
+  void applyOne(const ui::StepVertex&) { worker_.stepVertex(); }
   void applyOne(const ui::Reset&) { worker_.reset(); }
   void applyOne(const ui::SetOptions& o) { worker_.setOptions(o.options); }
   void applyOne(const ui::FitView&) { needFit_ = true; }
@@ -306,7 +346,8 @@ private:
   }
   void applyOne(const ui::Screenshot& s) { saveScreenshot(s.scale, s.withPanels, timestampedName()); }
   void applyOne(const ui::ExportMesh& e) {
-    if (!snapshot_) return;
+    if (!snapshot_)
+      return;
     writeMesh2(meshOfSnapshot(*snapshot_), e.path);
     say("mesh of iteration " + std::to_string(snapshot_->iteration) + " saved to " + absolute(e.path), false);
   }
@@ -316,8 +357,8 @@ private:
     std::snprintf(line, sizeof line, "0,%.17g,0,0,0\n", status_.initialEnergy);
     csv += line;
     for (const auto& h : history_) {
-      std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%zu,%.6f\n", h.iteration, h.energy, h.maxDisplacement, h.flips,
-                    h.seconds);
+      std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%zu,%.6f\n", h.iteration, h.energy, h.maxDisplacement,
+                    h.flips, h.seconds);
       csv += line;
     }
     writeTextAtomically(e.path, csv);
@@ -331,7 +372,8 @@ private:
     panels_.view.selectedTriangle = -1;
     std::string title = "vdt - " + scene.description;
     glfwSetWindowTitle(window_, title.c_str());
-    say("loaded " + scene.description + (scene.duplicates ? " (" + std::to_string(scene.duplicates) + " duplicates merged)" : ""),
+    say("loaded " + scene.description +
+            (scene.duplicates ? " (" + std::to_string(scene.duplicates) + " duplicates merged)" : ""),
         false);
   }
 

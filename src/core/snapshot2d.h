@@ -23,6 +23,13 @@ struct Snapshot2 {
   std::vector<float> energyRatio; // E_tri / 3Λ(π/3), in [0, 1]
   std::vector<float> radiusRatio; // 2r/R, in [0, 1]
 
+  // Thesis scheme, stepping one vertex: the vertex just moved (-1: this
+  // snapshot is not of a vertex step), its old and new position, and how many
+  // vertices of the current iteration are done.
+  int movedVertex = -1;
+  glm::dvec2 movedFrom{0.0}, movedTo{0.0};
+  int verticesDone = 0;
+
   // Where this state sits in the run.
   int iteration = 0;
   double energy = 0.0;

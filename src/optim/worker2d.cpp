@@ -64,6 +64,7 @@ void OptimizationWorker2::play() {
     std::lock_guard lock(mutex_);
     playing_ = true;
     stepsLeft_ = 0;
+    vertexStepsLeft_ = 0;
   }
   wake_.notify_one();
 }
@@ -72,6 +73,7 @@ void OptimizationWorker2::pause() {
   std::lock_guard lock(mutex_);
   playing_ = false;
   stepsLeft_ = 0;
+  vertexStepsLeft_ = 0;
 }
 
 void OptimizationWorker2::step(int n) {
@@ -86,6 +88,16 @@ void OptimizationWorker2::step(int n) {
   wake_.notify_one();
 }
 
+void OptimizationWorker2::stepVertex() {
+  {
+    std::lock_guard lock(mutex_);
+    playing_ = false;
+    stepsLeft_ = 0;
+    ++vertexStepsLeft_;
+  }
+  wake_.notify_one();
+}
+
 void OptimizationWorker2::reset() {
   SnapshotPtr2 released; // the old snapshot is freed outside the lock
   {
@@ -95,6 +107,7 @@ void OptimizationWorker2::reset() {
     ++generation_;
     playing_ = false;
     stepsLeft_ = 0;
+    vertexStepsLeft_ = 0;
     error_.clear();
     cancel_ = true;
     // The spare exists once the worker has finished with the scene's last
@@ -120,6 +133,7 @@ void OptimizationWorker2::load(std::unique_ptr<Mesh2> mesh) {
     hasScene_ = true;
     playing_ = false;
     stepsLeft_ = 0;
+    vertexStepsLeft_ = 0;
     error_.clear();
     oldSpare = std::move(spare_); // the previous scene's: reset() must not show it any more
     queue_.push_back(LoadCommand{std::move(mesh)});
@@ -158,7 +172,8 @@ WorkerStatus2 OptimizationWorker2::status() const {
   s.playing = playing_;
   s.stepsLeft = stepsLeft_;
   s.phase = phase_;
-  s.idle = !playing_ && stepsLeft_ == 0 && queue_.empty() && phase_ == WorkerPhase2::Idle && !unpublished_;
+  s.idle = !playing_ && stepsLeft_ == 0 && vertexStepsLeft_ == 0 && queue_.empty() &&
+           phase_ == WorkerPhase2::Idle && !unpublished_;
   s.converged = converged_;
   s.iteration = iteration_;
   s.energy = energy_;
@@ -180,20 +195,26 @@ Optimizer2Options OptimizationWorker2::options() const {
 // ---- the worker thread ----
 
 void OptimizationWorker2::run() {
-  enum class Work { Commands, Iterate, Publish };
+  enum class Work { Commands, Iterate, StepVertex, Publish };
   std::unique_lock lock(mutex_);
   for (;;) {
-    wake_.wait(lock, [&] { return stop_ || !queue_.empty() || unpublished_ || playing_ || stepsLeft_ > 0; });
+    wake_.wait(lock, [&] {
+      return stop_ || !queue_.empty() || unpublished_ || playing_ || stepsLeft_ > 0 || vertexStepsLeft_ > 0;
+    });
     if (stop_)
       return;
     Work work = Work::Commands;
     if (queue_.empty()) {
       const bool canIterate = optimizer_ && !broken_;
-      if (!canIterate)
+      if (!canIterate) {
         stepsLeft_ = 0;
+        vertexStepsLeft_ = 0;
+      }
       if (playing_ && (!canIterate || optimizer_->converged()))
         playing_ = false;
-      if (playing_ || stepsLeft_ > 0)
+      if (vertexStepsLeft_ > 0)
+        work = Work::StepVertex;
+      else if (playing_ || stepsLeft_ > 0)
         work = Work::Iterate;
       else if (unpublished_)
         work = Work::Publish;
@@ -208,9 +229,11 @@ void OptimizationWorker2::run() {
     const std::uint64_t generation = generation_;
     if (work == Work::Iterate && stepsLeft_ > 0)
       --stepsLeft_;
-    phase_ = work == Work::Commands  ? WorkerPhase2::Preparing
-             : work == Work::Iterate ? WorkerPhase2::Iterating
-                                     : WorkerPhase2::Publishing;
+    if (work == Work::StepVertex)
+      --vertexStepsLeft_;
+    phase_ = work == Work::Commands                              ? WorkerPhase2::Preparing
+             : work == Work::Iterate || work == Work::StepVertex ? WorkerPhase2::Iterating
+                                                                 : WorkerPhase2::Publishing;
     lock.unlock();
     try {
       switch (work) {
@@ -220,10 +243,21 @@ void OptimizationWorker2::run() {
       case Work::Iterate:
         iterateOnce(generation);
         break;
+      case Work::StepVertex:
+        stepVertexOnce(generation);
+        break;
       case Work::Publish:
         publishCurrent(generation);
         break;
       }
+    } catch (const InputError& e) {
+      // Refused before anything changed (a vertex step under the fast
+      // scheme, say): report it, stop the run, keep the optimiser.
+      std::lock_guard errorLock(mutex_);
+      error_ = e.what();
+      playing_ = false;
+      stepsLeft_ = 0;
+      vertexStepsLeft_ = 0;
     } catch (const std::exception& e) {
       fail(e.what());
     } catch (...) {
@@ -365,11 +399,45 @@ void OptimizationWorker2::iterateOnce(std::uint64_t generation) {
     publishCurrent(generation);
 }
 
+void OptimizationWorker2::stepVertexOnce(std::uint64_t generation) {
+  if (optimizer_->options().scheme != Scheme2::Thesis)
+    throw InputError("Step vertex needs the thesis scheme: the fast scheme moves all vertices at once");
+  pristine_ = false;
+  VertexStep step = optimizer_->stepVertex();
+  if (stop_)
+    return;
+  movedSincePublish_ = movedSincePublish_ || step.moved;
+  flippedSincePublish_ = flippedSincePublish_ || !step.flippedEdges.empty();
+  lastFlippedEdges_ = step.flippedEdges;
+  lastVertexStep_ = {step.vertex, step.from, step.to};
+  {
+    std::lock_guard lock(mutex_);
+    if (generation_ != generation)
+      return;
+    if (step.iterationDone) {
+      ++done_;
+      const IterationRecord& r = step.iteration;
+      history_.push_back({done_, r.energy, r.maxDisplacement, r.flips, r.seconds});
+      iteration_ = done_;
+      energy_ = r.energy;
+      converged_ = optimizer_->converged();
+    }
+    unpublished_ = true;
+    phase_ = WorkerPhase2::Publishing;
+  }
+  publishCurrent(generation);
+}
+
 void OptimizationWorker2::publishCurrent(std::uint64_t generation) {
   if (stop_)
     return;
   auto snapshot = std::make_shared<Snapshot2>(
       makeSnapshot2(optimizer_->mesh(), done_, optimizer_->energy(), lastFlippedEdges_));
+  snapshot->movedVertex = lastVertexStep_.vertex;
+  snapshot->movedFrom = lastVertexStep_.from;
+  snapshot->movedTo = lastVertexStep_.to;
+  snapshot->verticesDone = static_cast<int>(optimizer_->verticesDoneThisIteration());
+  lastVertexStep_ = {};
   SnapshotPtr2 released;
   {
     std::lock_guard lock(mutex_);
@@ -388,6 +456,7 @@ void OptimizationWorker2::fail(const std::string& message) {
   error_ = message;
   playing_ = false;
   stepsLeft_ = 0;
+  vertexStepsLeft_ = 0;
   unpublished_ = false;
 }
 

@@ -74,6 +74,10 @@ public:
   void pause();
   // Exactly n more iterations, then pause. Stops play.
   void step(int n = 1);
+  // Thesis scheme: move the next vertex only (for teaching: the snapshot
+  // names the vertex, where it came from and the edges its flips changed).
+  // Stops play. The last vertex of an iteration completes the iteration.
+  void stepVertex();
   // Back to iteration 0 of the current scene, paused. The iteration-0
   // snapshot is published before reset() returns (from a copy prepared in
   // advance) except right after load(), when the worker publishes it itself;
@@ -81,6 +85,9 @@ public:
   void reset();
   // A new scene, reset to it. A mesh with no triangles or with a coordinate
   // that is not finite throws InputError here; the worker never sees it.
+  // The iteration in flight is abandoned, but latest() shows the old scene
+  // until the new one's optimiser and iteration-0 snapshot are built (phase
+  // Preparing): that is work in proportion to the mesh, not a wait.
   // OpenMesh has no real move (a "move" copies), so the unique_ptr overload
   // is the one that costs the caller no copy.
   void load(std::unique_ptr<Mesh2> mesh);
@@ -122,6 +129,7 @@ private:
   void publishRestart(std::shared_ptr<Snapshot2> snapshot, std::uint64_t generation);
   void prepareSpare(std::uint64_t generation);
   void iterateOnce(std::uint64_t generation);
+  void stepVertexOnce(std::uint64_t generation);
   void publishCurrent(std::uint64_t generation);
   void fail(const std::string& message);
   std::unique_ptr<Optimizer2> makeOptimizer(const Mesh2& mesh);
@@ -140,6 +148,7 @@ private:
   bool hasScene_ = false;
   bool playing_ = false;
   int stepsLeft_ = 0;
+  int vertexStepsLeft_ = 0;
   bool unpublished_ = false; // an iteration is done whose state latest() does not show yet
   WorkerPhase2 phase_ = WorkerPhase2::Idle;
   bool converged_ = false;
@@ -179,6 +188,11 @@ private:
   bool movedSincePublish_ = false;
   bool flippedSincePublish_ = false;
   std::vector<int> lastFlippedEdges_;
+  struct MovedVertex {
+    int vertex = -1;
+    glm::dvec2 from{0.0}, to{0.0};
+  };
+  MovedVertex lastVertexStep_; // the vertex step to show in the next snapshot
   Clock::time_point lastPublish_{};
 
   std::thread thread_; // last: starts after every member above exists

@@ -73,6 +73,13 @@ void drawOptimiserPanel(const WorkerStatus2& status, OptimiserPanelState& state,
     out.push(Reset{});
   state.resetRect = lastItemRect();
   itemTooltip("Back to iteration 0 of this scene, paused.");
+  if (state.options.scheme == Scheme2::Thesis) {
+    if (ImGui::Button("Step vertex (V)"))
+      out.push(StepVertex{});
+    state.stepVertexRect = lastItemRect();
+    itemTooltip("Thesis scheme, for teaching: move the next vertex only; the vertex, its move\n"
+                "and the edges its flips changed are highlighted.");
+  }
   ImGui::EndDisabled();
 
   // Options. Sliders send SetOptions when released, not while dragging:

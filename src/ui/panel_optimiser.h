@@ -11,7 +11,7 @@ struct OptimiserPanelState {
   // worker); every change here is sent as SetOptions.
   Optimizer2Options options;
   int stepCount = 1; // iterations per Step click or key press
-  ItemRect playPauseRect, stepRect, resetRect;
+  ItemRect playPauseRect, stepRect, resetRect, stepVertexRect;
   ItemRect stepSliderRect, tolRect; // the sliders' frames, without their labels
 };
 

@@ -52,6 +52,8 @@ void handleShortcuts(const PanelInputs& in, PanelState& state, UiCommands& out) 
       out.push(Step{state.optimiser.stepCount});
     if (keyPressed(k.reset, false))
       out.push(Reset{});
+    if (state.optimiser.options.scheme == Scheme2::Thesis && keyPressed(k.stepVertex, true))
+      out.push(StepVertex{});
   }
   if (keyPressed(k.screenshot, false))
     out.push(Screenshot{state.exporting.scale, state.exporting.withPanels});

@@ -18,6 +18,7 @@ struct Pause {};
 struct Step {
   int n = 1;
 };
+struct StepVertex {}; // thesis scheme: the next vertex only
 struct Reset {};
 struct SetOptions {
   Optimizer2Options options;
@@ -40,8 +41,8 @@ struct ExportHistory {
 };
 struct FitView {}; // frame the whole mesh again
 
-using UiCommand = std::variant<Play, Pause, Step, Reset, SetOptions, Regenerate, LoadFile, Screenshot,
-                               ExportMesh, ExportHistory, FitView>;
+using UiCommand = std::variant<Play, Pause, Step, StepVertex, Reset, SetOptions, Regenerate, LoadFile,
+                               Screenshot, ExportMesh, ExportHistory, FitView>;
 
 struct UiCommands {
   std::vector<UiCommand> list;
@@ -84,6 +85,7 @@ struct KeyMap {
   int step = 262;      // Right arrow
   int stepAlt = 78;    // N
   int reset = 82;      // R
+  int stepVertex = 86; // V (thesis scheme)
   int screenshot = 83; // S
   int fitView = 70;    // F
 };

@@ -8,6 +8,7 @@
 #include "optim/snapshot_builder2d.h"
 #include "optim/worker2d.h"
 
+#include <algorithm>
 #include <bit>
 #include <chrono>
 #include <cmath>
@@ -154,6 +155,44 @@ TEST_P(WorkerStepping, StepManyAtOnceEqualsHeadlessIterations) {
 INSTANTIATE_TEST_SUITE_P(Schemes, WorkerStepping, ::testing::Values(Scheme2::Fast, Scheme2::Thesis),
                          [](const auto& p) { return p.param == Scheme2::Fast ? "fast" : "thesis"; });
 
+TEST(Worker, VertexStepsShowEachMoveAndAddUpToAnIteration) {
+  Optimizer2Options o;
+  o.scheme = Scheme2::Thesis;
+  o.step = 2e-3;
+  const Mesh2 mesh = sceneMesh("disk", 120, 3);
+  std::size_t interior = 0;
+  for (auto v : mesh.vertices())
+    interior += mesh.is_boundary(v) ? 0 : 1;
+  Optimizer2 headless(mesh, o);
+  headless.iterate();
+
+  OptimizationWorker2 worker(mesh, o);
+  ASSERT_TRUE(waitIdleAt(worker, 0));
+  for (std::size_t k = 0; k < interior; ++k) {
+    worker.stepVertex();
+    ASSERT_TRUE(waitUntil([&] { return worker.status().idle; }));
+    const SnapshotPtr2 s = worker.latest();
+    ASSERT_TRUE(s);
+    EXPECT_GE(s->movedVertex, 0);
+    if (k + 1 < interior) {
+      EXPECT_EQ(s->iteration, 0);
+      EXPECT_EQ(s->verticesDone, int(k + 1));
+    }
+  }
+  const SnapshotPtr2 done = worker.latest();
+  EXPECT_EQ(done->iteration, 1);
+  EXPECT_EQ(worker.history().size(), 1u);
+  EXPECT_EQ(done->positions, positions(headless.mesh()));
+}
+
+TEST(Worker, VertexStepsNeedTheThesisScheme) {
+  OptimizationWorker2 worker(sceneMesh("disk", 60, 1), Optimizer2Options{});
+  ASSERT_TRUE(waitIdleAt(worker, 0));
+  worker.stepVertex();
+  ASSERT_TRUE(waitUntil([&] { return !worker.status().error.empty(); }));
+  EXPECT_NE(worker.status().error.find("thesis"), std::string::npos);
+}
+
 TEST(Worker, SchemeChangeRebuildsFromTheCurrentMesh) {
   const Mesh2 mesh = sceneMesh("disk", 500, 2);
   OptimizationWorker2 worker(mesh);
@@ -264,20 +303,29 @@ TEST(Worker, ResetDuringALongIterationShowsIterationZeroAtOnce) {
   EXPECT_FALSE(worker.status().playing);
 }
 
+// At several points of an iteration, since how soon the optimiser notices
+// the cancel flag depends on where it is.
 TEST(Worker, DestructionDuringALongIterationIsPrompt) {
-  auto worker = std::make_unique<OptimizationWorker2>(bigMesh());
-  ASSERT_TRUE(waitIdleAt(*worker, 0));
-  worker->play();
-  ASSERT_TRUE(waitUntil(
-      [&] { return worker->latest()->iteration >= 1 && worker->status().phase == WorkerPhase2::Iterating; }));
-  std::this_thread::sleep_for(20ms);
-  const WorkerPhase2 phase = worker->status().phase;
-  const auto start = Clock::now();
-  worker.reset();
-  const double ms = msSince(start);
-  std::printf("destruction of a worker on %zu vertices (%s) took %.3f ms\n", bigMesh().n_vertices(),
-              phase == WorkerPhase2::Iterating ? "mid-iteration" : "between iterations", ms);
-  EXPECT_LT(ms, kLatencyBoundMs);
+  double worst = 0.0;
+  for (const double fraction : {0.0, 0.3, 0.6, 0.9}) {
+    auto worker = std::make_unique<OptimizationWorker2>(bigMesh());
+    worker->play();
+    ASSERT_TRUE(waitUntil([&] {
+      const SnapshotPtr2 s = worker->latest();
+      return s && s->iteration >= 1 && worker->status().phase == WorkerPhase2::Iterating;
+    }));
+    const double iterationSeconds = worker->history().front().seconds;
+    std::this_thread::sleep_for(std::chrono::duration<double>(fraction * iterationSeconds));
+    const WorkerPhase2 phase = worker->status().phase;
+    const auto start = Clock::now();
+    worker.reset();
+    const double ms = msSince(start);
+    std::printf("destruction of a worker on %zu vertices, %.0f%% into a %.0f ms iteration (%s): %.3f ms\n",
+                bigMesh().n_vertices(), 100.0 * fraction, 1000.0 * iterationSeconds,
+                phase == WorkerPhase2::Iterating ? "iterating" : "publishing", ms);
+    worst = std::max(worst, ms);
+  }
+  EXPECT_LT(worst, kLatencyBoundMs);
 }
 
 TEST(Worker, ResetRightAfterLoadShowsTheNewScene) {
@@ -325,6 +373,20 @@ TEST(Worker, InvalidOptionsAreReportedAndTheWorkerGoesOn) {
   EXPECT_EQ(worker.status().error, error);
   worker.reset();
   EXPECT_TRUE(worker.status().error.empty());
+}
+
+TEST(Worker, RefusedVertexStepIsReportedAndTheWorkerGoesOn) {
+  const Mesh2 mesh = sceneMesh("disk", 300, 4);
+  OptimizationWorker2 worker(mesh); // fast scheme: no vertex steps
+  ASSERT_TRUE(waitIdleAt(worker, 0));
+  worker.stepVertex();
+  ASSERT_TRUE(waitUntil([&] { return worker.status().idle && !worker.status().error.empty(); }));
+  std::printf("reported: %s\n", worker.status().error.c_str());
+  worker.step(1);
+  ASSERT_TRUE(waitIdleAt(worker, 1));
+  Optimizer2 headless(mesh, {});
+  headless.iterate();
+  EXPECT_TRUE(bitwiseEqual(worker.latest()->positions, positions(headless.mesh())));
 }
 
 TEST(Worker, LoadRefusesAMeshWithoutTriangles) {
