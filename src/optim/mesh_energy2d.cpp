@@ -27,6 +27,8 @@ double compensatedSum(std::span<const double> values) {
 double meshEnergy(const TriangleSoup2& soup, std::span<const glm::dvec2> pos, EnergyWorkspace2& ws) {
   ws.faceEnergy.resize(soup.tris.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, soup.tris.size(), kGrain), [&](const auto& r) {
+    if (ws.cancelled())
+      return;
     for (std::size_t t = r.begin(); t != r.end(); ++t) {
       const auto& tri = soup.tris[t];
       ws.faceEnergy[t] = triangleEnergy(pos[tri[0]], pos[tri[1]], pos[tri[2]]);
@@ -40,6 +42,8 @@ double meshEnergyGradient(const TriangleSoup2& soup, std::span<const glm::dvec2>
   ws.faceEnergy.resize(soup.tris.size());
   ws.cornerGrad.resize(3 * soup.tris.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, soup.tris.size(), kGrain), [&](const auto& r) {
+    if (ws.cancelled())
+      return;
     for (std::size_t t = r.begin(); t != r.end(); ++t) {
       const auto& tri = soup.tris[t];
       const TriangleEnergyGradient eg = triangleEnergyGradient(pos[tri[0]], pos[tri[1]], pos[tri[2]]);
@@ -61,9 +65,12 @@ double meshEnergyGradient(const TriangleSoup2& soup, std::span<const glm::dvec2>
   return compensatedSum(ws.faceEnergy);
 }
 
-bool allTrianglesPositive(const TriangleSoup2& soup, std::span<const glm::dvec2> pos) {
+bool allTrianglesPositive(const TriangleSoup2& soup, std::span<const glm::dvec2> pos,
+                          const std::atomic<bool>* cancel) {
   std::atomic<bool> ok{true};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, soup.tris.size(), kGrain), [&](const auto& r) {
+    if (cancel && cancel->load(std::memory_order_relaxed))
+      ok.store(false, std::memory_order_relaxed);
     for (std::size_t t = r.begin(); t != r.end() && ok.load(std::memory_order_relaxed); ++t) {
       const auto& tri = soup.tris[t];
       if (predicates::orient2d(pos[tri[0]], pos[tri[1]], pos[tri[2]]) <= 0)

@@ -5,6 +5,7 @@
 // fixed order, so stepping in a GUI and running headless give the same mesh.
 #include "triangle_soup2d.h"
 
+#include <atomic>
 #include <span>
 #include <vector>
 
@@ -14,6 +15,11 @@ namespace vdt {
 struct EnergyWorkspace2 {
   std::vector<double> faceEnergy;
   std::vector<glm::dvec2> cornerGrad; // 3 per triangle
+  // When set and raised, evaluations skip their remaining blocks and return
+  // a meaningless value at once: the caller checks the flag afterwards and
+  // abandons the iteration (reset and close must not wait a whole evaluation).
+  const std::atomic<bool>* cancel = nullptr;
+  bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
 };
 
 // Total energy at positions `pos` (same indexing as soup.pos).
@@ -25,7 +31,8 @@ double meshEnergyGradient(const TriangleSoup2& soup, std::span<const glm::dvec2>
 
 // True when every triangle is strictly positively oriented at `pos`
 // (exact orient2d): the move inverted or flattened nothing.
-bool allTrianglesPositive(const TriangleSoup2& soup, std::span<const glm::dvec2> pos);
+bool allTrianglesPositive(const TriangleSoup2& soup, std::span<const glm::dvec2> pos,
+                          const std::atomic<bool>* cancel = nullptr);
 
 // Σ of values in index order with Neumaier compensation.
 double compensatedSum(std::span<const double> values);

@@ -207,11 +207,15 @@ IterationRecord Optimizer2::iterateFast() {
         stepSlope += glm::dot(si, g[i]);
         trial[interior_[i]] = soup_.pos[interior_[i]] + si;
       }
-      if (!allTrianglesPositive(soup_, trial))
+      if (!allTrianglesPositive(soup_, trial, cancel_))
         continue;
       const auto te = Clock::now();
       const double e = meshEnergy(soup_, trial, ws_);
       searchEnergySeconds += since(te);
+      if (cancelRequested()) { // e is meaningless then
+        rec.cancelled = true;
+        return rec;
+      }
       if (e >= e0 + kArmijo * stepSlope) {
         accepted = alpha;
         e1 = e;
@@ -246,6 +250,10 @@ IterationRecord Optimizer2::iterateFast() {
       const auto te = Clock::now();
       e1 = meshEnergy(soup_, soup_.pos, ws_);
       rec.secondsEnergy += since(te);
+      if (cancelRequested()) {
+        rec.cancelled = true;
+        return rec;
+      }
     }
   } else {
     haveLastStep_ = false;
@@ -362,7 +370,8 @@ IterationRecord Optimizer2::iterateThesis() {
 
 VertexStep Optimizer2::stepVertex() {
   if (options_.scheme != Scheme2::Thesis)
-    throw InputError("stepping one vertex needs the thesis scheme; the fast scheme moves all vertices at once");
+    throw InputError(
+        "stepping one vertex needs the thesis scheme; the fast scheme moves all vertices at once");
   VertexStep step;
   arena_->execute([&] {
     const auto start = Clock::now();

@@ -50,12 +50,12 @@ struct IterationRecord {
 
 // One vertex of the thesis scheme, for stepping through an iteration.
 struct VertexStep {
-  int vertex = -1;                // the vertex visited (-1: none)
-  glm::dvec2 from{0.0}, to{0.0};  // its position before and after
-  bool moved = false;             // false: zero gradient, or the move would invert a triangle
-  std::vector<int> flippedEdges;  // edges the flips after this move changed
-  bool iterationDone = false;     // this vertex was the last of an iteration
-  IterationRecord iteration;      // that iteration's record, when iterationDone
+  int vertex = -1;               // the vertex visited (-1: none)
+  glm::dvec2 from{0.0}, to{0.0}; // its position before and after
+  bool moved = false;            // false: zero gradient, or the move would invert a triangle
+  std::vector<int> flippedEdges; // edges the flips after this move changed
+  bool iterationDone = false;    // this vertex was the last of an iteration
+  IterationRecord iteration;     // that iteration's record, when iterationDone
 };
 
 class Optimizer2 {
@@ -79,7 +79,10 @@ public:
   // moves (record.cancelled); the thesis scheme checks it between vertices
   // and stops there. The mesh stays valid and Delaunay either way, but the
   // iteration is partial, so cancel only when the state will be discarded.
-  void setCancelFlag(const std::atomic<bool>* cancel) { cancel_ = cancel; }
+  void setCancelFlag(const std::atomic<bool>* cancel) {
+    cancel_ = cancel;
+    ws_.cancel = cancel;
+  }
 
   const Mesh2& mesh() const { return mesh_; }
   double energy() const { return energy_; }
@@ -111,8 +114,8 @@ private:
   int iteration_ = 0;
   bool converged_ = false;
   int smallChanges_ = 0;
-  std::size_t cursor_ = 0;   // thesis: next interior vertex of the current iteration
-  IterationRecord pending_;  // thesis: the current iteration's record so far
+  std::size_t cursor_ = 0;  // thesis: next interior vertex of the current iteration
+  IterationRecord pending_; // thesis: the current iteration's record so far
 
   // L-BFGS memory over the interior vertices (pairs s, y of -E's gradient).
   struct Pair {

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <numbers>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace vdt {
 
@@ -19,23 +21,28 @@ Snapshot2 makeSnapshot2(const Mesh2& mesh, int iteration, double energy,
     s.positions[static_cast<std::size_t>(v.idx())] = pos2(mesh, v);
     s.fixed[static_cast<std::size_t>(v.idx())] = mesh.is_boundary(v) ? 1 : 0;
   }
-  s.triangles.reserve(mesh.n_faces());
-  s.minAngleDeg.reserve(mesh.n_faces());
-  s.energyRatio.reserve(mesh.n_faces());
-  s.radiusRatio.reserve(mesh.n_faces());
+  s.triangles.resize(mesh.n_faces());
   for (auto f : mesh.faces()) {
-    std::array<std::uint32_t, 3> t{};
+    auto& t = s.triangles[static_cast<std::size_t>(f.idx())];
     int k = 0;
     for (auto v : mesh.fv_range(f))
       t[static_cast<std::size_t>(k++)] = static_cast<std::uint32_t>(v.idx());
-    s.triangles.push_back(t);
-    const glm::dvec2 &a = s.positions[t[0]], &b = s.positions[t[1]], &c = s.positions[t[2]];
-    const auto ang = angles2(a, b, c);
-    s.minAngleDeg.push_back(
-        static_cast<float>(std::min({ang[0], ang[1], ang[2]}) * 180.0 / std::numbers::pi));
-    s.energyRatio.push_back(static_cast<float>(triangleEnergy(a, b, c) / kTriangleEnergyMax));
-    s.radiusRatio.push_back(static_cast<float>(radiusRatio2(a, b, c)));
   }
+  // The per-triangle quantities cost more than the copy (atan2, Λ): in
+  // parallel, since a snapshot is built after every published iteration.
+  s.minAngleDeg.resize(s.triangles.size());
+  s.energyRatio.resize(s.triangles.size());
+  s.radiusRatio.resize(s.triangles.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.triangles.size(), 4096), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const auto& t = s.triangles[i];
+      const glm::dvec2 &a = s.positions[t[0]], &b = s.positions[t[1]], &c = s.positions[t[2]];
+      const auto ang = angles2(a, b, c);
+      s.minAngleDeg[i] = static_cast<float>(std::min({ang[0], ang[1], ang[2]}) * 180.0 / std::numbers::pi);
+      s.energyRatio[i] = static_cast<float>(triangleEnergy(a, b, c) / kTriangleEnergyMax);
+      s.radiusRatio[i] = static_cast<float>(radiusRatio2(a, b, c));
+    }
+  });
   for (int e : flippedEdges) {
     if (e < 0 || static_cast<std::size_t>(e) >= mesh.n_edges())
       continue;
