@@ -23,6 +23,9 @@ int runCli(int argc, char** argv) {
   std::string windowSize = "1280x800";
   gui->add_option("--frames", viewer.frames, "Run this many frames, then exit (for scripts)")->check(CLI::PositiveNumber);
   gui->add_option("--screenshot", viewer.screenshot, "With --frames: save the window as this PNG before exiting");
+  gui->add_option("--screenshot-scale", viewer.screenshotScale, "Screenshot size in window sizes: 1, 2 or 4")
+      ->check(CLI::IsMember({1, 2, 4}));
+  gui->add_flag("!--no-panels", viewer.screenshotPanels, "Screenshot of the mesh view alone");
   gui->add_flag("--play", viewer.play, "Start the optimiser at once");
   gui->add_option("--size", windowSize, "Window size WIDTHxHEIGHT")->capture_default_str();
 

@@ -91,7 +91,7 @@ public:
       const ui::UiCommands commands = drawFrame();
       if (options_.frames > 0 && frame + 1 >= options_.frames) {
         if (!options_.screenshot.empty())
-          saveScreenshot(1, true, options_.screenshot);
+          saveScreenshot(options_.screenshotScale, options_.screenshotPanels, options_.screenshot);
         break;
       }
       apply(commands);

@@ -12,7 +12,9 @@ namespace vdt {
 struct ViewerOptions {
   SceneOptions scene;     // empty: disk-ring, 1000 points, seed 1
   int frames = 0;         // > 0: run this many frames, then exit (scripts, tests)
-  std::string screenshot; // with frames: save the window (panels included) here first
+  std::string screenshot; // with frames: save the window here first
+  int screenshotScale = 1; // 1, 2 or 4 times the window
+  bool screenshotPanels = true;
   bool play = false;      // start the optimiser at once
   int width = 1280;
   int height = 800;

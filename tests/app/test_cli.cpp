@@ -106,6 +106,14 @@ TEST_F(Cli, ViewerWindowUnderXvfbShowsMeshAndPanels) {
   stbi_image_free(px);
 }
 
+TEST_F(Cli, ViewerScreenshotAtTwiceTheWindowSize) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run not installed";
+  const RunResult r = runVdt("gui --random 200 --frames 3 --screenshot-scale 2 --screenshot " + path("w2.png"),
+                             "xvfb-run -a -s '-screen 0 1280x800x24' ");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(pngSize(read(path("w2.png"))), std::make_pair(2560u, 1600u));
+}
+
 TEST_F(Cli, TriangulateWritesAMesh) {
   const RunResult r = runVdt("triangulate --random 500 --domain disk-ring --seed 3 --out " + path("m.off"));
   ASSERT_EQ(r.code, 0) << r.out;
