@@ -79,6 +79,8 @@ void drawOptimiserPanel(const WorkerStatus2& status, OptimiserPanelState& state,
     state.stepVertexRect = lastItemRect();
     itemTooltip("Thesis scheme, for teaching: move the next vertex only; the vertex, its move\n"
                 "and the edges its flips changed are highlighted.");
+  } else {
+    state.stepVertexRect = {};
   }
   ImGui::EndDisabled();
 

@@ -124,6 +124,25 @@ TEST_F(Panels, ClickOnStepEmitsOneStep) {
   EXPECT_EQ(step->n, 1);
 }
 
+TEST_F(Panels, StepVertexOnlyInTheThesisScheme) {
+  frame();
+  frame();
+  EXPECT_TRUE(state_.optimiser.stepVertexRect.empty()) << "the fast scheme has no vertex steps";
+  pressKey(state_.keys.stepVertex);
+  EXPECT_EQ(commands_.count<StepVertex>(), 0u);
+
+  state_.optimiser.options.scheme = Scheme2::Thesis;
+  frame();
+  frame();
+  ASSERT_FALSE(state_.optimiser.stepVertexRect.empty());
+  commands_.clear();
+  click(state_.optimiser.stepVertexRect.centre());
+  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
+  commands_.clear();
+  pressKey(state_.keys.stepVertex);
+  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
+}
+
 TEST_F(Panels, PlayThenPause) {
   frame();
   frame();
