@@ -11,13 +11,15 @@ using predicates::incircle;
 using predicates::orient2d;
 
 bool isIllegalEdge(const Mesh2& mesh, Mesh2::EdgeHandle e) {
-  if (mesh.is_boundary(e)) return false;
+  if (mesh.is_boundary(e))
+    return false;
   const EdgeQuad q = edgeQuad(mesh, e);
   return incircle(q.a, q.b, q.c, q.d) > 0;
 }
 
 bool isFlipConvex(const Mesh2& mesh, Mesh2::EdgeHandle e) {
-  if (mesh.is_boundary(e)) return false;
+  if (mesh.is_boundary(e))
+    return false;
   const EdgeQuad q = edgeQuad(mesh, e);
   // After the flip the triangles are (c, a, d) and (d, b, c).
   return orient2d(q.c, q.a, q.d) > 0 && orient2d(q.d, q.b, q.c) > 0;
@@ -76,9 +78,11 @@ FlipResult lawsonFlips(Mesh2& mesh, std::span<const Mesh2::EdgeHandle> seeds) {
   return result;
 }
 
-std::vector<Mesh2::EdgeHandle> illegalEdges(const Mesh2& mesh) {
+std::vector<Mesh2::EdgeHandle> illegalEdges(const Mesh2& mesh, const std::atomic<bool>* cancel) {
   std::vector<char> illegal(mesh.n_edges(), 0);
   tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(mesh.n_edges()), 4096), [&](const auto& r) {
+    if (cancel && cancel->load(std::memory_order_relaxed))
+      return;
     for (int e = r.begin(); e != r.end(); ++e)
       illegal[static_cast<std::size_t>(e)] = isIllegalEdge(mesh, Mesh2::EdgeHandle(e));
   });

@@ -4,6 +4,7 @@
 // property after vertices moved. Boundary edges are never flipped.
 #include "mesh2d.h"
 
+#include <atomic>
 #include <span>
 #include <vector>
 
@@ -35,8 +36,9 @@ struct FlipResult {
 // (the Delaunay pair maximises it), so repair never lowers it.
 FlipResult lawsonFlips(Mesh2& mesh, std::span<const Mesh2::EdgeHandle> seeds);
 
-// The illegal edges of the mesh, found in parallel (read-only).
-std::vector<Mesh2::EdgeHandle> illegalEdges(const Mesh2& mesh);
+// The illegal edges of the mesh, found in parallel (read-only). A raised
+// `cancel` skips the remaining work (the result is then incomplete).
+std::vector<Mesh2::EdgeHandle> illegalEdges(const Mesh2& mesh, const std::atomic<bool>* cancel = nullptr);
 
 // Lawson's algorithm over the whole mesh: seeded with illegalEdges(mesh).
 FlipResult lawsonFlipsAll(Mesh2& mesh);

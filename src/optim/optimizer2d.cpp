@@ -240,7 +240,12 @@ IterationRecord Optimizer2::iterateFast() {
     writeBack();
 
     tick = Clock::now();
-    FlipResult flips = lawsonFlipsAll(mesh_);
+    const std::vector<Mesh2::EdgeHandle> illegal = illegalEdges(mesh_, cancel_);
+    if (cancelRequested()) {
+      rec.cancelled = true;
+      return rec;
+    }
+    FlipResult flips = lawsonFlips(mesh_, illegal);
     if (flips.flips > 0)
       soup_.updateConnectivity(mesh_);
     rec.flips = flips.flips;
@@ -341,6 +346,10 @@ IterationRecord Optimizer2::finishThesisIteration() {
   const double e0 = energy_;
   energy_ = meshEnergy(soup_, soup_.pos, ws_);
   rec.secondsEnergy += since(tick);
+  if (cancelRequested()) { // the energy is meaningless then
+    rec.cancelled = true;
+    return rec;
+  }
   ++iteration_;
   const double rel = std::abs(energy_ - e0) / std::max(std::abs(e0), 1e-300);
   converged_ = rel < options_.tol;

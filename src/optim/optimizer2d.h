@@ -74,11 +74,12 @@ public:
   // Interior vertices already visited in the current thesis iteration.
   std::size_t verticesDoneThisIteration() const { return cursor_; }
 
-  // A flag another thread may set to abandon the iteration in progress. The
-  // fast scheme checks it between evaluations and returns before any vertex
-  // moves (record.cancelled); the thesis scheme checks it between vertices
-  // and stops there. The mesh stays valid and Delaunay either way, but the
-  // iteration is partial, so cancel only when the state will be discarded.
+  // A flag another thread may set to abandon the iteration in progress: the
+  // evaluations skip their remaining work and the iteration returns with
+  // record.cancelled at the next check (after each evaluation, between
+  // line-search trials, before the repair, between thesis vertices). The
+  // optimiser's state is then partial (moved but not yet repaired, say), so
+  // cancel only when that state will be discarded, as the worker does.
   void setCancelFlag(const std::atomic<bool>* cancel) {
     cancel_ = cancel;
     ws_.cancel = cancel;
