@@ -140,9 +140,9 @@ private:
   }
 
   double contentScale() const {
-    int w = 0, fbw = 0, h = 0;
+    int w = 0, h = 0, fbw = 0, fbh = 0;
     glfwGetWindowSize(window_, &w, &h);
-    glfwGetFramebufferSize(window_, &fbw, &h);
+    glfwGetFramebufferSize(window_, &fbw, &fbh);
     return w > 0 ? double(fbw) / double(w) : 1.0;
   }
 

@@ -1,6 +1,8 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 
+#include "temp_dir_test.h"
+
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -19,33 +21,7 @@ using vdt::InputError;
 
 namespace {
 
-class AtomicFile : public ::testing::Test {
-protected:
-  void SetUp() override {
-    static int counter = 0;
-    dir_ = fs::temp_directory_path() /
-           ("vdt_test_atomic_file_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::set<std::string> listing() const {
-    std::set<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_))
-      names.insert(entry.path().filename().string());
-    return names;
-  }
-
-  fs::path dir_;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+class AtomicFile : public vdt::testing::TempDirTest {};
 
 void spit(const fs::path& path, const std::string& content) {
   std::ofstream(path, std::ios::binary) << content;

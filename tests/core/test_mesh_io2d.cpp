@@ -1,7 +1,9 @@
 #include "core/errors.h"
 #include "core/mesh_io2d.h"
 
+#include "temp_dir_test.h"
 #include <OpenMesh/Core/System/omstream.hh>
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -63,37 +65,8 @@ Mesh2 sampleMesh() {
   return m;
 }
 
-class MeshIo2 : public ::testing::Test {
+class MeshIo2 : public vdt::testing::TempDirTest {
 protected:
-  void SetUp() override {
-    static int counter = 0;
-    dir_ = fs::temp_directory_path() /
-           ("vdt_test_mesh_io2d_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& content) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << content;
-    return path;
-  }
-
-  std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
-
-  std::set<std::string> listing() const {
-    std::set<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_))
-      names.insert(entry.path().filename().string());
-    return names;
-  }
-
   std::string errorOf(const std::string& name, const std::string& content) {
     const std::string path = write(name, content);
     try {
@@ -104,8 +77,6 @@ protected:
     ADD_FAILURE() << "no InputError for " << name << ":\n" << content;
     return {};
   }
-
-  fs::path dir_;
 };
 
 void expectError(const std::string& message, const std::string& where, const std::string& what) {

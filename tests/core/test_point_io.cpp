@@ -1,6 +1,8 @@
 #include "core/errors.h"
 #include "core/point_io.h"
 
+#include "temp_dir_test.h"
+
 #include <gtest/gtest.h>
 
 #include <charconv>
@@ -17,23 +19,8 @@ using vdt::readPoints;
 
 namespace {
 
-class PointIo : public ::testing::Test {
+class PointIo : public vdt::testing::TempDirTest {
 protected:
-  void SetUp() override {
-    static int counter = 0;
-    dir_ = fs::temp_directory_path() /
-           ("vdt_test_point_io_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& content) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << content;
-    return path;
-  }
-
   // The message of the InputError that reading `content` as `name` throws.
   std::string errorOf(const std::string& name, const std::string& content) {
     const std::string path = write(name, content);
@@ -45,8 +32,6 @@ protected:
     ADD_FAILURE() << "no InputError for " << name << ":\n" << content;
     return {};
   }
-
-  fs::path dir_;
 };
 
 // Asserts that `message` starts at the given file and line and says `what`.
