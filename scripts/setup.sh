@@ -10,6 +10,7 @@ packages=(
   libopenmesh-dev libglm-dev libtbb-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libcgal-dev libgmp-dev libmpfr-dev
   libosmesa6-dev python3-glad libstb-dev libimgui-dev libglfw3-dev xvfb xauth
+  qhull-bin tetgen # reference tools: tests and benchmarks compare against them
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -31,7 +31,7 @@ int runCli(int argc, char** argv) {
 
   auto* tri = app.add_subcommand("triangulate", "Delaunay mesh of the scene's points");
   addSceneOptions(*tri, scene);
-  tri->add_option("--out", out, "Output mesh (.off .obj .ply)")->required();
+  tri->add_option("--out", out, "Output mesh: .off .obj .ply (2D); .mesh .ele (+.node) .vtk (3D)")->required();
 
   auto* optimize =
       app.add_subcommand("optimize", "Run the optimiser headless and write results to a directory");
@@ -60,30 +60,30 @@ int runCli(int argc, char** argv) {
   optimize->add_option("--boundary", opt.boundary, "fixed | slide")
       ->capture_default_str()
       ->check(CLI::IsMember({"fixed", "slide"}));
-  optimize->add_option("--delaunay", opt.delaunay, "3D construction: incremental | quickhull")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"incremental", "quickhull"}));
-  optimize->add_option("--format", opt.format, "Mesh format of before.* and after.*: off | obj | ply")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"off", "obj", "ply"}));
+  optimize->add_option("--format", opt.format,
+                       "Mesh format of before.* and after.*: off | obj | ply (2D, default off); mesh | ele | vtk "
+                       "(3D, default mesh)")
+      ->check(CLI::IsMember({"off", "obj", "ply", "mesh", "ele", "vtk"}));
   optimize->add_flag("--quiet", opt.quiet, "No progress lines on stderr");
   optimize->add_flag("!--no-pictures", opt.pictures, "Skip before.png and after.png");
   optimize->add_flag("--check", opt.check,
                      "Validate the mesh exactly after every iteration (slow; for debugging)");
 
   auto* eval = app.add_subcommand("eval", "Energy and quality of a mesh as it is, JSON on stdout");
-  eval->add_option("FILE", file, "Mesh (.off .obj .ply) or point file")->required();
+  eval->add_option("FILE", file, "Mesh (.off .obj .ply; .mesh .ele) or point file")->required();
 
   auto* render = app.add_subcommand("render", "Offscreen picture of a mesh, point file or scene (no display needed)");
   std::string size = "1280x800";
   PictureOptions picture;
-  render->add_option("FILE", file, "Mesh (.off .obj .ply, drawn as it is) or point file (triangulated)");
+  render->add_option("FILE", file,
+                     "Mesh (.off .obj .ply; .mesh .ele: drawn as it is) or point file (triangulated)");
   addSceneOptions(*render, scene);
   render->add_option("--out", out, "Output picture (.png)")->required();
   render->add_option("--size", size, "Picture size WIDTHxHEIGHT")->capture_default_str();
-  render->add_option("--color-by", picture.colorBy, "energy-ratio | min-angle | radius-ratio")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"energy-ratio", "min-angle", "radius-ratio"}));
+  render->add_option("--color-by", picture.colorBy,
+                     "2D: energy-ratio | min-angle | radius-ratio; 3D: min-dihedral | energy-ratio | radius-ratio "
+                     "(default: energy-ratio in 2D, min-dihedral in 3D)")
+      ->check(CLI::IsMember({"energy-ratio", "min-angle", "radius-ratio", "min-dihedral"}));
   render->add_option("--title", picture.title, "Title line (default: the input's name)");
 
   try {

@@ -1,6 +1,8 @@
 #include "commands.h"
 
 #include "core/mesh_io2d.h"
+#include "core/mesh_io3d.h"
+#include "optim/evaluate3d.h"
 #include "report_json.h"
 
 #include <iostream>
@@ -9,14 +11,22 @@ namespace vdt {
 
 int runEval(const std::string& file) {
   // A mesh is evaluated as it is; a point file is triangulated first.
+  if (isTetMeshPath(file)) {
+    std::cout << toJson(evaluate3d(readTetMesh(file))).dump(2) << "\n";
+    return 0;
+  }
   Mesh2 mesh;
   if (isMesh2Path(file)) {
     mesh = readMesh2(file);
   } else {
     SceneOptions scene;
     scene.in = file;
-    mesh = loadScene(scene).mesh;
     std::cerr << "note: " << file << " holds points; evaluating their Delaunay triangulation\n";
+    if (sceneDimension(scene) == 3) {
+      std::cout << toJson(evaluate3d(loadScene3(scene).mesh)).dump(2) << "\n";
+      return 0;
+    }
+    mesh = loadScene(scene).mesh;
   }
   std::cout << toJson(evaluate2d(mesh)).dump(2) << "\n";
   return 0;

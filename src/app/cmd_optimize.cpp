@@ -17,14 +17,6 @@
 namespace vdt {
 namespace {
 
-std::string historyRow(int iteration, double energy, double maxDisplacement, std::size_t flips,
-                       double seconds) {
-  char line[160];
-  std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%zu,%.6f\n", iteration, energy, maxDisplacement, flips,
-                seconds);
-  return line;
-}
-
 void checkOptions(const OptimizeOptions& o) {
   if (o.energy != "hyperbolic")
     throw NotImplementedError("--energy " + o.energy +
@@ -42,24 +34,41 @@ void checkOptions(const OptimizeOptions& o) {
 
 } // namespace
 
+std::string historyHeader() { return "iteration,energy,max_displacement,flips,seconds\n"; }
+
+std::string historyRow(int iteration, double energy, double maxDisplacement, std::size_t flips, double seconds) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%zu,%.6f\n", iteration, energy, maxDisplacement, flips,
+                seconds);
+  return line;
+}
+
+std::filesystem::path prepareOutputDirectory(const std::string& outDir) {
+  std::error_code ec;
+  std::filesystem::create_directories(outDir, ec);
+  if (ec)
+    throw InputError("cannot create output directory " + outDir + ": " + ec.message());
+  return std::filesystem::path(outDir);
+}
+
 int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir) {
   checkOptions(opts);
+  if (sceneDimension(scene) == 3)
+    return runOptimize3(scene, opts, outDir);
   Optimizer2Options o;
   o.scheme = parseScheme(opts.scheme);
   o.step = opts.step;
   o.tol = opts.tol;
   o.threads = opts.threads;
-  const std::string ext = "." + opts.format;
-
-  std::error_code ec;
-  std::filesystem::create_directories(outDir, ec);
-  if (ec)
-    throw InputError("cannot create output directory " + outDir + ": " + ec.message());
-  const std::filesystem::path dir(outDir);
+  const std::string format = opts.format.empty() ? "off" : opts.format;
+  if (format != "off" && format != "obj" && format != "ply")
+    throw InputError("--format " + format + ": a 2D mesh is written as off, obj or ply");
+  const std::string ext = "." + format;
+  const std::filesystem::path dir = prepareOutputDirectory(outDir);
 
   SceneMesh s = loadScene(scene);
-  if (opts.delaunay != "incremental")
-    std::cerr << "note: --delaunay " << opts.delaunay
+  if (scene.delaunay != "incremental")
+    std::cerr << "note: --delaunay " << scene.delaunay
               << " applies to 3D; 2D meshes are built incrementally\n";
   writeMesh2(s.mesh, (dir / ("before" + ext)).string());
   auto picture = [&](const Mesh2& mesh, int iteration, double energy, const char* name) {
@@ -80,7 +89,7 @@ int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const st
 
   Optimizer2 optimizer(std::move(s.mesh), o);
   picture(optimizer.mesh(), 0, optimizer.energy(), "before");
-  std::string history = "iteration,energy,max_displacement,flips,seconds\n";
+  std::string history = historyHeader();
   history += historyRow(0, optimizer.energy(), 0.0, 0, 0.0);
   const auto start = std::chrono::steady_clock::now();
   auto lastReport = start;

@@ -2,6 +2,7 @@
 
 #include "core/errors.h"
 #include "core/mesh_io2d.h"
+#include "core/mesh_io3d.h"
 #include "optim/mesh_energy2d.h"
 #include "optim/triangle_soup2d.h"
 #include "picture.h"
@@ -9,12 +10,37 @@
 #include <iostream>
 
 namespace vdt {
+namespace {
+
+int renderTetFile(const std::string& file, const PictureOptions& picture, const std::string& out) {
+  PictureOptions p = picture;
+  if (p.title.empty()) p.title = file;
+  writeTetMeshPicture(readTetMesh(file), p, out); // drawn as it is
+  std::cout << "wrote " << out << " (" << p.width << "x" << p.height << ", " << file << ")\n";
+  return 0;
+}
+
+} // namespace
 
 int runRender(const SceneOptions& scene, const std::string& file, const PictureOptions& picture,
               const std::string& out) {
   if (out.size() < 4 || out.substr(out.size() - 4) != ".png") throw InputError("--out " + out + ": expected a .png file");
   if (!file.empty() && (!scene.in.empty() || scene.random != 0))
     throw InputError("give a FILE or a SCENE (--in/--random), not both");
+  if (!file.empty() && isTetMeshPath(file))
+    return renderTetFile(file, picture, out);
+  {
+    SceneOptions s = scene;
+    if (!file.empty()) s.in = file;
+    if (sceneDimension(s) == 3) {
+      SceneMesh3 sm = loadScene3(s);
+      PictureOptions p = picture;
+      if (p.title.empty()) p.title = sm.description;
+      writeTetMeshPicture(sm.mesh.toTetMesh(), p, out);
+      std::cout << "wrote " << out << " (" << p.width << "x" << p.height << ", " << sm.description << ")\n";
+      return 0;
+    }
+  }
   Mesh2 mesh;
   std::string what;
   if (!file.empty() && isMesh2Path(file)) {

@@ -4,6 +4,7 @@
 #include "picture.h"
 #include "scene_input.h"
 
+#include <filesystem>
 #include <string>
 
 namespace vdt {
@@ -16,12 +17,19 @@ struct OptimizeOptions {
   double tol = 1e-10;
   int threads = 0;
   std::string boundary = "fixed";
-  std::string delaunay = "incremental";
-  std::string format = "off";
+  std::string format; // empty: off (2D), mesh (3D)
   bool quiet = false;
   bool check = false; // validate the mesh (exactly) after every iteration
   bool pictures = true; // before.png and after.png
 };
+
+int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir);
+
+// Pieces shared by the 2D and 3D optimize commands.
+std::string historyHeader();
+std::string historyRow(int iteration, double energy, double maxDisplacement, std::size_t flips, double seconds);
+// Creates DIR (and parents); throws InputError with the reason when it cannot.
+std::filesystem::path prepareOutputDirectory(const std::string& outDir);
 
 int runTriangulate(const SceneOptions& scene, const std::string& out);
 int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir);

@@ -2,7 +2,10 @@
 
 #include "core/errors.h"
 #include "optim/snapshot_builder2d.h"
+#include "core/quality3d.h"
+#include "optim/evaluate3d.h"
 #include "render/render_snapshot.h"
+#include "render/render_tetmesh.h"
 
 #include <algorithm>
 #include <charconv>
@@ -23,7 +26,7 @@ void parseSize(const std::string& text, int& width, int& height) {
 void writeMeshPicture(const Mesh2& mesh, int iteration, double energy, const PictureOptions& options,
                       const std::string& path) {
   render::Style2 style;
-  if (options.colorBy == "energy-ratio")
+  if (options.colorBy.empty() || options.colorBy == "energy-ratio")
     style.quantity = render::Quantity2::EnergyRatio;
   else if (options.colorBy == "min-angle")
     style.quantity = render::Quantity2::MinAngle;
@@ -37,6 +40,37 @@ void writeMeshPicture(const Mesh2& mesh, int iteration, double energy, const Pic
   Snapshot2 snapshot = makeSnapshot2(mesh, iteration, energy);
   snapshot.connectivityVersion = snapshot.positionsVersion = 1;
   render::renderSnapshotPng(snapshot, style, options.width, options.height, path);
+}
+
+void writeTetMeshPicture(const TetMesh& mesh, const PictureOptions& options, const std::string& path) {
+  render::RenderTet3Options r;
+  r.width = options.width;
+  r.height = options.height;
+  r.style.title = options.title;
+  r.style.uiScale = static_cast<float>(std::max(1.0, std::min(options.width / 1280.0, options.height / 800.0)));
+  std::vector<double> values;
+  std::string name;
+  const std::string by = options.colorBy.empty() ? "min-dihedral" : options.colorBy;
+  if (by == "energy-ratio") {
+    values = tetEnergyRatios(mesh.points, mesh.tets);
+    name = "energy ratio E / E_reg";
+    r.style.rangeLo = 0.0;
+    r.style.rangeHi = 1.0;
+  } else if (by == "min-dihedral" || by == "radius-ratio") {
+    const std::vector<TetQuality> q = tetQualities(mesh.points, mesh.tets);
+    values.reserve(q.size());
+    for (const TetQuality& t : q) values.push_back(by == "min-dihedral" ? t.minDihedralDeg : t.radiusRatio);
+    if (by == "radius-ratio") {
+      name = "radius ratio 3r / R";
+      r.style.rangeLo = 0.0;
+      r.style.rangeHi = 1.0;
+    } else {
+      name = "min dihedral angle (deg)";
+    }
+  } else {
+    throw InputError("--color-by " + by + ": a 3D mesh is coloured by min-dihedral, energy-ratio or radius-ratio");
+  }
+  render::renderTetMeshPng(mesh, values, name, r, path);
 }
 
 } // namespace vdt

@@ -19,4 +19,24 @@ nlohmann::json toJson(const Quality2& q) {
   };
 }
 
+nlohmann::json toJson(const Quality3& q) {
+  return {
+      {"simplices", q.simplices},
+      {"energy", q.energy},
+      {"energy_ratio", q.energyRatio},
+      {"delaunay", q.delaunay},
+      {"inverted", q.inverted},
+      {"dihedral_min_deg", q.dihedralMinDeg},
+      {"dihedral_max_deg", q.dihedralMaxDeg},
+      {"frac_min_dihedral_lt_10", q.fracMinDihedralLt10},
+      {"frac_min_dihedral_lt_20", q.fracMinDihedralLt20},
+      {"frac_max_dihedral_gt_160", q.fracMaxDihedralGt160},
+      {"min_sine_min", q.minSineMin},
+      {"volume_length_min", q.volumeLengthMin},
+      {"radius_ratio_min", q.radiusRatioMin},
+      {"interior_slivers", q.interiorSlivers},
+      {"dihedral_histogram", q.dihedralHistogram},
+  };
+}
+
 } // namespace vdt

@@ -1,11 +1,13 @@
 #pragma once
 // JSON forms of the reports, with the key names fixed by SPEC §3.
 #include "optim/evaluate2d.h"
+#include "optim/evaluate3d.h"
 
 #include <nlohmann/json.hpp>
 
 namespace vdt {
 
 nlohmann::json toJson(const Quality2& q);
+nlohmann::json toJson(const Quality3& q);
 
 } // namespace vdt

@@ -2,16 +2,18 @@
 
 #include "core/errors.h"
 #include "core/mesh_io2d.h"
+#include "core/mesh_io3d.h"
 #include "core/point_io.h"
 #include "core/scenes.h"
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <iostream>
 
 namespace vdt {
 
 void addSceneOptions(CLI::App& cmd, SceneOptions& opts) {
-  auto* in = cmd.add_option("--in", opts.in, "Point file (.xyz .txt .node) or 2D mesh (.off .obj .ply)");
+  auto* in = cmd.add_option("--in", opts.in, "Point file (.xyz .txt .node), 2D mesh (.off .obj .ply) or 3D mesh (.mesh .ele)");
   auto* random =
       cmd.add_option("--random", opts.random, "Generate N random points instead of reading a file");
   in->excludes(random);
@@ -20,13 +22,29 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& opts) {
   cmd.add_option("--domain", opts.domain, "disk, disk-ring, square (2D); cube, cube-shell (3D)")
       ->check(CLI::IsMember({"disk", "disk-ring", "square", "cube", "cube-shell"}));
   cmd.add_option("--seed", opts.seed, "Random seed of the scene")->capture_default_str();
+  cmd.add_option("--delaunay", opts.delaunay,
+                 "3D construction: incremental (Bowyer-Watson) | quickhull (the thesis' lifted hull)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"incremental", "quickhull"}));
+}
+
+int sceneDimension(const SceneOptions& opts) {
+  if (opts.dim != 0)
+    return opts.dim;
+  if (opts.in.empty())
+    return opts.domain.empty() ? 2 : sceneDimension(opts.domain);
+  if (isMesh2Path(opts.in))
+    return 2;
+  if (isTetMeshPath(opts.in))
+    return 3;
+  return readPoints(opts.in).dim;
 }
 
 namespace {
 
-[[noreturn]] void threeD() {
-  throw NotImplementedError(
-      "3D input: the tetrahedral pipeline is not in this build yet; only 2D is supported");
+[[noreturn]] void wrongDimension(const std::string& what, int dim) {
+  throw InputError(what + " is " + std::to_string(dim) + "D but --dim " + std::to_string(5 - dim) +
+                   " was given");
 }
 
 } // namespace
@@ -37,6 +55,8 @@ SceneMesh loadScene(const SceneOptions& opts) {
   std::vector<glm::dvec2> pts;
   SceneMesh out;
   if (!opts.in.empty()) {
+    if (isTetMeshPath(opts.in))
+      wrongDimension(opts.in, 3);
     if (isMesh2Path(opts.in)) {
       const Mesh2 m = readMesh2(opts.in);
       for (auto v : m.vertices())
@@ -44,7 +64,7 @@ SceneMesh loadScene(const SceneOptions& opts) {
     } else {
       const PointSet ps = readPoints(opts.in);
       if (ps.dim == 3 || opts.dim == 3)
-        threeD();
+        throw InputError(opts.in + ": the points are 3D; this path builds 2D meshes");
       for (const auto& p : ps.points)
         pts.emplace_back(p.x, p.y);
     }
@@ -52,7 +72,7 @@ SceneMesh loadScene(const SceneOptions& opts) {
   } else {
     const int dim = opts.dim != 0 ? opts.dim : (opts.domain.empty() ? 2 : sceneDimension(opts.domain));
     if (dim == 3)
-      threeD();
+      throw InputError("the scene is 3D; this path builds 2D meshes");
     SceneSpec spec{opts.domain.empty() ? "disk" : opts.domain, opts.random, opts.seed};
     if (sceneDimension(spec.domain) != 2)
       throw InputError("domain '" + spec.domain + "' is 3D but --dim 2 was given");
@@ -68,6 +88,52 @@ SceneMesh loadScene(const SceneOptions& opts) {
       throw InputError(out.description + ": " + e.what());
     }
   }();
+  if (dt.stats.duplicates > 0)
+    std::cerr << "warning: " << out.description << ": merged " << dt.stats.duplicates << " duplicate point"
+              << (dt.stats.duplicates == 1 ? "" : "s") << "\n";
+  out.mesh = std::move(dt.mesh);
+  out.inputPoints = dt.stats.inputPoints;
+  out.duplicates = dt.stats.duplicates;
+  return out;
+}
+
+} // namespace vdt
+
+namespace vdt {
+
+SceneMesh3 loadScene3(const SceneOptions& opts) {
+  if (opts.in.empty() && opts.random == 0)
+    throw InputError("no scene: give --in FILE or --random N");
+  std::vector<glm::dvec3> pts;
+  SceneMesh3 out;
+  if (!opts.in.empty()) {
+    if (isMesh2Path(opts.in))
+      wrongDimension(opts.in, 2);
+    if (isTetMeshPath(opts.in)) {
+      pts = readTetMesh(opts.in).points;
+    } else {
+      pts = readPoints(opts.in).points; // 2D points (z = 0) are reported as coplanar below
+    }
+    out.description = opts.in;
+  } else {
+    SceneSpec spec{opts.domain.empty() ? "cube" : opts.domain, opts.random, opts.seed};
+    if (sceneDimension(spec.domain) != 3)
+      wrongDimension("domain '" + spec.domain + "'", 2);
+    pts = makeScene(spec);
+    out.description =
+        spec.domain + ", " + std::to_string(spec.n) + " points, seed " + std::to_string(spec.seed);
+  }
+  const Delaunay3Method method =
+      opts.delaunay == "quickhull" ? Delaunay3Method::QuickHull : Delaunay3Method::Incremental;
+  const auto start = std::chrono::steady_clock::now();
+  Delaunay3Result dt = [&] {
+    try {
+      return delaunay3d(pts, method);
+    } catch (const InputError& e) {
+      throw InputError(out.description + ": " + e.what());
+    }
+  }();
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (dt.stats.duplicates > 0)
     std::cerr << "warning: " << out.description << ": merged " << dt.stats.duplicates << " duplicate point"
               << (dt.stats.duplicates == 1 ? "" : "s") << "\n";

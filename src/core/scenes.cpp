@@ -17,10 +17,64 @@ int sceneDimension(const std::string& domain) {
   throw InputError("unknown domain '" + domain + "' (expected disk, disk-ring, square, cube or cube-shell)");
 }
 
+namespace {
+
+// Points on the unit cube's surface grid with k points per edge.
+std::size_t cubeSurfaceCount(std::size_t k) {
+  return k * k * k - (k - 2) * (k - 2) * (k - 2);
+}
+
+std::vector<glm::dvec3> makeScene3(const SceneSpec& spec) {
+  if (spec.n < 4)
+    throw InputError("a 3D scene needs at least 4 points, got " + std::to_string(spec.n));
+  // The same generator and draws as the 2D scenes, for the same reason.
+  std::mt19937_64 rng(spec.seed);
+  auto uniform = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  std::vector<glm::dvec3> pts;
+  pts.reserve(spec.n);
+
+  if (spec.domain == "cube") {
+    while (pts.size() < spec.n) {
+      const double x = uniform(), y = uniform(), z = uniform();
+      pts.emplace_back(x, y, z);
+    }
+    return pts;
+  }
+
+  // cube-shell: k = round(cbrt(N)) points per edge makes the surface spacing
+  // 1/(k-1) match the interior's mean spacing N^(-1/3). At small N the grid
+  // alone can reach N (k = 3 has 26 points, so N = 20 would have none
+  // inside): k then shrinks until at least one point is left for the inside,
+  // which keeps the smallest valid N at 9 instead of a patchwork of gaps.
+  const std::size_t minimum = cubeSurfaceCount(2) + 1;
+  if (spec.n < minimum)
+    throw InputError("domain 'cube-shell' needs at least " + std::to_string(minimum) +
+                     " points (the 8 corners and one inside), got " + std::to_string(spec.n));
+  auto k = static_cast<std::size_t>(std::max(2L, std::lround(std::cbrt(double(spec.n)))));
+  while (cubeSurfaceCount(k) >= spec.n)
+    --k;
+  // j/(k-1) is exact at j = 0 and j = k-1, so the faces hold exactly 0 and 1.
+  const double step = double(k - 1);
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = 0; j < k; ++j)
+      for (std::size_t l = 0; l < k; ++l) {
+        const bool onFace = i == 0 || j == 0 || l == 0 || i == k - 1 || j == k - 1 || l == k - 1;
+        if (onFace)
+          pts.emplace_back(double(i) / step, double(j) / step, double(l) / step);
+      }
+  while (pts.size() < spec.n) {
+    const double x = uniform(), y = uniform(), z = uniform();
+    if (x > 0.0 && y > 0.0 && z > 0.0) // uniform() < 1 already
+      pts.emplace_back(x, y, z);
+  }
+  return pts;
+}
+
+} // namespace
+
 std::vector<glm::dvec3> makeScene(const SceneSpec& spec) {
   if (sceneDimension(spec.domain) == 3)
-    throw NotImplementedError("3D domain '" + spec.domain +
-                              "' is not available yet: 3D meshing is still being built");
+    return makeScene3(spec);
   if (spec.n < 3)
     throw InputError("a scene needs at least 3 points, got " + std::to_string(spec.n));
 

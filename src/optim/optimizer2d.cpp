@@ -19,14 +19,6 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-double dot(const std::vector<glm::dvec2>& a, const std::vector<glm::dvec2>& b) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    s += glm::dot(a[i], b[i]);
-  return s;
-}
-
-constexpr std::size_t kMemory = 8;       // L-BFGS pairs kept
 constexpr double kMaxRelativeMove = 0.5; // cap per vertex, in units of its mean edge length
 constexpr double kArmijo = 1e-4;
 // Per-vertex cap, as a fraction of the smallest altitude among the vertex's
@@ -113,19 +105,8 @@ IterationRecord Optimizer2::iterateFast() {
     g[i] = grad[interior_[i]];
     gf[i] = -g[i];
   }
-  if (haveLastStep_) {
-    Pair pair{lastStep_, std::vector<glm::dvec2>(m), 0.0};
-    for (std::size_t i = 0; i < m; ++i)
-      pair.y[i] = gf[i] - lastGrad_[i];
-    const double sy = dot(pair.s, pair.y);
-    // Curvature condition; flips can break it, then the pair is skipped.
-    if (sy > 1e-12 * std::sqrt(dot(pair.s, pair.s) * dot(pair.y, pair.y))) {
-      pair.rho = 1.0 / sy;
-      memory_.push_back(std::move(pair));
-      if (memory_.size() > kMemory)
-        memory_.pop_front();
-    }
-  }
+  if (haveLastStep_)
+    memory_.push(lastStep_, lastGrad_, gf);
   // Preconditioner: steps scaled to the local edge length h (the gradient
   // scales as 1/h, so h²·g has the units of a displacement).
   std::vector<double> h, reach;
@@ -146,30 +127,7 @@ IterationRecord Optimizer2::iterateFast() {
         pi *= options_.step / maxRel;
     return p;
   };
-  auto lbfgsDirection = [&] {
-    std::vector<glm::dvec2> q = gf;
-    std::vector<double> alpha(memory_.size());
-    for (std::size_t j = memory_.size(); j-- > 0;) {
-      alpha[j] = memory_[j].rho * dot(memory_[j].s, q);
-      for (std::size_t i = 0; i < m; ++i)
-        q[i] -= alpha[j] * memory_[j].y[i];
-    }
-    const Pair& last = memory_.back();
-    double yPy = 0.0;
-    for (std::size_t i = 0; i < m; ++i)
-      yPy += precond[i] * glm::dot(last.y[i], last.y[i]);
-    const double gamma = 1.0 / (last.rho * yPy);
-    for (std::size_t i = 0; i < m; ++i)
-      q[i] *= gamma * precond[i];
-    for (std::size_t j = 0; j < memory_.size(); ++j) {
-      const double beta = memory_[j].rho * dot(memory_[j].y, q);
-      for (std::size_t i = 0; i < m; ++i)
-        q[i] += (alpha[j] - beta) * memory_[j].s[i];
-    }
-    for (auto& qi : q)
-      qi = -qi;
-    return q;
-  };
+  auto lbfgsDirection = [&] { return memory_.direction(gf, precond); };
 
   std::vector<glm::dvec2> trial(soup_.pos), step(m);
   double searchEnergySeconds = 0.0;
@@ -177,11 +135,11 @@ IterationRecord Optimizer2::iterateFast() {
   std::vector<glm::dvec2> p;
   for (int attempt = 0; attempt < 2 && accepted < 0.0; ++attempt) {
     p = memory_.empty() ? gradientDirection() : lbfgsDirection();
-    double slope = dot(p, g);
+    double slope = blockDot(p, g);
     if (!(slope > 0.0)) { // not an ascent direction: forget the curvature history
       memory_.clear();
       p = gradientDirection();
-      slope = dot(p, g);
+      slope = blockDot(p, g);
     }
     if (!(slope > 0.0))
       break; // zero gradient: nothing to do

@@ -4,11 +4,11 @@
 // optimiser owns its mesh and has no global state, so a worker thread can
 // drive it and publish snapshots between iterations.
 #include "core/mesh2d.h"
+#include "lbfgs.h"
 #include "mesh_energy2d.h"
 #include "triangle_soup2d.h"
 
 #include <atomic>
-#include <deque>
 #include <memory>
 #include <string>
 #include <tbb/task_arena.h>
@@ -119,11 +119,7 @@ private:
   IterationRecord pending_; // thesis: the current iteration's record so far
 
   // L-BFGS memory over the interior vertices (pairs s, y of -E's gradient).
-  struct Pair {
-    std::vector<glm::dvec2> s, y;
-    double rho;
-  };
-  std::deque<Pair> memory_;
+  LbfgsMemory<glm::dvec2> memory_;
   std::vector<glm::dvec2> lastStep_, lastGrad_;
   bool haveLastStep_ = false;
 };

@@ -1,0 +1,314 @@
+#include "optimizer3d.h"
+
+#include "core/delaunay3d.h"
+#include "core/predicates.h"
+#include "core/tet_flips.h"
+#include "tet_energy.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <limits>
+
+namespace vdt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+constexpr double kMaxRelativeMove = 0.5; // cap per vertex, in units of its mean edge length
+constexpr double kArmijo = 1e-4;
+// Per-vertex cap, as a fraction of the smallest altitude from the vertex in
+// its tets: if only it moved, no tet could flatten; the exact check covers
+// neighbours moving towards each other.
+constexpr double kReach = 0.3;
+constexpr int kMaxTrials = 40;
+
+} // namespace
+
+Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options) : mesh_(std::move(mesh)), options_(options) {
+  if (options_.step <= 0.0) options_.step = options_.scheme == Scheme2::Thesis ? 1e-3 : 0.1;
+  arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
+                                : std::make_unique<tbb::task_arena>();
+  soup_ = TetSoup3::fromComplex(mesh_);
+  pos_ = mesh_.points;
+  for (VertexId v = 0; v < mesh_.vertexCount(); ++v)
+    if (!mesh_.isBoundary(v) && mesh_.vertexTet[v] != kNoTet) interior_.push_back(v);
+  arena_->execute([&] { energy_ = meshEnergy3(soup_, pos_, ws_); });
+}
+
+Optimizer3::~Optimizer3() = default;
+
+IterationRecord3 Optimizer3::iterate() {
+  IterationRecord3 rec;
+  arena_->execute([&] { rec = options_.scheme == Scheme2::Fast ? iterateFast() : iterateThesis(); });
+  return rec;
+}
+
+void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const {
+  meanEdge.assign(mesh_.vertexCount(), 0.0);
+  reach.assign(mesh_.vertexCount(), 0.0);
+  for (VertexId v : interior_) {
+    double sum = 0.0, minAltitude = std::numeric_limits<double>::infinity();
+    const std::uint32_t n = soup_.incStart[v + 1] - soup_.incStart[v];
+    for (std::uint32_t i = soup_.incStart[v]; i < soup_.incStart[v + 1]; ++i) {
+      const auto& tet = soup_.tets[soup_.incCorner[i] / 4];
+      const std::uint32_t k = soup_.incCorner[i] % 4;
+      const glm::dvec3& a = pos_[tet[k]];
+      const glm::dvec3& b = pos_[tet[(k + 1) % 4]];
+      const glm::dvec3& c = pos_[tet[(k + 2) % 4]];
+      const glm::dvec3& d = pos_[tet[(k + 3) % 4]];
+      sum += glm::length(b - a) + glm::length(c - a) + glm::length(d - a);
+      const double sixV = std::abs(glm::dot(b - a, glm::cross(c - a, d - a)));
+      const double twiceArea = glm::length(glm::cross(c - b, d - b));
+      if (twiceArea > 0.0) minAltitude = std::min(minAltitude, sixV / twiceArea);
+    }
+    meanEdge[v] = n > 0 ? sum / (3.0 * n) : 0.0;
+    reach[v] = std::isfinite(minAltitude) ? kReach * minAltitude : 0.0;
+  }
+}
+
+void Optimizer3::rebuild() {
+  // Vertex ids survive: the points are distinct (no tet is flat), so the
+  // v-th distinct point is vertex v. The fixed set is the caller's, kept.
+  std::vector<std::uint8_t> flags = mesh_.vertexFlags;
+  Delaunay3Result dt = delaunay3d(mesh_.points);
+  mesh_ = std::move(dt.mesh);
+  mesh_.vertexFlags = std::move(flags);
+}
+
+void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec) {
+  if (options_.alwaysRebuild) {
+    ++counts_.rebuilds;
+    rebuild();
+    return;
+  }
+  const Repair3Stats r = lawsonRepair3(mesh_, seeds, cancel_);
+  rec.flips23 += r.flips23;
+  rec.flips32 += r.flips32;
+  rec.flips44 += r.flips44;
+  rec.flips += r.flips23 + r.flips32 + r.flips44;
+  counts_.flips23 += r.flips23;
+  counts_.flips32 += r.flips32;
+  counts_.flips44 += r.flips44;
+  if (cancelRequested()) return;
+  if (r.delaunay) {
+    ++counts_.flipRepairs;
+  } else {
+    ++rec.stuckRepairs;
+    rec.stuckFaces += r.stuckFaces;
+    ++counts_.rebuilds;
+    rebuild();
+  }
+}
+
+IterationRecord3 Optimizer3::iterateFast() {
+  IterationRecord3 rec;
+  const auto start = Clock::now();
+  const std::size_t m = interior_.size();
+
+  auto tick = Clock::now();
+  std::vector<glm::dvec3> grad;
+  const double e0 = meshEnergyGradient3(soup_, pos_, ws_, grad);
+  rec.secondsEnergy += since(tick);
+  if (cancelRequested()) {
+    rec.cancelled = true;
+    return rec;
+  }
+
+  tick = Clock::now();
+  std::vector<glm::dvec3> gf(m), g(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    g[i] = grad[interior_[i]];
+    gf[i] = -g[i];
+  }
+  if (haveLastStep_) memory_.push(lastStep_, lastGrad_, gf);
+  std::vector<double> h, reach;
+  localScales(h, reach);
+  std::vector<double> precond(m);
+  for (std::size_t i = 0; i < m; ++i) precond[i] = h[interior_[i]] * h[interior_[i]];
+
+  auto gradientDirection = [&] {
+    std::vector<glm::dvec3> p(m);
+    double maxRel = 0.0;
+    for (std::size_t i = 0; i < m; ++i) {
+      p[i] = precond[i] * g[i];
+      maxRel = std::max(maxRel, glm::length(p[i]) / h[interior_[i]]);
+    }
+    if (maxRel > 0.0)
+      for (auto& pi : p) pi *= options_.step / maxRel;
+    return p;
+  };
+
+  std::vector<glm::dvec3> trial(pos_), step(m);
+  double searchEnergySeconds = 0.0;
+  double accepted = -1.0, e1 = e0;
+  std::vector<glm::dvec3> p;
+  for (int attempt = 0; attempt < 2 && accepted < 0.0; ++attempt) {
+    p = memory_.empty() ? gradientDirection() : memory_.direction(gf, precond);
+    double slope = blockDot(p, g);
+    if (!(slope > 0.0)) {
+      memory_.clear();
+      p = gradientDirection();
+      slope = blockDot(p, g);
+    }
+    if (!(slope > 0.0)) break;
+    double maxRel = 0.0;
+    for (std::size_t i = 0; i < m; ++i) maxRel = std::max(maxRel, glm::length(p[i]) / h[interior_[i]]);
+    double alpha = maxRel > kMaxRelativeMove ? kMaxRelativeMove / maxRel : 1.0;
+    for (int t = 0; t < kMaxTrials; ++t, alpha *= 0.5) {
+      if (cancelRequested()) {
+        rec.cancelled = true;
+        return rec;
+      }
+      ++rec.lineSearchTrials;
+      double stepSlope = 0.0;
+      for (std::size_t i = 0; i < m; ++i) {
+        glm::dvec3 si = alpha * p[i];
+        const double len = glm::length(si), r = reach[interior_[i]];
+        if (len > r) si *= r / len;
+        step[i] = si;
+        stepSlope += glm::dot(si, g[i]);
+        trial[interior_[i]] = pos_[interior_[i]] + si;
+      }
+      if (!allTetsPositive(soup_, trial, cancel_)) continue;
+      const auto te = Clock::now();
+      const double e = meshEnergy3(soup_, trial, ws_);
+      searchEnergySeconds += since(te);
+      if (cancelRequested()) {
+        rec.cancelled = true;
+        return rec;
+      }
+      if (e >= e0 + kArmijo * stepSlope) {
+        accepted = alpha;
+        e1 = e;
+        break;
+      }
+    }
+    if (accepted < 0.0) memory_.clear();
+  }
+  rec.secondsMove = since(tick) - searchEnergySeconds;
+  rec.secondsEnergy += searchEnergySeconds;
+
+  if (accepted > 0.0) {
+    lastStep_ = step;
+    for (std::size_t i = 0; i < m; ++i) rec.maxDisplacement = std::max(rec.maxDisplacement, glm::length(step[i]));
+    lastGrad_ = gf;
+    haveLastStep_ = true;
+    pos_.swap(trial);
+    for (VertexId v : interior_) mesh_.points[v] = pos_[v];
+
+    tick = Clock::now();
+    repair({}, rec);
+    if (cancelRequested()) {
+      rec.cancelled = true;
+      return rec;
+    }
+    const bool changed = rec.flips > 0 || rec.stuckRepairs > 0 || options_.alwaysRebuild;
+    if (changed) soup_.updateConnectivity(mesh_);
+    rec.secondsRepair = since(tick);
+    if (changed) {
+      const auto te = Clock::now();
+      e1 = meshEnergy3(soup_, pos_, ws_);
+      rec.secondsEnergy += since(te);
+      if (cancelRequested()) {
+        rec.cancelled = true;
+        return rec;
+      }
+    }
+  } else {
+    haveLastStep_ = false;
+  }
+
+  ++iteration_;
+  const double rel = std::abs(e1 - e0) / std::max(std::abs(e0), 1e-300);
+  smallChanges_ = (accepted < 0.0 || rel < options_.tol) ? smallChanges_ + 1 : 0;
+  converged_ = accepted < 0.0 || smallChanges_ >= 2;
+  energy_ = e1;
+  rec.iteration = iteration_;
+  rec.energy = e1;
+  rec.seconds = since(start);
+  return rec;
+}
+
+IterationRecord3 Optimizer3::iterateThesis() {
+  // The thesis' scheme: each interior vertex in turn moves by ε along its
+  // normalised energy gradient, then Lawson flips around it. A move that
+  // would invert a tet is skipped (the thesis moved unconditionally), and
+  // when the flips get stuck the complex is rebuilt, so the mesh is valid
+  // and Delaunay after every vertex; stuckRepairs counts the thesis' failures.
+  IterationRecord3 rec;
+  const auto start = Clock::now();
+  std::vector<TetId> star;
+  for (VertexId v : interior_) {
+    if (cancelRequested()) {
+      rec.cancelled = true;
+      return rec;
+    }
+    auto tick = Clock::now();
+    mesh_.incidentTets(v, star);
+    glm::dvec3 g(0.0);
+    for (TetId t : star) {
+      if (mesh_.isGhost(t)) continue;
+      const auto& tv = mesh_.tetVertex[t];
+      const auto& P = mesh_.points;
+      const TetEnergyGradient eg = tetEnergyGradient(P[tv[0]], P[tv[1]], P[tv[2]], P[tv[3]]);
+      g += eg.grad[static_cast<std::size_t>(mesh_.indexOf(t, v))];
+    }
+    rec.secondsEnergy += since(tick);
+
+    tick = Clock::now();
+    const double len = glm::length(g);
+    if (!(len > 0.0)) continue;
+    const glm::dvec3 old = mesh_.points[v];
+    const glm::dvec3 moved = old + (options_.step / len) * g;
+    bool ok = true;
+    for (TetId t : star) {
+      if (mesh_.isGhost(t)) continue; // an interior vertex has no ghost tet; kept for safety
+      std::array<glm::dvec3, 4> q;
+      for (int k = 0; k < 4; ++k) {
+        const VertexId w = mesh_.tetVertex[t][k];
+        q[k] = w == v ? moved : mesh_.points[w];
+      }
+      if (predicates::orient3d(q[0], q[1], q[2], q[3]) <= 0) {
+        ok = false;
+        break;
+      }
+    }
+    rec.secondsMove += since(tick);
+    if (!ok) {
+      ++rec.rejectedMoves;
+      ++counts_.rejectedMoves;
+      continue;
+    }
+    mesh_.points[v] = moved;
+    rec.maxDisplacement = std::max(rec.maxDisplacement, options_.step);
+    tick = Clock::now();
+    repair(star, rec);
+    rec.secondsRepair += since(tick);
+    if (cancelRequested()) {
+      rec.cancelled = true;
+      return rec;
+    }
+  }
+  const auto tick = Clock::now();
+  soup_ = TetSoup3::fromComplex(mesh_);
+  pos_ = mesh_.points;
+  const double e0 = energy_;
+  energy_ = meshEnergy3(soup_, pos_, ws_);
+  rec.secondsEnergy += since(tick);
+  if (cancelRequested()) {
+    rec.cancelled = true;
+    return rec;
+  }
+  ++iteration_;
+  const double rel = std::abs(energy_ - e0) / std::max(std::abs(e0), 1e-300);
+  converged_ = rel < options_.tol;
+  rec.iteration = iteration_;
+  rec.energy = energy_;
+  rec.seconds = since(start);
+  return rec;
+}
+
+} // namespace vdt

@@ -1,0 +1,394 @@
+#include "mesh_renderer3.h"
+
+#include "color_map.h"
+#include "gl_loader.h"
+#include "gl_objects.h"
+#include "overlay2.h"
+#include "shader_program.h"
+#include "style2.h"
+#include "text2.h"
+#include "ticks.h"
+
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace vdt::render {
+namespace {
+
+constexpr int kMapSize = 256;
+constexpr int kMapUnit = 0;
+
+void setColor(GLint location, const glm::vec4& c) {
+  glUniform4f(location, c.r, c.g, c.b, c.a);
+}
+
+std::string defaultTitle3(std::size_t vertices, std::size_t tets, std::size_t shown) {
+  char text[160];
+  std::snprintf(text, sizeof text, "%zu vertices, %zu tets (%zu shown)", vertices, tets, shown);
+  return text;
+}
+
+// Text reading upwards (turned 90 degrees counter-clockwise) in the box
+// whose top-left corner is topLeft: glyph tops face left. The glyphs are
+// rectangles, so they stay rectangles on whole pixels.
+void appendUpwardText(OverlayGeometry& out, const std::string& text, glm::vec2 topLeft, float scale,
+                      const glm::vec4& color) {
+  OverlayGeometry flat;
+  appendText(flat, text, {0.0f, 0.0f}, scale, color);
+  const glm::vec2 start{topLeft.x, topLeft.y + textWidth(text, scale)}; // where the text begins
+  const auto& v = flat.vertices();
+  auto turn = [&](const OverlayVertex& p) { return glm::vec2(start.x + p.y, start.y - p.x); };
+  for (std::size_t i = 0; i + 2 < v.size(); i += 3)
+    out.addTriangle(turn(v[i]), turn(v[i + 1]), turn(v[i + 2]), color);
+}
+
+} // namespace
+
+UiMetrics uiMetrics3(const Style3& style) {
+  Style2 s;
+  s.uiScale = style.uiScale;
+  s.textScale = style.textScale;
+  return uiMetrics(s);
+}
+
+LegendLayout legendLayout3(const Style3& style, int width, int height) {
+  // The 2D legend's proportions (layout2.cpp), with the quantity's name
+  // written upwards right of the tick labels, as plot libraries do: a long
+  // name costs height (there is plenty beside a bar) rather than width.
+  const UiMetrics m = uiMetrics3(style);
+  const float s = std::max(style.uiScale, 0.25f);
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
+  LegendLayout L{};
+  if (!style.showLegend) {
+    L.column = {w, 0.0, 0.0, h};
+    return L;
+  }
+  const float barWidth = std::round(18.0f * s);
+  const float tickLength = std::round(5.0f * s);
+  // Room for labels such as "70.5", "0.853", "-0.25" without depending on
+  // the data, so the mesh does not move when the range changes.
+  const float labelWidth = textWidth("-0.000", m.textScale);
+  const float nameWidth = textWidth(style.quantityName, m.textScale);
+  const float inner = barWidth + tickLength + m.gap + labelWidth + m.gap + m.textHeight;
+  const float columnWidth = inner + 2.0f * m.margin;
+  L.column = {w - columnWidth, 0.0, columnWidth, h};
+  L.markerHeight = std::round(barWidth * 0.8f);
+  const float ends = L.markerHeight + m.gap; // room for an out-of-range marker at each end
+  const float available = std::max(h - 2.0f * m.margin - 2.0f * ends, 10.0f);
+  const float barHeight = std::round(std::min(0.6f * h, available));
+  const float barX = std::round(w - m.margin - inner);
+  const float barY = std::round((h - barHeight) * 0.5f);
+  L.bar = {barX, barY, barWidth, barHeight};
+  L.tickX = barX + barWidth + tickLength;
+  L.labelX = L.tickX + m.gap;
+  // The top-left corner of the box the upright name fills (textHeight wide,
+  // nameWidth high), centred on the bar.
+  L.labelPos = {L.labelX + labelWidth + m.gap, std::round(barY + 0.5f * (barHeight - nameWidth))};
+  return L;
+}
+
+PixelRect meshArea3(const Style3& style, int width, int height) {
+  const UiMetrics m = uiMetrics3(style);
+  const LegendLayout L = legendLayout3(style, width, height);
+  const double top = style.showTitle ? m.margin + m.textHeight : 0.0;
+  const double right = style.showLegend ? L.column.x : width;
+  return {0.0, top, std::max(right, 1.0), std::max(height - top, 1.0)};
+}
+
+View3 fitView3(const Box3& bounds, const Style3& style, int width, int height, double yawDeg,
+               double pitchDeg) {
+  View3 view;
+  view.yawDeg = yawDeg;
+  view.pitchDeg = std::clamp(pitchDeg, -View3::kMaxPitch, View3::kMaxPitch);
+  view.fitTo(bounds, width, height, meshArea3(style, width, height), uiMetrics3(style).margin);
+  return view;
+}
+
+struct MeshRenderer3::Impl {
+  ShaderProgram fill{"mesh3_fill.vert", "mesh3_fill.frag"};
+  OverlayRenderer overlay;
+  OverlayGeometry ui;
+  GlTexture colorMap;
+  GlVertexArray vao;
+  GlBuffer vbo;
+
+  TetMesh mesh;
+  std::vector<double> values;
+  TetNeighbours neighbours;
+  Box3 box;
+  std::optional<std::pair<double, double>> range;
+  bool hasMesh = false;
+
+  // What the buffer holds.
+  bool dirty = true;
+  TetGeometryOptions built;
+  glm::dvec3 origin{0.0};
+  std::size_t vertexCount = 0, shownTets = 0;
+  std::uint64_t uploads = 0;
+
+  Impl() {
+    const std::vector<std::uint8_t> table = ColorMap::viridis().table(kMapSize);
+    glBindTexture(GL_TEXTURE_1D, colorMap.id());
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA8, kMapSize, 0, GL_RGBA, GL_UNSIGNED_BYTE, table.data());
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_1D, 0);
+
+    glBindVertexArray(vao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, vbo.id());
+    const auto stride = static_cast<GLsizei>(sizeof(TetVertex3));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(TetVertex3, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(TetVertex3, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(TetVertex3, value)));
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    checkGl("MeshRenderer3 setup");
+  }
+
+  void takeValues(std::span<const double> v) {
+    values.assign(v.begin(), v.end());
+    values.resize(mesh.tets.size(), std::numeric_limits<double>::quiet_NaN());
+    range.reset();
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (double x : values)
+      if (std::isfinite(x)) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    if (lo <= hi)
+      range = std::pair{lo, hi};
+    dirty = true;
+  }
+
+  std::pair<double, double> displayRange(const Style3& style) const {
+    double lo = style.rangeLo, hi = style.rangeHi;
+    if (style.autoRange && range) {
+      lo = range->first;
+      hi = range->second;
+    }
+    if (!(hi > lo)) { // one value, or a reversed range: centre it
+      const double mid = 0.5 * (lo + hi);
+      const double half = std::max(std::abs(mid) * 0.05, 1e-3);
+      lo = mid - half;
+      hi = mid + half;
+    }
+    return {lo, hi};
+  }
+
+  void rebuild(const TetGeometryOptions& options) {
+    TetGeometry3 g = buildTetGeometry(mesh, values, neighbours, options, box);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo.id());
+    glBufferData(GL_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(std::max<std::size_t>(g.vertices.size() * sizeof(TetVertex3), 16)),
+                 g.vertices.empty() ? nullptr : g.vertices.data(), GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    origin = g.origin;
+    vertexCount = g.vertices.size();
+    shownTets = g.visibleTetCount;
+    built = options;
+    dirty = false;
+    ++uploads;
+  }
+
+  void drawMesh(const View3& view, const Style3& style, int width, int height) {
+    if (dirty || !(style.geometry == built))
+      rebuild(style.geometry);
+    if (vertexCount == 0)
+      return;
+    const float s = std::max(style.uiScale, 0.25f);
+    const auto [lo, hi] = displayRange(style);
+    // In double, relative to the mesh's origin, then to float: positions far
+    // from 0 keep their precision.
+    const glm::mat4 modelView(view.viewMatrix() * glm::translate(glm::dmat4(1.0), origin));
+    const glm::mat4 projection(view.projectionMatrix(width, height));
+    glm::vec3 light = style.lightFromCamera;
+    light = glm::length(light) > 0.0f ? glm::normalize(light) : glm::vec3(0.0f, 0.0f, 1.0f);
+
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    if (style.cullBackFaces) {
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
+      glFrontFace(GL_CCW);
+    }
+    fill.use();
+    glUniformMatrix4fv(fill.uniform("uModelView"), 1, GL_FALSE, glm::value_ptr(modelView));
+    glUniformMatrix4fv(fill.uniform("uProjection"), 1, GL_FALSE, glm::value_ptr(projection));
+    glUniform1i(fill.uniform("uColorMap"), kMapUnit);
+    glUniform1f(fill.uniform("uMapSize"), static_cast<float>(kMapSize));
+    glUniform2f(fill.uniform("uRange"), static_cast<float>(lo), static_cast<float>(hi));
+    setColor(fill.uniform("uNoValueColor"), style.noValueColor);
+    glUniform3f(fill.uniform("uLight"), light.x, light.y, light.z);
+    glUniform1f(fill.uniform("uAmbient"), style.ambient);
+    glUniform1f(fill.uniform("uDiffuse"), style.diffuse);
+    glUniform1f(fill.uniform("uSpecular"), style.specular);
+    glUniform1f(fill.uniform("uShininess"), std::max(style.shininess, 1.0f));
+    setColor(fill.uniform("uEdgeColor"), style.edgeColor);
+    glUniform1f(fill.uniform("uEdgeWidth"), style.showEdges ? std::max(style.edgeWidth, 0.0f) * s : 0.0f);
+    glUniform1f(fill.uniform("uEdgeFade"), std::max(style.edgeFadeLength, 0.0f) * s);
+    glActiveTexture(GL_TEXTURE0 + kMapUnit);
+    glBindTexture(GL_TEXTURE_1D, colorMap.id());
+    glBindVertexArray(vao.id());
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertexCount));
+    glBindVertexArray(0);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+  }
+
+  void buildLegend(const Style3& style, int width, int height) {
+    const UiMetrics m = uiMetrics3(style);
+    const LegendLayout L = legendLayout3(style, width, height);
+    const auto [lo, hi] = displayRange(style);
+    const float bx = static_cast<float>(L.bar.x), by = static_cast<float>(L.bar.y);
+    const float bw = static_cast<float>(L.bar.width), bh = static_cast<float>(L.bar.height);
+    const float lw = m.lineWidth;
+    const glm::vec4 ink = style.textColor;
+
+    appendUpwardText(ui, style.quantityName, L.labelPos, m.textScale, ink);
+
+    // Triangles past the ends say that some values lie outside the range.
+    const double tolerance = 1e-6 * std::max(1.0, std::abs(hi - lo));
+    const bool below = range && range->first < lo - tolerance;
+    const bool above = range && range->second > hi + tolerance;
+    const float mh = L.markerHeight, cx = bx + 0.5f * bw;
+    if (below) {
+      ui.addTriangle({bx - lw, by + bh}, {bx + bw + lw, by + bh}, {cx, by + bh + mh + lw}, ink);
+      ui.addMappedTriangle({bx, by + bh}, {bx + bw, by + bh}, {cx, by + bh + mh - lw}, 0.0f);
+    }
+    if (above) {
+      ui.addTriangle({bx - lw, by}, {bx + bw + lw, by}, {cx, by - mh - lw}, ink);
+      ui.addMappedTriangle({bx, by}, {bx + bw, by}, {cx, by - mh + lw}, 1.0f);
+    }
+    ui.addRect(bx - lw, by - lw, bw + 2 * lw, bh + 2 * lw, ink);
+    ui.addGradientRect(bx, by, bw, bh, 0.0f, 1.0f);
+
+    const Ticks ticks = niceTicks(lo, hi, std::clamp(static_cast<int>(bh / (6.0f * m.textHeight)), 2, 8));
+    // The range's ends are labelled (one more decimal than the ticks, unless
+    // a tick falls on them); nice ticks too close to an end make way.
+    const double step = ticks.values.size() >= 2 ? ticks.values[1] - ticks.values[0] : hi - lo;
+    std::vector<std::pair<double, std::string>> labels;
+    for (double end : {lo, hi}) {
+      const bool onTick = std::any_of(ticks.values.begin(), ticks.values.end(),
+                                      [&](double v) { return std::abs(v - end) < 1e-9 * step; });
+      labels.emplace_back(end, formatTick(end, ticks.decimals + (onTick ? 0 : 1)));
+    }
+    for (double v : ticks.values) {
+      const float y = barY(L, v, lo, hi);
+      const bool crowded = std::any_of(labels.begin(), labels.end(), [&](const auto& l) {
+        return std::abs(barY(L, l.first, lo, hi) - y) < 1.8f * m.textHeight;
+      });
+      if (!crowded)
+        labels.emplace_back(v, formatTick(v, ticks.decimals));
+    }
+    for (const auto& [v, text] : labels) {
+      const float y = std::round(barY(L, v, lo, hi));
+      const float ty = std::clamp(y - std::floor(lw * 0.5f), by - lw, by + bh);
+      ui.addRect(bx + bw, ty, L.tickX - (bx + bw), lw, ink);
+      appendText(ui, text, {L.labelX, std::round(y - 0.5f * m.textHeight)}, m.textScale, ink);
+    }
+  }
+
+  void draw(const View3& view, const Style3& style, int width, int height) {
+    if (width <= 0 || height <= 0)
+      return;
+    glViewport(0, 0, width, height);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+    if (style.clear) {
+      const glm::vec4& b = style.background;
+      glClearColor(b.r, b.g, b.b, b.a);
+      glDepthMask(GL_TRUE);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+    if (hasMesh)
+      drawMesh(view, style, width, height);
+
+    ui.clear();
+    if (style.showLegend)
+      buildLegend(style, width, height);
+    if (style.showTitle && (hasMesh || !style.title.empty())) {
+      const UiMetrics m = uiMetrics3(style);
+      const std::string title =
+          !style.title.empty() ? style.title : defaultTitle3(mesh.points.size(), mesh.tets.size(), shownTets);
+      appendText(ui, title, {m.margin, m.margin}, m.textScale, style.textColor);
+    }
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glActiveTexture(GL_TEXTURE0 + kMapUnit);
+    glBindTexture(GL_TEXTURE_1D, colorMap.id());
+    overlay.draw(ui, width, height, kMapUnit, kMapSize);
+    glBindTexture(GL_TEXTURE_1D, 0);
+    glUseProgram(0);
+    checkGl("MeshRenderer3::draw");
+  }
+};
+
+MeshRenderer3::MeshRenderer3() : impl_(std::make_unique<Impl>()) {}
+MeshRenderer3::~MeshRenderer3() = default;
+
+void MeshRenderer3::setMesh(const TetMesh& mesh, std::span<const double> values) {
+  TetNeighbours neighbours = tetNeighbours(mesh); // validates before anything is replaced
+  Impl& d = *impl_;
+  d.mesh = mesh;
+  d.neighbours = std::move(neighbours);
+  d.box = Box3::of(d.mesh.points);
+  d.takeValues(values);
+  d.hasMesh = true;
+}
+
+void MeshRenderer3::setValues(std::span<const double> values) {
+  impl_->takeValues(values);
+}
+
+void MeshRenderer3::setPositions(std::span<const glm::dvec3> points) {
+  Impl& d = *impl_;
+  if (points.size() != d.mesh.points.size())
+    throw std::invalid_argument("MeshRenderer3::setPositions: " + std::to_string(points.size()) +
+                                " points for a mesh of " + std::to_string(d.mesh.points.size()));
+  d.mesh.points.assign(points.begin(), points.end());
+  d.box = Box3::of(d.mesh.points);
+  d.dirty = true;
+}
+
+void MeshRenderer3::draw(const View3& view, const Style3& style, int width, int height) {
+  impl_->draw(view, style, width, height);
+}
+
+Box3 MeshRenderer3::bounds() const {
+  return impl_->box;
+}
+std::optional<std::pair<double, double>> MeshRenderer3::dataRange() const {
+  return impl_->range;
+}
+std::pair<double, double> MeshRenderer3::displayRange(const Style3& style) const {
+  return impl_->displayRange(style);
+}
+std::size_t MeshRenderer3::drawnTriangles() const {
+  return impl_->vertexCount / 3;
+}
+std::size_t MeshRenderer3::visibleTets() const {
+  return impl_->shownTets;
+}
+std::uint64_t MeshRenderer3::geometryUploads() const {
+  return impl_->uploads;
+}
+
+} // namespace vdt::render
