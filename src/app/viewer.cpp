@@ -1,4 +1,5 @@
 #include "viewer.h"
+#include "viewer3d.h"
 
 #include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
@@ -455,6 +456,8 @@ private:
 } // namespace
 
 int runViewer(const ViewerOptions& options) {
+  if (sceneDimension(options.scene) == 3) // a 3D file, --dim 3 or a 3D domain
+    return runViewer3(options);
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland)) {

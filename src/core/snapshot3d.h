@@ -1,0 +1,75 @@
+#pragma once
+// An immutable copy of one 3D mesh state and its per-tet data: what the 3D
+// optimisation thread publishes after each iteration and what the renderer
+// and the panels read (the 3D counterpart of snapshot2d.h). Plain arrays, no
+// TetComplex, so readers never touch the optimiser's mesh.
+//
+// The bulky parts (mesh, per-tet values, the iteration-0 histogram) are held
+// by shared pointers to const data: a snapshot can be re-published with new
+// version numbers (a reset shows iteration 0 again) by copying a few
+// pointers, never the mesh.
+#include "tet_mesh.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace vdt {
+
+// Per-tet quantities for colouring and the "worse than X" filter, in the
+// order of TetMesh::tets.
+struct TetValues3 {
+  std::vector<double> minDihedralDeg; // smallest of the six dihedral angles: 0 flat, 70.53 regular
+  std::vector<double> energyRatio;    // E_tet / E_reg, in [0, 1]
+  std::vector<double> radiusRatio;    // 3r/R, in [0, 1]
+};
+
+// The quality summary of the state (the fields of evaluate3d's Quality3 that
+// the panels show; core cannot include optim).
+struct SnapshotQuality3 {
+  std::size_t tets = 0;
+  std::size_t vertices = 0; // in the triangulation (duplicates merged away are not)
+  std::size_t boundaryVertices = 0;
+  double energyRatio = 0.0;
+  bool delaunay = false;
+  std::size_t inverted = 0;
+  double dihedralMinDeg = 0.0, dihedralMaxDeg = 0.0;
+  double fracMinDihedralLt10 = 0.0, fracMinDihedralLt20 = 0.0;
+  std::size_t interiorSlivers = 0;
+  std::vector<std::size_t> dihedralHistogram; // 180 bins of 1°, all six angles of every tet
+};
+
+// What the repair of the iteration that produced this state did (all zero
+// for iteration 0).
+struct LastIteration3 {
+  std::size_t flips23 = 0, flips32 = 0, flips44 = 0;
+  std::size_t stuckRepairs = 0; // Lawson repairs that got stuck: the rebuild path was taken
+  std::size_t rejectedMoves = 0;
+  double maxDisplacement = 0.0;
+  double seconds = 0.0;
+  std::size_t flips() const { return flips23 + flips32 + flips44; }
+};
+
+struct Snapshot3 {
+  std::shared_ptr<const TetMesh> mesh;       // never null in a published snapshot
+  std::shared_ptr<const TetValues3> values;  // never null in a published snapshot
+  SnapshotQuality3 quality;
+  LastIteration3 last;
+  // The dihedral histogram of this run's iteration 0, for the overlay (null
+  // when unknown).
+  std::shared_ptr<const std::vector<std::size_t>> initialHistogram;
+
+  // Where this state sits in the run.
+  int iteration = 0;
+  double energy = 0.0;
+  // Bumped whenever the tets change (flips, a rebuild, a new scene) or the
+  // positions do, so a renderer uploads only what changed since the last
+  // frame. Compare for inequality: a reset may go back to older content.
+  std::uint64_t connectivityVersion = 0;
+  std::uint64_t positionsVersion = 0;
+};
+
+using SnapshotPtr3 = std::shared_ptr<const Snapshot3>;
+
+} // namespace vdt

@@ -1,0 +1,542 @@
+#include "panels3d.h"
+
+#include "panel_optimiser.h" // defaultStep
+
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+namespace vdt::ui {
+
+namespace {
+
+constexpr std::array<const char*, 2> kDomains3{"cube", "cube-shell"};
+constexpr std::array<const char*, kColourBy3Count> kColourNames{"min dihedral angle (deg)", "energy ratio",
+                                                                 "radius ratio 3r/R"};
+constexpr std::array<const char*, 3> kAxes{"x", "y", "z"};
+constexpr double kRegularDihedralDeg = 70.528779365509308630; // arccos(1/3)
+
+bool keyPressed(int key, bool repeat) {
+  // IsKeyPressed asserts on an index outside KeysDown; -1 means "off".
+  return key >= 0 && key < int(IM_ARRAYSIZE(ImGui::GetIO().KeysDown)) && ImGui::IsKeyPressed(key, repeat);
+}
+
+void placeWindow(const PanelRect& r, bool force) {
+  const ImGuiCond cond = force ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  ImGui::SetNextWindowPos(r.min, cond);
+  ImGui::SetNextWindowSize(ImVec2(r.max.x - r.min.x, r.max.y - r.min.y), cond);
+}
+
+const char* phaseName(WorkerPhase3 p) {
+  switch (p) {
+  case WorkerPhase3::Idle:
+    return "idle";
+  case WorkerPhase3::Preparing:
+    return "preparing";
+  case WorkerPhase3::Iterating:
+    return "iterating";
+  case WorkerPhase3::Publishing:
+    return "publishing";
+  }
+  return "?";
+}
+
+float labelWidth(const char* widest) {
+  return ImGui::CalcTextSize(widest).x + ImGui::GetStyle().ItemInnerSpacing.x;
+}
+
+void drawOptimiser(const WorkerStatus3& status, OptimiserPanelState3& state, UiCommands3& out) {
+  const float buttonW = ImGui::CalcTextSize("Pause (Space)").x + 2.0f * ImGui::GetStyle().FramePadding.x;
+  ImGui::BeginDisabled(!status.hasScene);
+  if (ImGui::Button(status.playing ? "Pause (Space)###playpause" : "Play (Space)###playpause",
+                    ImVec2(buttonW, 0.0f))) {
+    if (status.playing)
+      out.push(Pause{});
+    else
+      out.push(Play{});
+  }
+  state.playPauseRect = lastItemRect();
+  if (status.converged && !status.playing)
+    itemTooltip("Converged: Play does nothing until Reset or new options; Step still iterates.");
+  ImGui::SameLine();
+  if (ImGui::Button("Step (N)"))
+    out.push(Step{state.stepCount});
+  state.stepRect = lastItemRect();
+  itemTooltip("Run this many iterations, then pause (also the Right arrow).");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::CalcTextSize("00000").x + 2.0f * ImGui::GetStyle().FramePadding.x);
+  if (ImGui::InputInt("##stepcount", &state.stepCount, 0, 0))
+    state.stepCount = std::clamp(state.stepCount, 1, 100000);
+  itemTooltip("Iterations per Step");
+  ImGui::SameLine();
+  if (ImGui::Button("Reset (R)"))
+    out.push(Reset{});
+  state.resetRect = lastItemRect();
+  itemTooltip("Back to iteration 0 of this scene, paused.");
+  ImGui::EndDisabled();
+
+  Optimizer3Options& o = state.options;
+  bool send = false;
+  const float labelW = labelWidth("tolerance");
+  int scheme = o.scheme == Scheme2::Thesis ? 1 : 0;
+  const char* schemes[] = {"fast", "thesis"};
+  ImGui::SetNextItemWidth(-labelW);
+  if (ImGui::Combo("scheme", &scheme, schemes, 2)) {
+    o.scheme = scheme == 1 ? Scheme2::Thesis : Scheme2::Fast;
+    o.step = 0.0; // the other scheme's step has another unit: take its default
+    send = true;
+  }
+  state.schemeRect = lastItemRect();
+  itemTooltip("fast: all vertices at once, L-BFGS + line search.\n"
+              "thesis: vertex by vertex, normalised gradient step.");
+
+  // %f rather than %e: ImGui 1.86's log slider reads the format's decimals.
+  const bool thesis = o.scheme == Scheme2::Thesis;
+  double lo = thesis ? 1e-6 : 1e-3, hi = thesis ? 1e-1 : 1.0;
+  double eps = o.step > 0.0 ? o.step : defaultStep(o.scheme);
+  ImGui::SetNextItemWidth(-labelW);
+  if (ImGui::SliderScalar("step eps", ImGuiDataType_Double, &eps, &lo, &hi, thesis ? "%.7f" : "%.4f",
+                          ImGuiSliderFlags_Logarithmic))
+    o.step = eps;
+  send |= ImGui::IsItemDeactivatedAfterEdit();
+  state.stepSliderRect = lastFrameRect("step eps");
+  itemTooltip(thesis ? "Step eps in mesh units (Ctrl+click to type)."
+                     : "First trial step as a fraction of the local edge length (Ctrl+click to type).");
+
+  int decade = int(std::lround(std::log10(o.tol > 0.0 ? o.tol : 1e-10)));
+  ImGui::SetNextItemWidth(-labelW);
+  if (ImGui::SliderInt("tolerance", &decade, -16, -2, "1e%d"))
+    o.tol = std::pow(10.0, decade);
+  send |= ImGui::IsItemDeactivatedAfterEdit();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Stop when the relative energy change falls below %.3g.", o.tol);
+  if (send)
+    out.push(SetOptions3{o});
+
+  ImGui::Text("iterations %d   %s%s", status.iteration, phaseName(status.phase),
+              status.converged ? "   converged" : "");
+  if (!status.hasScene)
+    ImGui::TextDisabled("no scene loaded");
+  if (!status.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+    ImGui::TextWrapped("error: %s", status.error.c_str());
+    ImGui::PopStyleColor();
+  }
+}
+
+void drawScene(ScenePanelState3& state, UiCommands3& out) {
+  const float labelW = labelWidth("domain");
+  int domain = 0;
+  for (std::size_t i = 0; i < kDomains3.size(); ++i)
+    if (state.spec.domain == kDomains3[i])
+      domain = int(i);
+  ImGui::SetNextItemWidth(-labelW);
+  if (ImGui::Combo("domain", &domain, kDomains3.data(), int(kDomains3.size())))
+    state.spec.domain = kDomains3[std::size_t(domain)];
+  itemTooltip("cube: uniform random points in the unit cube.\n"
+              "cube-shell: a grid on the cube's surface, random points inside.");
+  int n = int(std::min<std::size_t>(state.spec.n, 10'000'000));
+  ImGui::SetNextItemWidth(-labelW);
+  if (ImGui::InputInt("N", &n, 100, 1000))
+    state.spec.n = std::size_t(std::clamp(n, 9, 10'000'000));
+  itemTooltip("Number of points.");
+  ImGui::SetNextItemWidth(-labelW);
+  const std::uint64_t one = 1;
+  ImGui::InputScalar("seed", ImGuiDataType_U64, &state.spec.seed, &one);
+  if (ImGui::Button("Regenerate", ImVec2(-1.0f, 0.0f)))
+    out.push(Regenerate{state.spec});
+  state.regenerateRect = lastItemRect();
+
+  const float loadW = ImGui::CalcTextSize("Load").x + 2.0f * ImGui::GetStyle().FramePadding.x;
+  ImGui::SetNextItemWidth(-loadW - ImGui::GetStyle().ItemSpacing.x);
+  const bool enter = ImGui::InputTextWithHint("##path", "3D points or mesh file", &state.path,
+                                              ImGuiInputTextFlags_EnterReturnsTrue);
+  state.pathRect = lastItemRect();
+  itemTooltip(".mesh .node .ele .vtk meshes (re-triangulated) or xyz points; or drop a file on the window.");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(state.path.empty());
+  if ((ImGui::Button("Load") || enter) && !state.path.empty())
+    out.push(LoadFile{state.path});
+  ImGui::EndDisabled();
+}
+
+void drawView(ViewSettings3& view, ViewPanelState3& rects, UiCommands3& out) {
+  const float labelW = labelWidth("threshold");
+  int colour = int(view.colourBy);
+  ImGui::SetNextItemWidth(-labelW);
+  if (ImGui::Combo("colour", &colour, kColourNames.data(), int(kColourNames.size())))
+    view.colourBy = ColourBy3(colour);
+  ImGui::Checkbox("wireframe (W)", &view.wireframe);
+  rects.wireframeRect = lastItemRect();
+  ImGui::SameLine();
+  ImGui::Checkbox("legend", &view.showLegend);
+
+  ImGui::Checkbox("slice (X)", &view.slice);
+  rects.sliceRect = lastItemRect();
+  itemTooltip("Cut away the whole tets beyond a plane, to see inside.");
+  ImGui::BeginDisabled(!view.slice);
+  for (int a = 0; a < 3; ++a) {
+    ImGui::SameLine();
+    ImGui::RadioButton(kAxes[std::size_t(a)], &view.sliceAxis, a);
+  }
+  ImGui::SetNextItemWidth(-labelW);
+  ImGui::SliderFloat("position", &view.slicePosition, 0.0f, 1.0f, "%.2f");
+  rects.sliceSliderRect = lastFrameRect("position");
+  itemTooltip("Where the plane lies across the mesh: tets whose centre is beyond it are hidden.");
+  ImGui::EndDisabled();
+  view.slicePosition = std::clamp(view.slicePosition, 0.0f, 1.0f);
+
+  ImGui::SetNextItemWidth(-labelW);
+  ImGui::SliderFloat("shrink", &view.shrink, 0.3f, 1.0f, "%.2f");
+  rects.shrinkSliderRect = lastFrameRect("shrink");
+  itemTooltip("Tets shrunk towards their centres, so each reads as a solid of its own (1: full size).");
+  view.shrink = std::clamp(view.shrink, 0.05f, 1.0f);
+
+  ImGui::Checkbox("only tets worse than", &view.filter);
+  rects.filterRect = lastItemRect();
+  itemTooltip("Show only the tets whose value (the quantity coloured by) is below the threshold:\n"
+              "with the minimum dihedral angle, the slivers.");
+  ImGui::BeginDisabled(!view.filter);
+  float& threshold = view.filterThreshold[int(view.colourBy)];
+  const float hi = float(colourByMax(view.colourBy));
+  ImGui::SetNextItemWidth(-labelW);
+  ImGui::SliderFloat("threshold", &threshold, 0.0f, hi, view.colourBy == ColourBy3::MinDihedral ? "%.1f deg" : "%.3f");
+  rects.thresholdSliderRect = lastFrameRect("threshold");
+  ImGui::EndDisabled();
+  threshold = std::clamp(threshold, 0.0f, hi);
+
+  if (ImGui::Button("Fit view (F)"))
+    out.push(FitView{});
+  rects.fitRect = lastItemRect();
+  ImGui::SameLine();
+  if (ImGui::Button("Reset view"))
+    out.push(ResetView3{});
+  rects.resetViewRect = lastItemRect();
+  itemTooltip("Back to the default camera angles, fitted.");
+}
+
+void drawExport(ExportPanelState3& state, UiCommands3& out) {
+  if (ImGui::Button("Screenshot (S)"))
+    out.push(Screenshot{state.scale, state.withPanels});
+  state.screenshotRect = lastItemRect();
+  ImGui::SameLine();
+  ImGui::Checkbox("include panels", &state.withPanels);
+  ImGui::TextUnformatted("size");
+  for (int s : {1, 2, 4}) {
+    ImGui::SameLine();
+    ImGui::RadioButton(s == 1 ? "1x" : s == 2 ? "2x" : "4x", &state.scale, s);
+  }
+  const float buttonW = ImGui::CalcTextSize("Export history").x + 2.0f * ImGui::GetStyle().FramePadding.x;
+  const float fieldW = -buttonW - ImGui::GetStyle().ItemSpacing.x;
+  ImGui::SetNextItemWidth(fieldW);
+  ImGui::InputText("##meshpath", &state.meshPath);
+  itemTooltip("The format follows the extension: .mesh (Medit), .node/.ele (TetGen), .vtk");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(state.meshPath.empty());
+  if (ImGui::Button("Export mesh", ImVec2(buttonW, 0.0f)))
+    out.push(ExportMesh{state.meshPath});
+  ImGui::EndDisabled();
+  ImGui::SetNextItemWidth(fieldW);
+  ImGui::InputText("##historypath", &state.historyPath);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(state.historyPath.empty());
+  if (ImGui::Button("Export history", ImVec2(buttonW, 0.0f)))
+    out.push(ExportHistory{state.historyPath});
+  ImGui::EndDisabled();
+}
+
+void drawStatistics(const PanelInputs3& in) {
+  const Snapshot3* s = in.snapshot.get();
+  if (!s) {
+    ImGui::TextDisabled(in.status.hasScene ? "building the scene..." : "no scene loaded");
+    return;
+  }
+  if (!ImGui::BeginTable("##stats3", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit))
+    return;
+  char buf[96];
+  auto row = [&](const char* label, const char* fmt, auto... args) {
+    std::snprintf(buf, sizeof buf, fmt, args...);
+    tableRow(label, buf);
+  };
+  const SnapshotQuality3& q = s->quality;
+  row("iteration", "%d", s->iteration);
+  row("vertices", "%zu (%zu hull)", q.vertices, q.boundaryVertices);
+  row("tets", "%zu", q.tets);
+  row("tets shown", "%zu", in.shownTets);
+  row("energy", "%.10g", s->energy);
+  row("energy ratio", "%.6f", q.energyRatio);
+  row("min dihedral", "%.3f deg", q.dihedralMinDeg);
+  row("max dihedral", "%.3f deg", q.dihedralMaxDeg);
+  row("min dihedral < 10 deg", "%.2f%% of tets", 100.0 * q.fracMinDihedralLt10);
+  row("min dihedral < 20 deg", "%.2f%% of tets", 100.0 * q.fracMinDihedralLt20);
+  row("interior slivers", "%zu", q.interiorSlivers);
+  row("Delaunay", "%s", q.delaunay ? "yes" : "NO");
+  if (q.inverted > 0)
+    row("inverted tets", "%zu", q.inverted);
+  if (s->iteration > 0) {
+    const LastIteration3& l = s->last;
+    row("flips last iteration", "%zu", l.flips());
+    row("  2-3 / 3-2 / 4-4", "%zu / %zu / %zu", l.flips23, l.flips32, l.flips44);
+    row("repair path", "%s", l.stuckRepairs > 0 ? "flips stuck: rebuilt" : "flips");
+    if (l.stuckRepairs > 0)
+      row("  stuck repairs", "%zu", l.stuckRepairs);
+    row("max move", "%.3g", l.maxDisplacement);
+    row("iteration time", "%.1f ms", 1e3 * l.seconds);
+  } else {
+    row("flips last iteration", "%s", "-");
+  }
+  // The history counts every iteration, also those the UI was not shown.
+  std::size_t rebuilt = 0;
+  for (const IterationSummary3& r : in.history)
+    rebuilt += r.stuckRepairs > 0 ? 1 : 0;
+  if (!in.history.empty())
+    row("iterations rebuilt", "%zu of %zu", rebuilt, in.history.size());
+  ImGui::EndTable();
+}
+
+float plotHeight(int parts) {
+  const float avail = ImGui::GetContentRegionAvail().y;
+  const float spacing = ImGui::GetStyle().ItemSpacing.y;
+  return std::max((avail - float(parts - 1) * spacing) / float(parts), 80.0f);
+}
+
+void drawEnergyPlot(const PanelInputs3& in, PlotsState3& state) {
+  ImGui::Checkbox("log deficit", &state.logDeficit);
+  itemTooltip("Plot E_best - E_k on a log scale (E_best: the largest energy so far).");
+  std::vector<double> x, y;
+  energySeries3(in.status, in.history, state.logDeficit, x, y);
+  LinePlot plot;
+  plot.xLabel = "iteration";
+  plot.yLabel = state.logDeficit ? "E_best - E (log)" : "energy";
+  plot.logY = state.logDeficit;
+  plot.series.push_back({state.logDeficit ? "deficit" : "energy", x, y, 0});
+  if (in.snapshot && !y.empty()) {
+    plot.hasMarker = true;
+    plot.markerX = double(in.snapshot->iteration);
+    const double best = y.front() + in.status.initialEnergy; // in the deficit view y[0] = E_best - E_0
+    plot.markerY = state.logDeficit ? best - in.snapshot->energy : in.snapshot->energy;
+  }
+  drawLinePlot("##energy3", plot, ImVec2(-1.0f, plotHeight(1)));
+}
+
+void drawMinDihedralPlot(const PanelInputs3& in, PlotsState3& state) {
+  ImGui::Checkbox("% of tets < 10 deg", &state.sliverFraction);
+  itemTooltip("Plot the share of tets whose smallest dihedral angle is below 10 deg\n"
+              "instead of the smallest angle of all (which a single hull sliver decides).");
+  if (in.snapshot) {
+    ImGui::SameLine();
+    const SnapshotQuality3& q = in.snapshot->quality;
+    ImGui::TextDisabled(state.sliverFraction ? "now %.2f%%" : "now %.3g deg",
+                        state.sliverFraction ? 100.0 * q.fracMinDihedralLt10 : q.dihedralMinDeg);
+  }
+  std::vector<double> x, y;
+  minDihedralSeries3(in.status, in.history, state.sliverFraction, x, y);
+  LinePlot plot;
+  plot.xLabel = "iteration";
+  plot.yLabel = state.sliverFraction ? "tets with min dihedral < 10 deg (%)" : "min dihedral (deg)";
+  plot.series.push_back({state.sliverFraction ? "< 10 deg" : "min dihedral", x, y, 0});
+  if (in.snapshot && !y.empty()) {
+    plot.hasMarker = true;
+    plot.markerX = double(in.snapshot->iteration);
+    const SnapshotQuality3& q = in.snapshot->quality;
+    plot.markerY = state.sliverFraction ? 100.0 * q.fracMinDihedralLt10 : q.dihedralMinDeg;
+  }
+  drawLinePlot("##mindihedral3", plot, ImVec2(-1.0f, plotHeight(1)));
+}
+
+void drawDihedralHistogram(const Snapshot3* s, PlotsState3& state) {
+  static constexpr int kBins[] = {1, 2, 3, 5, 10};
+  static constexpr const char* kBinNames[] = {"1 deg", "2 deg", "3 deg", "5 deg", "10 deg"};
+  int index = 0;
+  for (int i = 0; i < 5; ++i)
+    if (kBins[i] == state.binDeg)
+      index = i;
+  ImGui::SetNextItemWidth(ImGui::CalcTextSize("10 deg").x + ImGui::GetFrameHeight() +
+                          2.0f * ImGui::GetStyle().FramePadding.x);
+  if (ImGui::Combo("bin", &index, kBinNames, 5))
+    state.binDeg = kBins[index];
+  ImGui::SameLine();
+  ImGui::Checkbox("iteration 0", &state.showInitial);
+  itemTooltip("Outline: the distribution at iteration 0 of this run.");
+  Histogram h;
+  h.lo = 0.0;
+  h.hi = 180.0;
+  h.binWidth = double(state.binDeg);
+  h.xLabel = "dihedral angle (deg)";
+  if (s) {
+    h.counts = mergeBins(s->quality.dihedralHistogram, state.binDeg);
+    if (state.showInitial && s->initialHistogram)
+      h.overlay = mergeBins(*s->initialHistogram, state.binDeg);
+  }
+  drawHistogram("##dihedral3", h, ImVec2(-1.0f, plotHeight(1)));
+}
+
+} // namespace
+
+const char* colourByName(ColourBy3 c) {
+  return kColourNames[std::size_t(c)];
+}
+
+double colourByMax(ColourBy3 c) {
+  return c == ColourBy3::MinDihedral ? kRegularDihedralDeg : 1.0;
+}
+
+const std::vector<double>& colourValues(const TetValues3& values, ColourBy3 c) {
+  switch (c) {
+  case ColourBy3::EnergyRatio:
+    return values.energyRatio;
+  case ColourBy3::RadiusRatio:
+    return values.radiusRatio;
+  case ColourBy3::MinDihedral:
+    break;
+  }
+  return values.minDihedralDeg;
+}
+
+void energySeries3(const WorkerStatus3& status, std::span<const IterationSummary3> history, bool deficit,
+                   std::vector<double>& x, std::vector<double>& y) {
+  x.clear();
+  y.clear();
+  if (!status.hasScene)
+    return;
+  x.push_back(0.0);
+  y.push_back(status.initialEnergy);
+  for (const auto& row : history) {
+    x.push_back(double(row.iteration));
+    y.push_back(row.energy);
+  }
+  if (deficit) {
+    const double best = *std::max_element(y.begin(), y.end());
+    for (double& e : y)
+      e = best - e;
+  }
+}
+
+void minDihedralSeries3(const WorkerStatus3& status, std::span<const IterationSummary3> history,
+                        bool sliverFraction, std::vector<double>& x, std::vector<double>& y) {
+  x.clear();
+  y.clear();
+  if (!status.hasScene)
+    return;
+  x.push_back(0.0);
+  y.push_back(sliverFraction ? 100.0 * status.initialFracMinDihedralLt10 : status.initialMinDihedralDeg);
+  for (const auto& row : history) {
+    x.push_back(double(row.iteration));
+    y.push_back(sliverFraction ? 100.0 * row.fracMinDihedralLt10 : row.minDihedralDeg);
+  }
+}
+
+std::vector<std::size_t> mergeBins(std::span<const std::size_t> bins, int factor) {
+  const std::size_t f = std::size_t(std::max(factor, 1));
+  std::vector<std::size_t> out((bins.size() + f - 1) / f, 0);
+  for (std::size_t i = 0; i < bins.size(); ++i)
+    out[i / f] += bins[i];
+  return out;
+}
+
+void handleShortcuts3(const PanelInputs3& in, PanelState3& state, UiCommands3& out) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureKeyboard || io.KeyCtrl || io.KeyAlt || io.KeySuper)
+    return;
+  const KeyMap3& k = state.keys;
+  if (io.KeyShift) {
+    // Orbit: the scene turns the way the arrow points.
+    const double d = k.orbitStepDeg;
+    if (keyPressed(k.left, true))
+      out.push(Orbit3{d, 0.0});
+    if (keyPressed(k.right, true))
+      out.push(Orbit3{-d, 0.0});
+    if (keyPressed(k.up, true))
+      out.push(Orbit3{0.0, d});
+    if (keyPressed(k.down, true))
+      out.push(Orbit3{0.0, -d});
+    return;
+  }
+  if (in.status.hasScene) {
+    if (keyPressed(k.common.playPause, false)) {
+      if (in.status.playing)
+        out.push(Pause{});
+      else
+        out.push(Play{});
+    }
+    if (keyPressed(k.common.step, true) || keyPressed(k.common.stepAlt, true))
+      out.push(Step{state.optimiser.stepCount});
+    if (keyPressed(k.common.reset, false))
+      out.push(Reset{});
+  }
+  if (keyPressed(k.common.screenshot, false))
+    out.push(Screenshot{state.exporting.scale, state.exporting.withPanels});
+  if (keyPressed(k.common.fitView, false))
+    out.push(FitView{});
+  if (keyPressed(k.wireframe, false))
+    state.view.wireframe = !state.view.wireframe;
+  if (keyPressed(k.slice, false))
+    state.view.slice = !state.view.slice;
+}
+
+void drawPanels3(const PanelInputs3& in, PanelState3& state, UiCommands3& out) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const bool relayout = display.x != state.layoutDisplaySize.x || display.y != state.layoutDisplaySize.y;
+  if (relayout) {
+    state.layout = defaultLayout(display);
+    state.layoutDisplaySize = display;
+  }
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse;
+
+  placeWindow(state.layout.controls, relayout);
+  if (ImGui::Begin("Controls", nullptr, flags)) {
+    if (ImGui::CollapsingHeader("Optimiser", ImGuiTreeNodeFlags_DefaultOpen))
+      drawOptimiser(in.status, state.optimiser, out);
+    if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen))
+      drawScene(state.scene, out);
+    if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen))
+      drawView(state.view, state.viewRects, out);
+    if (ImGui::CollapsingHeader("Export"))
+      drawExport(state.exporting, out);
+    if (!in.message.empty()) {
+      ImGui::Separator();
+      if (in.messageIsError)
+        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+      ImGui::TextWrapped("%s", in.message.c_str());
+      if (in.messageIsError)
+        ImGui::PopStyleColor();
+    }
+    ImGui::Separator();
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("Keys: Space play/pause, N or Right step, R reset, S screenshot, F fit view, "
+                       "W wireframe, X slice, Shift+arrows orbit. Mouse: left drag orbits, right or "
+                       "middle drag pans, wheel zooms.");
+    ImGui::PopStyleColor();
+  }
+  ImGui::End();
+
+  placeWindow(state.layout.details, relayout);
+  if (ImGui::Begin("Mesh", nullptr, flags)) {
+    if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen))
+      drawStatistics(in);
+  }
+  ImGui::End();
+
+  placeWindow(state.layout.plots, relayout);
+  if (ImGui::Begin("Plots", nullptr,
+                   flags | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+    if (ImGui::BeginTable("##plots3", 3, ImGuiTableFlags_Resizable | ImGuiTableFlags_BordersInnerV)) {
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      drawEnergyPlot(in, state.plots);
+      ImGui::TableSetColumnIndex(1);
+      drawMinDihedralPlot(in, state.plots);
+      ImGui::TableSetColumnIndex(2);
+      drawDihedralHistogram(in.snapshot.get(), state.plots);
+      ImGui::EndTable();
+    }
+  }
+  ImGui::End();
+
+  handleShortcuts3(in, state, out);
+}
+
+} // namespace vdt::ui

@@ -1,0 +1,166 @@
+#pragma once
+// The panels of the 3D visualiser, in the 2D arrangement (panels.h's
+// defaultLayout): optimiser, scene, view and export controls on the left,
+// statistics on the right, the energy, minimum-dihedral and dihedral-angle
+// plots along the bottom, the mesh in what is left. Like the 2D panels they
+// read a snapshot and the worker's status and hand back commands; no GL.
+//
+// Each frame, between ImGui::NewFrame() and ImGui::Render(), the app calls
+//   PanelInputs3 in{worker.latest(), worker.status(), history, message, isError};
+//   ui::UiCommands3 commands;
+//   ui::drawPanels3(in, panelState, commands);
+// then applies commands.list in order and reads panelState.view.
+#include "core/scenes.h"
+#include "core/snapshot3d.h"
+#include "optim/worker3d.h"
+#include "panel_common.h"
+#include "panels.h"
+#include "plot_widget.h"
+#include "ui_commands.h"
+
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace vdt::ui {
+
+// --- Commands ---------------------------------------------------------------
+// Play, Pause, Step, Reset, Regenerate, LoadFile, Screenshot, ExportMesh,
+// ExportHistory and FitView are the 2D ones (ui_commands.h).
+struct SetOptions3 {
+  Optimizer3Options options;
+};
+struct ResetView3 {}; // the default camera angles, fitted to the mesh
+struct Orbit3 {       // turn the camera (keyboard)
+  double yawDeg = 0.0, pitchDeg = 0.0;
+};
+
+using UiCommand3 = std::variant<Play, Pause, Step, Reset, SetOptions3, Regenerate, LoadFile, Screenshot,
+                                ExportMesh, ExportHistory, FitView, ResetView3, Orbit3>;
+
+struct UiCommands3 {
+  std::vector<UiCommand3> list;
+
+  template <class T> void push(T c) { list.emplace_back(std::in_place_type<T>, std::move(c)); }
+  void clear() { list.clear(); }
+  bool empty() const { return list.empty(); }
+  template <class T> std::size_t count() const {
+    std::size_t k = 0;
+    for (const auto& c : list)
+      k += std::holds_alternative<T>(c) ? 1 : 0;
+    return k;
+  }
+};
+
+// --- State ------------------------------------------------------------------
+
+// What the tets are coloured by (and what the filter compares); the order
+// of the combo box.
+enum class ColourBy3 { MinDihedral, EnergyRatio, RadiusRatio };
+inline constexpr int kColourBy3Count = 3;
+const char* colourByName(ColourBy3 c); // "min dihedral angle (deg)", ...
+// The quantity's natural range: [0, 70.53°] (regular tet) or [0, 1].
+double colourByMax(ColourBy3 c);
+// The snapshot's per-tet array of that quantity.
+const std::vector<double>& colourValues(const TetValues3& values, ColourBy3 c);
+
+// Read by the app every frame; the panels change it in place.
+struct ViewSettings3 {
+  ColourBy3 colourBy = ColourBy3::MinDihedral;
+  bool wireframe = true; // the tets' edges over their faces
+  bool showLegend = true;
+  bool slice = true;     // cut away the tets beyond a plane
+  int sliceAxis = 0;     // 0 x, 1 y, 2 z
+  float slicePosition = 0.5f; // 0: at the mesh's low end (nothing left), 1: at its high end (all)
+  float shrink = 0.9f;   // 1: tets at full size
+  // Show only the tets worse (smaller) than the threshold, in the units of
+  // the quantity coloured by; one threshold per quantity.
+  bool filter = false;
+  float filterThreshold[kColourBy3Count] = {20.0f, 0.5f, 0.5f};
+  float threshold() const { return filterThreshold[int(colourBy)]; }
+};
+
+// 3D shortcuts on top of the 2D ones (KeyMap: Space, N / Right, R, S, F).
+struct KeyMap3 {
+  KeyMap common;
+  int wireframe = 87; // W
+  int slice = 88;     // X
+  // With Shift held, the arrows orbit the camera (Right alone steps, as in 2D).
+  int left = 263, right = 262, down = 264, up = 265;
+  double orbitStepDeg = 5.0;
+};
+
+struct OptimiserPanelState3 {
+  // The UI's copy of the options: the app sets it once (to what it gave the
+  // worker); every change here is sent as SetOptions3 (sliders on release).
+  Optimizer3Options options;
+  int stepCount = 1;
+  ItemRect playPauseRect, stepRect, resetRect, schemeRect, stepSliderRect;
+};
+
+struct ScenePanelState3 {
+  SceneSpec spec{"cube", 1000, 1};
+  std::string path;
+  ItemRect regenerateRect, pathRect;
+};
+
+struct ViewPanelState3 {
+  ItemRect sliceRect, sliceSliderRect, shrinkSliderRect, filterRect, thresholdSliderRect, wireframeRect,
+      fitRect, resetViewRect;
+};
+
+struct ExportPanelState3 {
+  bool withPanels = true;
+  int scale = 1;
+  std::string meshPath = "vdt_mesh.mesh";
+  std::string historyPath = "vdt_history.csv";
+  ItemRect screenshotRect;
+};
+
+struct PlotsState3 {
+  bool logDeficit = false;
+  bool sliverFraction = false; // plot the share of tets with min dihedral < 10° instead of the minimum
+  int binDeg = 1; // dihedral histogram bin width: 1, 2, 3, 5 or 10 degrees
+  bool showInitial = true;
+};
+
+struct PanelState3 {
+  OptimiserPanelState3 optimiser;
+  ScenePanelState3 scene;
+  ViewSettings3 view;
+  ViewPanelState3 viewRects;
+  ExportPanelState3 exporting;
+  PlotsState3 plots;
+  KeyMap3 keys;
+  // Output: the layout of the last frame.
+  PanelLayout layout;
+  ImVec2 layoutDisplaySize{0.0f, 0.0f};
+};
+
+struct PanelInputs3 {
+  SnapshotPtr3 snapshot;                      // the newest one; null before the first scene
+  WorkerStatus3 status;                       // taken in the same frame
+  std::span<const IterationSummary3> history; // iteration 1 first
+  std::string message;                        // the app's reply to the last command
+  bool messageIsError = false;
+  std::size_t shownTets = 0; // tets the view shows after slice and filter (from the renderer)
+};
+
+void drawPanels3(const PanelInputs3& in, PanelState3& state, UiCommands3& out);
+void handleShortcuts3(const PanelInputs3& in, PanelState3& state, UiCommands3& out);
+
+// --- Pieces, for tests --------------------------------------------------------
+
+// Energy (or E_best − E) against iteration: iteration 0 from the status,
+// then one point per history row.
+void energySeries3(const WorkerStatus3& status, std::span<const IterationSummary3> history, bool deficit,
+                   std::vector<double>& x, std::vector<double>& y);
+// The minimum dihedral angle (or, with `sliverFraction`, the percentage of
+// tets whose minimum dihedral angle is below 10°) against iteration.
+void minDihedralSeries3(const WorkerStatus3& status, std::span<const IterationSummary3> history,
+                        bool sliverFraction, std::vector<double>& x, std::vector<double>& y);
+// 1° bins summed `factor` at a time (the last bin takes what is left).
+std::vector<std::size_t> mergeBins(std::span<const std::size_t> bins, int factor);
+
+} // namespace vdt::ui
