@@ -29,8 +29,10 @@ each run). The variant used here, on TetGen's own Delaunay mesh tg.1.*, is
 
 The level is 3 by default, not the issue's 9: it bounds the link level of
 TetGen's edge-removal flip search (and the pass count, 2^level - 1). On
-1000 random points level 3 takes 0.3 s, level 4 40 s (and no better), and
-level 9 did not finish within 25 minutes; --tetgen-level 9 runs it anyway.
+1000 random points level 3 took 0.3-0.6 s, level 4 40 s (and was no
+better), and level 9 was killed unfinished after 25 minutes (about 13 minutes
+of CPU time); --tetgen-level 9 runs it anyway. Even level 3 is erratic: on
+2000 points (seed 3) one run spent 63 s in its flip search.
 Note that TetGen's flips remove edges, so its meshes have fewer tets than
 the Delaunay mesh of the same points; the fractions below are per mesh.
 

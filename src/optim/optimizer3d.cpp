@@ -10,6 +10,8 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace vdt {
 namespace {
@@ -49,24 +51,28 @@ IterationRecord3 Optimizer3::iterate() {
 void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const {
   meanEdge.assign(mesh_.vertexCount(), 0.0);
   reach.assign(mesh_.vertexCount(), 0.0);
-  for (VertexId v : interior_) {
-    double sum = 0.0, minAltitude = std::numeric_limits<double>::infinity();
-    const std::uint32_t n = soup_.incStart[v + 1] - soup_.incStart[v];
-    for (std::uint32_t i = soup_.incStart[v]; i < soup_.incStart[v + 1]; ++i) {
-      const auto& tet = soup_.tets[soup_.incCorner[i] / 4];
-      const std::uint32_t k = soup_.incCorner[i] % 4;
-      const glm::dvec3& a = pos_[tet[k]];
-      const glm::dvec3& b = pos_[tet[(k + 1) % 4]];
-      const glm::dvec3& c = pos_[tet[(k + 2) % 4]];
-      const glm::dvec3& d = pos_[tet[(k + 3) % 4]];
-      sum += glm::length(b - a) + glm::length(c - a) + glm::length(d - a);
-      const double sixV = std::abs(glm::dot(b - a, glm::cross(c - a, d - a)));
-      const double twiceArea = glm::length(glm::cross(c - b, d - b));
-      if (twiceArea > 0.0) minAltitude = std::min(minAltitude, sixV / twiceArea);
+  // Each vertex writes only its own entries: parallel and deterministic.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, interior_.size(), 1024), [&](const auto& range) {
+    for (std::size_t j = range.begin(); j != range.end(); ++j) {
+      const VertexId v = interior_[j];
+      double sum = 0.0, minAltitude = std::numeric_limits<double>::infinity();
+      const std::uint32_t n = soup_.incStart[v + 1] - soup_.incStart[v];
+      for (std::uint32_t i = soup_.incStart[v]; i < soup_.incStart[v + 1]; ++i) {
+        const auto& tet = soup_.tets[soup_.incCorner[i] / 4];
+        const std::uint32_t k = soup_.incCorner[i] % 4;
+        const glm::dvec3& a = pos_[tet[k]];
+        const glm::dvec3& b = pos_[tet[(k + 1) % 4]];
+        const glm::dvec3& c = pos_[tet[(k + 2) % 4]];
+        const glm::dvec3& d = pos_[tet[(k + 3) % 4]];
+        sum += glm::length(b - a) + glm::length(c - a) + glm::length(d - a);
+        const double sixV = std::abs(glm::dot(b - a, glm::cross(c - a, d - a)));
+        const double twiceArea = glm::length(glm::cross(c - b, d - b));
+        if (twiceArea > 0.0) minAltitude = std::min(minAltitude, sixV / twiceArea);
+      }
+      meanEdge[v] = n > 0 ? sum / (3.0 * n) : 0.0;
+      reach[v] = std::isfinite(minAltitude) ? kReach * minAltitude : 0.0;
     }
-    meanEdge[v] = n > 0 ? sum / (3.0 * n) : 0.0;
-    reach[v] = std::isfinite(minAltitude) ? kReach * minAltitude : 0.0;
-  }
+  });
 }
 
 void Optimizer3::rebuild() {

@@ -1,5 +1,7 @@
 // The command-line contract of SPEC §3, exercised through the real `vdt`
 // executable: outputs, JSON keys, exit codes and messages, atomic writes.
+#include "cli_test_util.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -19,25 +21,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  int code = -1;
-  std::string out; // stdout and stderr together
-};
-
-RunResult runVdt(const std::string& args, const std::string& prefix = "") {
-  const std::string cmd = prefix + std::string(VDT_EXECUTABLE) + " " + args + " 2>&1";
-  RunResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe)
-    return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-    r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using vdt_test::RunResult;
+using vdt_test::runVdt;
 
 // Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23).
 std::pair<unsigned, unsigned> pngSize(const std::string& bytes) {
@@ -49,24 +34,9 @@ std::pair<unsigned, unsigned> pngSize(const std::string& bytes) {
   return {be32(16), be32(20)};
 }
 
-class Cli : public ::testing::Test {
+class Cli : public vdt_test::ScratchDirTest {
 protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("vdt_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string path(const std::string& name) const { return (dir / name).string(); }
-  void write(const std::string& name, const std::string& text) const { std::ofstream(dir / name) << text; }
-  static std::string read(const std::string& p) {
-    std::ifstream f(p);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-  }
-  fs::path dir;
+  Cli() : ScratchDirTest("vdt_cli_") {}
 };
 
 TEST_F(Cli, WithoutADisplayTheViewerSaysSoAndNamesTheHeadlessCommands) {

@@ -1,6 +1,8 @@
 // The 3D window under a virtual X server, driven as a script would: `vdt gui
 // --random N --dim 3 --frames K --screenshot F`. The screenshot must show the
 // tets (colour-map faces in the mesh area), the colour bar and the panels.
+#include "cli_test_util.h"
+
 #include <gtest/gtest.h>
 
 #define STB_IMAGE_IMPLEMENTATION
@@ -19,25 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct ViewerRun {
-  int code = -1;
-  std::string out;
-};
+using ViewerRun = vdt_test::RunResult;
 
 ViewerRun runUnderXvfb(const std::string& args) {
-  const std::string cmd =
-      "xvfb-run -a -s '-screen 0 1280x800x24' " + std::string(VDT_EXECUTABLE) + " " + args + " 2>&1";
-  ViewerRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe)
-    return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-    r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return vdt_test::runVdt(args, "xvfb-run -a -s '-screen 0 1280x800x24' ");
 }
 
 struct Png {
@@ -63,19 +50,13 @@ bool viridisLike(const std::array<int, 3>& c) {
   return hi - lo > 40 && c[1] > c[0] + 20;
 }
 
-class Viewer3Cli : public ::testing::Test {
+class Viewer3Cli : public vdt_test::ScratchDirTest {
 protected:
+  Viewer3Cli() : ScratchDirTest("vdt_viewer3d_") {}
   void SetUp() override {
-    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
-      GTEST_SKIP() << "xvfb-run not installed";
-    dir = fs::temp_directory_path() /
-          ("vdt_viewer3d_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run not installed";
+    ScratchDirTest::SetUp();
   }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string path(const std::string& name) const { return (dir / name).string(); }
-  fs::path dir;
 };
 
 TEST_F(Viewer3Cli, WindowShowsTetsColourBarAndPanels) {

@@ -1,0 +1,60 @@
+#pragma once
+// Running the real `vdt` executable from tests, and a per-test scratch
+// directory. Shared by the CLI test files.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace vdt_test {
+
+struct RunResult {
+  int code = -1;
+  std::string out; // stdout and stderr together
+};
+
+// `prefix` goes before the executable (an env or xvfb-run wrapper).
+inline RunResult runVdt(const std::string& args, const std::string& prefix = "") {
+  const std::string cmd = prefix + std::string(VDT_EXECUTABLE) + " " + args + " 2>&1";
+  RunResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// A fresh directory per test, named after the suite prefix and the test.
+class ScratchDirTest : public ::testing::Test {
+protected:
+  explicit ScratchDirTest(std::string prefix) : prefix_(std::move(prefix)) {}
+  void SetUp() override {
+    dir = std::filesystem::temp_directory_path() /
+          (prefix_ + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+  std::string path(const std::string& name) const { return (dir / name).string(); }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(dir / name) << text; }
+  static std::string read(const std::string& p) {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  }
+  std::filesystem::path dir;
+
+private:
+  std::string prefix_;
+};
+
+} // namespace vdt_test
