@@ -19,13 +19,10 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-constexpr double kMaxRelativeMove = 0.5; // cap per vertex, in units of its mean edge length
-constexpr double kArmijo = 1e-4;
 // Per-vertex cap, as a fraction of the smallest altitude among the vertex's
 // triangles: if every vertex keeps within it, no triangle can flatten (up to
 // obtuse-angle slack, which the exact inversion check covers).
 constexpr double kReach = 0.3;
-constexpr int kMaxTrials = 40;
 
 } // namespace
 
@@ -99,101 +96,32 @@ IterationRecord Optimizer2::iterateFast() {
   }
 
   tick = Clock::now();
-  // Work in the interior subspace, with f = −E minimised (textbook L-BFGS).
-  std::vector<glm::dvec2> gf(m), g(m);
-  for (std::size_t i = 0; i < m; ++i) {
-    g[i] = grad[interior_[i]];
-    gf[i] = -g[i];
-  }
-  if (haveLastStep_)
-    memory_.push(lastStep_, lastGrad_, gf);
-  // Preconditioner: steps scaled to the local edge length h (the gradient
-  // scales as 1/h, so h²·g has the units of a displacement).
   std::vector<double> h, reach;
   localScales(h, reach);
-  std::vector<double> precond(m);
-  for (std::size_t i = 0; i < m; ++i)
-    precond[i] = h[interior_[i]] * h[interior_[i]];
-
-  auto gradientDirection = [&] {
-    std::vector<glm::dvec2> p(m);
-    double maxRel = 0.0;
-    for (std::size_t i = 0; i < m; ++i) {
-      p[i] = precond[i] * g[i];
-      maxRel = std::max(maxRel, glm::length(p[i]) / h[interior_[i]]);
-    }
-    if (maxRel > 0.0)
-      for (auto& pi : p)
-        pi *= options_.step / maxRel;
-    return p;
-  };
-  auto lbfgsDirection = [&] { return memory_.direction(gf, precond); };
-
-  std::vector<glm::dvec2> trial(soup_.pos), step(m);
-  double searchEnergySeconds = 0.0;
-  double accepted = -1.0, e1 = e0;
-  std::vector<glm::dvec2> p;
-  for (int attempt = 0; attempt < 2 && accepted < 0.0; ++attempt) {
-    p = memory_.empty() ? gradientDirection() : lbfgsDirection();
-    double slope = blockDot(p, g);
-    if (!(slope > 0.0)) { // not an ascent direction: forget the curvature history
-      memory_.clear();
-      p = gradientDirection();
-      slope = blockDot(p, g);
-    }
-    if (!(slope > 0.0))
-      break; // zero gradient: nothing to do
-    double maxRel = 0.0;
-    for (std::size_t i = 0; i < m; ++i)
-      maxRel = std::max(maxRel, glm::length(p[i]) / h[interior_[i]]);
-    double alpha = maxRel > kMaxRelativeMove ? kMaxRelativeMove / maxRel : 1.0;
-    for (int t = 0; t < kMaxTrials; ++t, alpha *= 0.5) {
-      if (cancelRequested()) {
-        rec.cancelled = true;
-        return rec;
-      }
-      ++rec.lineSearchTrials;
-      // Each vertex goes at most a fraction of the smallest altitude of its
-      // triangles, so one needle cannot shrink everybody's step.
-      double stepSlope = 0.0;
-      for (std::size_t i = 0; i < m; ++i) {
-        glm::dvec2 si = alpha * p[i];
-        const double len = glm::length(si), r = reach[interior_[i]];
-        if (len > r)
-          si *= r / len;
-        step[i] = si;
-        stepSlope += glm::dot(si, g[i]);
-        trial[interior_[i]] = soup_.pos[interior_[i]] + si;
-      }
-      if (!allTrianglesPositive(soup_, trial, cancel_))
-        continue;
-      const auto te = Clock::now();
-      const double e = meshEnergy(soup_, trial, ws_);
-      searchEnergySeconds += since(te);
-      if (cancelRequested()) { // e is meaningless then
-        rec.cancelled = true;
-        return rec;
-      }
-      if (e >= e0 + kArmijo * stepSlope) {
-        accepted = alpha;
-        e1 = e;
-        break;
-      }
-    }
-    if (accepted < 0.0)
-      memory_.clear(); // retry once along the plain gradient
+  std::vector<glm::dvec2> g(m);
+  std::vector<double> hi(m), ri(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    g[i] = grad[interior_[i]];
+    hi[i] = h[interior_[i]];
+    ri[i] = reach[interior_[i]];
   }
-  rec.secondsMove = since(tick) - searchEnergySeconds;
-  rec.secondsEnergy += searchEnergySeconds;
+  std::vector<glm::dvec2> trial;
+  const AscentStep<glm::dvec2> step = ascent_.move(
+      e0, interior_, g, hi, ri, soup_.pos, trial, options_.step,
+      [&](const std::vector<glm::dvec2>& q) { return allTrianglesPositive(soup_, q, cancel_); },
+      [&](const std::vector<glm::dvec2>& q) { return meshEnergy(soup_, q, ws_); },
+      [&] { return cancelRequested(); });
+  rec.lineSearchTrials = step.trials;
+  rec.secondsMove = since(tick) - step.energySeconds;
+  rec.secondsEnergy += step.energySeconds;
+  if (step.cancelled) {
+    rec.cancelled = true;
+    return rec;
+  }
+  double e1 = step.energy;
 
-  if (accepted > 0.0) {
-    lastStep_.resize(m);
-    for (std::size_t i = 0; i < m; ++i) {
-      lastStep_[i] = step[i];
-      rec.maxDisplacement = std::max(rec.maxDisplacement, glm::length(lastStep_[i]));
-    }
-    lastGrad_ = gf;
-    haveLastStep_ = true;
+  if (step.accepted) {
+    rec.maxDisplacement = step.maxDisplacement;
     soup_.pos.swap(trial);
     writeBack();
 
@@ -218,15 +146,10 @@ IterationRecord Optimizer2::iterateFast() {
         return rec;
       }
     }
-  } else {
-    haveLastStep_ = false;
   }
 
   ++iteration_;
-  const double rel = std::abs(e1 - e0) / std::max(std::abs(e0), 1e-300);
-  // Two small changes in a row: one can come from a short line-search step.
-  smallChanges_ = (accepted < 0.0 || rel < options_.tol) ? smallChanges_ + 1 : 0;
-  converged_ = accepted < 0.0 || smallChanges_ >= 2;
+  converged_ = ascent_.converged(e0, e1, step.accepted, options_.tol);
   energy_ = e1;
   rec.iteration = iteration_;
   rec.energy = e1;

@@ -4,7 +4,7 @@
 // optimiser owns its mesh and has no global state, so a worker thread can
 // drive it and publish snapshots between iterations.
 #include "core/mesh2d.h"
-#include "lbfgs.h"
+#include "fast_ascent.h"
 #include "mesh_energy2d.h"
 #include "triangle_soup2d.h"
 
@@ -114,14 +114,10 @@ private:
   double energy_ = 0.0;
   int iteration_ = 0;
   bool converged_ = false;
-  int smallChanges_ = 0;
   std::size_t cursor_ = 0;  // thesis: next interior vertex of the current iteration
   IterationRecord pending_; // thesis: the current iteration's record so far
 
-  // L-BFGS memory over the interior vertices (pairs s, y of -E's gradient).
-  LbfgsMemory<glm::dvec2> memory_;
-  std::vector<glm::dvec2> lastStep_, lastGrad_;
-  bool haveLastStep_ = false;
+  FastAscent<glm::dvec2> ascent_; // fast scheme: L-BFGS memory and convergence count
 };
 
 } // namespace vdt

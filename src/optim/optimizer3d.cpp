@@ -19,13 +19,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-constexpr double kMaxRelativeMove = 0.5; // cap per vertex, in units of its mean edge length
-constexpr double kArmijo = 1e-4;
 // Per-vertex cap, as a fraction of the smallest altitude from the vertex in
 // its tets: if only it moved, no tet could flatten; the exact check covers
 // neighbours moving towards each other.
 constexpr double kReach = 0.3;
-constexpr int kMaxTrials = 40;
 
 } // namespace
 
@@ -49,9 +46,10 @@ IterationRecord3 Optimizer3::iterate() {
 }
 
 void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const {
-  meanEdge.assign(mesh_.vertexCount(), 0.0);
-  reach.assign(mesh_.vertexCount(), 0.0);
+  // Per interior vertex (index into interior_), as FastAscent wants them.
   // Each vertex writes only its own entries: parallel and deterministic.
+  meanEdge.assign(interior_.size(), 0.0);
+  reach.assign(interior_.size(), 0.0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, interior_.size(), 1024), [&](const auto& range) {
     for (std::size_t j = range.begin(); j != range.end(); ++j) {
       const VertexId v = interior_[j];
@@ -69,8 +67,8 @@ void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>&
         const double twiceArea = glm::length(glm::cross(c - b, d - b));
         if (twiceArea > 0.0) minAltitude = std::min(minAltitude, sixV / twiceArea);
       }
-      meanEdge[v] = n > 0 ? sum / (3.0 * n) : 0.0;
-      reach[v] = std::isfinite(minAltitude) ? kReach * minAltitude : 0.0;
+      meanEdge[j] = n > 0 ? sum / (3.0 * n) : 0.0;
+      reach[j] = std::isfinite(minAltitude) ? kReach * minAltitude : 0.0;
     }
   });
 }
@@ -124,84 +122,27 @@ IterationRecord3 Optimizer3::iterateFast() {
   }
 
   tick = Clock::now();
-  std::vector<glm::dvec3> gf(m), g(m);
-  for (std::size_t i = 0; i < m; ++i) {
-    g[i] = grad[interior_[i]];
-    gf[i] = -g[i];
-  }
-  if (haveLastStep_) memory_.push(lastStep_, lastGrad_, gf);
   std::vector<double> h, reach;
   localScales(h, reach);
-  std::vector<double> precond(m);
-  for (std::size_t i = 0; i < m; ++i) precond[i] = h[interior_[i]] * h[interior_[i]];
-
-  auto gradientDirection = [&] {
-    std::vector<glm::dvec3> p(m);
-    double maxRel = 0.0;
-    for (std::size_t i = 0; i < m; ++i) {
-      p[i] = precond[i] * g[i];
-      maxRel = std::max(maxRel, glm::length(p[i]) / h[interior_[i]]);
-    }
-    if (maxRel > 0.0)
-      for (auto& pi : p) pi *= options_.step / maxRel;
-    return p;
-  };
-
-  std::vector<glm::dvec3> trial(pos_), step(m);
-  double searchEnergySeconds = 0.0;
-  double accepted = -1.0, e1 = e0;
-  std::vector<glm::dvec3> p;
-  for (int attempt = 0; attempt < 2 && accepted < 0.0; ++attempt) {
-    p = memory_.empty() ? gradientDirection() : memory_.direction(gf, precond);
-    double slope = blockDot(p, g);
-    if (!(slope > 0.0)) {
-      memory_.clear();
-      p = gradientDirection();
-      slope = blockDot(p, g);
-    }
-    if (!(slope > 0.0)) break;
-    double maxRel = 0.0;
-    for (std::size_t i = 0; i < m; ++i) maxRel = std::max(maxRel, glm::length(p[i]) / h[interior_[i]]);
-    double alpha = maxRel > kMaxRelativeMove ? kMaxRelativeMove / maxRel : 1.0;
-    for (int t = 0; t < kMaxTrials; ++t, alpha *= 0.5) {
-      if (cancelRequested()) {
-        rec.cancelled = true;
-        return rec;
-      }
-      ++rec.lineSearchTrials;
-      double stepSlope = 0.0;
-      for (std::size_t i = 0; i < m; ++i) {
-        glm::dvec3 si = alpha * p[i];
-        const double len = glm::length(si), r = reach[interior_[i]];
-        if (len > r) si *= r / len;
-        step[i] = si;
-        stepSlope += glm::dot(si, g[i]);
-        trial[interior_[i]] = pos_[interior_[i]] + si;
-      }
-      if (!allTetsPositive(soup_, trial, cancel_)) continue;
-      const auto te = Clock::now();
-      const double e = meshEnergy3(soup_, trial, ws_);
-      searchEnergySeconds += since(te);
-      if (cancelRequested()) {
-        rec.cancelled = true;
-        return rec;
-      }
-      if (e >= e0 + kArmijo * stepSlope) {
-        accepted = alpha;
-        e1 = e;
-        break;
-      }
-    }
-    if (accepted < 0.0) memory_.clear();
+  std::vector<glm::dvec3> g(m);
+  for (std::size_t i = 0; i < m; ++i) g[i] = grad[interior_[i]];
+  std::vector<glm::dvec3> trial;
+  const AscentStep<glm::dvec3> step = ascent_.move(
+      e0, interior_, g, h, reach, pos_, trial, options_.step,
+      [&](const std::vector<glm::dvec3>& q) { return allTetsPositive(soup_, q, cancel_); },
+      [&](const std::vector<glm::dvec3>& q) { return meshEnergy3(soup_, q, ws_); },
+      [&] { return cancelRequested(); });
+  rec.lineSearchTrials = step.trials;
+  rec.secondsMove = since(tick) - step.energySeconds;
+  rec.secondsEnergy += step.energySeconds;
+  if (step.cancelled) {
+    rec.cancelled = true;
+    return rec;
   }
-  rec.secondsMove = since(tick) - searchEnergySeconds;
-  rec.secondsEnergy += searchEnergySeconds;
+  double e1 = step.energy;
 
-  if (accepted > 0.0) {
-    lastStep_ = step;
-    for (std::size_t i = 0; i < m; ++i) rec.maxDisplacement = std::max(rec.maxDisplacement, glm::length(step[i]));
-    lastGrad_ = gf;
-    haveLastStep_ = true;
+  if (step.accepted) {
+    rec.maxDisplacement = step.maxDisplacement;
     pos_.swap(trial);
     for (VertexId v : interior_) mesh_.points[v] = pos_[v];
 
@@ -223,14 +164,10 @@ IterationRecord3 Optimizer3::iterateFast() {
         return rec;
       }
     }
-  } else {
-    haveLastStep_ = false;
   }
 
   ++iteration_;
-  const double rel = std::abs(e1 - e0) / std::max(std::abs(e0), 1e-300);
-  smallChanges_ = (accepted < 0.0 || rel < options_.tol) ? smallChanges_ + 1 : 0;
-  converged_ = accepted < 0.0 || smallChanges_ >= 2;
+  converged_ = ascent_.converged(e0, e1, step.accepted, options_.tol);
   energy_ = e1;
   rec.iteration = iteration_;
   rec.energy = e1;

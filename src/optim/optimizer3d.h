@@ -7,7 +7,7 @@
 // tetrahedralisation is unique, so the fallback gives exactly the complex a
 // perfect flip sequence would have reached; it only costs more.
 #include "core/tet_complex.h"
-#include "lbfgs.h"
+#include "fast_ascent.h"
 #include "mesh_energy3d.h"
 #include "optimizer2d.h" // Scheme2, parseScheme
 #include "tet_soup3d.h"
@@ -102,12 +102,9 @@ private:
   double energy_ = 0.0;
   int iteration_ = 0;
   bool converged_ = false;
-  int smallChanges_ = 0;
   RepairCounts3 counts_;
 
-  LbfgsMemory<glm::dvec3> memory_;
-  std::vector<glm::dvec3> lastStep_, lastGrad_;
-  bool haveLastStep_ = false;
+  FastAscent<glm::dvec3> ascent_; // fast scheme: L-BFGS memory and convergence count
 };
 
 } // namespace vdt
