@@ -85,6 +85,12 @@ TEST(Optimizer3Fast, JitteredLatticeStaysValidDelaunay) {
   runAndCheck(jitteredLattice(7, 0.05, 4), Scheme2::Fast, 15, true);
 }
 
+TEST(Optimizer3Fast, ExactLatticeStaysValidDelaunay) {
+  // Every cube of the lattice is cospherical: the starting complex is the
+  // perturbed one, and the first moves leave a nearly degenerate mesh.
+  runAndCheck(jitteredLattice(6, 0.0, 1), Scheme2::Fast, 10, true);
+}
+
 TEST(Optimizer3Thesis, StaysValidDelaunay) {
   runAndCheck(sceneComplex("cube", 200, 5), Scheme2::Thesis, 4, false);
 }
