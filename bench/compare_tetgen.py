@@ -368,7 +368,7 @@ def tetgen_optimize(tetgen, switches, workdir, name, timeout):
 
 
 def fmt_row(name, q, seconds):
-    return (f"| {name} | {q['vertices']} | {q['tets']} | {q['dihedral_min_deg']:.3f} | "
+    return (f"| {name} | {q['vertices']} | {q['tets']} | {q['dihedral_min_deg']:.3g} | "
             f"{q['dihedral_max_deg']:.3f} | {100 * q['frac_min_dihedral_lt_10']:.2f} | "
             f"{100 * q['frac_min_dihedral_lt_20']:.2f} | {q['interior_slivers']} | "
             + (f"{seconds:.2f}" if seconds is not None else "–") + " |")
@@ -534,7 +534,9 @@ def compare_size(args, n):
               else f"cube scene, N = {n}, seed {args.seed}")
     table = ([f"### {source}", ""] + TABLE_HEAD + rows +
              ["", "Relative fall of the fraction of tets with min dihedral < 10° (target ≥ 70 %): "
-              + (", ".join(falls) or "–") + ".", ""])
+              + (", ".join(falls) or "–") + ".",
+              "Seconds: wall time of `tetgen` (Delaunay; TetGen's -r run: reconstruction, optimisation, "
+              "output), vdt's optimiser time from its stats.json.", ""])
     return table, notes, warnings, summary
 
 

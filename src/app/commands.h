@@ -25,12 +25,6 @@ struct OptimizeOptions {
 
 int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir);
 
-// Pieces shared by the 2D and 3D optimize commands.
-std::string historyHeader();
-std::string historyRow(int iteration, double energy, double maxDisplacement, std::size_t flips, double seconds);
-// Creates DIR (and parents); throws InputError with the reason when it cannot.
-std::filesystem::path prepareOutputDirectory(const std::string& outDir);
-
 int runTriangulate(const SceneOptions& scene, const std::string& out);
 int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir);
 int runEval(const std::string& file);

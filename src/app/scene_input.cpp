@@ -47,11 +47,38 @@ namespace {
                    " was given");
 }
 
+void requireScene(const SceneOptions& opts) {
+  if (opts.in.empty() && opts.random == 0)
+    throw InputError("no scene: give --in FILE or --random N");
+}
+
+std::string describe(const SceneSpec& spec) {
+  return spec.domain + ", " + std::to_string(spec.n) + " points, seed " + std::to_string(spec.seed);
+}
+
+// Runs the Delaunay construction build() into `out` (a SceneMesh or
+// SceneMesh3 with its description set), naming the scene in its errors,
+// and warns on stderr about merged duplicates.
+template <class Scene, class Build> void triangulateInto(Scene& out, Build&& build) {
+  auto dt = [&] {
+    try {
+      return build();
+    } catch (const InputError& e) {
+      throw InputError(out.description + ": " + e.what());
+    }
+  }();
+  if (dt.stats.duplicates > 0)
+    std::cerr << "warning: " << out.description << ": merged " << dt.stats.duplicates << " duplicate point"
+              << (dt.stats.duplicates == 1 ? "" : "s") << "\n";
+  out.mesh = std::move(dt.mesh);
+  out.inputPoints = dt.stats.inputPoints;
+  out.duplicates = dt.stats.duplicates;
+}
+
 } // namespace
 
 SceneMesh loadScene(const SceneOptions& opts) {
-  if (opts.in.empty() && opts.random == 0)
-    throw InputError("no scene: give --in FILE or --random N");
+  requireScene(opts);
   std::vector<glm::dvec2> pts;
   SceneMesh out;
   if (!opts.in.empty()) {
@@ -75,35 +102,17 @@ SceneMesh loadScene(const SceneOptions& opts) {
       throw InputError("the scene is 3D; this path builds 2D meshes");
     SceneSpec spec{opts.domain.empty() ? "disk" : opts.domain, opts.random, opts.seed};
     if (sceneDimension(spec.domain) != 2)
-      throw InputError("domain '" + spec.domain + "' is 3D but --dim 2 was given");
+      wrongDimension("domain '" + spec.domain + "'", 3);
     for (const auto& p : makeScene(spec))
       pts.emplace_back(p.x, p.y);
-    out.description =
-        spec.domain + ", " + std::to_string(spec.n) + " points, seed " + std::to_string(spec.seed);
+    out.description = describe(spec);
   }
-  Delaunay2Result dt = [&] {
-    try {
-      return delaunay2d(pts);
-    } catch (const InputError& e) {
-      throw InputError(out.description + ": " + e.what());
-    }
-  }();
-  if (dt.stats.duplicates > 0)
-    std::cerr << "warning: " << out.description << ": merged " << dt.stats.duplicates << " duplicate point"
-              << (dt.stats.duplicates == 1 ? "" : "s") << "\n";
-  out.mesh = std::move(dt.mesh);
-  out.inputPoints = dt.stats.inputPoints;
-  out.duplicates = dt.stats.duplicates;
+  triangulateInto(out, [&] { return delaunay2d(pts); });
   return out;
 }
 
-} // namespace vdt
-
-namespace vdt {
-
 SceneMesh3 loadScene3(const SceneOptions& opts) {
-  if (opts.in.empty() && opts.random == 0)
-    throw InputError("no scene: give --in FILE or --random N");
+  requireScene(opts);
   std::vector<glm::dvec3> pts;
   SceneMesh3 out;
   if (!opts.in.empty()) {
@@ -120,26 +129,16 @@ SceneMesh3 loadScene3(const SceneOptions& opts) {
     if (sceneDimension(spec.domain) != 3)
       wrongDimension("domain '" + spec.domain + "'", 2);
     pts = makeScene(spec);
-    out.description =
-        spec.domain + ", " + std::to_string(spec.n) + " points, seed " + std::to_string(spec.seed);
+    out.description = describe(spec);
   }
   const Delaunay3Method method =
       opts.delaunay == "quickhull" ? Delaunay3Method::QuickHull : Delaunay3Method::Incremental;
-  const auto start = std::chrono::steady_clock::now();
-  Delaunay3Result dt = [&] {
-    try {
-      return delaunay3d(pts, method);
-    } catch (const InputError& e) {
-      throw InputError(out.description + ": " + e.what());
-    }
-  }();
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (dt.stats.duplicates > 0)
-    std::cerr << "warning: " << out.description << ": merged " << dt.stats.duplicates << " duplicate point"
-              << (dt.stats.duplicates == 1 ? "" : "s") << "\n";
-  out.mesh = std::move(dt.mesh);
-  out.inputPoints = dt.stats.inputPoints;
-  out.duplicates = dt.stats.duplicates;
+  triangulateInto(out, [&] {
+    const auto start = std::chrono::steady_clock::now();
+    Delaunay3Result dt = delaunay3d(pts, method);
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return dt;
+  });
   return out;
 }
 

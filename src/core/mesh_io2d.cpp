@@ -9,16 +9,15 @@
 
 #include "atomic_file.h"
 #include "errors.h"
+#include "file_extension.h"
 #include "mesh_io2d_detail.h"
 #include "text_scan.h"
 
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
 #include <optional>
 #include <vector>
 
@@ -43,16 +42,7 @@ using mesh_io2d_detail::RawMesh;
 enum class Format { Off, Obj, Ply };
 
 std::optional<Format> formatOf(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".off")
-    return Format::Off;
-  if (ext == ".obj")
-    return Format::Obj;
-  if (ext == ".ply")
-    return Format::Ply;
-  return std::nullopt;
+  return formatByExtension<Format>(path, {{".off", Format::Off}, {".obj", Format::Obj}, {".ply", Format::Ply}});
 }
 
 // OpenMesh reports a rejected face on omerr and has no way to hand the reason

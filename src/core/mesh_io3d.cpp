@@ -2,14 +2,13 @@
 
 #include "atomic_file.h"
 #include "errors.h"
+#include "file_extension.h"
 #include "mesh_io3d_detail.h"
 #include "predicates.h"
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
 #include <optional>
 #include <utility>
 
@@ -104,16 +103,8 @@ namespace {
 enum class Format { Medit, Tetgen, Vtk };
 
 std::optional<Format> formatOf(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".mesh")
-    return Format::Medit;
-  if (ext == ".ele")
-    return Format::Tetgen;
-  if (ext == ".vtk")
-    return Format::Vtk;
-  return std::nullopt;
+  return formatByExtension<Format>(path,
+                                   {{".mesh", Format::Medit}, {".ele", Format::Tetgen}, {".vtk", Format::Vtk}});
 }
 
 // Everything a formatter relies on, checked before any file is created, so a

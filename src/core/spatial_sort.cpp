@@ -5,8 +5,41 @@
 #include <glm/common.hpp>
 #include <numeric>
 #include <random>
+#include <utility>
 
 namespace vdt {
+namespace {
+
+// The smallest axis-aligned box holding the (non-empty) points: lo, hi.
+template <class Vec> std::pair<Vec, Vec> boundsOf(std::span<const Vec> points) {
+  Vec lo = points[0], hi = points[0];
+  for (const auto& p : points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  return {lo, hi};
+}
+
+// BRIO rounds [0, n/2^k), ..., [n/4, n/2), [n/2, n) of a shuffled order, each
+// sorted by key.
+void sortRoundsByKey(std::vector<std::uint32_t>& order, const std::vector<std::uint64_t>& key, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  std::size_t end = order.size();
+  std::vector<std::size_t> bounds{end};
+  while (end > 256) {
+    end /= 2;
+    bounds.push_back(end);
+  }
+  bounds.push_back(0);
+  std::reverse(bounds.begin(), bounds.end());
+  for (std::size_t r = 0; r + 1 < bounds.size(); ++r)
+    std::sort(order.begin() + static_cast<std::ptrdiff_t>(bounds[r]),
+              order.begin() + static_cast<std::ptrdiff_t>(bounds[r + 1]),
+              [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+}
+
+} // namespace
 
 std::uint64_t hilbertIndex2(std::uint32_t x, std::uint32_t y, int order) {
   // The classic iterative conversion: at each level pick the quadrant, then
@@ -34,11 +67,7 @@ std::vector<std::uint32_t> brioHilbertOrder(std::span<const glm::dvec2> points, 
   if (n < 2)
     return order;
 
-  glm::dvec2 lo = points[0], hi = points[0];
-  for (const auto& p : points) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
+  const auto [lo, hi] = boundsOf(points);
   constexpr int kOrder = 20; // 2^20 cells per axis: finer than any realistic point spacing
   const double cells = double(1u << kOrder) - 1.0;
   const double span = std::max(hi.x - lo.x, hi.y - lo.y);
@@ -50,50 +79,9 @@ std::vector<std::uint32_t> brioHilbertOrder(std::span<const glm::dvec2> points, 
     key[i] = hilbertIndex2(qx, qy, kOrder);
   }
 
-  std::mt19937_64 rng(seed);
-  std::shuffle(order.begin(), order.end(), rng);
-  // Rounds are [0, n/2^k), ..., [n/4, n/2), [n/2, n): each twice the last.
-  std::size_t end = n;
-  std::vector<std::size_t> bounds{end};
-  while (end > 256) {
-    end /= 2;
-    bounds.push_back(end);
-  }
-  bounds.push_back(0);
-  std::reverse(bounds.begin(), bounds.end());
-  for (std::size_t r = 0; r + 1 < bounds.size(); ++r) {
-    std::sort(order.begin() + static_cast<std::ptrdiff_t>(bounds[r]),
-              order.begin() + static_cast<std::ptrdiff_t>(bounds[r + 1]),
-              [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
-  }
+  sortRoundsByKey(order, key, seed);
   return order;
 }
-
-} // namespace vdt
-
-namespace vdt {
-namespace {
-
-// BRIO rounds [0, n/2^k), ..., [n/4, n/2), [n/2, n) of a shuffled order, each
-// sorted by key.
-void sortRoundsByKey(std::vector<std::uint32_t>& order, const std::vector<std::uint64_t>& key, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::shuffle(order.begin(), order.end(), rng);
-  std::size_t end = order.size();
-  std::vector<std::size_t> bounds{end};
-  while (end > 256) {
-    end /= 2;
-    bounds.push_back(end);
-  }
-  bounds.push_back(0);
-  std::reverse(bounds.begin(), bounds.end());
-  for (std::size_t r = 0; r + 1 < bounds.size(); ++r)
-    std::sort(order.begin() + static_cast<std::ptrdiff_t>(bounds[r]),
-              order.begin() + static_cast<std::ptrdiff_t>(bounds[r + 1]),
-              [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
-}
-
-} // namespace
 
 std::uint64_t hilbertIndex3(std::uint32_t x, std::uint32_t y, std::uint32_t z, int order) {
   // Skilling's method ("Programming the Hilbert curve", 2004): turn the
@@ -134,11 +122,7 @@ std::vector<std::uint32_t> brioHilbertOrder3(std::span<const glm::dvec3> points,
   std::iota(order.begin(), order.end(), 0u);
   if (n < 2) return order;
 
-  glm::dvec3 lo = points[0], hi = points[0];
-  for (const auto& p : points) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
+  const auto [lo, hi] = boundsOf(points);
   constexpr int kOrder = 21; // 63 bits of index: 2^21 cells per axis
   const double cells = double(1u << kOrder) - 1.0;
   const double span = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});

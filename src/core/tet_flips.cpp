@@ -2,6 +2,7 @@
 
 #include "predicates.h"
 #include "predicates_sos.h"
+#include "tet_local_topology.h"
 
 #include <algorithm>
 #include <array>
@@ -16,20 +17,8 @@ namespace vdt {
 namespace {
 
 using Tet = std::array<VertexId, 4>;
-using FaceKey = std::array<VertexId, 3>;
-
-FaceKey sortedKey(VertexId a, VertexId b, VertexId c) {
-  if (a > b)
-    std::swap(a, b);
-  if (b > c)
-    std::swap(b, c);
-  if (a > b)
-    std::swap(a, b);
-  return {a, b, c};
-}
-
 FaceKey faceKey(const Tet& v, int i) {
-  return sortedKey(v[kFaceVertex[i][0]], v[kFaceVertex[i][1]], v[kFaceVertex[i][2]]);
+  return sortedFaceKey(v[kFaceVertex[i][0]], v[kFaceVertex[i][1]], v[kFaceVertex[i][2]]);
 }
 
 int orient(const TetComplex& mesh, const Tet& v) {
@@ -112,32 +101,18 @@ int edgeRing(const TetComplex& mesh, TetId t, VertexId a, VertexId b, int maxDeg
   const int ia = mesh.indexOf(t, a), ib = mesh.indexOf(t, b);
   if (ia < 0 || ib < 0)
     return -1;
-  int ic = 0;
-  while (ic == ia || ic == ib)
-    ++ic;
-  // Walk across the face opposite `back`, the link vertex shared with the
-  // previous tet of the ring; the tet entered shares (a, b, front) with it.
   TetId cur = t;
-  VertexId back = mesh.tetVertex[t][ic];
+  VertexId back = firstLinkVertex(mesh, t, a, b);
   for (int k = 0;; ++k) {
     if (k >= maxDegree)
       return -1;
     ring[k] = cur;
     link[k] = back;
-    const auto& cv = mesh.tetVertex[cur];
-    int iback = -1;
-    VertexId front = kNoVertex;
-    for (int m = 0; m < 4; ++m) {
-      if (cv[m] == back)
-        iback = m;
-      else if (cv[m] != a && cv[m] != b)
-        front = cv[m];
-    }
-    const TetId next = mesh.tetNeighbor[cur][iback];
-    if (next == t)
+    const EdgeStep step = stepAroundEdge(mesh, cur, a, b, back);
+    if (step.next == t)
       return k + 1;
-    back = front;
-    cur = next;
+    back = step.front;
+    cur = step.next;
   }
 }
 

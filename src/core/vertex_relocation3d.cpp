@@ -4,6 +4,7 @@
 #include "errors.h"
 #include "predicates.h"
 #include "predicates_sos.h"
+#include "tet_local_topology.h"
 
 #include <algorithm>
 #include <array>
@@ -15,18 +16,6 @@ namespace vdt {
 namespace {
 
 using Tet = std::array<VertexId, 4>;
-using FaceKey = std::array<VertexId, 3>;
-
-FaceKey sortedKey(VertexId a, VertexId b, VertexId c) {
-  if (a > b)
-    std::swap(a, b);
-  if (b > c)
-    std::swap(b, c);
-  if (a > b)
-    std::swap(a, b);
-  return {a, b, c};
-}
-
 // A face of the hole left by v's star: the tet outside it, and the face's
 // vertices ordered so that v is on their positive side.
 struct HoleFace {
@@ -60,28 +49,17 @@ bool hasGhost(const TetComplex& mesh, const std::vector<TetId>& tets) {
 // True when some tet around edge (a, b) of finite tet t is a ghost, i.e. the
 // edge lies on the hull.
 bool edgeOnHull(const TetComplex& mesh, TetId t, VertexId a, VertexId b) {
-  int ic = 0;
-  while (mesh.tetVertex[t][ic] == a || mesh.tetVertex[t][ic] == b)
-    ++ic;
   TetId cur = t;
-  VertexId back = mesh.tetVertex[t][ic];
+  VertexId back = firstLinkVertex(mesh, t, a, b);
   // The ring is finite in a valid complex; the cap only guards a corrupt one.
   for (std::size_t k = 0; k < mesh.tetSlots() + 1; ++k) {
     if (mesh.isGhost(cur))
       return true;
-    const auto& cv = mesh.tetVertex[cur];
-    int iback = 0;
-    VertexId front = kNoVertex;
-    for (int m = 0; m < 4; ++m) {
-      if (cv[m] == back)
-        iback = m;
-      else if (cv[m] != a && cv[m] != b)
-        front = cv[m];
-    }
-    cur = mesh.tetNeighbor[cur][iback];
+    const EdgeStep step = stepAroundEdge(mesh, cur, a, b, back);
+    cur = step.next;
     if (cur == t)
       return false;
-    back = front;
+    back = step.front;
   }
   return true;
 }
@@ -105,7 +83,7 @@ bool removeVertex(TetComplex& mesh, VertexId v) {
     const auto& f = kFaceVertex[k];
     const std::array<VertexId, 3> o{tv[f[0]], tv[f[1]], tv[f[2]]};
     const TetId out = mesh.tetNeighbor[t][k];
-    s.hole.push_back({sortedKey(o[0], o[1], o[2]), o, out, mesh.neighborIndex(out, t), false});
+    s.hole.push_back({sortedFaceKey(o[0], o[1], o[2]), o, out, mesh.neighborIndex(out, t), false});
     for (VertexId w : o)
       if (std::find(s.link.begin(), s.link.end(), w) == s.link.end())
         s.link.push_back(w);
@@ -143,7 +121,7 @@ bool removeVertex(TetComplex& mesh, VertexId v) {
   for (std::uint32_t k = 0; k < s.fillers.size(); ++k)
     for (int j = 0; j < 4; ++j) {
       const auto& f = kFaceVertex[j];
-      s.faces.push_back({sortedKey(s.fillers[k][f[0]], s.fillers[k][f[1]], s.fillers[k][f[2]]), k, j});
+      s.faces.push_back({sortedFaceKey(s.fillers[k][f[0]], s.fillers[k][f[1]], s.fillers[k][f[2]]), k, j});
     }
   auto byKey = [](const auto& a, const auto& b) { return a.key < b.key; };
   std::sort(s.faces.begin(), s.faces.end(), byKey);

@@ -2,10 +2,8 @@
 
 #include "core/predicates.h"
 #include "mesh_energy2d.h" // compensatedSum
+#include "parallel_blocks.h"
 #include "tet_energy.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 namespace vdt {
 
@@ -18,13 +16,9 @@ constexpr std::size_t kVertexGrain = 4096;
 
 double meshEnergy3(const TetSoup3& soup, std::span<const glm::dvec3> pos, EnergyWorkspace3& ws) {
   ws.tetEnergy.resize(soup.tets.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, soup.tets.size(), kTetGrain), [&](const auto& r) {
-    if (ws.cancelled())
-      return;
-    for (std::size_t t = r.begin(); t != r.end(); ++t) {
-      const auto& v = soup.tets[t];
-      ws.tetEnergy[t] = tetEnergy(pos[v[0]], pos[v[1]], pos[v[2]], pos[v[3]]);
-    }
+  forEachInBlocks(soup.tets.size(), kTetGrain, ws.cancel, [&](std::size_t t) {
+    const auto& v = soup.tets[t];
+    ws.tetEnergy[t] = tetEnergy(pos[v[0]], pos[v[1]], pos[v[2]], pos[v[3]]);
   });
   return compensatedSum(ws.tetEnergy);
 }
@@ -33,29 +27,14 @@ double meshEnergyGradient3(const TetSoup3& soup, std::span<const glm::dvec3> pos
                            std::vector<glm::dvec3>& grad) {
   ws.tetEnergy.resize(soup.tets.size());
   ws.cornerGrad.resize(4 * soup.tets.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, soup.tets.size(), kTetGrain), [&](const auto& r) {
-    if (ws.cancelled())
-      return;
-    for (std::size_t t = r.begin(); t != r.end(); ++t) {
-      const auto& v = soup.tets[t];
-      const TetEnergyGradient eg = tetEnergyGradient(pos[v[0]], pos[v[1]], pos[v[2]], pos[v[3]]);
-      ws.tetEnergy[t] = eg.energy;
-      for (std::size_t k = 0; k < 4; ++k)
-        ws.cornerGrad[4 * t + k] = eg.grad[k];
-    }
+  forEachInBlocks(soup.tets.size(), kTetGrain, ws.cancel, [&](std::size_t t) {
+    const auto& v = soup.tets[t];
+    const TetEnergyGradient eg = tetEnergyGradient(pos[v[0]], pos[v[1]], pos[v[2]], pos[v[3]]);
+    ws.tetEnergy[t] = eg.energy;
+    for (std::size_t k = 0; k < 4; ++k)
+      ws.cornerGrad[4 * t + k] = eg.grad[k];
   });
-  // Gather per vertex in incidence order: deterministic, no atomics.
-  grad.resize(soup.numVertices());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, soup.numVertices(), kVertexGrain), [&](const auto& r) {
-    if (ws.cancelled())
-      return;
-    for (std::size_t v = r.begin(); v != r.end(); ++v) {
-      glm::dvec3 g(0.0);
-      for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i)
-        g += ws.cornerGrad[soup.incCorner[i]];
-      grad[v] = g;
-    }
-  });
+  gatherCornerGradients(soup, ws.cornerGrad, kVertexGrain, ws.cancel, grad);
   return compensatedSum(ws.tetEnergy);
 }
 
@@ -72,17 +51,10 @@ StarEnergy3 vertexStarEnergy3(const TetSoup3& soup, std::span<const glm::dvec3> 
 }
 
 bool allTetsPositive(const TetSoup3& soup, std::span<const glm::dvec3> pos, const std::atomic<bool>* cancel) {
-  std::atomic<bool> ok{true};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, soup.tets.size(), kTetGrain), [&](const auto& r) {
-    if (cancel && cancel->load(std::memory_order_relaxed))
-      ok.store(false, std::memory_order_relaxed);
-    for (std::size_t t = r.begin(); t != r.end() && ok.load(std::memory_order_relaxed); ++t) {
-      const auto& v = soup.tets[t];
-      if (predicates::orient3d(pos[v[0]], pos[v[1]], pos[v[2]], pos[v[3]]) <= 0)
-        ok.store(false, std::memory_order_relaxed);
-    }
+  return allInBlocks(soup.tets.size(), kTetGrain, cancel, [&](std::size_t t) {
+    const auto& v = soup.tets[t];
+    return predicates::orient3d(pos[v[0]], pos[v[1]], pos[v[2]], pos[v[3]]) > 0;
   });
-  return ok.load();
 }
 
 } // namespace vdt

@@ -4,7 +4,6 @@
 #include "snapshot_builder2d.h"
 
 #include <cmath>
-#include <limits>
 #include <utility>
 
 namespace vdt {
@@ -82,8 +81,7 @@ void OptimizationWorker2::step(int n) {
   {
     std::lock_guard lock(mutex_);
     playing_ = false;
-    stepsLeft_ =
-        n > std::numeric_limits<int>::max() - stepsLeft_ ? std::numeric_limits<int>::max() : stepsLeft_ + n;
+    stepsLeft_ = addSteps(stepsLeft_, n);
   }
   wake_.notify_one();
 }
@@ -161,8 +159,7 @@ void OptimizationWorker2::setPublishInterval(std::chrono::duration<double> inter
 }
 
 SnapshotPtr2 OptimizationWorker2::latest() const {
-  std::lock_guard lock(snapshotMutex_);
-  return latest_;
+  return published_.latest();
 }
 
 WorkerStatus2 OptimizationWorker2::status() const {
@@ -477,14 +474,7 @@ void OptimizationWorker2::restartStatusLocked() {
 
 SnapshotPtr2 OptimizationWorker2::publishLocked(std::shared_ptr<Snapshot2> snapshot, bool moved,
                                                 bool flipped) {
-  if (moved)
-    ++positionsVersion_;
-  if (flipped)
-    ++connectivityVersion_;
-  snapshot->positionsVersion = positionsVersion_;
-  snapshot->connectivityVersion = connectivityVersion_;
-  std::lock_guard lock(snapshotMutex_);
-  return std::exchange(latest_, SnapshotPtr2(std::move(snapshot)));
+  return published_.publish(std::move(snapshot), moved, flipped);
 }
 
 } // namespace vdt

@@ -7,6 +7,7 @@
 #include "core/mesh2d.h"
 #include "core/snapshot2d.h"
 #include "optimizer2d.h"
+#include "worker_common.h"
 
 #include <atomic>
 #include <chrono>
@@ -29,13 +30,6 @@ struct IterationSummary2 {
   double maxDisplacement = 0.0;
   std::size_t flips = 0;
   double seconds = 0.0;
-};
-
-enum class WorkerPhase2 {
-  Idle,       // asleep on the condition variable
-  Preparing,  // building the optimiser and the iteration-0 snapshot of a scene, or applying new options
-  Iterating,  // inside Optimizer2::iterate()
-  Publishing, // building the snapshot of the iteration just done
 };
 
 struct WorkerStatus2 {
@@ -162,13 +156,7 @@ private:
   // Copy of the scene's iteration-0 snapshot, so reset() can publish it at
   // once; null while the worker has yet to make one for the current scene.
   std::shared_ptr<Snapshot2> spare_;
-  std::uint64_t connectivityVersion_ = 0;
-  std::uint64_t positionsVersion_ = 0;
-
-  // Only latest_, so latest() never waits behind the worker's bookkeeping.
-  // Taken inside mutex_ when publishing, never the other way round.
-  mutable std::mutex snapshotMutex_;
-  SnapshotPtr2 latest_;
+  SnapshotSlot<Snapshot2> published_; // its versions under mutex_
 
   // Set (under mutex_) by reset(), load() and the destructor; the worker
   // clears it when it takes the queue, so a set flag always has a command

@@ -5,7 +5,6 @@
 #include "evaluate3d.h"
 
 #include <cmath>
-#include <limits>
 #include <utility>
 
 namespace vdt {
@@ -119,8 +118,7 @@ void OptimizationWorker3::step(int n) {
   {
     std::lock_guard lock(mutex_);
     playing_ = false;
-    stepsLeft_ =
-        n > std::numeric_limits<int>::max() - stepsLeft_ ? std::numeric_limits<int>::max() : stepsLeft_ + n;
+    stepsLeft_ = addSteps(stepsLeft_, n);
   }
   wake_.notify_one();
 }
@@ -176,8 +174,7 @@ void OptimizationWorker3::setOptions(const Optimizer3Options& options) {
 }
 
 SnapshotPtr3 OptimizationWorker3::latest() const {
-  std::lock_guard lock(snapshotMutex_);
-  return latest_;
+  return published_.latest();
 }
 
 WorkerStatus3 OptimizationWorker3::status() const {
@@ -400,14 +397,7 @@ void OptimizationWorker3::restartStatusLocked() {
 }
 
 SnapshotPtr3 OptimizationWorker3::publishLocked(std::shared_ptr<Snapshot3> snapshot, bool moved, bool flipped) {
-  if (moved)
-    ++positionsVersion_;
-  if (flipped)
-    ++connectivityVersion_;
-  snapshot->positionsVersion = positionsVersion_;
-  snapshot->connectivityVersion = connectivityVersion_;
-  std::lock_guard lock(snapshotMutex_);
-  return std::exchange(latest_, SnapshotPtr3(std::move(snapshot)));
+  return published_.publish(std::move(snapshot), moved, flipped);
 }
 
 } // namespace vdt

@@ -10,6 +10,7 @@
 #include "core/snapshot3d.h"
 #include "core/tet_complex.h"
 #include "optimizer3d.h"
+#include "worker_common.h"
 
 #include <atomic>
 #include <condition_variable>
@@ -34,13 +35,6 @@ struct IterationSummary3 {
   double seconds = 0.0;
   double minDihedralDeg = 0.0; // the state after the iteration
   double fracMinDihedralLt10 = 0.0;
-};
-
-enum class WorkerPhase3 {
-  Idle,       // asleep on the condition variable
-  Preparing,  // building the optimiser and the iteration-0 snapshot, or applying new options
-  Iterating,  // inside Optimizer3::iterate()
-  Publishing, // building the snapshot of the iteration just done
 };
 
 struct WorkerStatus3 {
@@ -148,13 +142,7 @@ private:
   // The current scene's iteration-0 snapshot, once the worker has built it:
   // reset() republishes a copy (a few pointers) at once.
   SnapshotPtr3 initialShared_;
-  std::uint64_t connectivityVersion_ = 0;
-  std::uint64_t positionsVersion_ = 0;
-
-  // Only latest_, so latest() never waits behind the worker's bookkeeping.
-  // Taken inside mutex_ when publishing, never the other way round.
-  mutable std::mutex snapshotMutex_;
-  SnapshotPtr3 latest_;
+  SnapshotSlot<Snapshot3> published_; // its versions under mutex_
 
   // Set (under mutex_) by reset(), load() and the destructor; the worker
   // clears it when it takes the pending commands, so a set flag always has

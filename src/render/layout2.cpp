@@ -19,48 +19,68 @@ UiMetrics uiMetrics(const Style2& style) {
   return m;
 }
 
-LegendLayout legendLayout(const Style2& style, int width, int height) {
-  const UiMetrics m = uiMetrics(style);
-  const float s = std::max(style.uiScale, 0.25f);
-  const float w = static_cast<float>(width), h = static_cast<float>(height);
+LegendSizes legendSizes(const UiMetrics& m, float uiScale, std::string_view labelSample, std::string_view name) {
+  const float s = std::max(uiScale, 0.25f);
+  LegendSizes z{};
+  z.barWidth = std::round(18.0f * s);
+  z.tickLength = std::round(5.0f * s);
+  z.markerHeight = std::round(z.barWidth * 0.8f);
+  z.labelWidth = textWidth(labelSample, m.textScale);
+  z.nameWidth = textWidth(name, m.textScale);
+  return z;
+}
+
+LegendLayout hiddenLegend(int width, int height) {
   LegendLayout L{};
-  if (!style.showLegend) {
-    L.column = {w, 0.0, 0.0, h};
-    return L;
-  }
-  const float barWidth = std::round(18.0f * s);
-  const float tickLength = std::round(5.0f * s);
+  L.column = {static_cast<float>(width), 0.0, 0.0, static_cast<float>(height)};
+  return L;
+}
+
+void placeLegendBar(LegendLayout& L, const LegendSizes& z, const UiMetrics& m, float barX, float barY,
+                    float barHeight) {
+  L.markerHeight = z.markerHeight;
+  L.bar = {barX, barY, z.barWidth, barHeight};
+  L.tickX = barX + z.barWidth + z.tickLength;
+  L.labelX = L.tickX + m.gap;
+}
+
+LegendLayout legendLayout(const Style2& style, int width, int height) {
+  if (!style.showLegend)
+    return hiddenLegend(width, height);
+  const UiMetrics m = uiMetrics(style);
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
   // Room for labels such as "0.85", "100", "-0.25" without depending on the
   // data, so the mesh does not move when the range changes.
-  const float labelWidth = textWidth("-0.00", m.textScale);
-  const float nameWidth = textWidth(quantityLabel(style.quantity), m.textScale);
-  const float ticksAndLabels = barWidth + tickLength + m.gap + labelWidth;
-  const float columnWidth = std::max(ticksAndLabels, nameWidth) + 2.0f * m.margin;
+  const LegendSizes z = legendSizes(m, style.uiScale, "-0.00", quantityLabel(style.quantity));
+  const float ticksAndLabels = z.barWidth + z.tickLength + m.gap + z.labelWidth;
+  const float columnWidth = std::max(ticksAndLabels, z.nameWidth) + 2.0f * m.margin;
 
+  LegendLayout L{};
   L.column = {w - columnWidth, 0.0, columnWidth, h};
   // The bar, its label and its end markers centred vertically; at most 60%
   // of the height, at least what leaves room for the label and markers.
-  L.markerHeight = std::round(barWidth * 0.8f);
-  const float above = m.textHeight + 2.0f * m.gap + L.markerHeight; // name + top marker
-  const float below = L.markerHeight + m.gap;
+  const float above = m.textHeight + 2.0f * m.gap + z.markerHeight; // name + top marker
+  const float below = z.markerHeight + m.gap;
   const float available = std::max(h - 2.0f * m.margin - above - below, 10.0f);
   const float barHeight = std::round(std::min(0.6f * h, available));
   const float stackTop = std::round((h - (above + barHeight + below)) * 0.5f);
   // The name and the bar start at the column's left edge (inside its margin).
-  const float barX = std::round(w - m.margin - std::max(ticksAndLabels, nameWidth));
-  L.bar = {barX, stackTop + above, barWidth, barHeight};
-  L.tickX = barX + barWidth + tickLength;
-  L.labelX = L.tickX + m.gap;
+  const float barX = std::round(w - m.margin - std::max(ticksAndLabels, z.nameWidth));
+  placeLegendBar(L, z, m, barX, stackTop + above, barHeight);
   L.labelPos = {barX, stackTop};
   return L;
 }
 
-PixelRect meshArea(const Style2& style, int width, int height) {
-  const UiMetrics m = uiMetrics(style);
-  const LegendLayout L = legendLayout(style, width, height);
-  const double top = style.showTitle ? m.margin + m.textHeight : 0.0;
-  const double right = style.showLegend ? L.column.x : width;
+PixelRect meshAreaBeside(const UiMetrics& m, const LegendLayout& L, bool showTitle, bool showLegend, int width,
+                         int height) {
+  const double top = showTitle ? m.margin + m.textHeight : 0.0;
+  const double right = showLegend ? L.column.x : width;
   return {0.0, top, std::max(right, 1.0), std::max(height - top, 1.0)};
+}
+
+PixelRect meshArea(const Style2& style, int width, int height) {
+  return meshAreaBeside(uiMetrics(style), legendLayout(style, width, height), style.showTitle, style.showLegend,
+                        width, height);
 }
 
 View2 fitView(const Box2& bounds, const Style2& style, int width, int height) {

@@ -1,6 +1,7 @@
 #include "mesh_renderer2.h"
 
-#include "color_map.h"
+#include "color_bar.h"
+#include "gl_helpers.h"
 #include "gl_loader.h"
 #include "gl_objects.h"
 #include "layout2.h"
@@ -19,7 +20,6 @@
 namespace vdt::render {
 namespace {
 
-constexpr int kMapSize = 256;
 // Texture units: the colour map, positions, values.
 constexpr int kMapUnit = 0;
 constexpr int kPositionsUnit = 1;
@@ -82,10 +82,6 @@ std::vector<Edge> uniqueEdges(const std::vector<std::array<std::uint32_t, 3>>& t
   return edges;
 }
 
-void setColor(GLint location, const glm::vec4& c) {
-  glUniform4f(location, c.r, c.g, c.b, c.a);
-}
-
 } // namespace
 
 struct MeshRenderer2::Impl {
@@ -97,7 +93,7 @@ struct MeshRenderer2::Impl {
   OverlayGeometry ui;
 
   // GPU data.
-  GlTexture colorMap;
+  ColorMapTexture colorMap;
   GlBuffer positionsVbo;
   GlTexture positionsTex;
   GlBuffer indexEbo;
@@ -126,14 +122,6 @@ struct MeshRenderer2::Impl {
   UploadCounters counters;
 
   Impl() {
-    const std::vector<std::uint8_t> table = ColorMap::viridis().table(kMapSize);
-    glBindTexture(GL_TEXTURE_1D, colorMap.id());
-    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA8, kMapSize, 0, GL_RGBA, GL_UNSIGNED_BYTE, table.data());
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_1D, 0);
-
     glBindVertexArray(fillVao.id());
     glBindBuffer(GL_ARRAY_BUFFER, positionsVbo.id());
     glEnableVertexAttribArray(0);
@@ -202,15 +190,7 @@ struct MeshRenderer2::Impl {
       v = *sources[q];
       // A missing value shows as "not a number" (grey), not as a neighbour's.
       v.resize(s.triangles.size(), std::numeric_limits<float>::quiet_NaN());
-      ranges[static_cast<std::size_t>(q)].reset();
-      float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-      for (float x : v)
-        if (std::isfinite(x)) {
-          lo = std::min(lo, x);
-          hi = std::max(hi, x);
-        }
-      if (lo <= hi)
-        ranges[static_cast<std::size_t>(q)] = std::pair{lo, hi};
+      ranges[static_cast<std::size_t>(q)] = finiteRange<float>(v);
     }
     valuesDirty = true;
   }
@@ -236,13 +216,7 @@ struct MeshRenderer2::Impl {
         hi = data->second;
       }
     }
-    if (!(hi > lo)) { // one value, or a reversed range: centre it
-      const float mid = 0.5f * (lo + hi);
-      const float half = std::max(std::abs(mid) * 0.05f, 1e-3f);
-      lo = mid - half;
-      hi = mid + half;
-    }
-    return {lo, hi};
+    return drawableRange(lo, hi);
   }
 
   void setViewUniforms(const ShaderProgram& p, const View2& view, int width, int height) const {
@@ -262,7 +236,7 @@ struct MeshRenderer2::Impl {
     glUniform1i(edges.uniform("uPositions"), kPositionsUnit);
     glUniform1f(edges.uniform("uHalfWidth"), 0.5f * widthPx);
     glUniform1f(edges.uniform("uFadeLength"), fadeLength);
-    setColor(edges.uniform("uColor"), color);
+    setColorUniform(edges.uniform("uColor"), color);
     glBindVertexArray(list.vao.id());
     glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, list.count);
   }
@@ -287,9 +261,9 @@ struct MeshRenderer2::Impl {
       setViewUniforms(fill, view, width, height);
       glUniform1i(fill.uniform("uValues"), kValuesUnit);
       glUniform1i(fill.uniform("uColorMap"), kMapUnit);
-      glUniform1f(fill.uniform("uMapSize"), static_cast<float>(kMapSize));
+      glUniform1f(fill.uniform("uMapSize"), static_cast<float>(kColorMapSize));
       glUniform2f(fill.uniform("uRange"), lo, hi);
-      setColor(fill.uniform("uNanColor"), style.nanColor);
+      setColorUniform(fill.uniform("uNanColor"), style.nanColor);
       glBindVertexArray(fillVao.id());
       glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(triangleCount * 3), GL_UNSIGNED_INT, nullptr);
     }
@@ -319,8 +293,8 @@ struct MeshRenderer2::Impl {
       glUniform1i(dots.uniform("uPositions"), kPositionsUnit);
       glUniform1f(dots.uniform("uRadius"), style.fixedRadius * s);
       glUniform1f(dots.uniform("uRim"), std::max(1.0f, std::round(s)));
-      setColor(dots.uniform("uColor"), style.fixedColor);
-      setColor(dots.uniform("uRimColor"), style.fixedRim);
+      setColorUniform(dots.uniform("uColor"), style.fixedColor);
+      setColorUniform(dots.uniform("uRimColor"), style.fixedRim);
       glBindVertexArray(fixedList.vao.id());
       glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, fixedList.count);
     }
@@ -331,55 +305,21 @@ struct MeshRenderer2::Impl {
     const UiMetrics m = uiMetrics(style);
     const LegendLayout L = legendLayout(style, width, height);
     const auto [lo, hi] = displayRange(style);
-    const auto& bar = L.bar;
-    const float bx = static_cast<float>(bar.x), by = static_cast<float>(bar.y);
-    const float bw = static_cast<float>(bar.width), bh = static_cast<float>(bar.height);
-    const float lw = m.lineWidth;
-    const glm::vec4 ink = style.textColor;
+    appendText(ui, quantityLabel(style.quantity), L.labelPos, m.textScale, style.textColor);
 
-    appendText(ui, quantityLabel(style.quantity), L.labelPos, m.textScale, ink);
-
-    // Triangles past the ends say that some values lie outside the range.
-    const auto& data = ranges[static_cast<std::size_t>(style.quantity)];
-    const float tolerance = 1e-6f * std::max(1.0f, std::abs(hi - lo));
-    const bool below = data && data->first < lo - tolerance;
-    const bool above = data && data->second > hi + tolerance;
-    const float mh = L.markerHeight, cx = bx + 0.5f * bw;
-    if (below) {
-      ui.addTriangle({bx - lw, by + bh}, {bx + bw + lw, by + bh}, {cx, by + bh + mh + lw}, ink);
-      ui.addMappedTriangle({bx, by + bh}, {bx + bw, by + bh}, {cx, by + bh + mh - lw}, 0.0f);
-    }
-    if (above) {
-      ui.addTriangle({bx - lw, by}, {bx + bw + lw, by}, {cx, by - mh - lw}, ink);
-      ui.addMappedTriangle({bx, by}, {bx + bw, by}, {cx, by - mh + lw}, 1.0f);
-    }
-
-    // Frame, then the gradient inside it.
-    ui.addRect(bx - lw, by - lw, bw + 2 * lw, bh + 2 * lw, ink);
-    ui.addGradientRect(bx, by, bw, bh, 0.0f, 1.0f);
-
+    const auto bh = static_cast<float>(L.bar.height);
     const Ticks ticks = niceTicks(lo, hi, std::clamp(static_cast<int>(bh / (8.0f * m.textHeight)), 2, 8));
-    std::vector<std::pair<double, std::string>> labels;
-    if (style.range().automatic) {
+    const bool automatic = style.range().automatic;
+    BarLabels labels;
+    if (automatic) {
       // The ends of a range taken from the data are worth reading off; nice
       // ticks too close to them make way.
       labels.emplace_back(lo, formatTick(lo, ticks.decimals + 1));
       labels.emplace_back(hi, formatTick(hi, ticks.decimals + 1));
     }
-    for (double v : ticks.values) {
-      const float y = barY(L, v, lo, hi);
-      const bool crowded = std::any_of(labels.begin(), labels.end(), [&](const auto& l) {
-        return std::abs(barY(L, l.first, lo, hi) - y) < 1.8f * m.textHeight;
-      });
-      if (!crowded || !style.range().automatic)
-        labels.emplace_back(v, formatTick(v, ticks.decimals));
-    }
-    for (const auto& [v, text] : labels) {
-      const float y = std::round(barY(L, v, lo, hi));
-      const float ty = std::clamp(y - std::floor(lw * 0.5f), by - lw, by + bh); // on the frame at the ends
-      ui.addRect(bx + bw, ty, L.tickX - (bx + bw), lw, ink);
-      appendText(ui, text, {L.labelX, std::round(y - 0.5f * m.textHeight)}, m.textScale, ink);
-    }
+    addTickLabels(labels, ticks, L, m, lo, hi, automatic);
+    const RangeOverflow overflow = rangeOverflow(ranges[static_cast<std::size_t>(style.quantity)], lo, hi);
+    appendColorBar(ui, L, m, lo, hi, overflow, labels, style.textColor);
   }
 
   void draw(const View2& view, const Style2& style, int width, int height) {
@@ -392,11 +332,8 @@ struct MeshRenderer2::Impl {
     glEnable(GL_BLEND);
     // Coverage blends colour; alpha stays 1 over an opaque background.
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    if (style.clear) {
-      const glm::vec4& b = style.background;
-      glClearColor(b.r, b.g, b.b, b.a);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    }
+    if (style.clear)
+      clearPicture(style.background);
     if (uploaded)
       drawMesh(view, style, width, height);
 
@@ -410,10 +347,7 @@ struct MeshRenderer2::Impl {
       if (uploaded || !style.title.empty())
         appendText(ui, title, {m.margin, m.margin}, m.textScale, style.textColor);
     }
-    glActiveTexture(GL_TEXTURE0 + kMapUnit);
-    glBindTexture(GL_TEXTURE_1D, colorMap.id());
-    overlay.draw(ui, width, height, kMapUnit, kMapSize);
-    glBindTexture(GL_TEXTURE_1D, 0);
+    drawOverlay(overlay, ui, colorMap, width, height, kMapUnit);
     glUseProgram(0);
     checkGl("MeshRenderer2::draw");
   }

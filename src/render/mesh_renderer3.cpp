@@ -1,6 +1,7 @@
 #include "mesh_renderer3.h"
 
-#include "color_map.h"
+#include "color_bar.h"
+#include "gl_helpers.h"
 #include "gl_loader.h"
 #include "gl_objects.h"
 #include "overlay2.h"
@@ -24,12 +25,7 @@
 namespace vdt::render {
 namespace {
 
-constexpr int kMapSize = 256;
 constexpr int kMapUnit = 0;
-
-void setColor(GLint location, const glm::vec4& c) {
-  glUniform4f(location, c.r, c.g, c.b, c.a);
-}
 
 std::string defaultTitle3(std::size_t vertices, std::size_t tets, std::size_t shown) {
   char text[160];
@@ -64,44 +60,32 @@ LegendLayout legendLayout3(const Style3& style, int width, int height) {
   // The 2D legend's proportions (layout2.cpp), with the quantity's name
   // written upwards right of the tick labels, as plot libraries do: a long
   // name costs height (there is plenty beside a bar) rather than width.
+  if (!style.showLegend)
+    return hiddenLegend(width, height);
   const UiMetrics m = uiMetrics3(style);
-  const float s = std::max(style.uiScale, 0.25f);
   const float w = static_cast<float>(width), h = static_cast<float>(height);
-  LegendLayout L{};
-  if (!style.showLegend) {
-    L.column = {w, 0.0, 0.0, h};
-    return L;
-  }
-  const float barWidth = std::round(18.0f * s);
-  const float tickLength = std::round(5.0f * s);
   // Room for labels such as "70.5", "0.853", "-0.25" without depending on
   // the data, so the mesh does not move when the range changes.
-  const float labelWidth = textWidth("-0.000", m.textScale);
-  const float nameWidth = textWidth(style.quantityName, m.textScale);
-  const float inner = barWidth + tickLength + m.gap + labelWidth + m.gap + m.textHeight;
+  const LegendSizes z = legendSizes(m, style.uiScale, "-0.000", style.quantityName);
+  const float inner = z.barWidth + z.tickLength + m.gap + z.labelWidth + m.gap + m.textHeight;
   const float columnWidth = inner + 2.0f * m.margin;
+  LegendLayout L{};
   L.column = {w - columnWidth, 0.0, columnWidth, h};
-  L.markerHeight = std::round(barWidth * 0.8f);
-  const float ends = L.markerHeight + m.gap; // room for an out-of-range marker at each end
+  const float ends = z.markerHeight + m.gap; // room for an out-of-range marker at each end
   const float available = std::max(h - 2.0f * m.margin - 2.0f * ends, 10.0f);
   const float barHeight = std::round(std::min(0.6f * h, available));
   const float barX = std::round(w - m.margin - inner);
   const float barY = std::round((h - barHeight) * 0.5f);
-  L.bar = {barX, barY, barWidth, barHeight};
-  L.tickX = barX + barWidth + tickLength;
-  L.labelX = L.tickX + m.gap;
+  placeLegendBar(L, z, m, barX, barY, barHeight);
   // The top-left corner of the box the upright name fills (textHeight wide,
   // nameWidth high), centred on the bar.
-  L.labelPos = {L.labelX + labelWidth + m.gap, std::round(barY + 0.5f * (barHeight - nameWidth))};
+  L.labelPos = {L.labelX + z.labelWidth + m.gap, std::round(barY + 0.5f * (barHeight - z.nameWidth))};
   return L;
 }
 
 PixelRect meshArea3(const Style3& style, int width, int height) {
-  const UiMetrics m = uiMetrics3(style);
-  const LegendLayout L = legendLayout3(style, width, height);
-  const double top = style.showTitle ? m.margin + m.textHeight : 0.0;
-  const double right = style.showLegend ? L.column.x : width;
-  return {0.0, top, std::max(right, 1.0), std::max(height - top, 1.0)};
+  return meshAreaBeside(uiMetrics3(style), legendLayout3(style, width, height), style.showTitle, style.showLegend,
+                        width, height);
 }
 
 View3 fitView3(const Box3& bounds, const Style3& style, int width, int height, double yawDeg,
@@ -117,7 +101,7 @@ struct MeshRenderer3::Impl {
   ShaderProgram fill{"mesh3_fill.vert", "mesh3_fill.frag"};
   OverlayRenderer overlay;
   OverlayGeometry ui;
-  GlTexture colorMap;
+  ColorMapTexture colorMap;
   GlVertexArray vao;
   GlBuffer vbo;
 
@@ -136,27 +120,10 @@ struct MeshRenderer3::Impl {
   std::uint64_t uploads = 0;
 
   Impl() {
-    const std::vector<std::uint8_t> table = ColorMap::viridis().table(kMapSize);
-    glBindTexture(GL_TEXTURE_1D, colorMap.id());
-    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA8, kMapSize, 0, GL_RGBA, GL_UNSIGNED_BYTE, table.data());
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_1D, 0);
-
-    glBindVertexArray(vao.id());
-    glBindBuffer(GL_ARRAY_BUFFER, vbo.id());
-    const auto stride = static_cast<GLsizei>(sizeof(TetVertex3));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(offsetof(TetVertex3, position)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(offsetof(TetVertex3, normal)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(offsetof(TetVertex3, value)));
-    glBindVertexArray(0);
+    setVertexLayout(vao.id(), vbo.id(), static_cast<GLsizei>(sizeof(TetVertex3)),
+                    {{3, GL_FLOAT, GL_FALSE, offsetof(TetVertex3, position)},
+                     {3, GL_FLOAT, GL_FALSE, offsetof(TetVertex3, normal)},
+                     {1, GL_FLOAT, GL_FALSE, offsetof(TetVertex3, value)}});
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     checkGl("MeshRenderer3 setup");
   }
@@ -164,15 +131,7 @@ struct MeshRenderer3::Impl {
   void takeValues(std::span<const double> v) {
     values.assign(v.begin(), v.end());
     values.resize(mesh.tets.size(), std::numeric_limits<double>::quiet_NaN());
-    range.reset();
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (double x : values)
-      if (std::isfinite(x)) {
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
-      }
-    if (lo <= hi)
-      range = std::pair{lo, hi};
+    range = finiteRange<double>(values);
     dirty = true;
   }
 
@@ -182,13 +141,7 @@ struct MeshRenderer3::Impl {
       lo = range->first;
       hi = range->second;
     }
-    if (!(hi > lo)) { // one value, or a reversed range: centre it
-      const double mid = 0.5 * (lo + hi);
-      const double half = std::max(std::abs(mid) * 0.05, 1e-3);
-      lo = mid - half;
-      hi = mid + half;
-    }
-    return {lo, hi};
+    return drawableRange(lo, hi);
   }
 
   void rebuild(const TetGeometryOptions& options) {
@@ -233,15 +186,15 @@ struct MeshRenderer3::Impl {
     glUniformMatrix4fv(fill.uniform("uModelView"), 1, GL_FALSE, glm::value_ptr(modelView));
     glUniformMatrix4fv(fill.uniform("uProjection"), 1, GL_FALSE, glm::value_ptr(projection));
     glUniform1i(fill.uniform("uColorMap"), kMapUnit);
-    glUniform1f(fill.uniform("uMapSize"), static_cast<float>(kMapSize));
+    glUniform1f(fill.uniform("uMapSize"), static_cast<float>(kColorMapSize));
     glUniform2f(fill.uniform("uRange"), static_cast<float>(lo), static_cast<float>(hi));
-    setColor(fill.uniform("uNoValueColor"), style.noValueColor);
+    setColorUniform(fill.uniform("uNoValueColor"), style.noValueColor);
     glUniform3f(fill.uniform("uLight"), light.x, light.y, light.z);
     glUniform1f(fill.uniform("uAmbient"), style.ambient);
     glUniform1f(fill.uniform("uDiffuse"), style.diffuse);
     glUniform1f(fill.uniform("uSpecular"), style.specular);
     glUniform1f(fill.uniform("uShininess"), std::max(style.shininess, 1.0f));
-    setColor(fill.uniform("uEdgeColor"), style.edgeColor);
+    setColorUniform(fill.uniform("uEdgeColor"), style.edgeColor);
     glUniform1f(fill.uniform("uEdgeWidth"), style.showEdges ? std::max(style.edgeWidth, 0.0f) * s : 0.0f);
     glUniform1f(fill.uniform("uEdgeFade"), std::max(style.edgeFadeLength, 0.0f) * s);
     glActiveTexture(GL_TEXTURE0 + kMapUnit);
@@ -257,53 +210,21 @@ struct MeshRenderer3::Impl {
     const UiMetrics m = uiMetrics3(style);
     const LegendLayout L = legendLayout3(style, width, height);
     const auto [lo, hi] = displayRange(style);
-    const float bx = static_cast<float>(L.bar.x), by = static_cast<float>(L.bar.y);
-    const float bw = static_cast<float>(L.bar.width), bh = static_cast<float>(L.bar.height);
-    const float lw = m.lineWidth;
-    const glm::vec4 ink = style.textColor;
+    appendUpwardText(ui, style.quantityName, L.labelPos, m.textScale, style.textColor);
 
-    appendUpwardText(ui, style.quantityName, L.labelPos, m.textScale, ink);
-
-    // Triangles past the ends say that some values lie outside the range.
-    const double tolerance = 1e-6 * std::max(1.0, std::abs(hi - lo));
-    const bool below = range && range->first < lo - tolerance;
-    const bool above = range && range->second > hi + tolerance;
-    const float mh = L.markerHeight, cx = bx + 0.5f * bw;
-    if (below) {
-      ui.addTriangle({bx - lw, by + bh}, {bx + bw + lw, by + bh}, {cx, by + bh + mh + lw}, ink);
-      ui.addMappedTriangle({bx, by + bh}, {bx + bw, by + bh}, {cx, by + bh + mh - lw}, 0.0f);
-    }
-    if (above) {
-      ui.addTriangle({bx - lw, by}, {bx + bw + lw, by}, {cx, by - mh - lw}, ink);
-      ui.addMappedTriangle({bx, by}, {bx + bw, by}, {cx, by - mh + lw}, 1.0f);
-    }
-    ui.addRect(bx - lw, by - lw, bw + 2 * lw, bh + 2 * lw, ink);
-    ui.addGradientRect(bx, by, bw, bh, 0.0f, 1.0f);
-
+    const auto bh = static_cast<float>(L.bar.height);
     const Ticks ticks = niceTicks(lo, hi, std::clamp(static_cast<int>(bh / (6.0f * m.textHeight)), 2, 8));
     // The range's ends are labelled (one more decimal than the ticks, unless
     // a tick falls on them); nice ticks too close to an end make way.
     const double step = ticks.values.size() >= 2 ? ticks.values[1] - ticks.values[0] : hi - lo;
-    std::vector<std::pair<double, std::string>> labels;
+    BarLabels labels;
     for (double end : {lo, hi}) {
       const bool onTick = std::any_of(ticks.values.begin(), ticks.values.end(),
                                       [&](double v) { return std::abs(v - end) < 1e-9 * step; });
       labels.emplace_back(end, formatTick(end, ticks.decimals + (onTick ? 0 : 1)));
     }
-    for (double v : ticks.values) {
-      const float y = barY(L, v, lo, hi);
-      const bool crowded = std::any_of(labels.begin(), labels.end(), [&](const auto& l) {
-        return std::abs(barY(L, l.first, lo, hi) - y) < 1.8f * m.textHeight;
-      });
-      if (!crowded)
-        labels.emplace_back(v, formatTick(v, ticks.decimals));
-    }
-    for (const auto& [v, text] : labels) {
-      const float y = std::round(barY(L, v, lo, hi));
-      const float ty = std::clamp(y - std::floor(lw * 0.5f), by - lw, by + bh);
-      ui.addRect(bx + bw, ty, L.tickX - (bx + bw), lw, ink);
-      appendText(ui, text, {L.labelX, std::round(y - 0.5f * m.textHeight)}, m.textScale, ink);
-    }
+    addTickLabels(labels, ticks, L, m, lo, hi, true);
+    appendColorBar(ui, L, m, lo, hi, rangeOverflow(range, lo, hi), labels, style.textColor);
   }
 
   void draw(const View3& view, const Style3& style, int width, int height) {
@@ -312,12 +233,8 @@ struct MeshRenderer3::Impl {
     glViewport(0, 0, width, height);
     glDisable(GL_CULL_FACE);
     glDisable(GL_SCISSOR_TEST);
-    if (style.clear) {
-      const glm::vec4& b = style.background;
-      glClearColor(b.r, b.g, b.b, b.a);
-      glDepthMask(GL_TRUE);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    }
+    if (style.clear)
+      clearPicture(style.background);
     if (hasMesh)
       drawMesh(view, style, width, height);
 
@@ -332,10 +249,7 @@ struct MeshRenderer3::Impl {
     }
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    glActiveTexture(GL_TEXTURE0 + kMapUnit);
-    glBindTexture(GL_TEXTURE_1D, colorMap.id());
-    overlay.draw(ui, width, height, kMapUnit, kMapSize);
-    glBindTexture(GL_TEXTURE_1D, 0);
+    drawOverlay(overlay, ui, colorMap, width, height, kMapUnit);
     glUseProgram(0);
     checkGl("MeshRenderer3::draw");
   }

@@ -1,5 +1,7 @@
 #include "overlay2.h"
 
+#include "gl_helpers.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -40,19 +42,10 @@ void OverlayGeometry::addMappedTriangle(glm::vec2 a, glm::vec2 b, glm::vec2 c, f
 }
 
 OverlayRenderer::OverlayRenderer() : program_("overlay.vert", "overlay.frag") {
-  glBindVertexArray(vao_.id());
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());
-  const auto stride = static_cast<GLsizei>(sizeof(OverlayVertex));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(offsetof(OverlayVertex, x)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(offsetof(OverlayVertex, t)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
-                        reinterpret_cast<const void*>(offsetof(OverlayVertex, rgba)));
-  glBindVertexArray(0);
+  setVertexLayout(vao_.id(), vbo_.id(), static_cast<GLsizei>(sizeof(OverlayVertex)),
+                  {{2, GL_FLOAT, GL_FALSE, offsetof(OverlayVertex, x)},
+                   {1, GL_FLOAT, GL_FALSE, offsetof(OverlayVertex, t)},
+                   {4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(OverlayVertex, rgba)}});
 }
 
 void OverlayRenderer::draw(const OverlayGeometry& geometry, int width, int height, int mapUnit, int mapSize) {

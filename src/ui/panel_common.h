@@ -2,6 +2,8 @@
 // Small helpers shared by the panels.
 #include <imgui.h>
 
+#include <string>
+
 namespace vdt::ui {
 
 // Screen rectangle of a widget as last drawn: lets a test (or a tutorial
@@ -42,5 +44,32 @@ inline void tableRow(const char* label, const char* value) {
 }
 
 inline const ImVec4 kErrorColour{1.0f, 0.35f, 0.30f, 1.0f};
+
+// A shortcut's key pressed this frame. IsKeyPressed asserts on an index
+// outside KeysDown; -1 means "off".
+inline bool keyPressed(int key, bool repeat) {
+  return key >= 0 && key < int(IM_ARRAYSIZE(ImGui::GetIO().KeysDown)) && ImGui::IsKeyPressed(key, repeat);
+}
+
+// The app's reply to the last command, in the error colour for an error;
+// nothing when there is none.
+inline void drawMessage(const std::string& message, bool isError) {
+  if (message.empty())
+    return;
+  ImGui::Separator();
+  if (isError)
+    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+  ImGui::TextWrapped("%s", message.c_str());
+  if (isError)
+    ImGui::PopStyleColor();
+}
+
+// The list of shortcuts at the foot of the controls, greyed out.
+inline void drawKeysHint(const char* text) {
+  ImGui::Separator();
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", text);
+  ImGui::PopStyleColor();
+}
 
 } // namespace vdt::ui

@@ -1,29 +1,42 @@
 #include "panel_energy.h"
 
 #include "panel_common.h"
-#include "plot_widget.h"
 
 #include <algorithm>
 
 namespace vdt::ui {
 
+void toDeficit(std::vector<double>& y) {
+  if (y.empty())
+    return;
+  const double best = *std::max_element(y.begin(), y.end());
+  for (double& e : y)
+    e = best - e;
+}
+
 void energySeries(const WorkerStatus2& status, std::span<const IterationSummary2> history, bool deficit,
                   std::vector<double>& x, std::vector<double>& y) {
-  x.clear();
-  y.clear();
-  if (!status.hasScene)
-    return;
-  x.push_back(0.0);
-  y.push_back(status.initialEnergy);
-  for (const auto& row : history) {
-    x.push_back(double(row.iteration));
-    y.push_back(row.energy);
+  iterationSeries(status.hasScene, status.initialEnergy, history,
+                  [](const IterationSummary2& row) { return row.energy; }, x, y);
+  if (deficit)
+    toDeficit(y);
+}
+
+LinePlot energyPlot(const std::vector<double>& x, const std::vector<double>& y, bool deficit,
+                    double initialEnergy, bool hasCurrent, int currentIteration, double currentEnergy) {
+  LinePlot plot;
+  plot.xLabel = "iteration";
+  plot.yLabel = deficit ? "E_best - E (log)" : "energy";
+  plot.logY = deficit;
+  plot.series.push_back({deficit ? "deficit" : "energy", x, y, 0});
+  if (hasCurrent && !y.empty()) {
+    plot.hasMarker = true;
+    plot.markerX = double(currentIteration);
+    // In the deficit view y[0] = E_best − E_0, which gives E_best back.
+    const double best = y.front() + initialEnergy;
+    plot.markerY = deficit ? best - currentEnergy : currentEnergy;
   }
-  if (deficit) {
-    const double best = *std::max_element(y.begin(), y.end());
-    for (double& e : y)
-      e = best - e;
-  }
+  return plot;
 }
 
 void drawEnergyPanel(const WorkerStatus2& status, std::span<const IterationSummary2> history,
@@ -36,18 +49,8 @@ void drawEnergyPanel(const WorkerStatus2& status, std::span<const IterationSumma
 
   std::vector<double> x, y;
   energySeries(status, history, state.logDeficit, x, y);
-  LinePlot plot;
-  plot.xLabel = "iteration";
-  plot.yLabel = state.logDeficit ? "E_best - E (log)" : "energy";
-  plot.logY = state.logDeficit;
-  plot.series.push_back({state.logDeficit ? "deficit" : "energy", x, y, 0});
-  if (current && !x.empty()) {
-    plot.hasMarker = true;
-    plot.markerX = double(current->iteration);
-    // In the deficit view y[0] = E_best − E_0, which gives E_best back.
-    const double best = y.front() + status.initialEnergy;
-    plot.markerY = state.logDeficit ? best - current->energy : current->energy;
-  }
+  const LinePlot plot = energyPlot(x, y, state.logDeficit, status.initialEnergy, current != nullptr,
+                                   current ? current->iteration : 0, current ? current->energy : 0.0);
   const float avail = ImGui::GetContentRegionAvail().y;
   const float spacing = ImGui::GetStyle().ItemSpacing.y;
   const float h = state.showMinAngle ? 0.5f * (avail - spacing) : avail;

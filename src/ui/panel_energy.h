@@ -1,12 +1,15 @@
 #pragma once
 // Energy against iteration (the worker's history plus iteration 0), as is
 // or as the deficit to the best energy on a log scale, and the minimum angle
-// of each snapshot the UI saw.
+// of each snapshot the UI saw. The series and the energy plot are shared
+// with the 3D panels.
 #include "core/snapshot2d.h"
 #include "optim/worker2d.h"
+#include "plot_widget.h"
 #include "run_history_view.h"
 
 #include <span>
+#include <vector>
 
 namespace vdt::ui {
 
@@ -26,5 +29,32 @@ void energySeries(const WorkerStatus2& status, std::span<const IterationSummary2
 // Draws into the current window, filling its remaining height.
 void drawEnergyPanel(const WorkerStatus2& status, std::span<const IterationSummary2> history,
                      const RunHistoryView& run, const Snapshot2* current, EnergyPanelState& state);
+
+// --- Shared pieces ------------------------------------------------------------
+
+// A quantity against iteration: (0, initial), then (row.iteration,
+// value(row)) per history row of either worker; empty without a scene.
+template <class Row, class Value>
+void iterationSeries(bool hasScene, double initial, std::span<const Row> history, Value value,
+                     std::vector<double>& x, std::vector<double>& y) {
+  x.clear();
+  y.clear();
+  if (!hasScene)
+    return;
+  x.push_back(0.0);
+  y.push_back(initial);
+  for (const Row& row : history) {
+    x.push_back(double(row.iteration));
+    y.push_back(value(row));
+  }
+}
+
+// y replaced by max(y) − y (empty stays empty).
+void toDeficit(std::vector<double>& y);
+
+// The energy plot of energySeries' x and y (kept alive by the caller), with
+// a marker at the snapshot shown (none when `hasCurrent` is false).
+LinePlot energyPlot(const std::vector<double>& x, const std::vector<double>& y, bool deficit,
+                    double initialEnergy, bool hasCurrent, int currentIteration, double currentEnergy);
 
 } // namespace vdt::ui

@@ -4,9 +4,9 @@
 
 namespace vdt::ui {
 
-void drawExportPanel(ExportPanelState& state, UiCommands& out) {
-  if (ImGui::Button("Screenshot (S)"))
-    out.push(Screenshot{state.scale, state.withPanels});
+ExportRequests drawExportControls(ExportPanelState& state, const char* meshTooltip, const char* historyTooltip) {
+  ExportRequests r;
+  r.screenshot = ImGui::Button("Screenshot (S)");
   state.screenshotRect = lastItemRect();
   ImGui::SameLine();
   ImGui::Checkbox("include panels", &state.withPanels);
@@ -21,21 +21,29 @@ void drawExportPanel(ExportPanelState& state, UiCommands& out) {
   const float fieldW = -buttonW - ImGui::GetStyle().ItemSpacing.x;
   ImGui::SetNextItemWidth(fieldW);
   ImGui::InputText("##meshpath", &state.meshPath);
-  itemTooltip("The format follows the extension: .off .obj .ply");
+  if (meshTooltip)
+    itemTooltip(meshTooltip);
   ImGui::SameLine();
   ImGui::BeginDisabled(state.meshPath.empty());
-  if (ImGui::Button("Export mesh", ImVec2(buttonW, 0.0f)))
-    out.push(ExportMesh{state.meshPath});
+  r.mesh = ImGui::Button("Export mesh", ImVec2(buttonW, 0.0f));
   ImGui::EndDisabled();
 
   ImGui::SetNextItemWidth(fieldW);
   ImGui::InputText("##historypath", &state.historyPath);
-  itemTooltip("iteration,energy,max_displacement,flips,seconds (as history.csv of vdt optimize)");
+  if (historyTooltip)
+    itemTooltip(historyTooltip);
   ImGui::SameLine();
   ImGui::BeginDisabled(state.historyPath.empty());
-  if (ImGui::Button("Export history", ImVec2(buttonW, 0.0f)))
-    out.push(ExportHistory{state.historyPath});
+  r.history = ImGui::Button("Export history", ImVec2(buttonW, 0.0f));
   ImGui::EndDisabled();
+  return r;
+}
+
+void drawExportPanel(ExportPanelState& state, UiCommands& out) {
+  const ExportRequests r =
+      drawExportControls(state, "The format follows the extension: .off .obj .ply",
+                         "iteration,energy,max_displacement,flips,seconds (as history.csv of vdt optimize)");
+  pushExportCommands(r, state, out);
 }
 
 } // namespace vdt::ui

@@ -1,5 +1,6 @@
 #pragma once
-// Screenshot, mesh and history export; the app writes the files.
+// Screenshot, mesh and history export; the app writes the files. Shared with
+// the 3D panels, which name other mesh formats.
 #include "panel_common.h"
 #include "ui_commands.h"
 
@@ -17,5 +18,24 @@ struct ExportPanelState {
 
 // Draws into the current window.
 void drawExportPanel(ExportPanelState& state, UiCommands& out);
+
+// --- Shared pieces ------------------------------------------------------------
+
+struct ExportRequests {
+  bool screenshot = false, mesh = false, history = false;
+};
+
+// The panel's widgets; the tooltips name the formats (null: none).
+ExportRequests drawExportControls(ExportPanelState& state, const char* meshTooltip, const char* historyTooltip);
+
+template <class Commands>
+void pushExportCommands(const ExportRequests& r, const ExportPanelState& state, Commands& out) {
+  if (r.screenshot)
+    out.push(Screenshot{state.scale, state.withPanels});
+  if (r.mesh)
+    out.push(ExportMesh{state.meshPath});
+  if (r.history)
+    out.push(ExportHistory{state.historyPath});
+}
 
 } // namespace vdt::ui

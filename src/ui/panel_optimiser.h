@@ -1,8 +1,11 @@
 #pragma once
 // Play/Pause, Step, Reset, the optimiser's options and the worker's state.
+// The pieces other than drawOptimiserPanel are shared with the 3D panels.
 #include "optim/worker2d.h"
 #include "panel_common.h"
 #include "ui_commands.h"
+
+#include <string>
 
 namespace vdt::ui {
 
@@ -11,7 +14,7 @@ struct OptimiserPanelState {
   // worker); every change here is sent as SetOptions.
   Optimizer2Options options;
   int stepCount = 1; // iterations per Step click or key press
-  ItemRect playPauseRect, stepRect, resetRect, stepVertexRect;
+  ItemRect playPauseRect, stepRect, resetRect, stepVertexRect, schemeRect;
   ItemRect stepSliderRect, tolRect; // the sliders' frames, without their labels
 };
 
@@ -20,5 +23,51 @@ void drawOptimiserPanel(const WorkerStatus2& status, OptimiserPanelState& state,
 
 // ε's default when Optimizer2Options::step is 0 (optimizer2d.h).
 double defaultStep(Scheme2 scheme);
+
+// --- Shared pieces ------------------------------------------------------------
+
+// Which of Play/Pause, Step and Reset the user asked for this frame, by
+// button or by key.
+struct RunRequests {
+  bool playPause = false, step = false, reset = false;
+};
+
+// The Play/Pause, Step (with its count) and Reset buttons on one line; the
+// caller disables them while there is no scene.
+RunRequests drawRunButtons(bool playing, bool converged, int& stepCount, ItemRect& playPauseRect,
+                           ItemRect& stepRect, ItemRect& resetRect);
+// The same from the keyboard (Space, N or Right, R).
+RunRequests runKeysPressed(const KeyMap& keys);
+
+template <class Commands> void pushRunCommands(const RunRequests& r, bool playing, int stepCount, Commands& out) {
+  if (r.playPause) {
+    if (playing)
+      out.push(Pause{});
+    else
+      out.push(Play{});
+  }
+  if (r.step)
+    out.push(Step{stepCount});
+  if (r.reset)
+    out.push(Reset{});
+}
+
+// The scheme, step ε and tolerance controls of Optimizer2Options and
+// Optimizer3Options (their fields of the same name). True when a change is
+// to be sent: a scheme change at once, the sliders when released, not while
+// dragging (every change rebuilds the optimiser and empties its L-BFGS
+// memory).
+struct SchemeOptionRects {
+  ItemRect* scheme;
+  ItemRect* stepSlider;
+  ItemRect* tol;
+};
+bool drawSchemeOptions(Scheme2& scheme, double& step, double& tol, const char* schemeTooltip,
+                       const SchemeOptionRects& rects);
+
+const char* phaseName(WorkerPhase p);
+
+// "no scene loaded" and the worker's last error, under the status line.
+void drawWorkerProblems(bool hasScene, const std::string& error);
 
 } // namespace vdt::ui

@@ -13,43 +13,56 @@ constexpr std::array<const char*, 3> kDomains{"disk", "disk-ring", "square"};
 constexpr std::array<const char*, 3> kColourBy{"energy ratio", "min angle", "radius ratio 2r/R"};
 } // namespace
 
-void drawScenePanel(ScenePanelState& state, ViewSettings& view, UiCommands& out) {
-  const float labelW = ImGui::CalcTextSize("colour by").x + ImGui::GetStyle().ItemInnerSpacing.x;
+bool drawSceneSpec(SceneSpec& spec, const SceneChoices& choices, float labelW, ItemRect& regenerateRect) {
   int domain = 0;
-  for (std::size_t i = 0; i < kDomains.size(); ++i)
-    if (state.spec.domain == kDomains[i])
+  for (std::size_t i = 0; i < choices.domains.size(); ++i)
+    if (spec.domain == choices.domains[i])
       domain = int(i);
   ImGui::SetNextItemWidth(-labelW);
-  if (ImGui::Combo("domain", &domain, kDomains.data(), int(kDomains.size())))
-    state.spec.domain = kDomains[std::size_t(domain)];
+  if (ImGui::Combo("domain", &domain, choices.domains.data(), int(choices.domains.size())))
+    spec.domain = choices.domains[std::size_t(domain)];
+  if (choices.domainTooltip)
+    itemTooltip(choices.domainTooltip);
 
-  int n = int(std::min<std::size_t>(state.spec.n, 100'000'000));
+  int n = int(std::min<std::size_t>(spec.n, std::size_t(choices.maxN)));
   ImGui::SetNextItemWidth(-labelW);
   if (ImGui::InputInt("N", &n, 100, 1000))
-    state.spec.n = std::size_t(std::clamp(n, 3, 100'000'000));
-  itemTooltip("Number of random points.");
+    spec.n = std::size_t(std::clamp(n, choices.minN, choices.maxN));
+  itemTooltip(choices.nTooltip);
 
   ImGui::SetNextItemWidth(-labelW);
   const std::uint64_t one = 1;
-  ImGui::InputScalar("seed", ImGuiDataType_U64, &state.spec.seed, &one);
+  ImGui::InputScalar("seed", ImGuiDataType_U64, &spec.seed, &one);
 
-  if (ImGui::Button("Regenerate", ImVec2(-1.0f, 0.0f)))
-    out.push(Regenerate{state.spec});
-  state.regenerateRect = lastItemRect();
+  const bool regenerate = ImGui::Button("Regenerate", ImVec2(-1.0f, 0.0f));
+  regenerateRect = lastItemRect();
+  return regenerate;
+}
 
+bool drawLoadRow(std::string& path, const char* hint, const char* tooltip, ItemRect& pathRect,
+                 ItemRect& loadRect) {
   const float loadW = ImGui::CalcTextSize("Load").x + 2.0f * ImGui::GetStyle().FramePadding.x;
   ImGui::SetNextItemWidth(-loadW - ImGui::GetStyle().ItemSpacing.x);
-  const bool enter = ImGui::InputTextWithHint("##path", "mesh or points file", &state.path,
-                                              ImGuiInputTextFlags_EnterReturnsTrue);
-  state.pathRect = lastItemRect();
-  itemTooltip(
-      ".off .obj .ply meshes (re-triangulated), .xyz .txt .node points; or drop a file on the window.");
+  const bool enter = ImGui::InputTextWithHint("##path", hint, &path, ImGuiInputTextFlags_EnterReturnsTrue);
+  pathRect = lastItemRect();
+  itemTooltip(tooltip);
   ImGui::SameLine();
-  ImGui::BeginDisabled(state.path.empty());
-  if ((ImGui::Button("Load") || enter) && !state.path.empty())
-    out.push(LoadFile{state.path});
-  state.loadRect = lastItemRect();
+  ImGui::BeginDisabled(path.empty());
+  const bool load = (ImGui::Button("Load") || enter) && !path.empty();
+  loadRect = lastItemRect();
   ImGui::EndDisabled();
+  return load;
+}
+
+void drawScenePanel(ScenePanelState& state, ViewSettings& view, UiCommands& out) {
+  const float labelW = ImGui::CalcTextSize("colour by").x + ImGui::GetStyle().ItemInnerSpacing.x;
+  if (drawSceneSpec(state.spec, {kDomains, nullptr, 3, 100'000'000, "Number of random points."}, labelW,
+                    state.regenerateRect))
+    out.push(Regenerate{state.spec});
+  if (drawLoadRow(state.path, "mesh or points file",
+                  ".off .obj .ply meshes (re-triangulated), .xyz .txt .node points; or drop a file on the window.",
+                  state.pathRect, state.loadRect))
+    out.push(LoadFile{state.path});
 
   ImGui::Separator();
   int colour = int(view.colourBy);

@@ -1,8 +1,10 @@
 #pragma once
-// The scene (built-in point set or a file) and what the view shows.
+// The scene (built-in point set or a file) and what the view shows. The
+// scene and file rows are shared with the 3D panels.
 #include "panel_common.h"
 #include "ui_commands.h"
 
+#include <span>
 #include <string>
 
 namespace vdt::ui {
@@ -15,5 +17,25 @@ struct ScenePanelState {
 
 // Draws into the current window.
 void drawScenePanel(ScenePanelState& state, ViewSettings& view, UiCommands& out);
+
+// --- Shared pieces ------------------------------------------------------------
+
+// What a built-in scene may be: its domains (the combo's entries) and the
+// point counts allowed.
+struct SceneChoices {
+  std::span<const char* const> domains;
+  const char* domainTooltip; // null: none
+  int minN, maxN;
+  const char* nTooltip;
+};
+
+// Domain, N and seed, then Regenerate (true when pressed), fields `labelW`
+// short of the window's width for their labels.
+bool drawSceneSpec(SceneSpec& spec, const SceneChoices& choices, float labelW, ItemRect& regenerateRect);
+
+// The path field and Load; true when Load was pressed or Enter hit in the
+// field, with a path.
+bool drawLoadRow(std::string& path, const char* hint, const char* tooltip, ItemRect& pathRect,
+                 ItemRect& loadRect);
 
 } // namespace vdt::ui

@@ -3,37 +3,7 @@
 #include "panel_inspector.h"
 #include "panel_statistics.h"
 
-#include <algorithm>
-
 namespace vdt::ui {
-
-namespace {
-
-bool keyPressed(int key, bool repeat) {
-  // IsKeyPressed asserts on an index outside KeysDown; -1 means "off".
-  return key >= 0 && key < int(IM_ARRAYSIZE(ImGui::GetIO().KeysDown)) && ImGui::IsKeyPressed(key, repeat);
-}
-
-void placeWindow(const PanelRect& r, bool force) {
-  const ImGuiCond cond = force ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
-  ImGui::SetNextWindowPos(r.min, cond);
-  ImGui::SetNextWindowSize(ImVec2(r.max.x - r.min.x, r.max.y - r.min.y), cond);
-}
-
-} // namespace
-
-PanelLayout defaultLayout(ImVec2 d) {
-  // At 1280×800: 307 | 666 | 307 wide, plots 272 high, the mesh 666×528.
-  const float left = std::clamp(0.24f * d.x, 280.0f, 360.0f);
-  const float right = std::clamp(0.24f * d.x, 280.0f, 360.0f);
-  const float bottom = std::clamp(0.34f * d.y, 220.0f, 320.0f);
-  PanelLayout l;
-  l.controls = {ImVec2(0.0f, 0.0f), ImVec2(left, d.y)};
-  l.details = {ImVec2(std::max(left, d.x - right), 0.0f), ImVec2(d.x, std::max(0.0f, d.y - bottom))};
-  l.plots = {ImVec2(left, std::max(0.0f, d.y - bottom)), ImVec2(std::max(left, d.x), d.y)};
-  l.mesh = {ImVec2(left, 0.0f), ImVec2(l.details.min.x, l.plots.min.y)};
-  return l;
-}
 
 void handleShortcuts(const PanelInputs& in, PanelState& state, UiCommands& out) {
   const ImGuiIO& io = ImGui::GetIO();
@@ -41,17 +11,7 @@ void handleShortcuts(const PanelInputs& in, PanelState& state, UiCommands& out) 
     return;
   const KeyMap& k = state.keys;
   if (in.status.hasScene) {
-    if (keyPressed(k.playPause, false)) {
-      if (in.status.playing)
-        out.push(Pause{});
-      else
-        out.push(Play{});
-    }
-    // Holding the key keeps stepping, at ImGui's key-repeat rate.
-    if (keyPressed(k.step, true) || keyPressed(k.stepAlt, true))
-      out.push(Step{state.optimiser.stepCount});
-    if (keyPressed(k.reset, false))
-      out.push(Reset{});
+    pushRunCommands(runKeysPressed(k), in.status.playing, state.optimiser.stepCount, out);
     if (state.optimiser.options.scheme == Scheme2::Thesis && keyPressed(k.stepVertex, true))
       out.push(StepVertex{});
   }
@@ -65,12 +25,7 @@ void drawPanels(const PanelInputs& in, PanelState& state, UiCommands& out) {
   state.run.observe(in.snapshot);
   const Snapshot2* snap = in.snapshot.get();
 
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const bool relayout = display.x != state.layoutDisplaySize.x || display.y != state.layoutDisplaySize.y;
-  if (relayout) {
-    state.layout = defaultLayout(display);
-    state.layoutDisplaySize = display;
-  }
+  const bool relayout = updateLayout(state.layout, state.layoutDisplaySize);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse;
 
   placeWindow(state.layout.controls, relayout);
@@ -81,18 +36,8 @@ void drawPanels(const PanelInputs& in, PanelState& state, UiCommands& out) {
       drawScenePanel(state.scene, state.view, out);
     if (ImGui::CollapsingHeader("Export", ImGuiTreeNodeFlags_DefaultOpen))
       drawExportPanel(state.exporting, out);
-    if (!in.message.empty()) {
-      ImGui::Separator();
-      if (in.messageIsError)
-        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
-      ImGui::TextWrapped("%s", in.message.c_str());
-      if (in.messageIsError)
-        ImGui::PopStyleColor();
-    }
-    ImGui::Separator();
-    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    ImGui::TextWrapped("Keys: Space play/pause, N or Right step, R reset, S screenshot, F fit view");
-    ImGui::PopStyleColor();
+    drawMessage(in.message, in.messageIsError);
+    drawKeysHint("Keys: Space play/pause, N or Right step, R reset, S screenshot, F fit view");
   }
   ImGui::End();
 

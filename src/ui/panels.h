@@ -11,6 +11,7 @@
 #include "panel_energy.h"
 #include "panel_export.h"
 #include "panel_histograms.h"
+#include "panel_layout.h"
 #include "panel_optimiser.h"
 #include "panel_scene.h"
 #include "run_history_view.h"
@@ -29,18 +30,6 @@ struct PanelInputs {
   std::string message;
   bool messageIsError = false;
 };
-
-struct PanelRect {
-  ImVec2 min{0.0f, 0.0f}, max{0.0f, 0.0f};
-};
-
-// The default arrangement for a window of `display` pixels: controls on the
-// left, statistics and the inspector on the right, plots along the bottom,
-// the mesh in what is left (`mesh`), where the app frames its view.
-struct PanelLayout {
-  PanelRect controls, details, plots, mesh;
-};
-PanelLayout defaultLayout(ImVec2 display);
 
 struct PanelState {
   OptimiserPanelState optimiser;

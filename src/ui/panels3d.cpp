@@ -1,12 +1,7 @@
 #include "panels3d.h"
 
-#include "panel_optimiser.h" // defaultStep
-
-#include <imgui_stdlib.h>
-
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstdio>
 
 namespace vdt::ui {
@@ -19,148 +14,40 @@ constexpr std::array<const char*, kColourBy3Count> kColourNames{"min dihedral an
 constexpr std::array<const char*, 3> kAxes{"x", "y", "z"};
 constexpr double kRegularDihedralDeg = 70.528779365509308630; // arccos(1/3)
 
-bool keyPressed(int key, bool repeat) {
-  // IsKeyPressed asserts on an index outside KeysDown; -1 means "off".
-  return key >= 0 && key < int(IM_ARRAYSIZE(ImGui::GetIO().KeysDown)) && ImGui::IsKeyPressed(key, repeat);
-}
-
-void placeWindow(const PanelRect& r, bool force) {
-  const ImGuiCond cond = force ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
-  ImGui::SetNextWindowPos(r.min, cond);
-  ImGui::SetNextWindowSize(ImVec2(r.max.x - r.min.x, r.max.y - r.min.y), cond);
-}
-
-const char* phaseName(WorkerPhase3 p) {
-  switch (p) {
-  case WorkerPhase3::Idle:
-    return "idle";
-  case WorkerPhase3::Preparing:
-    return "preparing";
-  case WorkerPhase3::Iterating:
-    return "iterating";
-  case WorkerPhase3::Publishing:
-    return "publishing";
-  }
-  return "?";
-}
-
 float labelWidth(const char* widest) {
   return ImGui::CalcTextSize(widest).x + ImGui::GetStyle().ItemInnerSpacing.x;
 }
 
 void drawOptimiser(const WorkerStatus3& status, OptimiserPanelState3& state, UiCommands3& out) {
-  const float buttonW = ImGui::CalcTextSize("Pause (Space)").x + 2.0f * ImGui::GetStyle().FramePadding.x;
   ImGui::BeginDisabled(!status.hasScene);
-  if (ImGui::Button(status.playing ? "Pause (Space)###playpause" : "Play (Space)###playpause",
-                    ImVec2(buttonW, 0.0f))) {
-    if (status.playing)
-      out.push(Pause{});
-    else
-      out.push(Play{});
-  }
-  state.playPauseRect = lastItemRect();
-  if (status.converged && !status.playing)
-    itemTooltip("Converged: Play does nothing until Reset or new options; Step still iterates.");
-  ImGui::SameLine();
-  if (ImGui::Button("Step (N)"))
-    out.push(Step{state.stepCount});
-  state.stepRect = lastItemRect();
-  itemTooltip("Run this many iterations, then pause (also the Right arrow).");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(ImGui::CalcTextSize("00000").x + 2.0f * ImGui::GetStyle().FramePadding.x);
-  if (ImGui::InputInt("##stepcount", &state.stepCount, 0, 0))
-    state.stepCount = std::clamp(state.stepCount, 1, 100000);
-  itemTooltip("Iterations per Step");
-  ImGui::SameLine();
-  if (ImGui::Button("Reset (R)"))
-    out.push(Reset{});
-  state.resetRect = lastItemRect();
-  itemTooltip("Back to iteration 0 of this scene, paused.");
+  pushRunCommands(drawRunButtons(status.playing, status.converged, state.stepCount, state.playPauseRect,
+                                 state.stepRect, state.resetRect),
+                  status.playing, state.stepCount, out);
   ImGui::EndDisabled();
 
   Optimizer3Options& o = state.options;
-  bool send = false;
-  const float labelW = labelWidth("tolerance");
-  int scheme = o.scheme == Scheme2::Thesis ? 1 : 0;
-  const char* schemes[] = {"fast", "thesis"};
-  ImGui::SetNextItemWidth(-labelW);
-  if (ImGui::Combo("scheme", &scheme, schemes, 2)) {
-    o.scheme = scheme == 1 ? Scheme2::Thesis : Scheme2::Fast;
-    o.step = 0.0; // the other scheme's step has another unit: take its default
-    send = true;
-  }
-  state.schemeRect = lastItemRect();
-  itemTooltip("fast: all vertices at once, L-BFGS + line search.\n"
-              "thesis: vertex by vertex, normalised gradient step.");
-
-  // %f rather than %e: ImGui 1.86's log slider reads the format's decimals.
-  const bool thesis = o.scheme == Scheme2::Thesis;
-  double lo = thesis ? 1e-6 : 1e-3, hi = thesis ? 1e-1 : 1.0;
-  double eps = o.step > 0.0 ? o.step : defaultStep(o.scheme);
-  ImGui::SetNextItemWidth(-labelW);
-  if (ImGui::SliderScalar("step eps", ImGuiDataType_Double, &eps, &lo, &hi, thesis ? "%.7f" : "%.4f",
-                          ImGuiSliderFlags_Logarithmic))
-    o.step = eps;
-  send |= ImGui::IsItemDeactivatedAfterEdit();
-  state.stepSliderRect = lastFrameRect("step eps");
-  itemTooltip(thesis ? "Step eps in mesh units (Ctrl+click to type)."
-                     : "First trial step as a fraction of the local edge length (Ctrl+click to type).");
-
-  int decade = int(std::lround(std::log10(o.tol > 0.0 ? o.tol : 1e-10)));
-  ImGui::SetNextItemWidth(-labelW);
-  if (ImGui::SliderInt("tolerance", &decade, -16, -2, "1e%d"))
-    o.tol = std::pow(10.0, decade);
-  send |= ImGui::IsItemDeactivatedAfterEdit();
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Stop when the relative energy change falls below %.3g.", o.tol);
-  if (send)
+  if (drawSchemeOptions(o.scheme, o.step, o.tol,
+                        "fast: all vertices at once, L-BFGS + line search.\n"
+                        "thesis: vertex by vertex, normalised gradient step.",
+                        {&state.schemeRect, &state.stepSliderRect, &state.tolRect}))
     out.push(SetOptions3{o});
 
   ImGui::Text("iterations %d   %s%s", status.iteration, phaseName(status.phase),
               status.converged ? "   converged" : "");
-  if (!status.hasScene)
-    ImGui::TextDisabled("no scene loaded");
-  if (!status.error.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
-    ImGui::TextWrapped("error: %s", status.error.c_str());
-    ImGui::PopStyleColor();
-  }
+  drawWorkerProblems(status.hasScene, status.error);
 }
 
 void drawScene(ScenePanelState3& state, UiCommands3& out) {
-  const float labelW = labelWidth("domain");
-  int domain = 0;
-  for (std::size_t i = 0; i < kDomains3.size(); ++i)
-    if (state.spec.domain == kDomains3[i])
-      domain = int(i);
-  ImGui::SetNextItemWidth(-labelW);
-  if (ImGui::Combo("domain", &domain, kDomains3.data(), int(kDomains3.size())))
-    state.spec.domain = kDomains3[std::size_t(domain)];
-  itemTooltip("cube: uniform random points in the unit cube.\n"
-              "cube-shell: a grid on the cube's surface, random points inside.");
-  int n = int(std::min<std::size_t>(state.spec.n, 10'000'000));
-  ImGui::SetNextItemWidth(-labelW);
-  if (ImGui::InputInt("N", &n, 100, 1000))
-    state.spec.n = std::size_t(std::clamp(n, 9, 10'000'000));
-  itemTooltip("Number of points.");
-  ImGui::SetNextItemWidth(-labelW);
-  const std::uint64_t one = 1;
-  ImGui::InputScalar("seed", ImGuiDataType_U64, &state.spec.seed, &one);
-  if (ImGui::Button("Regenerate", ImVec2(-1.0f, 0.0f)))
+  const SceneChoices choices{kDomains3,
+                             "cube: uniform random points in the unit cube.\n"
+                             "cube-shell: a grid on the cube's surface, random points inside.",
+                             9, 10'000'000, "Number of points."};
+  if (drawSceneSpec(state.spec, choices, labelWidth("domain"), state.regenerateRect))
     out.push(Regenerate{state.spec});
-  state.regenerateRect = lastItemRect();
-
-  const float loadW = ImGui::CalcTextSize("Load").x + 2.0f * ImGui::GetStyle().FramePadding.x;
-  ImGui::SetNextItemWidth(-loadW - ImGui::GetStyle().ItemSpacing.x);
-  const bool enter = ImGui::InputTextWithHint("##path", "3D points or mesh file", &state.path,
-                                              ImGuiInputTextFlags_EnterReturnsTrue);
-  state.pathRect = lastItemRect();
-  itemTooltip(".mesh .node .ele .vtk meshes (re-triangulated) or xyz points; or drop a file on the window.");
-  ImGui::SameLine();
-  ImGui::BeginDisabled(state.path.empty());
-  if ((ImGui::Button("Load") || enter) && !state.path.empty())
+  if (drawLoadRow(state.path, "3D points or mesh file",
+                  ".mesh .node .ele .vtk meshes (re-triangulated) or xyz points; or drop a file on the window.",
+                  state.pathRect, state.loadRect))
     out.push(LoadFile{state.path});
-  ImGui::EndDisabled();
 }
 
 void drawView(ViewSettings3& view, ViewPanelState3& rects, UiCommands3& out) {
@@ -216,36 +103,6 @@ void drawView(ViewSettings3& view, ViewPanelState3& rects, UiCommands3& out) {
     out.push(ResetView3{});
   rects.resetViewRect = lastItemRect();
   itemTooltip("Back to the default camera angles, fitted.");
-}
-
-void drawExport(ExportPanelState3& state, UiCommands3& out) {
-  if (ImGui::Button("Screenshot (S)"))
-    out.push(Screenshot{state.scale, state.withPanels});
-  state.screenshotRect = lastItemRect();
-  ImGui::SameLine();
-  ImGui::Checkbox("include panels", &state.withPanels);
-  ImGui::TextUnformatted("size");
-  for (int s : {1, 2, 4}) {
-    ImGui::SameLine();
-    ImGui::RadioButton(s == 1 ? "1x" : s == 2 ? "2x" : "4x", &state.scale, s);
-  }
-  const float buttonW = ImGui::CalcTextSize("Export history").x + 2.0f * ImGui::GetStyle().FramePadding.x;
-  const float fieldW = -buttonW - ImGui::GetStyle().ItemSpacing.x;
-  ImGui::SetNextItemWidth(fieldW);
-  ImGui::InputText("##meshpath", &state.meshPath);
-  itemTooltip("The format follows the extension: .mesh (Medit), .node/.ele (TetGen), .vtk");
-  ImGui::SameLine();
-  ImGui::BeginDisabled(state.meshPath.empty());
-  if (ImGui::Button("Export mesh", ImVec2(buttonW, 0.0f)))
-    out.push(ExportMesh{state.meshPath});
-  ImGui::EndDisabled();
-  ImGui::SetNextItemWidth(fieldW);
-  ImGui::InputText("##historypath", &state.historyPath);
-  ImGui::SameLine();
-  ImGui::BeginDisabled(state.historyPath.empty());
-  if (ImGui::Button("Export history", ImVec2(buttonW, 0.0f)))
-    out.push(ExportHistory{state.historyPath});
-  ImGui::EndDisabled();
 }
 
 void drawStatistics(const PanelInputs3& in) {
@@ -308,17 +165,9 @@ void drawEnergyPlot(const PanelInputs3& in, PlotsState3& state) {
   itemTooltip("Plot E_best - E_k on a log scale (E_best: the largest energy so far).");
   std::vector<double> x, y;
   energySeries3(in.status, in.history, state.logDeficit, x, y);
-  LinePlot plot;
-  plot.xLabel = "iteration";
-  plot.yLabel = state.logDeficit ? "E_best - E (log)" : "energy";
-  plot.logY = state.logDeficit;
-  plot.series.push_back({state.logDeficit ? "deficit" : "energy", x, y, 0});
-  if (in.snapshot && !y.empty()) {
-    plot.hasMarker = true;
-    plot.markerX = double(in.snapshot->iteration);
-    const double best = y.front() + in.status.initialEnergy; // in the deficit view y[0] = E_best - E_0
-    plot.markerY = state.logDeficit ? best - in.snapshot->energy : in.snapshot->energy;
-  }
+  const Snapshot3* current = in.snapshot.get();
+  const LinePlot plot = energyPlot(x, y, state.logDeficit, in.status.initialEnergy, current != nullptr,
+                                   current ? current->iteration : 0, current ? current->energy : 0.0);
   drawLinePlot("##energy3", plot, ImVec2(-1.0f, plotHeight(1)));
 }
 
@@ -398,35 +247,19 @@ const std::vector<double>& colourValues(const TetValues3& values, ColourBy3 c) {
 
 void energySeries3(const WorkerStatus3& status, std::span<const IterationSummary3> history, bool deficit,
                    std::vector<double>& x, std::vector<double>& y) {
-  x.clear();
-  y.clear();
-  if (!status.hasScene)
-    return;
-  x.push_back(0.0);
-  y.push_back(status.initialEnergy);
-  for (const auto& row : history) {
-    x.push_back(double(row.iteration));
-    y.push_back(row.energy);
-  }
-  if (deficit) {
-    const double best = *std::max_element(y.begin(), y.end());
-    for (double& e : y)
-      e = best - e;
-  }
+  iterationSeries(status.hasScene, status.initialEnergy, history,
+                  [](const IterationSummary3& row) { return row.energy; }, x, y);
+  if (deficit)
+    toDeficit(y);
 }
 
 void minDihedralSeries3(const WorkerStatus3& status, std::span<const IterationSummary3> history,
                         bool sliverFraction, std::vector<double>& x, std::vector<double>& y) {
-  x.clear();
-  y.clear();
-  if (!status.hasScene)
-    return;
-  x.push_back(0.0);
-  y.push_back(sliverFraction ? 100.0 * status.initialFracMinDihedralLt10 : status.initialMinDihedralDeg);
-  for (const auto& row : history) {
-    x.push_back(double(row.iteration));
-    y.push_back(sliverFraction ? 100.0 * row.fracMinDihedralLt10 : row.minDihedralDeg);
-  }
+  iterationSeries(
+      status.hasScene,
+      sliverFraction ? 100.0 * status.initialFracMinDihedralLt10 : status.initialMinDihedralDeg, history,
+      [&](const IterationSummary3& row) { return sliverFraction ? 100.0 * row.fracMinDihedralLt10 : row.minDihedralDeg; },
+      x, y);
 }
 
 std::vector<std::size_t> mergeBins(std::span<const std::size_t> bins, int factor) {
@@ -455,18 +288,8 @@ void handleShortcuts3(const PanelInputs3& in, PanelState3& state, UiCommands3& o
       out.push(Orbit3{0.0, -d});
     return;
   }
-  if (in.status.hasScene) {
-    if (keyPressed(k.common.playPause, false)) {
-      if (in.status.playing)
-        out.push(Pause{});
-      else
-        out.push(Play{});
-    }
-    if (keyPressed(k.common.step, true) || keyPressed(k.common.stepAlt, true))
-      out.push(Step{state.optimiser.stepCount});
-    if (keyPressed(k.common.reset, false))
-      out.push(Reset{});
-  }
+  if (in.status.hasScene)
+    pushRunCommands(runKeysPressed(k.common), in.status.playing, state.optimiser.stepCount, out);
   if (keyPressed(k.common.screenshot, false))
     out.push(Screenshot{state.exporting.scale, state.exporting.withPanels});
   if (keyPressed(k.common.fitView, false))
@@ -478,12 +301,7 @@ void handleShortcuts3(const PanelInputs3& in, PanelState3& state, UiCommands3& o
 }
 
 void drawPanels3(const PanelInputs3& in, PanelState3& state, UiCommands3& out) {
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const bool relayout = display.x != state.layoutDisplaySize.x || display.y != state.layoutDisplaySize.y;
-  if (relayout) {
-    state.layout = defaultLayout(display);
-    state.layoutDisplaySize = display;
-  }
+  const bool relayout = updateLayout(state.layout, state.layoutDisplaySize);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse;
 
   placeWindow(state.layout.controls, relayout);
@@ -495,21 +313,15 @@ void drawPanels3(const PanelInputs3& in, PanelState3& state, UiCommands3& out) {
     if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen))
       drawView(state.view, state.viewRects, out);
     if (ImGui::CollapsingHeader("Export"))
-      drawExport(state.exporting, out);
-    if (!in.message.empty()) {
-      ImGui::Separator();
-      if (in.messageIsError)
-        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
-      ImGui::TextWrapped("%s", in.message.c_str());
-      if (in.messageIsError)
-        ImGui::PopStyleColor();
-    }
-    ImGui::Separator();
-    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    ImGui::TextWrapped("Keys: Space play/pause, N or Right step, R reset, S screenshot, F fit view, "
-                       "W wireframe, X slice, Shift+arrows orbit. Mouse: left drag orbits, right or "
-                       "middle drag pans, wheel zooms.");
-    ImGui::PopStyleColor();
+      pushExportCommands(drawExportControls(state.exporting,
+                                            "The format follows the extension: .mesh (Medit), .node/.ele "
+                                            "(TetGen), .vtk",
+                                            nullptr),
+                         state.exporting, out);
+    drawMessage(in.message, in.messageIsError);
+    drawKeysHint("Keys: Space play/pause, N or Right step, R reset, S screenshot, F fit view, "
+                 "W wireframe, X slice, Shift+arrows orbit. Mouse: left drag orbits, right or "
+                 "middle drag pans, wheel zooms.");
   }
   ImGui::End();
 

@@ -39,19 +39,7 @@ struct Orbit3 {       // turn the camera (keyboard)
 using UiCommand3 = std::variant<Play, Pause, Step, Reset, SetOptions3, Regenerate, LoadFile, Screenshot,
                                 ExportMesh, ExportHistory, FitView, ResetView3, Orbit3>;
 
-struct UiCommands3 {
-  std::vector<UiCommand3> list;
-
-  template <class T> void push(T c) { list.emplace_back(std::in_place_type<T>, std::move(c)); }
-  void clear() { list.clear(); }
-  bool empty() const { return list.empty(); }
-  template <class T> std::size_t count() const {
-    std::size_t k = 0;
-    for (const auto& c : list)
-      k += std::holds_alternative<T>(c) ? 1 : 0;
-    return k;
-  }
-};
+using UiCommands3 = CommandList<UiCommand3>;
 
 // --- State ------------------------------------------------------------------
 
@@ -96,26 +84,18 @@ struct OptimiserPanelState3 {
   // worker); every change here is sent as SetOptions3 (sliders on release).
   Optimizer3Options options;
   int stepCount = 1;
-  ItemRect playPauseRect, stepRect, resetRect, schemeRect, stepSliderRect;
+  ItemRect playPauseRect, stepRect, resetRect, schemeRect, stepSliderRect, tolRect;
 };
 
 struct ScenePanelState3 {
   SceneSpec spec{"cube", 1000, 1};
   std::string path;
-  ItemRect regenerateRect, pathRect;
+  ItemRect regenerateRect, pathRect, loadRect;
 };
 
 struct ViewPanelState3 {
   ItemRect sliceRect, sliceSliderRect, shrinkSliderRect, filterRect, thresholdSliderRect, wireframeRect,
       fitRect, resetViewRect;
-};
-
-struct ExportPanelState3 {
-  bool withPanels = true;
-  int scale = 1;
-  std::string meshPath = "vdt_mesh.mesh";
-  std::string historyPath = "vdt_history.csv";
-  ItemRect screenshotRect;
 };
 
 struct PlotsState3 {
@@ -125,12 +105,19 @@ struct PlotsState3 {
   bool showInitial = true;
 };
 
+// The 2D export panel's state, with a 3D mesh format.
+inline ExportPanelState exportPanelState3() {
+  ExportPanelState s;
+  s.meshPath = "vdt_mesh.mesh";
+  return s;
+}
+
 struct PanelState3 {
   OptimiserPanelState3 optimiser;
   ScenePanelState3 scene;
   ViewSettings3 view;
   ViewPanelState3 viewRects;
-  ExportPanelState3 exporting;
+  ExportPanelState exporting = exportPanelState3();
   PlotsState3 plots;
   KeyMap3 keys;
   // Output: the layout of the last frame.

@@ -44,10 +44,12 @@ struct FitView {}; // frame the whole mesh again
 using UiCommand = std::variant<Play, Pause, Step, StepVertex, Reset, SetOptions, Regenerate, LoadFile,
                                Screenshot, ExportMesh, ExportHistory, FitView>;
 
-struct UiCommands {
-  std::vector<UiCommand> list;
+// The commands of one frame, for the 2D (UiCommand) and the 3D (UiCommand3,
+// panels3d.h) variants alike.
+template <class Command> struct CommandList {
+  std::vector<Command> list;
 
-  // Built in place: moving a whole UiCommand makes g++ 12 warn (falsely)
+  // Built in place: moving a whole command makes g++ 12 warn (falsely)
   // about the strings of the alternatives it does not hold.
   template <class T> void push(T c) { list.emplace_back(std::in_place_type<T>, std::move(c)); }
   void clear() { list.clear(); }
@@ -60,6 +62,8 @@ struct UiCommands {
     return k;
   }
 };
+
+using UiCommands = CommandList<UiCommand>;
 
 // The order of render::Quantity2, so the app can convert with a static_cast
 // (ui may not include render).

@@ -8,6 +8,7 @@
 #include "core/predicates_sos.h"
 #include "core/spatial_sort.h"
 #include "core/validate3d.h"
+#include "tet_test_util.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -27,24 +28,10 @@ namespace vdt {
 namespace {
 
 using glm::dvec3;
-using Tet = std::array<VertexId, 4>;
+using testing::grid;
+using testing::randomPoints;
+using testing::Tet;
 namespace pred = predicates;
-
-std::vector<dvec3> randomCube(std::size_t n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<dvec3> p(n);
-  for (auto& q : p) q = {u(rng), u(rng), u(rng)};
-  return p;
-}
-
-std::vector<dvec3> lattice(int m) {
-  std::vector<dvec3> p;
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j)
-      for (int k = 0; k < m; ++k) p.push_back({i, j, k});
-  return p;
-}
 
 // The unit cube's surface on an m x m grid per face, plus `interior` random
 // points inside: many points coplanar with hull faces.
@@ -152,7 +139,7 @@ std::vector<Tet> qhullTets(const std::vector<dvec3>& pts) {
 
 TEST(Delaunay3, RandomPointsAreValid) {
   for (const auto& [n, seed] : {std::pair{5u, 1u}, {10u, 2u}, {100u, 3u}, {1000u, 4u}, {20000u, 5u}}) {
-    const auto pts = randomCube(n, seed);
+    const auto pts = randomPoints(n, seed);
     const auto r = delaunay3d(pts);
     EXPECT_EQ(r.mesh.vertexCount(), pts.size());
     EXPECT_EQ(r.stats.inputPoints, pts.size());
@@ -168,14 +155,14 @@ TEST(Delaunay3, RandomPointsAreValid) {
 
 TEST(Delaunay3, SmallSetsHaveEmptyCircumspheres) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const auto r = delaunay3d(randomCube(150, seed));
+    const auto r = delaunay3d(randomPoints(150, seed));
     expectEmptyCircumspheres(r.mesh);
   }
 }
 
 TEST(Delaunay3, SameTetsAsQhull) {
   for (std::uint64_t seed : {21u, 22u}) {
-    const auto pts = randomCube(3000, seed);
+    const auto pts = randomPoints(3000, seed);
     const auto r = delaunay3d(pts);
     const auto ours = sortedTets(r.mesh);
     const auto theirs = qhullTets(pts);
@@ -185,7 +172,7 @@ TEST(Delaunay3, SameTetsAsQhull) {
 }
 
 TEST(Delaunay3, InsertionOrderDoesNotChangeRandomResult) {
-  const auto pts = randomCube(2000, 31);
+  const auto pts = randomPoints(2000, 31);
   const auto a = sortedTets(delaunay3d(pts, Delaunay3Method::Incremental, 1).mesh);
   const auto b = sortedTets(delaunay3d(pts, Delaunay3Method::Incremental, 2).mesh);
   EXPECT_EQ(a, b);
@@ -216,12 +203,12 @@ void checkLattice(const std::vector<dvec3>& pts, double expectedVolume) {
   EXPECT_EQ(mapped, tets);
 }
 
-TEST(Delaunay3, Lattice6IsValidAndUnique) { checkLattice(lattice(6), 125.0); }
+TEST(Delaunay3, Lattice6IsValidAndUnique) { checkLattice(grid(6), 125.0); }
 
-TEST(Delaunay3, Lattice10IsValidAndUnique) { checkLattice(lattice(10), 729.0); }
+TEST(Delaunay3, Lattice10IsValidAndUnique) { checkLattice(grid(10), 729.0); }
 
 TEST(Delaunay3, LatticeWithRandomInteriorPointsIsValidAndUnique) {
-  auto pts = lattice(6);
+  auto pts = grid(6);
   std::mt19937_64 rng(41);
   std::uniform_real_distribution<double> u(0.0, 5.0);
   for (int k = 0; k < 300; ++k) pts.push_back({u(rng), u(rng), u(rng)});
@@ -272,7 +259,7 @@ TEST(Delaunay3, PointsOnAFewPlanes) {
 }
 
 TEST(Delaunay3, DuplicatesAreMerged) {
-  auto pts = randomCube(300, 71);
+  auto pts = randomPoints(300, 71);
   std::vector<dvec3> input = pts;
   for (std::size_t k = 0; k < 100; ++k) input.push_back(pts[(k * 37) % pts.size()]);
   input.push_back(pts[0]);
@@ -312,13 +299,13 @@ TEST(Delaunay3, DegenerateInputThrows) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("coplanar"), std::string::npos) << e.what();
   }
-  auto nan = randomCube(10, 81);
+  auto nan = randomPoints(10, 81);
   nan[4].y = std::nan("");
   EXPECT_THROW(delaunay3d(nan), InputError);
 }
 
 TEST(Delaunay3, LocatePointFindsAContainingTet) {
-  const auto r = delaunay3d(randomCube(2000, 91));
+  const auto r = delaunay3d(randomPoints(2000, 91));
   const TetComplex& m = r.mesh;
   std::mt19937_64 rng(92);
   std::uniform_real_distribution<double> u(-0.5, 1.5);
@@ -389,7 +376,7 @@ TEST(Delaunay3, InsertVertexKeepsTheComplexValid) {
 }
 
 TEST(Delaunay3, InsertVertexIntoALatticeOnFacesEdgesAndCentres) {
-  auto r = delaunay3d(lattice(4));
+  auto r = delaunay3d(grid(4));
   TetComplex& m = r.mesh;
   std::vector<dvec3> extra;
   for (double a : {0.5, 1.5, 2.5}) {
@@ -409,7 +396,7 @@ TEST(Delaunay3, InsertVertexIntoALatticeOnFacesEdgesAndCentres) {
 }
 
 TEST(Delaunay3, StatsAreFilled) {
-  const auto r = delaunay3d(randomCube(5000, 111));
+  const auto r = delaunay3d(randomPoints(5000, 111));
   EXPECT_GE(r.stats.walkSteps, 5000u - 4u);
   // Each insertion removes at least the tet it lands in.
   EXPECT_GE(r.stats.cavityTets, 5000u - 4u);
@@ -418,7 +405,7 @@ TEST(Delaunay3, StatsAreFilled) {
 }
 
 TEST(Delaunay3, QuickHullGivesTheSameTets) {
-  for (const auto& pts : {randomCube(2000, 121), lattice(5), cubeShell(5, 100, 122)}) {
+  for (const auto& pts : {randomPoints(2000, 121), grid(5), cubeShell(5, 100, 122)}) {
     const auto inc = delaunay3d(pts, Delaunay3Method::Incremental);
     const auto qh = delaunay3d(pts, Delaunay3Method::QuickHull);
     expectValid(qh.mesh);
@@ -451,7 +438,7 @@ TEST(SpatialSort3, HilbertIndexIsABijectionWithUnitSteps) {
 }
 
 TEST(SpatialSort3, BrioOrderIsAReproduciblePermutation) {
-  const auto pts = randomCube(5000, 131);
+  const auto pts = randomPoints(5000, 131);
   const auto a = brioHilbertOrder3(pts, 1), b = brioHilbertOrder3(pts, 1), c = brioHilbertOrder3(pts, 2);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);

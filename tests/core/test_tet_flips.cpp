@@ -7,6 +7,7 @@
 #include "core/predicates.h"
 #include "core/tet_flips.h"
 #include "core/validate3d.h"
+#include "tet_test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -17,61 +18,13 @@
 namespace vdt {
 namespace {
 
-using Tet = std::array<VertexId, 4>;
-
-std::vector<glm::dvec3> randomPoints(std::size_t n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<glm::dvec3> p(n);
-  for (auto& q : p)
-    q = {u(rng), u(rng), u(rng)};
-  return p;
-}
-
-std::vector<glm::dvec3> grid(int m) {
-  std::vector<glm::dvec3> p;
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j)
-      for (int k = 0; k < m; ++k)
-        p.push_back({i, j, k});
-  return p;
-}
-
-// The finite tets as sorted vertex sets: equal for complexes with the same
-// tets, whatever the slots and vertex order.
-std::set<Tet> tetSet(const TetComplex& mesh) {
-  std::set<Tet> s;
-  for (Tet t : mesh.finiteTets()) {
-    std::sort(t.begin(), t.end());
-    s.insert(t);
-  }
-  return s;
-}
-
-// Everything a refused flip must leave alone.
-struct Snapshot {
-  std::vector<std::array<VertexId, 4>> tetVertex;
-  std::vector<std::array<TetId, 4>> tetNeighbor;
-  std::vector<TetId> vertexTet;
-  std::vector<std::uint8_t> vertexFlags;
-  std::size_t live;
-  explicit Snapshot(const TetComplex& m)
-      : tetVertex(m.tetVertex), tetNeighbor(m.tetNeighbor), vertexTet(m.vertexTet),
-        vertexFlags(m.vertexFlags), live(m.liveTetCount()) {}
-  bool operator==(const Snapshot&) const = default;
-};
+using namespace vdt::testing; // tet_test_util.h
 
 ::testing::AssertionResult isValid(const TetComplex& mesh, bool delaunay, bool convexHull = true) {
   Validate3Options o;
   o.requireDelaunay = delaunay;
   o.requireConvexHull = convexHull;
-  const Validation3 r = validate(mesh, o);
-  if (r.ok)
-    return ::testing::AssertionSuccess();
-  auto f = ::testing::AssertionFailure();
-  for (const auto& p : r.problems)
-    f << p << "; ";
-  return f;
+  return testing::passes(validate(mesh, o));
 }
 
 // The face of finite tet t shared with a finite neighbour, or -1.
@@ -120,10 +73,10 @@ TEST(TetFlips, Flip23RefusesANonConvexPair) {
   const std::vector<glm::dvec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 1}, {3, 3, -0.2}};
   const std::vector<Tet> tets{{0, 1, 2, 3}, {0, 1, 2, 4}};
   TetComplex mesh = TetComplex::fromTets(p, tets);
-  const Snapshot before(mesh);
+  const ComplexState before(mesh);
   EXPECT_FALSE(flip23(mesh, 0, interiorFace(mesh, 0)));
   EXPECT_FALSE(flip23(mesh, 1, interiorFace(mesh, 1)));
-  EXPECT_TRUE(Snapshot(mesh) == before);
+  EXPECT_TRUE(ComplexState(mesh) == before);
   // A face to a ghost, and out-of-range arguments.
   int hullFace = 0;
   while (mesh.isFinite(mesh.tetNeighbor[0][hullFace]))
@@ -131,7 +84,7 @@ TEST(TetFlips, Flip23RefusesANonConvexPair) {
   EXPECT_FALSE(flip23(mesh, 0, hullFace));
   EXPECT_FALSE(flip23(mesh, 0, 4));
   EXPECT_FALSE(flip23(mesh, static_cast<TetId>(mesh.tetSlots()), 0));
-  EXPECT_TRUE(Snapshot(mesh) == before);
+  EXPECT_TRUE(ComplexState(mesh) == before);
 }
 
 // Edge (a, b) = (0, 1) on the x axis with four tets around it; link
@@ -176,14 +129,14 @@ TEST(TetFlips, Flip44OnAnOctahedronTakesTheNamedDiagonal) {
 TEST(TetFlips, Flip44AndFlip32RefuseAndChangeNothing) {
   // No pair of opposite link vertices coplanar with the edge.
   TetComplex mesh = TetComplex::fromTets(fourRingPoints(0.05), kFourRing);
-  const Snapshot before(mesh);
+  const ComplexState before(mesh);
   EXPECT_FALSE(flip44(mesh, 0, 0, 1, 2));
   EXPECT_FALSE(flip44(mesh, 0, 0, 1, 3));
   EXPECT_FALSE(flip44(mesh, 0, 0, 1, 0)); // not a link vertex
   EXPECT_FALSE(flip32(mesh, 0, 0, 1));
   EXPECT_FALSE(flip32(mesh, 0, 0, 0));    // not an edge
   EXPECT_FALSE(flip44(mesh, 0, 2, 4, 0)); // not an edge of tet 0
-  EXPECT_TRUE(Snapshot(mesh) == before);
+  EXPECT_TRUE(ComplexState(mesh) == before);
 
   // Degree 3 but a and b on the same side of the link plane (a reflex edge):
   // point 3 lies beyond the plane of the other link vertices.
@@ -195,9 +148,9 @@ TEST(TetFlips, Flip44AndFlip32RefuseAndChangeNothing) {
   TetComplex reflex = TetComplex::fromTets(
       std::vector<glm::dvec3>{{0, 0, 0}, {0, 0, 1}, {1, 0, 1.5}, {-0.5, 0.8, 1.5}, {-0.5, -0.8, 1.5}}, tets);
   ASSERT_TRUE(isValid(reflex, false, false));
-  const Snapshot reflexBefore(reflex);
+  const ComplexState reflexBefore(reflex);
   EXPECT_FALSE(flip32(reflex, 0, 0, 1));
-  EXPECT_TRUE(Snapshot(reflex) == reflexBefore);
+  EXPECT_TRUE(ComplexState(reflex) == reflexBefore);
 }
 
 TEST(TetFlips, Flip14SplitsOnlyFromStrictlyInside) {
@@ -209,13 +162,13 @@ TEST(TetFlips, Flip14SplitsOnlyFromStrictlyInside) {
   const VertexId onEdge = mesh.addPoint({2, 0, 0});
   const VertexId outside = mesh.addPoint({-1, 1, 1});
   const VertexId inside = mesh.addPoint({1, 1, 1});
-  const Snapshot before(mesh);
+  const ComplexState before(mesh);
   EXPECT_FALSE(flip14(mesh, 0, onFace));
   EXPECT_FALSE(flip14(mesh, 0, onEdge));
   EXPECT_FALSE(flip14(mesh, 0, outside));
   EXPECT_FALSE(flip14(mesh, 0, 2));      // already in the complex
   EXPECT_FALSE(flip14(mesh, 1, inside)); // a ghost
-  EXPECT_TRUE(Snapshot(mesh) == before);
+  EXPECT_TRUE(ComplexState(mesh) == before);
 
   std::vector<TetId> created;
   ASSERT_TRUE(flip14(mesh, 0, inside, &created));
@@ -260,11 +213,11 @@ TEST(TetFlips, RandomFlip23AndInverse) {
     const int i = static_cast<int>(rng() % 4);
     const VertexId dApex = mesh.tetVertex[t][i];
     const VertexId eApex = mesh.isLive(mesh.tetNeighbor[t][i]) ? mesh.mirrorVertex(t, i) : kNoVertex;
-    const Snapshot before(mesh);
+    const ComplexState before(mesh);
     std::vector<TetId> created;
     if (!flip23(mesh, t, i, &created)) {
       ++refused;
-      ASSERT_TRUE(Snapshot(mesh) == before);
+      ASSERT_TRUE(ComplexState(mesh) == before);
       continue;
     }
     ++accepted;
@@ -291,7 +244,7 @@ TEST(TetFlips, RandomFlip32) {
       continue;
     const VertexId a = mesh.tetVertex[t][rng() % 4], b = mesh.tetVertex[t][rng() % 4];
     const int degree = a == b ? 0 : edgeDegree(mesh, a, b);
-    const Snapshot before(mesh);
+    const ComplexState before(mesh);
     const std::size_t finite = mesh.finiteTetCount();
     if (flip32(mesh, t, a, b)) {
       ++accepted;
@@ -300,7 +253,7 @@ TEST(TetFlips, RandomFlip32) {
       ASSERT_EQ(edgeDegree(mesh, a, b), 0);
       ASSERT_TRUE(isValid(mesh, false));
     } else {
-      ASSERT_TRUE(Snapshot(mesh) == before);
+      ASSERT_TRUE(ComplexState(mesh) == before);
     }
   }
   EXPECT_GT(accepted, 0);
@@ -322,10 +275,10 @@ TEST(TetFlips, GridFlip44AndInverse) {
           if (i >= j || k == i || k == j)
             continue;
           const VertexId a = mesh.tetVertex[t][i], b = mesh.tetVertex[t][j], c = mesh.tetVertex[t][k];
-          const Snapshot before(mesh);
+          const ComplexState before(mesh);
           std::vector<TetId> created;
           if (!flip44(mesh, t, a, b, c, &created)) {
-            EXPECT_TRUE(Snapshot(mesh) == before);
+            EXPECT_TRUE(ComplexState(mesh) == before);
             continue;
           }
           ++accepted;

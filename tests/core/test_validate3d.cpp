@@ -4,6 +4,7 @@
 #include "core/delaunay3d.h"
 #include "core/predicates.h"
 #include "core/validate3d.h"
+#include "tet_test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -15,16 +16,9 @@ namespace vdt {
 namespace {
 
 using glm::dvec3;
-using Tet = std::array<VertexId, 4>;
+using testing::randomPoints;
+using testing::Tet;
 namespace pred = predicates;
-
-std::vector<dvec3> randomCube(std::size_t n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<dvec3> p(n);
-  for (auto& q : p) q = {u(rng), u(rng), u(rng)};
-  return p;
-}
 
 std::string all(const Validation3& v) {
   std::string s;
@@ -51,7 +45,7 @@ VertexId someInteriorVertex(const TetComplex& m, VertexId from = 0) {
 }
 
 TEST(Validate3, ValidComplexesPass) {
-  const auto r = delaunay3d(randomCube(500, 1));
+  const auto r = delaunay3d(randomPoints(500, 1));
   const Validation3 v = validate(r.mesh);
   EXPECT_TRUE(v.ok) << all(v);
   EXPECT_TRUE(v.problems.empty());
@@ -64,7 +58,7 @@ TEST(Validate3, ValidComplexesPass) {
 }
 
 TEST(Validate3, SwappedVerticesAreCaught) {
-  auto m = delaunay3d(randomCube(300, 2)).mesh;
+  auto m = delaunay3d(randomPoints(300, 2)).mesh;
   const TetId t = someFiniteTet(m, 10);
   // Swap two vertices only: the faces no longer match the neighbours.
   auto a = m;
@@ -83,7 +77,7 @@ TEST(Validate3, SwappedVerticesAreCaught) {
 }
 
 TEST(Validate3, InvertedTetFromAMovedVertexIsCaught) {
-  auto m = delaunay3d(randomCube(300, 3)).mesh;
+  auto m = delaunay3d(randomPoints(300, 3)).mesh;
   const VertexId v = someInteriorVertex(m);
   ASSERT_NE(v, kNoVertex);
   // Reflect the vertex through one of its star's faces: the tet across it
@@ -124,7 +118,7 @@ TEST(Validate3, FlatTetIsCaught) {
 }
 
 TEST(Validate3, BrokenNeighbourLinksAreCaught) {
-  const auto m = delaunay3d(randomCube(300, 4)).mesh;
+  const auto m = delaunay3d(randomPoints(300, 4)).mesh;
   const TetId t = someFiniteTet(m, 5), u = someFiniteTet(m, 40);
   ASSERT_NE(m.tetNeighbor[t][2], u);
   auto a = m;
@@ -147,7 +141,7 @@ TEST(Validate3, BrokenNeighbourLinksAreCaught) {
 }
 
 TEST(Validate3, WrongVertexTetAndBoundaryFlagsAreCaught) {
-  const auto m = delaunay3d(randomCube(300, 5)).mesh;
+  const auto m = delaunay3d(randomPoints(300, 5)).mesh;
   const VertexId v = someInteriorVertex(m);
   ASSERT_NE(v, kNoVertex);
   auto a = m;
@@ -202,7 +196,7 @@ TEST(Validate3, NonDelaunayFaceIsCaught) {
 // sphere property; whenever a brute-force check says it did, the checker
 // must say so too.
 TEST(Validate3, MovedVertexBreakingDelaunayIsCaught) {
-  const auto base = delaunay3d(randomCube(200, 6)).mesh;
+  const auto base = delaunay3d(randomPoints(200, 6)).mesh;
   std::mt19937_64 rng(7);
   std::normal_distribution<double> g(0.0, 1.0);
   int nonDelaunay = 0;
@@ -239,7 +233,7 @@ TEST(Validate3, DisconnectedComplexFailsEuler) {
 }
 
 TEST(Validate3, ManyProblemsAreListedBriefly) {
-  auto m = delaunay3d(randomCube(300, 8)).mesh;
+  auto m = delaunay3d(randomPoints(300, 8)).mesh;
   for (auto& f : m.vertexFlags) f ^= kVertexBoundary; // every flag wrong
   const Validation3 r = validate(m);
   EXPECT_FALSE(r.ok);

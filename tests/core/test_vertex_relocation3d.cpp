@@ -5,6 +5,7 @@
 #include "core/delaunay3d.h"
 #include "core/validate3d.h"
 #include "core/vertex_relocation3d.h"
+#include "tet_test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -16,16 +17,7 @@
 namespace vdt {
 namespace {
 
-using Tet = std::array<VertexId, 4>;
-
-std::vector<glm::dvec3> randomPoints(std::size_t n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<glm::dvec3> p(n);
-  for (auto& q : p)
-    q = {u(rng), u(rng), u(rng)};
-  return p;
-}
+using namespace vdt::testing; // tet_test_util.h
 
 // The unit cube's corners, then random points inside: the hull is the cube.
 std::vector<glm::dvec3> cubeWithInterior(std::size_t n, std::uint64_t seed) {
@@ -37,28 +29,6 @@ std::vector<glm::dvec3> cubeWithInterior(std::size_t n, std::uint64_t seed) {
   for (std::size_t k = 0; k < n; ++k)
     p.push_back({u(rng), u(rng), u(rng)});
   return p;
-}
-
-std::vector<glm::dvec3> grid(int m) {
-  std::vector<glm::dvec3> p;
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j)
-      for (int k = 0; k < m; ++k)
-        p.push_back({i, j, k});
-  return p;
-}
-
-// The finite tets as sorted vertex quadruples, vertex ids mapped by `id`.
-std::set<Tet> tetSet(const TetComplex& mesh, const std::vector<VertexId>& id = {}) {
-  std::set<Tet> s;
-  for (Tet t : mesh.finiteTets()) {
-    if (!id.empty())
-      for (VertexId& w : t)
-        w = id[w];
-    std::sort(t.begin(), t.end());
-    s.insert(t);
-  }
-  return s;
 }
 
 // The Delaunay tetrahedralisation of the complex's points minus `removed`,
@@ -74,26 +44,9 @@ std::set<Tet> rebuildWithout(const TetComplex& mesh, const std::vector<VertexId>
   return tetSet(delaunay3d(pts).mesh, id);
 }
 
-struct Snapshot {
-  std::vector<glm::dvec3> points;
-  std::vector<std::array<VertexId, 4>> tetVertex;
-  std::vector<std::array<TetId, 4>> tetNeighbor;
-  std::vector<TetId> vertexTet;
-  std::vector<std::uint8_t> vertexFlags;
-  explicit Snapshot(const TetComplex& m)
-      : points(m.points), tetVertex(m.tetVertex), tetNeighbor(m.tetNeighbor), vertexTet(m.vertexTet),
-        vertexFlags(m.vertexFlags) {}
-  bool operator==(const Snapshot&) const = default;
-};
 
 ::testing::AssertionResult isDelaunay(const TetComplex& mesh) {
-  const Validation3 r = validate(mesh);
-  if (r.ok)
-    return ::testing::AssertionSuccess();
-  auto f = ::testing::AssertionFailure();
-  for (const auto& p : r.problems)
-    f << p << "; ";
-  return f;
+  return testing::passes(validate(mesh));
 }
 
 std::vector<VertexId> interiorVertices(const TetComplex& mesh) {
@@ -133,10 +86,10 @@ TEST(RemoveVertex, SuccessiveRemovals) {
   ASSERT_TRUE(isDelaunay(mesh));
   EXPECT_EQ(tetSet(mesh), rebuildWithout(mesh, removed));
   // Removed vertices are not in the complex any more.
-  const Snapshot before(mesh);
+  const ComplexState before(mesh);
   EXPECT_FALSE(removeVertex(mesh, removed[0]));
   EXPECT_FALSE(removeVertex(mesh, static_cast<VertexId>(mesh.vertexCount())));
-  EXPECT_TRUE(Snapshot(mesh) == before);
+  EXPECT_TRUE(ComplexState(mesh) == before);
 }
 
 // A grid: every cube is cospherical, so the hole's retriangulation is decided
@@ -162,7 +115,7 @@ TEST(RemoveVertex, GridVerticesUnderThePerturbation) {
 TEST(RemoveVertex, RefusesHullVertices) {
   Delaunay3Result d = delaunay3d(randomPoints(100, 5));
   TetComplex& mesh = d.mesh;
-  const Snapshot before(mesh);
+  const ComplexState before(mesh);
   int hull = 0;
   for (VertexId v = 0; v < mesh.vertexCount(); ++v)
     if (mesh.isBoundary(v)) {
@@ -170,7 +123,7 @@ TEST(RemoveVertex, RefusesHullVertices) {
       EXPECT_FALSE(removeVertex(mesh, v));
     }
   EXPECT_GT(hull, 4);
-  EXPECT_TRUE(Snapshot(mesh) == before);
+  EXPECT_TRUE(ComplexState(mesh) == before);
 }
 
 TEST(RelocateVertex, RandomMovesEqualARebuild) {
@@ -250,7 +203,7 @@ TEST(RelocateVertex, RefusedMovesChangeNothing) {
   TetComplex& mesh = d.mesh;
   const auto interior = interiorVertices(mesh);
   const VertexId v = interior[0], w = interior[1];
-  const Snapshot before(mesh);
+  const ComplexState before(mesh);
   EXPECT_FALSE(relocateVertex(mesh, 0, {0.5, 0.5, 0.5}));    // a hull vertex (a cube corner)
   EXPECT_FALSE(relocateVertex(mesh, v, {1.5, 0.5, 0.5}));    // outside
   EXPECT_FALSE(relocateVertex(mesh, v, {-0.01, 0.5, 0.5}));  // just outside
@@ -261,10 +214,10 @@ TEST(RelocateVertex, RefusedMovesChangeNothing) {
   EXPECT_FALSE(relocateVertex(mesh, v, {0.5, 0.5, 1.0}));    // on the face diagonal: a hull edge
   EXPECT_FALSE(relocateVertex(mesh, v, {0.5, 0.5, std::numeric_limits<double>::quiet_NaN()}));
   EXPECT_FALSE(relocateVertex(mesh, static_cast<VertexId>(mesh.vertexCount()), {0.5, 0.5, 0.5}));
-  EXPECT_TRUE(Snapshot(mesh) == before);
+  EXPECT_TRUE(ComplexState(mesh) == before);
   // Staying put is a successful no-op.
   EXPECT_TRUE(relocateVertex(mesh, v, mesh.points[v]));
-  EXPECT_TRUE(Snapshot(mesh) == before);
+  EXPECT_TRUE(ComplexState(mesh) == before);
   // Just inside the face is fine and leaves v interior.
   ASSERT_TRUE(relocateVertex(mesh, v, {0.25, 0.625, 1e-9}));
   EXPECT_FALSE(mesh.isBoundary(v));

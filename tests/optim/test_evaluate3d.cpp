@@ -7,6 +7,7 @@
 #include "core/tet_complex.h"
 #include "optim/evaluate3d.h"
 #include "optim/tet_energy.h"
+#include "kuhn_grid_test_util.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -26,34 +27,24 @@ namespace {
 using V3 = glm::dvec3;
 using Tet = std::array<std::uint32_t, 4>;
 
-// The Kuhn (Freudenthal) triangulation of an n³ grid of unit cubes: six tets
-// per cube along its main diagonal. Every cube's eight corners are
-// cospherical, so the mesh is Delaunay only in the non-strict sense.
+// The Kuhn grid (kuhn_grid_test_util.h), its tets positively oriented.
+// Every cube's eight corners are cospherical, so the mesh is Delaunay only
+// in the non-strict sense.
 TetMesh kuhnGrid(int n) {
   TetMesh mesh;
-  const int m = n + 1;
-  auto id = [m](int i, int j, int k) { return std::uint32_t((i * m + j) * m + k); };
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j)
-      for (int k = 0; k < m; ++k)
-        mesh.points.push_back(V3(i, j, k));
-  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k)
-        for (const auto& s : perms) {
-          int c[3] = {i, j, k};
-          Tet t;
-          t[0] = id(c[0], c[1], c[2]);
-          for (int step = 0; step < 3; ++step) {
-            ++c[s[step]];
-            t[std::size_t(step + 1)] = id(c[0], c[1], c[2]);
-          }
-          mesh.tets.push_back(t);
-        }
+  mesh.points = testing::kuhnGridPoints(n);
   // Half of them are negative; the tests below invert some on purpose.
-  mesh.tets = TetComplex::fromTets(mesh.points, mesh.tets).finiteTets();
+  mesh.tets = TetComplex::fromTets(mesh.points, testing::kuhnGridTets(n)).finiteTets();
   return mesh;
+}
+
+// The parts of two reports of the same tets that must agree exactly.
+void expectSameReport(const Quality3& a, const Quality3& b) {
+  EXPECT_EQ(a.energy, b.energy);
+  EXPECT_EQ(a.delaunay, b.delaunay);
+  EXPECT_EQ(a.dihedralHistogram, b.dihedralHistogram);
+  EXPECT_EQ(a.radiusRatioMin, b.radiusRatioMin);
+  EXPECT_EQ(a.interiorSlivers, b.interiorSlivers);
 }
 
 // Two tets on the face abc, apexes d above and e below it.
@@ -171,29 +162,17 @@ TEST(Evaluate3, AggregatesAgreeWithPerTetValues) {
   EXPECT_EQ(std::accumulate(q.dihedralHistogram.begin(), q.dihedralHistogram.end(), std::size_t{0}),
             6 * m.tets.size());
   // The overload on a complex reads the same tets (fromTets keeps their order).
-  const Quality3 c = evaluate3d(TetComplex::fromTets(m.points, m.tets));
-  EXPECT_EQ(c.energy, q.energy);
-  EXPECT_EQ(c.delaunay, q.delaunay);
-  EXPECT_EQ(c.dihedralHistogram, q.dihedralHistogram);
-  EXPECT_EQ(c.interiorSlivers, q.interiorSlivers);
+  expectSameReport(evaluate3d(TetComplex::fromTets(m.points, m.tets)), q);
 }
 
 TEST(Evaluate3, SameReportForAnyThreadCount) {
   TetMesh m = kuhnGrid(6);
-  std::mt19937_64 rng(2);
-  std::uniform_real_distribution<double> u(-0.2, 0.2);
-  for (auto& p : m.points)
-    if (p.x > 0 && p.y > 0 && p.z > 0 && p.x < 6 && p.y < 6 && p.z < 6)
-      p += V3(u(rng), u(rng), u(rng));
+  testing::jitterInterior(m.points, 6, 0.2, 2);
   auto run = [&](std::size_t threads) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     return evaluate3d(m);
   };
-  const Quality3 a = run(1), b = run(2);
-  EXPECT_EQ(a.energy, b.energy);
-  EXPECT_EQ(a.delaunay, b.delaunay);
-  EXPECT_EQ(a.dihedralHistogram, b.dihedralHistogram);
-  EXPECT_EQ(a.radiusRatioMin, b.radiusRatioMin);
+  expectSameReport(run(1), run(2));
 }
 
 TEST(Evaluate3, InvertedAndFlatTetsAreCountedNotRejected) {

@@ -8,6 +8,7 @@
 #include "optim/mesh_energy3d.h"
 #include "optim/tet_energy.h"
 #include "optim/tet_soup3d.h"
+#include "kuhn_grid_test_util.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -23,40 +24,25 @@ namespace {
 using V3 = glm::dvec3;
 using Tet = std::array<std::uint32_t, 4>;
 
-// The Kuhn (Freudenthal) triangulation of an n³ grid of unit cubes: six tets
-// per cube along its main diagonal, a conforming mesh; interior vertices
-// jittered by up to `jitter` (small enough to keep every tet positive).
+// The Kuhn grid (kuhn_grid_test_util.h), interior vertices jittered by up to
+// `jitter` (small enough to keep every tet positive).
 TetComplex kuhnGrid(int n, double jitter, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-jitter, jitter);
-  const int m = n + 1;
-  auto id = [m](int i, int j, int k) { return std::uint32_t((i * m + j) * m + k); };
-  std::vector<V3> pts;
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j)
-      for (int k = 0; k < m; ++k) {
-        V3 p(i, j, k);
-        if (i > 0 && j > 0 && k > 0 && i < n && j < n && k < n)
-          p += V3(u(rng), u(rng), u(rng));
-        pts.push_back(p);
-      }
-  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  std::vector<Tet> tets;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k)
-        for (const auto& s : perms) {
-          int c[3] = {i, j, k};
-          Tet t;
-          t[0] = id(c[0], c[1], c[2]);
-          for (int step = 0; step < 3; ++step) {
-            ++c[s[step]];
-            t[std::size_t(step + 1)] = id(c[0], c[1], c[2]);
-          }
-          tets.push_back(t);
-        }
-  return TetComplex::fromTets(std::move(pts), tets); // reorients, checks the mesh is manifold
+  std::vector<V3> pts = testing::kuhnGridPoints(n);
+  testing::jitterInterior(pts, n, jitter, seed);
+  return TetComplex::fromTets(std::move(pts), testing::kuhnGridTets(n)); // reorients, checks the mesh is manifold
 }
+
+// A jittered Kuhn grid, its soup, and the energy gradient at its points.
+struct GridGradient {
+  TetComplex complex;
+  TetSoup3 soup;
+  std::vector<V3> grad;
+  EnergyWorkspace3 ws;
+  GridGradient(int n, double jitter, std::uint64_t seed)
+      : complex(kuhnGrid(n, jitter, seed)), soup(TetSoup3::fromComplex(complex)) {
+    meshEnergyGradient3(soup, complex.points, ws, grad);
+  }
+};
 
 TEST(TetSoup3, IncidenceListsEveryCornerOnceInOrder) {
   const TetComplex c = kuhnGrid(3, 0.1, 1);
@@ -107,11 +93,8 @@ TEST(MeshEnergy3, SpecTetsAsOneTetMeshes) {
 }
 
 TEST(MeshEnergy3, GradientMatchesFiniteDifferencesOfTheTotal) {
-  const TetComplex c = kuhnGrid(3, 0.2, 3);
-  const TetSoup3 s = TetSoup3::fromComplex(c);
-  EnergyWorkspace3 ws;
-  std::vector<V3> grad;
-  meshEnergyGradient3(s, c.points, ws, grad);
+  GridGradient g(3, 0.2, 3);
+  auto& [c, s, grad, ws] = g;
   std::vector<V3> p = c.points;
   const double h = 1e-5;
   double worst = 0.0;
@@ -129,11 +112,8 @@ TEST(MeshEnergy3, GradientMatchesFiniteDifferencesOfTheTotal) {
 }
 
 TEST(MeshEnergy3, GatherEqualsBruteForceScatterAndStarEnergy) {
-  const TetComplex c = kuhnGrid(3, 0.25, 4);
-  const TetSoup3 s = TetSoup3::fromComplex(c);
-  EnergyWorkspace3 ws;
-  std::vector<V3> grad;
-  meshEnergyGradient3(s, c.points, ws, grad);
+  GridGradient g(3, 0.25, 4);
+  auto& [c, s, grad, ws] = g;
   std::vector<V3> scatter(c.vertexCount(), V3(0.0));
   std::vector<double> star(c.vertexCount(), 0.0);
   for (const Tet& t : s.tets) {

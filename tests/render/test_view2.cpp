@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <vector>
 
 using namespace vdt::render;
@@ -10,10 +11,7 @@ using namespace vdt::render;
 namespace {
 
 Box2 box(glm::dvec2 lo, glm::dvec2 hi) {
-  Box2 b;
-  b.add(lo);
-  b.add(hi);
-  return b;
+  return Box2::of(std::array{lo, hi});
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,10 +15,7 @@ using namespace vdt::render;
 namespace {
 
 Box3 box(glm::dvec3 lo, glm::dvec3 hi) {
-  Box3 b;
-  b.add(lo);
-  b.add(hi);
-  return b;
+  return Box3::of(std::array{lo, hi});
 }
 
 // Largest distance by which a corner leaves the rectangle shrunk by margin

@@ -6,6 +6,7 @@
 #include "optim/evaluate2d.h"
 #include "optim/optimizer2d.h"
 #include "optim/snapshot_builder2d.h"
+#include "headless_panels.h"
 #include "ui/panels.h"
 
 #include <gtest/gtest.h>
@@ -25,19 +26,10 @@ Mesh2 diskMesh(std::size_t n, std::uint64_t seed) {
   return delaunay2d(pts).mesh;
 }
 
-class Panels : public ::testing::Test {
+class Panels : public HeadlessPanels {
 protected:
   void SetUp() override {
-    context_ = ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(1280.0f, 800.0f);
-    io.DeltaTime = 1.0f / 60.0f;
-    io.IniFilename = nullptr;
-    // NewFrame asserts without a built font atlas; no texture is uploaded.
-    unsigned char* pixels = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-
+    HeadlessPanels::SetUp();
     const Mesh2 mesh = diskMesh(200, 1);
     energy0_ = evaluate2d(mesh).energy;
     in_.snapshot = std::make_shared<const Snapshot2>(makeSnapshot2(mesh, 0, energy0_));
@@ -45,35 +37,8 @@ protected:
     in_.status.initialEnergy = energy0_;
     in_.status.energy = energy0_;
   }
-  void TearDown() override { ImGui::DestroyContext(context_); }
+  void drawFrame() override { drawPanels(in_, state_, commands_); }
 
-  ImDrawData* frame() {
-    ImGui::NewFrame();
-    drawPanels(in_, state_, commands_);
-    ImGui::Render();
-    return ImGui::GetDrawData();
-  }
-
-  // Move onto p, press, release: ImGui buttons fire on release.
-  void click(ImVec2 p) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = p;
-    frame();
-    io.MouseDown[0] = true;
-    frame();
-    io.MouseDown[0] = false;
-    frame();
-  }
-
-  void pressKey(int key) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.KeysDown[key] = true;
-    frame();
-    io.KeysDown[key] = false;
-    frame();
-  }
-
-  ImGuiContext* context_ = nullptr;
   double energy0_ = 0.0;
   PanelInputs in_;
   PanelState state_;

@@ -5,6 +5,7 @@
 #include "core/delaunay3d.h"
 #include "core/scenes.h"
 #include "optim/worker3d.h"
+#include "headless_panels.h"
 #include "ui/panels3d.h"
 
 #include <gtest/gtest.h>
@@ -16,18 +17,10 @@
 namespace vdt::ui {
 namespace {
 
-class Panels3 : public ::testing::Test {
+class Panels3 : public HeadlessPanels {
 protected:
   void SetUp() override {
-    context_ = ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(1280.0f, 800.0f);
-    io.DeltaTime = 1.0f / 60.0f;
-    io.IniFilename = nullptr;
-    unsigned char* pixels = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-
+    HeadlessPanels::SetUp();
     const TetComplex mesh = delaunay3d(makeScene({"cube", 300, 1})).mesh;
     auto s = std::make_shared<Snapshot3>(makeSnapshot3(mesh, 0, 123.0));
     s->initialHistogram = std::make_shared<const std::vector<std::size_t>>(s->quality.dihedralHistogram);
@@ -38,51 +31,8 @@ protected:
     in_.status.initialMinDihedralDeg = s->quality.dihedralMinDeg;
     in_.shownTets = s->quality.tets / 2;
   }
-  void TearDown() override { ImGui::DestroyContext(context_); }
+  void drawFrame() override { drawPanels3(in_, state_, commands_); }
 
-  ImDrawData* frame() {
-    ImGui::NewFrame();
-    drawPanels3(in_, state_, commands_);
-    ImGui::Render();
-    return ImGui::GetDrawData();
-  }
-  void settle() {
-    frame();
-    frame();
-  }
-  void click(ImVec2 p) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = p;
-    frame();
-    io.MouseDown[0] = true;
-    frame();
-    io.MouseDown[0] = false;
-    frame();
-  }
-  void pressKey(int key, bool shift = false) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.KeyShift = shift;
-    io.KeysDown[key] = true;
-    frame();
-    io.KeysDown[key] = false;
-    frame();
-    io.KeyShift = false;
-  }
-  // Press on a slider's frame at `where` (0 left .. 1 right) and release.
-  void dragSlider(const ItemRect& r, float where) {
-    ASSERT_FALSE(r.empty());
-    ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = ImVec2(r.min.x + where * (r.max.x - r.min.x), r.centre().y);
-    frame();
-    io.MouseDown[0] = true;
-    frame();
-    io.MousePos.x += 1.0f;
-    frame();
-    io.MouseDown[0] = false;
-    frame();
-  }
-
-  ImGuiContext* context_ = nullptr;
   PanelInputs3 in_;
   PanelState3 state_;
   UiCommands3 commands_;

@@ -1,0 +1,61 @@
+#pragma once
+// The parallel loops the 2D and 3D mesh energies share: per-element work in
+// blocks that a raised cancel flag skips, the corner gradients gathered per
+// vertex, and an all-of test that stops early. Work goes to per-index slots,
+// so results do not depend on the number of threads.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace vdt {
+
+inline bool raised(const std::atomic<bool>* cancel) {
+  return cancel && cancel->load(std::memory_order_relaxed);
+}
+
+// body(i) for every i in [0, n), in parallel blocks of `grain`; blocks that
+// start after *cancel is raised do nothing (cancel may be null).
+template <class Body>
+void forEachInBlocks(std::size_t n, std::size_t grain, const std::atomic<bool>* cancel, const Body& body) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const auto& r) {
+    if (raised(cancel))
+      return;
+    for (std::size_t i = r.begin(); i != r.end(); ++i)
+      body(i);
+  });
+}
+
+// grad[v] = the sum of cornerGrad over v's corners in the soup's incidence
+// order (incStart, incCorner): deterministic, no atomics.
+template <class Soup, class Vec>
+void gatherCornerGradients(const Soup& soup, const std::vector<Vec>& cornerGrad, std::size_t grain,
+                           const std::atomic<bool>* cancel, std::vector<Vec>& grad) {
+  grad.resize(soup.numVertices());
+  forEachInBlocks(soup.numVertices(), grain, cancel, [&](std::size_t v) {
+    Vec g(0.0);
+    for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i)
+      g += cornerGrad[soup.incCorner[i]];
+    grad[v] = g;
+  });
+}
+
+// Whether test(i) holds for every i in [0, n); false, early, once one fails
+// or *cancel is raised.
+template <class Test>
+bool allInBlocks(std::size_t n, std::size_t grain, const std::atomic<bool>* cancel, const Test& test) {
+  std::atomic<bool> ok{true};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const auto& r) {
+    if (raised(cancel))
+      ok.store(false, std::memory_order_relaxed);
+    for (std::size_t i = r.begin(); i != r.end() && ok.load(std::memory_order_relaxed); ++i)
+      if (!test(i))
+        ok.store(false, std::memory_order_relaxed);
+  });
+  return ok.load();
+}
+
+} // namespace vdt

@@ -1,0 +1,28 @@
+#pragma once
+// Where the panel windows go: the default arrangement of the 2D and the 3D
+// visualiser alike, and its re-application when the window's size changes.
+#include <imgui.h>
+
+namespace vdt::ui {
+
+struct PanelRect {
+  ImVec2 min{0.0f, 0.0f}, max{0.0f, 0.0f};
+};
+
+// The default arrangement for a window of `display` pixels: controls on the
+// left, statistics and the inspector on the right, plots along the bottom,
+// the mesh in what is left (`mesh`), where the app frames its view.
+struct PanelLayout {
+  PanelRect controls, details, plots, mesh;
+};
+PanelLayout defaultLayout(ImVec2 display);
+
+// Recomputes `layout` when ImGui's display size differs from `displaySize`
+// (the size it was made for); true then, and the windows move back to it.
+bool updateLayout(PanelLayout& layout, ImVec2& displaySize);
+
+// The next window at r: always when `force`, else only on first use (the
+// user may move it).
+void placeWindow(const PanelRect& r, bool force);
+
+} // namespace vdt::ui

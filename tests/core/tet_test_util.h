@@ -1,0 +1,81 @@
+#pragma once
+// Point sets, tet sets and complex comparisons shared by the 3D complex
+// tests (construction, validation, flips, vertex removal and relocation).
+#include "core/tet_complex.h"
+#include "core/validate3d.h"
+
+#include <glm/vec3.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <random>
+#include <set>
+#include <vector>
+
+namespace vdt::testing {
+
+using Tet = std::array<VertexId, 4>;
+
+// n points uniform in the unit cube.
+inline std::vector<glm::dvec3> randomPoints(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<glm::dvec3> p(n);
+  for (auto& q : p)
+    q = {u(rng), u(rng), u(rng)};
+  return p;
+}
+
+// The m x m x m integer lattice: as degenerate as inputs get (cospherical
+// groups of eight everywhere).
+inline std::vector<glm::dvec3> grid(int m) {
+  std::vector<glm::dvec3> p;
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j)
+      for (int k = 0; k < m; ++k)
+        p.push_back({i, j, k});
+  return p;
+}
+
+// The finite tets as sorted vertex quadruples, vertex ids mapped by `id`
+// (none: as they are): equal for complexes with the same tets, whatever the
+// slots and the vertex order.
+inline std::set<Tet> tetSet(const TetComplex& mesh, const std::vector<VertexId>& id = {}) {
+  std::set<Tet> s;
+  for (Tet t : mesh.finiteTets()) {
+    if (!id.empty())
+      for (VertexId& w : t)
+        w = id[w];
+    std::sort(t.begin(), t.end());
+    s.insert(t);
+  }
+  return s;
+}
+
+// Everything a refused operation must leave alone.
+struct ComplexState {
+  std::vector<glm::dvec3> points;
+  std::vector<std::array<VertexId, 4>> tetVertex;
+  std::vector<std::array<TetId, 4>> tetNeighbor;
+  std::vector<TetId> vertexTet;
+  std::vector<std::uint8_t> vertexFlags;
+  std::size_t live;
+  explicit ComplexState(const TetComplex& m)
+      : points(m.points), tetVertex(m.tetVertex), tetNeighbor(m.tetNeighbor), vertexTet(m.vertexTet),
+        vertexFlags(m.vertexFlags), live(m.liveTetCount()) {}
+  bool operator==(const ComplexState&) const = default;
+};
+
+// Success, or a failure listing the validator's problems.
+inline ::testing::AssertionResult passes(const Validation3& r) {
+  if (r.ok)
+    return ::testing::AssertionSuccess();
+  auto f = ::testing::AssertionFailure();
+  for (const auto& p : r.problems)
+    f << p << "; ";
+  return f;
+}
+
+} // namespace vdt::testing
