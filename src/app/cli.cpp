@@ -27,6 +27,9 @@ int runCli(int argc, char** argv) {
       ->check(CLI::IsMember({1, 2, 4}));
   gui->add_flag("!--no-panels", viewer.screenshotPanels, "Screenshot of the mesh view alone");
   gui->add_flag("--play", viewer.play, "Start the optimiser at once");
+  gui->add_option("--per-frame", viewer.perFrame,
+                  "Iterations per displayed frame while playing (0: as fast as possible; the panel has the same control)")
+      ->check(CLI::Range(0, 20));
   gui->add_option("--size", windowSize, "Window size WIDTHxHEIGHT")->capture_default_str();
 
   auto* tri = app.add_subcommand("triangulate", "Delaunay mesh of the scene's points");

@@ -54,8 +54,9 @@ public:
     if (scene.in.empty())
       panels_.scene.spec = {scene.domain.empty() ? "disk" : scene.domain, scene.random, scene.seed};
     load(loadScene(scene));
+    panels_.optimiser.perFrame = options_.perFrame;
     if (options_.play)
-      worker_.play();
+      applyOne(ui::Play{options_.perFrame});
   }
 
 private:
@@ -244,6 +245,7 @@ private:
   }
 
   void load(SceneMesh scene) {
+    stopPacing();
     worker_.load(scene.mesh);
     renderer_.invalidate();
     needFit_ = true;

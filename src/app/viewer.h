@@ -16,6 +16,7 @@ struct ViewerOptions {
   int screenshotScale = 1; // 1, 2 or 4 times the window
   bool screenshotPanels = true;
   bool play = false;      // start the optimiser at once
+  int perFrame = 0;       // with play: at most this many iterations per frame (0: no limit)
   int width = 1280;
   int height = 800;
 };

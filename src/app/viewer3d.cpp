@@ -44,8 +44,9 @@ public:
       panels_.scene.spec = {scene.domain, scene.random, scene.seed};
     }
     load(loadScene3(scene));
+    panels_.optimiser.perFrame = options_.perFrame;
     if (options_.play)
-      worker_.play();
+      applyOne(ui::Play{options_.perFrame});
   }
 
 private:
@@ -207,6 +208,7 @@ private:
   }
 
   void load(SceneMesh3 scene) {
+    stopPacing();
     worker_.load(std::move(scene.mesh));
     needFit_ = true;
     announceLoaded(scene.description, scene.duplicates);

@@ -100,6 +100,7 @@ int WindowSession::run() {
     if (options_.frames > 0 && frame + 1 >= options_.frames) {
       if (!options_.screenshot.empty())
         saveScreenshot(options_.screenshotScale, options_.screenshotPanels, options_.screenshot);
+      say("stopped after " + std::to_string(options_.frames) + " frames at " + shownState(), false);
       break;
     }
     applyCommands();

@@ -55,6 +55,9 @@ protected:
   // Where the panels left the mesh view, in window coordinates.
   virtual const ui::PanelRect& meshArea() const = 0;
   virtual glm::vec4 background() const = 0;
+  // What the window shows, for the line a scripted run (--frames) ends with,
+  // e.g. "iteration 12".
+  virtual std::string shownState() const = 0;
   // Draws the mesh view into the bound width x height target at `scale`
   // times the window, framing the mesh first when it needs it.
   virtual void drawMesh(double scale, int width, int height) = 0;

@@ -16,11 +16,21 @@ template <class Worker> class WorkerSession : public WindowSession {
 protected:
   using WindowSession::WindowSession;
 
-  // The worker's newest state, taken once for the whole frame.
+  // The worker's newest state, taken once for the whole frame. A paced run
+  // (Play with perFrame K) is driven from here: each frame that finds the
+  // worker idle hands it the next K iterations, so the window shows them all.
   void fetchWorkerState() {
     snapshot_ = worker_.latest();
     status_ = worker_.status();
     history_ = worker_.history();
+    if (perFrame_ > 0) {
+      if (status_.converged || !status_.hasScene || !status_.error.empty()) {
+        perFrame_ = 0;
+      } else {
+        if (status_.idle) worker_.step(perFrame_);
+        status_.playing = true; // the panels show Pause for a paced run too
+      }
+    }
   }
 
   // The picture's title: what changes from frame to frame (the panels list
@@ -34,15 +44,39 @@ protected:
   }
 
   bool idle() const override { return worker_.status().idle; }
+  std::string shownState() const override {
+    return snapshot_ ? "iteration " + std::to_string(snapshot_->iteration) : std::string("no scene");
+  }
   bool hasMesh() const override { return snapshot_ != nullptr; }
 
   // A derived viewer adds its own with `using WorkerSession::applyOne;`.
-  void applyOne(const ui::Play&) { worker_.play(); }
-  void applyOne(const ui::Pause&) { worker_.pause(); }
-  void applyOne(const ui::Step& s) { worker_.step(s.n); }
-  void applyOne(const ui::Reset&) { worker_.reset(); }
+  void applyOne(const ui::Play& p) {
+    perFrame_ = p.perFrame;
+    if (perFrame_ == 0) worker_.play();
+  }
+  void applyOne(const ui::SetPace& p) {
+    const bool running = perFrame_ > 0 || status_.playing;
+    if (!running) return;
+    worker_.pause(); // a free run stops after the iteration in flight; a paced one goes on from the next frame
+    applyOne(ui::Play{p.perFrame});
+  }
+  void applyOne(const ui::Pause&) {
+    perFrame_ = 0;
+    worker_.pause();
+  }
+  void applyOne(const ui::Step& s) {
+    perFrame_ = 0;
+    worker_.step(s.n);
+  }
+  void applyOne(const ui::Reset&) {
+    perFrame_ = 0;
+    worker_.reset();
+  }
+  // Loading another scene ends a paced run, as it ends a free one.
+  void stopPacing() { perFrame_ = 0; }
 
   Worker worker_;
+  int perFrame_ = 0; // > 0: a paced run, this many iterations per frame
   std::decay_t<decltype(std::declval<const Worker&>().latest())> snapshot_;
   std::decay_t<decltype(std::declval<const Worker&>().status())> status_;
   std::decay_t<decltype(std::declval<const Worker&>().history())> history_;

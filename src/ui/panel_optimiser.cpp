@@ -44,8 +44,8 @@ const char* phaseName(WorkerPhase p) {
   return "?";
 }
 
-RunRequests drawRunButtons(bool playing, bool converged, int& stepCount, ItemRect& playPauseRect,
-                           ItemRect& stepRect, ItemRect& resetRect) {
+RunRequests drawRunButtons(bool playing, bool converged, int& stepCount, int& perFrame, ItemRect& playPauseRect,
+                           ItemRect& stepRect, ItemRect& resetRect, ItemRect& perFrameRect) {
   RunRequests r;
   const float buttonW = ImGui::CalcTextSize("Pause (Space)").x + 2.0f * ImGui::GetStyle().FramePadding.x;
   // "###" keeps one ID while the label flips, so a click that starts on
@@ -70,6 +70,13 @@ RunRequests drawRunButtons(bool playing, bool converged, int& stepCount, ItemRec
   r.reset = ImGui::Button("Reset (R)");
   resetRect = lastItemRect();
   itemTooltip("Back to iteration 0 of this scene, paused.");
+
+  // Slow motion for watching a run: at most this many iterations between
+  // two displayed frames (0: the worker runs free, the window shows its newest).
+  r.paceChanged = ImGui::SliderInt("pace", &perFrame, 0, 20, perFrame == 0 ? "as fast as possible" : "%d per frame");
+  perFrameRect = lastItemRect();
+  perFrame = std::clamp(perFrame, 0, 20);
+  itemTooltip("While playing: iterations per displayed frame (0: no limit).");
   return r;
 }
 
@@ -137,9 +144,10 @@ void drawWorkerProblems(bool hasScene, const std::string& error) {
 
 void drawOptimiserPanel(const WorkerStatus2& status, OptimiserPanelState& state, UiCommands& out) {
   ImGui::BeginDisabled(!status.hasScene);
-  pushRunCommands(drawRunButtons(status.playing, status.converged, state.stepCount, state.playPauseRect,
-                                 state.stepRect, state.resetRect),
-                  status.playing, state.stepCount, out);
+  // Drawn first: the buttons may change stepCount and perFrame this frame.
+  const RunRequests run = drawRunButtons(status.playing, status.converged, state.stepCount, state.perFrame,
+                                         state.playPauseRect, state.stepRect, state.resetRect, state.perFrameRect);
+  pushRunCommands(run, status.playing, state.stepCount, state.perFrame, out);
   if (state.options.scheme == Scheme2::Thesis) {
     if (ImGui::Button("Step vertex (V)"))
       out.push(StepVertex{});

@@ -14,7 +14,8 @@ struct OptimiserPanelState {
   // worker); every change here is sent as SetOptions.
   Optimizer2Options options;
   int stepCount = 1; // iterations per Step click or key press
-  ItemRect playPauseRect, stepRect, resetRect, stepVertexRect, schemeRect;
+  int perFrame = 0;  // iterations per frame while playing; 0: as fast as possible
+  ItemRect playPauseRect, stepRect, resetRect, stepVertexRect, schemeRect, perFrameRect;
   ItemRect stepSliderRect, tolRect; // the sliders' frames, without their labels
 };
 
@@ -30,22 +31,26 @@ double defaultStep(Scheme2 scheme);
 // button or by key.
 struct RunRequests {
   bool playPause = false, step = false, reset = false;
+  bool paceChanged = false; // the iterations-per-frame control moved
 };
 
 // The Play/Pause, Step (with its count) and Reset buttons on one line; the
 // caller disables them while there is no scene.
-RunRequests drawRunButtons(bool playing, bool converged, int& stepCount, ItemRect& playPauseRect,
-                           ItemRect& stepRect, ItemRect& resetRect);
+RunRequests drawRunButtons(bool playing, bool converged, int& stepCount, int& perFrame, ItemRect& playPauseRect,
+                           ItemRect& stepRect, ItemRect& resetRect, ItemRect& perFrameRect);
 // The same from the keyboard (Space, N or Right, R).
 RunRequests runKeysPressed(const KeyMap& keys);
 
-template <class Commands> void pushRunCommands(const RunRequests& r, bool playing, int stepCount, Commands& out) {
+template <class Commands>
+void pushRunCommands(const RunRequests& r, bool playing, int stepCount, int perFrame, Commands& out) {
   if (r.playPause) {
     if (playing)
       out.push(Pause{});
     else
-      out.push(Play{});
+      out.push(Play{perFrame});
   }
+  if (r.paceChanged)
+    out.push(SetPace{perFrame});
   if (r.step)
     out.push(Step{stepCount});
   if (r.reset)

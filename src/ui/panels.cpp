@@ -11,7 +11,7 @@ void handleShortcuts(const PanelInputs& in, PanelState& state, UiCommands& out) 
     return;
   const KeyMap& k = state.keys;
   if (in.status.hasScene) {
-    pushRunCommands(runKeysPressed(k), in.status.playing, state.optimiser.stepCount, out);
+    pushRunCommands(runKeysPressed(k), in.status.playing, state.optimiser.stepCount, state.optimiser.perFrame, out);
     if (state.optimiser.options.scheme == Scheme2::Thesis && keyPressed(k.stepVertex, true))
       out.push(StepVertex{});
   }

@@ -20,9 +20,10 @@ float labelWidth(const char* widest) {
 
 void drawOptimiser(const WorkerStatus3& status, OptimiserPanelState3& state, UiCommands3& out) {
   ImGui::BeginDisabled(!status.hasScene);
-  pushRunCommands(drawRunButtons(status.playing, status.converged, state.stepCount, state.playPauseRect,
-                                 state.stepRect, state.resetRect),
-                  status.playing, state.stepCount, out);
+  // Drawn first: the buttons may change stepCount and perFrame this frame.
+  const RunRequests run = drawRunButtons(status.playing, status.converged, state.stepCount, state.perFrame,
+                                         state.playPauseRect, state.stepRect, state.resetRect, state.perFrameRect);
+  pushRunCommands(run, status.playing, state.stepCount, state.perFrame, out);
   ImGui::EndDisabled();
 
   Optimizer3Options& o = state.options;
@@ -289,7 +290,8 @@ void handleShortcuts3(const PanelInputs3& in, PanelState3& state, UiCommands3& o
     return;
   }
   if (in.status.hasScene)
-    pushRunCommands(runKeysPressed(k.common), in.status.playing, state.optimiser.stepCount, out);
+    pushRunCommands(runKeysPressed(k.common), in.status.playing, state.optimiser.stepCount, state.optimiser.perFrame,
+                    out);
   if (keyPressed(k.common.screenshot, false))
     out.push(Screenshot{state.exporting.scale, state.exporting.withPanels});
   if (keyPressed(k.common.fitView, false))

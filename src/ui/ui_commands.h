@@ -13,7 +13,16 @@
 
 namespace vdt::ui {
 
-struct Play {};
+// Play until paused or converged. perFrame 0: as fast as the worker goes
+// (the window shows the newest iteration each frame); K > 0: at most K
+// iterations per displayed frame, so every step can be watched.
+struct Play {
+  int perFrame = 0;
+};
+// The iterations-per-frame control changed (applies to a run in progress).
+struct SetPace {
+  int perFrame = 0;
+};
 struct Pause {};
 struct Step {
   int n = 1;
@@ -41,7 +50,7 @@ struct ExportHistory {
 };
 struct FitView {}; // frame the whole mesh again
 
-using UiCommand = std::variant<Play, Pause, Step, StepVertex, Reset, SetOptions, Regenerate, LoadFile,
+using UiCommand = std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions, Regenerate, LoadFile,
                                Screenshot, ExportMesh, ExportHistory, FitView>;
 
 // The commands of one frame, for the 2D (UiCommand) and the 3D (UiCommand3,

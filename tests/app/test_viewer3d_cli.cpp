@@ -121,3 +121,29 @@ TEST_F(Viewer3Cli, MeshViewAloneAtTwiceTheSize) {
 }
 
 } // namespace
+
+namespace {
+
+int iterationAtExit(const std::string& out) {
+  const std::string key = "frames at iteration ";
+  const auto at = out.find(key);
+  return at == std::string::npos ? -1 : std::atoi(out.c_str() + at + key.size());
+}
+
+} // namespace
+
+// The pace control: at most K iterations between two displayed frames, so a
+// run can be watched step by step. Free running, a small mesh does many
+// iterations per frame (until it converges); paced at K, no more than K.
+TEST_F(Viewer3Cli, PacedPlayShowsAtMostOneIterationPerFrame) {
+  const ViewerRun paced = runUnderXvfb("gui --random 300 --dim 3 --play --per-frame 1 --frames 25");
+  ASSERT_EQ(paced.code, 0) << paced.out;
+  const int k = iterationAtExit(paced.out);
+  EXPECT_GE(k, 1) << paced.out;
+  EXPECT_LE(k, 25) << paced.out;
+  const ViewerRun twoD = runUnderXvfb("gui --random 300 --domain disk-ring --play --per-frame 2 --frames 25");
+  ASSERT_EQ(twoD.code, 0) << twoD.out;
+  const int k2 = iterationAtExit(twoD.out);
+  EXPECT_GE(k2, 1) << twoD.out;
+  EXPECT_LE(k2, 50) << "2D too: two per frame at most; " << twoD.out;
+}

@@ -120,6 +120,21 @@ TEST_F(Panels, PlayThenPause) {
   EXPECT_TRUE(std::holds_alternative<Pause>(commands_.list[1]));
 }
 
+TEST_F(Panels, IterationsPerFrameSliderPacesPlay) {
+  frame();
+  frame();
+  commands_.clear();
+  dragSlider(state_.optimiser.perFrameRect, 0.5f);
+  const int k = state_.optimiser.perFrame;
+  EXPECT_GT(k, 0); // the item's rect includes the label, so the value is not simply half of 20
+  ASSERT_GE(commands_.count<SetPace>(), 1u);
+  EXPECT_EQ(std::get<SetPace>(commands_.list.back()).perFrame, k);
+  commands_.clear();
+  click(state_.optimiser.playPauseRect.centre());
+  ASSERT_EQ(commands_.count<Play>(), 1u);
+  EXPECT_EQ(std::get<Play>(commands_.list.front()).perFrame, k) << "Play carries the pace";
+}
+
 TEST_F(Panels, ClickOnResetAndRegenerate) {
   frame();
   frame();
