@@ -1,6 +1,7 @@
 #include "tet_geometry3.h"
 
 #include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -81,7 +82,9 @@ TetNeighbours tetNeighbours(const TetMesh& mesh) {
       faces[fill[v[0]]++] = {v, static_cast<std::uint32_t>(t * 4 + static_cast<std::size_t>(f))};
     }
   TetNeighbours result(mesh.tets.size(), {-1, -1, -1, -1});
-  for (std::size_t v = 0; v < n; ++v) {
+  // Buckets are independent and each (tet, face) entry is written once: in
+  // parallel, the matching of 4·10^5 faces takes a fraction of the time.
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t v) {
     const auto first = faces.begin() + start[v], last = faces.begin() + start[v + 1];
     std::sort(first, last, [](const FaceKey& a, const FaceKey& b) {
       return a.v[1] != b.v[1] ? a.v[1] < b.v[1] : a.v[2] != b.v[2] ? a.v[2] < b.v[2] : a.slot < b.slot;
@@ -97,7 +100,7 @@ TetNeighbours tetNeighbours(const TetMesh& mesh) {
       }
       i = j;
     }
-  }
+  });
   return result;
 }
 
@@ -136,21 +139,27 @@ TetGeometry3 buildTetGeometry(const TetMesh& mesh, std::span<const double> value
   const double shrink = std::clamp(std::isfinite(options.shrink) ? options.shrink : 1.0, 0.0, 1.0);
   const bool allFaces = shrink < 1.0;
 
-  std::size_t faceCount = 0;
+  // Which faces each tet draws, then where its vertices go (a prefix sum),
+  // then the vertices themselves in parallel: the same order as a serial
+  // loop, so the picture does not depend on the thread count.
+  auto drawsFace = [&](std::size_t t, int f) {
+    const std::int32_t n = neighbours[t][static_cast<std::size_t>(f)];
+    return allFaces || n < 0 || !visible[static_cast<std::size_t>(n)];
+  };
+  std::vector<std::size_t> firstVertex(mesh.tets.size() + 1, 0);
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-    if (!visible[t])
-      continue;
-    ++out.visibleTetCount;
-    for (int f = 0; f < 4; ++f) {
-      const std::int32_t n = neighbours[t][static_cast<std::size_t>(f)];
-      faceCount += allFaces || n < 0 || !visible[static_cast<std::size_t>(n)] ? 1 : 0;
+    std::size_t faces = 0;
+    if (visible[t]) {
+      ++out.visibleTetCount;
+      for (int f = 0; f < 4; ++f) faces += drawsFace(t, f) ? 1 : 0;
     }
+    firstVertex[t + 1] = firstVertex[t] + 3 * faces;
   }
-  out.vertices.reserve(faceCount * 3);
+  out.vertices.resize(firstVertex.back());
 
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+  tbb::parallel_for(std::size_t{0}, mesh.tets.size(), [&](std::size_t t) {
     if (!visible[t])
-      continue;
+      return;
     const auto& tet = mesh.tets[t];
     const glm::dvec3 c = centroid(mesh, tet);
     glm::dvec3 p[4];
@@ -158,9 +167,9 @@ TetGeometry3 buildTetGeometry(const TetMesh& mesh, std::span<const double> value
       p[i] = c + shrink * (mesh.points[tet[i]] - c);
     const double v = valueOf(values, t);
     const float value = std::isfinite(v) ? static_cast<float>(v) : kNoValue;
+    std::size_t k = firstVertex[t];
     for (int f = 0; f < 4; ++f) {
-      const std::int32_t n = neighbours[t][static_cast<std::size_t>(f)];
-      if (!(allFaces || n < 0 || !visible[static_cast<std::size_t>(n)]))
+      if (!drawsFace(t, f))
         continue;
       const glm::dvec3& a = p[kFace[f][0]];
       const glm::dvec3* b = &p[kFace[f][1]];
@@ -178,13 +187,13 @@ TetGeometry3 buildTetGeometry(const TetMesh& mesh, std::span<const double> value
       normal = length > 0.0 && std::isfinite(length) ? normal / length : glm::dvec3(0.0, 0.0, 1.0);
       for (const glm::dvec3* q : {&a, b, d}) {
         const glm::dvec3 r = *q - out.origin;
-        out.vertices.push_back({{static_cast<float>(r.x), static_cast<float>(r.y), static_cast<float>(r.z)},
-                                {static_cast<float>(normal.x), static_cast<float>(normal.y),
-                                 static_cast<float>(normal.z)},
-                                value});
+        out.vertices[k++] = {{static_cast<float>(r.x), static_cast<float>(r.y), static_cast<float>(r.z)},
+                             {static_cast<float>(normal.x), static_cast<float>(normal.y),
+                              static_cast<float>(normal.z)},
+                             value};
       }
     }
-  }
+  });
   return out;
 }
 
