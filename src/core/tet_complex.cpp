@@ -2,6 +2,7 @@
 
 #include "errors.h"
 #include "predicates.h"
+#include "validate3d.h"
 
 #include <algorithm>
 #include <string>
@@ -145,6 +146,12 @@ TetMesh TetComplex::toTetMesh() const {
   m.boundary.resize(points.size());
   for (std::size_t v = 0; v < points.size(); ++v) m.boundary[v] = isBoundary(static_cast<VertexId>(v)) ? 1 : 0;
   return m;
+}
+
+bool TetComplex::isValid(bool requireDelaunay) const {
+  Validate3Options options;
+  options.requireDelaunay = requireDelaunay;
+  return validate(*this, options).ok;
 }
 
 double TetComplex::bytesPerTet() const {

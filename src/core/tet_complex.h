@@ -123,6 +123,11 @@ public:
   // quality measures and pictures).
   TetMesh toTetMesh() const;
 
+  // The full invariant check of validate3d.h (adjacency, exact orientation,
+  // convex hull, volumes, Euler characteristic, Delaunay), for tests and
+  // debug runs; validate() gives the problems found.
+  bool isValid(bool requireDelaunay = true) const;
+
   // Bytes held per live tet by the tet arrays (capacity included), for the
   // memory figure the issue asks for.
   double bytesPerTet() const;

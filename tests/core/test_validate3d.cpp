@@ -57,6 +57,15 @@ TEST(Validate3, ValidComplexesPass) {
   EXPECT_TRUE(s.ok) << all(s);
 }
 
+TEST(Validate3, IsValidIsTheSameCheck) {
+  auto m = delaunay3d(randomPoints(300, 4)).mesh;
+  EXPECT_TRUE(m.isValid());
+  const TetId t = someFiniteTet(m, 5);
+  std::swap(m.tetVertex[t][0], m.tetVertex[t][1]);
+  EXPECT_FALSE(m.isValid());
+  EXPECT_FALSE(m.isValid(false)) << "a broken tet is invalid with or without the Delaunay test";
+}
+
 TEST(Validate3, SwappedVerticesAreCaught) {
   auto m = delaunay3d(randomPoints(300, 2)).mesh;
   const TetId t = someFiniteTet(m, 10);
