@@ -6,10 +6,16 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/mesh_io3d.h"
+#include "optim/tet_energy.h"
 #include "optim/worker3d.h"
 #include "render/mesh_renderer3.h"
+#include "render/pick3.h"
 #include "ui/panels3d.h"
 
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -27,6 +33,9 @@ constexpr const char* kNoDisplay3 =
 constexpr double kDefaultYawDeg = 30.0;
 constexpr double kDefaultPitchDeg = 20.0;
 constexpr double kOrbitDegPerPixel = 0.4;
+// A left press released within this many pixels of where it went down is a
+// click (it picks a tet), not an orbit.
+constexpr double kClickSlopPx = 3.0;
 
 class Viewer3 : public WorkerSession<OptimizationWorker3> {
 public:
@@ -52,6 +61,11 @@ public:
 private:
   void update() override {
     fetchWorkerState();
+    // A new scene (or a rebuilt one with fewer tets) may not have the
+    // inspected index any more.
+    const int selected = panels_.view.selectedTet;
+    if (snapshot_ && selected >= 0 && std::size_t(selected) >= snapshot_->mesh->tets.size())
+      panels_.view.selectedTet = -1;
     upload();
   }
 
@@ -61,6 +75,7 @@ private:
     ui::drawPanels3(in, panels_, commands_);
     handleMouse();
     upload(); // the panels may have changed what is coloured by
+    drawSelection();
   }
 
   void applyCommands() override {
@@ -143,11 +158,22 @@ private:
     if (dragging()) {
       // A drag that began on the mesh goes on over the panels.
       if (!ImGui::IsMouseDown(dragButton_)) {
+        if (dragButton_ == 0 && !dragMoved_)
+          pick(io.MousePos);
         dragButton_ = -1;
         return;
       }
       const double s = contentScale();
-      const glm::dvec2 d(double(io.MouseDelta.x) * s, double(io.MouseDelta.y) * s);
+      glm::dvec2 d(double(io.MouseDelta.x) * s, double(io.MouseDelta.y) * s);
+      if (dragButton_ == 0 && !dragMoved_) {
+        // Held back until the press is clearly a drag, then the whole way
+        // from the press at once.
+        const glm::dvec2 fromPress(double(io.MousePos.x - pressAt_.x), double(io.MousePos.y - pressAt_.y));
+        if (glm::length(fromPress) <= kClickSlopPx)
+          return;
+        dragMoved_ = true;
+        d = fromPress * s;
+      }
       if (dragButton_ == 0)
         view_.orbit(-d.x * kOrbitDegPerPixel / s, d.y * kOrbitDegPerPixel / s);
       else
@@ -161,8 +187,112 @@ private:
     for (int b : {0, 1, 2})
       if (ImGui::IsMouseClicked(b)) {
         dragButton_ = b;
+        pressAt_ = io.MousePos;
+        dragMoved_ = false;
         break;
       }
+  }
+
+  // The mesh view's pixel under a window position: where the renderer drew
+  // it (the offscreen target is blitted at meshRect's corner).
+  glm::dvec2 toPixel(const ImVec2& at) const {
+    const render::PixelRect r = meshRect(1.0);
+    const double s = contentScale();
+    return {double(at.x) * s - r.x, double(at.y) * s - r.y};
+  }
+  // A mesh point in window coordinates, where the overlays are drawn;
+  // inFront is false for a point behind the eye (the position is then
+  // meaningless).
+  ImVec2 toScreen(const glm::dvec3& q, bool& inFront) const {
+    const render::PixelRect r = meshRect(1.0);
+    const double s = contentScale();
+    const glm::dvec3 p = view_.project(q, int(r.width), int(r.height));
+    inFront = p.z > 0.0;
+    return ImVec2(float((r.x + p.x) / s), float((r.y + p.y) / s));
+  }
+
+  // The tet under a click, for the inspector: the one drawn there, with the
+  // slice, filter and shrink as drawn; the background clears the selection.
+  void pick(const ImVec2& at) {
+    const render::PixelRect r = meshRect(1.0);
+    if (r.width < 16 || r.height < 16)
+      return;
+    const std::vector<double>& values = ui::colourValues(*snapshot_->values, panels_.view.colourBy);
+    panels_.view.selectedTet = render::pickTetAtPixel(*snapshot_->mesh, values, style().geometry,
+                                                      renderer_.bounds(), view_, toPixel(at), int(r.width),
+                                                      int(r.height));
+  }
+
+  // The inspected tet over the mesh view: its true (unshrunk) edges, its
+  // vertices numbered as in the inspector, and the energy gradient at each
+  // vertex as an arrow, scaled so the longest is 40% of the tet's longest
+  // edge. Drawn over everything, so a typed tet hidden by the slice shows too.
+  void drawSelection() {
+    const int t = panels_.view.selectedTet;
+    if (!snapshot_ || t < 0 || std::size_t(t) >= snapshot_->mesh->tets.size())
+      return;
+    const TetMesh& m = *snapshot_->mesh;
+    const auto& tet = m.tets[std::size_t(t)];
+    std::array<glm::dvec3, 4> p;
+    std::array<ImVec2, 4> q;
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (tet[i] >= m.points.size())
+        return;
+      p[i] = m.points[tet[i]];
+      bool inFront = false;
+      q[i] = toScreen(p[i], inFront);
+      if (!inFront)
+        return;
+    }
+    const ui::PanelRect& area = panels_.layout.mesh;
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    dl->PushClipRect(area.min, area.max, true);
+    const ImU32 outline = IM_COL32(0, 0, 0, 230), edge = IM_COL32(255, 200, 0, 255);
+    static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (const auto& e : kEdges)
+      dl->AddLine(q[std::size_t(e[0])], q[std::size_t(e[1])], outline, 5.0f);
+    for (const auto& e : kEdges)
+      dl->AddLine(q[std::size_t(e[0])], q[std::size_t(e[1])], edge, 2.5f);
+    if (panels_.view.showGradients)
+      drawGradientArrows(p, q, dl);
+    for (std::size_t i = 0; i < 4; ++i) {
+      dl->AddCircleFilled(q[i], 4.5f, outline);
+      dl->AddCircleFilled(q[i], 3.0f, edge);
+      const char label[2] = {char('0' + i), 0};
+      // White on a dark shadow: readable on every colour of the map.
+      dl->AddText(ImVec2(q[i].x + 7.0f, q[i].y - 15.0f), outline, label);
+      dl->AddText(ImVec2(q[i].x + 6.0f, q[i].y - 16.0f), IM_COL32(255, 255, 255, 255), label);
+    }
+    dl->PopClipRect();
+  }
+
+  void drawGradientArrows(const std::array<glm::dvec3, 4>& p, const std::array<ImVec2, 4>& q, ImDrawList* dl) {
+    const TetEnergyGradient g = tetEnergyGradient(p[0], p[1], p[2], p[3]);
+    double longestEdge = 0.0, longestGrad = 0.0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      for (std::size_t j = i + 1; j < 4; ++j)
+        longestEdge = std::max(longestEdge, glm::length(p[j] - p[i]));
+      longestGrad = std::max(longestGrad, glm::length(g.grad[i]));
+    }
+    if (!(longestGrad > 0.0))
+      return;
+    const ImU32 colour = IM_COL32(220, 20, 60, 255);
+    for (std::size_t i = 0; i < 4; ++i) {
+      bool inFront = false;
+      const ImVec2 a = q[i], b = toScreen(p[i] + g.grad[i] * (0.4 * longestEdge / longestGrad), inFront);
+      if (!inFront)
+        continue;
+      dl->AddLine(a, b, colour, 2.5f);
+      const glm::dvec2 d(double(b.x - a.x), double(b.y - a.y));
+      const double len = glm::length(d);
+      if (len < 4.0)
+        continue; // along the line of sight: no direction to show
+      const glm::dvec2 u = d / len, n(-u.y, u.x);
+      auto at = [&](double back, double side) {
+        return ImVec2(float(double(b.x) - u.x * back + n.x * side), float(double(b.y) - u.y * back + n.y * side));
+      };
+      dl->AddTriangleFilled(b, at(10, 5), at(10, -5), colour);
+    }
   }
 
   using WorkerSession::applyOne;
@@ -211,6 +341,7 @@ private:
     stopPacing();
     worker_.load(std::move(scene.mesh));
     needFit_ = true;
+    panels_.view.selectedTet = -1;
     announceLoaded(scene.description, scene.duplicates);
   }
 
@@ -222,6 +353,8 @@ private:
   ui::ColourBy3 uploadedColour_ = ui::ColourBy3::MinDihedral;
   ui::UiCommands3 commands_; // of the frame drawn last
   int dragButton_ = -1; // the mouse button of the drag in progress on the mesh
+  ImVec2 pressAt_{0.0f, 0.0f}; // where it went down, window coordinates
+  bool dragMoved_ = false;     // a left press went past kClickSlopPx: an orbit, not a click
 };
 
 } // namespace

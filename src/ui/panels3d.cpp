@@ -1,5 +1,7 @@
 #include "panels3d.h"
 
+#include "panel_inspector3d.h"
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -322,7 +324,7 @@ void drawPanels3(const PanelInputs3& in, PanelState3& state, UiCommands3& out) {
                          state.exporting, out);
     drawMessage(in.message, in.messageIsError);
     drawKeysHint("Keys: Space play/pause, N or Right step, R reset, S screenshot, F fit view, "
-                 "W wireframe, X slice, Shift+arrows orbit. Mouse: left drag orbits, right or "
+                 "W wireframe, X slice, Shift+arrows orbit. Mouse: left click inspects a tet, left drag orbits, right or "
                  "middle drag pans, wheel zooms.");
   }
   ImGui::End();
@@ -331,6 +333,8 @@ void drawPanels3(const PanelInputs3& in, PanelState3& state, UiCommands3& out) {
   if (ImGui::Begin("Mesh", nullptr, flags)) {
     if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen))
       drawStatistics(in);
+    if (ImGui::CollapsingHeader("Inspector", ImGuiTreeNodeFlags_DefaultOpen))
+      drawInspectorPanel3(in.snapshot.get(), state.view, &state.inspectorFieldRect);
   }
   ImGui::End();
 

@@ -1,7 +1,7 @@
 #pragma once
 // The panels of the 3D visualiser, in the 2D arrangement (panels.h's
 // defaultLayout): optimiser, scene, view and export controls on the left,
-// statistics on the right, the energy, minimum-dihedral and dihedral-angle
+// statistics and the tet inspector on the right, the energy, minimum-dihedral and dihedral-angle
 // plots along the bottom, the mesh in what is left. Like the 2D panels they
 // read a snapshot and the worker's status and hand back commands; no GL.
 //
@@ -67,6 +67,10 @@ struct ViewSettings3 {
   bool filter = false;
   float filterThreshold[kColourBy3Count] = {20.0f, 0.5f, 0.5f};
   float threshold() const { return filterThreshold[int(colourBy)]; }
+  // The inspected tet (an index into the snapshot's tets; -1: none), picked
+  // by a click on the view or typed in the inspector.
+  int selectedTet = -1;
+  bool showGradients = true; // arrows at the inspected tet's vertices
 };
 
 // 3D shortcuts on top of the 2D ones (KeyMap: Space, N / Right, R, S, F).
@@ -120,6 +124,7 @@ struct PanelState3 {
   ViewPanelState3 viewRects;
   ExportPanelState exporting = exportPanelState3();
   PlotsState3 plots;
+  ItemRect inspectorFieldRect; // the inspector's tet index field
   KeyMap3 keys;
   // Output: the layout of the last frame.
   PanelLayout layout;
