@@ -143,4 +143,79 @@ private:
   int smallChanges_ = 0;
 };
 
+// One whole fast-scheme iteration over any mesh: E and ∇E, the move above,
+// the accepted positions handed back with a Delaunay repair, and E again when
+// the repair changed the connectivity. `Mesh` supplies
+//   double energyGradient(std::vector<Vec>& grad)  E and ∇E (all vertices) now
+//   double energy(const std::vector<Vec>& pos)     E at trial positions
+//   bool positive(const std::vector<Vec>& pos)     no simplex inverted (exact)
+//   void scales(std::vector<double>& h, std::vector<double>& reach)  per interior vertex
+//   std::vector<Vec>& positions()                  all vertices' positions now
+//   bool repair(Record& rec)                       after positions() took the step: write it back,
+//                                                  restore Delaunay, fill rec's flips; true when the
+//                                                  connectivity changed (E must be evaluated again)
+//   bool cancelled()
+// and Record the timing fields (secondsEnergy, secondsMove, secondsRepair),
+// lineSearchTrials, maxDisplacement, energy and cancelled. Returns with
+// rec.cancelled set, and nothing else meaningful, when cancelled.
+template <class Vec, class Record, class Mesh>
+Record fastIteration(FastAscent<Vec>& ascent, Mesh& mesh, std::span<const std::uint32_t> interior,
+                     double firstStep, double tol, bool& converged) {
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  Record rec;
+  auto tick = Clock::now();
+  std::vector<Vec> grad;
+  const double e0 = mesh.energyGradient(grad);
+  rec.secondsEnergy += since(tick);
+  if (mesh.cancelled()) {
+    rec.cancelled = true;
+    return rec;
+  }
+
+  tick = Clock::now();
+  std::vector<double> h, reach;
+  mesh.scales(h, reach);
+  std::vector<Vec> g(interior.size());
+  for (std::size_t i = 0; i < interior.size(); ++i) g[i] = grad[interior[i]];
+  std::vector<Vec> trial;
+  const AscentStep<Vec> step = ascent.move(
+      e0, interior, g, h, reach, mesh.positions(), trial, firstStep,
+      [&](const std::vector<Vec>& q) { return mesh.positive(q); },
+      [&](const std::vector<Vec>& q) { return mesh.energy(q); }, [&] { return mesh.cancelled(); });
+  rec.lineSearchTrials = step.trials;
+  rec.secondsMove = since(tick) - step.energySeconds;
+  rec.secondsEnergy += step.energySeconds;
+  if (step.cancelled) {
+    rec.cancelled = true;
+    return rec;
+  }
+  double e1 = step.energy;
+
+  if (step.accepted) {
+    rec.maxDisplacement = step.maxDisplacement;
+    mesh.positions().swap(trial);
+    tick = Clock::now();
+    const bool changed = mesh.repair(rec);
+    rec.secondsRepair = since(tick);
+    if (mesh.cancelled()) {
+      rec.cancelled = true;
+      return rec;
+    }
+    if (changed) {
+      const auto te = Clock::now();
+      e1 = mesh.energy(mesh.positions());
+      rec.secondsEnergy += since(te);
+      if (mesh.cancelled()) {
+        rec.cancelled = true;
+        return rec;
+      }
+    }
+  }
+  converged = ascent.converged(e0, e1, step.accepted, tol);
+  rec.energy = e1;
+  return rec;
+}
+
 } // namespace vdt
+

@@ -82,77 +82,47 @@ void Optimizer2::writeBack() {
 }
 
 IterationRecord Optimizer2::iterateFast() {
-  IterationRecord rec;
   const auto start = Clock::now();
-  const std::size_t m = interior_.size();
-
-  auto tick = Clock::now();
-  std::vector<glm::dvec2> grad;
-  const double e0 = meshEnergyGradient(soup_, soup_.pos, ws_, grad);
-  rec.secondsEnergy += since(tick);
-  if (cancelRequested()) {
-    rec.cancelled = true;
-    return rec;
-  }
-
-  tick = Clock::now();
-  std::vector<double> h, reach;
-  localScales(h, reach);
-  std::vector<glm::dvec2> g(m);
-  std::vector<double> hi(m), ri(m);
-  for (std::size_t i = 0; i < m; ++i) {
-    g[i] = grad[interior_[i]];
-    hi[i] = h[interior_[i]];
-    ri[i] = reach[interior_[i]];
-  }
-  std::vector<glm::dvec2> trial;
-  const AscentStep<glm::dvec2> step = ascent_.move(
-      e0, interior_, g, hi, ri, soup_.pos, trial, options_.step,
-      [&](const std::vector<glm::dvec2>& q) { return allTrianglesPositive(soup_, q, cancel_); },
-      [&](const std::vector<glm::dvec2>& q) { return meshEnergy(soup_, q, ws_); },
-      [&] { return cancelRequested(); });
-  rec.lineSearchTrials = step.trials;
-  rec.secondsMove = since(tick) - step.energySeconds;
-  rec.secondsEnergy += step.energySeconds;
-  if (step.cancelled) {
-    rec.cancelled = true;
-    return rec;
-  }
-  double e1 = step.energy;
-
-  if (step.accepted) {
-    rec.maxDisplacement = step.maxDisplacement;
-    soup_.pos.swap(trial);
-    writeBack();
-
-    tick = Clock::now();
-    const std::vector<Mesh2::EdgeHandle> illegal = illegalEdges(mesh_, cancel_);
-    if (cancelRequested()) {
-      rec.cancelled = true;
-      return rec;
+  // The mesh's side of fastIteration (fast_ascent.h).
+  struct Hooks {
+    Optimizer2& o;
+    double energyGradient(std::vector<glm::dvec2>& grad) {
+      return meshEnergyGradient(o.soup_, o.soup_.pos, o.ws_, grad);
     }
-    FlipResult flips = lawsonFlips(mesh_, illegal);
-    if (flips.flips > 0)
-      soup_.updateConnectivity(mesh_);
-    rec.flips = flips.flips;
-    rec.flippedEdges = std::move(flips.flippedEdges);
-    rec.secondsRepair = since(tick);
-    if (flips.flips > 0) {
-      const auto te = Clock::now();
-      e1 = meshEnergy(soup_, soup_.pos, ws_);
-      rec.secondsEnergy += since(te);
-      if (cancelRequested()) {
-        rec.cancelled = true;
-        return rec;
+    double energy(const std::vector<glm::dvec2>& q) { return meshEnergy(o.soup_, q, o.ws_); }
+    bool positive(const std::vector<glm::dvec2>& q) { return allTrianglesPositive(o.soup_, q, o.cancel_); }
+    void scales(std::vector<double>& h, std::vector<double>& reach) {
+      std::vector<double> hv, rv;
+      o.localScales(hv, rv);
+      h.resize(o.interior_.size());
+      reach.resize(o.interior_.size());
+      for (std::size_t i = 0; i < o.interior_.size(); ++i) {
+        h[i] = hv[o.interior_[i]];
+        reach[i] = rv[o.interior_[i]];
       }
     }
-  }
-
+    std::vector<glm::dvec2>& positions() { return o.soup_.pos; }
+    bool repair(IterationRecord& rec) {
+      o.writeBack();
+      const std::vector<Mesh2::EdgeHandle> illegal = illegalEdges(o.mesh_, o.cancel_);
+      if (o.cancelRequested())
+        return false;
+      FlipResult flips = lawsonFlips(o.mesh_, illegal);
+      if (flips.flips > 0)
+        o.soup_.updateConnectivity(o.mesh_);
+      rec.flips = flips.flips;
+      rec.flippedEdges = std::move(flips.flippedEdges);
+      return flips.flips > 0;
+    }
+    bool cancelled() const { return o.cancelRequested(); }
+  } hooks{*this};
+  IterationRecord rec = fastIteration<glm::dvec2, IterationRecord>(ascent_, hooks, interior_, options_.step,
+                                                                   options_.tol, converged_);
+  if (rec.cancelled)
+    return rec;
   ++iteration_;
-  converged_ = ascent_.converged(e0, e1, step.accepted, options_.tol);
-  energy_ = e1;
+  energy_ = rec.energy;
   rec.iteration = iteration_;
-  rec.energy = e1;
   rec.seconds = since(start);
   return rec;
 }

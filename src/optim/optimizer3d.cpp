@@ -108,69 +108,31 @@ void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec) 
 }
 
 IterationRecord3 Optimizer3::iterateFast() {
-  IterationRecord3 rec;
   const auto start = Clock::now();
-  const std::size_t m = interior_.size();
-
-  auto tick = Clock::now();
-  std::vector<glm::dvec3> grad;
-  const double e0 = meshEnergyGradient3(soup_, pos_, ws_, grad);
-  rec.secondsEnergy += since(tick);
-  if (cancelRequested()) {
-    rec.cancelled = true;
-    return rec;
-  }
-
-  tick = Clock::now();
-  std::vector<double> h, reach;
-  localScales(h, reach);
-  std::vector<glm::dvec3> g(m);
-  for (std::size_t i = 0; i < m; ++i) g[i] = grad[interior_[i]];
-  std::vector<glm::dvec3> trial;
-  const AscentStep<glm::dvec3> step = ascent_.move(
-      e0, interior_, g, h, reach, pos_, trial, options_.step,
-      [&](const std::vector<glm::dvec3>& q) { return allTetsPositive(soup_, q, cancel_); },
-      [&](const std::vector<glm::dvec3>& q) { return meshEnergy3(soup_, q, ws_); },
-      [&] { return cancelRequested(); });
-  rec.lineSearchTrials = step.trials;
-  rec.secondsMove = since(tick) - step.energySeconds;
-  rec.secondsEnergy += step.energySeconds;
-  if (step.cancelled) {
-    rec.cancelled = true;
-    return rec;
-  }
-  double e1 = step.energy;
-
-  if (step.accepted) {
-    rec.maxDisplacement = step.maxDisplacement;
-    pos_.swap(trial);
-    for (VertexId v : interior_) mesh_.points[v] = pos_[v];
-
-    tick = Clock::now();
-    repair({}, rec);
-    if (cancelRequested()) {
-      rec.cancelled = true;
-      return rec;
+  // The complex's side of fastIteration (fast_ascent.h).
+  struct Hooks {
+    Optimizer3& o;
+    double energyGradient(std::vector<glm::dvec3>& grad) { return meshEnergyGradient3(o.soup_, o.pos_, o.ws_, grad); }
+    double energy(const std::vector<glm::dvec3>& q) { return meshEnergy3(o.soup_, q, o.ws_); }
+    bool positive(const std::vector<glm::dvec3>& q) { return allTetsPositive(o.soup_, q, o.cancel_); }
+    void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
+    std::vector<glm::dvec3>& positions() { return o.pos_; }
+    bool repair(IterationRecord3& rec) {
+      for (VertexId v : o.interior_) o.mesh_.points[v] = o.pos_[v];
+      o.repair({}, rec);
+      if (o.cancelRequested()) return false;
+      const bool changed = rec.flips > 0 || rec.stuckRepairs > 0 || o.options_.alwaysRebuild;
+      if (changed) o.soup_.updateConnectivity(o.mesh_);
+      return changed;
     }
-    const bool changed = rec.flips > 0 || rec.stuckRepairs > 0 || options_.alwaysRebuild;
-    if (changed) soup_.updateConnectivity(mesh_);
-    rec.secondsRepair = since(tick);
-    if (changed) {
-      const auto te = Clock::now();
-      e1 = meshEnergy3(soup_, pos_, ws_);
-      rec.secondsEnergy += since(te);
-      if (cancelRequested()) {
-        rec.cancelled = true;
-        return rec;
-      }
-    }
-  }
-
+    bool cancelled() const { return o.cancelRequested(); }
+  } hooks{*this};
+  IterationRecord3 rec = fastIteration<glm::dvec3, IterationRecord3>(ascent_, hooks, interior_, options_.step,
+                                                                     options_.tol, converged_);
+  if (rec.cancelled) return rec;
   ++iteration_;
-  converged_ = ascent_.converged(e0, e1, step.accepted, options_.tol);
-  energy_ = e1;
+  energy_ = rec.energy;
   rec.iteration = iteration_;
-  rec.energy = e1;
   rec.seconds = since(start);
   return rec;
 }
