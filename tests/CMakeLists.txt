@@ -12,17 +12,12 @@ function(vdt_test name dir)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main vdt_warnings)
   target_compile_definitions(${name} PRIVATE VDT_TEST_DATA="${VDT_TEST_DATA}"
                                              VDT_EXECUTABLE="$<TARGET_FILE:vdt>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${VDT_TEST_EXTRA_PROPERTIES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
 vdt_test(test_core core vdt_core CGAL::CGAL)
 vdt_test(test_optim optim vdt_optim nlohmann_json::nlohmann_json)
-# The worker's tests check the spec's 100 ms latency for reset and close:
-# run them alone, so the other tests' load on a small machine cannot starve
-# the thread being measured.
-set(VDT_TEST_EXTRA_PROPERTIES RUN_SERIAL TRUE)
 vdt_test(test_worker worker vdt_optim)
-unset(VDT_TEST_EXTRA_PROPERTIES)
 vdt_test(test_render render vdt_render)
 vdt_test(test_ui ui vdt_ui)
 vdt_test(test_app app vdt_app nlohmann_json::nlohmann_json)

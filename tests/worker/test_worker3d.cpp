@@ -20,9 +20,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 TetComplex cubeMesh(std::size_t n, std::uint64_t seed, const std::string& domain = "cube") {
   return delaunay3d(makeScene({domain, n, seed})).mesh;
@@ -185,7 +182,7 @@ TEST(Worker3, PlayThenPauseStops) {
   EXPECT_EQ(w.latest(), s);
 }
 
-TEST(Worker3, ResetDuringALongIterationIsQuickAndGoesBackToIterationZero) {
+TEST(Worker3, ResetDuringALongIterationGoesBackToIterationZeroAtOnce) {
   OptimizationWorker3 w(bigMesh());
   ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest(); }, 60s));
   const SnapshotPtr3 initial = w.latest();
@@ -193,9 +190,7 @@ TEST(Worker3, ResetDuringALongIterationIsQuickAndGoesBackToIterationZero) {
   w.play();
   ASSERT_TRUE(waitFor([&] { return w.status().iteration >= 1; }, 60s));
   ASSERT_TRUE(waitFor([&] { return w.status().phase == WorkerPhase3::Iterating; }, 60s));
-  const auto t0 = Clock::now();
   w.reset();
-  const double resetMs = msSince(t0);
   // reset() itself published iteration 0: no wait for the worker.
   const SnapshotPtr3 s = w.latest();
   EXPECT_EQ(s->iteration, 0);
@@ -207,15 +202,10 @@ TEST(Worker3, ResetDuringALongIterationIsQuickAndGoesBackToIterationZero) {
   EXPECT_FALSE(st.playing);
   EXPECT_DOUBLE_EQ(st.energy, e0);
   // The abandoned iteration never shows up.
-  const auto t1 = Clock::now();
   ASSERT_TRUE(waitFor([&] { return idle(w); }, 60s));
-  const double settleMs = msSince(t1);
   EXPECT_EQ(w.latest()->iteration, 0);
   EXPECT_TRUE(w.history().empty());
   EXPECT_EQ(w.latest()->mesh->points, bigMesh().points);
-  std::printf("[ measure ] reset during an iteration of %zu points: %.2f ms in reset(), %.1f ms until idle\n",
-              bigMesh().vertexCount(), resetMs, settleMs);
-  EXPECT_LT(resetMs, 5000.0); // generous: only a wait for the iteration could take this long
 
   // And the run goes on from iteration 0 afterwards.
   w.step(1);
@@ -227,11 +217,7 @@ TEST(Worker3, DestructionWhilePlayingReturns) {
   auto w = std::make_unique<OptimizationWorker3>(bigMesh());
   w->play();
   ASSERT_TRUE(waitFor([&] { return w->status().phase == WorkerPhase3::Iterating; }, 60s));
-  const auto t0 = Clock::now();
-  w.reset();
-  const double ms = msSince(t0);
-  std::printf("[ measure ] destruction while iterating on %zu points: %.1f ms\n", bigMesh().vertexCount(), ms);
-  EXPECT_LT(ms, 5000.0);
+  w.reset(); // joins the thread: returning at all is the property (bench_worker_latency times it)
 }
 
 TEST(Worker3, LoadReplacesTheScene) {
