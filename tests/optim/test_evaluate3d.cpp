@@ -237,10 +237,10 @@ TEST(Evaluate3, InteriorSliversNeedFourInteriorVertices) {
 }
 
 // qdelaunay's tetrahedralisation of random points (a tool independent of
-// this project) must be Delaunay; skipped where qhull is not installed.
+// this project) must be Delaunay. scripts/setup.sh installs qhull-bin, so a
+// missing tool is a failure, as in the other qhull cross-checks.
 TEST(Evaluate3, QhullDelaunayIsDelaunay) {
-  if (access("/usr/bin/qdelaunay", X_OK) != 0)
-    GTEST_SKIP() << "qdelaunay not installed";
+  ASSERT_EQ(access("/usr/bin/qdelaunay", X_OK), 0) << "qdelaunay not installed (Debian qhull-bin)";
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(0, 1);
   TetMesh m;
