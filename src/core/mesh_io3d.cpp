@@ -1,6 +1,7 @@
 #include "mesh_io3d.h"
 
 #include "atomic_file.h"
+#include "tet_complex.h" // kFaceVertex
 #include "errors.h"
 #include "file_extension.h"
 #include "mesh_io3d_detail.h"
@@ -28,10 +29,10 @@ void appendInteger(std::string& out, long long v) {
 }
 
 std::vector<std::array<std::uint32_t, 3>> boundaryFaces(const TetMesh& mesh) {
-  // Face i of a tet is the one opposite vertex i; these orders make all four
-  // faces of a positively oriented tet (orient3d > 0) counter-clockwise from
-  // outside, given that orient3d(a, b, c, d) > 0 means exactly that for abc.
-  static constexpr int kFace[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
+  // Face i of a tet is the one opposite vertex i; kFaceVertex's orders make
+  // all four faces of a positively oriented tet (orient3d > 0)
+  // counter-clockwise from outside.
+  constexpr const auto& kFace = kFaceVertex;
   // Faces are bucketed by their smallest vertex (a counting sort), and each
   // bucket, a few dozen faces, is sorted on the other two: a face used once is
   // a run of length one. Deterministic, and about ten times faster than one

@@ -1,6 +1,7 @@
 #include "quality3d.h"
 
 #include "predicates.h"
+#include "tet_complex.h" // kFaceVertex
 
 #include <algorithm>
 #include <cmath>
@@ -29,11 +30,11 @@ constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 constexpr int kEdgeFaces[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
 // kEdgeIndex[a][b] for a < b: the edge joining a and b.
 constexpr int kEdgeIndex[4][4] = {{-1, 0, 1, 2}, {-1, -1, 3, 4}, {-1, -1, -1, 5}, {-1, -1, -1, -1}};
-// Face i's vertices in the cyclic order for which N_i = (b − a) × (c − a)
+// Face i's vertices: TetComplex's kFaceVertex, whose N_i = (b − a) × (c − a)
 // points into the tet when det[p1 − p0, p2 − p0, p3 − p0] > 0 (i.e. for a
 // negative tet in TetComplex's convention; the other way round for a
 // positive one). Only the consistency of the four matters.
-constexpr int kFace[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
+constexpr const auto& kFace = kFaceVertex;
 
 constexpr double kToDeg = 180.0 / std::numbers::pi;
 
