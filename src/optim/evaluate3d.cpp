@@ -22,8 +22,8 @@ using Tet = std::array<std::uint32_t, 4>;
 constexpr std::size_t kGrain = 1024;
 
 // Face i (opposite vertex i) ordered so that (face, vertex i) is an even
-// permutation of the tet: orient3d(face, p_i) = orient3d(tet) (tet_complex.h).
-constexpr int kFace[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
+// permutation of the tet: orient3d(face, p_i) = orient3d(tet).
+constexpr const auto& kFace = kFaceVertex;
 
 int orient(std::span<const glm::dvec3> p, const Tet& t) {
   return predicates::orient3d(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
@@ -71,11 +71,12 @@ bool allPairsDelaunay(std::span<const glm::dvec3> p, std::span<const Tet> tets, 
 }
 
 // Everything but the Delaunay test. `boundary[v]` nonzero for boundary vertices.
-Quality3 summarise(std::span<const glm::dvec3> p, std::span<const Tet> tets, std::span<const std::uint8_t> boundary) {
+Quality3 summarise(std::span<const glm::dvec3> p, std::span<const Tet> tets, std::span<const std::uint8_t> boundary,
+                   TetResults3* perTet = nullptr) {
   Quality3 q;
   const std::size_t m = tets.size();
   q.simplices = m;
-  const std::vector<TetQuality> tq = tetQualities(p, tets);
+  std::vector<TetQuality> tq = tetQualities(p, tets);
   std::vector<double> energy(m);
   std::vector<signed char> orient(m);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, kGrain), [&](const auto& r) {
@@ -122,6 +123,10 @@ Quality3 summarise(std::span<const glm::dvec3> p, std::span<const Tet> tets, std
     q.dihedralMinDeg = q.minSineMin = q.volumeLengthMin = q.radiusRatioMin = 0.0;
   }
   q.delaunay = !flat; // the face test below may still clear it
+  if (perTet) {
+    perTet->quality = std::move(tq);
+    perTet->energy = std::move(energy);
+  }
   return q;
 }
 
@@ -181,7 +186,7 @@ Quality3 evaluate3d(const TetMesh& mesh) {
   return q;
 }
 
-Quality3 evaluate3d(const TetComplex& complex) {
+Quality3 evaluate3d(const TetComplex& complex, TetResults3* perTet) {
   // Finite tets in slot order, and each slot's index among them.
   std::vector<Tet> tets;
   tets.reserve(complex.tetSlots());
@@ -208,7 +213,7 @@ Quality3 evaluate3d(const TetComplex& complex) {
     }
   }
   const std::span<const glm::dvec3> p(complex.points);
-  Quality3 q = summarise(p, tets, boundary);
+  Quality3 q = summarise(p, tets, boundary, perTet);
   q.delaunay = q.delaunay && allPairsDelaunay(p, tets, pairs);
   return q;
 }

@@ -3,6 +3,7 @@
 // energy ratio, exact Delaunay and orientation checks, dihedral statistics.
 // Never throws on bad shapes (inverted or flat tets are counted, not
 // rejected); only a vertex id out of range is an InputError.
+#include "core/quality3d.h"
 #include "core/tet_complex.h"
 #include "core/tet_mesh.h"
 
@@ -43,9 +44,18 @@ struct Quality3 {
 // flag per point, else the vertices of faces that belong to a single tet.
 Quality3 evaluate3d(const TetMesh& mesh);
 
+// The per-tet values evaluate3d computes on the way, for callers that also
+// colour by them (the visualiser's snapshots), in the order of
+// TetComplex::finiteTets().
+struct TetResults3 {
+  std::vector<TetQuality> quality;
+  std::vector<double> energy; // E_tet
+};
+
 // The complex's finite tets, its adjacency for the Delaunay test and its
-// kVertexBoundary flags (no face matching).
-Quality3 evaluate3d(const TetComplex& complex);
+// kVertexBoundary flags (no face matching). perTet, when given, receives the
+// per-tet values, so a caller never computes them twice.
+Quality3 evaluate3d(const TetComplex& complex, TetResults3* perTet = nullptr);
 
 // E / E_reg of every tet, in order, in parallel (a quality in [0, 1] for
 // colouring). Vertex ids must index `points` (not checked).

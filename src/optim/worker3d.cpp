@@ -3,6 +3,7 @@
 #include "core/errors.h"
 #include "core/quality3d.h"
 #include "evaluate3d.h"
+#include "tet_energy.h" // kTetEnergyMax
 
 #include <cmath>
 #include <utility>
@@ -38,17 +39,21 @@ bool sameOptions(const Optimizer3Options& a, const Optimizer3Options& b) {
 
 Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy) {
   auto mesh = std::make_shared<TetMesh>(complex.toTetMesh());
+  // One pass gives the summary and the per-tet values to colour by, in the
+  // order of mesh->tets (finite tets in slot order).
+  TetResults3 perTet;
+  const Quality3 e = evaluate3d(complex, &perTet);
   auto values = std::make_shared<TetValues3>();
-  const std::vector<TetQuality> q = tetQualities(mesh->points, mesh->tets);
-  values->minDihedralDeg.resize(q.size());
-  values->radiusRatio.resize(q.size());
-  for (std::size_t t = 0; t < q.size(); ++t) {
-    values->minDihedralDeg[t] = q[t].minDihedralDeg;
-    values->radiusRatio[t] = q[t].radiusRatio;
+  const std::size_t m = perTet.quality.size();
+  values->minDihedralDeg.resize(m);
+  values->radiusRatio.resize(m);
+  values->energyRatio.resize(m);
+  for (std::size_t t = 0; t < m; ++t) {
+    values->minDihedralDeg[t] = perTet.quality[t].minDihedralDeg;
+    values->radiusRatio[t] = perTet.quality[t].radiusRatio;
+    values->energyRatio[t] = perTet.energy[t] / kTetEnergyMax;
   }
-  values->energyRatio = tetEnergyRatios(mesh->points, mesh->tets);
 
-  const Quality3 e = evaluate3d(complex);
   Snapshot3 s;
   SnapshotQuality3& sq = s.quality;
   sq.tets = e.simplices;
