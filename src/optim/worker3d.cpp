@@ -42,7 +42,7 @@ Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy)
   // One pass gives the summary and the per-tet values to colour by, in the
   // order of mesh->tets (finite tets in slot order).
   TetResults3 perTet;
-  const Quality3 e = evaluate3d(complex, &perTet);
+  Quality3 e = evaluate3d(complex, &perTet);
   auto values = std::make_shared<TetValues3>();
   const std::size_t m = perTet.quality.size();
   values->minDihedralDeg.resize(m);
@@ -55,23 +55,13 @@ Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy)
   }
 
   Snapshot3 s;
-  SnapshotQuality3& sq = s.quality;
-  sq.tets = e.simplices;
+  s.quality = std::move(e);
   for (VertexId v = 0; v < complex.vertexCount(); ++v) {
     if (complex.vertexTet[v] == kNoTet)
       continue;
-    ++sq.vertices;
-    sq.boundaryVertices += complex.isBoundary(v) ? 1 : 0;
+    ++s.vertices;
+    s.boundaryVertices += complex.isBoundary(v) ? 1 : 0;
   }
-  sq.energyRatio = e.energyRatio;
-  sq.delaunay = e.delaunay;
-  sq.inverted = e.inverted;
-  sq.dihedralMinDeg = e.dihedralMinDeg;
-  sq.dihedralMaxDeg = e.dihedralMaxDeg;
-  sq.fracMinDihedralLt10 = e.fracMinDihedralLt10;
-  sq.fracMinDihedralLt20 = e.fracMinDihedralLt20;
-  sq.interiorSlivers = e.interiorSlivers;
-  sq.dihedralHistogram = e.dihedralHistogram;
   s.mesh = std::move(mesh);
   s.values = std::move(values);
   s.iteration = iteration;
@@ -346,14 +336,7 @@ void OptimizationWorker3::iterateOnce(std::uint64_t generation) {
   }
   auto snapshot = std::make_shared<Snapshot3>(makeSnapshot3(optimizer_->mesh(), done_, record.energy));
   snapshot->initialHistogram = initialSnapshot_->initialHistogram;
-  LastIteration3& last = snapshot->last;
-  last.flips23 = record.flips23;
-  last.flips32 = record.flips32;
-  last.flips44 = record.flips44;
-  last.stuckRepairs = record.stuckRepairs;
-  last.rejectedMoves = record.rejectedMoves;
-  last.maxDisplacement = record.maxDisplacement;
-  last.seconds = record.seconds;
+  snapshot->last = record;
   // Versions: compare with what was published last (a few ms against the
   // iteration), so an unchanged part is not uploaded again.
   const bool flipped = !lastPublishedMesh_ || lastPublishedMesh_->tets != snapshot->mesh->tets;

@@ -7,7 +7,7 @@
 // iteration: every lock is held only for bookkeeping, never while the
 // optimiser or the snapshot builder runs. reset(), load() and the destructor
 // abandon the iteration in flight through the optimiser's cancel flag.
-#include "core/snapshot3d.h"
+#include "snapshot3d.h"
 #include "core/tet_complex.h"
 #include "optimizer3d.h"
 #include "worker_common.h"

@@ -3,7 +3,7 @@
 // ideal hyperbolic 4-simplex over it (6 dihedral, 4 φ_i), its energy and
 // energy ratio, the quality measures, and the energy gradient at each vertex
 // (the app draws those as arrows).
-#include "core/snapshot3d.h"
+#include "optim/snapshot3d.h"
 #include "panel_common.h"
 #include "panels3d.h"
 

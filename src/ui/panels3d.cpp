@@ -121,10 +121,10 @@ void drawStatistics(const PanelInputs3& in) {
     std::snprintf(buf, sizeof buf, fmt, args...);
     tableRow(label, buf);
   };
-  const SnapshotQuality3& q = s->quality;
+  const Quality3& q = s->quality;
   row("iteration", "%d", s->iteration);
-  row("vertices", "%zu (%zu hull)", q.vertices, q.boundaryVertices);
-  row("tets", "%zu", q.tets);
+  row("vertices", "%zu (%zu hull)", s->vertices, s->boundaryVertices);
+  row("tets", "%zu", q.simplices);
   row("tets shown", "%zu", in.shownTets);
   row("energy", "%.10g", s->energy);
   row("energy ratio", "%.6f", q.energyRatio);
@@ -137,8 +137,8 @@ void drawStatistics(const PanelInputs3& in) {
   if (q.inverted > 0)
     row("inverted tets", "%zu", q.inverted);
   if (s->iteration > 0) {
-    const LastIteration3& l = s->last;
-    row("flips last iteration", "%zu", l.flips());
+    const IterationRecord3& l = s->last;
+    row("flips last iteration", "%zu", l.flips);
     row("  2-3 / 3-2 / 4-4", "%zu / %zu / %zu", l.flips23, l.flips32, l.flips44);
     row("repair path", "%s", l.stuckRepairs > 0 ? "flips stuck: rebuilt" : "flips");
     if (l.stuckRepairs > 0)
@@ -180,7 +180,7 @@ void drawMinDihedralPlot(const PanelInputs3& in, PlotsState3& state) {
               "instead of the smallest angle of all (which a single hull sliver decides).");
   if (in.snapshot) {
     ImGui::SameLine();
-    const SnapshotQuality3& q = in.snapshot->quality;
+    const Quality3& q = in.snapshot->quality;
     ImGui::TextDisabled(state.sliverFraction ? "now %.2f%%" : "now %.3g deg",
                         state.sliverFraction ? 100.0 * q.fracMinDihedralLt10 : q.dihedralMinDeg);
   }
@@ -193,7 +193,7 @@ void drawMinDihedralPlot(const PanelInputs3& in, PlotsState3& state) {
   if (in.snapshot && !y.empty()) {
     plot.hasMarker = true;
     plot.markerX = double(in.snapshot->iteration);
-    const SnapshotQuality3& q = in.snapshot->quality;
+    const Quality3& q = in.snapshot->quality;
     plot.markerY = state.sliverFraction ? 100.0 * q.fracMinDihedralLt10 : q.dihedralMinDeg;
   }
   drawLinePlot("##mindihedral3", plot, ImVec2(-1.0f, plotHeight(1)));

@@ -11,7 +11,7 @@
 //   ui::drawPanels3(in, panelState, commands);
 // then applies commands.list in order and reads panelState.view.
 #include "core/scenes.h"
-#include "core/snapshot3d.h"
+#include "optim/snapshot3d.h"
 #include "optim/worker3d.h"
 #include "panel_common.h"
 #include "panels.h"

@@ -29,7 +29,7 @@ protected:
     in_.status.initialEnergy = 123.0;
     in_.status.energy = 123.0;
     in_.status.initialMinDihedralDeg = s->quality.dihedralMinDeg;
-    in_.shownTets = s->quality.tets / 2;
+    in_.shownTets = s->quality.simplices / 2;
   }
   void drawFrame() override { drawPanels3(in_, state_, commands_); }
 

@@ -61,8 +61,8 @@ bool idle(const OptimizationWorker3& w) {
   if (s.values->minDihedralDeg.size() != m.tets.size() || s.values->energyRatio.size() != m.tets.size() ||
       s.values->radiusRatio.size() != m.tets.size())
     return ::testing::AssertionFailure() << "per-tet arrays do not match the " << m.tets.size() << " tets";
-  if (s.quality.tets != m.tets.size())
-    return ::testing::AssertionFailure() << "quality counts " << s.quality.tets << " tets";
+  if (s.quality.simplices != m.tets.size())
+    return ::testing::AssertionFailure() << "quality counts " << s.quality.simplices << " tets";
   try {
     const TetComplex c = TetComplex::fromTets(m.points, m.tets);
     const Validation3 v = validate(c);
@@ -128,7 +128,7 @@ TEST(Worker3, StepNGivesExactlyNHeadlessIterations) {
   EXPECT_EQ(s->mesh->points, reference.mesh().points) << "bit for bit the headless positions";
   EXPECT_EQ(s->mesh->tets, reference.mesh().toTetMesh().tets);
   EXPECT_DOUBLE_EQ(s->energy, reference.energy());
-  EXPECT_EQ(s->last.flips(), last.flips);
+  EXPECT_EQ(s->last.flips, last.flips);
   EXPECT_TRUE(validSnapshot(*s));
 
   w.step(2);

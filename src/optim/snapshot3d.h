@@ -8,7 +8,9 @@
 // by shared pointers to const data: a snapshot can be re-published with new
 // version numbers (a reset shows iteration 0 again) by copying a few
 // pointers, never the mesh.
-#include "tet_mesh.h"
+#include "core/tet_mesh.h"
+#include "evaluate3d.h"
+#include "optimizer3d.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -25,37 +27,13 @@ struct TetValues3 {
   std::vector<double> radiusRatio;    // 3r/R, in [0, 1]
 };
 
-// The quality summary of the state (the fields of evaluate3d's Quality3 that
-// the panels show; core cannot include optim).
-struct SnapshotQuality3 {
-  std::size_t tets = 0;
-  std::size_t vertices = 0; // in the triangulation (duplicates merged away are not)
-  std::size_t boundaryVertices = 0;
-  double energyRatio = 0.0;
-  bool delaunay = false;
-  std::size_t inverted = 0;
-  double dihedralMinDeg = 0.0, dihedralMaxDeg = 0.0;
-  double fracMinDihedralLt10 = 0.0, fracMinDihedralLt20 = 0.0;
-  std::size_t interiorSlivers = 0;
-  std::vector<std::size_t> dihedralHistogram; // 180 bins of 1°, all six angles of every tet
-};
-
-// What the repair of the iteration that produced this state did (all zero
-// for iteration 0).
-struct LastIteration3 {
-  std::size_t flips23 = 0, flips32 = 0, flips44 = 0;
-  std::size_t stuckRepairs = 0; // Lawson repairs that got stuck: the rebuild path was taken
-  std::size_t rejectedMoves = 0;
-  double maxDisplacement = 0.0;
-  double seconds = 0.0;
-  std::size_t flips() const { return flips23 + flips32 + flips44; }
-};
-
 struct Snapshot3 {
   std::shared_ptr<const TetMesh> mesh;       // never null in a published snapshot
   std::shared_ptr<const TetValues3> values;  // never null in a published snapshot
-  SnapshotQuality3 quality;
-  LastIteration3 last;
+  Quality3 quality;                 // the state's quality report (evaluate3d)
+  std::size_t vertices = 0;         // in the triangulation (duplicates merged away are not)
+  std::size_t boundaryVertices = 0;
+  IterationRecord3 last;            // the iteration that produced this state (zeros for iteration 0)
   // The dihedral histogram of this run's iteration 0, for the overlay (null
   // when unknown).
   std::shared_ptr<const std::vector<std::size_t>> initialHistogram;
