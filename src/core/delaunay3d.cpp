@@ -288,10 +288,10 @@ private:
     const auto& tv = m_.tetVertex[t];
     const int inf = infiniteSlot(tv);
     if (inf < 0) {
-      // Not counted in degenerateTies: telling a tie apart would take a
-      // second exact insphere evaluation, which on a lattice costs 70% more
-      // time; insphereSoS does not report whether the perturbation decided.
-      return predicates::insphereSoS(P[tv[0]], P[tv[1]], P[tv[2]], P[tv[3]], q) > 0;
+      bool tie = false;
+      const int s = predicates::insphereSoS(P[tv[0]], P[tv[1]], P[tv[2]], P[tv[3]], q, &tie);
+      stats_.degenerateTies += tie ? 1 : 0;
+      return s > 0;
     }
     const auto& f = kFaceVertex[inf];
     const dvec3 &a = P[tv[f[0]]], &b = P[tv[f[1]]], &c = P[tv[f[2]]];

@@ -8,7 +8,6 @@
 //    (delaunay3d_quickhull.h).
 #include "tet_complex.h"
 
-#include <atomic>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -20,7 +19,7 @@ struct Delaunay3Stats {
   std::size_t duplicates = 0;   // points merged into an earlier identical one
   std::size_t walkSteps = 0;    // tets visited by point location
   std::size_t cavityTets = 0;   // tets removed by insertions, in total
-  std::size_t degenerateTies = 0; // insphere calls decided by the perturbation
+  std::size_t degenerateTies = 0; // conflict tests decided by the perturbation (finite and ghost)
 };
 
 struct Delaunay3Result {

@@ -107,11 +107,9 @@ private:
     const auto& v = mesh_.tetVertex[t];
     const int k = mesh_.infiniteIndex(t);
     if (k < 0) {
-      int s = predicates::insphere(P(v[0]), P(v[1]), P(v[2]), P(v[3]), P(q));
-      if (s == 0) {
-        ++stats_.degenerateTies;
-        s = predicates::insphereSoS(P(v[0]), P(v[1]), P(v[2]), P(v[3]), P(q));
-      }
+      bool tie = false;
+      const int s = predicates::insphereSoS(P(v[0]), P(v[1]), P(v[2]), P(v[3]), P(q), &tie);
+      stats_.degenerateTies += tie ? 1 : 0;
       return s > 0;
     }
     const int* f = kFaceVertex[k];
@@ -120,6 +118,7 @@ private:
     const glm::dvec3& c = P(v[f[2]]);
     const int o = orient3d(a, b, c, P(q));
     if (o != 0) return o > 0;
+    ++stats_.degenerateTies; // q is in the plane of the hull face
     return predicates::ghostConflictSoS(a, b, c, P(mesh_.mirrorVertex(t, k)), P(q)) > 0;
   }
 

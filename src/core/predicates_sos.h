@@ -29,9 +29,11 @@ inline bool lexicographicLess(const glm::dvec3& a, const glm::dvec3& b) {
 // For a positive tet (orient3d(a, b, c, d) > 0) and a point e distinct from
 // its vertices: +1 if e is inside the perturbed circumsphere (the tet is in
 // conflict with e), -1 if outside. Never 0. Equal to insphere() whenever
-// that is nonzero.
+// that is nonzero. `perturbed`, when given, is set to whether the
+// perturbation decided (the exact insphere was 0), so callers can count ties
+// without a second evaluation.
 int insphereSoS(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
-                const glm::dvec3& e);
+                const glm::dvec3& e, bool* perturbed = nullptr);
 
 // The conflict test of a ghost tet with finite face (a, b, c), ordered so that
 // orient3d(a, b, c, q) > 0 for q beyond the hull face, and `inner` the apex
