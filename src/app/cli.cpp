@@ -5,6 +5,9 @@
 #include "viewer.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <string>
+#include <vector>
 #include <iostream>
 
 namespace vdt {
@@ -89,8 +92,15 @@ int runCli(int argc, char** argv) {
       ->check(CLI::IsMember({"energy-ratio", "min-angle", "radius-ratio", "min-dihedral"}));
   render->add_option("--title", picture.title, "Title line (default: the input's name)");
 
+  // `vdt [gui] [SCENE]` (SPEC §3): options without a subcommand are the
+  // visualiser's, so `vdt --random 2000 --dim 3` opens the window. Help stays
+  // the whole program's.
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && args[0].starts_with("-") && args[0] != "-h" && args[0] != "--help")
+    args.insert(args.begin(), "gui");
+  std::reverse(args.begin(), args.end()); // CLI11 takes the arguments last-first
   try {
-    app.parse(argc, argv);
+    app.parse(args);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e); // prints help or the error
     return code == 0 ? 0 : 2;

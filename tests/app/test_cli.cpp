@@ -39,6 +39,15 @@ protected:
   Cli() : ScratchDirTest("vdt_cli_") {}
 };
 
+// `vdt [gui] [SCENE]`: scene options without a subcommand are the
+// visualiser's (here it stops at the missing display, not at parsing).
+TEST_F(Cli, SceneOptionsWithoutASubcommandOpenTheViewer) {
+  const RunResult r = runVdt("--random 100 --dim 3 --frames 1", "env -u DISPLAY -u WAYLAND_DISPLAY ");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("no display"), std::string::npos) << r.out;
+  EXPECT_EQ(runVdt("--help").code, 0);
+}
+
 TEST_F(Cli, WithoutADisplayTheViewerSaysSoAndNamesTheHeadlessCommands) {
   const RunResult r = runVdt("", "env -u DISPLAY -u WAYLAND_DISPLAY ");
   EXPECT_EQ(r.code, 2);
