@@ -41,6 +41,9 @@ class Viewer3 : public WorkerSession<OptimizationWorker3> {
 public:
   Viewer3(GLFWwindow* window, const ViewerOptions& options) : WorkerSession(window, options) {
     panels_.optimiser.options = worker_.options();
+    // At 10^5 tets a new state's triangles take tens of milliseconds: built
+    // beside the UI thread, so orbiting stays smooth while the mesh changes.
+    renderer_.buildInBackground(true);
   }
 
   void loadInitialScene() {
@@ -82,28 +85,23 @@ private:
     applyEach(commands_, [&](const auto& cmd) { applyOne(cmd); });
   }
 
-  bool idle() const override { return WorkerSession::idle() && !dragging(); }
+  bool idle() const override { return WorkerSession::idle() && !dragging() && !renderer_.geometryPending(); }
+  void beforeScreenshot() override { renderer_.finishGeometry(style().geometry); }
   const ui::PanelRect& meshArea() const override { return panels_.layout.mesh; }
   glm::vec4 background() const override { return style().background; }
 
-  // Hands the renderer what changed since the last frame: the whole mesh
-  // when the tets changed, else the positions and the values.
+  // Hands the renderer what changed since the last frame: the snapshot's
+  // mesh and neighbours (shared, not copied) when it changed, else the
+  // values when another quantity is coloured by.
   void upload() {
     if (!snapshot_)
       return;
     const ui::ColourBy3 colour = panels_.view.colourBy;
     const std::vector<double>& values = ui::colourValues(*snapshot_->values, colour);
-    if (snapshot_ == uploaded_) {
-      if (colour != uploadedColour_)
-        renderer_.setValues(values);
-    } else if (!uploaded_ || snapshot_->connectivityVersion != uploaded_->connectivityVersion ||
-               snapshot_->mesh->points.size() != uploaded_->mesh->points.size()) {
-      renderer_.setMesh(*snapshot_->mesh, values);
-    } else {
-      if (snapshot_->positionsVersion != uploaded_->positionsVersion)
-        renderer_.setPositions(snapshot_->mesh->points);
+    if (!uploaded_ || snapshot_->mesh != uploaded_->mesh)
+      renderer_.setMesh(snapshot_->mesh, snapshot_->neighbours, values);
+    else if (snapshot_->values != uploaded_->values || colour != uploadedColour_)
       renderer_.setValues(values);
-    }
     uploaded_ = snapshot_;
     uploadedColour_ = colour;
   }

@@ -177,6 +177,7 @@ void WindowSession::drawMeshInto(GLuint target, double scale, int targetH) {
 void WindowSession::saveScreenshot(int scale, bool withPanels, const std::string& path) {
   int fbw = 0, fbh = 0;
   glfwGetFramebufferSize(window_, &fbw, &fbh);
+  beforeScreenshot();
   render::Image image;
   if (!withPanels) {
     const render::PixelRect r = meshRect(scale);

@@ -61,6 +61,9 @@ protected:
   // Draws the mesh view into the bound width x height target at `scale`
   // times the window, framing the mesh first when it needs it.
   virtual void drawMesh(double scale, int width, int height) = 0;
+  // Before a screenshot is drawn: bring what lags behind (geometry built in
+  // the background) up to the state the panels show.
+  virtual void beforeScreenshot() {}
 
   // Runs applyOne on each command of `commands`, then on a LoadFile for a
   // file dropped on the window; one that throws is reported on the message

@@ -5,6 +5,8 @@
 #include "validate3d.h"
 
 #include <algorithm>
+#include <limits>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -136,6 +138,28 @@ std::vector<std::array<VertexId, 4>> TetComplex::finiteTets() const {
   out.reserve(tetSlots());
   for (TetId t = 0; t < tetSlots(); ++t)
     if (isFinite(t)) out.push_back(tetVertex[t]);
+  return out;
+}
+
+TetNeighbours TetComplex::finiteNeighbours() const {
+  if (tetSlots() > std::size_t(std::numeric_limits<std::int32_t>::max()))
+    throw std::length_error("finiteNeighbours: too many tets for 32-bit indices");
+  // Slot -> index in finiteTets() (-1: ghost or free).
+  std::vector<std::int32_t> index(tetSlots(), -1);
+  std::int32_t next = 0;
+  for (TetId t = 0; t < tetSlots(); ++t)
+    if (isFinite(t)) index[t] = next++;
+  TetNeighbours out;
+  out.reserve(static_cast<std::size_t>(next));
+  for (TetId t = 0; t < tetSlots(); ++t) {
+    if (index[t] < 0) continue;
+    std::array<std::int32_t, 4> n{};
+    for (std::size_t i = 0; i < 4; ++i) {
+      const TetId m = tetNeighbor[t][i];
+      n[i] = m < tetSlots() ? index[m] : -1;
+    }
+    out.push_back(n);
+  }
   return out;
 }
 

@@ -119,6 +119,9 @@ public:
 
   // The finite tets as vertex quadruples (positively oriented), slot order.
   std::vector<std::array<VertexId, 4>> finiteTets() const;
+  // The face neighbours of finiteTets(), indexed like it: read off the
+  // complex, so a mesh handed on needs no face matching. Ghosts are -1.
+  TetNeighbours finiteNeighbours() const;
   // Points, finite tets and boundary flags as a plain mesh (for files,
   // quality measures and pictures).
   TetMesh toTetMesh() const;

@@ -18,4 +18,9 @@ struct TetMesh {
   std::vector<std::uint8_t> boundary;
 };
 
+// For each tet of a TetMesh, the index of the tet across the face opposite
+// each of its vertices; -1 where there is none (the mesh boundary, or a face
+// that more than two tets share in a broken mesh).
+using TetNeighbours = std::vector<std::array<std::int32_t, 4>>;
+
 } // namespace vdt

@@ -4,10 +4,10 @@
 // and the panels read (the 3D counterpart of snapshot2d.h). Plain arrays, no
 // TetComplex, so readers never touch the optimiser's mesh.
 //
-// The bulky parts (mesh, per-tet values, the iteration-0 histogram) are held
-// by shared pointers to const data: a snapshot can be re-published with new
-// version numbers (a reset shows iteration 0 again) by copying a few
-// pointers, never the mesh.
+// The bulky parts (mesh, neighbours, per-tet values, the iteration-0
+// histogram) are held by shared pointers to const data: a snapshot can be
+// re-published with new version numbers (a reset shows iteration 0 again) by
+// copying a few pointers, never the mesh.
 #include "core/tet_mesh.h"
 #include "evaluate3d.h"
 #include "optimizer3d.h"
@@ -29,6 +29,9 @@ struct TetValues3 {
 
 struct Snapshot3 {
   std::shared_ptr<const TetMesh> mesh;       // never null in a published snapshot
+  // mesh->tets' face neighbours, read off the optimiser's complex so that
+  // the renderer need not match faces (never null in a published snapshot).
+  std::shared_ptr<const TetNeighbours> neighbours;
   std::shared_ptr<const TetValues3> values;  // never null in a published snapshot
   Quality3 quality;                 // the state's quality report (evaluate3d)
   std::size_t vertices = 0;         // in the triangulation (duplicates merged away are not)

@@ -63,6 +63,7 @@ Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy)
     s.boundaryVertices += complex.isBoundary(v) ? 1 : 0;
   }
   s.mesh = std::move(mesh);
+  s.neighbours = std::make_shared<const TetNeighbours>(complex.finiteNeighbours());
   s.values = std::move(values);
   s.iteration = iteration;
   s.energy = energy;

@@ -7,6 +7,7 @@
 #include "overlay2.h"
 #include "shader_program.h"
 #include "style2.h"
+#include "tet_geometry_builder3.h"
 #include "text2.h"
 #include "ticks.h"
 
@@ -105,16 +106,19 @@ struct MeshRenderer3::Impl {
   GlVertexArray vao;
   GlBuffer vbo;
 
-  TetMesh mesh;
-  std::vector<double> values;
-  TetNeighbours neighbours;
+  std::shared_ptr<const TetMesh> mesh = std::make_shared<const TetMesh>();
+  std::shared_ptr<const TetNeighbours> neighbours = std::make_shared<const TetNeighbours>();
+  std::shared_ptr<const std::vector<double>> values = std::make_shared<const std::vector<double>>();
   Box3 box;
   std::optional<std::pair<double, double>> range;
   bool hasMesh = false;
 
-  // What the buffer holds.
+  // What the buffer is to hold: dirty when the mesh or the values changed
+  // since the last build was asked for, `requested` its options.
   bool dirty = true;
-  TetGeometryOptions built;
+  TetGeometryOptions requested;
+  std::unique_ptr<TetGeometryBuilder3> builder; // null: built here, at draw
+  // What the buffer holds.
   glm::dvec3 origin{0.0};
   std::size_t vertexCount = 0, shownTets = 0;
   std::uint64_t uploads = 0;
@@ -129,9 +133,10 @@ struct MeshRenderer3::Impl {
   }
 
   void takeValues(std::span<const double> v) {
-    values.assign(v.begin(), v.end());
-    values.resize(mesh.tets.size(), std::numeric_limits<double>::quiet_NaN());
-    range = finiteRange<double>(values);
+    auto copy = std::make_shared<std::vector<double>>(v.begin(), v.end());
+    copy->resize(mesh->tets.size(), std::numeric_limits<double>::quiet_NaN());
+    range = finiteRange<double>(*copy);
+    values = std::move(copy);
     dirty = true;
   }
 
@@ -144,8 +149,7 @@ struct MeshRenderer3::Impl {
     return drawableRange(lo, hi);
   }
 
-  void rebuild(const TetGeometryOptions& options) {
-    TetGeometry3 g = buildTetGeometry(mesh, values, neighbours, options, box);
+  void upload(const TetGeometry3& g) {
     glBindBuffer(GL_ARRAY_BUFFER, vbo.id());
     glBufferData(GL_ARRAY_BUFFER,
                  static_cast<GLsizeiptr>(std::max<std::size_t>(g.vertices.size() * sizeof(TetVertex3), 16)),
@@ -154,14 +158,31 @@ struct MeshRenderer3::Impl {
     origin = g.origin;
     vertexCount = g.vertices.size();
     shownTets = g.visibleTetCount;
-    built = options;
-    dirty = false;
     ++uploads;
   }
 
+  // Brings the buffer up to date with the mesh, values and options: built
+  // here, or asked of the builder and uploaded when it is done (the first
+  // time it is waited for, so that something is shown).
+  void syncGeometry(const TetGeometryOptions& options) {
+    const bool stale = dirty || !(options == requested);
+    requested = options;
+    dirty = false;
+    if (!builder) {
+      if (stale)
+        upload(buildTetGeometry(*mesh, *values, *neighbours, options, box));
+      return;
+    }
+    if (stale)
+      builder->request({mesh, neighbours, values, options, box});
+    if (uploads == 0)
+      builder->wait();
+    if (std::optional<TetGeometry3> g = builder->take())
+      upload(*g);
+  }
+
   void drawMesh(const View3& view, const Style3& style, int width, int height) {
-    if (dirty || !(style.geometry == built))
-      rebuild(style.geometry);
+    syncGeometry(style.geometry);
     if (vertexCount == 0)
       return;
     const float s = std::max(style.uiScale, 0.25f);
@@ -244,7 +265,7 @@ struct MeshRenderer3::Impl {
     if (style.showTitle && (hasMesh || !style.title.empty())) {
       const UiMetrics m = uiMetrics3(style);
       const std::string title =
-          !style.title.empty() ? style.title : defaultTitle3(mesh.points.size(), mesh.tets.size(), shownTets);
+          !style.title.empty() ? style.title : defaultTitle3(mesh->points.size(), mesh->tets.size(), shownTets);
       appendText(ui, title, {m.margin, m.margin}, m.textScale, style.textColor);
     }
     glEnable(GL_BLEND);
@@ -259,11 +280,26 @@ MeshRenderer3::MeshRenderer3() : impl_(std::make_unique<Impl>()) {}
 MeshRenderer3::~MeshRenderer3() = default;
 
 void MeshRenderer3::setMesh(const TetMesh& mesh, std::span<const double> values) {
-  TetNeighbours neighbours = tetNeighbours(mesh); // validates before anything is replaced
+  setMesh(std::make_shared<const TetMesh>(mesh), nullptr, values);
+}
+
+void MeshRenderer3::setMesh(std::shared_ptr<const TetMesh> mesh, std::shared_ptr<const TetNeighbours> neighbours,
+                            std::span<const double> values) {
+  if (!mesh)
+    throw std::invalid_argument("MeshRenderer3::setMesh: no mesh");
+  // Checked before anything is replaced.
+  if (!neighbours) {
+    neighbours = std::make_shared<const TetNeighbours>(tetNeighbours(*mesh));
+  } else {
+    checkTetIndices(*mesh);
+    if (neighbours->size() != mesh->tets.size())
+      throw std::invalid_argument("MeshRenderer3::setMesh: neighbours of " + std::to_string(neighbours->size()) +
+                                  " tets for a mesh of " + std::to_string(mesh->tets.size()));
+  }
   Impl& d = *impl_;
-  d.mesh = mesh;
+  d.mesh = std::move(mesh);
   d.neighbours = std::move(neighbours);
-  d.box = Box3::of(d.mesh.points);
+  d.box = Box3::of(d.mesh->points);
   d.takeValues(values);
   d.hasMesh = true;
 }
@@ -274,12 +310,40 @@ void MeshRenderer3::setValues(std::span<const double> values) {
 
 void MeshRenderer3::setPositions(std::span<const glm::dvec3> points) {
   Impl& d = *impl_;
-  if (points.size() != d.mesh.points.size())
+  if (points.size() != d.mesh->points.size())
     throw std::invalid_argument("MeshRenderer3::setPositions: " + std::to_string(points.size()) +
-                                " points for a mesh of " + std::to_string(d.mesh.points.size()));
-  d.mesh.points.assign(points.begin(), points.end());
-  d.box = Box3::of(d.mesh.points);
+                                " points for a mesh of " + std::to_string(d.mesh->points.size()));
+  // A new mesh, not a change to the old one: a build under way may read it.
+  auto moved = std::make_shared<TetMesh>(*d.mesh);
+  moved->points.assign(points.begin(), points.end());
+  d.mesh = std::move(moved);
+  d.box = Box3::of(d.mesh->points);
   d.dirty = true;
+}
+
+void MeshRenderer3::buildInBackground(bool on) {
+  Impl& d = *impl_;
+  if (on && !d.builder)
+    d.builder = std::make_unique<TetGeometryBuilder3>();
+  else if (!on)
+    d.builder.reset();
+  d.dirty = true; // what the old builder was building is not in the buffer
+}
+
+void MeshRenderer3::finishGeometry(const TetGeometryOptions& options) {
+  Impl& d = *impl_;
+  if (!d.hasMesh)
+    return;
+  if (d.builder) {
+    d.syncGeometry(options);
+    d.builder->wait();
+    if (std::optional<TetGeometry3> g = d.builder->take())
+      d.upload(*g);
+  }
+}
+
+bool MeshRenderer3::geometryPending() const {
+  return impl_->builder && impl_->builder->pending();
 }
 
 void MeshRenderer3::draw(const View3& view, const Style3& style, int width, int height) {

@@ -4,11 +4,11 @@
 // light at the camera, with their edges, then the colour bar and the title
 // line as in 2D (layout2.h's metrics, overlay2.h's drawing).
 //
-// GPU data: the triangle list of buildTetGeometry, rebuilt on the CPU and
-// uploaded when the mesh, the values or the geometry options change (the
-// slice and the filter change which faces exist, so there is nothing to keep
-// between them); colour range, lighting and wireframe are uniforms and cost
-// no upload.
+// GPU data: the triangle list of buildTetGeometry, rebuilt on the CPU (at
+// draw, or on a thread of its own: buildInBackground) and uploaded when the
+// mesh, the values or the geometry options change (the slice and the filter
+// change which faces exist, so there is nothing to keep between them);
+// colour range, lighting and wireframe are uniforms and cost no upload.
 //
 // Needs a current OpenGL 3.3 core context with GL loaded, for construction,
 // every call and destruction: all on the thread that owns the context.
@@ -96,6 +96,11 @@ public:
   // value, drawn in noValueColor). Throws std::invalid_argument for a tet
   // naming a vertex that does not exist, keeping the previous mesh.
   void setMesh(const TetMesh& mesh, std::span<const double> values);
+  // Shares the mesh instead (a snapshot's, never changed), with its face
+  // neighbours (null: matched here, as above). Also throws when the
+  // neighbours are not as many as the tets.
+  void setMesh(std::shared_ptr<const TetMesh> mesh, std::shared_ptr<const TetNeighbours> neighbours,
+               std::span<const double> values);
   // New values for the same tets (cheaper: the face neighbours are kept).
   void setValues(std::span<const double> values);
   // New positions for the same connectivity (a vertex-moving optimiser).
@@ -105,6 +110,18 @@ public:
   // Draws into the current framebuffer's (0, 0, width, height), setting the
   // viewport, depth test and blending it needs; clears when style.clear.
   void draw(const View3& view, const Style3& style, int width, int height);
+
+  // From now on the triangles are built on a thread of their own
+  // (tet_geometry_builder3.h) and draw() shows the last finished ones, a
+  // frame or two behind the mesh, so that it never waits for a build; the
+  // very first draw waits. Off (the default, for pictures): built at draw.
+  void buildInBackground(bool on);
+  // Waits until the triangles of the current mesh, values and these options
+  // are in the buffer (before a screenshot). Nothing to do when off.
+  void finishGeometry(const TetGeometryOptions& options);
+  // Whether background triangles are not in the buffer yet: the window
+  // should keep drawing frames until they are.
+  bool geometryPending() const;
 
   Box3 bounds() const;
   // Minimum and maximum of the finite values.

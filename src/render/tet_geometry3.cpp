@@ -28,7 +28,9 @@ glm::dvec3 centroid(const TetMesh& mesh, const std::array<std::uint32_t, 4>& tet
   return 0.25 * (mesh.points[tet[0]] + mesh.points[tet[1]] + mesh.points[tet[2]] + mesh.points[tet[3]]);
 }
 
-void checkIndices(const TetMesh& mesh) {
+} // namespace
+
+void checkTetIndices(const TetMesh& mesh) {
   const std::size_t n = mesh.points.size();
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
     for (std::uint32_t v : mesh.tets[t])
@@ -36,8 +38,6 @@ void checkIndices(const TetMesh& mesh) {
         throw std::invalid_argument("tet " + std::to_string(t) + " names vertex " + std::to_string(v) +
                                     " of " + std::to_string(n));
 }
-
-} // namespace
 
 double sliceOffset(const SlicePlane& slice, const Box3& bounds) {
   if (bounds.empty())
@@ -54,7 +54,7 @@ double sliceOffset(const SlicePlane& slice, const Box3& bounds) {
 }
 
 TetNeighbours tetNeighbours(const TetMesh& mesh) {
-  checkIndices(mesh);
+  checkTetIndices(mesh);
   if (mesh.tets.size() > std::numeric_limits<std::int32_t>::max() / 4)
     throw std::invalid_argument("too many tets to draw: " + std::to_string(mesh.tets.size()));
   // Faces bucketed by their smallest vertex (a counting sort, linear), then
@@ -132,7 +132,7 @@ TetGeometry3 buildTetGeometry(const TetMesh& mesh, std::span<const double> value
   if (neighbours.size() != mesh.tets.size())
     throw std::invalid_argument("buildTetGeometry: neighbours of " + std::to_string(neighbours.size()) +
                                 " tets for a mesh of " + std::to_string(mesh.tets.size()));
-  checkIndices(mesh);
+  checkTetIndices(mesh);
   TetGeometry3 out;
   out.origin = bounds.empty() ? glm::dvec3(0.0) : bounds.center();
   const std::vector<std::uint8_t> visible = visibleTets(mesh, values, options, bounds);

@@ -67,12 +67,14 @@ struct TetVertex3 {
 // Stands for NaN in TetVertex3::value: GPUs may drop NaN in varyings.
 inline constexpr float kNoValue = 3.0e38f;
 
-// For each tet, the tet across the face opposite each of its vertices; -1 on
-// the mesh boundary (and for faces that more than two tets share: a broken
-// mesh still draws). Computed once per connectivity.
-using TetNeighbours = std::vector<std::array<std::int32_t, 4>>;
-// Throws std::invalid_argument for a tet naming a vertex that does not exist.
+// The face neighbours (tet_mesh.h) of a mesh from anywhere, by matching
+// faces: a face of more than two tets is left open, so a broken mesh still
+// draws. Computed once per connectivity; meshes that come from a TetComplex
+// have them already (TetComplex::finiteNeighbours). Throws
+// std::invalid_argument for a tet naming a vertex that does not exist.
 TetNeighbours tetNeighbours(const TetMesh& mesh);
+// Throws std::invalid_argument for a tet naming a vertex that does not exist.
+void checkTetIndices(const TetMesh& mesh);
 
 // Which tets pass the slice and the filter (1) or are hidden (0). values may
 // be shorter than the tets (missing ones are NaN).

@@ -1,6 +1,7 @@
 #pragma once
 // Small meshes built by hand and pixel comparisons for the render tests.
 #include "core/snapshot2d.h"
+#include "core/tet_mesh.h"
 #include "render/image.h"
 
 #include <glm/vec3.hpp>
@@ -33,6 +34,31 @@ inline Snapshot2 twoTriangles(float lowValue = 0.85f, float highValue = 0.98f,
   s.connectivityVersion = 1;
   s.positionsVersion = 1;
   return s;
+}
+
+// n^3 cubes of side 1/n, each split into the 6 tets around its main
+// diagonal (Kuhn): a conforming mesh of the unit cube.
+inline TetMesh cubeLattice(int n) {
+  TetMesh m;
+  auto id = [n](int i, int j, int k) { return static_cast<std::uint32_t>((k * (n + 1) + j) * (n + 1) + i); };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+        m.points.push_back(glm::dvec3(i, j, k) / static_cast<double>(n));
+  const int order[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const auto& axes : order) {
+          int c[3] = {i, j, k};
+          std::array<std::uint32_t, 4> t{id(i, j, k), 0, 0, 0};
+          for (int s = 0; s < 3; ++s) {
+            ++c[axes[s]];
+            t[static_cast<std::size_t>(s + 1)] = id(c[0], c[1], c[2]);
+          }
+          m.tets.push_back(t);
+        }
+  return m;
 }
 
 inline std::array<int, 3> rgb(const std::array<std::uint8_t, 4>& p) {

@@ -42,31 +42,6 @@ TetMesh regularTet(glm::dvec3 offset = glm::dvec3(0.0)) {
   return m;
 }
 
-// n^3 cubes of side 1/n, each split into the 6 tets around its main
-// diagonal (Kuhn): a conforming mesh of the unit cube.
-TetMesh cubeLattice(int n) {
-  TetMesh m;
-  auto id = [n](int i, int j, int k) { return static_cast<std::uint32_t>((k * (n + 1) + j) * (n + 1) + i); };
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i)
-        m.points.push_back(glm::dvec3(i, j, k) / static_cast<double>(n));
-  const int order[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        for (const auto& axes : order) {
-          int c[3] = {i, j, k};
-          std::array<std::uint32_t, 4> t{id(i, j, k), 0, 0, 0};
-          for (int s = 0; s < 3; ++s) {
-            ++c[axes[s]];
-            t[static_cast<std::size_t>(s + 1)] = id(c[0], c[1], c[2]);
-          }
-          m.tets.push_back(t);
-        }
-  return m;
-}
-
 // Unlit colours (ambient 1), no edges, no legend or title: pixels show the
 // colour map directly.
 Style3 flatStyle() {
