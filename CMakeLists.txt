@@ -11,6 +11,13 @@ endif()
 option(VDT_WERROR "Treat warnings in vdt's own targets as errors" OFF)
 option(VDT_BUILD_TESTS "Build the tests" ON)
 option(VDT_BUILD_BENCH "Build the benchmarks (needs CGAL)" ON)
+# A sanitizer build, e.g. -DVDT_SANITIZE=thread (data races in the worker and
+# the background geometry builder) or address,undefined; scripts/sanitize.sh.
+set(VDT_SANITIZE "" CACHE STRING "Sanitizers to build everything with (-fsanitize=...), empty for none")
+if(VDT_SANITIZE)
+  add_compile_options(-fsanitize=${VDT_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${VDT_SANITIZE})
+endif()
 
 # Warnings for the project's own targets only (third-party headers are SYSTEM).
 add_library(vdt_warnings INTERFACE)

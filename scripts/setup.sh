@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libcgal-dev libgmp-dev libmpfr-dev
   libosmesa6-dev python3-glad libstb-dev libimgui-dev libglfw3-dev xvfb xauth
   qhull-bin tetgen # reference tools: tests and benchmarks compare against them
+  xdotool          # real mouse clicks and drags in the window tests
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -13,6 +13,7 @@
 #include "render/layout2.h"
 #include "render/mesh_renderer2.h"
 #include "ui/panels.h"
+#include "ui/pointer_gesture.h"
 
 #include <cmath>
 #include <cstdio>
@@ -81,6 +82,15 @@ private:
 
   const ui::PanelRect& meshArea() const override { return panels_.layout.mesh; }
   glm::vec4 background() const override { return style().background; }
+  // For a scripted run's last line: the view and the inspected triangle too.
+  std::string shownState() const override {
+    char view[96];
+    std::snprintf(view, sizeof view, ", view centre (%.4g, %.4g)", view_.center.x, view_.center.y);
+    std::string s = WorkerSession::shownState() + view;
+    if (panels_.view.selectedTriangle >= 0)
+      s += ", triangle " + std::to_string(panels_.view.selectedTriangle) + " inspected";
+    return s;
+  }
 
   render::Style2 style(double scale = 1.0) const {
     render::Style2 s;
@@ -104,32 +114,34 @@ private:
     renderer_.draw(scale == 1.0 ? view_ : view_.scaled(scale), style(scale), w, h);
   }
 
+  // A drag pans, a click picks a triangle (ui/pointer_gesture.h tells them
+  // apart), the wheel zooms about the cursor.
   void handleMouse() {
     const ImGuiIO& io = ImGui::GetIO();
     const double wheel = takeScroll();
-    if (io.WantCaptureMouse || !snapshot_) {
-      dragging_ = false;
+    if (!snapshot_) {
+      gesture_.cancel();
       return;
     }
     const ui::PanelRect& area = panels_.layout.mesh;
     const double s = contentScale();
-    const glm::dvec2 cursor((io.MousePos.x - area.min.x) * s, (io.MousePos.y - area.min.y) * s);
+    const glm::dvec2 at(double(io.MousePos.x), double(io.MousePos.y));
+    const glm::dvec2 cursor = (at - glm::dvec2(area.min.x, area.min.y)) * s; // mesh-view pixels
     const render::PixelRect r = meshRect(1.0);
-    const bool inside = cursorInMeshArea();
-    if (inside && wheel != 0.0)
-      view_.zoomAbout(cursor, std::pow(1.15, wheel), int(r.width), int(r.height));
-    if (ImGui::IsMouseClicked(0) && inside) {
-      dragging_ = true;
-      pressAt_ = cursor;
-    }
-    if (dragging_ && ImGui::IsMouseDown(0)) {
-      view_.panPixels(glm::dvec2(io.MouseDelta.x, io.MouseDelta.y) * s);
-    }
-    if (dragging_ && ImGui::IsMouseReleased(0)) {
-      dragging_ = false;
-      if (glm::length(cursor - pressAt_) < 3.0)
+    if (gesture_.active()) {
+      // A drag that began on the mesh goes on over the panels.
+      const ui::PointerGesture::Step step = gesture_.update(at, ImGui::IsMouseDown(0));
+      view_.panPixels(step.drag * s);
+      if (step.click)
         pick(view_.pixelToMesh(cursor, int(r.width), int(r.height)));
+      return;
     }
+    if (io.WantCaptureMouse || !cursorInMeshArea())
+      return;
+    if (wheel != 0.0)
+      view_.zoomAbout(cursor, std::pow(1.15, wheel), int(r.width), int(r.height));
+    if (ImGui::IsMouseClicked(0))
+      gesture_.press(0, at);
   }
 
   // A mesh point in window coordinates, where the overlays are drawn.
@@ -258,8 +270,7 @@ private:
   bool needFit_ = true;
   ui::PanelState panels_;
   ui::UiCommands commands_; // of the frame drawn last
-  bool dragging_ = false;
-  glm::dvec2 pressAt_{0.0};
+  ui::PointerGesture gesture_; // the press on the mesh in progress, window coordinates
 };
 
 } // namespace

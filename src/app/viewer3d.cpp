@@ -11,6 +11,7 @@
 #include "render/mesh_renderer3.h"
 #include "render/pick3.h"
 #include "ui/panels3d.h"
+#include "ui/pointer_gesture.h"
 
 #include <glm/geometric.hpp>
 
@@ -33,9 +34,6 @@ constexpr const char* kNoDisplay3 =
 constexpr double kDefaultYawDeg = 30.0;
 constexpr double kDefaultPitchDeg = 20.0;
 constexpr double kOrbitDegPerPixel = 0.4;
-// A left press released within this many pixels of where it went down is a
-// click (it picks a tet), not an orbit.
-constexpr double kClickSlopPx = 3.0;
 
 class Viewer3 : public WorkerSession<OptimizationWorker3> {
 public:
@@ -87,6 +85,15 @@ private:
 
   bool idle() const override { return WorkerSession::idle() && !dragging() && !renderer_.geometryPending(); }
   void beforeScreenshot() override { renderer_.finishGeometry(style().geometry); }
+  // For a scripted run's last line: the camera and the inspected tet too.
+  std::string shownState() const override {
+    char camera[64];
+    std::snprintf(camera, sizeof camera, ", camera yaw %.1f pitch %.1f", view_.yawDeg, view_.pitchDeg);
+    std::string s = WorkerSession::shownState() + camera;
+    if (panels_.view.selectedTet >= 0)
+      s += ", tet " + std::to_string(panels_.view.selectedTet) + " inspected";
+    return s;
+  }
   const ui::PanelRect& meshArea() const override { return panels_.layout.mesh; }
   glm::vec4 background() const override { return style().background; }
 
@@ -143,50 +150,38 @@ private:
     renderer_.draw(view_, style(scale), w, h);
   }
 
-  bool dragging() const { return dragButton_ >= 0; }
+  bool dragging() const { return gesture_.active(); }
 
+  // Left drag orbits, right or middle drag pans, a left click picks a tet
+  // (ui/pointer_gesture.h tells them apart), the wheel zooms.
   void handleMouse() {
     const ImGuiIO& io = ImGui::GetIO();
     const double wheel = takeScroll();
     if (!snapshot_) {
-      dragButton_ = -1;
+      gesture_.cancel();
       return;
     }
-    const bool inside = cursorInMeshArea();
-    if (dragging()) {
+    const glm::dvec2 at(double(io.MousePos.x), double(io.MousePos.y));
+    if (gesture_.active()) {
       // A drag that began on the mesh goes on over the panels.
-      if (!ImGui::IsMouseDown(dragButton_)) {
-        if (dragButton_ == 0 && !dragMoved_)
-          pick(io.MousePos);
-        dragButton_ = -1;
-        return;
-      }
+      const int button = gesture_.button();
+      const ui::PointerGesture::Step step = gesture_.update(at, ImGui::IsMouseDown(button));
       const double s = contentScale();
-      glm::dvec2 d(double(io.MouseDelta.x) * s, double(io.MouseDelta.y) * s);
-      if (dragButton_ == 0 && !dragMoved_) {
-        // Held back until the press is clearly a drag, then the whole way
-        // from the press at once.
-        const glm::dvec2 fromPress(double(io.MousePos.x - pressAt_.x), double(io.MousePos.y - pressAt_.y));
-        if (glm::length(fromPress) <= kClickSlopPx)
-          return;
-        dragMoved_ = true;
-        d = fromPress * s;
-      }
-      if (dragButton_ == 0)
-        view_.orbit(-d.x * kOrbitDegPerPixel / s, d.y * kOrbitDegPerPixel / s);
+      if (button == 0)
+        view_.orbit(-step.drag.x * kOrbitDegPerPixel, step.drag.y * kOrbitDegPerPixel);
       else
-        view_.pan(d, int(meshRect(1.0).height));
+        view_.pan(step.drag * s, int(meshRect(1.0).height));
+      if (step.click && button == 0)
+        pick(io.MousePos);
       return;
     }
-    if (io.WantCaptureMouse || !inside)
+    if (io.WantCaptureMouse || !cursorInMeshArea())
       return;
     if (wheel != 0.0)
       view_.zoom(std::pow(1.15, wheel));
     for (int b : {0, 1, 2})
       if (ImGui::IsMouseClicked(b)) {
-        dragButton_ = b;
-        pressAt_ = io.MousePos;
-        dragMoved_ = false;
+        gesture_.press(b, at);
         break;
       }
   }
@@ -350,9 +345,7 @@ private:
   SnapshotPtr3 uploaded_; // what the renderer holds
   ui::ColourBy3 uploadedColour_ = ui::ColourBy3::MinDihedral;
   ui::UiCommands3 commands_; // of the frame drawn last
-  int dragButton_ = -1; // the mouse button of the drag in progress on the mesh
-  ImVec2 pressAt_{0.0f, 0.0f}; // where it went down, window coordinates
-  bool dragMoved_ = false;     // a left press went past kClickSlopPx: an orbit, not a click
+  ui::PointerGesture gesture_; // the press on the mesh in progress, window coordinates
 };
 
 } // namespace

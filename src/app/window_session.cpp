@@ -95,14 +95,19 @@ WindowSession::WindowSession(GLFWwindow* window, const ViewerOptions& options)
 }
 
 int WindowSession::run() {
-  for (int frame = 0; !glfwWindowShouldClose(window_); ++frame) {
+  int frame = 0;
+  for (; !glfwWindowShouldClose(window_); ++frame) {
     drawFrame();
     if (options_.frames > 0 && frame + 1 >= options_.frames) {
       if (!options_.screenshot.empty())
         saveScreenshot(options_.screenshotScale, options_.screenshotPanels, options_.screenshot);
       say("stopped after " + std::to_string(options_.frames) + " frames at " + shownState(), false);
-      break;
+      return 0;
     }
+    // Ctrl+Q closes the window, as in most desktop programs.
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false))
+      glfwSetWindowShouldClose(window_, GLFW_TRUE);
     applyCommands();
     glfwSwapBuffers(window_);
     // An idle run needs no 100% CPU: wait for input, but wake for the
@@ -112,6 +117,8 @@ int WindowSession::run() {
     else
       glfwPollEvents();
   }
+  // What was shown last, for whoever ran it from a script or a terminal.
+  say("window closed after " + std::to_string(frame) + " frames at " + shownState(), false);
   return 0;
 }
 
@@ -225,7 +232,9 @@ void WindowSession::announceLoaded(const std::string& description, std::size_t d
 void WindowSession::say(const std::string& text, bool error) {
   message_ = text;
   messageIsError_ = error;
-  (error ? std::cerr : std::cout) << (error ? "vdt: error: " : "vdt: ") << text << "\n";
+  // Flushed: a script reading the output through a pipe or a file sees each
+  // line when it happens (a scene loaded, a screenshot saved), not at exit.
+  (error ? std::cerr : std::cout) << (error ? "vdt: error: " : "vdt: ") << text << std::endl;
 }
 
 std::string WindowSession::absolute(const std::string& path) {

@@ -324,7 +324,7 @@ void drawPanels3(const PanelInputs3& in, PanelState3& state, UiCommands3& out) {
                          state.exporting, out);
     drawMessage(in.message, in.messageIsError);
     drawKeysHint("Keys: Space play/pause, N or Right step, R reset, S screenshot, F fit view, "
-                 "W wireframe, X slice, Shift+arrows orbit. Mouse: left click inspects a tet, left drag orbits, right or "
+                 "W wireframe, X slice, Shift+arrows orbit, Ctrl+Q quit. Mouse: left click inspects a tet, left drag orbits, right or "
                  "middle drag pans, wheel zooms.");
   }
   ImGui::End();

@@ -18,9 +18,9 @@ struct RunResult {
   std::string out; // stdout and stderr together
 };
 
-// `prefix` goes before the executable (an env or xvfb-run wrapper).
-inline RunResult runVdt(const std::string& args, const std::string& prefix = "") {
-  const std::string cmd = prefix + std::string(VDT_EXECUTABLE) + " " + args + " 2>&1";
+// A shell command's exit code and output (stderr included).
+inline RunResult runCommand(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   RunResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -30,6 +30,11 @@ inline RunResult runVdt(const std::string& args, const std::string& prefix = "")
   const int status = pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// `prefix` goes before the executable (an env or xvfb-run wrapper).
+inline RunResult runVdt(const std::string& args, const std::string& prefix = "") {
+  return runCommand(prefix + std::string(VDT_EXECUTABLE) + " " + args);
 }
 
 // A fresh directory per test, named after the suite prefix and the test.

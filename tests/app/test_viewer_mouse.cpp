@@ -1,0 +1,97 @@
+// The real windows under a virtual X server, with a real pointer: xdotool
+// moves it, presses and releases the buttons, as a hand would. A click on
+// the mesh inspects the element under it; a drag moves the view (3D: orbits
+// by 0.4 degrees a pixel; 2D: pans) and leaves the inspected element alone.
+// What the window ends with comes from the last line of a scripted run.
+#include "cli_test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <regex>
+#include <string>
+
+namespace {
+
+class ViewerMouse : public vdt_test::ScratchDirTest {
+protected:
+  ViewerMouse() : ScratchDirTest("vdt_mouse_") {}
+  void SetUp() override {
+    ASSERT_EQ(std::system("command -v xvfb-run > /dev/null 2>&1 && command -v xdotool > /dev/null 2>&1"), 0)
+        << "xvfb-run and xdotool are needed (scripts/setup.sh installs them)";
+    ScratchDirTest::SetUp();
+  }
+
+  // Runs `vdt ARGS` in a 1280x800 virtual screen and, once its scene is
+  // loaded and its window is up, the xdotool commands `actions`, then
+  // Ctrl+Q; returns vdt's exit code and output, which ends with what the
+  // window showed. The window sits at the screen's origin (no window
+  // manager), so pointer positions are window positions.
+  vdt_test::RunResult runWithPointer(const std::string& args, const std::string& actions) {
+    write("drive.sh", "log=\"$1\"; shift\n"
+                      "timeout 120 \"$@\" > \"$log\" 2>&1 &\n"
+                      "pid=$!\n"
+                      "i=0\n"
+                      "until grep -q '^vdt: loaded' \"$log\" || [ $i -ge 300 ]; do sleep 0.1; i=$((i+1)); done\n"
+                      "timeout 30 xdotool search --sync --name 'vdt' > /dev/null\n"
+                      "sleep 0.5\n"
+                      "timeout 30 xdotool " + actions + "\n"
+                      // Ctrl+Q, held for a few frames as a hand would.
+                      "timeout 30 xdotool keydown ctrl keydown q sleep 0.3 keyup q keyup ctrl\n"
+                      "wait $pid\n"
+                      "code=$?\n"
+                      "cat \"$log\"\n"
+                      "exit $code\n");
+    return vdt_test::runCommand("xvfb-run -a -s '-screen 0 1280x800x24' sh " + path("drive.sh") + " " +
+                                path("vdt.log") + " " + VDT_EXECUTABLE + " " + args);
+  }
+};
+
+// Steps of a drag half a second apart, so that each lands in a frame of its own.
+// The drag ends left of the mesh, over the background: a release that picked
+// would clear the inspector.
+constexpr const char* kClickThenDrag = "mousemove 640 260 sleep 0.5 click 1 sleep 0.5 "
+                                       "mousedown 1 sleep 0.5 mousemove 500 280 sleep 0.5 "
+                                       "mousemove 330 300 sleep 0.5 mouseup 1 sleep 0.5";
+
+TEST_F(ViewerMouse, In3DAClickInspectsATetAndADragOrbits) {
+  const auto r = runWithPointer(std::string("gui --random 300 --dim 3"), kClickThenDrag);
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex("camera yaw (-?[0-9.]+) pitch (-?[0-9.]+), tet ([0-9]+) inspected")))
+      << r.out;
+  // From yaw 30, pitch 20: (-310, 40) pixels at 0.4 degrees each.
+  EXPECT_DOUBLE_EQ(std::stod(m[1]), 30.0 + 0.4 * 310);
+  EXPECT_DOUBLE_EQ(std::stod(m[2]), 20.0 + 0.4 * 40);
+}
+
+TEST_F(ViewerMouse, In3DAClickOnTheBackgroundClearsTheInspector) {
+  const auto r = runWithPointer(std::string("gui --random 300 --dim 3"),
+                                "mousemove 640 260 sleep 0.5 click 1 sleep 0.5 mousemove 330 20 sleep 0.5 click 1 "
+                                "sleep 0.5");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("window closed after"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("camera yaw 30.0 pitch 20.0\n"), std::string::npos) << r.out; // no tet, no orbit
+}
+
+TEST_F(ViewerMouse, In2DAClickInspectsATriangleAndADragPans) {
+  const std::string scene = "gui --random 300 --domain disk-ring";
+  const auto still = vdt_test::runVdt(scene + " --frames 2", "xvfb-run -a -s '-screen 0 1280x800x24' ");
+  ASSERT_EQ(still.code, 0) << still.out;
+  const std::regex centre("view centre \\((-?[0-9.e+-]+), (-?[0-9.e+-]+)\\)(, triangle ([0-9]+) inspected)?");
+  std::smatch before;
+  ASSERT_TRUE(std::regex_search(still.out, before, centre)) << still.out;
+  EXPECT_FALSE(before[3].matched);
+
+  const auto r = runWithPointer(scene, kClickThenDrag);
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::smatch after;
+  ASSERT_TRUE(std::regex_search(r.out, after, centre)) << r.out;
+  EXPECT_TRUE(after[3].matched) << r.out; // the click picked; the drag did not pick again
+  // Dragged left and down: the mesh follows the pointer, so the view's
+  // centre moves right and up in mesh coordinates (y up).
+  EXPECT_GT(std::stod(after[1]), std::stod(before[1])) << r.out;
+  EXPECT_GT(std::stod(after[2]), std::stod(before[2])) << r.out;
+}
+
+} // namespace
