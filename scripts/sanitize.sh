@@ -6,12 +6,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sanitizer="${1:-thread}"
-filter="${2:-Worker|Stepping|TetGeometryBuilder3|MeshRenderer3Background|ThreadCount}"
+filter="${2:-Worker|Stepping|TetGeometryBuilder3|MeshRenderer3Background}"
 dir="build-${sanitizer//,/-}"
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVDT_SANITIZE="$sanitizer" \
   -DVDT_BUILD_BENCH=OFF > /dev/null
 cmake --build "$dir" -j "$(nproc)" --target test_worker test_render test_optim
 cd "$dir"
+# TBB on one thread under TSan (tests/tbb_thread_limit.cpp says why).
+if [[ "$sanitizer" == thread ]]; then export VDT_TBB_THREADS=1; fi
 # halt_on_error: the first race fails its test rather than scrolling past.
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ${TSAN_OPTIONS:-}"
 export ASAN_OPTIONS="detect_leaks=1 ${ASAN_OPTIONS:-}"

@@ -33,6 +33,13 @@ int runCli(int argc, char** argv) {
   gui->add_option("--per-frame", viewer.perFrame,
                   "Iterations per displayed frame while playing (0: as fast as possible; the panel has the same control)")
       ->check(CLI::Range(0, 20));
+  gui->add_option("--scheme", viewer.scheme, "Optimiser scheme at start: fast | thesis (the panel can change it)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fast", "thesis"}));
+  gui->add_option("--step", viewer.step,
+                  "Thesis: step ε in mesh units (default 1e-3). Fast: first trial step as a fraction of the "
+                  "local edge length (default 0.1)")
+      ->check(CLI::PositiveNumber);
   gui->add_option("--size", windowSize, "Window size WIDTHxHEIGHT")->capture_default_str();
 
   auto* tri = app.add_subcommand("triangulate", "Delaunay mesh of the scene's points");

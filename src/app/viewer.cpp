@@ -42,7 +42,11 @@ Mesh2 meshOfSnapshot(const Snapshot2& s) {
 class Viewer : public WorkerSession<OptimizationWorker2> {
 public:
   Viewer(GLFWwindow* window, const ViewerOptions& options) : WorkerSession(window, options) {
-    panels_.optimiser.options = worker_.options();
+    Optimizer2Options o = worker_.options();
+    o.scheme = parseScheme(options.scheme);
+    o.step = options.step;
+    worker_.setOptions(o);
+    panels_.optimiser.options = o;
   }
 
   void loadInitialScene() {

@@ -17,6 +17,8 @@ struct ViewerOptions {
   bool screenshotPanels = true;
   bool play = false;      // start the optimiser at once
   int perFrame = 0;       // with play: at most this many iterations per frame (0: no limit)
+  std::string scheme = "fast"; // the optimiser's scheme at start: fast | thesis
+  double step = 0.0;           // its step (0: the scheme's default)
   int width = 1280;
   int height = 800;
 };

@@ -38,7 +38,11 @@ constexpr double kOrbitDegPerPixel = 0.4;
 class Viewer3 : public WorkerSession<OptimizationWorker3> {
 public:
   Viewer3(GLFWwindow* window, const ViewerOptions& options) : WorkerSession(window, options) {
-    panels_.optimiser.options = worker_.options();
+    Optimizer3Options o = worker_.options();
+    o.scheme = parseScheme(options.scheme);
+    o.step = options.step;
+    worker_.setOptions(o);
+    panels_.optimiser.options = o;
     // At 10^5 tets a new state's triangles take tens of milliseconds: built
     // beside the UI thread, so orbiting stays smooth while the mesh changes.
     renderer_.buildInBackground(true);
@@ -77,6 +81,7 @@ private:
     handleMouse();
     upload(); // the panels may have changed what is coloured by
     drawSelection();
+    drawVertexStep();
   }
 
   void applyCommands() override {
@@ -220,6 +225,49 @@ private:
   // vertices numbered as in the inspector, and the energy gradient at each
   // vertex as an arrow, scaled so the longest is 40% of the tet's longest
   // edge. Drawn over everything, so a typed tet hidden by the slice shows too.
+  // The thesis scheme's last vertex step: the edges of the vertex's star
+  // after its flips, where it was (ring) and is (dot), and its number.
+  void drawVertexStep() {
+    if (!snapshot_ || snapshot_->vertexStep.vertex == kNoVertex)
+      return;
+    const VertexStep3& step = snapshot_->vertexStep;
+    const TetMesh& m = *snapshot_->mesh;
+    if (starOf_ != snapshot_) {
+      star_.clear();
+      for (std::size_t t = 0; t < m.tets.size(); ++t)
+        if (std::find(m.tets[t].begin(), m.tets[t].end(), step.vertex) != m.tets[t].end())
+          star_.push_back(t);
+      starOf_ = snapshot_;
+    }
+    const ui::PanelRect& area = panels_.layout.mesh;
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    dl->PushClipRect(area.min, area.max, true);
+    static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (std::size_t t : star_)
+      for (const auto& e : kEdges) {
+        bool frontA = false, frontB = false;
+        const ImVec2 a = toScreen(m.points[m.tets[t][std::size_t(e[0])]], frontA);
+        const ImVec2 b = toScreen(m.points[m.tets[t][std::size_t(e[1])]], frontB);
+        if (frontA && frontB)
+          dl->AddLine(a, b, IM_COL32(220, 20, 60, 200), 1.5f);
+      }
+    bool frontFrom = false, frontTo = false;
+    const ImVec2 from = toScreen(step.from, frontFrom), to = toScreen(step.to, frontTo);
+    if (frontFrom && frontTo) {
+      dl->AddCircle(from, 7.0f, IM_COL32(40, 40, 40, 255), 16, 2.0f);
+      dl->AddLine(from, to, IM_COL32(220, 20, 60, 255), 2.0f);
+      dl->AddCircleFilled(to, 5.0f, IM_COL32(220, 20, 60, 255));
+      char label[96];
+      std::snprintf(label, sizeof label, "vertex %u (%zu done)%s", step.vertex, snapshot_->verticesDone,
+                    step.moved ? "" : ", not moved");
+      // White on a dark shadow, as the inspector's numbers: readable on every colour.
+      const ImVec2 at(to.x + 9.0f, to.y - 9.0f);
+      dl->AddText(ImVec2(at.x + 1.0f, at.y + 1.0f), IM_COL32(0, 0, 0, 255), label);
+      dl->AddText(at, IM_COL32(255, 255, 255, 255), label);
+    }
+    dl->PopClipRect();
+  }
+
   void drawSelection() {
     const int t = panels_.view.selectedTet;
     if (!snapshot_ || t < 0 || std::size_t(t) >= snapshot_->mesh->tets.size())
@@ -290,6 +338,7 @@ private:
 
   using WorkerSession::applyOne;
   void applyOne(const ui::SetOptions3& o) { worker_.setOptions(o.options); }
+  void applyOne(const ui::StepVertex&) { worker_.stepVertex(); }
   void applyOne(const ui::FitView&) { fit(view_.yawDeg, view_.pitchDeg); }
   void applyOne(const ui::ResetView3&) { fit(kDefaultYawDeg, kDefaultPitchDeg); }
   void applyOne(const ui::Orbit3& o) { view_.orbit(o.yawDeg, o.pitchDeg); }
@@ -346,6 +395,8 @@ private:
   ui::ColourBy3 uploadedColour_ = ui::ColourBy3::MinDihedral;
   ui::UiCommands3 commands_; // of the frame drawn last
   ui::PointerGesture gesture_; // the press on the mesh in progress, window coordinates
+  SnapshotPtr3 starOf_;           // the snapshot whose vertex step star_ holds
+  std::vector<std::size_t> star_; // tets around that step's vertex
 };
 
 } // namespace

@@ -1,6 +1,7 @@
 #include "optimizer3d.h"
 
 #include "core/delaunay3d.h"
+#include "core/errors.h"
 #include "core/predicates.h"
 #include "core/tet_flips.h"
 #include "tet_energy.h"
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <utility>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -137,73 +139,78 @@ IterationRecord3 Optimizer3::iterateFast() {
   return rec;
 }
 
-IterationRecord3 Optimizer3::iterateThesis() {
+void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, VertexStep3* step) {
   // The thesis' scheme: each interior vertex in turn moves by ε along its
   // normalised energy gradient, then Lawson flips around it. A move that
   // would invert a tet is skipped (the thesis moved unconditionally), and
   // when the flips get stuck the complex is rebuilt, so the mesh is valid
   // and Delaunay after every vertex; stuckRepairs counts the thesis' failures.
-  IterationRecord3 rec;
-  const auto start = Clock::now();
-  std::vector<TetId> star;
-  for (VertexId v : interior_) {
-    if (cancelRequested()) {
-      rec.cancelled = true;
-      return rec;
-    }
-    auto tick = Clock::now();
-    mesh_.incidentTets(v, star);
-    glm::dvec3 g(0.0);
-    for (TetId t : star) {
-      if (mesh_.isGhost(t)) continue;
-      const auto& tv = mesh_.tetVertex[t];
-      const auto& P = mesh_.points;
-      const TetEnergyGradient eg = tetEnergyGradient(P[tv[0]], P[tv[1]], P[tv[2]], P[tv[3]]);
-      g += eg.grad[static_cast<std::size_t>(mesh_.indexOf(t, v))];
-    }
-    rec.secondsEnergy += since(tick);
+  std::vector<TetId>& star = thesisStar_;
+  if (step) {
+    step->vertex = v;
+    step->from = step->to = mesh_.points[v];
+  }
+  auto tick = Clock::now();
+  mesh_.incidentTets(v, star);
+  glm::dvec3 g(0.0);
+  for (TetId t : star) {
+    if (mesh_.isGhost(t)) continue;
+    const auto& tv = mesh_.tetVertex[t];
+    const auto& P = mesh_.points;
+    const TetEnergyGradient eg = tetEnergyGradient(P[tv[0]], P[tv[1]], P[tv[2]], P[tv[3]]);
+    g += eg.grad[static_cast<std::size_t>(mesh_.indexOf(t, v))];
+  }
+  rec.secondsEnergy += since(tick);
 
-    tick = Clock::now();
-    const double len = glm::length(g);
-    if (!(len > 0.0)) continue;
-    const glm::dvec3 old = mesh_.points[v];
-    const glm::dvec3 moved = old + (options_.step / len) * g;
-    bool ok = true;
-    for (TetId t : star) {
-      if (mesh_.isGhost(t)) continue; // an interior vertex has no ghost tet; kept for safety
-      std::array<glm::dvec3, 4> q;
-      for (int k = 0; k < 4; ++k) {
-        const VertexId w = mesh_.tetVertex[t][k];
-        q[k] = w == v ? moved : mesh_.points[w];
-      }
-      if (predicates::orient3d(q[0], q[1], q[2], q[3]) <= 0) {
-        ok = false;
-        break;
-      }
+  tick = Clock::now();
+  const double len = glm::length(g);
+  if (!(len > 0.0)) return;
+  const glm::dvec3 old = mesh_.points[v];
+  const glm::dvec3 moved = old + (options_.step / len) * g;
+  bool ok = true;
+  for (TetId t : star) {
+    if (mesh_.isGhost(t)) continue; // an interior vertex has no ghost tet; kept for safety
+    std::array<glm::dvec3, 4> q;
+    for (int k = 0; k < 4; ++k) {
+      const VertexId w = mesh_.tetVertex[t][k];
+      q[k] = w == v ? moved : mesh_.points[w];
     }
-    rec.secondsMove += since(tick);
-    if (!ok) {
-      ++rec.rejectedMoves;
-      ++counts_.rejectedMoves;
-      continue;
-    }
-    mesh_.points[v] = moved;
-    rec.maxDisplacement = std::max(rec.maxDisplacement, options_.step);
-    tick = Clock::now();
-    repair(star, rec);
-    rec.secondsRepair += since(tick);
-    if (cancelRequested()) {
-      rec.cancelled = true;
-      return rec;
+    if (predicates::orient3d(q[0], q[1], q[2], q[3]) <= 0) {
+      ok = false;
+      break;
     }
   }
+  rec.secondsMove += since(tick);
+  if (!ok) {
+    ++rec.rejectedMoves;
+    ++counts_.rejectedMoves;
+    return;
+  }
+  mesh_.points[v] = moved;
+  rec.maxDisplacement = std::max(rec.maxDisplacement, options_.step);
+  tick = Clock::now();
+  const std::size_t flipsBefore = rec.flips, stuckBefore = rec.stuckRepairs;
+  repair(star, rec);
+  rec.secondsRepair += since(tick);
+  if (step) {
+    step->to = moved;
+    step->moved = true;
+    step->flips = rec.flips - flipsBefore;
+    step->rebuilt = rec.stuckRepairs > stuckBefore;
+  }
+}
+
+IterationRecord3 Optimizer3::finishThesisIteration() {
+  IterationRecord3 rec = std::exchange(pending_, IterationRecord3{});
+  cursor_ = 0;
   const auto tick = Clock::now();
   soup_ = TetSoup3::fromComplex(mesh_);
   pos_ = mesh_.points;
   const double e0 = energy_;
   energy_ = meshEnergy3(soup_, pos_, ws_);
   rec.secondsEnergy += since(tick);
-  if (cancelRequested()) {
+  rec.seconds += since(tick);
+  if (cancelRequested()) { // the energy is meaningless then
     rec.cancelled = true;
     return rec;
   }
@@ -212,8 +219,40 @@ IterationRecord3 Optimizer3::iterateThesis() {
   converged_ = rel < options_.tol;
   rec.iteration = iteration_;
   rec.energy = energy_;
-  rec.seconds = since(start);
   return rec;
+}
+
+IterationRecord3 Optimizer3::iterateThesis() {
+  // Goes on from where stepVertex() left off, so any mix of vertex steps
+  // and iterations visits the vertices in the same order.
+  const auto start = Clock::now();
+  for (; cursor_ < interior_.size(); ++cursor_) {
+    if (cancelRequested()) {
+      IterationRecord3 rec = std::exchange(pending_, IterationRecord3{});
+      rec.cancelled = true;
+      return rec;
+    }
+    moveVertexThesis(interior_[cursor_], pending_, nullptr);
+  }
+  pending_.seconds += since(start);
+  return finishThesisIteration();
+}
+
+VertexStep3 Optimizer3::stepVertex() {
+  if (options_.scheme != Scheme2::Thesis)
+    throw InputError("stepping one vertex needs the thesis scheme; the fast scheme moves all vertices at once");
+  VertexStep3 step;
+  arena_->execute([&] {
+    const auto start = Clock::now();
+    if (cursor_ < interior_.size())
+      moveVertexThesis(interior_[cursor_++], pending_, &step);
+    pending_.seconds += since(start);
+    if (cursor_ >= interior_.size()) {
+      step.iterationDone = true;
+      step.iteration = finishThesisIteration();
+    }
+  });
+  return step;
 }
 
 } // namespace vdt

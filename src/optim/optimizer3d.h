@@ -49,6 +49,18 @@ struct IterationRecord3 {
   bool cancelled = false;
 };
 
+// One vertex of the thesis scheme, for stepping through an iteration (the
+// 3D VertexStep).
+struct VertexStep3 {
+  VertexId vertex = kNoVertex;   // the vertex visited (kNoVertex: none)
+  glm::dvec3 from{0.0}, to{0.0}; // its position before and after
+  bool moved = false;            // false: zero gradient, or the move would invert a tet
+  std::size_t flips = 0;         // the repair's flips after this move
+  bool rebuilt = false;          // the flips got stuck and the complex was rebuilt
+  bool iterationDone = false;    // this vertex was the last of an iteration
+  IterationRecord3 iteration;    // that iteration's record, when iterationDone
+};
+
 // Totals over the optimiser's life, for reports.
 struct RepairCounts3 {
   std::size_t flipRepairs = 0; // repairs finished by flips alone
@@ -65,6 +77,15 @@ public:
   Optimizer3& operator=(const Optimizer3&) = delete;
 
   IterationRecord3 iterate();
+
+  // Thesis scheme only (throws InputError otherwise): moves the next interior
+  // vertex and repairs around it, as iterate() does for each vertex in turn.
+  // Finishing the last vertex completes an iteration, so n·(interior
+  // vertices) steps equal n iterations exactly; iterate() after some steps
+  // finishes the iteration they began.
+  VertexStep3 stepVertex();
+  // Interior vertices already visited in the current thesis iteration.
+  std::size_t verticesDoneThisIteration() const { return cursor_; }
 
   // As Optimizer2::setCancelFlag: abandon the iteration in progress, leaving
   // a partial state that the caller must discard.
@@ -84,6 +105,9 @@ public:
 private:
   IterationRecord3 iterateFast();
   IterationRecord3 iterateThesis();
+  // Moves one vertex of the thesis scheme and repairs; fills `step` if given.
+  void moveVertexThesis(VertexId v, IterationRecord3& rec, VertexStep3* step);
+  IterationRecord3 finishThesisIteration();
   // Restores the Delaunay property after moves (flips, else rebuild) and
   // refreshes the soup. `seeds`: tets to start from (empty: all).
   void repair(const std::vector<TetId>& seeds, IterationRecord3& rec);
@@ -105,6 +129,9 @@ private:
   RepairCounts3 counts_;
 
   FastAscent<glm::dvec3> ascent_; // fast scheme: L-BFGS memory and convergence count
+  std::size_t cursor_ = 0;         // thesis: next interior vertex of the current iteration
+  IterationRecord3 pending_;       // thesis: the current iteration's record so far
+  std::vector<TetId> thesisStar_;  // thesis: scratch for a vertex's star
 };
 
 } // namespace vdt

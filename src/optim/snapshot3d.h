@@ -37,6 +37,11 @@ struct Snapshot3 {
   std::size_t vertices = 0;         // in the triangulation (duplicates merged away are not)
   std::size_t boundaryVertices = 0;
   IterationRecord3 last;            // the iteration that produced this state (zeros for iteration 0)
+  // The thesis scheme's vertex step that produced this state (vertex ==
+  // kNoVertex when it is an iteration's), and how many interior vertices
+  // the current iteration has visited.
+  VertexStep3 vertexStep;
+  std::size_t verticesDone = 0;
   // The dihedral histogram of this run's iteration 0, for the overlay (null
   // when unknown).
   std::shared_ptr<const std::vector<std::size_t>> initialHistogram;

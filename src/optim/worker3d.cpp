@@ -98,6 +98,7 @@ void OptimizationWorker3::play() {
       return;
     playing_ = true;
     stepsLeft_ = 0;
+    vertexStepsLeft_ = 0;
   }
   wake_.notify_one();
 }
@@ -106,6 +107,7 @@ void OptimizationWorker3::pause() {
   std::lock_guard lock(mutex_);
   playing_ = false;
   stepsLeft_ = 0;
+  vertexStepsLeft_ = 0;
 }
 
 void OptimizationWorker3::step(int n) {
@@ -119,6 +121,16 @@ void OptimizationWorker3::step(int n) {
   wake_.notify_one();
 }
 
+void OptimizationWorker3::stepVertex() {
+  {
+    std::lock_guard lock(mutex_);
+    playing_ = false;
+    stepsLeft_ = 0;
+    vertexStepsLeft_ = addSteps(vertexStepsLeft_, 1);
+  }
+  wake_.notify_one();
+}
+
 void OptimizationWorker3::reset() {
   SnapshotPtr3 released; // the old snapshot is freed outside the locks
   {
@@ -128,6 +140,7 @@ void OptimizationWorker3::reset() {
     ++generation_;
     playing_ = false;
     stepsLeft_ = 0;
+    vertexStepsLeft_ = 0;
     error_.clear();
     cancel_ = true;
     pending_.reset = true;
@@ -150,6 +163,7 @@ void OptimizationWorker3::load(TetComplex mesh) {
     hasScene_ = true;
     playing_ = false;
     stepsLeft_ = 0;
+    vertexStepsLeft_ = 0;
     error_.clear();
     old = std::exchange(pending_.scene, std::move(mesh));
     pending_.shown = false;
@@ -180,7 +194,8 @@ WorkerStatus3 OptimizationWorker3::status() const {
   s.playing = playing_;
   s.stepsLeft = stepsLeft_;
   s.phase = phase_;
-  s.idle = !pending_.any() && phase_ == WorkerPhase3::Idle && !(ready_ && (playing_ || stepsLeft_ > 0));
+  s.idle = !pending_.any() && phase_ == WorkerPhase3::Idle &&
+           !(ready_ && (playing_ || stepsLeft_ > 0 || vertexStepsLeft_ > 0));
   s.converged = converged_;
   s.iteration = iteration_;
   s.energy = energy_;
@@ -206,11 +221,14 @@ Optimizer3Options OptimizationWorker3::options() const {
 void OptimizationWorker3::run() {
   std::unique_lock lock(mutex_);
   for (;;) {
-    wake_.wait(lock, [&] { return stop_ || pending_.any() || (ready_ && (playing_ || stepsLeft_ > 0)); });
+    wake_.wait(lock, [&] {
+      return stop_ || pending_.any() || (ready_ && (playing_ || stepsLeft_ > 0 || vertexStepsLeft_ > 0));
+    });
     if (stop_)
       return;
     const std::uint64_t generation = generation_;
     const bool commands = pending_.any();
+    const bool vertexStep = !commands && vertexStepsLeft_ > 0;
     Pending taken;
     if (commands) {
       taken = std::exchange(pending_, Pending{});
@@ -219,7 +237,9 @@ void OptimizationWorker3::run() {
       cancel_ = false;
       phase_ = WorkerPhase3::Preparing;
     } else {
-      if (stepsLeft_ > 0)
+      if (vertexStep)
+        --vertexStepsLeft_;
+      else if (stepsLeft_ > 0)
         --stepsLeft_;
       phase_ = WorkerPhase3::Iterating;
     }
@@ -227,8 +247,18 @@ void OptimizationWorker3::run() {
     try {
       if (commands)
         apply(std::move(taken), generation);
+      else if (vertexStep)
+        stepVertexOnce(generation);
       else
         iterateOnce(generation);
+    } catch (const InputError& e) {
+      // Refused before anything changed (a vertex step under the fast
+      // scheme): reported, the run stops, the optimiser stays.
+      std::lock_guard errorLock(mutex_);
+      error_ = e.what();
+      playing_ = false;
+      stepsLeft_ = 0;
+      vertexStepsLeft_ = 0;
     } catch (const std::exception& e) {
       fail(e.what());
     } catch (...) {
@@ -317,6 +347,7 @@ void OptimizationWorker3::restart(std::optional<TetComplex> scene, bool shown, s
     publishInitial();
   }
   lastPublishedMesh_ = initialSnapshot_->mesh;
+  lastPublishedLast_.reset();
   std::lock_guard lock(mutex_);
   if (generation_ != generation)
     return;
@@ -330,34 +361,67 @@ void OptimizationWorker3::iterateOnce(std::uint64_t generation) {
   if (record.cancelled || superseded(generation))
     return; // a reset, load or the stop is pending, and it discards this state
   ++done_;
-  const bool converged = optimizer_->converged();
   {
     std::lock_guard lock(mutex_);
     phase_ = WorkerPhase3::Publishing;
   }
   auto snapshot = std::make_shared<Snapshot3>(makeSnapshot3(optimizer_->mesh(), done_, record.energy));
-  snapshot->initialHistogram = initialSnapshot_->initialHistogram;
   snapshot->last = record;
+  publishState(std::move(snapshot), &record, generation);
+}
+
+void OptimizationWorker3::stepVertexOnce(std::uint64_t generation) {
+  if (optimizer_->options().scheme != Scheme2::Thesis)
+    throw InputError("Step vertex needs the thesis scheme: the fast scheme moves all vertices at once");
+  pristine_ = false;
+  const VertexStep3 step = optimizer_->stepVertex();
+  if (step.iteration.cancelled || superseded(generation))
+    return;
+  if (step.iterationDone)
+    ++done_;
+  {
+    std::lock_guard lock(mutex_);
+    phase_ = WorkerPhase3::Publishing;
+  }
+  auto snapshot = std::make_shared<Snapshot3>(makeSnapshot3(optimizer_->mesh(), done_, optimizer_->energy()));
+  snapshot->vertexStep = step;
+  snapshot->vertexStep.iteration = {}; // the record goes in `last`
+  snapshot->verticesDone = optimizer_->verticesDoneThisIteration();
+  if (step.iterationDone)
+    snapshot->last = step.iteration;
+  else if (lastPublishedLast_)
+    snapshot->last = *lastPublishedLast_; // the last whole iteration's
+  publishState(std::move(snapshot), step.iterationDone ? &step.iteration : nullptr, generation);
+}
+
+void OptimizationWorker3::publishState(std::shared_ptr<Snapshot3> snapshot, const IterationRecord3* record,
+                                       std::uint64_t generation) {
+  const bool converged = optimizer_->converged();
+  snapshot->initialHistogram = initialSnapshot_->initialHistogram;
   // Versions: compare with what was published last (a few ms against the
   // iteration), so an unchanged part is not uploaded again.
   const bool flipped = !lastPublishedMesh_ || lastPublishedMesh_->tets != snapshot->mesh->tets;
   const bool moved = !lastPublishedMesh_ || lastPublishedMesh_->points != snapshot->mesh->points;
   const std::shared_ptr<const TetMesh> published = snapshot->mesh;
+  const IterationRecord3 last = snapshot->last;
   SnapshotPtr3 released;
   {
     std::lock_guard lock(mutex_);
     if (generation_ != generation)
       return;
-    history_.push_back({done_, record.energy, record.maxDisplacement, record.flips, record.stuckRepairs,
-                        record.seconds, snapshot->quality.dihedralMinDeg, snapshot->quality.fracMinDihedralLt10});
-    iteration_ = done_;
-    energy_ = record.energy;
-    converged_ = converged;
-    if (converged)
-      playing_ = false;
+    if (record) {
+      history_.push_back({done_, record->energy, record->maxDisplacement, record->flips, record->stuckRepairs,
+                          record->seconds, snapshot->quality.dihedralMinDeg, snapshot->quality.fracMinDihedralLt10});
+      iteration_ = done_;
+      energy_ = record->energy;
+      converged_ = converged;
+      if (converged)
+        playing_ = false;
+    }
     released = publishLocked(std::move(snapshot), moved, flipped);
   }
   lastPublishedMesh_ = published;
+  lastPublishedLast_ = last;
 }
 
 void OptimizationWorker3::fail(const std::string& message) {

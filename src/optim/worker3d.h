@@ -75,6 +75,10 @@ public:
   void pause();
   // Exactly n more iterations, then pause. Stops play.
   void step(int n = 1);
+  // Thesis scheme: move the next interior vertex only, and publish the
+  // state with the step (Snapshot3::vertexStep). Stops play. Under the fast
+  // scheme it is refused in status().error.
+  void stepVertex();
   // Back to iteration 0 of the current scene, paused. Once the worker has
   // built the scene's iteration-0 snapshot, reset() publishes it before it
   // returns; the iteration in flight is abandoned and nothing from it is
@@ -110,6 +114,10 @@ private:
   void apply(Pending pending, std::uint64_t generation);
   void restart(std::optional<TetComplex> scene, bool shown, std::uint64_t generation);
   void iterateOnce(std::uint64_t generation);
+  void stepVertexOnce(std::uint64_t generation);
+  // Publishes the optimiser's state as iteration done_ (record: the
+  // iteration that produced it, when it just finished one).
+  void publishState(std::shared_ptr<Snapshot3> snapshot, const IterationRecord3* record, std::uint64_t generation);
   void fail(const std::string& message);
   std::unique_ptr<Optimizer3> makeOptimizer(TetComplex mesh);
   bool superseded(std::uint64_t generation) const;
@@ -129,6 +137,7 @@ private:
   bool ready_ = false; // the worker has a usable optimiser for the current scene
   bool playing_ = false;
   int stepsLeft_ = 0;
+  int vertexStepsLeft_ = 0;
   WorkerPhase3 phase_ = WorkerPhase3::Idle;
   bool converged_ = false;
   int iteration_ = 0;
@@ -154,6 +163,7 @@ private:
   std::optional<TetComplex> initialMesh_;
   SnapshotPtr3 initialSnapshot_;
   std::shared_ptr<const TetMesh> lastPublishedMesh_; // to tell what the next snapshot changes
+  std::optional<IterationRecord3> lastPublishedLast_; // the last whole iteration's record, for vertex steps
   std::unique_ptr<Optimizer3> optimizer_;
   Optimizer3Options options_;      // in force
   Optimizer3Options builtOptions_; // those optimizer_ was built with

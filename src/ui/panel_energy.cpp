@@ -26,6 +26,7 @@ LinePlot energyPlot(const std::vector<double>& x, const std::vector<double>& y, 
                     double initialEnergy, bool hasCurrent, int currentIteration, double currentEnergy) {
   LinePlot plot;
   plot.xLabel = "iteration";
+  plot.wholeX = true;
   plot.yLabel = deficit ? "E_best - E (log)" : "energy";
   plot.logY = deficit;
   plot.series.push_back({deficit ? "deficit" : "energy", x, y, 0});
@@ -59,6 +60,7 @@ void drawEnergyPanel(const WorkerStatus2& status, std::span<const IterationSumma
   if (state.showMinAngle) {
     LinePlot angle;
     angle.xLabel = "iteration";
+    angle.wholeX = true;
     angle.yLabel = "min angle (deg)";
     angle.series.push_back({"min angle", run.iterations(), run.minAngleDeg(), 0});
     if (current && !run.iterations().empty()) {

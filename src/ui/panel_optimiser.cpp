@@ -132,6 +132,27 @@ bool drawSchemeOptions(Scheme2& scheme, double& step, double& tol, const char* s
   return send;
 }
 
+bool drawThreadsOption(int& threads) {
+  const int maxThreads = std::max(1, int(std::thread::hardware_concurrency()));
+  ImGui::SetNextItemWidth(-optionLabelWidth());
+  ImGui::SliderInt("threads", &threads, 0, maxThreads, threads == 0 ? "all" : "%d");
+  const bool send = ImGui::IsItemDeactivatedAfterEdit();
+  itemTooltip("Threads for energy and gradient; 0 = all cores. Results do not depend on it.");
+  return send;
+}
+
+bool drawStepVertexButton(bool thesis, ItemRect& rect) {
+  if (!thesis) {
+    rect = {};
+    return false;
+  }
+  const bool clicked = ImGui::Button("Step vertex (V)");
+  rect = lastItemRect();
+  itemTooltip("Thesis scheme, for teaching: move the next vertex only; the vertex, its move\n"
+              "and what its flips changed are highlighted.");
+  return clicked;
+}
+
 void drawWorkerProblems(bool hasScene, const std::string& error) {
   if (!hasScene)
     ImGui::TextDisabled("no scene loaded");
@@ -148,15 +169,8 @@ void drawOptimiserPanel(const WorkerStatus2& status, OptimiserPanelState& state,
   const RunRequests run = drawRunButtons(status.playing, status.converged, state.stepCount, state.perFrame,
                                          state.playPauseRect, state.stepRect, state.resetRect, state.perFrameRect);
   pushRunCommands(run, status.playing, state.stepCount, state.perFrame, out);
-  if (state.options.scheme == Scheme2::Thesis) {
-    if (ImGui::Button("Step vertex (V)"))
-      out.push(StepVertex{});
-    state.stepVertexRect = lastItemRect();
-    itemTooltip("Thesis scheme, for teaching: move the next vertex only; the vertex, its move\n"
-                "and the edges its flips changed are highlighted.");
-  } else {
-    state.stepVertexRect = {};
-  }
+  if (drawStepVertexButton(state.options.scheme == Scheme2::Thesis, state.stepVertexRect))
+    out.push(StepVertex{});
   ImGui::EndDisabled();
 
   Optimizer2Options& o = state.options;
@@ -165,11 +179,7 @@ void drawOptimiserPanel(const WorkerStatus2& status, OptimiserPanelState& state,
                                 "thesis: Algorithm 2, vertex by vertex, normalised gradient step.",
                                 {&state.schemeRect, &state.stepSliderRect, &state.tolRect});
 
-  const int maxThreads = std::max(1, int(std::thread::hardware_concurrency()));
-  ImGui::SetNextItemWidth(-optionLabelWidth());
-  ImGui::SliderInt("threads", &o.threads, 0, maxThreads, o.threads == 0 ? "all" : "%d");
-  send |= ImGui::IsItemDeactivatedAfterEdit();
-  itemTooltip("Threads for energy and gradient; 0 = all cores. Results do not depend on it.");
+  send |= drawThreadsOption(o.threads);
   if (send)
     out.push(SetOptions{o});
 

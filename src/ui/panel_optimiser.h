@@ -70,6 +70,12 @@ struct SchemeOptionRects {
 bool drawSchemeOptions(Scheme2& scheme, double& step, double& tol, const char* schemeTooltip,
                        const SchemeOptionRects& rects);
 
+// The threads slider (0: all cores). True when a change is to be sent.
+bool drawThreadsOption(int& threads);
+// The thesis scheme's "Step vertex (V)" button: true when clicked. rect is
+// where it was drawn (empty when the scheme is not the thesis').
+bool drawStepVertexButton(bool thesis, ItemRect& rect);
+
 const char* phaseName(WorkerPhase p);
 
 // "no scene loaded" and the worker's last error, under the status line.

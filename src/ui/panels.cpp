@@ -37,7 +37,8 @@ void drawPanels(const PanelInputs& in, PanelState& state, UiCommands& out) {
     if (ImGui::CollapsingHeader("Export", ImGuiTreeNodeFlags_DefaultOpen))
       drawExportPanel(state.exporting, out);
     drawMessage(in.message, in.messageIsError);
-    drawKeysHint("Keys: Space play/pause, N or Right step, R reset, S screenshot, F fit view, Ctrl+Q quit. "
+    drawKeysHint("Keys: Space play/pause, N or Right step, V vertex step (thesis), R reset, S screenshot, F fit view, "
+                 "Ctrl+Q quit. "
                  "Mouse: click inspects a triangle, drag pans, wheel zooms.");
   }
   ImGui::End();

@@ -26,13 +26,17 @@ void drawOptimiser(const WorkerStatus3& status, OptimiserPanelState3& state, UiC
   const RunRequests run = drawRunButtons(status.playing, status.converged, state.stepCount, state.perFrame,
                                          state.playPauseRect, state.stepRect, state.resetRect, state.perFrameRect);
   pushRunCommands(run, status.playing, state.stepCount, state.perFrame, out);
+  if (drawStepVertexButton(state.options.scheme == Scheme2::Thesis, state.stepVertexRect))
+    out.push(StepVertex{});
   ImGui::EndDisabled();
 
   Optimizer3Options& o = state.options;
-  if (drawSchemeOptions(o.scheme, o.step, o.tol,
-                        "fast: all vertices at once, L-BFGS + line search.\n"
-                        "thesis: vertex by vertex, normalised gradient step.",
-                        {&state.schemeRect, &state.stepSliderRect, &state.tolRect}))
+  bool send = drawSchemeOptions(o.scheme, o.step, o.tol,
+                                "fast: all vertices at once, L-BFGS + line search.\n"
+                                "thesis: vertex by vertex, normalised gradient step.",
+                                {&state.schemeRect, &state.stepSliderRect, &state.tolRect});
+  send |= drawThreadsOption(o.threads);
+  if (send)
     out.push(SetOptions3{o});
 
   ImGui::Text("iterations %d   %s%s", status.iteration, phaseName(status.phase),
@@ -148,6 +152,12 @@ void drawStatistics(const PanelInputs3& in) {
   } else {
     row("flips last iteration", "%s", "-");
   }
+  if (s->vertexStep.vertex != kNoVertex) {
+    const VertexStep3& v = s->vertexStep;
+    row("vertex step", "vertex %u (%zu done)", v.vertex, s->verticesDone);
+    row("  move", "%s", v.moved ? (v.rebuilt ? "moved, flips stuck: rebuilt" : "moved") : "skipped (would invert a tet)");
+    row("  flips", "%zu", v.flips);
+  }
   // The history counts every iteration, also those the UI was not shown.
   std::size_t rebuilt = 0;
   for (const IterationSummary3& r : in.history)
@@ -188,6 +198,7 @@ void drawMinDihedralPlot(const PanelInputs3& in, PlotsState3& state) {
   minDihedralSeries3(in.status, in.history, state.sliverFraction, x, y);
   LinePlot plot;
   plot.xLabel = "iteration";
+  plot.wholeX = true;
   plot.yLabel = state.sliverFraction ? "tets with min dihedral < 10 deg (%)" : "min dihedral (deg)";
   plot.series.push_back({state.sliverFraction ? "< 10 deg" : "min dihedral", x, y, 0});
   if (in.snapshot && !y.empty()) {
@@ -291,9 +302,12 @@ void handleShortcuts3(const PanelInputs3& in, PanelState3& state, UiCommands3& o
       out.push(Orbit3{0.0, -d});
     return;
   }
-  if (in.status.hasScene)
+  if (in.status.hasScene) {
     pushRunCommands(runKeysPressed(k.common), in.status.playing, state.optimiser.stepCount, state.optimiser.perFrame,
                     out);
+    if (state.optimiser.options.scheme == Scheme2::Thesis && keyPressed(k.common.stepVertex, true))
+      out.push(StepVertex{});
+  }
   if (keyPressed(k.common.screenshot, false))
     out.push(Screenshot{state.exporting.scale, state.exporting.withPanels});
   if (keyPressed(k.common.fitView, false))
@@ -323,7 +337,7 @@ void drawPanels3(const PanelInputs3& in, PanelState3& state, UiCommands3& out) {
                                             nullptr),
                          state.exporting, out);
     drawMessage(in.message, in.messageIsError);
-    drawKeysHint("Keys: Space play/pause, N or Right step, R reset, S screenshot, F fit view, "
+    drawKeysHint("Keys: Space play/pause, N or Right step, V vertex step (thesis), R reset, S screenshot, F fit view, "
                  "W wireframe, X slice, Shift+arrows orbit, Ctrl+Q quit. Mouse: left click inspects a tet, left drag orbits, right or "
                  "middle drag pans, wheel zooms.");
   }

@@ -36,7 +36,7 @@ struct Orbit3 {       // turn the camera (keyboard)
   double yawDeg = 0.0, pitchDeg = 0.0;
 };
 
-using UiCommand3 = std::variant<Play, Pause, SetPace, Step, Reset, SetOptions3, Regenerate, LoadFile, Screenshot,
+using UiCommand3 = std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions3, Regenerate, LoadFile, Screenshot,
                                 ExportMesh, ExportHistory, FitView, ResetView3, Orbit3>;
 
 using UiCommands3 = CommandList<UiCommand3>;
@@ -89,7 +89,7 @@ struct OptimiserPanelState3 {
   Optimizer3Options options;
   int stepCount = 1;
   int perFrame = 0; // iterations per frame while playing; 0: as fast as possible
-  ItemRect playPauseRect, stepRect, resetRect, schemeRect, stepSliderRect, tolRect, perFrameRect;
+  ItemRect playPauseRect, stepRect, resetRect, schemeRect, stepSliderRect, tolRect, perFrameRect, stepVertexRect;
 };
 
 struct ScenePanelState3 {

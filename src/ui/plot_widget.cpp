@@ -287,6 +287,17 @@ NiceTicks niceTicks(double lo, double hi, int target) {
   return t;
 }
 
+NiceTicks wholeTicks(double lo, double hi, int target) {
+  if (!std::isfinite(lo) || !std::isfinite(hi))
+    return niceTicks(0.0, 1.0, 1);
+  lo = std::floor(std::min(lo, hi));
+  hi = std::max(std::ceil(std::max(lo, hi)), lo + 1.0);
+  // No more ticks than whole numbers in the range: the step is then at
+  // least 1, and a 1-2-5 step of at least 1 is whole.
+  const double span = hi - lo;
+  return niceTicks(lo, hi, int(std::clamp(span, 1.0, double(std::max(target, 1)))));
+}
+
 std::string formatTick(double value, int decimals) {
   char buf[48];
   if (decimals <= 8 && std::abs(value) < 1e9)
@@ -347,7 +358,7 @@ void drawLinePlot(const char* id, const LinePlot& plot, ImVec2 size) {
   std::vector<double> yValues;
   std::vector<std::string> yLabels;
   if (!empty) {
-    xt = niceTicks(x0, x1, targetX);
+    xt = plot.wholeX ? wholeTicks(x0, x1, targetX) : niceTicks(x0, x1, targetX);
     if (logY) {
       lt = logTicks(y0, y1);
       yValues = lt.values;

@@ -27,6 +27,10 @@ NiceTicks niceTicks(double lo, double hi, int target = 5);
 // unreadably long.
 std::string formatTick(double value, int decimals);
 
+// niceTicks for whole-number data (iterations): whole ticks only, over at
+// least [lo, lo + 1].
+NiceTicks wholeTicks(double lo, double hi, int target);
+
 // Number of bins of width `binWidth` that cover [lo, hi] (the last one may
 // stick out past hi); at least 1.
 std::size_t binCount(double lo, double hi, double binWidth);
@@ -46,6 +50,9 @@ struct LinePlot {
   std::vector<PlotSeries> series;
   // Log10 y axis; points with y <= 0 are left out (they have no place on it).
   bool logY = false;
+  // x counts something whole (iterations): ticks fall on whole numbers and
+  // the axis spans at least 1, so a lone iteration 0 reads 0 to 1.
+  bool wholeX = false;
   bool hasMarker = false; // mark (markerX, markerY), the current point
   double markerX = 0.0, markerY = 0.0;
   // Printed in the middle of the plot when no series has a point to draw.

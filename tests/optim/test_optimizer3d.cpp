@@ -4,6 +4,7 @@
 // rebuild gives, results do not depend on the thread count, and quality
 // improves the way the issue asks.
 #include "core/delaunay3d.h"
+#include "core/errors.h"
 #include "core/scenes.h"
 #include "core/validate3d.h"
 #include "optim/evaluate3d.h"
@@ -93,6 +94,55 @@ TEST(Optimizer3Fast, ExactLatticeStaysValidDelaunay) {
 
 TEST(Optimizer3Thesis, StaysValidDelaunay) {
   runAndCheck(sceneComplex("cube", 200, 5), Scheme2::Thesis, 4, false);
+}
+
+TEST(Optimizer3Thesis, VertexStepsAddUpToIterationsExactly) {
+  Optimizer3Options o;
+  o.scheme = Scheme2::Thesis;
+  o.step = 0.01;
+  o.threads = 1;
+  const TetComplex mesh = sceneComplex("cube", 150, 8);
+  Optimizer3 byIteration(mesh, o), byVertex(mesh, o);
+  const std::size_t interior = byVertex.interiorVertexCount();
+  ASSERT_GT(interior, 20u);
+  for (int k = 0; k < 3; ++k)
+    byIteration.iterate();
+  // One and a half iterations by vertex, then whole iterations: the mix
+  // visits the vertices in the same order, and the mesh is valid and
+  // Delaunay after every vertex.
+  std::size_t moved = 0, flips = 0;
+  int completed = 0;
+  for (std::size_t steps = 0; steps < interior + interior / 2; ++steps) {
+    const VertexStep3 s = byVertex.stepVertex();
+    ASSERT_NE(s.vertex, kNoVertex);
+    ASSERT_FALSE(byVertex.mesh().isBoundary(s.vertex));
+    EXPECT_EQ(byVertex.mesh().points[s.vertex], s.to);
+    if (s.moved) {
+      ++moved;
+      EXPECT_NEAR(glm::length(s.to - s.from), o.step, 1e-12);
+    } else {
+      EXPECT_EQ(s.to, s.from);
+    }
+    flips += s.flips;
+    completed += s.iterationDone ? 1 : 0;
+    const Validation3 v = validate(byVertex.mesh());
+    ASSERT_TRUE(v.ok) << "after vertex step " << steps << ": " << v.problems.front();
+  }
+  EXPECT_EQ(completed, 1);
+  EXPECT_EQ(byVertex.verticesDoneThisIteration(), interior / 2);
+  EXPECT_GT(moved, interior);
+  EXPECT_GT(flips, 0u);
+  byVertex.iterate(); // finishes the second iteration
+  byVertex.iterate();
+  EXPECT_EQ(byVertex.iterations(), 3);
+  EXPECT_EQ(byVertex.mesh().points, byIteration.mesh().points);
+  EXPECT_EQ(byVertex.mesh().finiteTets(), byIteration.mesh().finiteTets());
+  EXPECT_EQ(byVertex.energy(), byIteration.energy());
+}
+
+TEST(Optimizer3Fast, RefusesVertexSteps) {
+  Optimizer3 opt(sceneComplex("cube", 60, 1), {});
+  EXPECT_THROW(opt.stepVertex(), InputError);
 }
 
 TEST(Optimizer3Fast, FlipRepairEqualsRebuild) {

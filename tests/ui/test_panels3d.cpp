@@ -177,6 +177,23 @@ TEST_F(Panels3, KeysAsIn2DPlusWireframeSliceAndOrbit) {
   EXPECT_NE(std::get<Orbit3>(commands_.list[2]).pitchDeg, 0.0);
 }
 
+TEST_F(Panels3, StepVertexOnlyInTheThesisScheme) {
+  settle();
+  EXPECT_TRUE(state_.optimiser.stepVertexRect.empty()) << "the fast scheme has no vertex steps";
+  pressKey(state_.keys.common.stepVertex);
+  EXPECT_EQ(commands_.count<StepVertex>(), 0u);
+
+  state_.optimiser.options.scheme = Scheme2::Thesis;
+  settle();
+  ASSERT_FALSE(state_.optimiser.stepVertexRect.empty());
+  commands_.clear();
+  click(state_.optimiser.stepVertexRect.centre());
+  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
+  commands_.clear();
+  pressKey(state_.keys.common.stepVertex);
+  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
+}
+
 TEST_F(Panels3, NoOptimiserKeysWithoutAScene) {
   in_.snapshot = nullptr;
   in_.status = {};

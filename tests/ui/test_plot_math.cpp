@@ -90,6 +90,24 @@ TEST(NiceTicks, KnownRangesAndLabels) {
   EXPECT_EQ(formatTick(e.values.front(), e.decimals), "1012.42");
 }
 
+TEST(WholeTicks, IterationAxesHaveWholeTicksFromTheFirstIteration) {
+  const NiceTicks lone = wholeTicks(0.0, 0.0, 5); // iteration 0 alone
+  EXPECT_EQ(lone.lo, 0.0);
+  EXPECT_EQ(lone.hi, 1.0);
+  EXPECT_EQ(lone.values, (std::vector<double>{0.0, 1.0}));
+  EXPECT_EQ(lone.decimals, 0);
+  for (const double hi : {1.0, 2.0, 3.0, 7.0, 13.0, 104.0, 999.0})
+    for (const int target : {2, 5, 10}) {
+      const NiceTicks t = wholeTicks(0.0, hi, target);
+      EXPECT_GE(t.step, 1.0) << hi << " " << target;
+      for (const double v : t.values)
+        EXPECT_EQ(v, std::round(v)) << hi << " " << target;
+      EXPECT_LE(t.lo, 0.0);
+      EXPECT_GE(t.hi, hi);
+      EXPECT_GE(t.values.size(), 2u);
+    }
+}
+
 TEST(Binning, MatchesAHandCount) {
   const std::vector<double> v{0.0, 0.5, 1.0, 1.99, 2.0, 179.9, 180.0, -1.0, 181.0, std::nan("")};
   const auto c = binCounts(v, 0.0, 180.0, 1.0);

@@ -138,6 +138,53 @@ TEST(Worker3, StepNGivesExactlyNHeadlessIterations) {
   EXPECT_EQ(w.latest()->mesh->points, reference.mesh().points);
 }
 
+TEST(Worker3, VertexStepsShowEachVertexAndAddUpToAnIteration) {
+  Optimizer3Options o = oneThread();
+  o.scheme = Scheme2::Thesis;
+  o.step = 0.01;
+  const TetComplex mesh = cubeMesh(120, 6);
+  Optimizer3 headless(mesh, o);
+  const std::size_t interior = headless.interiorVertexCount();
+  headless.iterate();
+
+  OptimizationWorker3 w(mesh, o);
+  ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest(); }));
+  for (std::size_t k = 0; k < interior; ++k) {
+    w.stepVertex();
+    ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest()->vertexStep.vertex != kNoVertex &&
+                                     (w.latest()->verticesDone == k + 1 || w.latest()->iteration == 1); }));
+    const SnapshotPtr3 s = w.latest();
+    EXPECT_FALSE(s->mesh->boundary[s->vertexStep.vertex]);
+    EXPECT_EQ(s->mesh->points[s->vertexStep.vertex], s->vertexStep.to);
+    if (k + 1 < interior) {
+      EXPECT_EQ(s->iteration, 0);
+      EXPECT_EQ(s->verticesDone, k + 1);
+    }
+  }
+  const SnapshotPtr3 done = w.latest();
+  EXPECT_EQ(done->iteration, 1);
+  EXPECT_EQ(done->verticesDone, 0u);
+  ASSERT_EQ(w.history().size(), 1u);
+  EXPECT_EQ(done->mesh->points, headless.mesh().points);
+  EXPECT_EQ(done->mesh->tets, headless.mesh().toTetMesh().tets);
+  EXPECT_TRUE(validSnapshot(*done));
+  // A whole iteration afterwards is the headless second one.
+  w.step(1);
+  ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest()->iteration == 2; }));
+  headless.iterate();
+  EXPECT_EQ(w.latest()->mesh->points, headless.mesh().points);
+  EXPECT_EQ(w.latest()->vertexStep.vertex, kNoVertex);
+}
+
+TEST(Worker3, VertexStepsNeedTheThesisScheme) {
+  OptimizationWorker3 w(cubeMesh(80, 1), oneThread());
+  ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest(); }));
+  w.stepVertex();
+  ASSERT_TRUE(waitFor([&] { return !w.status().error.empty(); }));
+  EXPECT_NE(w.status().error.find("thesis"), std::string::npos);
+  EXPECT_EQ(w.latest()->iteration, 0);
+}
+
 TEST(Worker3, EveryPublishedSnapshotIsValid) {
   OptimizationWorker3 w(cubeMesh(600, 4, "cube-shell"));
   w.step(6);
