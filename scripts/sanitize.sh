@@ -12,8 +12,12 @@ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVDT_SANITIZE="
   -DVDT_BUILD_BENCH=OFF > /dev/null
 cmake --build "$dir" -j "$(nproc)" --target test_worker test_render test_optim
 cd "$dir"
-# TBB on one thread under TSan (tests/tbb_thread_limit.cpp says why).
-if [[ "$sanitizer" == thread ]]; then export VDT_TBB_THREADS=1; fi
+# Under TSan, the libraries that are not instrumented run on the calling
+# thread: TBB (tests/tbb_thread_limit.cpp says why) and Mesa's llvmpipe,
+# whose own thread pool's locking would read as races inside libOSMesa.
+if [[ "$sanitizer" == thread ]]; then
+  export VDT_TBB_THREADS=1 LP_NUM_THREADS=0
+fi
 # halt_on_error: the first race fails its test rather than scrolling past.
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ${TSAN_OPTIONS:-}"
 export ASAN_OPTIONS="detect_leaks=1 ${ASAN_OPTIONS:-}"

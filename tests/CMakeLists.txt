@@ -9,7 +9,7 @@ set(VDT_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 function(vdt_test name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/tbb_thread_limit.cpp)
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main vdt_warnings TBB::tbb)
+  target_link_libraries(${name} PRIVATE ${ARGN} vdt_core GTest::gtest_main vdt_warnings)
   target_compile_definitions(${name} PRIVATE VDT_TEST_DATA="${VDT_TEST_DATA}"
                                              VDT_EXECUTABLE="$<TARGET_FILE:vdt>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
