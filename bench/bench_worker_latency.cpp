@@ -22,6 +22,16 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
+const char* phaseName(vdt::WorkerPhase p) {
+  switch (p) {
+  case vdt::WorkerPhase::Idle: return "idle";
+  case vdt::WorkerPhase::Preparing: return "preparing";
+  case vdt::WorkerPhase::Iterating: return "iterating";
+  case vdt::WorkerPhase::Publishing: return "publishing";
+  }
+  return "?";
+}
+
 template <class F> void waitUntil(F done) {
   while (!done()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
@@ -44,10 +54,11 @@ void measure(const char* what, const Mesh& mesh, Phase iterating) {
     waitUntil([&] { return w->status().iteration >= 1 && w->status().phase == iterating; });
     const double iterationMs = 1000.0 * w->history().front().seconds;
     std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(fraction * iterationMs));
+    const vdt::WorkerPhase phase = w->status().phase;
     const auto t = Clock::now();
     w.reset();
-    std::printf("%s: destruction %2.0f %% into a %.0f ms iteration: %.2f ms\n", what, 100.0 * fraction,
-                iterationMs, msSince(t));
+    std::printf("%s: destruction %2.0f %% into a %.0f ms iteration (%s): %.2f ms\n", what, 100.0 * fraction,
+                iterationMs, phaseName(phase), msSince(t));
   }
   {
     Worker w(mesh);

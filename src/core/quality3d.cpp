@@ -149,9 +149,14 @@ TetQuality tetQuality(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dve
 }
 
 std::vector<TetQuality> tetQualities(std::span<const glm::dvec3> points,
-                                     std::span<const std::array<std::uint32_t, 4>> tets) {
+                                     std::span<const std::array<std::uint32_t, 4>> tets,
+                                     const std::atomic<bool>* cancel) {
+  if (cancel && cancel->load(std::memory_order_relaxed))
+    return {}; // not even the allocation: tens of megabytes at 10^5 vertices
   std::vector<TetQuality> out(tets.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tets.size(), 1024), [&](const auto& r) {
+    if (cancel && cancel->load(std::memory_order_relaxed))
+      return;
     for (std::size_t t = r.begin(); t != r.end(); ++t) {
       const auto& v = tets[t];
       out[t] = tetQuality(points[v[0]], points[v[1]], points[v[2]], points[v[3]]);

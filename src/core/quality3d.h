@@ -3,6 +3,7 @@
 // angles, their sines, volume–length and radius ratio. Geometry only; the
 // energy ratio lives with the energy in optim (evaluate3d.h).
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <span>
@@ -29,8 +30,11 @@ struct TetQuality {
 TetQuality tetQuality(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, const glm::dvec3& p3);
 
 // tetQuality of every tet, in order, computed in parallel (for colouring and
-// histograms). Vertex ids must index `points` (not checked).
+// histograms). Vertex ids must index `points` (not checked). Once *cancel
+// is raised (it may be null) the remaining blocks are skipped and the
+// result means nothing: the visualiser's worker abandons a snapshot so.
 std::vector<TetQuality> tetQualities(std::span<const glm::dvec3> points,
-                                     std::span<const std::array<std::uint32_t, 4>> tets);
+                                     std::span<const std::array<std::uint32_t, 4>> tets,
+                                     const std::atomic<bool>* cancel = nullptr);
 
 } // namespace vdt

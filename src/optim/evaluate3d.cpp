@@ -4,6 +4,7 @@
 #include "core/predicates.h"
 #include "core/quality3d.h"
 #include "mesh_energy2d.h" // compensatedSum
+#include "parallel_blocks.h"
 #include "tet_energy.h"
 
 #include <algorithm>
@@ -60,9 +61,12 @@ bool locallyDelaunay(std::span<const glm::dvec3> p, std::span<const Tet> tets, c
   return oB != 0 && notInSphere(p, B, oB, apexA);
 }
 
-bool allPairsDelaunay(std::span<const glm::dvec3> p, std::span<const Tet> tets, const std::vector<FacePair>& pairs) {
+bool allPairsDelaunay(std::span<const glm::dvec3> p, std::span<const Tet> tets, const std::vector<FacePair>& pairs,
+                      const std::atomic<bool>* cancel = nullptr) {
   std::atomic<bool> ok{true};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pairs.size(), kGrain), [&](const auto& r) {
+    if (raised(cancel))
+      return;
     for (std::size_t k = r.begin(); k != r.end() && ok.load(std::memory_order_relaxed); ++k)
       if (!locallyDelaunay(p, tets, pairs[k]))
         ok.store(false, std::memory_order_relaxed);
@@ -72,20 +76,22 @@ bool allPairsDelaunay(std::span<const glm::dvec3> p, std::span<const Tet> tets, 
 
 // Everything but the Delaunay test. `boundary[v]` nonzero for boundary vertices.
 Quality3 summarise(std::span<const glm::dvec3> p, std::span<const Tet> tets, std::span<const std::uint8_t> boundary,
-                   TetResults3* perTet = nullptr) {
+                   TetResults3* perTet = nullptr, const std::atomic<bool>* cancel = nullptr) {
   Quality3 q;
   const std::size_t m = tets.size();
   q.simplices = m;
-  std::vector<TetQuality> tq = tetQualities(p, tets);
+  std::vector<TetQuality> tq = tetQualities(p, tets, cancel);
+  if (raised(cancel))
+    return q;
   std::vector<double> energy(m);
   std::vector<signed char> orient(m);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m, kGrain), [&](const auto& r) {
-    for (std::size_t t = r.begin(); t != r.end(); ++t) {
-      const Tet& v = tets[t];
-      energy[t] = tetEnergy(p[v[0]], p[v[1]], p[v[2]], p[v[3]]);
-      orient[t] = static_cast<signed char>(predicates::orient3d(p[v[0]], p[v[1]], p[v[2]], p[v[3]]));
-    }
+  forEachInBlocks(m, kGrain, cancel, [&](std::size_t t) {
+    const Tet& v = tets[t];
+    energy[t] = tetEnergy(p[v[0]], p[v[1]], p[v[2]], p[v[3]]);
+    orient[t] = static_cast<signed char>(predicates::orient3d(p[v[0]], p[v[1]], p[v[2]], p[v[3]]));
   });
+  if (raised(cancel))
+    return q;
   q.energy = compensatedSum(energy);
   q.dihedralHistogram.assign(180, 0);
   q.dihedralMinDeg = 180.0;
@@ -186,7 +192,9 @@ Quality3 evaluate3d(const TetMesh& mesh) {
   return q;
 }
 
-Quality3 evaluate3d(const TetComplex& complex, TetResults3* perTet) {
+Quality3 evaluate3d(const TetComplex& complex, TetResults3* perTet, const std::atomic<bool>* cancel) {
+  if (raised(cancel))
+    return {};
   // Finite tets in slot order, and each slot's index among them.
   std::vector<Tet> tets;
   tets.reserve(complex.tetSlots());
@@ -201,8 +209,12 @@ Quality3 evaluate3d(const TetComplex& complex, TetResults3* perTet) {
     boundary[v] = (complex.vertexFlags[v] & kVertexBoundary) ? 1 : 0;
 
   std::vector<FacePair> pairs;
+  if (raised(cancel))
+    return {};
   pairs.reserve(2 * tets.size());
   for (TetId t = 0; t < complex.tetSlots(); ++t) {
+    if ((t & 0xffffu) == 0 && raised(cancel))
+      return {};
     if (index[t] == 0xffffffffu)
       continue;
     for (int i = 0; i < 4; ++i) {
@@ -213,8 +225,8 @@ Quality3 evaluate3d(const TetComplex& complex, TetResults3* perTet) {
     }
   }
   const std::span<const glm::dvec3> p(complex.points);
-  Quality3 q = summarise(p, tets, boundary, perTet);
-  q.delaunay = q.delaunay && allPairsDelaunay(p, tets, pairs);
+  Quality3 q = summarise(p, tets, boundary, perTet, cancel);
+  q.delaunay = q.delaunay && !raised(cancel) && allPairsDelaunay(p, tets, pairs, cancel);
   return q;
 }
 

@@ -8,6 +8,7 @@
 #include "core/tet_mesh.h"
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <span>
@@ -54,8 +55,11 @@ struct TetResults3 {
 
 // The complex's finite tets, its adjacency for the Delaunay test and its
 // kVertexBoundary flags (no face matching). perTet, when given, receives the
-// per-tet values, so a caller never computes them twice.
-Quality3 evaluate3d(const TetComplex& complex, TetResults3* perTet = nullptr);
+// per-tet values, so a caller never computes them twice. Once *cancel is
+// raised (it may be null) the remaining work is skipped and the result
+// means nothing (the visualiser's worker abandons a snapshot so).
+Quality3 evaluate3d(const TetComplex& complex, TetResults3* perTet = nullptr,
+                    const std::atomic<bool>* cancel = nullptr);
 
 // E / E_reg of every tet, in order, in parallel (a quality in [0, 1] for
 // colouring). Vertex ids must index `points` (not checked).

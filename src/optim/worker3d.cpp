@@ -37,12 +37,16 @@ bool sameOptions(const Optimizer3Options& a, const Optimizer3Options& b) {
 
 } // namespace
 
-Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy) {
+Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy, const std::atomic<bool>* cancel) {
+  if (cancel && cancel->load(std::memory_order_relaxed))
+    return {};
   auto mesh = std::make_shared<TetMesh>(complex.toTetMesh());
   // One pass gives the summary and the per-tet values to colour by, in the
   // order of mesh->tets (finite tets in slot order).
   TetResults3 perTet;
-  Quality3 e = evaluate3d(complex, &perTet);
+  Quality3 e = evaluate3d(complex, &perTet, cancel);
+  if (cancel && cancel->load(std::memory_order_relaxed))
+    return {};
   auto values = std::make_shared<TetValues3>();
   const std::size_t m = perTet.quality.size();
   values->minDihedralDeg.resize(m);
@@ -365,7 +369,11 @@ void OptimizationWorker3::iterateOnce(std::uint64_t generation) {
     std::lock_guard lock(mutex_);
     phase_ = WorkerPhase3::Publishing;
   }
-  auto snapshot = std::make_shared<Snapshot3>(makeSnapshot3(optimizer_->mesh(), done_, record.energy));
+  // The snapshot takes longer than a reset may wait at 10^5 vertices (half a
+  // second): it stops when the flag is raised, and is dropped.
+  auto snapshot = std::make_shared<Snapshot3>(makeSnapshot3(optimizer_->mesh(), done_, record.energy, &cancel_));
+  if (superseded(generation) || cancel_)
+    return;
   snapshot->last = record;
   publishState(std::move(snapshot), &record, generation);
 }
@@ -383,7 +391,10 @@ void OptimizationWorker3::stepVertexOnce(std::uint64_t generation) {
     std::lock_guard lock(mutex_);
     phase_ = WorkerPhase3::Publishing;
   }
-  auto snapshot = std::make_shared<Snapshot3>(makeSnapshot3(optimizer_->mesh(), done_, optimizer_->energy()));
+  auto snapshot =
+      std::make_shared<Snapshot3>(makeSnapshot3(optimizer_->mesh(), done_, optimizer_->energy(), &cancel_));
+  if (superseded(generation) || cancel_)
+    return;
   snapshot->vertexStep = step;
   snapshot->vertexStep.iteration = {}; // the record goes in `last`
   snapshot->verticesDone = optimizer_->verticesDoneThisIteration();

@@ -56,7 +56,10 @@ struct WorkerStatus3 {
 
 // The snapshot of a complex as it is (per-tet values, quality summary);
 // versions and the iteration-0 histogram are left for the publisher.
-Snapshot3 makeSnapshot3(const TetComplex& mesh, int iteration, double energy);
+// A raised *cancel (may be null) cuts the work short: the snapshot is then
+// incomplete and must be dropped.
+Snapshot3 makeSnapshot3(const TetComplex& mesh, int iteration, double energy,
+                        const std::atomic<bool>* cancel = nullptr);
 
 class OptimizationWorker3 {
 public:
