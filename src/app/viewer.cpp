@@ -232,11 +232,15 @@ private:
     scene.random = r.spec.n;
     scene.domain = r.spec.domain;
     scene.seed = r.spec.seed;
+    if (sceneDimension(scene.domain) == 3)
+      return switchTo(scene); // the 3D view opens in this window
     load(loadScene(scene));
   }
   void applyOne(const ui::LoadFile& f) {
     SceneOptions scene;
     scene.in = f.path;
+    if (sceneDimension(scene) == 3)
+      return switchTo(scene);
     load(loadScene(scene));
   }
   void applyOne(const ui::Screenshot& s) { saveScreenshot(s); }
@@ -279,13 +283,31 @@ private:
 
 } // namespace
 
+ViewEnd runView2(GLFWwindow* window, const ViewerOptions& options) {
+  Viewer viewer(window, options);
+  viewer.loadInitialScene();
+  ViewEnd end;
+  end.code = viewer.run();
+  end.frames = viewer.framesDrawn();
+  end.next = viewer.takeNextScene();
+  return end;
+}
+
 int runViewer(const ViewerOptions& options) {
-  if (sceneDimension(options.scene) == 3) // a 3D file, --dim 3 or a 3D domain
-    return runViewer3(options);
-  return runInWindow(options, kNoDisplay, [&](GLFWwindow* window) {
-    Viewer viewer(window, options);
-    viewer.loadInitialScene();
-    return viewer.run();
+  const bool threeD = sceneDimension(options.scene) == 3; // a 3D file, --dim 3 or a 3D domain
+  return runInWindow(options, threeD ? kNoDisplay3 : kNoDisplay, [&](GLFWwindow* window) {
+    ViewerOptions o = options;
+    for (;;) {
+      const ViewEnd end = sceneDimension(o.scene) == 3 ? runView3(window, o) : runView2(window, o);
+      if (!end.next)
+        return end.code;
+      // The other view, in the same window: a scripted run's frames go on
+      // counting, and the new scene starts paused.
+      o.scene = *end.next;
+      o.play = false;
+      if (o.frames > 0)
+        o.frames = std::max(1, o.frames - end.frames);
+    }
   });
 }
 

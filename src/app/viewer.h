@@ -5,6 +5,10 @@
 // work happens on the thread that runs it.
 #include "scene_input.h"
 
+#include <optional>
+
+struct GLFWwindow;
+
 #include <string>
 
 namespace vdt {
@@ -23,7 +27,20 @@ struct ViewerOptions {
   int height = 800;
 };
 
-// Returns the exit code. Without a display it says so and returns 2.
+// Returns the exit code. Without a display it says so and returns 2. The
+// window opens on the 2D or the 3D view, as the scene's dimension says; a
+// scene of the other dimension (the panel's 2D / 3D choice, a file loaded or
+// dropped) replaces the view in the same window.
 int runViewer(const ViewerOptions& options);
+
+// How one view's session in the window ended: its exit code, the frames it
+// drew, and the scene the other dimension's view is to open, if any.
+struct ViewEnd {
+  int code = 0;
+  int frames = 0;
+  std::optional<SceneOptions> next;
+};
+ViewEnd runView2(GLFWwindow* window, const ViewerOptions& options);
+ViewEnd runView3(GLFWwindow* window, const ViewerOptions& options); // viewer3d.cpp
 
 } // namespace vdt

@@ -23,12 +23,16 @@
 namespace vdt {
 namespace {
 
-constexpr const char* kNoDisplay3 =
+} // namespace
+
+const char* const kNoDisplay3 =
     "vdt: no display: the visualiser needs a window (DISPLAY is not set or cannot be opened).\n"
     "Headless, the same pictures and results come from:\n"
     "  vdt render --random 1000 --dim 3 --out mesh.png\n"
     "  vdt optimize --random 1000 --dim 3 --out result/   (before.png, after.png, stats.json)\n"
     "or run the window under a virtual display: xvfb-run -a vdt gui --dim 3\n";
+
+namespace {
 
 // The camera's starting angles (those of vdt render).
 constexpr double kDefaultYawDeg = 30.0;
@@ -347,6 +351,8 @@ private:
     scene.random = r.spec.n;
     scene.domain = r.spec.domain;
     scene.seed = r.spec.seed;
+    if (sceneDimension(scene.domain) != 3)
+      return switchTo(scene); // the 2D view opens in this window
     scene.dim = 3;
     load(loadScene3(scene));
   }
@@ -354,7 +360,7 @@ private:
     SceneOptions scene;
     scene.in = f.path;
     if (sceneDimension(scene) != 3)
-      throw InputError(f.path + " is a 2D scene: open it with `vdt gui --in " + f.path + "`");
+      return switchTo(scene);
     load(loadScene3(scene));
   }
   void applyOne(const ui::Screenshot& s) { saveScreenshot(s); }
@@ -401,12 +407,14 @@ private:
 
 } // namespace
 
-int runViewer3(const ViewerOptions& options) {
-  return runInWindow(options, kNoDisplay3, [&](GLFWwindow* window) {
-    Viewer3 viewer(window, options);
-    viewer.loadInitialScene();
-    return viewer.run();
-  });
+ViewEnd runView3(GLFWwindow* window, const ViewerOptions& options) {
+  Viewer3 viewer(window, options);
+  viewer.loadInitialScene();
+  ViewEnd end;
+  end.code = viewer.run();
+  end.frames = viewer.framesDrawn();
+  end.next = viewer.takeNextScene();
+  return end;
 }
 
 } // namespace vdt

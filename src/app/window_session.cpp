@@ -20,10 +20,16 @@
 namespace vdt {
 namespace {
 
+// vdt_YYYYMMDD_HHMMSS.png in the working directory; a second screenshot in
+// the same second gets _2, _3, ... rather than replacing the first.
 std::string timestampedName() {
   const std::time_t t = std::time(nullptr);
-  char name[64];
-  std::strftime(name, sizeof name, "vdt_%Y%m%d_%H%M%S.png", std::localtime(&t));
+  char stem[64];
+  std::strftime(stem, sizeof stem, "vdt_%Y%m%d_%H%M%S", std::localtime(&t));
+  std::string name = std::string(stem) + ".png";
+  std::error_code ec;
+  for (int k = 2; std::filesystem::exists(name, ec) && k < 10000; ++k)
+    name = std::string(stem) + "_" + std::to_string(k) + ".png";
   return name;
 }
 
@@ -95,8 +101,8 @@ WindowSession::WindowSession(GLFWwindow* window, const ViewerOptions& options)
 }
 
 int WindowSession::run() {
-  int frame = 0;
-  for (; !glfwWindowShouldClose(window_); ++frame) {
+  int& frame = frames_;
+  for (; !glfwWindowShouldClose(window_) && !nextScene_; ++frame) {
     drawFrame();
     if (options_.frames > 0 && frame + 1 >= options_.frames) {
       if (!options_.screenshot.empty())
@@ -117,6 +123,8 @@ int WindowSession::run() {
     else
       glfwPollEvents();
   }
+  if (nextScene_)
+    return 0; // the other view takes the window over
   // What was shown last, for whoever ran it from a script or a terminal.
   say("window closed after " + std::to_string(frame) + " frames at " + shownState(), false);
   return 0;

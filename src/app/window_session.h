@@ -36,9 +36,13 @@ public:
   WindowSession(const WindowSession&) = delete;
   WindowSession& operator=(const WindowSession&) = delete;
 
-  // Frames until the window closes, or until options.frames are drawn (the
-  // last one saved to options.screenshot). Returns the exit code.
+  // Frames until the window closes, until options.frames are drawn (the
+  // last one saved to options.screenshot), or until switchTo. Returns the
+  // exit code.
   int run();
+  int framesDrawn() const { return frames_; }
+  // The scene of the other dimension's view that switchTo asked for.
+  std::optional<SceneOptions> takeNextScene() { return std::exchange(nextScene_, std::nullopt); }
 
 protected:
   // Takes the worker's newest state for this frame (before the UI frame).
@@ -92,6 +96,9 @@ protected:
 
   // The window's title and the message after a scene was loaded.
   void announceLoaded(const std::string& description, std::size_t duplicates);
+  // Ends this session after the frame: the other dimension's view opens
+  // `scene` in the same window (viewer.h's runViewer).
+  void switchTo(const SceneOptions& scene) { nextScene_ = scene; }
   void saySaved(const std::string& what, const std::string& path) { say(what + " saved to " + absolute(path), false); }
   // The message line of the panels, echoed on stdout (stderr for errors).
   void say(const std::string& text, bool error);
@@ -113,6 +120,8 @@ private:
   bool meshAlone_ = false; // a screenshot of the mesh view: its area starts at the target's origin
   std::string dropped_;
   double scroll_ = 0.0;
+  std::optional<SceneOptions> nextScene_;
+  int frames_ = 0;
 };
 
 } // namespace vdt

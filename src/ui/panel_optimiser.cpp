@@ -93,6 +93,14 @@ bool drawSchemeOptions(Scheme2& scheme, double& step, double& tol, const char* s
                        const SchemeOptionRects& rects) {
   bool send = false;
   const float labelW = optionLabelWidth();
+  // One energy is built; the combo says which, and what is not there yet.
+  int energy = 0;
+  const char* energies[] = {"hyperbolic volume"};
+  ImGui::SetNextItemWidth(-labelW);
+  ImGui::Combo("energy", &energy, energies, 1);
+  itemTooltip("Each simplex's energy is the volume of the ideal hyperbolic simplex over it\n"
+              "(Lobachevsky terms for triangles, the ideal 4-simplex volume for tets).\n"
+              "ODT and CVT are not built yet: `vdt optimize --energy odt|cvt` refuses them.");
   int index = scheme == Scheme2::Thesis ? 1 : 0;
   const char* schemes[] = {"fast", "thesis"};
   ImGui::SetNextItemWidth(-labelW);

@@ -13,7 +13,25 @@ constexpr std::array<const char*, 3> kDomains{"disk", "disk-ring", "square"};
 constexpr std::array<const char*, 3> kColourBy{"energy ratio", "min angle", "radius ratio 2r/R"};
 } // namespace
 
-bool drawSceneSpec(SceneSpec& spec, const SceneChoices& choices, float labelW, ItemRect& regenerateRect) {
+bool drawSceneSpec(SceneSpec& spec, const SceneChoices& choices, float labelW, ItemRect& regenerateRect,
+                   ItemRect& otherDimensionRect) {
+  // The dimension first: it decides which domains there are.
+  bool switched = false;
+  for (const int d : {2, 3}) {
+    if (d == 3)
+      ImGui::SameLine();
+    if (ImGui::RadioButton(d == 2 ? "2D" : "3D", choices.dimension == d) && choices.dimension != d) {
+      spec.domain = choices.otherDimensionDomain;
+      switched = true;
+    }
+    if (d != choices.dimension)
+      otherDimensionRect = lastItemRect();
+  }
+  ImGui::SameLine();
+  ImGui::TextUnformatted("dimension");
+  itemTooltip(choices.dimension == 2 ? "3D: a new scene of tetrahedra (cube) in the 3D view"
+                                     : "2D: a new scene of triangles (disk-ring) in the 2D view");
+
   int domain = 0;
   for (std::size_t i = 0; i < choices.domains.size(); ++i)
     if (spec.domain == choices.domains[i])
@@ -36,7 +54,7 @@ bool drawSceneSpec(SceneSpec& spec, const SceneChoices& choices, float labelW, I
 
   const bool regenerate = ImGui::Button("Regenerate", ImVec2(-1.0f, 0.0f));
   regenerateRect = lastItemRect();
-  return regenerate;
+  return regenerate || switched;
 }
 
 bool drawLoadRow(std::string& path, const char* hint, const char* tooltip, ItemRect& pathRect,
@@ -56,8 +74,8 @@ bool drawLoadRow(std::string& path, const char* hint, const char* tooltip, ItemR
 
 void drawScenePanel(ScenePanelState& state, ViewSettings& view, UiCommands& out) {
   const float labelW = ImGui::CalcTextSize("colour by").x + ImGui::GetStyle().ItemInnerSpacing.x;
-  if (drawSceneSpec(state.spec, {kDomains, nullptr, 3, 100'000'000, "Number of random points."}, labelW,
-                    state.regenerateRect))
+  if (drawSceneSpec(state.spec, {kDomains, nullptr, 3, 100'000'000, "Number of random points.", 2, "cube"}, labelW,
+                    state.regenerateRect, state.otherDimensionRect))
     out.push(Regenerate{state.spec});
   if (drawLoadRow(state.path, "mesh or points file",
                   ".off .obj .ply meshes (re-triangulated), .xyz .txt .node points; or drop a file on the window.",

@@ -12,7 +12,7 @@ namespace vdt::ui {
 struct ScenePanelState {
   SceneSpec spec;   // the app may set it to the scene it started with
   std::string path; // file to load
-  ItemRect regenerateRect, pathRect, loadRect;
+  ItemRect regenerateRect, pathRect, loadRect, otherDimensionRect;
 };
 
 // Draws into the current window.
@@ -27,11 +27,17 @@ struct SceneChoices {
   const char* domainTooltip; // null: none
   int minN, maxN;
   const char* nTooltip;
+  int dimension;                 // 2 or 3: the window's
+  const char* otherDimensionDomain; // the domain a switch to the other dimension starts with
 };
 
-// Domain, N and seed, then Regenerate (true when pressed), fields `labelW`
-// short of the window's width for their labels.
-bool drawSceneSpec(SceneSpec& spec, const SceneChoices& choices, float labelW, ItemRect& regenerateRect);
+// The dimension (2D / 3D), domain, N and seed, then Regenerate, fields
+// `labelW` short of the window's width for their labels. True when a scene
+// is to be generated from spec: Regenerate pressed, or the other dimension
+// chosen (spec.domain is then choices.otherDimensionDomain, and the app opens
+// that dimension's view). otherDimensionRect: where that choice was drawn.
+bool drawSceneSpec(SceneSpec& spec, const SceneChoices& choices, float labelW, ItemRect& regenerateRect,
+                   ItemRect& otherDimensionRect);
 
 // The path field and Load; true when Load was pressed or Enter hit in the
 // field, with a path.

@@ -48,8 +48,8 @@ void drawScene(ScenePanelState3& state, UiCommands3& out) {
   const SceneChoices choices{kDomains3,
                              "cube: uniform random points in the unit cube.\n"
                              "cube-shell: a grid on the cube's surface, random points inside.",
-                             9, 10'000'000, "Number of points."};
-  if (drawSceneSpec(state.spec, choices, labelWidth("domain"), state.regenerateRect))
+                             9, 10'000'000, "Number of points.", 3, "disk-ring"};
+  if (drawSceneSpec(state.spec, choices, labelWidth("domain"), state.regenerateRect, state.otherDimensionRect))
     out.push(Regenerate{state.spec});
   if (drawLoadRow(state.path, "3D points or mesh file",
                   ".mesh .node .ele .vtk meshes (re-triangulated) or xyz points; or drop a file on the window.",

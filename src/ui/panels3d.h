@@ -95,7 +95,7 @@ struct OptimiserPanelState3 {
 struct ScenePanelState3 {
   SceneSpec spec{"cube", 1000, 1};
   std::string path;
-  ItemRect regenerateRect, pathRect, loadRect;
+  ItemRect regenerateRect, pathRect, loadRect, otherDimensionRect;
 };
 
 struct ViewPanelState3 {

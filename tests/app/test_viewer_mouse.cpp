@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <regex>
 #include <string>
 
@@ -28,7 +29,8 @@ protected:
   // window showed. The window sits at the screen's origin (no window
   // manager), so pointer positions are window positions.
   vdt_test::RunResult runWithPointer(const std::string& args, const std::string& actions) {
-    write("drive.sh", "log=\"$1\"; shift\n"
+    write("drive.sh", "cd \"$(dirname \"$0\")\"\n" // screenshots go to the scratch directory
+                      "log=\"$1\"; shift\n"
                       "timeout 120 \"$@\" > \"$log\" 2>&1 &\n"
                       "pid=$!\n"
                       "i=0\n"
@@ -92,6 +94,34 @@ TEST_F(ViewerMouse, In2DAClickInspectsATriangleAndADragPans) {
   // centre moves right and up in mesh coordinates (y up).
   EXPECT_GT(std::stod(after[1]), std::stod(before[1])) << r.out;
   EXPECT_GT(std::stod(after[2]), std::stod(before[2])) << r.out;
+}
+
+// Where the panels put the dimension's radio buttons in a 1280x800 window
+// (the ui tests check that they send the command): "3D" in the 2D window,
+// "2D" in the 3D window.
+constexpr const char* kClick3DRadio = "mousemove 63 277 sleep 0.5 click 1 sleep 2";
+constexpr const char* kClick2DRadio = "mousemove 18 260 sleep 0.5 click 1 sleep 2";
+
+TEST_F(ViewerMouse, TheDimensionChoiceSwitchesTheViewInTheSameWindow) {
+  const auto r = runWithPointer("gui --random 300 --domain disk-ring",
+                                std::string(kClick3DRadio) + " " + kClick2DRadio + " " + kClick3DRadio);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::size_t a = r.out.find("loaded disk-ring, 300 points"), b = r.out.find("loaded cube, 300 points", a),
+                    c = r.out.find("loaded disk-ring, 300 points", b), d = r.out.find("loaded cube", c);
+  EXPECT_NE(d, std::string::npos) << "2D, then 3D, 2D and 3D again:\n" << r.out;
+  EXPECT_NE(r.out.find("window closed after"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("camera yaw 30.0 pitch 20.0"), std::string::npos) << "the 3D view closed last:\n" << r.out;
+}
+
+TEST_F(ViewerMouse, TwoScreenshotsInOneSecondKeepBoth) {
+  const auto r = runWithPointer("gui --random 200 --domain disk-ring",
+                                "mousemove 640 300 keydown s sleep 0.2 keyup s sleep 0.2 keydown s sleep 0.2 keyup s "
+                                "sleep 0.5");
+  ASSERT_EQ(r.code, 0) << r.out;
+  int pngs = 0;
+  for (const auto& f : std::filesystem::directory_iterator(dir))
+    pngs += f.path().extension() == ".png" ? 1 : 0;
+  EXPECT_EQ(pngs, 2) << r.out;
 }
 
 } // namespace

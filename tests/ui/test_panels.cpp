@@ -108,6 +108,15 @@ TEST_F(Panels, StepVertexOnlyInTheThesisScheme) {
   EXPECT_EQ(commands_.count<StepVertex>(), 1u);
 }
 
+TEST_F(Panels, TheOtherDimensionRegeneratesInIt) {
+  settle();
+  ASSERT_FALSE(state_.scene.otherDimensionRect.empty());
+  commands_.clear();
+  click(state_.scene.otherDimensionRect.centre());
+  ASSERT_EQ(commands_.count<Regenerate>(), 1u);
+  EXPECT_EQ(std::get<Regenerate>(commands_.list.back()).spec.domain, "cube");
+}
+
 TEST_F(Panels, PlayThenPause) {
   frame();
   frame();

@@ -194,6 +194,15 @@ TEST_F(Panels3, StepVertexOnlyInTheThesisScheme) {
   EXPECT_EQ(commands_.count<StepVertex>(), 1u);
 }
 
+TEST_F(Panels3, TheOtherDimensionRegeneratesInIt) {
+  settle();
+  ASSERT_FALSE(state_.scene.otherDimensionRect.empty());
+  commands_.clear();
+  click(state_.scene.otherDimensionRect.centre());
+  ASSERT_EQ(commands_.count<Regenerate>(), 1u);
+  EXPECT_EQ(std::get<Regenerate>(commands_.list.back()).spec.domain, "disk-ring");
+}
+
 TEST_F(Panels3, NoOptimiserKeysWithoutAScene) {
   in_.snapshot = nullptr;
   in_.status = {};
