@@ -30,6 +30,11 @@ struct Snapshot2 {
   glm::dvec2 movedFrom{0.0}, movedTo{0.0};
   int verticesDone = 0;
 
+  // This run's iteration-0 state, for the panels' overlays when no frame
+  // showed it (a fast run is ahead of the first frame); null in iteration 0
+  // itself.
+  std::shared_ptr<const Snapshot2> initial;
+
   // Where this state sits in the run.
   int iteration = 0;
   double energy = 0.0;

@@ -1,13 +1,33 @@
 #include "worker2d.h"
 
 #include "core/errors.h"
+#include "core/mesh2d.h"
+#include "core/quality2d.h"
 #include "snapshot_builder2d.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 namespace vdt {
 namespace {
+
+// The smallest interior angle of the mesh, in degrees (0 without triangles).
+double minAngleDeg(const Mesh2& mesh) {
+  double least = 180.0;
+  for (auto f : mesh.faces()) {
+    std::array<glm::dvec2, 3> p;
+    std::size_t i = 0;
+    for (auto v : mesh.fv_range(f))
+      if (i < 3)
+        p[i++] = pos2(mesh, v);
+    for (const double a : angles2(p[0], p[1], p[2]))
+      least = std::min(least, a);
+  }
+  return mesh.n_faces() > 0 ? least * (180.0 / std::numbers::pi) : 0.0;
+}
 
 void checkMesh(const Mesh2& mesh) {
   if (mesh.n_faces() == 0)
@@ -175,6 +195,7 @@ WorkerStatus2 OptimizationWorker2::status() const {
   s.iteration = iteration_;
   s.energy = energy_;
   s.initialEnergy = initialEnergy_;
+  s.initialMinAngleDeg = initialMinAngleDeg_;
   s.error = error_;
   return s;
 }
@@ -348,8 +369,10 @@ void OptimizationWorker2::restart(std::unique_ptr<Mesh2> scene, bool shown, std:
 
 void OptimizationWorker2::publishRestart(std::shared_ptr<Snapshot2> snapshot, std::uint64_t generation) {
   SnapshotPtr2 released;
+  const double minAngle = minAngleDeg(*initialMesh_); // in double: the snapshot's are floats
   std::lock_guard lock(mutex_);
   initialEnergy_ = snapshot->energy;
+  initialMinAngleDeg_ = minAngle;
   if (generation_ != generation)
     return;
   restartStatusLocked();
@@ -375,12 +398,13 @@ void OptimizationWorker2::iterateOnce(std::uint64_t generation) {
   flippedSincePublish_ = flippedSincePublish_ || record.flips > 0;
   lastFlippedEdges_ = std::move(record.flippedEdges);
   const bool converged = optimizer_->converged();
+  const double minAngle = minAngleDeg(optimizer_->mesh());
   bool publishNow = false;
   {
     std::lock_guard lock(mutex_);
     if (generation_ != generation)
       return;
-    history_.push_back({done_, record.energy, record.maxDisplacement, record.flips, record.seconds});
+    history_.push_back({done_, record.energy, record.maxDisplacement, record.flips, record.seconds, minAngle});
     iteration_ = done_;
     energy_ = record.energy;
     converged_ = converged;
@@ -414,7 +438,7 @@ void OptimizationWorker2::stepVertexOnce(std::uint64_t generation) {
     if (step.iterationDone) {
       ++done_;
       const IterationRecord& r = step.iteration;
-      history_.push_back({done_, r.energy, r.maxDisplacement, r.flips, r.seconds});
+      history_.push_back({done_, r.energy, r.maxDisplacement, r.flips, r.seconds, minAngleDeg(optimizer_->mesh())});
       iteration_ = done_;
       energy_ = r.energy;
       converged_ = optimizer_->converged();
@@ -434,6 +458,7 @@ void OptimizationWorker2::publishCurrent(std::uint64_t generation) {
   snapshot->movedFrom = lastVertexStep_.from;
   snapshot->movedTo = lastVertexStep_.to;
   snapshot->verticesDone = static_cast<int>(optimizer_->verticesDoneThisIteration());
+  snapshot->initial = initialSnapshot_;
   lastVertexStep_ = {};
   SnapshotPtr2 released;
   {

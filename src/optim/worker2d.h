@@ -30,6 +30,9 @@ struct IterationSummary2 {
   double maxDisplacement = 0.0;
   std::size_t flips = 0;
   double seconds = 0.0;
+  // The smallest interior angle after the iteration: the worker's own, so the
+  // plot has every iteration, also those no frame showed.
+  double minAngleDeg = 0.0;
 };
 
 struct WorkerStatus2 {
@@ -44,6 +47,7 @@ struct WorkerStatus2 {
   int iteration = 0;          // iterations done since the scene's iteration 0 (= history length)
   double energy = 0.0;        // after iteration `iteration`
   double initialEnergy = 0.0; // at iteration 0
+  double initialMinAngleDeg = 0.0;
   std::string error;          // the last error raised inside the worker; cleared by reset() and load()
 };
 
@@ -149,6 +153,7 @@ private:
   int iteration_ = 0;
   double energy_ = 0.0;
   double initialEnergy_ = 0.0;
+  double initialMinAngleDeg_ = 0.0;
   std::string error_;
   std::vector<IterationSummary2> history_;
   Optimizer2Options requestedOptions_;

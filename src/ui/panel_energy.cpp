@@ -62,7 +62,11 @@ void drawEnergyPanel(const WorkerStatus2& status, std::span<const IterationSumma
     angle.xLabel = "iteration";
     angle.wholeX = true;
     angle.yLabel = "min angle (deg)";
-    angle.series.push_back({"min angle", run.iterations(), run.minAngleDeg(), 0});
+    // From the worker's history: every iteration, also those no frame showed.
+    std::vector<double> ax, ay;
+    iterationSeries(status.hasScene, status.initialMinAngleDeg, history,
+                    [](const IterationSummary2& row) { return row.minAngleDeg; }, ax, ay);
+    angle.series.push_back({"min angle", ax, ay, 0});
     if (current && !run.iterations().empty()) {
       angle.hasMarker = true;
       angle.markerX = run.iterations().back();

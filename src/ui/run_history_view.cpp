@@ -36,6 +36,10 @@ bool RunHistoryView::observe(const SnapshotPtr2& snapshot) {
   if (it == 0) {
     initial_ = current_;
     hasInitial_ = true;
+  } else if (!hasInitial_ && snapshot->initial) {
+    // The run was ahead of the first frame: iteration 0 comes with the snapshot.
+    initial_ = computeMetrics(*snapshot->initial);
+    hasInitial_ = true;
   }
   iterations_.push_back(double(it));
   minAngleDeg_.push_back(current_.angleMinDeg);

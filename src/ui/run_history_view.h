@@ -1,7 +1,9 @@
 #pragma once
 // What the UI remembers of the run beyond the worker's history: the
-// quantities of each snapshot it saw (the worker's history has energies but
-// no angles) and the iteration-0 distributions the histograms overlay.
+// quantities of each snapshot it saw and the iteration-0 distributions the
+// histograms overlay (from the snapshot's `initial` when no frame showed
+// iteration 0). The min-angle plot takes the worker's history, which has
+// every iteration.
 #include "core/snapshot2d.h"
 #include "snapshot_metrics.h"
 

@@ -266,6 +266,22 @@ TEST_F(Panels, RunHistoryFollowsIterationsAndResets) {
   EXPECT_DOUBLE_EQ(state_.run.minAngleDeg()[0], minAngles[0]);
 }
 
+TEST_F(Panels, IterationZeroComesWithTheSnapshotWhenNoFrameShowedIt) {
+  Mesh2 mesh = diskMesh(200, 1);
+  const auto initial = std::make_shared<const Snapshot2>(makeSnapshot2(mesh, 0, energy0_));
+  Optimizer2 opt(std::move(mesh), {});
+  IterationRecord r;
+  for (int k = 0; k < 5; ++k)
+    r = opt.iterate();
+  auto later = std::make_shared<Snapshot2>(makeSnapshot2(opt.mesh(), r.iteration, r.energy, r.flippedEdges));
+  later->initial = initial;
+  RunHistoryView run;
+  run.observe(later); // the first snapshot this view sees is iteration 5
+  ASSERT_TRUE(run.hasInitial());
+  EXPECT_EQ(run.initial().anglesDeg, computeMetrics(*initial).anglesDeg);
+  EXPECT_NE(run.initial().anglesDeg, run.current().anglesDeg);
+}
+
 class OptionSliders : public Panels, public ::testing::WithParamInterface<float> {
 protected:
   // Press on a slider at `where` (0 left .. 1 right), drag a little,

@@ -6,6 +6,7 @@
 #include "core/scenes.h"
 #include "optim/optimizer2d.h"
 #include "optim/snapshot_builder2d.h"
+#include "optim/evaluate2d.h"
 #include "optim/worker2d.h"
 
 #include <algorithm>
@@ -232,6 +233,29 @@ TEST(Worker, PlayThenPauseLeavesAWholeIterationOnShow) {
   }
   EXPECT_TRUE(bitwiseEqual(s->positions, positions(headless.mesh())));
   EXPECT_EQ(s->energy, headless.energy());
+}
+
+TEST(Worker, HistoryHasTheMinAngleOfEveryIterationAndSnapshotsKnowIterationZero) {
+  const Mesh2 mesh = sceneMesh("disk", 150, 5);
+  OptimizationWorker2 worker(mesh);
+  ASSERT_TRUE(waitIdleAt(worker, 0));
+  const SnapshotPtr2 first = worker.latest();
+  worker.step(6);
+  ASSERT_TRUE(waitIdleAt(worker, 6));
+  const auto history = worker.history();
+  ASSERT_EQ(history.size(), 6u);
+  Optimizer2 headless(mesh, {});
+  EXPECT_DOUBLE_EQ(worker.status().initialMinAngleDeg, evaluate2d(headless.mesh()).angleMinDeg);
+  for (const IterationSummary2& row : history) {
+    headless.iterate();
+    EXPECT_NEAR(row.minAngleDeg, evaluate2d(headless.mesh()).angleMinDeg, 1e-9) << "iteration " << row.iteration;
+  }
+  // The snapshots the worker publishes carry iteration 0, for the overlays
+  // of a window that never showed it.
+  const SnapshotPtr2 last = worker.latest();
+  ASSERT_TRUE(last->initial);
+  EXPECT_EQ(last->initial->iteration, 0);
+  EXPECT_EQ(last->initial->positions, first->positions);
 }
 
 TEST(Worker, PlayStopsByItselfAtConvergence) {
