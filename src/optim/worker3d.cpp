@@ -255,14 +255,6 @@ void OptimizationWorker3::run() {
         stepVertexOnce(generation);
       else
         iterateOnce(generation);
-    } catch (const InputError& e) {
-      // Refused before anything changed (a vertex step under the fast
-      // scheme): reported, the run stops, the optimiser stays.
-      std::lock_guard errorLock(mutex_);
-      error_ = e.what();
-      playing_ = false;
-      stepsLeft_ = 0;
-      vertexStepsLeft_ = 0;
     } catch (const std::exception& e) {
       fail(e.what());
     } catch (...) {
@@ -379,8 +371,13 @@ void OptimizationWorker3::iterateOnce(std::uint64_t generation) {
 }
 
 void OptimizationWorker3::stepVertexOnce(std::uint64_t generation) {
-  if (optimizer_->options().scheme != Scheme2::Thesis)
-    throw InputError("Step vertex needs the thesis scheme: the fast scheme moves all vertices at once");
+  if (optimizer_->options().scheme != Scheme2::Thesis) {
+    // Refused before anything changed: reported, the optimiser stays.
+    std::lock_guard lock(mutex_);
+    error_ = "Step vertex needs the thesis scheme: the fast scheme moves all vertices at once";
+    vertexStepsLeft_ = 0;
+    return;
+  }
   pristine_ = false;
   const VertexStep3 step = optimizer_->stepVertex();
   if (step.iteration.cancelled || superseded(generation))
