@@ -116,12 +116,22 @@ int WindowSession::run() {
       glfwSetWindowShouldClose(window_, GLFW_TRUE);
     applyCommands();
     glfwSwapBuffers(window_);
-    // An idle run needs no 100% CPU: wait for input, but wake for the
-    // worker's next snapshot while it iterates.
-    if (idle())
-      glfwWaitEventsTimeout(0.1);
-    else
+    // An idle window draws nothing until input comes (a frame of 10^5 tets
+    // costs llvmpipe 0.1 s), but a few frames after each event, which ImGui
+    // needs to settle (popups open, hover states follow). A scripted run
+    // (--frames) still draws one at least every 0.1 s, so that it ends.
+    if (!idle()) {
+      quietFrames_ = 0;
       glfwPollEvents();
+    } else if (quietFrames_ < kSettleFrames) {
+      ++quietFrames_;
+      glfwPollEvents();
+    } else if (options_.frames > 0) {
+      glfwWaitEventsTimeout(0.1);
+    } else {
+      glfwWaitEvents();
+      quietFrames_ = 0;
+    }
   }
   if (nextScene_)
     return 0; // the other view takes the window over

@@ -122,6 +122,10 @@ private:
   double scroll_ = 0.0;
   std::optional<SceneOptions> nextScene_;
   int frames_ = 0;
+  // Frames drawn since the window last had something to do; it waits for
+  // input once there were kSettleFrames of them.
+  static constexpr int kSettleFrames = 3;
+  int quietFrames_ = 0;
 };
 
 } // namespace vdt

@@ -43,7 +43,13 @@ protected:
     return title;
   }
 
-  bool idle() const override { return worker_.status().idle; }
+  // Nothing will change without input: the worker has nothing to do and its
+  // newest snapshot is the one shown (checked in that order: an idle worker
+  // publishes nothing more).
+  // A paced run is never idle: it hands the worker its next steps each frame.
+  bool idle() const override {
+    return perFrame_ == 0 && worker_.status().idle && worker_.latest() == snapshot_;
+  }
   std::string shownState() const override {
     return snapshot_ ? "iteration " + std::to_string(snapshot_->iteration) : std::string("no scene");
   }

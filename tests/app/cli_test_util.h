@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace vdt_test {
 
@@ -37,13 +38,15 @@ inline RunResult runVdt(const std::string& args, const std::string& prefix = "")
   return runCommand(prefix + std::string(VDT_EXECUTABLE) + " " + args);
 }
 
-// A fresh directory per test, named after the suite prefix and the test.
+// A fresh directory per test, named after the suite prefix, the test and
+// the process (two test runs on one machine must not share it).
 class ScratchDirTest : public ::testing::Test {
 protected:
   explicit ScratchDirTest(std::string prefix) : prefix_(std::move(prefix)) {}
   void SetUp() override {
     dir = std::filesystem::temp_directory_path() /
-          (prefix_ + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+          (prefix_ + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+           std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
   }

@@ -113,6 +113,19 @@ TEST_F(ViewerMouse, TheDimensionChoiceSwitchesTheViewInTheSameWindow) {
   EXPECT_NE(r.out.find("camera yaw 30.0 pitch 20.0"), std::string::npos) << "the 3D view closed last:\n" << r.out;
 }
 
+// Idle, the window waits for input instead of redrawing ten times a second
+// (a frame of 10^5 tets costs llvmpipe 0.1 s): three seconds with nothing
+// to do draw only the first frames and those of the closing key.
+TEST_F(ViewerMouse, AnIdleWindowDrawsOnlyForInput) {
+  for (const char* scene : {"gui --random 300 --dim 3", "gui --random 300 --domain disk-ring"}) {
+    const auto r = runWithPointer(scene, "sleep 3");
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m, std::regex("window closed after ([0-9]+) frames"))) << r.out;
+    EXPECT_LT(std::stoi(m[1]), 20) << scene << ": an idle window kept drawing\n" << r.out;
+  }
+}
+
 TEST_F(ViewerMouse, TwoScreenshotsInOneSecondKeepBoth) {
   const auto r = runWithPointer("gui --random 200 --domain disk-ring",
                                 "mousemove 640 300 keydown s sleep 0.2 keyup s sleep 0.2 keydown s sleep 0.2 keyup s "
