@@ -42,11 +42,7 @@ Mesh2 meshOfSnapshot(const Snapshot2& s) {
 class Viewer : public WorkerSession<OptimizationWorker2> {
 public:
   Viewer(GLFWwindow* window, const ViewerOptions& options) : WorkerSession(window, options) {
-    Optimizer2Options o = worker_.options();
-    o.scheme = parseScheme(options.scheme);
-    o.step = options.step;
-    worker_.setOptions(o);
-    panels_.optimiser.options = o;
+    panels_.optimiser.options = worker_.options();
   }
 
   void loadInitialScene() {
@@ -284,13 +280,7 @@ private:
 } // namespace
 
 ViewEnd runView2(GLFWwindow* window, const ViewerOptions& options) {
-  Viewer viewer(window, options);
-  viewer.loadInitialScene();
-  ViewEnd end;
-  end.code = viewer.run();
-  end.frames = viewer.framesDrawn();
-  end.next = viewer.takeNextScene();
-  return end;
+  return runSession<Viewer>(window, options);
 }
 
 int runViewer(const ViewerOptions& options) {

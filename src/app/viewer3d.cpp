@@ -42,11 +42,7 @@ constexpr double kOrbitDegPerPixel = 0.4;
 class Viewer3 : public WorkerSession<OptimizationWorker3> {
 public:
   Viewer3(GLFWwindow* window, const ViewerOptions& options) : WorkerSession(window, options) {
-    Optimizer3Options o = worker_.options();
-    o.scheme = parseScheme(options.scheme);
-    o.step = options.step;
-    worker_.setOptions(o);
-    panels_.optimiser.options = o;
+    panels_.optimiser.options = worker_.options();
     // At 10^5 tets a new state's triangles take tens of milliseconds: built
     // beside the UI thread, so orbiting stays smooth while the mesh changes.
     renderer_.buildInBackground(true);
@@ -408,13 +404,7 @@ private:
 } // namespace
 
 ViewEnd runView3(GLFWwindow* window, const ViewerOptions& options) {
-  Viewer3 viewer(window, options);
-  viewer.loadInitialScene();
-  ViewEnd end;
-  end.code = viewer.run();
-  end.frames = viewer.framesDrawn();
-  end.next = viewer.takeNextScene();
-  return end;
+  return runSession<Viewer3>(window, options);
 }
 
 } // namespace vdt

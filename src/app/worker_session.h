@@ -2,6 +2,7 @@
 // The part of a visualiser that follows its optimisation worker, the same
 // for OptimizationWorker2 and OptimizationWorker3: this frame's snapshot,
 // status and history, and the panels' play / pause / step / reset.
+#include "optim/optimizer2d.h" // parseScheme
 #include "ui/ui_commands.h"
 #include "window_session.h"
 
@@ -14,7 +15,14 @@ namespace vdt {
 
 template <class Worker> class WorkerSession : public WindowSession {
 protected:
-  using WindowSession::WindowSession;
+  // The worker starts with the scheme and step the command line asked for
+  // (the derived view copies worker_.options() into its panel).
+  WorkerSession(GLFWwindow* window, const ViewerOptions& options) : WindowSession(window, options) {
+    auto o = worker_.options();
+    o.scheme = parseScheme(options.scheme);
+    o.step = options.step;
+    worker_.setOptions(o);
+  }
 
   // The worker's newest state, taken once for the whole frame. A paced run
   // (Play with perFrame K) is driven from here: each frame that finds the
@@ -87,5 +95,17 @@ protected:
   std::decay_t<decltype(std::declval<const Worker&>().status())> status_;
   std::decay_t<decltype(std::declval<const Worker&>().history())> history_;
 };
+
+// One view's session in the open window, for viewer.h's runViewer, which
+// goes on with the other view when this one asks for it (switchTo).
+template <class View> ViewEnd runSession(GLFWwindow* window, const ViewerOptions& options) {
+  View view(window, options);
+  view.loadInitialScene();
+  ViewEnd end;
+  end.code = view.run();
+  end.frames = view.framesDrawn();
+  end.next = view.takeNextScene();
+  return end;
+}
 
 } // namespace vdt

@@ -172,25 +172,9 @@ void drawWorkerProblems(bool hasScene, const std::string& error) {
 }
 
 void drawOptimiserPanel(const WorkerStatus2& status, OptimiserPanelState& state, UiCommands& out) {
-  ImGui::BeginDisabled(!status.hasScene);
-  // Drawn first: the buttons may change stepCount and perFrame this frame.
-  const RunRequests run = drawRunButtons(status.playing, status.converged, state.stepCount, state.perFrame,
-                                         state.playPauseRect, state.stepRect, state.resetRect, state.perFrameRect);
-  pushRunCommands(run, status.playing, state.stepCount, state.perFrame, out);
-  if (drawStepVertexButton(state.options.scheme == Scheme2::Thesis, state.stepVertexRect))
-    out.push(StepVertex{});
-  ImGui::EndDisabled();
-
-  Optimizer2Options& o = state.options;
-  bool send = drawSchemeOptions(o.scheme, o.step, o.tol,
-                                "fast: all vertices at once, L-BFGS + line search.\n"
-                                "thesis: Algorithm 2, vertex by vertex, normalised gradient step.",
-                                {&state.schemeRect, &state.stepSliderRect, &state.tolRect});
-
-  send |= drawThreadsOption(o.threads);
-  if (send)
-    out.push(SetOptions{o});
-
+  drawOptimiserControls<SetOptions>(status, state, out,
+                                    "fast: all vertices at once, L-BFGS + line search.\n"
+                                    "thesis: Algorithm 2, vertex by vertex, normalised gradient step.");
   ImGui::Text("iterations %d   %s", status.iteration, phaseName(status.phase));
   ImGui::Text("converged: %s", status.converged ? "yes" : "no");
   drawWorkerProblems(status.hasScene, status.error);

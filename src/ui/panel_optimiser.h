@@ -78,6 +78,29 @@ bool drawStepVertexButton(bool thesis, ItemRect& rect);
 
 const char* phaseName(WorkerPhase p);
 
+// The controls the 2D and 3D optimiser panels share, in their order: run
+// buttons, Step vertex (thesis scheme), scheme options and threads. A change
+// of the options is sent as SetOptionsCommand{state.options}. The caller
+// draws its status lines after them.
+template <class SetOptionsCommand, class Status, class State, class Commands>
+void drawOptimiserControls(const Status& status, State& state, Commands& out, const char* schemeTooltip) {
+  ImGui::BeginDisabled(!status.hasScene);
+  // Drawn first: the buttons may change stepCount and perFrame this frame.
+  const RunRequests run = drawRunButtons(status.playing, status.converged, state.stepCount, state.perFrame,
+                                         state.playPauseRect, state.stepRect, state.resetRect, state.perFrameRect);
+  pushRunCommands(run, status.playing, state.stepCount, state.perFrame, out);
+  if (drawStepVertexButton(state.options.scheme == Scheme2::Thesis, state.stepVertexRect))
+    out.push(StepVertex{});
+  ImGui::EndDisabled();
+
+  auto& o = state.options;
+  bool send = drawSchemeOptions(o.scheme, o.step, o.tol, schemeTooltip,
+                                {&state.schemeRect, &state.stepSliderRect, &state.tolRect});
+  send |= drawThreadsOption(o.threads);
+  if (send)
+    out.push(SetOptionsCommand{o});
+}
+
 // "no scene loaded" and the worker's last error, under the status line.
 void drawWorkerProblems(bool hasScene, const std::string& error);
 

@@ -21,24 +21,9 @@ float labelWidth(const char* widest) {
 }
 
 void drawOptimiser(const WorkerStatus3& status, OptimiserPanelState3& state, UiCommands3& out) {
-  ImGui::BeginDisabled(!status.hasScene);
-  // Drawn first: the buttons may change stepCount and perFrame this frame.
-  const RunRequests run = drawRunButtons(status.playing, status.converged, state.stepCount, state.perFrame,
-                                         state.playPauseRect, state.stepRect, state.resetRect, state.perFrameRect);
-  pushRunCommands(run, status.playing, state.stepCount, state.perFrame, out);
-  if (drawStepVertexButton(state.options.scheme == Scheme2::Thesis, state.stepVertexRect))
-    out.push(StepVertex{});
-  ImGui::EndDisabled();
-
-  Optimizer3Options& o = state.options;
-  bool send = drawSchemeOptions(o.scheme, o.step, o.tol,
-                                "fast: all vertices at once, L-BFGS + line search.\n"
-                                "thesis: vertex by vertex, normalised gradient step.",
-                                {&state.schemeRect, &state.stepSliderRect, &state.tolRect});
-  send |= drawThreadsOption(o.threads);
-  if (send)
-    out.push(SetOptions3{o});
-
+  drawOptimiserControls<SetOptions3>(status, state, out,
+                                     "fast: all vertices at once, L-BFGS + line search.\n"
+                                     "thesis: vertex by vertex, normalised gradient step.");
   ImGui::Text("iterations %d   %s%s", status.iteration, phaseName(status.phase),
               status.converged ? "   converged" : "");
   drawWorkerProblems(status.hasScene, status.error);
