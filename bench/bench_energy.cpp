@@ -2,9 +2,9 @@
 // gradient, the tet energy with its gradient, over 10^6 random inputs each (angles uniform in (0, π),
 // points uniform in the unit square or cube). One thread, independent calls (throughput), best of five
 // passes. Prints ns per call; asserts nothing about time.
-#include "optim/lobachevsky.h"
-#include "optim/tet_energy.h"
-#include "optim/triangle_energy.h"
+#include "optim/energy/lobachevsky.h"
+#include "optim/energy/tet_energy.h"
+#include "optim/energy/triangle_energy.h"
 
 #include <algorithm>
 #include <chrono>

@@ -2,7 +2,7 @@
 // predicates, on 10^6 random points and on sets that defeat the
 // floating-point filter (nearly degenerate and exactly degenerate inputs).
 // Prints a table; asserts nothing.
-#include "core/predicates.h"
+#include "core/exact/predicates.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

@@ -4,11 +4,11 @@
 // at several points of an iteration, and the CPU an idle worker uses.
 // Prints figures; asserts nothing.
 // Usage: bench_worker_latency [N2D] [N3D]   (default 100000 10000)
-#include "core/delaunay2d.h"
-#include "core/delaunay3d.h"
-#include "core/scenes.h"
-#include "optim/worker2d.h"
-#include "optim/worker3d.h"
+#include "core/tri/delaunay2.h"
+#include "core/tet/delaunay3.h"
+#include "core/points/scenes.h"
+#include "optim/worker/worker2.h"
+#include "optim/worker/worker3.h"
 
 #include <chrono>
 #include <cstdio>

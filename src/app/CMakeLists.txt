@@ -8,13 +8,13 @@ set(VDT_IMGUI_BACKEND_SRC /usr/share/doc/libimgui-dev/examples/backends/imgui_im
 if(NOT EXISTS ${VDT_IMGUI_BACKEND_SRC})
   message(FATAL_ERROR "${VDT_IMGUI_BACKEND_SRC} not found: install libimgui-dev")
 endif()
-add_library(vdt_imgui_gl3 OBJECT imgui_opengl3_backend.cpp)
+add_library(vdt_imgui_gl3 OBJECT gui/imgui_opengl3_backend.cpp)
 target_compile_definitions(vdt_imgui_gl3 PRIVATE VDT_IMGUI_OPENGL3_BACKEND="${VDT_IMGUI_BACKEND_SRC}")
 target_include_directories(vdt_imgui_gl3 SYSTEM PRIVATE /usr/include/imgui /usr/include/imgui/backends)
 target_link_libraries(vdt_imgui_gl3 PRIVATE vdt_glad)
 
-file(GLOB VDT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM VDT_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/imgui_opengl3_backend.cpp)
+file(GLOB_RECURSE VDT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
+list(REMOVE_ITEM VDT_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/gui/imgui_opengl3_backend.cpp)
 add_library(vdt_app STATIC ${VDT_APP_SOURCES} $<TARGET_OBJECTS:vdt_imgui_gl3>)
 target_include_directories(vdt_app SYSTEM PRIVATE /usr/include/imgui/backends)
 target_link_libraries(vdt_app PUBLIC vdt_ui vdt_render vdt_optim vdt_core CLI11::CLI11 nlohmann_json::nlohmann_json glfw

@@ -27,14 +27,14 @@ set(VDT_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 add_custom_command(
   OUTPUT ${VDT_EMBEDDED_SHADERS}
   COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${VDT_EMBEDDED_SHADERS}" "-DINPUTS=${VDT_SHADER_FILES}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-  DEPENDS ${VDT_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/gl/embed_shaders.cmake
+  DEPENDS ${VDT_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/gl/embed_shaders.cmake
   COMMENT "Embedding shaders"
   VERBATIM)
 
-file(GLOB VDT_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB_RECURSE VDT_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(vdt_render STATIC ${VDT_RENDER_SOURCES} ${VDT_EMBEDDED_SHADERS})
 target_include_directories(vdt_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
-# The generated file includes render/shader_sources.h from the source tree.
+# The generated file includes render/gl/shader_sources.h from the source tree.
 set_source_files_properties(${VDT_EMBEDDED_SHADERS} PROPERTIES INCLUDE_DIRECTORIES ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(vdt_render PUBLIC vdt_core vdt_glad PRIVATE PkgConfig::OSMESA PkgConfig::STB vdt_warnings)

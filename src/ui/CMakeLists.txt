@@ -3,7 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
-file(GLOB VDT_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB_RECURSE VDT_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(vdt_ui STATIC ${VDT_UI_SOURCES})
 target_include_directories(vdt_ui PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # SYSTEM: ImGui's headers are not warning-clean under -Wconversion -Wshadow.

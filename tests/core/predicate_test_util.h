@@ -2,7 +2,7 @@
 // Shared by the predicate tests: the four predicates behind one interface
 // (ours, CGAL's reference and the naive determinant) and the checks run on
 // batches of cases.
-#include "core/predicates.h"
+#include "core/exact/predicates.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-#include "core/atomic_file.h"
-#include "core/errors.h"
+#include "core/base/atomic_file.h"
+#include "core/base/errors.h"
 
 #include "temp_dir_test.h"
 

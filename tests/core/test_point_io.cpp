@@ -1,5 +1,5 @@
-#include "core/errors.h"
-#include "core/point_io.h"
+#include "core/base/errors.h"
+#include "core/io/point_io.h"
 
 #include "temp_dir_test.h"
 

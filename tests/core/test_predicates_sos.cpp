@@ -1,10 +1,10 @@
 // Symbolic perturbation of the 3D Delaunay predicates: never zero, equal to
 // the exact predicate where that decides, and consistent, i.e. the sign of
 // one perturbed 5-point determinant however the points are ordered.
-#include "core/delaunay3d.h"
-#include "core/predicates.h"
-#include "core/predicates_sos.h"
-#include "core/validate3d.h"
+#include "core/tet/delaunay3.h"
+#include "core/exact/predicates.h"
+#include "core/exact/predicates_sos.h"
+#include "core/tet/validate3.h"
 
 #include <gtest/gtest.h>
 

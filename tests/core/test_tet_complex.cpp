@@ -1,7 +1,7 @@
 // TetComplex's plain-mesh views: finiteTets() and finiteNeighbours() agree,
 // each neighbour shares exactly the face opposite the vertex, and exactly
 // the hull faces have none.
-#include "core/delaunay3d.h"
+#include "core/tet/delaunay3.h"
 #include "tet_test_util.h"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 #pragma once
 // Point sets, tet sets and complex comparisons shared by the 3D complex
 // tests (construction, validation, flips, vertex removal and relocation).
-#include "core/tet_complex.h"
-#include "core/validate3d.h"
+#include "core/tet/tet_complex.h"
+#include "core/tet/validate3.h"
 
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Λ(θ) (SPEC §1.1): reference values, symmetries, derivative, continuity, maximum.
-#include "optim/lobachevsky.h"
+#include "optim/energy/lobachevsky.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -8,7 +8,7 @@
 // double differences.
 #include "tet_energy_test_util.h"
 
-#include "optim/tet_energy.h"
+#include "optim/energy/tet_energy.h"
 
 #include <gtest/gtest.h>
 

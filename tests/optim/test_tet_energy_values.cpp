@@ -3,7 +3,7 @@
 // energy and its gradient under scaling, similarities and vertex permutations.
 #include "tet_energy_test_util.h"
 
-#include "optim/tet_energy.h"
+#include "optim/energy/tet_energy.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,6 +1,6 @@
 // Triangle energy and gradient (SPEC §1.2).
-#include "optim/lobachevsky.h"
-#include "optim/triangle_energy.h"
+#include "optim/energy/lobachevsky.h"
+#include "optim/energy/triangle_energy.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

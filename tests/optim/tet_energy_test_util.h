@@ -1,7 +1,7 @@
 #pragma once
 // Shared by the tet energy tests: the tet type, random and thin tet shapes,
 // and short forms of the energy and its gradient.
-#include "optim/tet_energy.h"
+#include "optim/energy/tet_energy.h"
 
 #include <glm/geometric.hpp>
 

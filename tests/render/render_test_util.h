@@ -1,8 +1,8 @@
 #pragma once
 // Small meshes built by hand and pixel comparisons for the render tests.
-#include "core/snapshot2d.h"
-#include "core/tet_mesh.h"
-#include "render/image.h"
+#include "core/tri/snapshot2.h"
+#include "core/tet/tet_mesh.h"
+#include "render/gl/image.h"
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>

@@ -1,13 +1,13 @@
 // Pixels of offscreen renders (OSMesa, no display): what a user would check
 // by looking, asserted.
-#include "render/color_map.h"
-#include "render/framebuffer.h"
-#include "render/gl_loader.h"
-#include "render/layout2.h"
-#include "render/mesh_renderer2.h"
-#include "render/offscreen_context.h"
-#include "render/render_snapshot.h"
-#include "render/text2.h"
+#include "render/view/color_map.h"
+#include "render/gl/framebuffer.h"
+#include "render/gl/gl_loader.h"
+#include "render/view/picture_layout.h"
+#include "render/draw/mesh_renderer2.h"
+#include "render/gl/offscreen_context.h"
+#include "render/draw/picture2.h"
+#include "render/draw/screen_text.h"
 #include "render_test_util.h"
 
 #include <gtest/gtest.h>

@@ -1,12 +1,12 @@
 // The tetrahedral mesh renderer: which faces are built (no GL), and pixels of
 // offscreen renders (OSMesa, no display).
-#include "core/errors.h"
-#include "render/color_map.h"
-#include "render/mesh_renderer3.h"
-#include "render/offscreen_context.h"
-#include "render/render_tetmesh.h"
-#include "render/tet_geometry3.h"
-#include "render/text2.h"
+#include "core/base/errors.h"
+#include "render/view/color_map.h"
+#include "render/draw/mesh_renderer3.h"
+#include "render/gl/offscreen_context.h"
+#include "render/draw/picture3.h"
+#include "render/view/tet_geometry3.h"
+#include "render/draw/screen_text.h"
 #include "render_test_util.h"
 
 // stbi_load comes from libstb, as in test_png.cpp (one definition per test

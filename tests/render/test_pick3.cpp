@@ -2,10 +2,10 @@
 // View3::project puts there, and the tet a pixel picks is the one an
 // independent clipping of the ray against every visible (shrunk) tet finds
 // first, under the slice and the filter as drawn.
-#include "render/pick3.h"
+#include "render/view/pick3.h"
 
-#include "core/delaunay3d.h"
-#include "core/scenes.h"
+#include "core/tet/delaunay3.h"
+#include "core/points/scenes.h"
 
 #include <glm/geometric.hpp>
 

@@ -1,6 +1,6 @@
-#include "core/errors.h"
-#include "render/image.h"
-#include "render/render_snapshot.h"
+#include "core/base/errors.h"
+#include "render/gl/image.h"
+#include "render/draw/picture2.h"
 #include "render_test_util.h"
 
 #include <stb/stb_image.h>

@@ -3,11 +3,11 @@
 // back to the caller, and a renderer building in the background draws the
 // same pictures as one building at draw. Also: the neighbours a TetComplex
 // hands over are those face matching finds.
-#include "core/delaunay3d.h"
-#include "core/scenes.h"
-#include "render/mesh_renderer3.h"
-#include "render/offscreen_context.h"
-#include "render/tet_geometry_builder3.h"
+#include "core/tet/delaunay3.h"
+#include "core/points/scenes.h"
+#include "render/draw/mesh_renderer3.h"
+#include "render/gl/offscreen_context.h"
+#include "render/draw/tet_geometry_builder3.h"
 #include "render_test_util.h"
 
 #include <gtest/gtest.h>

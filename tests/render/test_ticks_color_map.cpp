@@ -1,5 +1,5 @@
-#include "render/color_map.h"
-#include "render/ticks.h"
+#include "render/view/color_map.h"
+#include "render/view/ticks.h"
 #include "render_test_util.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-#include "render/layout2.h"
-#include "render/view2.h"
+#include "render/view/picture_layout.h"
+#include "render/view/view2.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The orbit camera: framing, orbiting, panning, zooming, projecting.
-#include "render/view3.h"
+#include "render/view/view3.h"
 
 #include <glm/geometric.hpp>
 

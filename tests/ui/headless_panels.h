@@ -3,7 +3,7 @@
 // a 1280x800 display, a built font atlas (NewFrame asserts without one, no
 // texture is uploaded) and simulated mouse and keyboard input. The 2D and
 // the 3D panel tests derive from it and draw their panels in drawFrame().
-#include "ui/panel_common.h"
+#include "ui/widgets/panel_common.h"
 
 #include <gtest/gtest.h>
 #include <imgui.h>

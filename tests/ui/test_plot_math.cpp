@@ -1,15 +1,15 @@
 // The arithmetic under the panels: nice ticks, binning, cross ratios from a
 // snapshot's triangles (SPEC §1.2), the quality figures against the quality
 // report of optim/evaluate2d, the inspector's numbers, the energy series.
-#include "core/delaunay2d.h"
-#include "core/quality2d.h"
-#include "core/scenes.h"
-#include "optim/evaluate2d.h"
-#include "optim/snapshot_builder2d.h"
-#include "optim/triangle_energy.h"
-#include "ui/panel_energy.h"
-#include "ui/plot_widget.h"
-#include "ui/snapshot_metrics.h"
+#include "core/tri/delaunay2.h"
+#include "core/tri/quality2.h"
+#include "core/points/scenes.h"
+#include "optim/report/evaluate2.h"
+#include "optim/worker/snapshot_builder2.h"
+#include "optim/energy/triangle_energy.h"
+#include "ui/panels/panel_energy.h"
+#include "ui/widgets/plot_widget.h"
+#include "ui/panels/snapshot_metrics2.h"
 
 #include <algorithm>
 #include <cmath>

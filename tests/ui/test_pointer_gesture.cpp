@@ -1,7 +1,7 @@
 // Clicks and drags in the mesh views: a press released near where it went
 // down is a click and moves nothing; beyond the slop it is a drag that moves
 // the view by the whole way from the press, and never picks.
-#include "ui/pointer_gesture.h"
+#include "ui/widgets/pointer_gesture.h"
 
 #include <gtest/gtest.h>
 

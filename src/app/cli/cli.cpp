@@ -1,0 +1,142 @@
+#include "app/cli/cli.h"
+
+#include "app/cli/commands.h"
+#include "core/base/errors.h"
+#include "app/gui/viewer.h"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <string>
+#include <vector>
+#include <iostream>
+
+namespace vdt {
+
+int runCli(int argc, char** argv) {
+  CLI::App app{"vdt: Delaunay meshes optimised by the hyperbolic-volume energy"};
+  app.require_subcommand(0, 1);
+
+  SceneOptions scene;
+  std::string out, file;
+  OptimizeOptions opt;
+
+  auto* gui = app.add_subcommand("gui", "The visualiser (the default): a live window over the optimiser");
+  addSceneOptions(*gui, scene);
+  ViewerOptions viewer;
+  std::string windowSize = "1280x800";
+  gui->add_option("--frames", viewer.frames, "Run this many frames, then exit (for scripts)")->check(CLI::PositiveNumber);
+  gui->add_option("--screenshot", viewer.screenshot, "With --frames: save the window as this PNG before exiting");
+  gui->add_option("--screenshot-scale", viewer.screenshotScale, "Screenshot size in window sizes: 1, 2 or 4")
+      ->check(CLI::IsMember({1, 2, 4}));
+  gui->add_flag("!--no-panels", viewer.screenshotPanels, "Screenshot of the mesh view alone");
+  gui->add_flag("--play", viewer.play, "Start the optimiser at once");
+  gui->add_option("--per-frame", viewer.perFrame,
+                  "Iterations per displayed frame while playing (0: as fast as possible; the panel has the same control)")
+      ->check(CLI::Range(0, 20));
+  gui->add_option("--scheme", viewer.scheme, "Optimiser scheme at start: fast | thesis (the panel can change it)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fast", "thesis"}));
+  gui->add_option("--step", viewer.step,
+                  "Thesis: step ε in mesh units (default 1e-3). Fast: first trial step as a fraction of the "
+                  "local edge length (default 0.1)")
+      ->check(CLI::PositiveNumber);
+  gui->add_option("--size", windowSize, "Window size WIDTHxHEIGHT")->capture_default_str();
+
+  auto* tri = app.add_subcommand("triangulate", "Delaunay mesh of the scene's points");
+  addSceneOptions(*tri, scene);
+  tri->add_option("--out", out, "Output mesh: .off .obj .ply (2D); .mesh .ele (+.node) .vtk (3D)")->required();
+
+  auto* optimize =
+      app.add_subcommand("optimize", "Run the optimiser headless and write results to a directory");
+  addSceneOptions(*optimize, scene);
+  optimize->add_option("--out", out, "Output directory")->required();
+  optimize->add_option("--energy", opt.energy, "hyperbolic | odt | cvt")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"hyperbolic", "odt", "cvt"}));
+  optimize->add_option("--scheme", opt.scheme, "fast | thesis")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fast", "thesis"}));
+  optimize
+      ->add_option("--step", opt.step,
+                   "Thesis: step ε in mesh units (default 1e-3). Fast: first trial step as a fraction of the "
+                   "local edge length (default 0.1)")
+      ->check(CLI::PositiveNumber);
+  optimize->add_option("--iters", opt.iters, "Maximum number of iterations")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  optimize->add_option("--tol", opt.tol, "Stop when the relative energy change falls below this")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  optimize->add_option("--threads", opt.threads, "Worker threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  optimize->add_option("--boundary", opt.boundary, "fixed | slide")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fixed", "slide"}));
+  optimize->add_option("--format", opt.format,
+                       "Mesh format of before.* and after.*: off | obj | ply (2D, default off); mesh | ele | vtk "
+                       "(3D, default mesh)")
+      ->check(CLI::IsMember({"off", "obj", "ply", "mesh", "ele", "vtk"}));
+  optimize->add_flag("--quiet", opt.quiet, "No progress lines on stderr");
+  optimize->add_flag("!--no-pictures", opt.pictures, "Skip before.png and after.png");
+  optimize->add_flag("--check", opt.check,
+                     "Validate the mesh exactly after every iteration (slow; for debugging)");
+
+  auto* eval = app.add_subcommand("eval", "Energy and quality of a mesh as it is, JSON on stdout");
+  eval->add_option("FILE", file, "Mesh (.off .obj .ply; .mesh .ele) or point file")->required();
+
+  auto* render = app.add_subcommand("render", "Offscreen picture of a mesh, point file or scene (no display needed)");
+  std::string size = "1280x800";
+  PictureOptions picture;
+  render->add_option("FILE", file,
+                     "Mesh (.off .obj .ply; .mesh .ele: drawn as it is) or point file (triangulated)");
+  addSceneOptions(*render, scene);
+  render->add_option("--out", out, "Output picture (.png)")->required();
+  render->add_option("--size", size, "Picture size WIDTHxHEIGHT")->capture_default_str();
+  render->add_option("--color-by", picture.colorBy,
+                     "2D: energy-ratio | min-angle | radius-ratio; 3D: min-dihedral | energy-ratio | radius-ratio "
+                     "(default: energy-ratio in 2D, min-dihedral in 3D)")
+      ->check(CLI::IsMember({"energy-ratio", "min-angle", "radius-ratio", "min-dihedral"}));
+  render->add_option("--title", picture.title, "Title line (default: the input's name)");
+
+  // `vdt [gui] [SCENE]` (SPEC §3): options without a subcommand are the
+  // visualiser's, so `vdt --random 2000 --dim 3` opens the window. Help stays
+  // the whole program's.
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && args[0].starts_with("-") && args[0] != "-h" && args[0] != "--help")
+    args.insert(args.begin(), "gui");
+  std::reverse(args.begin(), args.end()); // CLI11 takes the arguments last-first
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e); // prints help or the error
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*tri)
+      return runTriangulate(scene, out);
+    if (*optimize)
+      return runOptimize(scene, opt, out);
+    if (*eval)
+      return runEval(file);
+    if (*render) {
+      parseSize(size, picture.width, picture.height);
+      return runRender(scene, file, picture, out);
+    }
+    // `vdt` alone, or `vdt gui`: the visualiser.
+    if (!viewer.screenshot.empty() && viewer.frames == 0)
+      throw InputError("--screenshot needs --frames N (the frame to save)");
+    parseSize(windowSize, viewer.width, viewer.height);
+    viewer.scene = scene;
+    return runViewer(viewer);
+  } catch (const InputError& e) {
+    std::cerr << "vdt: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "vdt: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+} // namespace vdt

@@ -1,0 +1,35 @@
+#include "app/cli/commands.h"
+
+#include "core/io/mesh_io2.h"
+#include "core/io/mesh_io3.h"
+#include "optim/report/evaluate3.h"
+#include "app/cli/report_json.h"
+
+#include <iostream>
+
+namespace vdt {
+
+int runEval(const std::string& file) {
+  // A mesh is evaluated as it is; a point file is triangulated first.
+  if (isTetMeshPath(file)) {
+    std::cout << toJson(evaluate3d(readTetMesh(file))).dump(2) << "\n";
+    return 0;
+  }
+  Mesh2 mesh;
+  if (isMesh2Path(file)) {
+    mesh = readMesh2(file);
+  } else {
+    SceneOptions scene;
+    scene.in = file;
+    std::cerr << "note: " << file << " holds points; evaluating their Delaunay triangulation\n";
+    if (sceneDimension(scene) == 3) {
+      std::cout << toJson(evaluate3d(loadScene3(scene).mesh)).dump(2) << "\n";
+      return 0;
+    }
+    mesh = loadScene(scene).mesh;
+  }
+  std::cout << toJson(evaluate2d(mesh)).dump(2) << "\n";
+  return 0;
+}
+
+} // namespace vdt

@@ -1,0 +1,85 @@
+#include "app/cli/commands.h"
+
+#include "core/base/errors.h"
+#include "core/io/mesh_io2.h"
+#include "core/tri/validate2.h"
+#include "optim/scheme/optimizer2.h"
+#include "app/cli/optimize_run.h"
+#include "app/cli/picture.h"
+#include "app/cli/report_json.h"
+
+#include <filesystem>
+#include <iostream>
+
+namespace vdt {
+namespace {
+
+void checkOptions(const OptimizeOptions& o) {
+  if (o.energy != "hyperbolic")
+    throw NotImplementedError("--energy " + o.energy +
+                              " is not available yet; only hyperbolic is implemented");
+  if (o.boundary != "fixed")
+    throw NotImplementedError("--boundary " + o.boundary +
+                              " is not available yet; boundary vertices stay fixed");
+  if (o.iters < 0)
+    throw InputError("--iters must be >= 0");
+  if (!(o.tol >= 0.0))
+    throw InputError("--tol must be >= 0");
+  if (o.threads < 0)
+    throw InputError("--threads must be >= 0");
+}
+
+} // namespace
+
+int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir) {
+  checkOptions(opts);
+  if (sceneDimension(scene) == 3)
+    return runOptimize3(scene, opts, outDir);
+  const auto o = optimizerOptions<Optimizer2Options>(opts);
+  const std::string ext = meshExtension(opts.format, "a 2D mesh", {"off", "obj", "ply"});
+  const std::filesystem::path dir = prepareOutputDirectory(outDir);
+
+  SceneMesh s = loadScene(scene);
+  if (scene.delaunay != "incremental")
+    std::cerr << "note: --delaunay " << scene.delaunay
+              << " applies to 3D; 2D meshes are built incrementally\n";
+  writeMesh2(s.mesh, (dir / ("before" + ext)).string());
+  auto picture = [&](const Mesh2& mesh, int iteration, double energy, const char* name) {
+    writePicture(opts, dir, s.description, name, iteration, {},
+                 [&](const PictureOptions& p, const std::string& path) {
+                   writeMeshPicture(mesh, iteration, energy, p, path);
+                 });
+  };
+  const Quality2 before = evaluate2d(s.mesh);
+  RunReport report;
+  report.dim = 2;
+  report.scene = s.description;
+  for (auto v : s.mesh.vertices())
+    report.boundaryVertices += s.mesh.is_boundary(v) ? 1 : 0;
+  report.vertices = s.mesh.n_vertices();
+
+  Optimizer2 optimizer(std::move(s.mesh), o);
+  picture(optimizer.mesh(), 0, optimizer.energy(), "before");
+  const IterationsRun run = runIterations(
+      optimizer, opts,
+      [](const Mesh2& mesh) {
+        const Validation2 v = validateMesh2(mesh);
+        return v.valid ? std::string() : v.problem;
+      },
+      [](const IterationRecord&) { return ""; });
+  const Quality2 after = evaluate2d(optimizer.mesh());
+
+  writeMesh2(optimizer.mesh(), (dir / ("after" + ext)).string());
+  picture(optimizer.mesh(), optimizer.iterations(), optimizer.energy(), "after");
+  report.iterations = optimizer.iterations();
+  report.converged = optimizer.converged();
+  report.seconds = run.seconds;
+  report.energyBefore = before.energy;
+  report.energyAfter = after.energy;
+  writeRunFiles(dir, run.history, runStats(report, opts, toJson(before), toJson(after)));
+  printOptimized(report) << ", min angle " << before.angleMinDeg << "° -> " << after.angleMinDeg << "°; wrote "
+                         << outDir << "\n";
+  return 0;
+}
+
+} // namespace vdt

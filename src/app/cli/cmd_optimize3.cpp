@@ -1,0 +1,83 @@
+// `vdt optimize` on a 3D scene: the tetrahedral counterpart of cmd_optimize2.cpp.
+#include "app/cli/commands.h"
+
+#include "core/io/mesh_io3.h"
+#include "core/tet/validate3.h"
+#include "optim/report/evaluate3.h"
+#include "optim/scheme/optimizer3.h"
+#include "app/cli/optimize_run.h"
+#include "app/cli/picture.h"
+#include "app/cli/report_json.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace vdt {
+
+int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir) {
+  const auto o = optimizerOptions<Optimizer3Options>(opts);
+  const std::string ext = meshExtension(opts.format, "a 3D mesh", {"mesh", "ele", "vtk"});
+  const std::filesystem::path dir = prepareOutputDirectory(outDir);
+
+  SceneMesh3 s = loadScene3(scene);
+  if (!opts.quiet)
+    std::fprintf(stderr, "Delaunay (%s) of %s: %zu tets in %.3f s\n", scene.delaunay.c_str(), s.description.c_str(),
+                 s.mesh.finiteTetCount(), s.seconds);
+  const TetMesh beforeMesh = s.mesh.toTetMesh();
+  writeTetMesh((dir / ("before" + ext)).string(), beforeMesh);
+  auto picture = [&](const TetMesh& mesh, int iteration, const char* name) {
+    PictureOptions p;
+    p.colorBy = "min-dihedral";
+    writePicture(opts, dir, s.description, name, iteration, p,
+                 [&](const PictureOptions& q, const std::string& path) { writeTetMeshPicture(mesh, q, path); });
+  };
+  const Quality3 before = evaluate3d(s.mesh);
+  RunReport report;
+  report.dim = 3;
+  report.scene = s.description;
+  for (VertexId v = 0; v < s.mesh.vertexCount(); ++v)
+    report.boundaryVertices += s.mesh.isBoundary(v) ? 1 : 0;
+  report.vertices = s.mesh.vertexCount();
+  picture(beforeMesh, 0, "before");
+
+  Optimizer3 optimizer(std::move(s.mesh), o);
+  std::size_t stuckFaces = 0;
+  const IterationsRun run = runIterations(
+      optimizer, opts,
+      [](const TetComplex& mesh) {
+        const Validation3 v = validate(mesh);
+        return v.ok ? std::string() : v.problems.empty() ? std::string("?") : v.problems.front();
+      },
+      [&](const IterationRecord3& r) {
+        stuckFaces += r.stuckFaces;
+        return r.stuckRepairs > 0 ? "  (flips stuck: rebuilt)" : "";
+      });
+  const Quality3 after = evaluate3d(optimizer.mesh());
+  const TetMesh afterMesh = optimizer.mesh().toTetMesh();
+
+  writeTetMesh((dir / ("after" + ext)).string(), afterMesh);
+  picture(afterMesh, optimizer.iterations(), "after");
+  report.iterations = optimizer.iterations();
+  report.converged = optimizer.converged();
+  report.seconds = run.seconds;
+  report.energyBefore = before.energy;
+  report.energyAfter = after.energy;
+  const RepairCounts3& rc = optimizer.repairCounts();
+  nlohmann::json stats = runStats(report, opts, toJson(before), toJson(after));
+  stats["delaunay_construction"] = scene.delaunay;
+  stats["repair"] = {{"flip_repairs", rc.flipRepairs},
+                     {"rebuilds", rc.rebuilds},
+                     {"stuck_faces", stuckFaces},
+                     {"flips_2_3", rc.flips23},
+                     {"flips_3_2", rc.flips32},
+                     {"flips_4_4", rc.flips44},
+                     {"rejected_moves", rc.rejectedMoves}};
+  writeRunFiles(dir, run.history, stats);
+  printOptimized(report) << ", min dihedral " << before.dihedralMinDeg << "° -> " << after.dihedralMinDeg
+                         << "°, tets with min dihedral < 10°: " << before.fracMinDihedralLt10 * 100.0 << "% -> "
+                         << after.fracMinDihedralLt10 * 100.0 << "%; wrote " << outDir << "\n";
+  return 0;
+}
+
+} // namespace vdt

@@ -1,0 +1,66 @@
+#include "app/cli/commands.h"
+
+#include "core/base/errors.h"
+#include "core/io/mesh_io2.h"
+#include "core/io/mesh_io3.h"
+#include "optim/energy/mesh_energy2.h"
+#include "optim/energy/triangle_soup.h"
+#include "app/cli/picture.h"
+
+#include <iostream>
+
+namespace vdt {
+namespace {
+
+int renderTetFile(const std::string& file, const PictureOptions& picture, const std::string& out) {
+  PictureOptions p = picture;
+  if (p.title.empty()) p.title = file;
+  writeTetMeshPicture(readTetMesh(file), p, out); // drawn as it is
+  std::cout << "wrote " << out << " (" << p.width << "x" << p.height << ", " << file << ")\n";
+  return 0;
+}
+
+} // namespace
+
+int runRender(const SceneOptions& scene, const std::string& file, const PictureOptions& picture,
+              const std::string& out) {
+  if (out.size() < 4 || out.substr(out.size() - 4) != ".png") throw InputError("--out " + out + ": expected a .png file");
+  if (!file.empty() && (!scene.in.empty() || scene.random != 0))
+    throw InputError("give a FILE or a SCENE (--in/--random), not both");
+  if (!file.empty() && isTetMeshPath(file))
+    return renderTetFile(file, picture, out);
+  {
+    SceneOptions s = scene;
+    if (!file.empty()) s.in = file;
+    if (sceneDimension(s) == 3) {
+      SceneMesh3 sm = loadScene3(s);
+      PictureOptions p = picture;
+      if (p.title.empty()) p.title = sm.description;
+      writeTetMeshPicture(sm.mesh.toTetMesh(), p, out);
+      std::cout << "wrote " << out << " (" << p.width << "x" << p.height << ", " << sm.description << ")\n";
+      return 0;
+    }
+  }
+  Mesh2 mesh;
+  std::string what;
+  if (!file.empty() && isMesh2Path(file)) {
+    mesh = readMesh2(file); // drawn as it is
+    what = file;
+  } else {
+    SceneOptions s = scene;
+    if (!file.empty()) s.in = file;
+    SceneMesh sm = loadScene(s);
+    mesh = std::move(sm.mesh);
+    what = sm.description;
+  }
+  const TriangleSoup2 soup = TriangleSoup2::fromMesh(mesh);
+  EnergyWorkspace2 ws;
+  const double energy = meshEnergy(soup, soup.pos, ws);
+  PictureOptions p = picture;
+  if (p.title.empty()) p.title = what;
+  writeMeshPicture(mesh, 0, energy, p, out);
+  std::cout << "wrote " << out << " (" << p.width << "x" << p.height << ", " << what << ")\n";
+  return 0;
+}
+
+} // namespace vdt

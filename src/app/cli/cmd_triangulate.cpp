@@ -1,0 +1,31 @@
+#include "app/cli/commands.h"
+
+#include "core/base/errors.h"
+#include "core/io/mesh_io2.h"
+#include "core/io/mesh_io3.h"
+
+#include <iostream>
+
+namespace vdt {
+
+int runTriangulate(const SceneOptions& scene, const std::string& out) {
+  if (sceneDimension(scene) == 3) {
+    if (!isTetMeshPath(out))
+      throw InputError("--out " + out + ": a 3D mesh is written as .mesh, .ele (with its .node) or .vtk");
+    SceneMesh3 s = loadScene3(scene);
+    writeTetMesh(out, s.mesh.toTetMesh());
+    std::cout << "wrote " << out << ": " << s.mesh.vertexCount() << " vertices, " << s.mesh.finiteTetCount()
+              << " tets (" << s.description << "; " << scene.delaunay << " construction, " << s.seconds
+              << " s)\n";
+    return 0;
+  }
+  if (!isMesh2Path(out))
+    throw InputError("--out " + out + ": a 2D mesh is written as .off, .obj or .ply");
+  SceneMesh s = loadScene(scene);
+  writeMesh2(s.mesh, out);
+  std::cout << "wrote " << out << ": " << s.mesh.n_vertices() << " vertices, " << s.mesh.n_faces()
+            << " triangles (" << s.description << ")\n";
+  return 0;
+}
+
+} // namespace vdt

@@ -1,0 +1,34 @@
+#pragma once
+// The headless subcommands. Each returns the process exit code and throws
+// InputError for bad input (the CLI maps it to exit 2).
+#include "app/cli/picture.h"
+#include "app/cli/scene_input.h"
+
+#include <filesystem>
+#include <string>
+
+namespace vdt {
+
+struct OptimizeOptions {
+  std::string energy = "hyperbolic";
+  std::string scheme = "fast";
+  double step = 0.0; // 0: the scheme's default
+  int iters = 1000;
+  double tol = 1e-10;
+  int threads = 0;
+  std::string boundary = "fixed";
+  std::string format; // empty: off (2D), mesh (3D)
+  bool quiet = false;
+  bool check = false; // validate the mesh (exactly) after every iteration
+  bool pictures = true; // before.png and after.png
+};
+
+int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir);
+
+int runTriangulate(const SceneOptions& scene, const std::string& out);
+int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir);
+int runEval(const std::string& file);
+int runRender(const SceneOptions& scene, const std::string& file, const PictureOptions& picture,
+              const std::string& out);
+
+} // namespace vdt

@@ -1,0 +1,116 @@
+#pragma once
+// What `vdt optimize` does the same in 2D and 3D, around each dimension's
+// own mesh, optimiser, validation and report: the optimiser's options from
+// the command line, the output folder and format, the iterations with their
+// history and progress, the pictures (which may fail without a GL context),
+// and the files and summary line of the run.
+#include "app/cli/commands.h"
+#include "optim/scheme/optimizer2.h" // parseScheme
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <initializer_list>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace vdt {
+
+// The optimiser options that the command line gives as they are.
+template <class Options> Options optimizerOptions(const OptimizeOptions& opts) {
+  Options o;
+  o.scheme = parseScheme(opts.scheme);
+  o.step = opts.step;
+  o.tol = opts.tol;
+  o.threads = opts.threads;
+  return o;
+}
+
+// ".FORMAT" of --format, one of `formats` (the first when none is given);
+// throws InputError naming what `meshKind` ("a 2D mesh") is written as.
+std::string meshExtension(const std::string& format, const char* meshKind, std::initializer_list<const char*> formats);
+
+std::string historyHeader();
+std::string historyRow(int iteration, double energy, double maxDisplacement, std::size_t flips, double seconds);
+// Creates DIR (and parents); throws InputError with the reason when it cannot.
+std::filesystem::path prepareOutputDirectory(const std::string& outDir);
+
+// NAME.png in dir (unless --no-pictures), titled with the scene and the
+// iteration; write(options, path) draws it. One that fails (no GL context)
+// is a warning: the numbers are still worth having.
+template <class Write>
+void writePicture(const OptimizeOptions& opts, const std::filesystem::path& dir, const std::string& scene,
+                  const char* name, int iteration, PictureOptions p, Write&& write) {
+  if (!opts.pictures)
+    return;
+  p.title = scene + ", " + name + ": iteration " + std::to_string(iteration);
+  try {
+    write(p, (dir / (std::string(name) + ".png")).string());
+  } catch (const std::runtime_error& e) {
+    std::cerr << "warning: " << name << ".png not written: " << e.what() << "\n";
+  }
+}
+
+struct IterationsRun {
+  std::string history; // history.csv
+  double seconds = 0.0;
+};
+
+// Iterates until convergence or --iters: a history row each, the exact
+// validation of --check (problem(mesh): what is wrong, empty when valid)
+// and, unless --quiet, progress on stderr at most once a second and for the
+// last. onIteration(record) sees each record and returns a note for its
+// progress line.
+template <class Optimizer, class Problem, class OnIteration>
+IterationsRun runIterations(Optimizer& optimizer, const OptimizeOptions& opts, Problem&& problem,
+                            OnIteration&& onIteration) {
+  IterationsRun run;
+  run.history = historyHeader();
+  run.history += historyRow(0, optimizer.energy(), 0.0, 0, 0.0);
+  const auto start = std::chrono::steady_clock::now();
+  auto lastReport = start;
+  for (int k = 0; k < opts.iters && !optimizer.converged(); ++k) {
+    const auto r = optimizer.iterate();
+    const char* note = onIteration(r);
+    if (opts.check) {
+      const std::string what = problem(optimizer.mesh());
+      if (!what.empty())
+        throw std::logic_error("mesh invalid after iteration " + std::to_string(r.iteration) + ": " + what);
+    }
+    run.history += historyRow(r.iteration, r.energy, r.maxDisplacement, r.flips, r.seconds);
+    const auto now = std::chrono::steady_clock::now();
+    if (!opts.quiet &&
+        (now - lastReport > std::chrono::seconds(1) || optimizer.converged() || k + 1 == opts.iters)) {
+      std::fprintf(stderr, "iteration %d  energy %.12g  max move %.3g  flips %zu%s\n", r.iteration, r.energy,
+                   r.maxDisplacement, r.flips, note);
+      lastReport = now;
+    }
+  }
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+// What stats.json and the summary line say in either dimension.
+struct RunReport {
+  int dim = 2;
+  std::string scene;
+  std::size_t vertices = 0;
+  std::size_t boundaryVertices = 0;
+  int iterations = 0;
+  bool converged = false;
+  double seconds = 0.0;
+  double energyBefore = 0.0, energyAfter = 0.0;
+};
+
+// The keys of stats.json both dimensions have; each adds its own.
+nlohmann::json runStats(const RunReport& run, const OptimizeOptions& opts, nlohmann::json before,
+                        nlohmann::json after);
+// history.csv and stats.json in dir.
+void writeRunFiles(const std::filesystem::path& dir, const std::string& history, const nlohmann::json& stats);
+// "optimized SCENE: N iterations in S s, energy A -> B (converged)" on
+// stdout; the caller goes on with its own measures and "; wrote DIR".
+std::ostream& printOptimized(const RunReport& run);
+
+} // namespace vdt

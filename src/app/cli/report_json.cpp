@@ -1,0 +1,50 @@
+#include "app/cli/report_json.h"
+
+namespace vdt {
+namespace {
+
+// The keys of both dimensions' reports; each adds its own measures.
+template <class Quality> nlohmann::json sharedKeys(const Quality& q) {
+  return {
+      {"simplices", q.simplices},
+      {"energy", q.energy},
+      {"energy_ratio", q.energyRatio},
+      {"delaunay", q.delaunay},
+      {"inverted", q.inverted},
+  };
+}
+
+} // namespace
+
+nlohmann::json toJson(const Quality2& q) {
+  nlohmann::json j = sharedKeys(q);
+  j.update({
+      {"angle_min_deg", q.angleMinDeg},
+      {"angle_max_deg", q.angleMaxDeg},
+      {"frac_min_angle_lt_30", q.fracMinAngleLt30},
+      {"frac_angles_50_70", q.fracAngles50to70},
+      {"cross_ratio_frac_0_9_1_1", q.crossRatioFrac09to11},
+      {"radius_ratio_min", q.radiusRatioMin},
+      {"angle_histogram", q.angleHistogram},
+  });
+  return j;
+}
+
+nlohmann::json toJson(const Quality3& q) {
+  nlohmann::json j = sharedKeys(q);
+  j.update({
+      {"dihedral_min_deg", q.dihedralMinDeg},
+      {"dihedral_max_deg", q.dihedralMaxDeg},
+      {"frac_min_dihedral_lt_10", q.fracMinDihedralLt10},
+      {"frac_min_dihedral_lt_20", q.fracMinDihedralLt20},
+      {"frac_max_dihedral_gt_160", q.fracMaxDihedralGt160},
+      {"min_sine_min", q.minSineMin},
+      {"volume_length_min", q.volumeLengthMin},
+      {"radius_ratio_min", q.radiusRatioMin},
+      {"interior_slivers", q.interiorSlivers},
+      {"dihedral_histogram", q.dihedralHistogram},
+  });
+  return j;
+}
+
+} // namespace vdt

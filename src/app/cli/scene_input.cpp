@@ -1,0 +1,145 @@
+#include "app/cli/scene_input.h"
+
+#include "core/base/errors.h"
+#include "core/io/mesh_io2.h"
+#include "core/io/mesh_io3.h"
+#include "core/io/point_io.h"
+#include "core/points/scenes.h"
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iostream>
+
+namespace vdt {
+
+void addSceneOptions(CLI::App& cmd, SceneOptions& opts) {
+  auto* in = cmd.add_option("--in", opts.in, "Point file (.xyz .txt .node), 2D mesh (.off .obj .ply) or 3D mesh (.mesh .ele)");
+  auto* random =
+      cmd.add_option("--random", opts.random, "Generate N random points instead of reading a file");
+  in->excludes(random);
+  cmd.add_option("--dim", opts.dim, "Dimension, 2 or 3 (default: follows the input)")
+      ->check(CLI::IsMember({2, 3}));
+  cmd.add_option("--domain", opts.domain, "disk, disk-ring, square (2D); cube, cube-shell (3D)")
+      ->check(CLI::IsMember({"disk", "disk-ring", "square", "cube", "cube-shell"}));
+  cmd.add_option("--seed", opts.seed, "Random seed of the scene")->capture_default_str();
+  cmd.add_option("--delaunay", opts.delaunay,
+                 "3D construction: incremental (Bowyer-Watson) | quickhull (the thesis' lifted hull)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"incremental", "quickhull"}));
+}
+
+int sceneDimension(const SceneOptions& opts) {
+  if (opts.dim != 0)
+    return opts.dim;
+  if (opts.in.empty())
+    return opts.domain.empty() ? 2 : sceneDimension(opts.domain);
+  if (isMesh2Path(opts.in))
+    return 2;
+  if (isTetMeshPath(opts.in))
+    return 3;
+  return readPoints(opts.in).dim;
+}
+
+namespace {
+
+[[noreturn]] void wrongDimension(const std::string& what, int dim) {
+  throw InputError(what + " is " + std::to_string(dim) + "D but --dim " + std::to_string(5 - dim) +
+                   " was given");
+}
+
+void requireScene(const SceneOptions& opts) {
+  if (opts.in.empty() && opts.random == 0)
+    throw InputError("no scene: give --in FILE or --random N");
+}
+
+std::string describe(const SceneSpec& spec) {
+  return spec.domain + ", " + std::to_string(spec.n) + " points, seed " + std::to_string(spec.seed);
+}
+
+// Runs the Delaunay construction build() into `out` (a SceneMesh or
+// SceneMesh3 with its description set), naming the scene in its errors,
+// and warns on stderr about merged duplicates.
+template <class Scene, class Build> void triangulateInto(Scene& out, Build&& build) {
+  auto dt = [&] {
+    try {
+      return build();
+    } catch (const InputError& e) {
+      throw InputError(out.description + ": " + e.what());
+    }
+  }();
+  if (dt.stats.duplicates > 0)
+    std::cerr << "warning: " << out.description << ": merged " << dt.stats.duplicates << " duplicate point"
+              << (dt.stats.duplicates == 1 ? "" : "s") << "\n";
+  out.mesh = std::move(dt.mesh);
+  out.inputPoints = dt.stats.inputPoints;
+  out.duplicates = dt.stats.duplicates;
+}
+
+} // namespace
+
+SceneMesh loadScene(const SceneOptions& opts) {
+  requireScene(opts);
+  std::vector<glm::dvec2> pts;
+  SceneMesh out;
+  if (!opts.in.empty()) {
+    if (isTetMeshPath(opts.in))
+      wrongDimension(opts.in, 3);
+    if (isMesh2Path(opts.in)) {
+      const Mesh2 m = readMesh2(opts.in);
+      for (auto v : m.vertices())
+        pts.push_back(pos2(m, v));
+    } else {
+      const PointSet ps = readPoints(opts.in);
+      if (ps.dim == 3 || opts.dim == 3)
+        throw InputError(opts.in + ": the points are 3D; this path builds 2D meshes");
+      for (const auto& p : ps.points)
+        pts.emplace_back(p.x, p.y);
+    }
+    out.description = opts.in;
+  } else {
+    const int dim = opts.dim != 0 ? opts.dim : (opts.domain.empty() ? 2 : sceneDimension(opts.domain));
+    if (dim == 3)
+      throw InputError("the scene is 3D; this path builds 2D meshes");
+    SceneSpec spec{opts.domain.empty() ? "disk" : opts.domain, opts.random, opts.seed};
+    if (sceneDimension(spec.domain) != 2)
+      wrongDimension("domain '" + spec.domain + "'", 3);
+    for (const auto& p : makeScene(spec))
+      pts.emplace_back(p.x, p.y);
+    out.description = describe(spec);
+  }
+  triangulateInto(out, [&] { return delaunay2d(pts); });
+  return out;
+}
+
+SceneMesh3 loadScene3(const SceneOptions& opts) {
+  requireScene(opts);
+  std::vector<glm::dvec3> pts;
+  SceneMesh3 out;
+  if (!opts.in.empty()) {
+    if (isMesh2Path(opts.in))
+      wrongDimension(opts.in, 2);
+    if (isTetMeshPath(opts.in)) {
+      pts = readTetMesh(opts.in).points;
+    } else {
+      pts = readPoints(opts.in).points; // 2D points (z = 0) are reported as coplanar below
+    }
+    out.description = opts.in;
+  } else {
+    SceneSpec spec{opts.domain.empty() ? "cube" : opts.domain, opts.random, opts.seed};
+    if (sceneDimension(spec.domain) != 3)
+      wrongDimension("domain '" + spec.domain + "'", 2);
+    pts = makeScene(spec);
+    out.description = describe(spec);
+  }
+  const Delaunay3Method method =
+      opts.delaunay == "quickhull" ? Delaunay3Method::QuickHull : Delaunay3Method::Incremental;
+  triangulateInto(out, [&] {
+    const auto start = std::chrono::steady_clock::now();
+    Delaunay3Result dt = delaunay3d(pts, method);
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return dt;
+  });
+  return out;
+}
+
+} // namespace vdt

@@ -1,0 +1,46 @@
+#pragma once
+// The interactive visualiser: a GLFW window over the optimisation thread,
+// the mesh drawn by the render layer and the ImGui panels of the ui layer.
+// One Viewer owns the window, the worker, the renderer and the panels; all GL
+// work happens on the thread that runs it.
+#include "app/cli/scene_input.h"
+
+#include <optional>
+
+struct GLFWwindow;
+
+#include <string>
+
+namespace vdt {
+
+struct ViewerOptions {
+  SceneOptions scene;     // empty: disk-ring, 1000 points, seed 1
+  int frames = 0;         // > 0: run this many frames, then exit (scripts, tests)
+  std::string screenshot; // with frames: save the window here first
+  int screenshotScale = 1; // 1, 2 or 4 times the window
+  bool screenshotPanels = true;
+  bool play = false;      // start the optimiser at once
+  int perFrame = 0;       // with play: at most this many iterations per frame (0: no limit)
+  std::string scheme = "fast"; // the optimiser's scheme at start: fast | thesis
+  double step = 0.0;           // its step (0: the scheme's default)
+  int width = 1280;
+  int height = 800;
+};
+
+// Returns the exit code. Without a display it says so and returns 2. The
+// window opens on the 2D or the 3D view, as the scene's dimension says; a
+// scene of the other dimension (the panel's 2D / 3D choice, a file loaded or
+// dropped) replaces the view in the same window.
+int runViewer(const ViewerOptions& options);
+
+// How one view's session in the window ended: its exit code, the frames it
+// drew, and the scene the other dimension's view is to open, if any.
+struct ViewEnd {
+  int code = 0;
+  int frames = 0;
+  std::optional<SceneOptions> next;
+};
+ViewEnd runView2(GLFWwindow* window, const ViewerOptions& options);
+ViewEnd runView3(GLFWwindow* window, const ViewerOptions& options); // viewer3.cpp
+
+} // namespace vdt

@@ -1,0 +1,272 @@
+#include "app/gui/window_session.h"
+
+#include <glad/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "core/base/errors.h"
+#include "render/gl/gl_loader.h"
+#include "render/gl/image.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+namespace vdt {
+namespace {
+
+// vdt_YYYYMMDD_HHMMSS.png in the working directory; a second screenshot in
+// the same second gets _2, _3, ... rather than replacing the first.
+std::string timestampedName() {
+  const std::time_t t = std::time(nullptr);
+  char stem[64];
+  std::strftime(stem, sizeof stem, "vdt_%Y%m%d_%H%M%S", std::localtime(&t));
+  std::string name = std::string(stem) + ".png";
+  std::error_code ec;
+  for (int k = 2; std::filesystem::exists(name, ec) && k < 10000; ++k)
+    name = std::string(stem) + "_" + std::to_string(k) + ".png";
+  return name;
+}
+
+} // namespace
+
+int runInWindow(const ViewerOptions& options, const char* noDisplay,
+                const std::function<int(GLFWwindow*)>& session) {
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((!display || !*display) && (!wayland || !*wayland)) {
+    std::cerr << noDisplay;
+    return 2;
+  }
+  glfwSetErrorCallback([](int, const char* text) { std::cerr << "vdt: GLFW: " << text << "\n"; });
+  if (!glfwInit()) {
+    std::cerr << noDisplay;
+    return 2;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(options.width, options.height, "vdt", nullptr, nullptr);
+  if (!window) {
+    std::cerr << "vdt: could not open an OpenGL 3.3 core window on this display\n";
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  int code = 0;
+  try {
+    render::loadGl(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress));
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr; // the default layout every time, no file left behind
+    ImGui::StyleColorsDark();
+    // The scroll callback is installed by the WindowSession and chains to
+    // the backend's; the others are the backend's own.
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    code = session(window); // GL objects and the worker go before the context
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  } catch (const InputError& e) {
+    std::cerr << "vdt: error: " << e.what() << "\n";
+    code = 2;
+  } catch (const std::exception& e) {
+    std::cerr << "vdt: internal error: " << e.what() << "\n";
+    code = 1;
+  }
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return code;
+}
+
+WindowSession::WindowSession(GLFWwindow* window, const ViewerOptions& options)
+    : window_(window), options_(options) {
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
+    if (count > 0)
+      static_cast<WindowSession*>(glfwGetWindowUserPointer(w))->dropped_ = paths[0];
+  });
+  glfwSetScrollCallback(window_, [](GLFWwindow* w, double dx, double dy) {
+    ImGui_ImplGlfw_ScrollCallback(w, dx, dy); // the backend's own, chained
+    static_cast<WindowSession*>(glfwGetWindowUserPointer(w))->scroll_ += dy;
+  });
+}
+
+int WindowSession::run() {
+  int& frame = frames_;
+  for (; !glfwWindowShouldClose(window_) && !nextScene_; ++frame) {
+    drawFrame();
+    if (options_.frames > 0 && frame + 1 >= options_.frames) {
+      if (!options_.screenshot.empty())
+        saveScreenshot(options_.screenshotScale, options_.screenshotPanels, options_.screenshot);
+      say("stopped after " + std::to_string(options_.frames) + " frames at " + shownState(), false);
+      return 0;
+    }
+    // Ctrl+Q closes the window, as in most desktop programs.
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false))
+      glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    applyCommands();
+    glfwSwapBuffers(window_);
+    // An idle window draws nothing until input comes (a frame of 10^5 tets
+    // costs llvmpipe 0.1 s), but a few frames after each event, which ImGui
+    // needs to settle (popups open, hover states follow). A scripted run
+    // (--frames) still draws one at least every 0.1 s, so that it ends.
+    if (!idle()) {
+      quietFrames_ = 0;
+      glfwPollEvents();
+    } else if (quietFrames_ < kSettleFrames) {
+      ++quietFrames_;
+      glfwPollEvents();
+    } else if (options_.frames > 0) {
+      glfwWaitEventsTimeout(0.1);
+    } else {
+      glfwWaitEvents();
+      quietFrames_ = 0;
+    }
+  }
+  if (nextScene_)
+    return 0; // the other view takes the window over
+  // What was shown last, for whoever ran it from a script or a terminal.
+  say("window closed after " + std::to_string(frame) + " frames at " + shownState(), false);
+  return 0;
+}
+
+// Everything of one frame up to (not including) the swap.
+void WindowSession::drawFrame() {
+  update();
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  buildUi();
+  ImGui::Render();
+
+  int fbw = 0, fbh = 0;
+  glfwGetFramebufferSize(window_, &fbw, &fbh);
+  render::Framebuffer::bindDefault();
+  glViewport(0, 0, fbw, fbh);
+  const glm::vec4 bg = background();
+  glClearColor(bg.r, bg.g, bg.b, bg.a);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  drawMeshInto(0, 1.0, fbh);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+double WindowSession::contentScale() const {
+  int w = 0, h = 0, fbw = 0, fbh = 0;
+  glfwGetWindowSize(window_, &w, &h);
+  glfwGetFramebufferSize(window_, &fbw, &fbh);
+  return w > 0 ? double(fbw) / double(w) : 1.0;
+}
+
+render::PixelRect WindowSession::meshRect(double scale) const {
+  const ui::PanelRect& r = meshArea();
+  const double s = contentScale() * scale;
+  const ImVec2 origin = meshAlone_ ? ImVec2(0, 0) : r.min;
+  return {std::floor(origin.x * s), std::floor(origin.y * s), std::floor((r.max.x - r.min.x) * s),
+          std::floor((r.max.y - r.min.y) * s)};
+}
+
+bool WindowSession::cursorInMeshArea() const {
+  const ImVec2 p = ImGui::GetIO().MousePos;
+  const ui::PanelRect& area = meshArea();
+  return p.x >= area.min.x && p.x < area.max.x && p.y >= area.min.y && p.y < area.max.y;
+}
+
+void WindowSession::drawMeshInto(GLuint target, double scale, int targetH) {
+  if (!hasMesh())
+    return;
+  const render::PixelRect r = meshRect(scale);
+  const int w = int(r.width), h = int(r.height);
+  if (w < 16 || h < 16)
+    return;
+  if (!meshFbo_ || meshFbo_->width() != w || meshFbo_->height() != h)
+    meshFbo_.emplace(w, h);
+  meshFbo_->bind();
+  drawMesh(scale, w, h);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, meshFbo_->id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  const int x0 = int(r.x), y0 = targetH - int(r.y) - h; // GL rows start at the bottom
+  glBlitFramebuffer(0, 0, w, h, x0, y0, x0 + w, y0 + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+}
+
+void WindowSession::saveScreenshot(int scale, bool withPanels, const std::string& path) {
+  int fbw = 0, fbh = 0;
+  glfwGetFramebufferSize(window_, &fbw, &fbh);
+  beforeScreenshot();
+  render::Image image;
+  if (!withPanels) {
+    const render::PixelRect r = meshRect(scale);
+    render::Framebuffer target(int(r.width), int(r.height));
+    target.bind();
+    glClearColor(1, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    meshAlone_ = true; // draw into a target whose origin is the mesh area's
+    drawMeshInto(target.id(), scale, target.height());
+    meshAlone_ = false;
+    target.bind();
+    image = render::readPixels(target.width(), target.height());
+  } else {
+    const int w = fbw * scale, h = fbh * scale;
+    render::Framebuffer target(w, h);
+    target.bind();
+    const glm::vec4 bg = background();
+    glClearColor(bg.r, bg.g, bg.b, bg.a);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    drawMeshInto(target.id(), scale, h);
+    ImDrawData* dd = ImGui::GetDrawData();
+    const ImVec2 oldScale = dd->FramebufferScale;
+    dd->FramebufferScale = ImVec2(oldScale.x * float(scale), oldScale.y * float(scale));
+    target.bind();
+    ImGui_ImplOpenGL3_RenderDrawData(dd);
+    dd->FramebufferScale = oldScale;
+    image = render::readPixels(w, h);
+  }
+  render::Framebuffer::bindDefault();
+  render::writePng(image, path);
+  say("screenshot saved to " + absolute(path) + " (" + std::to_string(image.width) + "x" +
+          std::to_string(image.height) + ")",
+      false);
+}
+
+void WindowSession::saveScreenshot(const ui::Screenshot& s) { saveScreenshot(s.scale, s.withPanels, timestampedName()); }
+
+void WindowSession::announceLoaded(const std::string& description, std::size_t duplicates) {
+  const std::string title = "vdt - " + description;
+  glfwSetWindowTitle(window_, title.c_str());
+  say("loaded " + description + (duplicates ? " (" + std::to_string(duplicates) + " duplicates merged)" : ""),
+      false);
+}
+
+void WindowSession::say(const std::string& text, bool error) {
+  message_ = text;
+  messageIsError_ = error;
+  // Flushed: a script reading the output through a pipe or a file sees each
+  // line when it happens (a scene loaded, a screenshot saved), not at exit.
+  (error ? std::cerr : std::cout) << (error ? "vdt: error: " : "vdt: ") << text << std::endl;
+}
+
+std::string WindowSession::absolute(const std::string& path) {
+  std::error_code ec;
+  const auto p = std::filesystem::absolute(path, ec);
+  return ec ? path : p.string();
+}
+
+void WindowSession::reporting(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const std::exception& e) {
+    say(e.what(), true);
+  }
+}
+
+} // namespace vdt

@@ -1,0 +1,111 @@
+#pragma once
+// The part of a visualiser that follows its optimisation worker, the same
+// for OptimizationWorker2 and OptimizationWorker3: this frame's snapshot,
+// status and history, and the panels' play / pause / step / reset.
+#include "optim/scheme/optimizer2.h" // parseScheme
+#include "ui/panels/ui_commands.h"
+#include "app/gui/window_session.h"
+
+#include <cstdio>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+namespace vdt {
+
+template <class Worker> class WorkerSession : public WindowSession {
+protected:
+  // The worker starts with the scheme and step the command line asked for
+  // (the derived view copies worker_.options() into its panel).
+  WorkerSession(GLFWwindow* window, const ViewerOptions& options) : WindowSession(window, options) {
+    auto o = worker_.options();
+    o.scheme = parseScheme(options.scheme);
+    o.step = options.step;
+    worker_.setOptions(o);
+  }
+
+  // The worker's newest state, taken once for the whole frame. A paced run
+  // (Play with perFrame K) is driven from here: each frame that finds the
+  // worker idle hands it the next K iterations, so the window shows them all.
+  void fetchWorkerState() {
+    snapshot_ = worker_.latest();
+    status_ = worker_.status();
+    history_ = worker_.history();
+    if (perFrame_ > 0) {
+      if (status_.converged || !status_.hasScene || !status_.error.empty()) {
+        perFrame_ = 0;
+      } else {
+        if (status_.idle) worker_.step(perFrame_);
+        status_.playing = true; // the panels show Pause for a paced run too
+      }
+    }
+  }
+
+  // The picture's title: what changes from frame to frame (the panels list
+  // the counts); empty, the renderer's own, before the first scene.
+  std::string frameTitle() const {
+    if (!snapshot_)
+      return {};
+    char title[96];
+    std::snprintf(title, sizeof title, "iteration %d   E = %.6f", snapshot_->iteration, snapshot_->energy);
+    return title;
+  }
+
+  // Nothing will change without input: the worker has nothing to do and its
+  // newest snapshot is the one shown (checked in that order: an idle worker
+  // publishes nothing more).
+  // A paced run is never idle: it hands the worker its next steps each frame.
+  bool idle() const override {
+    return perFrame_ == 0 && worker_.status().idle && worker_.latest() == snapshot_;
+  }
+  std::string shownState() const override {
+    return snapshot_ ? "iteration " + std::to_string(snapshot_->iteration) : std::string("no scene");
+  }
+  bool hasMesh() const override { return snapshot_ != nullptr; }
+
+  // A derived viewer adds its own with `using WorkerSession::applyOne;`.
+  void applyOne(const ui::Play& p) {
+    perFrame_ = p.perFrame;
+    if (perFrame_ == 0) worker_.play();
+  }
+  void applyOne(const ui::SetPace& p) {
+    const bool running = perFrame_ > 0 || status_.playing;
+    if (!running) return;
+    worker_.pause(); // a free run stops after the iteration in flight; a paced one goes on from the next frame
+    applyOne(ui::Play{p.perFrame});
+  }
+  void applyOne(const ui::Pause&) {
+    perFrame_ = 0;
+    worker_.pause();
+  }
+  void applyOne(const ui::Step& s) {
+    perFrame_ = 0;
+    worker_.step(s.n);
+  }
+  void applyOne(const ui::Reset&) {
+    perFrame_ = 0;
+    worker_.reset();
+  }
+  // Loading another scene ends a paced run, as it ends a free one.
+  void stopPacing() { perFrame_ = 0; }
+
+  Worker worker_;
+  int perFrame_ = 0; // > 0: a paced run, this many iterations per frame
+  std::decay_t<decltype(std::declval<const Worker&>().latest())> snapshot_;
+  std::decay_t<decltype(std::declval<const Worker&>().status())> status_;
+  std::decay_t<decltype(std::declval<const Worker&>().history())> history_;
+};
+
+// One view's session in the open window, for viewer.h's runViewer, which
+// goes on with the other view when this one asks for it (switchTo).
+template <class View> ViewEnd runSession(GLFWwindow* window, const ViewerOptions& options) {
+  View view(window, options);
+  view.loadInitialScene();
+  ViewEnd end;
+  end.code = view.run();
+  end.frames = view.framesDrawn();
+  end.next = view.takeNextScene();
+  return end;
+}
+
+} // namespace vdt

@@ -1,0 +1,148 @@
+// Exact orient2d and incircle: the floating-point filter, Shewchuk's stage B
+// and the exact stage. The scheme, its constants and their proofs are
+// described in predicates_detail.h, the expansion arithmetic in expansion.h.
+//
+// This file must be compiled with strict IEEE double semantics
+// (-fno-fast-math -ffp-contract=off, see CMakeLists.txt).
+#include "core/exact/expansion.h"
+#include "core/exact/predicates.h"
+#include "core/exact/predicates_detail.h"
+
+#include <cmath>
+#include <cstddef>
+
+namespace vdt::predicates {
+namespace {
+
+// ---------------------------------------------------------------------------
+// Exact stages. Kept out of line so that the filters stay small.
+
+[[gnu::noinline]] int orient2d_exact(const glm::dvec2& pa, const glm::dvec2& pb, const glm::dvec2& pc) {
+  double p[3][2] = {{pa.x, pa.y}, {pb.x, pb.y}, {pc.x, pc.y}};
+  if (!normalize(p, kScaleOrient2d)) {
+    return 0;
+  }
+  const Point2 a{p[0][0], p[0][1]};
+  const Point2 b{p[1][0], p[1][1]};
+  const Point2 c{p[2][0], p[2][1]};
+  return orient_from_crosses(cross(a, b), cross(b, c), cross(a, c)).sign();
+}
+
+[[gnu::noinline]] int incircle_exact(const glm::dvec2& pa, const glm::dvec2& pb, const glm::dvec2& pc,
+                                     const glm::dvec2& pd) {
+  double p[4][2] = {{pa.x, pa.y}, {pb.x, pb.y}, {pc.x, pc.y}, {pd.x, pd.y}};
+  if (!normalize(p, kScaleIncircle)) {
+    return 0;
+  }
+  Point2 q[4];
+  Expansion<4> lift[4];
+  for (std::size_t i = 0; i < 4; ++i) {
+    q[i] = Point2{p[i][0], p[i][1]};
+    lift[i] = compressed(product(q[i].x, q[i].x) + product(q[i].y, q[i].y));
+  }
+  const Expansion<4> ab = cross(q[0], q[1]);
+  const Expansion<4> ac = cross(q[0], q[2]);
+  const Expansion<4> ad = cross(q[0], q[3]);
+  const Expansion<4> bc = cross(q[1], q[2]);
+  const Expansion<4> bd = cross(q[1], q[3]);
+  const Expansion<4> cd = cross(q[2], q[3]);
+  // det[[x y x^2+y^2 1]] for rows a, b, c, d, expanded along the lift column:
+  //   la O(b,c,d) - lb O(a,c,d) + lc O(a,b,d) - ld O(a,b,c).
+  // It equals Shewchuk's incircle determinant on differences to d.
+  auto term_a = orient_from_crosses(bc, cd, bd) * lift[0];
+  auto term_b = orient_from_crosses(ac, cd, ad) * lift[1];
+  auto term_c = orient_from_crosses(ab, bd, ad) * lift[2];
+  auto term_d = orient_from_crosses(ab, bc, ac) * lift[3];
+  return ((compress(term_a) - compress(term_b)) + (compress(term_c) - compress(term_d))).sign();
+}
+
+// ---------------------------------------------------------------------------
+// Stage B, falling back to the exact stage (see predicates_detail.h).
+
+[[gnu::noinline]] int orient2d_adapt(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c,
+                                     double permanent) {
+  if (stage_b_applies(permanent, kMinPermanent2)) {
+    const Difference d[4] = {difference(a.x, c.x), difference(b.x, c.x), difference(a.y, c.y),
+                             difference(b.y, c.y)};
+    const double acx = d[0].value, bcx = d[1].value, acy = d[2].value, bcy = d[3].value;
+    const int sign = stage_b_sign(product(acx, bcy) - product(acy, bcx), d, kOrient2dBoundB * permanent);
+    if (sign != 2) {
+      return sign;
+    }
+  }
+  return orient2d_exact(a, b, c);
+}
+
+[[gnu::noinline]] int incircle_adapt(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c,
+                                     const glm::dvec2& pd, double permanent) {
+  if (stage_b_applies(permanent, kMinPermanent4)) {
+    const Difference d[6] = {difference(a.x, pd.x), difference(b.x, pd.x), difference(c.x, pd.x),
+                             difference(a.y, pd.y), difference(b.y, pd.y), difference(c.y, pd.y)};
+    const double adx = d[0].value, bdx = d[1].value, cdx = d[2].value;
+    const double ady = d[3].value, bdy = d[4].value, cdy = d[5].value;
+    const Expansion<4> alift = compressed(product(adx, adx) + product(ady, ady));
+    const Expansion<4> blift = compressed(product(bdx, bdx) + product(bdy, bdy));
+    const Expansion<4> clift = compressed(product(cdx, cdx) + product(cdy, cdy));
+    const Expansion<4> bc = compressed(product(bdx, cdy) - product(cdx, bdy));
+    const Expansion<4> ca = compressed(product(cdx, ady) - product(adx, cdy));
+    const Expansion<4> ab = compressed(product(adx, bdy) - product(bdx, ady));
+    const int sign = stage_b_sign((alift * bc + blift * ca) + clift * ab, d, kIncircleBoundB * permanent);
+    if (sign != 2) {
+      return sign;
+    }
+  }
+  return incircle_exact(a, b, c, pd);
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------
+// Filters. Each computes Shewchuk's stage-A expression on differences to the
+// last point, in the operation order his error analysis assumes.
+
+int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  const double acx = a.x - c.x;
+  const double bcx = b.x - c.x;
+  const double acy = a.y - c.y;
+  const double bcy = b.y - c.y;
+  const double left = acx * bcy;
+  const double right = acy * bcx;
+  const double det = left - right;
+  const double permanent = std::fabs(left) + std::fabs(right);
+  const double bound = kOrient2dBound * permanent;
+  if (permanent > kMinPermanent2 && (det > bound || -det > bound)) {
+    return sign_of(det);
+  }
+  return orient2d_adapt(a, b, c, permanent);
+}
+
+int incircle(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, const glm::dvec2& d) {
+  const double adx = a.x - d.x;
+  const double bdx = b.x - d.x;
+  const double cdx = c.x - d.x;
+  const double ady = a.y - d.y;
+  const double bdy = b.y - d.y;
+  const double cdy = c.y - d.y;
+
+  const double bdxcdy = bdx * cdy;
+  const double cdxbdy = cdx * bdy;
+  const double alift = adx * adx + ady * ady;
+  const double cdxady = cdx * ady;
+  const double adxcdy = adx * cdy;
+  const double blift = bdx * bdx + bdy * bdy;
+  const double adxbdy = adx * bdy;
+  const double bdxady = bdx * ady;
+  const double clift = cdx * cdx + cdy * cdy;
+
+  const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
+                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
+                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
+  const double bound = kIncircleBound * permanent;
+  if (permanent > kMinPermanent4 && (det > bound || -det > bound)) {
+    return sign_of(det);
+  }
+  return incircle_adapt(a, b, c, d, permanent);
+}
+
+} // namespace vdt::predicates

@@ -1,0 +1,223 @@
+// OpenMesh 9.0's OFF, OBJ and PLY readers and writers go through Vec3f: every
+// coordinate is rounded to float on write *and* on read (even "property double"
+// PLY data), whatever precision write_mesh is given. Rounding a Delaunay mesh
+// to float can break its Delaunay property or invert thin triangles, and the
+// numbers in `vdt eval` would not match the optimiser's. So the three ASCII
+// formats are read and written here, exactly, and OpenMesh is only used to
+// build the half-edge structure.
+#include "core/io/mesh_io2.h"
+
+#include "core/base/atomic_file.h"
+#include "core/base/errors.h"
+#include "core/io/file_extension.h"
+#include "core/io/mesh_io2_detail.h"
+#include "core/io/text_scan.h"
+
+#include <OpenMesh/Core/System/omstream.hh>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+namespace vdt {
+namespace mesh_io2d_detail {
+
+void addTriangle(RawMesh& raw, const std::vector<long>& face, const std::string& file, long line) {
+  if (face.size() != 3)
+    text::fail(file, line,
+               "a face with " + std::to_string(face.size()) +
+                   " vertices; only triangle meshes are supported");
+  raw.triangles.push_back({face[0], face[1], face[2]});
+  raw.triangleLines.push_back(line);
+}
+
+} // namespace mesh_io2d_detail
+
+namespace {
+
+using mesh_io2d_detail::RawMesh;
+
+enum class Format { Off, Obj, Ply };
+
+std::optional<Format> formatOf(const std::string& path) {
+  return formatByExtension<Format>(path, {{".off", Format::Off}, {".obj", Format::Obj}, {".ply", Format::Ply}});
+}
+
+// OpenMesh reports a rejected face on omerr and has no way to hand the reason
+// back; we name the face ourselves, so its chatter is silenced for the
+// duration. Restores the previous state (a caller may have silenced OpenMesh
+// already) and drops any half line written meanwhile, which would otherwise
+// surface with the next message after re-enabling. Not thread-safe: OpenMesh's
+// streams are process-wide.
+class QuietOpenMesh {
+public:
+  QuietOpenMesh() : err_(omerr().is_enabled()), log_(omlog().is_enabled()), out_(omout().is_enabled()) {
+    omerr().disable();
+    omlog().disable();
+    omout().disable();
+  }
+  ~QuietOpenMesh() {
+    omerr().flush();
+    omlog().flush();
+    omout().flush();
+    if (err_)
+      omerr().enable();
+    if (log_)
+      omlog().enable();
+    if (out_)
+      omout().enable();
+  }
+  QuietOpenMesh(const QuietOpenMesh&) = delete;
+  QuietOpenMesh& operator=(const QuietOpenMesh&) = delete;
+
+private:
+  bool err_, log_, out_;
+};
+
+Mesh2 buildMesh(const RawMesh& raw, const std::string& file) {
+  const long nv = static_cast<long>(raw.points.size());
+  for (long i = 0; i < nv; ++i) {
+    const auto& p = raw.points[static_cast<std::size_t>(i)];
+    const long line = raw.pointLines[static_cast<std::size_t>(i)];
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      text::fail(file, line, "vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
+    if (p[2] != 0.0)
+      text::fail(file, line,
+                 "vertex " + std::to_string(i) + " has z != 0; 3D meshes are not supported by readMesh2");
+  }
+  if (raw.triangles.empty())
+    text::fail(file, 0, "the mesh has no triangles");
+
+  Mesh2 mesh;
+  mesh.reserve(raw.points.size(), raw.points.size() * 3, raw.triangles.size());
+  std::vector<Mesh2::VertexHandle> handles;
+  handles.reserve(raw.points.size());
+  for (const auto& p : raw.points)
+    handles.push_back(mesh.add_vertex(p));
+
+  QuietOpenMesh quiet;
+  for (std::size_t t = 0; t < raw.triangles.size(); ++t) {
+    const auto& tri = raw.triangles[t];
+    const long line = raw.triangleLines[t];
+    const std::string which = "triangle " + std::to_string(t);
+    for (long v : tri)
+      if (v < 0 || v >= nv)
+        text::fail(file, line,
+                   which + " refers to vertex " + std::to_string(v) + " but the vertices are 0.." +
+                       std::to_string(nv - 1) + " (counted from 0)");
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+      text::fail(file, line, which + " uses the same vertex twice");
+    auto h = [&](long v) { return handles[static_cast<std::size_t>(v)]; };
+    if (!mesh.add_face(h(tri[0]), h(tri[1]), h(tri[2])).is_valid())
+      text::fail(file, line,
+                 which + " (" + std::to_string(tri[0]) + ", " + std::to_string(tri[1]) + ", " +
+                     std::to_string(tri[2]) +
+                     ") makes the mesh non-manifold: an edge would get a third triangle, or the triangle's "
+                     "orientation disagrees with its neighbours'");
+  }
+  return mesh;
+}
+
+void appendNumber(std::string& out, double v) {
+  char buffer[32];
+  // Shortest representation that reads back to the same double: exact like
+  // %.17g, but "0.1" instead of "0.10000000000000001".
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  out.append(buffer, result.ptr);
+}
+
+void appendInteger(std::string& out, long v) {
+  char buffer[24];
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  out.append(buffer, result.ptr);
+}
+
+} // namespace
+
+bool isMesh2Path(const std::string& path) {
+  return formatOf(path).has_value();
+}
+
+Mesh2 readMesh2(const std::string& path) {
+  const std::optional<Format> format = formatOf(path);
+  if (!format)
+    throw InputError(path + ": unknown mesh file extension (accepted for 2D meshes: .off, .obj, .ply)");
+  const std::string data = text::readWholeFile(path);
+  switch (*format) {
+  case Format::Off:
+    return buildMesh(mesh_io2d_detail::parseOff(data, path), path);
+  case Format::Obj:
+    return buildMesh(mesh_io2d_detail::parseObj(data, path), path);
+  case Format::Ply:
+    return buildMesh(mesh_io2d_detail::parsePly(data, path), path);
+  }
+  throw InputError(path + ": unknown mesh format");
+}
+
+void writeMesh2(const Mesh2& mesh, const std::string& path) {
+  const std::optional<Format> format = formatOf(path);
+  if (!format)
+    throw InputError("cannot write " + path + ": unknown mesh file extension (accepted: .off, .obj, .ply)");
+
+  // Deleted elements awaiting garbage_collection() are skipped and the rest
+  // renumbered, so the file never refers to a vertex it does not contain.
+  std::vector<long> index(mesh.n_vertices(), -1);
+  long nv = 0;
+  for (auto v : mesh.vertices())
+    index[static_cast<std::size_t>(v.idx())] = nv++;
+  long nf = 0;
+  for ([[maybe_unused]] auto f : mesh.faces())
+    ++nf;
+
+  std::string out;
+  out.reserve(static_cast<std::size_t>(nv) * 60 + static_cast<std::size_t>(nf) * 24 + 256);
+  const bool obj = *format == Format::Obj;
+  switch (*format) {
+  case Format::Off:
+    out += "OFF\n";
+    appendInteger(out, nv);
+    out += ' ';
+    appendInteger(out, nf);
+    out += " 0\n";
+    break;
+  case Format::Obj:
+    out += "# 2D triangle mesh written by vdt: ";
+    appendInteger(out, nv);
+    out += " vertices, ";
+    appendInteger(out, nf);
+    out += " triangles\n";
+    break;
+  case Format::Ply:
+    out += "ply\nformat ascii 1.0\ncomment written by vdt\nelement vertex ";
+    appendInteger(out, nv);
+    out += "\nproperty double x\nproperty double y\nproperty double z\nelement face ";
+    appendInteger(out, nf);
+    out += "\nproperty list uchar int vertex_indices\nend_header\n";
+    break;
+  }
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw InputError("cannot write " + path + ": vertex " + std::to_string(v.idx()) +
+                       " has a coordinate that is not a finite number");
+    if (obj)
+      out += "v ";
+    for (std::size_t k = 0; k < 3; ++k) {
+      appendNumber(out, p[k]);
+      out += k < 2 ? ' ' : '\n';
+    }
+  }
+  for (auto f : mesh.faces()) {
+    out += obj ? "f" : "3";
+    for (auto v : mesh.fv_range(f)) {
+      out += ' ';
+      appendInteger(out, index[static_cast<std::size_t>(v.idx())] + (obj ? 1 : 0));
+    }
+    out += '\n';
+  }
+  writeTextAtomically(path, out);
+}
+
+} // namespace vdt

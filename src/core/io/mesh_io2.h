@@ -1,0 +1,34 @@
+#pragma once
+// 2D triangle meshes as .off, .obj, .ply. Coordinates round-trip bit for
+// bit. Not through OpenMesh IO: in OpenMesh 9.0 those readers and writers
+// round every coordinate to float (see mesh_io2.cpp); OpenMesh only builds
+// the half-edge structure.
+#include "core/tri/mesh2.h"
+#include <string>
+
+namespace vdt {
+
+// Reads a triangle mesh (extension case-insensitive). Accepted: ASCII OFF
+// ([ST][C][N]OFF, extra vertex/face data ignored), OBJ (v/vt/vn face
+// references, negative indices; other statements ignored), PLY in ASCII or
+// binary of either byte order (other properties and elements ignored).
+// Vertices keep their file order and index; unused vertices are kept.
+// Throws InputError naming the file (and the line where there is one) when it
+// cannot be read or parsed, has a face that is not a triangle (polygons are
+// rejected, not triangulated), a face OpenMesh cannot add (non-manifold edge,
+// orientation inconsistent with its neighbours), a repeated or out-of-range
+// vertex index, no faces, a non-finite coordinate, or a vertex with z != 0.
+// Binary OFF is rejected.
+Mesh2 readMesh2(const std::string& path);
+
+// Writes atomically (see atomic_file.h) as ASCII; the format follows the
+// extension, case-insensitively. Coordinates are written in the shortest form
+// that reads back to the same double (PLY declares them double). Elements
+// marked deleted are skipped and the vertices renumbered. Throws InputError
+// for an unknown extension, a non-finite coordinate or a failed write.
+void writeMesh2(const Mesh2& mesh, const std::string& path);
+
+// True for the extensions readMesh2/writeMesh2 accept (.off, .obj, .ply, any case).
+bool isMesh2Path(const std::string& path);
+
+} // namespace vdt

@@ -1,0 +1,29 @@
+#pragma once
+// Private to the mesh_io2d*.cpp files: each format parser only tokenises its
+// file into a RawMesh, so that index checks, the half-edge build and their
+// messages are written once, in mesh_io2.cpp.
+#include <OpenMesh/Core/Geometry/VectorT.hh>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace vdt::mesh_io2d_detail {
+
+// Indices are 0-based but unchecked; lines are for messages (0 in binary data).
+struct RawMesh {
+  std::vector<OpenMesh::Vec3d> points;
+  std::vector<long> pointLines;
+  std::vector<std::array<long, 3>> triangles;
+  std::vector<long> triangleLines;
+};
+
+// Throws for a face that is not a triangle; in one place so that every format
+// words it the same way.
+void addTriangle(RawMesh& raw, const std::vector<long>& face, const std::string& file, long line);
+
+RawMesh parseOff(const std::string& data, const std::string& file);
+RawMesh parseObj(const std::string& data, const std::string& file);
+RawMesh parsePly(const std::string& data, const std::string& file);
+
+} // namespace vdt::mesh_io2d_detail

@@ -1,0 +1,189 @@
+#include "core/io/mesh_io3.h"
+
+#include "core/base/atomic_file.h"
+#include "core/tet/tet_complex.h" // kFaceVertex
+#include "core/base/errors.h"
+#include "core/io/file_extension.h"
+#include "core/io/mesh_io3_detail.h"
+#include "core/exact/predicates.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <utility>
+
+namespace vdt {
+namespace mesh_io3d_detail {
+
+void appendNumber(std::string& out, double v) {
+  char buffer[32];
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  out.append(buffer, result.ptr);
+}
+
+void appendInteger(std::string& out, long long v) {
+  char buffer[24];
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  out.append(buffer, result.ptr);
+}
+
+std::vector<std::array<std::uint32_t, 3>> boundaryFaces(const TetMesh& mesh) {
+  // Face i of a tet is the one opposite vertex i; kFaceVertex's orders make
+  // all four faces of a positively oriented tet (orient3d > 0)
+  // counter-clockwise from outside.
+  constexpr const auto& kFace = kFaceVertex;
+  // Faces are bucketed by their smallest vertex (a counting sort), and each
+  // bucket, a few dozen faces, is sorted on the other two: a face used once is
+  // a run of length one. Deterministic, and about ten times faster than one
+  // sort of all 4 * #tets faces.
+  struct Entry {
+    std::uint32_t b, c; // the two larger vertex ids
+    std::size_t id;     // 4 * tet + face
+  };
+  const std::size_t nv = mesh.points.size();
+  std::vector<std::size_t> start(nv + 2, 0);
+  auto sortedFace = [&](std::size_t t, int f) {
+    const auto& tet = mesh.tets[t];
+    std::array<std::uint32_t, 3> key{tet[static_cast<std::size_t>(kFace[f][0])],
+                                     tet[static_cast<std::size_t>(kFace[f][1])],
+                                     tet[static_cast<std::size_t>(kFace[f][2])]};
+    std::sort(key.begin(), key.end());
+    return key;
+  };
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int f = 0; f < 4; ++f)
+      ++start[sortedFace(t, f)[0] + 2];
+  for (std::size_t v = 2; v < start.size(); ++v)
+    start[v] += start[v - 1];
+  std::vector<Entry> entries(mesh.tets.size() * 4);
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int f = 0; f < 4; ++f) {
+      const auto key = sortedFace(t, f);
+      entries[start[key[0] + 1]++] = {key[1], key[2], 4 * t + static_cast<std::size_t>(f)};
+    }
+  std::vector<std::size_t> single;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const auto first = entries.begin() + static_cast<std::ptrdiff_t>(start[v]);
+    const auto last = entries.begin() + static_cast<std::ptrdiff_t>(start[v + 1]);
+    std::sort(first, last, [](const Entry& x, const Entry& y) {
+      return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.id < y.id;
+    });
+    for (auto i = first; i != last;) {
+      auto j = i + 1;
+      while (j != last && j->b == i->b && j->c == i->c)
+        ++j;
+      if (j == i + 1)
+        single.push_back(i->id);
+      i = j;
+    }
+  }
+  std::sort(single.begin(), single.end()); // back to tet order
+
+  std::vector<std::array<std::uint32_t, 3>> faces;
+  faces.reserve(single.size());
+  for (std::size_t e : single) {
+    const auto& tet = mesh.tets[e / 4];
+    const auto f = static_cast<int>(e % 4);
+    std::array<std::uint32_t, 3> face{tet[static_cast<std::size_t>(kFace[f][0])],
+                                      tet[static_cast<std::size_t>(kFace[f][1])],
+                                      tet[static_cast<std::size_t>(kFace[f][2])]};
+    const auto& apex = mesh.points[tet[static_cast<std::size_t>(f)]];
+    // A negatively oriented tet: its faces come out clockwise, so reverse.
+    if (predicates::orient3d(mesh.points[face[0]], mesh.points[face[1]], mesh.points[face[2]], apex) < 0)
+      std::swap(face[1], face[2]);
+    faces.push_back(face);
+  }
+  return faces;
+}
+
+} // namespace mesh_io3d_detail
+
+namespace {
+
+enum class Format { Medit, Tetgen, Vtk };
+
+std::optional<Format> formatOf(const std::string& path) {
+  return formatByExtension<Format>(path,
+                                   {{".mesh", Format::Medit}, {".ele", Format::Tetgen}, {".vtk", Format::Vtk}});
+}
+
+// Everything a formatter relies on, checked before any file is created, so a
+// bad mesh never costs an existing file.
+void checkWritable(const std::string& path, const TetMesh& mesh, const TetFields* fields) {
+  const std::string prefix = "cannot write " + path + ": ";
+  const std::size_t nv = mesh.points.size();
+  for (std::size_t i = 0; i < nv; ++i) {
+    const auto& p = mesh.points[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw InputError(prefix + "vertex " + std::to_string(i) +
+                       " has a coordinate that is not a finite number");
+  }
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (std::uint32_t v : mesh.tets[t])
+      if (v >= nv)
+        throw InputError(prefix + "tet " + std::to_string(t) + " refers to vertex " + std::to_string(v) +
+                         " but the mesh has " + std::to_string(nv) + " vertices");
+  if (!mesh.boundary.empty() && mesh.boundary.size() != nv)
+    throw InputError(prefix + "the boundary flags are for " + std::to_string(mesh.boundary.size()) +
+                     " vertices but the mesh has " + std::to_string(nv));
+  if (!fields)
+    return;
+  for (const auto& [name, values] : fields->cell) {
+    const bool badName = name.empty() || std::any_of(name.begin(), name.end(), [](char c) {
+                           return static_cast<unsigned char>(c) <= 0x20 || c == 0x7f;
+                         });
+    if (badName)
+      throw InputError(prefix + "the cell field name '" + name +
+                       "' must be non-empty, without blanks or control characters");
+    if (values.size() != mesh.tets.size())
+      throw InputError(prefix + "the cell field '" + name + "' has " + std::to_string(values.size()) +
+                       " values but the mesh has " + std::to_string(mesh.tets.size()) + " tets");
+    for (std::size_t t = 0; t < values.size(); ++t)
+      if (!std::isfinite(values[t]))
+        throw InputError(prefix + "the cell field '" + name + "' is not a finite number at tet " +
+                         std::to_string(t));
+  }
+}
+
+} // namespace
+
+bool isTetMeshPath(const std::string& path) {
+  return formatOf(path).has_value();
+}
+
+TetMesh readTetMesh(const std::string& path) {
+  const std::optional<Format> format = formatOf(path);
+  if (!format)
+    throw InputError(path + ": unknown tetrahedral mesh file extension (accepted: .mesh, .ele)");
+  switch (*format) {
+  case Format::Medit:
+    return mesh_io3d_detail::readMedit(path);
+  case Format::Tetgen:
+    return mesh_io3d_detail::readTetgen(path);
+  case Format::Vtk:
+    break;
+  }
+  throw InputError(path + ": .vtk files are written, not read; give a .mesh or .ele file");
+}
+
+void writeTetMesh(const std::string& path, const TetMesh& mesh, const TetFields* fields) {
+  const std::optional<Format> format = formatOf(path);
+  if (!format)
+    throw InputError("cannot write " + path +
+                     ": unknown tetrahedral mesh file extension (accepted: .mesh, .ele, .vtk)");
+  checkWritable(path, mesh, fields);
+  switch (*format) {
+  case Format::Medit:
+    writeTextAtomically(path, mesh_io3d_detail::formatMedit(mesh));
+    return;
+  case Format::Tetgen:
+    mesh_io3d_detail::writeTetgen(path, mesh);
+    return;
+  case Format::Vtk:
+    writeTextAtomically(path, mesh_io3d_detail::formatVtk(mesh, fields));
+    return;
+  }
+}
+
+} // namespace vdt

@@ -1,0 +1,65 @@
+#pragma once
+// 3D tetrahedral meshes as Medit .mesh, TetGen .node + .ele and legacy VTK
+// .vtk (write only). Coordinates round-trip bit for bit: they are written in
+// the shortest form that reads back to the same double.
+#include "core/tet/tet_mesh.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace vdt {
+
+// Per-tet values written beside the mesh where the format has room for them
+// (.vtk CELL_DATA, one SCALARS array each, e.g. "min_dihedral_deg",
+// "energy_ratio"); .mesh and .ele ignore them. Each array has one finite value
+// per tet; a name is non-empty and has no blanks or control characters.
+struct TetFields {
+  std::vector<std::pair<std::string, std::vector<double>>> cell;
+};
+
+// True for the extensions readTetMesh/writeTetMesh know (.mesh, .ele, .vtk,
+// any case). .vtk is write only.
+bool isTetMeshPath(const std::string& path);
+
+// Reads a tetrahedral mesh; the format follows the extension, case-insensitively.
+//  .mesh  ASCII Medit (MeshVersionFormatted 1-4, Dimension 3): Vertices and
+//         Tetrahedra (1-based); other sections (Triangles, Edges, Corners,
+//         Ridges, Normals, ...) are skipped; keywords case-insensitive, a
+//         keyword's number on its line or the next; '#' comments; End optional.
+//  .ele   TetGen: the tets, and the points from the .node file of the same
+//         base name. Indices start at 0 or 1 as the .node file's first point
+//         does; attributes, boundary markers and a region attribute are read
+//         and dropped. 4-node tets only.
+// Vertices keep their file order and tets their vertex order; unused vertices
+// are kept. `boundary` is left empty: the program recomputes the fixed
+// vertices from the hull rather than trusting references, whose meaning
+// differs between writers.
+// Throws InputError "FILE:LINE: ..." for a malformed line (wrong number of
+// fields, a field that is not a number, NaN or infinity, an index out of
+// range, a tet that repeats a vertex, a count that disagrees with the body, a
+// file that ends early), and for a 2D file, a file without tetrahedra, a
+// binary or .vtk file.
+TetMesh readTetMesh(const std::string& path);
+
+// Writes atomically (atomic_file.h) as ASCII; the format follows the extension:
+//  .mesh  MeshVersionFormatted 2: Vertices (reference 1 for a boundary vertex
+//         when mesh.boundary is filled, else 0), the boundary Triangles (faces
+//         of exactly one tet, oriented outwards where the tet is not flat,
+//         reference 1), Tetrahedra (reference 1).
+//  .ele   base.node (1-based, a boundary-marker column when mesh.boundary is
+//         filled) and base.ele (4 nodes per tet, no region attribute). Both
+//         are complete on disk before either is renamed; should the second
+//         rename fail, the error says that the .node file was already replaced.
+//  .vtk   legacy ASCII VTK 3.0 UNSTRUCTURED_GRID (cell type 10), CELL_DATA
+//         from `fields`, POINT_DATA "boundary" when mesh.boundary is filled.
+//         Cells are written with VTK's orientation (positive volume: p3 on the
+//         side that (p1-p0)x(p2-p0) points to), by swapping p1 and p2 where
+//         needed; .mesh and .ele keep the mesh's vertex order.
+// Throws InputError, before any file is touched, for an unknown extension, a
+// non-finite coordinate, a tet index out of range, a boundary array or field
+// of the wrong size, a bad field name or a non-finite field value; and for a
+// failed write (then no temporary is left and no existing file is clobbered).
+void writeTetMesh(const std::string& path, const TetMesh& mesh, const TetFields* fields = nullptr);
+
+} // namespace vdt

@@ -1,0 +1,38 @@
+#pragma once
+// Private to the mesh_io3d*.cpp files: one reader and one formatter per
+// format; extension dispatch and the checks every writer needs live in
+// mesh_io3.cpp. Formatters get a mesh that has passed those checks.
+#include "core/io/mesh_io3.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vdt::mesh_io3d_detail {
+
+// Shortest text that reads back to the same double ("0.1", not %.17g's
+// "0.10000000000000001").
+void appendNumber(std::string& out, double v);
+void appendInteger(std::string& out, long long v);
+
+// The faces used by exactly one tet, each oriented so that it appears
+// counter-clockwise from outside its tet (by the exact orient3d; a flat tet's
+// face keeps its order), in the order of their tets and, within a tet, of
+// the opposite vertex.
+std::vector<std::array<std::uint32_t, 3>> boundaryFaces(const TetMesh& mesh);
+
+TetMesh readMedit(const std::string& path);
+// Reads path (.ele) and its sibling .node.
+TetMesh readTetgen(const std::string& path);
+
+std::string formatMedit(const TetMesh& mesh);
+std::string formatVtk(const TetMesh& mesh, const TetFields* fields);
+// Writes both files, path being the .ele one.
+void writeTetgen(const std::string& path, const TetMesh& mesh);
+
+// The .node file beside an .ele file: same base name, the extension's case
+// following the .ele's ("a.ELE" -> "a.NODE").
+std::string siblingNodePath(const std::string& elePath);
+
+} // namespace vdt::mesh_io3d_detail

@@ -1,0 +1,70 @@
+// Legacy ASCII VTK (version 3.0 of the "VTK File Formats" document): the one
+// format ParaView, VisIt and meshio all read without plugins, and the one
+// with room for per-tet quality arrays.
+#include "core/io/mesh_io3_detail.h"
+#include "core/exact/predicates.h"
+
+namespace vdt::mesh_io3d_detail {
+
+std::string formatVtk(const TetMesh& mesh, const TetFields* fields) {
+  const std::size_t nv = mesh.points.size();
+  const std::size_t nt = mesh.tets.size();
+  std::size_t fieldCount = fields ? fields->cell.size() : 0;
+  std::string out;
+  out.reserve(nv * 64 + nt * (40 + 24 * fieldCount) + 512);
+  out += "# vtk DataFile Version 3.0\nvdt tetrahedral mesh\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ";
+  appendInteger(out, static_cast<long long>(nv));
+  out += " double\n";
+  for (const auto& p : mesh.points) {
+    for (int k = 0; k < 3; ++k) {
+      appendNumber(out, p[k]);
+      out += k < 2 ? ' ' : '\n';
+    }
+  }
+  out += "CELLS ";
+  appendInteger(out, static_cast<long long>(nt));
+  out += ' ';
+  appendInteger(out, static_cast<long long>(5 * nt));
+  out += '\n';
+  for (const auto& t : mesh.tets) {
+    std::array<std::uint32_t, 4> v = t;
+    // VTK's tetra has p3 on the side (p1-p0)x(p2-p0) points to, which is
+    // orient3d < 0 in Shewchuk's sign (the tet complex's positive); filters
+    // such as Mesh Quality report negative volumes otherwise.
+    if (predicates::orient3d(mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]]) > 0)
+      std::swap(v[1], v[2]);
+    out += '4';
+    for (std::uint32_t i : v) {
+      out += ' ';
+      appendInteger(out, static_cast<long long>(i));
+    }
+    out += '\n';
+  }
+  out += "CELL_TYPES ";
+  appendInteger(out, static_cast<long long>(nt));
+  out += '\n';
+  for (std::size_t t = 0; t < nt; ++t)
+    out += "10\n"; // VTK_TETRA
+  if (fieldCount > 0) {
+    out += "CELL_DATA ";
+    appendInteger(out, static_cast<long long>(nt));
+    out += '\n';
+    for (const auto& [name, values] : fields->cell) {
+      out += "SCALARS " + name + " double 1\nLOOKUP_TABLE default\n";
+      for (double v : values) {
+        appendNumber(out, v);
+        out += '\n';
+      }
+    }
+  }
+  if (!mesh.boundary.empty()) {
+    out += "POINT_DATA ";
+    appendInteger(out, static_cast<long long>(nv));
+    out += "\nSCALARS boundary int 1\nLOOKUP_TABLE default\n";
+    for (std::uint8_t b : mesh.boundary)
+      out += b ? "1\n" : "0\n";
+  }
+  return out;
+}
+
+} // namespace vdt::mesh_io3d_detail

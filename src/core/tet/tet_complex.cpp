@@ -1,0 +1,286 @@
+#include "core/tet/tet_complex.h"
+
+#include "core/base/errors.h"
+#include "core/exact/predicates.h"
+#include "core/tet/validate3.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace vdt {
+
+VertexId TetComplex::addPoint(const glm::dvec3& p) {
+  points.push_back(p);
+  vertexTet.push_back(kNoTet);
+  vertexFlags.push_back(0);
+  return static_cast<VertexId>(points.size() - 1);
+}
+
+bool TetComplex::isGhost(TetId t) const {
+  const auto& v = tetVertex[t];
+  return v[0] == kInfinite || v[1] == kInfinite || v[2] == kInfinite || v[3] == kInfinite;
+}
+
+std::size_t TetComplex::finiteTetCount() const {
+  std::size_t n = 0;
+  for (TetId t = 0; t < tetSlots(); ++t) n += isFinite(t) ? 1 : 0;
+  return n;
+}
+
+int TetComplex::indexOf(TetId t, VertexId v) const {
+  const auto& tv = tetVertex[t];
+  for (int i = 0; i < 4; ++i)
+    if (tv[i] == v) return i;
+  return -1;
+}
+
+int TetComplex::neighborIndex(TetId t, TetId n) const {
+  const auto& tn = tetNeighbor[t];
+  for (int i = 0; i < 4; ++i)
+    if (tn[i] == n) return i;
+  return -1;
+}
+
+VertexId TetComplex::mirrorVertex(TetId t, int i) const {
+  const TetId n = tetNeighbor[t][i];
+  return tetVertex[n][mirrorIndex(t, i)];
+}
+
+TetId TetComplex::allocateTet(const std::array<VertexId, 4>& v, const std::array<TetId, 4>& n) {
+  TetId t;
+  if (!freeSlots_.empty()) {
+    t = freeSlots_.back();
+    freeSlots_.pop_back();
+    tetVertex[t] = v;
+    tetNeighbor[t] = n;
+  } else {
+    t = static_cast<TetId>(tetVertex.size());
+    tetVertex.push_back(v);
+    tetNeighbor.push_back(n);
+  }
+  for (VertexId x : v)
+    if (x != kInfinite) vertexTet[x] = t;
+  return t;
+}
+
+void TetComplex::freeTet(TetId t) {
+  tetVertex[t] = {kNoVertex, kNoVertex, kNoVertex, kNoVertex};
+  tetNeighbor[t] = {kNoTet, kNoTet, kNoTet, kNoTet};
+  freeSlots_.push_back(t);
+}
+
+std::vector<TetId> TetComplex::liveTets() const {
+  std::vector<TetId> out;
+  out.reserve(liveTetCount());
+  for (TetId t = 0; t < tetSlots(); ++t)
+    if (isLive(t)) out.push_back(t);
+  return out;
+}
+
+void TetComplex::compact() {
+  std::vector<TetId> newId(tetSlots(), kNoTet);
+  TetId next = 0;
+  for (TetId t = 0; t < tetSlots(); ++t)
+    if (isLive(t)) newId[t] = next++;
+  for (TetId t = 0; t < tetSlots(); ++t) {
+    if (!isLive(t)) continue;
+    const TetId d = newId[t];
+    tetVertex[d] = tetVertex[t];
+    for (int i = 0; i < 4; ++i) tetNeighbor[d][i] = newId[tetNeighbor[t][i]];
+  }
+  tetVertex.resize(next);
+  tetNeighbor.resize(next);
+  freeSlots_.clear();
+  for (TetId& t : vertexTet)
+    if (t != kNoTet) t = newId[t];
+}
+
+void TetComplex::incidentTets(VertexId v, std::vector<TetId>& out) const {
+  out.clear();
+  const TetId start = vertexTet[v];
+  if (start == kNoTet) return;
+  out.push_back(start);
+  // Breadth-first over the star: out doubles as the queue. A star holds a
+  // few dozen tets, so a linear membership test beats a hash set.
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const TetId t = out[k];
+    for (int i = 0; i < 4; ++i) {
+      if (tetVertex[t][i] == v) continue; // the face opposite v does not contain v
+      const TetId n = tetNeighbor[t][i];
+      if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+    }
+  }
+}
+
+void TetComplex::adjacentVertices(VertexId v, std::vector<VertexId>& out) const {
+  std::vector<TetId> star;
+  incidentTets(v, star);
+  out.clear();
+  for (TetId t : star)
+    for (VertexId w : tetVertex[t])
+      if (w != v && std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+}
+
+void TetComplex::markHullVertices() {
+  std::fill(vertexFlags.begin(), vertexFlags.end(), std::uint8_t{0});
+  for (TetId t = 0; t < tetSlots(); ++t) {
+    if (!isLive(t) || !isGhost(t)) continue;
+    for (VertexId w : tetVertex[t])
+      if (w != kInfinite) vertexFlags[w] |= kVertexBoundary;
+  }
+}
+
+std::vector<std::array<VertexId, 4>> TetComplex::finiteTets() const {
+  std::vector<std::array<VertexId, 4>> out;
+  out.reserve(tetSlots());
+  for (TetId t = 0; t < tetSlots(); ++t)
+    if (isFinite(t)) out.push_back(tetVertex[t]);
+  return out;
+}
+
+TetNeighbours TetComplex::finiteNeighbours() const {
+  if (tetSlots() > std::size_t(std::numeric_limits<std::int32_t>::max()))
+    throw std::length_error("finiteNeighbours: too many tets for 32-bit indices");
+  // Slot -> index in finiteTets() (-1: ghost or free).
+  std::vector<std::int32_t> index(tetSlots(), -1);
+  std::int32_t next = 0;
+  for (TetId t = 0; t < tetSlots(); ++t)
+    if (isFinite(t)) index[t] = next++;
+  TetNeighbours out;
+  out.reserve(static_cast<std::size_t>(next));
+  for (TetId t = 0; t < tetSlots(); ++t) {
+    if (index[t] < 0) continue;
+    std::array<std::int32_t, 4> n{};
+    for (std::size_t i = 0; i < 4; ++i) {
+      const TetId m = tetNeighbor[t][i];
+      n[i] = m < tetSlots() ? index[m] : -1;
+    }
+    out.push_back(n);
+  }
+  return out;
+}
+
+TetMesh TetComplex::toTetMesh() const {
+  TetMesh m;
+  m.points = points;
+  m.tets = finiteTets();
+  m.boundary.resize(points.size());
+  for (std::size_t v = 0; v < points.size(); ++v) m.boundary[v] = isBoundary(static_cast<VertexId>(v)) ? 1 : 0;
+  return m;
+}
+
+bool TetComplex::isValid(bool requireDelaunay) const {
+  Validate3Options options;
+  options.requireDelaunay = requireDelaunay;
+  return validate(*this, options).ok;
+}
+
+double TetComplex::bytesPerTet() const {
+  const std::size_t live = liveTetCount();
+  if (live == 0) return 0.0;
+  const double bytes = static_cast<double>(tetVertex.capacity() * sizeof(tetVertex[0]) +
+                                           tetNeighbor.capacity() * sizeof(tetNeighbor[0]) +
+                                           freeSlots_.capacity() * sizeof(TetId));
+  return bytes / static_cast<double>(live);
+}
+
+namespace {
+
+struct FaceRecord {
+  std::array<VertexId, 3> key; // sorted vertex ids
+  TetId tet;
+  int index;
+};
+
+std::array<VertexId, 3> sortedFace(const std::array<VertexId, 4>& v, int i) {
+  std::array<VertexId, 3> k{v[kFaceVertex[i][0]], v[kFaceVertex[i][1]], v[kFaceVertex[i][2]]};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+std::string faceName(const std::array<VertexId, 3>& k) {
+  return std::to_string(k[0]) + ", " + std::to_string(k[1]) + ", " + std::to_string(k[2]);
+}
+
+} // namespace
+
+TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std::array<VertexId, 4>> tets) {
+  TetComplex c;
+  c.points = std::move(pts);
+  const std::size_t nv = c.points.size();
+  c.vertexTet.assign(nv, kNoTet);
+  c.vertexFlags.assign(nv, 0);
+  c.tetVertex.reserve(tets.size() * 5 / 4 + 8);
+  c.tetNeighbor.reserve(tets.size() * 5 / 4 + 8);
+
+  for (std::size_t k = 0; k < tets.size(); ++k) {
+    std::array<VertexId, 4> v = tets[k];
+    for (VertexId x : v)
+      if (x >= nv)
+        throw InputError("tet " + std::to_string(k) + " refers to vertex " + std::to_string(x) + " of " +
+                         std::to_string(nv));
+    const int o = predicates::orient3d(c.points[v[0]], c.points[v[1]], c.points[v[2]], c.points[v[3]]);
+    if (o == 0) throw InputError("tet " + std::to_string(k) + " is flat (its four vertices are coplanar)");
+    if (o < 0) std::swap(v[0], v[1]);
+    c.allocateTet(v);
+  }
+  const std::size_t finite = c.tetSlots();
+
+  // Match faces: sort all 4m face records by their vertex set.
+  std::vector<FaceRecord> faces;
+  faces.reserve(finite * 4);
+  for (TetId t = 0; t < finite; ++t)
+    for (int i = 0; i < 4; ++i) faces.push_back({sortedFace(c.tetVertex[t], i), t, i});
+  std::sort(faces.begin(), faces.end(), [](const FaceRecord& a, const FaceRecord& b) { return a.key < b.key; });
+
+  std::vector<FaceRecord> hull;
+  for (std::size_t k = 0; k < faces.size();) {
+    std::size_t e = k + 1;
+    while (e < faces.size() && faces[e].key == faces[k].key) ++e;
+    if (e - k > 2) throw InputError("face (" + faceName(faces[k].key) + ") is shared by more than two tets");
+    if (e - k == 2) {
+      c.link(faces[k].tet, faces[k].index, faces[k + 1].tet, faces[k + 1].index);
+    } else {
+      hull.push_back(faces[k]);
+    }
+    k = e;
+  }
+
+  // One ghost per hull face: (f1, f0, f2, ∞) is positive (see the header).
+  struct EdgeRecord {
+    std::array<VertexId, 2> key;
+    TetId ghost;
+    int index;
+  };
+  std::vector<EdgeRecord> edges;
+  edges.reserve(hull.size() * 3);
+  for (const FaceRecord& f : hull) {
+    const auto& tv = c.tetVertex[f.tet];
+    const VertexId f0 = tv[kFaceVertex[f.index][0]], f1 = tv[kFaceVertex[f.index][1]],
+                   f2 = tv[kFaceVertex[f.index][2]];
+    const TetId g = c.allocateTet({f1, f0, f2, kInfinite});
+    c.link(g, 3, f.tet, f.index);
+    // Face j of the ghost (j < 3) holds ∞ and the edge of the two finite
+    // vertices other than local j.
+    for (int j = 0; j < 3; ++j) {
+      std::array<VertexId, 2> key{c.tetVertex[g][(j + 1) % 3], c.tetVertex[g][(j + 2) % 3]};
+      if (key[0] > key[1]) std::swap(key[0], key[1]);
+      edges.push_back({key, g, j});
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [](const EdgeRecord& a, const EdgeRecord& b) { return a.key < b.key; });
+  for (std::size_t k = 0; k < edges.size(); k += 2) {
+    if (k + 1 >= edges.size() || edges[k + 1].key != edges[k].key ||
+        (k + 2 < edges.size() && edges[k + 2].key == edges[k].key))
+      throw InputError("the mesh boundary is not a closed manifold surface at edge (" +
+                       std::to_string(edges[k].key[0]) + ", " + std::to_string(edges[k].key[1]) + ")");
+    c.link(edges[k].ghost, edges[k].index, edges[k + 1].ghost, edges[k + 1].index);
+  }
+  c.markHullVertices();
+  return c;
+}
+
+} // namespace vdt

@@ -1,0 +1,48 @@
+#include "optim/energy/tet_soup.h"
+
+#include "core/base/errors.h"
+
+#include <string>
+
+namespace vdt {
+
+TetSoup3 TetSoup3::fromComplex(const TetComplex& complex) {
+  TetSoup3 s;
+  s.updateConnectivity(complex);
+  return s;
+}
+
+TetSoup3 TetSoup3::fromTets(std::size_t vertexCount, std::span<const std::array<std::uint32_t, 4>> tets) {
+  TetSoup3 s;
+  s.tets.assign(tets.begin(), tets.end());
+  for (std::size_t t = 0; t < s.tets.size(); ++t)
+    for (std::uint32_t v : s.tets[t])
+      if (v >= vertexCount)
+        throw InputError("tet " + std::to_string(t) + " refers to vertex " + std::to_string(v) + " of " +
+                         std::to_string(vertexCount));
+  s.buildIncidence(vertexCount);
+  return s;
+}
+
+void TetSoup3::updateConnectivity(const TetComplex& complex) {
+  tets = complex.finiteTets();
+  buildIncidence(complex.vertexCount());
+}
+
+void TetSoup3::buildIncidence(std::size_t vertexCount) {
+  if (tets.size() > (std::size_t{1} << 30))
+    throw InputError(std::to_string(tets.size()) + " tets: more than the 2^30 this build supports");
+  incStart.assign(vertexCount + 1, 0);
+  for (const auto& t : tets)
+    for (std::uint32_t v : t)
+      ++incStart[v + 1];
+  for (std::size_t v = 0; v < vertexCount; ++v)
+    incStart[v + 1] += incStart[v];
+  incCorner.resize(4 * tets.size());
+  std::vector<std::uint32_t> fill(incStart.begin(), incStart.end() - 1);
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    for (std::uint32_t k = 0; k < 4; ++k)
+      incCorner[fill[tets[t][k]]++] = static_cast<std::uint32_t>(4 * t + k);
+}
+
+} // namespace vdt

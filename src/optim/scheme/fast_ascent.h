@@ -1,0 +1,221 @@
+#pragma once
+// The move of the "fast" scheme (SPEC §1.5), shared by the 2D and 3D
+// optimisers: an L-BFGS ascent direction preconditioned by h² (h the local
+// edge length, so h²·g has the units of a displacement), each vertex's
+// displacement capped by its reach (a fraction of its smallest altitude, so
+// one needle or sliver cannot shrink every vertex's step), and a backtracking
+// Armijo line search that accepts a step only when no simplex inverts
+// (exact test) and the energy rises enough. The caller supplies the mesh:
+// the inversion test and the energy at trial positions.
+#include "optim/scheme/lbfgs.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <glm/geometric.hpp>
+#include <span>
+#include <vector>
+
+namespace vdt {
+
+template <class Vec>
+struct AscentStep {
+  bool accepted = false;
+  bool cancelled = false;
+  double energy = 0.0;          // at the accepted positions (e0 when none)
+  double maxDisplacement = 0.0; // of the accepted step
+  int trials = 0;               // line-search trials
+  double energySeconds = 0.0;   // time spent in the energy callback
+};
+
+template <class Vec>
+class FastAscent {
+public:
+  static constexpr double kMaxRelativeMove = 0.5; // cap per vertex, in units of its local length h
+  static constexpr double kArmijo = 1e-4;
+  static constexpr int kMaxTrials = 40;
+
+  // One move. interior: the movable vertices; g, h, reach: per interior
+  // vertex (index i into interior) the energy gradient, the local length and
+  // the displacement cap; pos: all positions now; trial: scratch of pos's
+  // size, left holding the accepted positions when accepted. firstStep: the
+  // plain gradient step's largest move, as a fraction of h. positive(trial),
+  // energy(trial) and cancelled() are the caller's.
+  template <class Positive, class Energy, class Cancelled>
+  AscentStep<Vec> move(double e0, std::span<const std::uint32_t> interior, const std::vector<Vec>& g,
+                       const std::vector<double>& h, const std::vector<double>& reach, const std::vector<Vec>& pos,
+                       std::vector<Vec>& trial, double firstStep, Positive&& positive, Energy&& energy,
+                       Cancelled&& cancelled) {
+    using Clock = std::chrono::steady_clock;
+    AscentStep<Vec> out;
+    out.energy = e0;
+    const std::size_t m = interior.size();
+    // f = −E is minimised, as in the textbook L-BFGS.
+    std::vector<Vec> gf(m);
+    for (std::size_t i = 0; i < m; ++i) gf[i] = -g[i];
+    if (haveLastStep_) memory_.push(lastStep_, lastGrad_, gf);
+    std::vector<double> precond(m);
+    for (std::size_t i = 0; i < m; ++i) precond[i] = h[i] * h[i];
+
+    auto maxRelative = [&](const std::vector<Vec>& p) {
+      double r = 0.0;
+      for (std::size_t i = 0; i < m; ++i) r = std::max(r, glm::length(p[i]) / h[i]);
+      return r;
+    };
+    auto gradientDirection = [&] {
+      std::vector<Vec> p(m);
+      for (std::size_t i = 0; i < m; ++i) p[i] = precond[i] * g[i];
+      const double r = maxRelative(p);
+      if (r > 0.0)
+        for (auto& pi : p) pi *= firstStep / r;
+      return p;
+    };
+
+    trial = pos;
+    std::vector<Vec> step(m);
+    for (int attempt = 0; attempt < 2 && !out.accepted; ++attempt) {
+      std::vector<Vec> p = memory_.empty() ? gradientDirection() : memory_.direction(gf, precond);
+      double slope = blockDot(p, g);
+      if (!(slope > 0.0)) { // not an ascent direction: forget the curvature history
+        memory_.clear();
+        p = gradientDirection();
+        slope = blockDot(p, g);
+      }
+      if (!(slope > 0.0)) break; // zero gradient: nothing to do
+      const double r = maxRelative(p);
+      double alpha = r > kMaxRelativeMove ? kMaxRelativeMove / r : 1.0;
+      for (int t = 0; t < kMaxTrials; ++t, alpha *= 0.5) {
+        if (cancelled()) {
+          out.cancelled = true;
+          return out;
+        }
+        ++out.trials;
+        double stepSlope = 0.0;
+        for (std::size_t i = 0; i < m; ++i) {
+          Vec si = alpha * p[i];
+          const double len = glm::length(si);
+          if (len > reach[i]) si *= reach[i] / len;
+          step[i] = si;
+          stepSlope += glm::dot(si, g[i]);
+          trial[interior[i]] = pos[interior[i]] + si;
+        }
+        if (!positive(trial)) continue;
+        const auto te = Clock::now();
+        const double e = energy(trial);
+        out.energySeconds += std::chrono::duration<double>(Clock::now() - te).count();
+        if (cancelled()) { // e is meaningless then
+          out.cancelled = true;
+          return out;
+        }
+        if (e >= e0 + kArmijo * stepSlope) {
+          out.accepted = true;
+          out.energy = e;
+          break;
+        }
+      }
+      if (!out.accepted) memory_.clear(); // retry once along the plain gradient
+    }
+    if (out.accepted) {
+      for (const Vec& si : step) out.maxDisplacement = std::max(out.maxDisplacement, glm::length(si));
+      lastStep_ = std::move(step);
+      lastGrad_ = std::move(gf);
+      haveLastStep_ = true;
+    } else {
+      haveLastStep_ = false;
+    }
+    return out;
+  }
+
+  // Convergence after an iteration from e0 to e1: no ascent step, or two
+  // relative changes below tol in a row (one can come from a short
+  // line-search step).
+  bool converged(double e0, double e1, bool accepted, double tol) {
+    const double rel = std::abs(e1 - e0) / std::max(std::abs(e0), 1e-300);
+    smallChanges_ = (!accepted || rel < tol) ? smallChanges_ + 1 : 0;
+    return !accepted || smallChanges_ >= 2;
+  }
+
+private:
+  LbfgsMemory<Vec> memory_;
+  std::vector<Vec> lastStep_, lastGrad_;
+  bool haveLastStep_ = false;
+  int smallChanges_ = 0;
+};
+
+// One whole fast-scheme iteration over any mesh: E and ∇E, the move above,
+// the accepted positions handed back with a Delaunay repair, and E again when
+// the repair changed the connectivity. `Mesh` supplies
+//   double energyGradient(std::vector<Vec>& grad)  E and ∇E (all vertices) now
+//   double energy(const std::vector<Vec>& pos)     E at trial positions
+//   bool positive(const std::vector<Vec>& pos)     no simplex inverted (exact)
+//   void scales(std::vector<double>& h, std::vector<double>& reach)  per interior vertex
+//   std::vector<Vec>& positions()                  all vertices' positions now
+//   bool repair(Record& rec)                       after positions() took the step: write it back,
+//                                                  restore Delaunay, fill rec's flips; true when the
+//                                                  connectivity changed (E must be evaluated again)
+//   bool cancelled()
+// and Record the timing fields (secondsEnergy, secondsMove, secondsRepair),
+// lineSearchTrials, maxDisplacement, energy and cancelled. Returns with
+// rec.cancelled set, and nothing else meaningful, when cancelled.
+template <class Vec, class Record, class Mesh>
+Record fastIteration(FastAscent<Vec>& ascent, Mesh& mesh, std::span<const std::uint32_t> interior,
+                     double firstStep, double tol, bool& converged) {
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  Record rec;
+  auto tick = Clock::now();
+  std::vector<Vec> grad;
+  const double e0 = mesh.energyGradient(grad);
+  rec.secondsEnergy += since(tick);
+  if (mesh.cancelled()) {
+    rec.cancelled = true;
+    return rec;
+  }
+
+  tick = Clock::now();
+  std::vector<double> h, reach;
+  mesh.scales(h, reach);
+  std::vector<Vec> g(interior.size());
+  for (std::size_t i = 0; i < interior.size(); ++i) g[i] = grad[interior[i]];
+  std::vector<Vec> trial;
+  const AscentStep<Vec> step = ascent.move(
+      e0, interior, g, h, reach, mesh.positions(), trial, firstStep,
+      [&](const std::vector<Vec>& q) { return mesh.positive(q); },
+      [&](const std::vector<Vec>& q) { return mesh.energy(q); }, [&] { return mesh.cancelled(); });
+  rec.lineSearchTrials = step.trials;
+  rec.secondsMove = since(tick) - step.energySeconds;
+  rec.secondsEnergy += step.energySeconds;
+  if (step.cancelled) {
+    rec.cancelled = true;
+    return rec;
+  }
+  double e1 = step.energy;
+
+  if (step.accepted) {
+    rec.maxDisplacement = step.maxDisplacement;
+    mesh.positions().swap(trial);
+    tick = Clock::now();
+    const bool changed = mesh.repair(rec);
+    rec.secondsRepair = since(tick);
+    if (mesh.cancelled()) {
+      rec.cancelled = true;
+      return rec;
+    }
+    if (changed) {
+      const auto te = Clock::now();
+      e1 = mesh.energy(mesh.positions());
+      rec.secondsEnergy += since(te);
+      if (mesh.cancelled()) {
+        rec.cancelled = true;
+        return rec;
+      }
+    }
+  }
+  converged = ascent.converged(e0, e1, step.accepted, tol);
+  rec.energy = e1;
+  return rec;
+}
+
+} // namespace vdt
+

@@ -1,0 +1,56 @@
+#include "optim/worker/snapshot_builder2.h"
+
+#include "core/tri/quality2.h"
+#include "optim/energy/triangle_energy.h"
+
+#include <algorithm>
+#include <numbers>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace vdt {
+
+Snapshot2 makeSnapshot2(const Mesh2& mesh, int iteration, double energy,
+                        const std::vector<int>& flippedEdges) {
+  Snapshot2 s;
+  s.iteration = iteration;
+  s.energy = energy;
+  s.positions.resize(mesh.n_vertices());
+  s.fixed.resize(mesh.n_vertices());
+  for (auto v : mesh.vertices()) {
+    s.positions[static_cast<std::size_t>(v.idx())] = pos2(mesh, v);
+    s.fixed[static_cast<std::size_t>(v.idx())] = mesh.is_boundary(v) ? 1 : 0;
+  }
+  s.triangles.resize(mesh.n_faces());
+  for (auto f : mesh.faces()) {
+    auto& t = s.triangles[static_cast<std::size_t>(f.idx())];
+    int k = 0;
+    for (auto v : mesh.fv_range(f))
+      t[static_cast<std::size_t>(k++)] = static_cast<std::uint32_t>(v.idx());
+  }
+  // The per-triangle quantities cost more than the copy (atan2, Λ): in
+  // parallel, since a snapshot is built after every published iteration.
+  s.minAngleDeg.resize(s.triangles.size());
+  s.energyRatio.resize(s.triangles.size());
+  s.radiusRatio.resize(s.triangles.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.triangles.size(), 4096), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const auto& t = s.triangles[i];
+      const glm::dvec2 &a = s.positions[t[0]], &b = s.positions[t[1]], &c = s.positions[t[2]];
+      const auto ang = angles2(a, b, c);
+      s.minAngleDeg[i] = static_cast<float>(std::min({ang[0], ang[1], ang[2]}) * 180.0 / std::numbers::pi);
+      s.energyRatio[i] = static_cast<float>(triangleEnergy(a, b, c) / kTriangleEnergyMax);
+      s.radiusRatio[i] = static_cast<float>(radiusRatio2(a, b, c));
+    }
+  });
+  for (int e : flippedEdges) {
+    if (e < 0 || static_cast<std::size_t>(e) >= mesh.n_edges())
+      continue;
+    const auto h = mesh.halfedge_handle(Mesh2::EdgeHandle(e), 0);
+    s.flippedEdges.push_back({static_cast<std::uint32_t>(mesh.from_vertex_handle(h).idx()),
+                              static_cast<std::uint32_t>(mesh.to_vertex_handle(h).idx())});
+  }
+  return s;
+}
+
+} // namespace vdt

@@ -1,0 +1,43 @@
+#include "render/draw/picture2.h"
+
+#include "render/gl/gl_loader.h"
+#include "render/view/picture_layout.h"
+#include "render/draw/mesh_renderer2.h"
+#include "render/gl/offscreen_context.h"
+
+#include <optional>
+
+namespace vdt::render {
+namespace {
+
+Image render(const Snapshot2& snapshot, const Style2& style, const std::optional<View2>& view, int width,
+             int height) {
+  OffscreenContext context(width, height);
+  Image image;
+  { // the renderer's GL objects go before the context
+    MeshRenderer2 renderer;
+    renderer.update(snapshot);
+    renderer.draw(view ? *view : fitView(renderer.bounds(), style, width, height), style, width, height);
+    glFinish();
+    image = readPixels(width, height);
+  }
+  return image;
+}
+
+} // namespace
+
+Image renderSnapshot(const Snapshot2& snapshot, const Style2& style, int width, int height) {
+  return render(snapshot, style, std::nullopt, width, height);
+}
+
+Image renderSnapshot(const Snapshot2& snapshot, const Style2& style, const View2& view, int width,
+                     int height) {
+  return render(snapshot, style, view, width, height);
+}
+
+void renderSnapshotPng(const Snapshot2& snapshot, const Style2& style, int width, int height,
+                       const std::string& path) {
+  writePng(renderSnapshot(snapshot, style, width, height), path);
+}
+
+} // namespace vdt::render

@@ -1,0 +1,13 @@
+#pragma once
+// The selected triangle: its vertices, angles, Λ terms, energy and the
+// energy gradient at each vertex (the app draws those as arrows).
+#include "core/tri/snapshot2.h"
+#include "ui/panels/ui_commands.h"
+
+namespace vdt::ui {
+
+// Draws into the current window. Edits view.selectedTriangle (typed index)
+// and view.showGradients. `s` may be null.
+void drawInspectorPanel(const Snapshot2* s, ViewSettings& view);
+
+} // namespace vdt::ui

@@ -1,0 +1,19 @@
+#pragma once
+// Size and quality of the current snapshot, and the cost of its iteration.
+#include "core/tri/snapshot2.h"
+#include "optim/worker/worker2.h"
+#include "ui/panels/snapshot_metrics2.h"
+
+#include <span>
+
+namespace vdt::ui {
+
+// The history row of `iteration` (history rows are 1-based and in order),
+// or null for iteration 0 or one the history does not hold.
+const IterationSummary2* historyRow(std::span<const IterationSummary2> history, int iteration);
+
+// Draws into the current window. `s` may be null (no scene yet).
+void drawStatisticsPanel(const Snapshot2* s, const SnapshotMetrics& m,
+                         std::span<const IterationSummary2> history);
+
+} // namespace vdt::ui

@@ -1,0 +1,106 @@
+#pragma once
+// What the panels hand back to the app: the commands the user gave this
+// frame, in the order given, and the view settings the panels edit in place.
+// Plain data; the app applies commands to the worker and the renderer.
+#include "core/points/scenes.h"
+#include "optim/scheme/optimizer2.h"
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace vdt::ui {
+
+// Play until paused or converged. perFrame 0: as fast as the worker goes
+// (the window shows the newest iteration each frame); K > 0: at most K
+// iterations per displayed frame, so every step can be watched.
+struct Play {
+  int perFrame = 0;
+};
+// The iterations-per-frame control changed (applies to a run in progress).
+struct SetPace {
+  int perFrame = 0;
+};
+struct Pause {};
+struct Step {
+  int n = 1;
+};
+struct StepVertex {}; // thesis scheme: the next vertex only
+struct Reset {};
+struct SetOptions {
+  Optimizer2Options options;
+};
+struct Regenerate {
+  SceneSpec spec;
+};
+struct LoadFile {
+  std::string path;
+};
+struct Screenshot {
+  int scale = 1;          // 1, 2 or 4 times the window's size
+  bool withPanels = true; // false: the mesh view alone
+};
+struct ExportMesh {
+  std::string path;
+};
+struct ExportHistory {
+  std::string path;
+};
+struct FitView {}; // frame the whole mesh again
+
+using UiCommand = std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions, Regenerate, LoadFile,
+                               Screenshot, ExportMesh, ExportHistory, FitView>;
+
+// The commands of one frame, for the 2D (UiCommand) and the 3D (UiCommand3,
+// panels3.h) variants alike.
+template <class Command> struct CommandList {
+  std::vector<Command> list;
+
+  // Built in place: moving a whole command makes g++ 12 warn (falsely)
+  // about the strings of the alternatives it does not hold.
+  template <class T> void push(T c) { list.emplace_back(std::in_place_type<T>, std::move(c)); }
+  void clear() { list.clear(); }
+  bool empty() const { return list.empty(); }
+
+  template <class T> std::size_t count() const {
+    std::size_t k = 0;
+    for (const auto& c : list)
+      k += std::holds_alternative<T>(c) ? 1 : 0;
+    return k;
+  }
+};
+
+using UiCommands = CommandList<UiCommand>;
+
+// The order of render::Quantity2, so the app can convert with a static_cast
+// (ui may not include render).
+enum class ColourBy { EnergyRatio, MinAngle, RadiusRatio };
+
+// Read by the app every frame; the panels change it in place.
+struct ViewSettings {
+  ColourBy colourBy = ColourBy::EnergyRatio;
+  bool showEdges = true;
+  bool showFixed = true;   // dots on the fixed (boundary) vertices
+  bool showFlipped = true; // highlight the edges flipped in the last iteration
+  bool showLegend = true;
+  bool showGradients = true; // arrows at the inspected triangle's vertices
+  // The inspected triangle: set by the app's picking or typed in the
+  // inspector; -1 for none.
+  int selectedTriangle = -1;
+};
+
+// Key codes as ImGui::IsKeyPressed takes them in 1.86: the backend's own
+// codes. The defaults are GLFW's; -1 turns a shortcut off.
+struct KeyMap {
+  int playPause = 32;  // Space
+  int step = 262;      // Right arrow
+  int stepAlt = 78;    // N
+  int reset = 82;      // R
+  int stepVertex = 86; // V (thesis scheme)
+  int screenshot = 83; // S
+  int fitView = 70;    // F
+};
+
+} // namespace vdt::ui

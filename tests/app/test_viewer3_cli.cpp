@@ -1,0 +1,149 @@
+// The 3D window under a virtual X server, driven as a script would: `vdt gui
+// --random N --dim 3 --frames K --screenshot F`. The screenshot must show the
+// tets (colour-map faces in the mesh area), the colour bar and the panels.
+#include "cli_test_util.h"
+
+#include <gtest/gtest.h>
+
+#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_STATIC // test_cli2.cpp has its own copy
+#include <stb/stb_image.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using ViewerRun = vdt_test::RunResult;
+
+ViewerRun runUnderXvfb(const std::string& args) {
+  return vdt_test::runVdt(args, "xvfb-run -a -s '-screen 0 1280x800x24' ");
+}
+
+struct Png {
+  int w = 0, h = 0;
+  unsigned char* px = nullptr;
+  explicit Png(const std::string& path) {
+    int n = 0;
+    px = stbi_load(path.c_str(), &w, &h, &n, 3);
+  }
+  ~Png() { stbi_image_free(px); }
+  Png(const Png&) = delete;
+  Png& operator=(const Png&) = delete;
+  std::array<int, 3> at(int x, int y) const {
+    const unsigned char* p = px + 3 * (std::size_t(y) * std::size_t(w) + std::size_t(x));
+    return {p[0], p[1], p[2]};
+  }
+};
+
+// Faces coloured by viridis and lit: blue-purple to green-yellow, never grey,
+// white or ImGui's near-black. Green over red marks the map's middle.
+bool viridisLike(const std::array<int, 3>& c) {
+  const int hi = std::max({c[0], c[1], c[2]}), lo = std::min({c[0], c[1], c[2]});
+  return hi - lo > 40 && c[1] > c[0] + 20;
+}
+
+class Viewer3Cli : public vdt_test::ScratchDirTest {
+protected:
+  Viewer3Cli() : ScratchDirTest("vdt_viewer3d_") {}
+  void SetUp() override {
+    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run not installed";
+    ScratchDirTest::SetUp();
+  }
+};
+
+TEST_F(Viewer3Cli, WindowShowsTetsColourBarAndPanels) {
+  const ViewerRun r = runUnderXvfb("gui --random 300 --dim 3 --play --frames 30 --screenshot " + path("w3.png"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("cube, 300 points"), std::string::npos) << r.out;
+  const Png png(path("w3.png"));
+  ASSERT_NE(png.px, nullptr);
+  ASSERT_EQ(png.w, 1280);
+  ASSERT_EQ(png.h, 800);
+
+  // Panels: ImGui's dark theme at the bottom of the left column.
+  const auto panel = png.at(150, 760);
+  EXPECT_LT(panel[0] + panel[1] + panel[2], 3 * 80);
+
+  // The mesh area (between the side panels, above the plots at 1280x800):
+  // many distinct colours, a good share of them from the colour map.
+  std::set<std::array<int, 3>> colours;
+  int mapped = 0, samples = 0;
+  for (int y = 40; y < 500; y += 2)
+    for (int x = 330; x < 800; x += 2) {
+      const auto c = png.at(x, y);
+      colours.insert(c);
+      mapped += viridisLike(c) ? 1 : 0;
+      ++samples;
+    }
+  EXPECT_GT(colours.size(), 200u) << "a lit, coloured mesh, not a flat picture";
+  EXPECT_GT(mapped, samples / 50) << "faces in colour-map colours";
+  EXPECT_LT(mapped, samples) << "and background around them";
+
+  // The colour bar: a column of colour-map pixels in the legend's column at
+  // the right of the mesh area (the fitted view keeps the mesh left of it).
+  int barColumnBest = 0;
+  for (int x = 800; x < 972; ++x) {
+    int run = 0;
+    for (int y = 40; y < 520; ++y)
+      run += viridisLike(png.at(x, y)) ? 1 : 0;
+    barColumnBest = std::max(barColumnBest, run);
+  }
+  EXPECT_GT(barColumnBest, 100) << "a colour bar beside the mesh";
+}
+
+TEST_F(Viewer3Cli, MeshViewAloneAtTwiceTheSize) {
+  const ViewerRun r = runUnderXvfb("gui --random 200 --domain cube-shell --frames 3 --no-panels --screenshot-scale 2 "
+                             "--screenshot " + path("m3.png"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const Png png(path("m3.png"));
+  ASSERT_NE(png.px, nullptr);
+  // The mesh area of the 1280x800 layout is about 666x528; twice that here.
+  EXPECT_GT(png.w, 1200);
+  EXPECT_LT(png.w, 1400);
+  EXPECT_GT(png.h, 1000);
+  EXPECT_LT(png.h, 1100);
+  int mapped = 0;
+  for (int y = 0; y < png.h; y += 4)
+    for (int x = 0; x < png.w; x += 4)
+      mapped += viridisLike(png.at(x, y)) ? 1 : 0;
+  EXPECT_GT(mapped, 500);
+  // No panels: the corners are the picture's white background.
+  const auto corner = png.at(2, png.h - 3);
+  EXPECT_GT(corner[0] + corner[1] + corner[2], 3 * 230);
+}
+
+} // namespace
+
+namespace {
+
+int iterationAtExit(const std::string& out) {
+  const std::string key = "frames at iteration ";
+  const auto at = out.find(key);
+  return at == std::string::npos ? -1 : std::atoi(out.c_str() + at + key.size());
+}
+
+} // namespace
+
+// The pace control: at most K iterations between two displayed frames, so a
+// run can be watched step by step. Free running, a small mesh does many
+// iterations per frame (until it converges); paced at K, no more than K.
+TEST_F(Viewer3Cli, PacedPlayShowsAtMostOneIterationPerFrame) {
+  const ViewerRun paced = runUnderXvfb("gui --random 300 --dim 3 --play --per-frame 1 --frames 25");
+  ASSERT_EQ(paced.code, 0) << paced.out;
+  const int k = iterationAtExit(paced.out);
+  EXPECT_GE(k, 1) << paced.out;
+  EXPECT_LE(k, 25) << paced.out;
+  const ViewerRun twoD = runUnderXvfb("gui --random 300 --domain disk-ring --play --per-frame 2 --frames 25");
+  ASSERT_EQ(twoD.code, 0) << twoD.out;
+  const int k2 = iterationAtExit(twoD.out);
+  EXPECT_GE(k2, 1) << twoD.out;
+  EXPECT_LE(k2, 50) << "2D too: two per frame at most; " << twoD.out;
+}

@@ -1,0 +1,244 @@
+// Delaunay construction: exact validity on random, degenerate and nearly
+// degenerate inputs, and agreement with CGAL where the triangulation is unique.
+#include "core/tri/delaunay2.h"
+#include "core/base/errors.h"
+#include "core/tri/flips2.h"
+#include "core/exact/predicates.h"
+#include "core/points/scenes.h"
+#include "core/tri/validate2.h"
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <set>
+
+namespace vdt {
+namespace {
+
+std::vector<glm::dvec2> randomPoints(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<glm::dvec2> p(n);
+  for (auto& q : p)
+    q = {u(rng), u(rng)};
+  return p;
+}
+
+std::vector<glm::dvec2> lattice(int m, double jitter = 0.0, std::uint64_t seed = 7) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<glm::dvec2> p;
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j)
+      p.push_back({i + jitter * u(rng), j + jitter * u(rng)});
+  return p;
+}
+
+void expectValid(const Mesh2& mesh) {
+  const Validation2 v = validateMesh2(mesh);
+  EXPECT_TRUE(v.valid) << v.problem;
+  EXPECT_EQ(v.nonDelaunayEdges, 0u);
+  EXPECT_EQ(v.nonPositiveTriangles, 0u);
+}
+
+using Triangle = std::array<int, 3>;
+Triangle canonical(Triangle t) {
+  std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  return t;
+}
+
+std::set<Triangle> trianglesOf(const Mesh2& mesh) {
+  std::set<Triangle> s;
+  for (auto f : mesh.faces()) {
+    Triangle t{};
+    int k = 0;
+    for (auto v : mesh.fv_range(f))
+      t[static_cast<std::size_t>(k++)] = v.idx();
+    s.insert(canonical(t));
+  }
+  return s;
+}
+
+TEST(Delaunay2, RandomPointsAreValidAndDelaunay) {
+  const auto pts = randomPoints(10000, 1);
+  const auto r = delaunay2d(pts);
+  EXPECT_EQ(r.mesh.n_vertices(), pts.size());
+  expectValid(r.mesh);
+}
+
+TEST(Delaunay2, VerticesKeepInputOrder) {
+  const auto pts = randomPoints(2000, 2);
+  const auto r = delaunay2d(pts);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    ASSERT_EQ(r.vertexOfInput[i], i);
+    EXPECT_EQ(pos2(r.mesh, Mesh2::VertexHandle(static_cast<int>(i))), pts[i]);
+  }
+}
+
+TEST(Delaunay2, SameTrianglesAsCgalInGeneralPosition) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using DT = CGAL::Delaunay_triangulation_2<K>;
+  const auto pts = randomPoints(5000, 3);
+  const auto r = delaunay2d(pts);
+  DT dt;
+  std::vector<std::pair<K::Point_2, int>> input;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    input.emplace_back(K::Point_2(pts[i].x, pts[i].y), int(i));
+  std::map<DT::Vertex_handle, int> index;
+  for (const auto& [p, i] : input)
+    index[dt.insert(p)] = i;
+  std::set<Triangle> expected;
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
+    expected.insert(canonical({index[f->vertex(0)], index[f->vertex(1)], index[f->vertex(2)]}));
+  EXPECT_EQ(trianglesOf(r.mesh), expected);
+}
+
+TEST(Delaunay2, LatticeHasNoFlatTriangle) {
+  const auto pts = lattice(30);
+  const auto r = delaunay2d(pts);
+  EXPECT_EQ(r.mesh.n_faces(), 2u * 29 * 29); // every unit square split in two
+  expectValid(r.mesh);
+}
+
+TEST(Delaunay2, NearlyDegenerateLattice) {
+  const auto pts = lattice(30, 1e-12);
+  expectValid(delaunay2d(pts).mesh);
+}
+
+TEST(Delaunay2, CircleAndCentreGiveAFan) {
+  std::vector<glm::dvec2> pts;
+  for (int k = 0; k < 500; ++k) {
+    const double t = 2 * std::numbers::pi * k / 500.0;
+    pts.push_back({std::cos(t), std::sin(t)});
+  }
+  pts.push_back({0.0, 0.0});
+  const auto r = delaunay2d(pts);
+  expectValid(r.mesh);
+  // The centre is strictly inside every circle through three ring points,
+  // so every triangle must use it.
+  EXPECT_EQ(r.mesh.n_faces(), 500u);
+  const auto centre = Mesh2::VertexHandle(500);
+  for (auto f : r.mesh.faces()) {
+    bool hasCentre = false;
+    for (auto v : r.mesh.fv_range(f))
+      hasCentre |= v == centre;
+    EXPECT_TRUE(hasCentre);
+  }
+}
+
+TEST(Delaunay2, ExactlyCocircularPointsOnly) {
+  // Points on an integer circle x²+y²=25 are exactly cocircular.
+  std::vector<glm::dvec2> pts{{5, 0},  {4, 3},   {3, 4},   {0, 5},  {-3, 4}, {-4, 3},
+                              {-5, 0}, {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
+  const auto r = delaunay2d(pts);
+  EXPECT_EQ(r.mesh.n_faces(), pts.size() - 2);
+  expectValid(r.mesh);
+}
+
+TEST(Delaunay2, DuplicatesAreMergedAndCounted) {
+  auto pts = randomPoints(1000, 4);
+  const auto original = pts.size();
+  for (std::size_t i = 0; i < 100; ++i)
+    pts.push_back(pts[i * 7]);
+  pts.push_back(pts[0]);
+  const auto r = delaunay2d(pts);
+  EXPECT_EQ(r.stats.duplicates, 101u);
+  EXPECT_EQ(r.mesh.n_vertices(), original);
+  for (std::size_t i = 0; i < 100; ++i)
+    EXPECT_EQ(r.vertexOfInput[original + i], r.vertexOfInput[i * 7]);
+  expectValid(r.mesh);
+}
+
+TEST(Delaunay2, CollinearHullPointsStayOnTheBoundary) {
+  std::vector<glm::dvec3> p3 = makeScene({"square", 2000, 5});
+  std::vector<glm::dvec2> pts;
+  for (const auto& p : p3)
+    pts.push_back({p.x, p.y});
+  const auto r = delaunay2d(pts);
+  expectValid(r.mesh); // includes: boundary vertices == hull points, collinear ones too
+  std::size_t boundary = 0;
+  for (auto v : r.mesh.vertices())
+    boundary += r.mesh.is_boundary(v);
+  EXPECT_EQ(boundary, 4u * 45); // round(sqrt(2000)) = 45 per side
+}
+
+TEST(Delaunay2, PointsOnALineThenOffIt) {
+  // Many collinear points first in any order, one point off the line: a fan.
+  std::vector<glm::dvec2> pts;
+  for (int i = 0; i < 50; ++i)
+    pts.push_back({double(i), 2.0 * i});
+  pts.push_back({10.0, -3.0});
+  const auto r = delaunay2d(pts);
+  EXPECT_EQ(r.mesh.n_faces(), 49u);
+  expectValid(r.mesh);
+}
+
+TEST(Delaunay2, RejectsCollinearAndTooFewPoints) {
+  std::vector<glm::dvec2> line{{0, 0}, {1, 1}, {2, 2}, {3, 3}};
+  EXPECT_THROW(delaunay2d(line), InputError);
+  std::vector<glm::dvec2> two{{0, 0}, {1, 1}, {0, 0}};
+  EXPECT_THROW(delaunay2d(two), InputError);
+  std::vector<glm::dvec2> nan{{0, 0}, {1, 0}, {0, std::nan("")}};
+  EXPECT_THROW(delaunay2d(nan), InputError);
+}
+
+TEST(LawsonFlips, RestoreDelaunayAfterVerticesMove) {
+  auto r = delaunay2d(randomPoints(3000, 6));
+  Mesh2& mesh = r.mesh;
+  // Move interior vertices a little, keeping every triangle positive.
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> n(0.0, 0.004);
+  for (auto v : mesh.vertices()) {
+    if (mesh.is_boundary(v))
+      continue;
+    const auto old = mesh.point(v);
+    mesh.set_point(v, old + Mesh2::Point(n(rng), n(rng), 0.0));
+    bool ok = true;
+    for (auto f : mesh.vf_range(v)) {
+      glm::dvec2 p[3];
+      int k = 0;
+      for (auto u : mesh.fv_range(f))
+        p[k++] = pos2(mesh, u);
+      ok &= predicates::orient2d(p[0], p[1], p[2]) > 0;
+    }
+    if (!ok)
+      mesh.set_point(v, old);
+  }
+  ASSERT_FALSE(validateMesh2(mesh).valid) << "the perturbation should have broken the Delaunay property";
+  EXPECT_TRUE(validateMesh2(mesh, false).valid);
+  const FlipResult fr = lawsonFlipsAll(mesh);
+  EXPECT_GT(fr.flips, 0u);
+  expectValid(mesh);
+}
+
+TEST(Validation2, DetectsANonDelaunayEdgeAndAFlipRepairsIt) {
+  // Diagonal b-d of the convex quad a b c d, with c inside the circle of abd.
+  Mesh2 mesh;
+  auto a = mesh.add_vertex({0, 0, 0}), b = mesh.add_vertex({2, 0, 0}), c = mesh.add_vertex({1.2, 1.2, 0}),
+       d = mesh.add_vertex({0, 2, 0});
+  mesh.add_face(a, b, d);
+  mesh.add_face(b, c, d);
+  const Validation2 v = validateMesh2(mesh);
+  EXPECT_FALSE(v.valid);
+  EXPECT_EQ(v.nonDelaunayEdges, 1u);
+  EXPECT_TRUE(validateMesh2(mesh, false).valid);
+  EXPECT_EQ(lawsonFlipsAll(mesh).flips, 1u);
+  expectValid(mesh);
+}
+
+TEST(Validation2, DetectsAnInvertedTriangle) {
+  Mesh2 mesh;
+  auto a = mesh.add_vertex({0, 0, 0}), b = mesh.add_vertex({1, 0, 0}), c = mesh.add_vertex({0, 1, 0});
+  mesh.add_face(a, c, b); // clockwise
+  const Validation2 v = validateMesh2(mesh);
+  EXPECT_FALSE(v.valid);
+  EXPECT_EQ(v.nonPositiveTriangles, 1u);
+}
+
+} // namespace
+} // namespace vdt

@@ -1,0 +1,339 @@
+// The panels in a headless ImGui context (no GL backend): they draw with a
+// real snapshot, simulated clicks and key presses emit exactly the commands
+// they stand for, and the run history follows iterations and resets.
+#include "core/tri/delaunay2.h"
+#include "core/points/scenes.h"
+#include "optim/report/evaluate2.h"
+#include "optim/scheme/optimizer2.h"
+#include "optim/worker/snapshot_builder2.h"
+#include "headless_panels.h"
+#include "ui/panels/panels2.h"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <cmath>
+#include <memory>
+
+namespace vdt::ui {
+namespace {
+
+Mesh2 diskMesh(std::size_t n, std::uint64_t seed) {
+  std::vector<glm::dvec2> pts;
+  for (const auto& p : makeScene({"disk", n, seed}))
+    pts.push_back({p.x, p.y});
+  return delaunay2d(pts).mesh;
+}
+
+class Panels : public HeadlessPanels {
+protected:
+  void SetUp() override {
+    HeadlessPanels::SetUp();
+    const Mesh2 mesh = diskMesh(200, 1);
+    energy0_ = evaluate2d(mesh).energy;
+    in_.snapshot = std::make_shared<const Snapshot2>(makeSnapshot2(mesh, 0, energy0_));
+    in_.status.hasScene = true;
+    in_.status.initialEnergy = energy0_;
+    in_.status.energy = energy0_;
+  }
+  void drawFrame() override { drawPanels(in_, state_, commands_); }
+
+  double energy0_ = 0.0;
+  PanelInputs in_;
+  PanelState state_;
+  UiCommands commands_;
+};
+
+TEST_F(Panels, RenderARealSnapshot) {
+  frame();
+  ImDrawData* d = frame();
+  ASSERT_NE(d, nullptr);
+  ASSERT_TRUE(d->Valid);
+  EXPECT_GE(d->CmdListsCount, 3) << "Controls, Mesh and Plots windows";
+  EXPECT_GT(d->TotalVtxCount, 1000);
+  for (const char* name : {"Controls", "Mesh", "Plots"}) {
+    ImGuiWindow* w = ImGui::FindWindowByName(name);
+    ASSERT_NE(w, nullptr) << name;
+    EXPECT_TRUE(w->Active) << name;
+    EXPECT_GT(w->DrawList->VtxBuffer.Size, 0) << name;
+  }
+  EXPECT_TRUE(commands_.empty()) << "drawing alone asks for nothing";
+  EXPECT_EQ(state_.run.iterations().size(), 1u);
+  EXPECT_TRUE(state_.run.hasInitial());
+  // The buttons the next tests click were laid out inside the window.
+  EXPECT_FALSE(state_.optimiser.stepRect.empty());
+  EXPECT_FALSE(state_.optimiser.playPauseRect.empty());
+  // The default layout leaves the mesh a large free area at 1280x800.
+  const PanelRect m = state_.layout.mesh;
+  EXPECT_GT(m.max.x - m.min.x, 600.0f);
+  EXPECT_GT(m.max.y - m.min.y, 450.0f);
+}
+
+TEST_F(Panels, NoSnapshotYet) {
+  in_.snapshot = nullptr;
+  in_.status = {};
+  frame();
+  ImDrawData* d = frame();
+  ASSERT_TRUE(d->Valid);
+  EXPECT_TRUE(commands_.empty());
+}
+
+TEST_F(Panels, ClickOnStepEmitsOneStep) {
+  frame();
+  frame();
+  click(state_.optimiser.stepRect.centre());
+  ASSERT_EQ(commands_.list.size(), 1u);
+  const auto* step = std::get_if<Step>(&commands_.list[0]);
+  ASSERT_NE(step, nullptr);
+  EXPECT_EQ(step->n, 1);
+}
+
+TEST_F(Panels, StepVertexOnlyInTheThesisScheme) {
+  frame();
+  frame();
+  EXPECT_TRUE(state_.optimiser.stepVertexRect.empty()) << "the fast scheme has no vertex steps";
+  pressKey(state_.keys.stepVertex);
+  EXPECT_EQ(commands_.count<StepVertex>(), 0u);
+
+  state_.optimiser.options.scheme = Scheme2::Thesis;
+  frame();
+  frame();
+  ASSERT_FALSE(state_.optimiser.stepVertexRect.empty());
+  commands_.clear();
+  click(state_.optimiser.stepVertexRect.centre());
+  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
+  commands_.clear();
+  pressKey(state_.keys.stepVertex);
+  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
+}
+
+TEST_F(Panels, TheOtherDimensionRegeneratesInIt) {
+  settle();
+  ASSERT_FALSE(state_.scene.otherDimensionRect.empty());
+  commands_.clear();
+  click(state_.scene.otherDimensionRect.centre());
+  ASSERT_EQ(commands_.count<Regenerate>(), 1u);
+  EXPECT_EQ(std::get<Regenerate>(commands_.list.back()).spec.domain, "cube");
+}
+
+TEST_F(Panels, PlayThenPause) {
+  frame();
+  frame();
+  click(state_.optimiser.playPauseRect.centre());
+  in_.status.playing = true; // what the worker reports once it plays
+  frame();
+  click(state_.optimiser.playPauseRect.centre());
+  ASSERT_EQ(commands_.list.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<Play>(commands_.list[0]));
+  EXPECT_TRUE(std::holds_alternative<Pause>(commands_.list[1]));
+}
+
+TEST_F(Panels, IterationsPerFrameSliderPacesPlay) {
+  frame();
+  frame();
+  commands_.clear();
+  dragSlider(state_.optimiser.perFrameRect, 0.5f);
+  const int k = state_.optimiser.perFrame;
+  EXPECT_GT(k, 0); // the item's rect includes the label, so the value is not simply half of 20
+  ASSERT_GE(commands_.count<SetPace>(), 1u);
+  EXPECT_EQ(std::get<SetPace>(commands_.list.back()).perFrame, k);
+  commands_.clear();
+  click(state_.optimiser.playPauseRect.centre());
+  ASSERT_EQ(commands_.count<Play>(), 1u);
+  EXPECT_EQ(std::get<Play>(commands_.list.front()).perFrame, k) << "Play carries the pace";
+}
+
+TEST_F(Panels, ClickOnResetAndRegenerate) {
+  frame();
+  frame();
+  click(state_.optimiser.resetRect.centre());
+  state_.scene.spec = {"disk-ring", 500, 9};
+  click(state_.scene.regenerateRect.centre());
+  ASSERT_EQ(commands_.list.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<Reset>(commands_.list[0]));
+  const auto* r = std::get_if<Regenerate>(&commands_.list[1]);
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(r->spec.domain, "disk-ring");
+  EXPECT_EQ(r->spec.n, 500u);
+  EXPECT_EQ(r->spec.seed, 9u);
+}
+
+TEST_F(Panels, KeysEmitTheSameCommands) {
+  frame();
+  frame();
+  const KeyMap k;
+  pressKey(k.playPause);
+  ASSERT_EQ(commands_.list.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<Play>(commands_.list.back()));
+  in_.status.playing = true;
+  pressKey(k.playPause);
+  ASSERT_EQ(commands_.list.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<Pause>(commands_.list.back()));
+  in_.status.playing = false;
+
+  pressKey(k.stepAlt); // N
+  ASSERT_EQ(commands_.list.size(), 3u);
+  ASSERT_TRUE(std::holds_alternative<Step>(commands_.list.back()));
+  EXPECT_EQ(std::get<Step>(commands_.list.back()).n, 1);
+  pressKey(k.step); // Right arrow
+  ASSERT_EQ(commands_.list.size(), 4u);
+  EXPECT_TRUE(std::holds_alternative<Step>(commands_.list.back()));
+
+  pressKey(k.reset);
+  ASSERT_EQ(commands_.list.size(), 5u);
+  EXPECT_TRUE(std::holds_alternative<Reset>(commands_.list.back()));
+
+  state_.exporting.scale = 2;
+  state_.exporting.withPanels = false;
+  pressKey(k.screenshot);
+  ASSERT_EQ(commands_.list.size(), 6u);
+  const auto* shot = std::get_if<Screenshot>(&commands_.list.back());
+  ASSERT_NE(shot, nullptr);
+  EXPECT_EQ(shot->scale, 2);
+  EXPECT_FALSE(shot->withPanels);
+
+  pressKey(k.fitView);
+  ASSERT_EQ(commands_.list.size(), 7u);
+  EXPECT_TRUE(std::holds_alternative<FitView>(commands_.list.back()));
+}
+
+TEST_F(Panels, KeyTableCanBeOverridden) {
+  state_.keys.playPause = 300; // some other backend's code
+  frame();
+  frame();
+  pressKey(32);
+  EXPECT_TRUE(commands_.empty()) << "the old code no longer plays";
+  pressKey(300);
+  ASSERT_EQ(commands_.list.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<Play>(commands_.list[0]));
+}
+
+TEST_F(Panels, KeysGoToATextFieldBeingEdited) {
+  frame();
+  frame();
+  click(state_.scene.pathRect.centre()); // the file path field takes focus
+  ASSERT_TRUE(ImGui::GetIO().WantCaptureKeyboard);
+  pressKey(KeyMap{}.stepAlt);
+  pressKey(KeyMap{}.playPause);
+  EXPECT_TRUE(commands_.empty());
+}
+
+TEST_F(Panels, HoverOverPlotsShowsATooltip) {
+  frame();
+  frame();
+  const PanelRect p = state_.layout.plots;
+  // The middle column is the angle histogram; its bars are around 40-80°.
+  ImGui::GetIO().MousePos =
+      ImVec2(p.min.x + 0.5f * (p.max.x - p.min.x), p.min.y + 0.6f * (p.max.y - p.min.y));
+  frame();
+  frame();
+  ImGuiWindow* tooltip = ImGui::FindWindowByName("##Tooltip_00");
+  ASSERT_NE(tooltip, nullptr);
+  EXPECT_TRUE(tooltip->Active);
+}
+
+TEST_F(Panels, RunHistoryFollowsIterationsAndResets) {
+  Mesh2 mesh = diskMesh(200, 1);
+  Optimizer2 opt(std::move(mesh), {});
+  frame();
+  std::vector<IterationSummary2> history;
+  std::vector<double> minAngles{state_.run.current().angleMinDeg};
+  for (int k = 0; k < 3; ++k) {
+    const IterationRecord r = opt.iterate();
+    history.push_back({r.iteration, r.energy, r.maxDisplacement, r.flips, r.seconds});
+    in_.snapshot =
+        std::make_shared<const Snapshot2>(makeSnapshot2(opt.mesh(), r.iteration, r.energy, r.flippedEdges));
+    in_.status.iteration = r.iteration;
+    in_.status.energy = r.energy;
+    in_.history = history;
+    frame();
+    frame(); // the same snapshot again adds nothing
+    minAngles.push_back(state_.run.current().angleMinDeg);
+  }
+  EXPECT_EQ(state_.run.iterations(), (std::vector<double>{0, 1, 2, 3}));
+  EXPECT_EQ(state_.run.minAngleDeg(), minAngles);
+  EXPECT_TRUE(state_.run.hasInitial());
+  EXPECT_GE(state_.run.minAngleDeg().back(), state_.run.minAngleDeg().front() - 1e-9)
+      << "the fast scheme improves a random disk's worst angle in its first iterations";
+
+  // Reset: the worker publishes a new iteration-0 snapshot.
+  in_.snapshot = std::make_shared<const Snapshot2>(makeSnapshot2(diskMesh(200, 1), 0, energy0_));
+  in_.history = {};
+  in_.status.iteration = 0;
+  frame();
+  EXPECT_EQ(state_.run.iterations(), (std::vector<double>{0}));
+  EXPECT_DOUBLE_EQ(state_.run.minAngleDeg()[0], minAngles[0]);
+}
+
+TEST_F(Panels, IterationZeroComesWithTheSnapshotWhenNoFrameShowedIt) {
+  Mesh2 mesh = diskMesh(200, 1);
+  const auto initial = std::make_shared<const Snapshot2>(makeSnapshot2(mesh, 0, energy0_));
+  Optimizer2 opt(std::move(mesh), {});
+  IterationRecord r;
+  for (int k = 0; k < 5; ++k)
+    r = opt.iterate();
+  auto later = std::make_shared<Snapshot2>(makeSnapshot2(opt.mesh(), r.iteration, r.energy, r.flippedEdges));
+  later->initial = initial;
+  RunHistoryView run;
+  run.observe(later); // the first snapshot this view sees is iteration 5
+  ASSERT_TRUE(run.hasInitial());
+  EXPECT_EQ(run.initial().anglesDeg, computeMetrics(*initial).anglesDeg);
+  EXPECT_NE(run.initial().anglesDeg, run.current().anglesDeg);
+}
+
+class OptionSliders : public Panels, public ::testing::WithParamInterface<float> {
+protected:
+  // Press on a slider at `where` (0 left .. 1 right), drag a little,
+  // release; returns the options sent.
+  Optimizer2Options drag(ItemRect OptimiserPanelState::*slider, float where) {
+    frame();
+    frame();
+    ImGuiIO& io = ImGui::GetIO();
+    const ItemRect r = state_.optimiser.*slider;
+    EXPECT_FALSE(r.empty());
+    io.MousePos = ImVec2(r.min.x + where * (r.max.x - r.min.x), r.centre().y);
+    frame();
+    io.MouseDown[0] = true;
+    frame();
+    io.MousePos.x += 3.0f;
+    frame();
+    EXPECT_TRUE(commands_.empty()) << "nothing is sent while dragging (it would rebuild the optimiser)";
+    io.MouseDown[0] = false;
+    frame();
+    EXPECT_EQ(commands_.list.size(), 1u);
+    const auto* set = commands_.list.empty() ? nullptr : std::get_if<SetOptions>(&commands_.list[0]);
+    EXPECT_NE(set, nullptr);
+    return set ? set->options : Optimizer2Options{};
+  }
+};
+
+TEST_P(OptionSliders, ToleranceIsSentOnRelease) {
+  state_.optimiser.options.threads = 3;
+  const Optimizer2Options o = drag(&OptimiserPanelState::tolRect, GetParam());
+  EXPECT_GE(o.tol, 1e-16);
+  EXPECT_LE(o.tol, 1e-2);
+  EXPECT_EQ(o.threads, 3) << "the whole options travel, not just the edited field";
+  EXPECT_EQ(o.tol, state_.optimiser.options.tol);
+}
+
+TEST_P(OptionSliders, StepStaysInItsRangeOnALogScale) {
+  for (Scheme2 scheme : {Scheme2::Thesis, Scheme2::Fast}) {
+    SCOPED_TRACE(scheme == Scheme2::Thesis ? "thesis" : "fast");
+    commands_.clear();
+    state_.optimiser.options.scheme = scheme;
+    state_.optimiser.options.step = 0.0;
+    const Optimizer2Options o = drag(&OptimiserPanelState::stepSliderRect, GetParam());
+    const double lo = scheme == Scheme2::Thesis ? 1e-6 : 1e-3, hi = scheme == Scheme2::Thesis ? 1e-1 : 1.0;
+    EXPECT_GE(o.step, lo);
+    EXPECT_LE(o.step, hi);
+    // Log scale: the position along the slider is the position in log10(ε).
+    const double t = (std::log10(o.step) - std::log10(lo)) / (std::log10(hi) - std::log10(lo));
+    EXPECT_NEAR(t, double(GetParam()), 0.08);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Positions, OptionSliders, ::testing::Values(0.2f, 0.5f, 0.8f));
+
+} // namespace
+} // namespace vdt::ui

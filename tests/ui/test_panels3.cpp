@@ -1,0 +1,284 @@
+// The 3D panels in a headless ImGui context (no GL backend): they draw with
+// a real snapshot, simulated clicks and key presses emit exactly the
+// commands they stand for or change the view settings they name, and the
+// plot series follow the worker's history.
+#include "core/tet/delaunay3.h"
+#include "core/points/scenes.h"
+#include "optim/worker/worker3.h"
+#include "headless_panels.h"
+#include "ui/panels/panels3.h"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <numeric>
+
+namespace vdt::ui {
+namespace {
+
+class Panels3 : public HeadlessPanels {
+protected:
+  void SetUp() override {
+    HeadlessPanels::SetUp();
+    const TetComplex mesh = delaunay3d(makeScene({"cube", 300, 1})).mesh;
+    auto s = std::make_shared<Snapshot3>(makeSnapshot3(mesh, 0, 123.0));
+    s->initialHistogram = std::make_shared<const std::vector<std::size_t>>(s->quality.dihedralHistogram);
+    in_.snapshot = s;
+    in_.status.hasScene = true;
+    in_.status.initialEnergy = 123.0;
+    in_.status.energy = 123.0;
+    in_.status.initialMinDihedralDeg = s->quality.dihedralMinDeg;
+    in_.shownTets = s->quality.simplices / 2;
+  }
+  void drawFrame() override { drawPanels3(in_, state_, commands_); }
+
+  PanelInputs3 in_;
+  PanelState3 state_;
+  UiCommands3 commands_;
+};
+
+TEST_F(Panels3, RenderARealSnapshot) {
+  frame();
+  ImDrawData* d = frame();
+  ASSERT_TRUE(d->Valid);
+  EXPECT_GE(d->CmdListsCount, 3);
+  for (const char* name : {"Controls", "Mesh", "Plots"}) {
+    ImGuiWindow* w = ImGui::FindWindowByName(name);
+    ASSERT_NE(w, nullptr) << name;
+    EXPECT_TRUE(w->Active) << name;
+    EXPECT_GT(w->DrawList->VtxBuffer.Size, 0) << name;
+  }
+  EXPECT_TRUE(commands_.empty()) << "drawing alone asks for nothing";
+  EXPECT_FALSE(state_.optimiser.stepRect.empty());
+  EXPECT_FALSE(state_.viewRects.sliceRect.empty());
+  EXPECT_FALSE(state_.viewRects.thresholdSliderRect.empty());
+  const PanelRect m = state_.layout.mesh;
+  EXPECT_GT(m.max.x - m.min.x, 600.0f);
+  EXPECT_GT(m.max.y - m.min.y, 450.0f);
+}
+
+TEST_F(Panels3, NoSnapshotYet) {
+  in_.snapshot = nullptr;
+  in_.status = {};
+  frame();
+  ASSERT_TRUE(frame()->Valid);
+  EXPECT_TRUE(commands_.empty());
+}
+
+TEST_F(Panels3, ButtonsEmitTheirCommands) {
+  settle();
+  click(state_.optimiser.stepRect.centre());
+  click(state_.optimiser.playPauseRect.centre());
+  in_.status.playing = true;
+  frame();
+  click(state_.optimiser.playPauseRect.centre());
+  click(state_.optimiser.resetRect.centre());
+  state_.scene.spec = {"cube-shell", 777, 5};
+  click(state_.scene.regenerateRect.centre());
+  click(state_.viewRects.fitRect.centre());
+  click(state_.viewRects.resetViewRect.centre());
+  ASSERT_EQ(commands_.list.size(), 7u);
+  ASSERT_TRUE(std::holds_alternative<Step>(commands_.list[0]));
+  EXPECT_EQ(std::get<Step>(commands_.list[0]).n, 1);
+  EXPECT_TRUE(std::holds_alternative<Play>(commands_.list[1]));
+  EXPECT_TRUE(std::holds_alternative<Pause>(commands_.list[2]));
+  EXPECT_TRUE(std::holds_alternative<Reset>(commands_.list[3]));
+  const auto* r = std::get_if<Regenerate>(&commands_.list[4]);
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(r->spec.domain, "cube-shell");
+  EXPECT_EQ(r->spec.n, 777u);
+  EXPECT_EQ(r->spec.seed, 5u);
+  EXPECT_TRUE(std::holds_alternative<FitView>(commands_.list[5]));
+  EXPECT_TRUE(std::holds_alternative<ResetView3>(commands_.list[6]));
+}
+
+TEST_F(Panels3, ViewControlsChangeTheSettings) {
+  settle();
+  ASSERT_TRUE(state_.view.slice);
+  click(state_.viewRects.sliceRect.centre());
+  EXPECT_FALSE(state_.view.slice);
+  click(state_.viewRects.sliceRect.centre());
+  EXPECT_TRUE(state_.view.slice);
+
+  ASSERT_FALSE(state_.view.filter);
+  click(state_.viewRects.filterRect.centre());
+  EXPECT_TRUE(state_.view.filter);
+  frame();
+  // The threshold is in the quantity's units: min dihedral runs to 70.53°.
+  dragSlider(state_.viewRects.thresholdSliderRect, 0.25f);
+  EXPECT_NEAR(state_.view.threshold(), 0.25 * 70.53, 2.0);
+  state_.view.colourBy = ColourBy3::EnergyRatio;
+  settle();
+  EXPECT_FLOAT_EQ(state_.view.threshold(), 0.5f) << "each quantity keeps its own threshold";
+  dragSlider(state_.viewRects.thresholdSliderRect, 0.8f);
+  EXPECT_NEAR(state_.view.threshold(), 0.8, 0.03);
+
+  // Shrink runs from 0.3 to 1 (full size).
+  dragSlider(state_.viewRects.shrinkSliderRect, 0.98f);
+  EXPECT_NEAR(state_.view.shrink, 0.3f + 0.98f * 0.7f, 0.02f);
+  dragSlider(state_.viewRects.sliceSliderRect, 0.3f);
+  EXPECT_NEAR(state_.view.slicePosition, 0.3f, 0.03f);
+  EXPECT_TRUE(commands_.empty()) << "view settings are read by the app, not sent";
+}
+
+TEST_F(Panels3, StepSliderSendsOptionsOnRelease) {
+  settle();
+  dragSlider(state_.optimiser.stepSliderRect, 0.5f);
+  ASSERT_EQ(commands_.list.size(), 1u);
+  const auto* set = std::get_if<SetOptions3>(&commands_.list[0]);
+  ASSERT_NE(set, nullptr);
+  // Fast scheme: a log slider over [1e-3, 1], so the middle is about 10^-1.5.
+  EXPECT_NEAR(std::log10(set->options.step), -1.5, 0.15);
+  EXPECT_EQ(set->options.step, state_.optimiser.options.step);
+}
+
+TEST_F(Panels3, KeysAsIn2DPlusWireframeSliceAndOrbit) {
+  settle();
+  const KeyMap3 k;
+  pressKey(k.common.playPause);
+  in_.status.playing = true;
+  pressKey(k.common.playPause);
+  in_.status.playing = false;
+  pressKey(k.common.stepAlt);
+  pressKey(k.common.step);
+  pressKey(k.common.reset);
+  pressKey(k.common.screenshot);
+  pressKey(k.common.fitView);
+  ASSERT_EQ(commands_.list.size(), 7u);
+  EXPECT_TRUE(std::holds_alternative<Play>(commands_.list[0]));
+  EXPECT_TRUE(std::holds_alternative<Pause>(commands_.list[1]));
+  EXPECT_TRUE(std::holds_alternative<Step>(commands_.list[2]));
+  EXPECT_TRUE(std::holds_alternative<Step>(commands_.list[3]));
+  EXPECT_TRUE(std::holds_alternative<Reset>(commands_.list[4]));
+  EXPECT_TRUE(std::holds_alternative<Screenshot>(commands_.list[5]));
+  EXPECT_TRUE(std::holds_alternative<FitView>(commands_.list[6]));
+
+  const bool wire = state_.view.wireframe, slice = state_.view.slice;
+  pressKey(k.wireframe);
+  EXPECT_EQ(state_.view.wireframe, !wire);
+  pressKey(k.slice);
+  EXPECT_EQ(state_.view.slice, !slice);
+  EXPECT_EQ(commands_.list.size(), 7u);
+
+  // Shift + arrows orbit; Shift + Right does not step.
+  commands_.clear();
+  pressKey(k.left, true);
+  pressKey(k.right, true);
+  pressKey(k.up, true);
+  pressKey(k.down, true);
+  ASSERT_EQ(commands_.list.size(), 4u);
+  EXPECT_EQ(commands_.count<Orbit3>(), 4u);
+  EXPECT_EQ(commands_.count<Step>(), 0u);
+  const auto& a = std::get<Orbit3>(commands_.list[0]);
+  const auto& b = std::get<Orbit3>(commands_.list[1]);
+  EXPECT_EQ(a.yawDeg, -b.yawDeg);
+  EXPECT_NE(a.yawDeg, 0.0);
+  EXPECT_NE(std::get<Orbit3>(commands_.list[2]).pitchDeg, 0.0);
+}
+
+TEST_F(Panels3, StepVertexOnlyInTheThesisScheme) {
+  settle();
+  EXPECT_TRUE(state_.optimiser.stepVertexRect.empty()) << "the fast scheme has no vertex steps";
+  pressKey(state_.keys.common.stepVertex);
+  EXPECT_EQ(commands_.count<StepVertex>(), 0u);
+
+  state_.optimiser.options.scheme = Scheme2::Thesis;
+  settle();
+  ASSERT_FALSE(state_.optimiser.stepVertexRect.empty());
+  commands_.clear();
+  click(state_.optimiser.stepVertexRect.centre());
+  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
+  commands_.clear();
+  pressKey(state_.keys.common.stepVertex);
+  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
+}
+
+TEST_F(Panels3, TheOtherDimensionRegeneratesInIt) {
+  settle();
+  ASSERT_FALSE(state_.scene.otherDimensionRect.empty());
+  commands_.clear();
+  click(state_.scene.otherDimensionRect.centre());
+  ASSERT_EQ(commands_.count<Regenerate>(), 1u);
+  EXPECT_EQ(std::get<Regenerate>(commands_.list.back()).spec.domain, "disk-ring");
+}
+
+TEST_F(Panels3, NoOptimiserKeysWithoutAScene) {
+  in_.snapshot = nullptr;
+  in_.status = {};
+  settle();
+  pressKey(KeyMap{}.playPause);
+  pressKey(KeyMap{}.stepAlt);
+  pressKey(KeyMap{}.reset);
+  EXPECT_TRUE(commands_.empty());
+}
+
+TEST_F(Panels3, HoverOverTheHistogramShowsATooltip) {
+  settle();
+  const PanelRect p = state_.layout.plots;
+  // The right column is the dihedral histogram; a random cube's angles
+  // cover most of [0°, 180°].
+  ImGui::GetIO().MousePos =
+      ImVec2(p.min.x + 0.8f * (p.max.x - p.min.x), p.min.y + 0.6f * (p.max.y - p.min.y));
+  settle();
+  ImGuiWindow* tooltip = ImGui::FindWindowByName("##Tooltip_00");
+  ASSERT_NE(tooltip, nullptr);
+  EXPECT_TRUE(tooltip->Active);
+}
+
+TEST(Panels3Pieces, MergeBinsKeepsTheCounts) {
+  std::vector<std::size_t> bins(180);
+  std::iota(bins.begin(), bins.end(), std::size_t(1));
+  const std::size_t total = std::accumulate(bins.begin(), bins.end(), std::size_t(0));
+  for (int f : {1, 2, 3, 5, 7, 10}) {
+    const auto merged = mergeBins(bins, f);
+    EXPECT_EQ(merged.size(), (180u + std::size_t(f) - 1) / std::size_t(f)) << f;
+    EXPECT_EQ(std::accumulate(merged.begin(), merged.end(), std::size_t(0)), total) << f;
+    EXPECT_EQ(merged[0], std::accumulate(bins.begin(), bins.begin() + f, std::size_t(0))) << f;
+  }
+}
+
+TEST(Panels3Pieces, SeriesStartAtIterationZero) {
+  WorkerStatus3 st;
+  std::vector<double> x, y;
+  energySeries3(st, {}, false, x, y);
+  EXPECT_TRUE(x.empty()) << "no scene, no curve";
+  st.hasScene = true;
+  st.initialEnergy = 10.0;
+  st.initialMinDihedralDeg = 1.5;
+  std::vector<IterationSummary3> h(2);
+  h[0].iteration = 1;
+  h[0].energy = 12.0;
+  h[0].minDihedralDeg = 3.0;
+  h[1].iteration = 2;
+  h[1].energy = 13.0;
+  h[1].minDihedralDeg = 4.0;
+  energySeries3(st, h, false, x, y);
+  EXPECT_EQ(x, (std::vector<double>{0, 1, 2}));
+  EXPECT_EQ(y, (std::vector<double>{10, 12, 13}));
+  energySeries3(st, h, true, x, y);
+  EXPECT_EQ(y, (std::vector<double>{3, 1, 0}));
+  minDihedralSeries3(st, h, false, x, y);
+  EXPECT_EQ(x, (std::vector<double>{0, 1, 2}));
+  EXPECT_EQ(y, (std::vector<double>{1.5, 3, 4}));
+  st.initialFracMinDihedralLt10 = 0.25;
+  h[0].fracMinDihedralLt10 = 0.125;
+  h[1].fracMinDihedralLt10 = 0.0;
+  minDihedralSeries3(st, h, true, x, y);
+  EXPECT_EQ(y, (std::vector<double>{25, 12.5, 0})) << "in percent";
+}
+
+TEST(Panels3Pieces, ColourValuesPickTheNamedArray) {
+  TetValues3 v;
+  v.minDihedralDeg = {1.0};
+  v.energyRatio = {2.0};
+  v.radiusRatio = {3.0};
+  EXPECT_EQ(colourValues(v, ColourBy3::MinDihedral)[0], 1.0);
+  EXPECT_EQ(colourValues(v, ColourBy3::EnergyRatio)[0], 2.0);
+  EXPECT_EQ(colourValues(v, ColourBy3::RadiusRatio)[0], 3.0);
+  EXPECT_NEAR(colourByMax(ColourBy3::MinDihedral), 70.5288, 1e-4);
+  EXPECT_EQ(colourByMax(ColourBy3::RadiusRatio), 1.0);
+}
+
+} // namespace
+} // namespace vdt::ui
