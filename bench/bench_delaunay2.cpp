@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
 
     const int runs = n <= 200000 ? 3 : 1;
     std::size_t ours = 0, theirs = 0;
-    const double tv = bestOf(runs, [&] { ours = vdt::delaunay2d(pts).mesh.n_faces(); });
+    const double tv = bestOf(runs, [&] { ours = vdt::delaunay2(pts).mesh.n_faces(); });
     const double tc = bestOf(runs, [&] {
       CGAL::Delaunay_triangulation_2<K> dt(cgalPts.begin(), cgalPts.end());
       theirs = dt.number_of_faces();

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
     for (auto& p : pts) p = {u(rng), u(rng), u(rng)};
 
     auto t = Clock::now();
-    const vdt::Delaunay3Result inc = vdt::delaunay3d(pts, vdt::Delaunay3Method::Incremental);
+    const vdt::Delaunay3Result inc = vdt::delaunay3(pts, vdt::Delaunay3Method::Incremental);
     const double tInc = seconds(t);
     const std::size_t tets = inc.mesh.finiteTetCount();
 
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
     std::size_t qhTets = tets;
     if (quickhull) {
       t = Clock::now();
-      const vdt::Delaunay3Result qh = vdt::delaunay3d(pts, vdt::Delaunay3Method::QuickHull);
+      const vdt::Delaunay3Result qh = vdt::delaunay3(pts, vdt::Delaunay3Method::QuickHull);
       tQh = seconds(t);
       qhTets = qh.mesh.finiteTetCount();
     }

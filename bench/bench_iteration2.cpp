@@ -17,13 +17,13 @@ int main(int argc, char** argv) {
   std::vector<glm::dvec2> pts;
   for (const auto& p : vdt::makeScene({"disk", n, 1}))
     pts.push_back({p.x, p.y});
-  vdt::Optimizer2 opt(vdt::delaunay2d(pts).mesh, o);
+  vdt::Optimizer2 opt(vdt::delaunay2(pts).mesh, o);
   std::printf("disk, %zu vertices, %zu triangles, threads %d\n", n, opt.mesh().n_faces(), o.threads);
   std::printf("%5s %10s %10s %10s %10s %8s %7s\n", "iter", "total[ms]", "energy", "move", "repair", "flips",
               "trials");
   double sum = 0, sumE = 0, sumM = 0, sumR = 0;
   for (int k = 0; k < iters; ++k) {
-    const vdt::IterationRecord r = opt.iterate();
+    const vdt::IterationRecord2 r = opt.iterate();
     std::printf("%5d %10.2f %10.2f %10.2f %10.2f %8zu %7d\n", r.iteration, 1e3 * r.seconds,
                 1e3 * r.secondsEnergy, 1e3 * r.secondsMove, 1e3 * r.secondsRepair, r.flips,
                 r.lineSearchTrials);

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   o.threads = argc > 3 ? std::atoi(argv[3]) : 0;
   const auto pts = vdt::makeScene({"cube", n, 1});
   const auto t0 = std::chrono::steady_clock::now();
-  vdt::TetComplex mesh = vdt::delaunay3d(pts).mesh;
+  vdt::TetComplex mesh = vdt::delaunay3(pts).mesh;
   const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   vdt::Optimizer3 opt(std::move(mesh), o);
   std::printf("cube, %zu vertices (%zu interior), %zu tets, Delaunay %.3f s, threads %d\n", n,

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   const std::size_t n = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 15000;
   const int iters = argc > 2 ? std::atoi(argv[2]) : 5;
   const int w = 1000, h = 740; // about the mesh area of the default window
-  vdt::Optimizer3 opt(vdt::delaunay3d(vdt::makeScene({"cube", n, 1})).mesh, {});
+  vdt::Optimizer3 opt(vdt::delaunay3(vdt::makeScene({"cube", n, 1})).mesh, {});
   vdt::render::OffscreenContext context(16, 16);
   {
     vdt::render::Framebuffer target(w, h);

@@ -78,12 +78,12 @@ int main(int argc, char** argv) {
   const std::size_t n3 = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 10000;
   std::vector<glm::dvec2> pts;
   for (const auto& p : vdt::makeScene({"disk", n2, 1})) pts.push_back({p.x, p.y});
-  const vdt::Mesh2 mesh2 = vdt::delaunay2d(pts).mesh;
+  const vdt::Mesh2 mesh2 = vdt::delaunay2(pts).mesh;
   char what[64];
   std::snprintf(what, sizeof what, "2D, %zu vertices", n2);
-  measure<vdt::OptimizationWorker2>(what, mesh2, vdt::WorkerPhase2::Iterating);
-  const vdt::TetComplex mesh3 = vdt::delaunay3d(vdt::makeScene({"cube", n3, 1})).mesh;
+  measure<vdt::OptimizationWorker2>(what, mesh2, vdt::WorkerPhase::Iterating);
+  const vdt::TetComplex mesh3 = vdt::delaunay3(vdt::makeScene({"cube", n3, 1})).mesh;
   std::snprintf(what, sizeof what, "3D, %zu vertices", n3);
-  measure<vdt::OptimizationWorker3>(what, mesh3, vdt::WorkerPhase3::Iterating);
+  measure<vdt::OptimizationWorker3>(what, mesh3, vdt::WorkerPhase::Iterating);
   return 0;
 }

@@ -34,21 +34,21 @@ std::pair<unsigned, unsigned> pngSize(const std::string& bytes) {
   return {be32(16), be32(20)};
 }
 
-class Cli : public vdt_test::ScratchDirTest {
+class Cli2 : public vdt_test::ScratchDirTest {
 protected:
-  Cli() : ScratchDirTest("vdt_cli_") {}
+  Cli2() : ScratchDirTest("vdt_cli_") {}
 };
 
 // `vdt [gui] [SCENE]`: scene options without a subcommand are the
 // visualiser's (here it stops at the missing display, not at parsing).
-TEST_F(Cli, SceneOptionsWithoutASubcommandOpenTheViewer) {
+TEST_F(Cli2, SceneOptionsWithoutASubcommandOpenTheViewer) {
   const RunResult r = runVdt("--random 100 --dim 3 --frames 1", "env -u DISPLAY -u WAYLAND_DISPLAY ");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("no display"), std::string::npos) << r.out;
   EXPECT_EQ(runVdt("--help").code, 0);
 }
 
-TEST_F(Cli, WithoutADisplayTheViewerSaysSoAndNamesTheHeadlessCommands) {
+TEST_F(Cli2, WithoutADisplayTheViewerSaysSoAndNamesTheHeadlessCommands) {
   const RunResult r = runVdt("", "env -u DISPLAY -u WAYLAND_DISPLAY ");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("no display"), std::string::npos) << r.out;
@@ -59,7 +59,7 @@ TEST_F(Cli, WithoutADisplayTheViewerSaysSoAndNamesTheHeadlessCommands) {
 // The real window under a virtual X server: the README's run command, as a
 // script would drive it. The screenshot must show the mesh (viridis colours
 // in the middle) and the panels (ImGui's dark window background at the left).
-TEST_F(Cli, ViewerWindowUnderXvfbShowsMeshAndPanels) {
+TEST_F(Cli2, ViewerWindowUnderXvfbShowsMeshAndPanels) {
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run not installed";
   const RunResult r = runVdt("gui --play --frames 60 --screenshot " + path("w.png"),
                              "xvfb-run -a -s '-screen 0 1280x800x24' ");
@@ -85,7 +85,7 @@ TEST_F(Cli, ViewerWindowUnderXvfbShowsMeshAndPanels) {
   stbi_image_free(px);
 }
 
-TEST_F(Cli, ViewerScreenshotAtTwiceTheWindowSize) {
+TEST_F(Cli2, ViewerScreenshotAtTwiceTheWindowSize) {
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run not installed";
   const RunResult r = runVdt("gui --random 200 --frames 3 --screenshot-scale 2 --screenshot " + path("w2.png"),
                              "xvfb-run -a -s '-screen 0 1280x800x24' ");
@@ -93,14 +93,14 @@ TEST_F(Cli, ViewerScreenshotAtTwiceTheWindowSize) {
   EXPECT_EQ(pngSize(read(path("w2.png"))), std::make_pair(2560u, 1600u));
 }
 
-TEST_F(Cli, TriangulateWritesAMesh) {
+TEST_F(Cli2, TriangulateWritesAMesh) {
   const RunResult r = runVdt("triangulate --random 500 --domain disk-ring --seed 3 --out " + path("m.off"));
   ASSERT_EQ(r.code, 0) << r.out;
   const std::string off = read(path("m.off"));
   EXPECT_EQ(off.rfind("OFF", 0), 0u);
 }
 
-TEST_F(Cli, OptimizeWritesTheContractFiles) {
+TEST_F(Cli2, OptimizeWritesTheContractFiles) {
   const RunResult r =
       runVdt("optimize --random 300 --domain disk-ring --iters 50 --quiet --out " + path("res"));
   ASSERT_EQ(r.code, 0) << r.out;
@@ -134,7 +134,7 @@ TEST_F(Cli, OptimizeWritesTheContractFiles) {
   EXPECT_EQ(rows, stats["iterations"].get<int>() + 1);
 }
 
-TEST_F(Cli, EvalPrintsTheQualityOfAMeshAsItIs) {
+TEST_F(Cli2, EvalPrintsTheQualityOfAMeshAsItIs) {
   ASSERT_EQ(runVdt("triangulate --random 200 --out " + path("m.ply")).code, 0);
   const RunResult r = runVdt("eval " + path("m.ply"));
   ASSERT_EQ(r.code, 0) << r.out;
@@ -145,14 +145,14 @@ TEST_F(Cli, EvalPrintsTheQualityOfAMeshAsItIs) {
   EXPECT_LE(q["energy_ratio"].get<double>(), 1.0);
 }
 
-TEST_F(Cli, UsersPointFileWithCommentsAndDuplicates) {
+TEST_F(Cli2, UsersPointFileWithCommentsAndDuplicates) {
   write("p.xyz", "# my points\n0 0\n1, 0\n0\t1\n1 1 # corner\n0.4 0.6\n0.4 0.6\n");
   const RunResult r = runVdt("optimize --in " + path("p.xyz") + " --quiet --out " + path("res"));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("merged 1 duplicate point"), std::string::npos) << r.out;
 }
 
-TEST_F(Cli, BadLineNamesFileAndLineWithExit2) {
+TEST_F(Cli2, BadLineNamesFileAndLineWithExit2) {
   write("bad.xyz", "0 0\n1 0\n0 one\n");
   const RunResult r = runVdt("triangulate --in " + path("bad.xyz") + " --out " + path("m.off"));
   EXPECT_EQ(r.code, 2);
@@ -160,7 +160,7 @@ TEST_F(Cli, BadLineNamesFileAndLineWithExit2) {
   EXPECT_FALSE(fs::exists(dir / "m.off"));
 }
 
-TEST_F(Cli, CollinearPointsAreAnErrorAndKeepAnExistingOutput) {
+TEST_F(Cli2, CollinearPointsAreAnErrorAndKeepAnExistingOutput) {
   write("line.txt", "0 0\n1 1\n2 2\n");
   write("m.off", "precious");
   const RunResult r = runVdt("triangulate --in " + path("line.txt") + " --out " + path("m.off"));
@@ -169,7 +169,7 @@ TEST_F(Cli, CollinearPointsAreAnErrorAndKeepAnExistingOutput) {
   EXPECT_EQ(read(path("m.off")), "precious");
 }
 
-TEST_F(Cli, MissingFileAndBadUsageExit2) {
+TEST_F(Cli2, MissingFileAndBadUsageExit2) {
   EXPECT_EQ(runVdt("eval " + path("nope.off")).code, 2);
   EXPECT_EQ(runVdt("triangulate --random 10").code, 2); // --out missing
   EXPECT_EQ(runVdt("optimize --random 10 --scheme newton --out x").code, 2);
@@ -177,7 +177,7 @@ TEST_F(Cli, MissingFileAndBadUsageExit2) {
   EXPECT_EQ(runVdt("triangulate --random 100 --dim 3 --out " + path("m.off")).code, 2);
 }
 
-TEST_F(Cli, ThesisSchemeRunsFromTheCommandLine) {
+TEST_F(Cli2, ThesisSchemeRunsFromTheCommandLine) {
   const RunResult r = runVdt(
       "optimize --random 100 --scheme thesis --step 0.001 --iters 5 --check --quiet --out " + path("res"));
   ASSERT_EQ(r.code, 0) << r.out;
@@ -186,20 +186,20 @@ TEST_F(Cli, ThesisSchemeRunsFromTheCommandLine) {
   EXPECT_GT(stats["after"]["energy"].get<double>(), stats["before"]["energy"].get<double>());
 }
 
-TEST_F(Cli, RenderDrawsASceneOffscreenAtTheRequestedSize) {
+TEST_F(Cli2, RenderDrawsASceneOffscreenAtTheRequestedSize) {
   const RunResult r = runVdt("render --random 300 --domain square --size 640x400 --out " + path("s.png"));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(pngSize(read(path("s.png"))), std::make_pair(640u, 400u));
 }
 
-TEST_F(Cli, RenderDrawsAMeshFileAsItIs) {
+TEST_F(Cli2, RenderDrawsAMeshFileAsItIs) {
   ASSERT_EQ(runVdt("triangulate --random 200 --out " + path("m.obj")).code, 0);
   const RunResult r = runVdt("render " + path("m.obj") + " --color-by min-angle --out " + path("m.png"));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(pngSize(read(path("m.png"))), std::make_pair(1280u, 800u));
 }
 
-TEST_F(Cli, RenderRejectsBadSizesAndNonPngOutputs) {
+TEST_F(Cli2, RenderRejectsBadSizesAndNonPngOutputs) {
   EXPECT_EQ(runVdt("render --random 100 --size 12x34x --out " + path("x.png")).code, 2);
   EXPECT_EQ(runVdt("render --random 100 --size 0x10 --out " + path("x.png")).code, 2);
   EXPECT_EQ(runVdt("render --random 100 --out " + path("x.jpg")).code, 2);

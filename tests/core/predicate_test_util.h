@@ -118,7 +118,7 @@ struct Insphere {
   }
 };
 
-inline int sign_of(double v) {
+inline int signOf(double v) {
   return (v > 0.0) - (v < 0.0);
 }
 

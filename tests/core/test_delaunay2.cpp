@@ -40,7 +40,7 @@ std::vector<glm::dvec2> lattice(int m, double jitter = 0.0, std::uint64_t seed =
 }
 
 void expectValid(const Mesh2& mesh) {
-  const Validation2 v = validateMesh2(mesh);
+  const Validation2 v = validate2(mesh);
   EXPECT_TRUE(v.valid) << v.problem;
   EXPECT_EQ(v.nonDelaunayEdges, 0u);
   EXPECT_EQ(v.nonPositiveTriangles, 0u);
@@ -66,14 +66,14 @@ std::set<Triangle> trianglesOf(const Mesh2& mesh) {
 
 TEST(Delaunay2, RandomPointsAreValidAndDelaunay) {
   const auto pts = randomPoints(10000, 1);
-  const auto r = delaunay2d(pts);
+  const auto r = delaunay2(pts);
   EXPECT_EQ(r.mesh.n_vertices(), pts.size());
   expectValid(r.mesh);
 }
 
 TEST(Delaunay2, VerticesKeepInputOrder) {
   const auto pts = randomPoints(2000, 2);
-  const auto r = delaunay2d(pts);
+  const auto r = delaunay2(pts);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     ASSERT_EQ(r.vertexOfInput[i], i);
     EXPECT_EQ(pos2(r.mesh, Mesh2::VertexHandle(static_cast<int>(i))), pts[i]);
@@ -84,7 +84,7 @@ TEST(Delaunay2, SameTrianglesAsCgalInGeneralPosition) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using DT = CGAL::Delaunay_triangulation_2<K>;
   const auto pts = randomPoints(5000, 3);
-  const auto r = delaunay2d(pts);
+  const auto r = delaunay2(pts);
   DT dt;
   std::vector<std::pair<K::Point_2, int>> input;
   for (std::size_t i = 0; i < pts.size(); ++i)
@@ -100,14 +100,14 @@ TEST(Delaunay2, SameTrianglesAsCgalInGeneralPosition) {
 
 TEST(Delaunay2, LatticeHasNoFlatTriangle) {
   const auto pts = lattice(30);
-  const auto r = delaunay2d(pts);
+  const auto r = delaunay2(pts);
   EXPECT_EQ(r.mesh.n_faces(), 2u * 29 * 29); // every unit square split in two
   expectValid(r.mesh);
 }
 
 TEST(Delaunay2, NearlyDegenerateLattice) {
   const auto pts = lattice(30, 1e-12);
-  expectValid(delaunay2d(pts).mesh);
+  expectValid(delaunay2(pts).mesh);
 }
 
 TEST(Delaunay2, CircleAndCentreGiveAFan) {
@@ -117,7 +117,7 @@ TEST(Delaunay2, CircleAndCentreGiveAFan) {
     pts.push_back({std::cos(t), std::sin(t)});
   }
   pts.push_back({0.0, 0.0});
-  const auto r = delaunay2d(pts);
+  const auto r = delaunay2(pts);
   expectValid(r.mesh);
   // The centre is strictly inside every circle through three ring points,
   // so every triangle must use it.
@@ -135,7 +135,7 @@ TEST(Delaunay2, ExactlyCocircularPointsOnly) {
   // Points on an integer circle x²+y²=25 are exactly cocircular.
   std::vector<glm::dvec2> pts{{5, 0},  {4, 3},   {3, 4},   {0, 5},  {-3, 4}, {-4, 3},
                               {-5, 0}, {-4, -3}, {-3, -4}, {0, -5}, {3, -4}, {4, -3}};
-  const auto r = delaunay2d(pts);
+  const auto r = delaunay2(pts);
   EXPECT_EQ(r.mesh.n_faces(), pts.size() - 2);
   expectValid(r.mesh);
 }
@@ -146,7 +146,7 @@ TEST(Delaunay2, DuplicatesAreMergedAndCounted) {
   for (std::size_t i = 0; i < 100; ++i)
     pts.push_back(pts[i * 7]);
   pts.push_back(pts[0]);
-  const auto r = delaunay2d(pts);
+  const auto r = delaunay2(pts);
   EXPECT_EQ(r.stats.duplicates, 101u);
   EXPECT_EQ(r.mesh.n_vertices(), original);
   for (std::size_t i = 0; i < 100; ++i)
@@ -159,7 +159,7 @@ TEST(Delaunay2, CollinearHullPointsStayOnTheBoundary) {
   std::vector<glm::dvec2> pts;
   for (const auto& p : p3)
     pts.push_back({p.x, p.y});
-  const auto r = delaunay2d(pts);
+  const auto r = delaunay2(pts);
   expectValid(r.mesh); // includes: boundary vertices == hull points, collinear ones too
   std::size_t boundary = 0;
   for (auto v : r.mesh.vertices())
@@ -173,22 +173,22 @@ TEST(Delaunay2, PointsOnALineThenOffIt) {
   for (int i = 0; i < 50; ++i)
     pts.push_back({double(i), 2.0 * i});
   pts.push_back({10.0, -3.0});
-  const auto r = delaunay2d(pts);
+  const auto r = delaunay2(pts);
   EXPECT_EQ(r.mesh.n_faces(), 49u);
   expectValid(r.mesh);
 }
 
 TEST(Delaunay2, RejectsCollinearAndTooFewPoints) {
   std::vector<glm::dvec2> line{{0, 0}, {1, 1}, {2, 2}, {3, 3}};
-  EXPECT_THROW(delaunay2d(line), InputError);
+  EXPECT_THROW(delaunay2(line), InputError);
   std::vector<glm::dvec2> two{{0, 0}, {1, 1}, {0, 0}};
-  EXPECT_THROW(delaunay2d(two), InputError);
+  EXPECT_THROW(delaunay2(two), InputError);
   std::vector<glm::dvec2> nan{{0, 0}, {1, 0}, {0, std::nan("")}};
-  EXPECT_THROW(delaunay2d(nan), InputError);
+  EXPECT_THROW(delaunay2(nan), InputError);
 }
 
-TEST(LawsonFlips, RestoreDelaunayAfterVerticesMove) {
-  auto r = delaunay2d(randomPoints(3000, 6));
+TEST(LawsonRepair2, RestoreDelaunayAfterVerticesMove) {
+  auto r = delaunay2(randomPoints(3000, 6));
   Mesh2& mesh = r.mesh;
   // Move interior vertices a little, keeping every triangle positive.
   std::mt19937_64 rng(9);
@@ -209,9 +209,9 @@ TEST(LawsonFlips, RestoreDelaunayAfterVerticesMove) {
     if (!ok)
       mesh.set_point(v, old);
   }
-  ASSERT_FALSE(validateMesh2(mesh).valid) << "the perturbation should have broken the Delaunay property";
-  EXPECT_TRUE(validateMesh2(mesh, false).valid);
-  const FlipResult fr = lawsonFlipsAll(mesh);
+  ASSERT_FALSE(validate2(mesh).valid) << "the perturbation should have broken the Delaunay property";
+  EXPECT_TRUE(validate2(mesh, false).valid);
+  const Repair2Stats fr = lawsonRepairAll2(mesh);
   EXPECT_GT(fr.flips, 0u);
   expectValid(mesh);
 }
@@ -223,11 +223,11 @@ TEST(Validation2, DetectsANonDelaunayEdgeAndAFlipRepairsIt) {
        d = mesh.add_vertex({0, 2, 0});
   mesh.add_face(a, b, d);
   mesh.add_face(b, c, d);
-  const Validation2 v = validateMesh2(mesh);
+  const Validation2 v = validate2(mesh);
   EXPECT_FALSE(v.valid);
   EXPECT_EQ(v.nonDelaunayEdges, 1u);
-  EXPECT_TRUE(validateMesh2(mesh, false).valid);
-  EXPECT_EQ(lawsonFlipsAll(mesh).flips, 1u);
+  EXPECT_TRUE(validate2(mesh, false).valid);
+  EXPECT_EQ(lawsonRepairAll2(mesh).flips, 1u);
   expectValid(mesh);
 }
 
@@ -235,7 +235,7 @@ TEST(Validation2, DetectsAnInvertedTriangle) {
   Mesh2 mesh;
   auto a = mesh.add_vertex({0, 0, 0}), b = mesh.add_vertex({1, 0, 0}), c = mesh.add_vertex({0, 1, 0});
   mesh.add_face(a, c, b); // clockwise
-  const Validation2 v = validateMesh2(mesh);
+  const Validation2 v = validate2(mesh);
   EXPECT_FALSE(v.valid);
   EXPECT_EQ(v.nonPositiveTriangles, 1u);
 }

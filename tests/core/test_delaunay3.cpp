@@ -66,7 +66,7 @@ std::string firstProblems(const Validation3& v) {
 }
 
 void expectValid(const TetComplex& m) {
-  const Validation3 v = validate(m);
+  const Validation3 v = validate3(m);
   EXPECT_TRUE(v.ok) << firstProblems(v);
 }
 
@@ -140,7 +140,7 @@ std::vector<Tet> qhullTets(const std::vector<dvec3>& pts) {
 TEST(Delaunay3, RandomPointsAreValid) {
   for (const auto& [n, seed] : {std::pair{5u, 1u}, {10u, 2u}, {100u, 3u}, {1000u, 4u}, {20000u, 5u}}) {
     const auto pts = randomPoints(n, seed);
-    const auto r = delaunay3d(pts);
+    const auto r = delaunay3(pts);
     EXPECT_EQ(r.mesh.vertexCount(), pts.size());
     EXPECT_EQ(r.stats.inputPoints, pts.size());
     EXPECT_EQ(r.stats.duplicates, 0u);
@@ -155,7 +155,7 @@ TEST(Delaunay3, RandomPointsAreValid) {
 
 TEST(Delaunay3, SmallSetsHaveEmptyCircumspheres) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const auto r = delaunay3d(randomPoints(150, seed));
+    const auto r = delaunay3(randomPoints(150, seed));
     expectEmptyCircumspheres(r.mesh);
   }
 }
@@ -163,7 +163,7 @@ TEST(Delaunay3, SmallSetsHaveEmptyCircumspheres) {
 TEST(Delaunay3, SameTetsAsQhull) {
   for (std::uint64_t seed : {21u, 22u}) {
     const auto pts = randomPoints(3000, seed);
-    const auto r = delaunay3d(pts);
+    const auto r = delaunay3(pts);
     const auto ours = sortedTets(r.mesh);
     const auto theirs = qhullTets(pts);
     EXPECT_EQ(ours.size(), theirs.size());
@@ -173,26 +173,26 @@ TEST(Delaunay3, SameTetsAsQhull) {
 
 TEST(Delaunay3, InsertionOrderDoesNotChangeRandomResult) {
   const auto pts = randomPoints(2000, 31);
-  const auto a = sortedTets(delaunay3d(pts, Delaunay3Method::Incremental, 1).mesh);
-  const auto b = sortedTets(delaunay3d(pts, Delaunay3Method::Incremental, 2).mesh);
+  const auto a = sortedTets(delaunay3(pts, Delaunay3Method::Incremental, 1).mesh);
+  const auto b = sortedTets(delaunay3(pts, Delaunay3Method::Incremental, 2).mesh);
   EXPECT_EQ(a, b);
 }
 
 // A lattice: every unit cube's corners are cospherical, every face plane of
 // the hull holds a grid. The perturbation makes the result unique.
 void checkLattice(const std::vector<dvec3>& pts, double expectedVolume) {
-  const auto first = delaunay3d(pts, Delaunay3Method::Incremental, 1);
+  const auto first = delaunay3(pts, Delaunay3Method::Incremental, 1);
   expectValid(first.mesh);
   EXPECT_GT(first.stats.degenerateTies, 0u);
   EXPECT_NEAR(volume(first.mesh), expectedVolume, 1e-9 * expectedVolume);
   const auto tets = sortedTets(first.mesh);
   for (std::uint64_t seed : {2u, 3u, 77u}) {
-    const auto other = delaunay3d(pts, Delaunay3Method::Incremental, seed);
+    const auto other = delaunay3(pts, Delaunay3Method::Incremental, seed);
     EXPECT_EQ(sortedTets(other.mesh), tets) << "seed " << seed;
   }
   // The input order must not matter either.
   std::vector<dvec3> reversed(pts.rbegin(), pts.rend());
-  const auto rev = delaunay3d(reversed, Delaunay3Method::Incremental, 1);
+  const auto rev = delaunay3(reversed, Delaunay3Method::Incremental, 1);
   std::vector<Tet> mapped;
   for (Tet t : rev.mesh.finiteTets()) {
     for (auto& v : t) v = static_cast<VertexId>(pts.size() - 1 - v);
@@ -218,23 +218,23 @@ TEST(Delaunay3, LatticeWithRandomInteriorPointsIsValidAndUnique) {
 TEST(Delaunay3, CospherePointsAreValidAndUnique) {
   const auto pts = integerSphere(146);
   ASSERT_EQ(pts.size(), 192u);
-  const auto r = delaunay3d(pts, Delaunay3Method::Incremental, 1);
+  const auto r = delaunay3(pts, Delaunay3Method::Incremental, 1);
   expectValid(r.mesh);
   // Every point is on the hull.
   for (VertexId v = 0; v < r.mesh.vertexCount(); ++v) EXPECT_TRUE(r.mesh.isBoundary(v));
   for (std::uint64_t seed : {2u, 3u})
-    EXPECT_EQ(sortedTets(delaunay3d(pts, Delaunay3Method::Incremental, seed).mesh), sortedTets(r.mesh));
+    EXPECT_EQ(sortedTets(delaunay3(pts, Delaunay3Method::Incremental, seed).mesh), sortedTets(r.mesh));
   // With the centre added, it is the only interior vertex.
   auto withCentre = pts;
   withCentre.push_back({0, 0, 0});
-  const auto c = delaunay3d(withCentre);
+  const auto c = delaunay3(withCentre);
   expectValid(c.mesh);
   EXPECT_FALSE(c.mesh.isBoundary(static_cast<VertexId>(pts.size())));
 }
 
 TEST(Delaunay3, CubeShellIsValidAndUnique) {
   const auto pts = cubeShell(8, 500, 51);
-  const auto r = delaunay3d(pts, Delaunay3Method::Incremental, 1);
+  const auto r = delaunay3(pts, Delaunay3Method::Incremental, 1);
   expectValid(r.mesh);
   EXPECT_NEAR(volume(r.mesh), 1.0, 1e-9);
   // Boundary flags: exactly the points on the cube's surface.
@@ -244,7 +244,7 @@ TEST(Delaunay3, CubeShellIsValidAndUnique) {
     EXPECT_EQ(r.mesh.isBoundary(v), onSurface) << "vertex " << v;
   }
   for (std::uint64_t seed : {2u, 3u})
-    EXPECT_EQ(sortedTets(delaunay3d(pts, Delaunay3Method::Incremental, seed).mesh), sortedTets(r.mesh));
+    EXPECT_EQ(sortedTets(delaunay3(pts, Delaunay3Method::Incremental, seed).mesh), sortedTets(r.mesh));
 }
 
 TEST(Delaunay3, PointsOnAFewPlanes) {
@@ -254,7 +254,7 @@ TEST(Delaunay3, PointsOnAFewPlanes) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<dvec3> pts;
   for (int k = 0; k < 600; ++k) pts.push_back({u(rng), u(rng), double(k % 3)});
-  const auto r = delaunay3d(pts);
+  const auto r = delaunay3(pts);
   expectValid(r.mesh);
 }
 
@@ -264,7 +264,7 @@ TEST(Delaunay3, DuplicatesAreMerged) {
   for (std::size_t k = 0; k < 100; ++k) input.push_back(pts[(k * 37) % pts.size()]);
   input.push_back(pts[0]);
   std::shuffle(input.begin() + 1, input.end(), std::mt19937_64(72));
-  const auto r = delaunay3d(input);
+  const auto r = delaunay3(input);
   EXPECT_EQ(r.stats.inputPoints, input.size());
   EXPECT_EQ(r.stats.duplicates, input.size() - pts.size());
   EXPECT_EQ(r.mesh.vertexCount(), pts.size());
@@ -285,27 +285,27 @@ TEST(Delaunay3, DuplicatesAreMerged) {
 }
 
 TEST(Delaunay3, DegenerateInputThrows) {
-  EXPECT_THROW(delaunay3d(std::vector<dvec3>{}), InputError);
-  EXPECT_THROW(delaunay3d(std::vector<dvec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}), InputError);
+  EXPECT_THROW(delaunay3(std::vector<dvec3>{}), InputError);
+  EXPECT_THROW(delaunay3(std::vector<dvec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}), InputError);
   // Four points, but only three distinct.
-  EXPECT_THROW(delaunay3d(std::vector<dvec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}}), InputError);
+  EXPECT_THROW(delaunay3(std::vector<dvec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}}), InputError);
   std::vector<dvec3> line, plane;
   for (int k = 0; k < 50; ++k) line.push_back({k, 2 * k, -k});
   for (int k = 0; k < 50; ++k) plane.push_back({k % 7, k / 7, 0.5 * (k % 7) + 0.25 * (k / 7)});
-  EXPECT_THROW(delaunay3d(line), InputError);
-  EXPECT_THROW(delaunay3d(plane), InputError);
+  EXPECT_THROW(delaunay3(line), InputError);
+  EXPECT_THROW(delaunay3(plane), InputError);
   try {
-    delaunay3d(plane);
+    delaunay3(plane);
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("coplanar"), std::string::npos) << e.what();
   }
   auto nan = randomPoints(10, 81);
   nan[4].y = std::nan("");
-  EXPECT_THROW(delaunay3d(nan), InputError);
+  EXPECT_THROW(delaunay3(nan), InputError);
 }
 
 TEST(Delaunay3, LocatePointFindsAContainingTet) {
-  const auto r = delaunay3d(randomPoints(2000, 91));
+  const auto r = delaunay3(randomPoints(2000, 91));
   const TetComplex& m = r.mesh;
   std::mt19937_64 rng(92);
   std::uniform_real_distribution<double> u(-0.5, 1.5);
@@ -341,7 +341,7 @@ TEST(Delaunay3, LocatePointFindsAContainingTet) {
 }
 
 TEST(Delaunay3, InsertVertexKeepsTheComplexValid) {
-  auto r = delaunay3d(cubeShell(4, 100, 101));
+  auto r = delaunay3(cubeShell(4, 100, 101));
   TetComplex& m = r.mesh;
   std::mt19937_64 rng(102);
   std::uniform_real_distribution<double> inside(0.05, 0.95), wide(-0.6, 1.6);
@@ -362,11 +362,11 @@ TEST(Delaunay3, InsertVertexKeepsTheComplexValid) {
     if (p.y == 0.0 || p.z == 1.0 || p.x == 0.0) {
       EXPECT_TRUE(m.isBoundary(v));
     }
-    const Validation3 check = validate(m);
+    const Validation3 check = validate3(m);
     ASSERT_TRUE(check.ok) << "after inserting (" << p.x << ", " << p.y << ", " << p.z << ")" << firstProblems(check);
   }
   // The result equals the construction from scratch (uniqueness).
-  EXPECT_EQ(sortedTets(m), sortedTets(delaunay3d(m.points).mesh));
+  EXPECT_EQ(sortedTets(m), sortedTets(delaunay3(m.points).mesh));
   // An existing point: nothing changes.
   const auto before = sortedTets(m);
   const VertexId dup = m.addPoint(m.points[7]);
@@ -376,7 +376,7 @@ TEST(Delaunay3, InsertVertexKeepsTheComplexValid) {
 }
 
 TEST(Delaunay3, InsertVertexIntoALatticeOnFacesEdgesAndCentres) {
-  auto r = delaunay3d(grid(4));
+  auto r = delaunay3(grid(4));
   TetComplex& m = r.mesh;
   std::vector<dvec3> extra;
   for (double a : {0.5, 1.5, 2.5}) {
@@ -389,14 +389,14 @@ TEST(Delaunay3, InsertVertexIntoALatticeOnFacesEdgesAndCentres) {
   for (const dvec3& p : extra) {
     const VertexId v = m.addPoint(p);
     ASSERT_NE(insertVertex(m, v, m.vertexTet[0]), kNoTet);
-    const Validation3 check = validate(m);
+    const Validation3 check = validate3(m);
     ASSERT_TRUE(check.ok) << "after inserting (" << p.x << ", " << p.y << ", " << p.z << ")" << firstProblems(check);
   }
-  EXPECT_EQ(sortedTets(m), sortedTets(delaunay3d(m.points).mesh));
+  EXPECT_EQ(sortedTets(m), sortedTets(delaunay3(m.points).mesh));
 }
 
 TEST(Delaunay3, StatsAreFilled) {
-  const auto r = delaunay3d(randomPoints(5000, 111));
+  const auto r = delaunay3(randomPoints(5000, 111));
   EXPECT_GE(r.stats.walkSteps, 5000u - 4u);
   // Each insertion removes at least the tet it lands in.
   EXPECT_GE(r.stats.cavityTets, 5000u - 4u);
@@ -406,8 +406,8 @@ TEST(Delaunay3, StatsAreFilled) {
 
 TEST(Delaunay3, QuickHullGivesTheSameTets) {
   for (const auto& pts : {randomPoints(2000, 121), grid(5), cubeShell(5, 100, 122)}) {
-    const auto inc = delaunay3d(pts, Delaunay3Method::Incremental);
-    const auto qh = delaunay3d(pts, Delaunay3Method::QuickHull);
+    const auto inc = delaunay3(pts, Delaunay3Method::Incremental);
+    const auto qh = delaunay3(pts, Delaunay3Method::QuickHull);
     expectValid(qh.mesh);
     EXPECT_EQ(sortedTets(qh.mesh), sortedTets(inc.mesh));
     EXPECT_EQ(qh.vertexOfInput, inc.vertexOfInput);

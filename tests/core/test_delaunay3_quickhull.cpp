@@ -396,7 +396,7 @@ TEST(QuickHull3, CountsAreConsistent) {
 }
 
 void expectValidates(const TetComplex& m) {
-  const Validation3 v = validate(m);
+  const Validation3 v = validate3(m);
   std::string problems;
   for (const auto& p : v.problems) problems += p + "\n";
   EXPECT_TRUE(v.ok) << problems;
@@ -420,10 +420,10 @@ TEST(QuickHull3, EqualsIncrementalAndValidates) {
     SCOPED_TRACE("set " + std::to_string(k));
     const TetComplex hull = build(sets[k]);
     expectValidates(hull);
-    const Delaunay3Result inc = delaunay3d(sets[k], Delaunay3Method::Incremental);
+    const Delaunay3Result inc = delaunay3(sets[k], Delaunay3Method::Incremental);
     ASSERT_EQ(inc.mesh.vertexCount(), sets[k].size());
     EXPECT_TRUE(tetSet(hull) == tetSet(inc.mesh)) << "quickhull and incremental tets differ";
-    const Delaunay3Result viaApi = delaunay3d(sets[k], Delaunay3Method::QuickHull);
+    const Delaunay3Result viaApi = delaunay3(sets[k], Delaunay3Method::QuickHull);
     EXPECT_TRUE(tetSet(viaApi.mesh) == tetSet(hull));
     expectValidates(viaApi.mesh);
   }

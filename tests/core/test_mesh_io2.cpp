@@ -98,7 +98,7 @@ TEST_F(MeshIo2, RoundTripIsBitExactInEveryFormat) {
   for (const char* name : {"m.off", "m.obj", "m.ply", "upper.OFF", "upper.Obj", "upper.PLY"}) {
     SCOPED_TRACE(name);
     const std::string path = (dir_ / name).string();
-    vdt::writeMesh2(mesh, path);
+    vdt::writeMesh2(path, mesh);
     const Mesh2 back = vdt::readMesh2(path);
     expectSameMesh(mesh, back);
     EXPECT_EQ(back.n_faces(), 4u);
@@ -120,7 +120,7 @@ TEST_F(MeshIo2, WritingSkipsDeletedElements) {
   Mesh2 mesh = sampleMesh();
   mesh.delete_vertex(Mesh2::VertexHandle(5)); // also deletes the face (e, c, f)
   const std::string path = (dir_ / "deleted.off").string();
-  vdt::writeMesh2(mesh, path);
+  vdt::writeMesh2(path, mesh);
   mesh.garbage_collection();
   expectSameMesh(mesh, vdt::readMesh2(path));
 }
@@ -300,7 +300,7 @@ TEST_F(MeshIo2, FailedWriteLeavesTheExistingFileIntact) {
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
   std::string message;
   try {
-    vdt::writeMesh2(big, path);
+    vdt::writeMesh2(path, big);
   } catch (const InputError& e) {
     message = e.what();
   }
@@ -313,9 +313,9 @@ TEST_F(MeshIo2, FailedWriteLeavesTheExistingFileIntact) {
   // A mesh that cannot be written faithfully.
   Mesh2 bad = sampleMesh();
   bad.set_point(Mesh2::VertexHandle(2), {std::numeric_limits<double>::quiet_NaN(), 0, 0});
-  EXPECT_THROW(vdt::writeMesh2(bad, path), InputError);
-  EXPECT_THROW(vdt::writeMesh2(sampleMesh(), (dir_ / "keep.stl").string()), InputError);
-  EXPECT_THROW(vdt::writeMesh2(sampleMesh(), (dir_ / "no" / "x.off").string()), InputError);
+  EXPECT_THROW(vdt::writeMesh2(path, bad), InputError);
+  EXPECT_THROW(vdt::writeMesh2((dir_ / "keep.stl").string(), sampleMesh()), InputError);
+  EXPECT_THROW(vdt::writeMesh2((dir_ / "no" / "x.off").string(), sampleMesh()), InputError);
   EXPECT_EQ(slurp(path), old);
   EXPECT_EQ(listing(), std::set<std::string>{"keep.off"});
 }

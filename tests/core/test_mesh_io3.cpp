@@ -163,7 +163,7 @@ protected:
     for (const auto& [name, content] : files)
       write(name, content);
     try {
-      vdt::readTetMesh(path(target));
+      vdt::readMesh3(path(target));
     } catch (const InputError& e) {
       return e.what();
     }
@@ -185,15 +185,15 @@ protected:
 
 TEST_F(MeshIo3, MeditRoundTripIsExact) {
   const TetMesh m = awkwardMesh();
-  vdt::writeTetMesh(path("a.mesh"), m);
-  expectSameMesh(m, vdt::readTetMesh(path("a.mesh")));
+  vdt::writeMesh3(path("a.mesh"), m);
+  expectSameMesh(m, vdt::readMesh3(path("a.mesh")));
 }
 
 TEST_F(MeshIo3, TetgenRoundTripIsExactAndWritesBothFiles) {
   const TetMesh m = awkwardMesh();
-  vdt::writeTetMesh(path("a.ele"), m);
+  vdt::writeMesh3(path("a.ele"), m);
   EXPECT_EQ(listing(), (std::set<std::string>{"a.ele", "a.node"}));
-  expectSameMesh(m, vdt::readTetMesh(path("a.ele")));
+  expectSameMesh(m, vdt::readMesh3(path("a.ele")));
 }
 
 TEST_F(MeshIo3, RoundTripKeepsBoundaryFreeVertexAndFlags) {
@@ -202,8 +202,8 @@ TEST_F(MeshIo3, RoundTripKeepsBoundaryFreeVertexAndFlags) {
   m.boundary.assign(m.points.size(), 1);
   m.boundary.back() = 0;
   for (const char* name : {"b.mesh", "b.ele"}) {
-    vdt::writeTetMesh(path(name), m);
-    TetMesh back = vdt::readTetMesh(path(name));
+    vdt::writeMesh3(path(name), m);
+    TetMesh back = vdt::readMesh3(path(name));
     TetMesh plain = m;
     plain.boundary.clear();
     expectSameMesh(plain, back);
@@ -226,25 +226,25 @@ TEST_F(MeshIo3, RoundTripKeepsBoundaryFreeVertexAndFlags) {
 }
 
 TEST_F(MeshIo3, ExtensionsAreCaseInsensitive) {
-  EXPECT_TRUE(vdt::isTetMeshPath("x.MESH"));
-  EXPECT_TRUE(vdt::isTetMeshPath("dir/x.Ele"));
-  EXPECT_TRUE(vdt::isTetMeshPath("x.vtk"));
-  EXPECT_FALSE(vdt::isTetMeshPath("x.node"));
-  EXPECT_FALSE(vdt::isTetMeshPath("x.off"));
-  EXPECT_FALSE(vdt::isTetMeshPath("mesh"));
+  EXPECT_TRUE(vdt::isMesh3Path("x.MESH"));
+  EXPECT_TRUE(vdt::isMesh3Path("dir/x.Ele"));
+  EXPECT_TRUE(vdt::isMesh3Path("x.vtk"));
+  EXPECT_FALSE(vdt::isMesh3Path("x.node"));
+  EXPECT_FALSE(vdt::isMesh3Path("x.off"));
+  EXPECT_FALSE(vdt::isMesh3Path("mesh"));
   const TetMesh m = kuhnCube();
-  vdt::writeTetMesh(path("c.MESH"), m);
-  vdt::writeTetMesh(path("c.ELE"), m);
+  vdt::writeMesh3(path("c.MESH"), m);
+  vdt::writeMesh3(path("c.ELE"), m);
   EXPECT_EQ(listing(), (std::set<std::string>{"c.MESH", "c.ELE", "c.NODE"}));
-  expectSameMesh(m, vdt::readTetMesh(path("c.MESH")));
-  expectSameMesh(m, vdt::readTetMesh(path("c.ELE")));
+  expectSameMesh(m, vdt::readMesh3(path("c.MESH")));
+  expectSameMesh(m, vdt::readMesh3(path("c.ELE")));
 }
 
 // ------------------------------------------------------------ Medit specifics
 
 TEST_F(MeshIo3, MeditBoundaryTrianglesAreTheFacesUsedOnceOrientedOutwards) {
   const TetMesh m = kuhnCube();
-  vdt::writeTetMesh(path("cube.mesh"), m);
+  vdt::writeMesh3(path("cube.mesh"), m);
   const auto sections = meditSections(slurp(dir_ / "cube.mesh"));
   const MeditSection& tris = sections.at("Triangles");
   ASSERT_EQ(tris.count, 12);
@@ -271,7 +271,7 @@ TEST_F(MeshIo3, MeditBoundaryTrianglesAreTheFacesUsedOnceOrientedOutwards) {
 
 TEST_F(MeshIo3, MeditBoundaryTrianglesOfAGrid) {
   const TetMesh m = kuhnGrid(3);
-  vdt::writeTetMesh(path("grid.mesh"), m);
+  vdt::writeMesh3(path("grid.mesh"), m);
   const auto sections = meditSections(slurp(dir_ / "grid.mesh"));
   std::set<Face> written;
   for (const auto& r : sections.at("Triangles").records) {
@@ -284,7 +284,7 @@ TEST_F(MeshIo3, MeditBoundaryTrianglesOfAGrid) {
   }
   EXPECT_EQ(sections.at("Triangles").count, 6 * 9 * 2);
   EXPECT_EQ(written, facesUsedOnce(m));
-  expectSameMesh(m, vdt::readTetMesh(path("grid.mesh")));
+  expectSameMesh(m, vdt::readMesh3(path("grid.mesh")));
 }
 
 TEST_F(MeshIo3, MeditBoundaryTrianglesOfAMeshWithAnInteriorVertex) {
@@ -293,7 +293,7 @@ TEST_F(MeshIo3, MeditBoundaryTrianglesOfAMeshWithAnInteriorVertex) {
   TetMesh m;
   m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.2, 0.2, 0.2}};
   m.tets = {{4, 1, 2, 3}, {0, 4, 2, 3}, {0, 1, 4, 3}, {0, 2, 1, 4}};
-  vdt::writeTetMesh(path("s.mesh"), m);
+  vdt::writeMesh3(path("s.mesh"), m);
   const auto sections = meditSections(slurp(dir_ / "s.mesh"));
   std::set<Face> written;
   for (const auto& r : sections.at("Triangles").records) {
@@ -320,7 +320,7 @@ TEST_F(MeshIo3, MeditReadsOtherWritersLayouts) {
                            "Normals 1\n0 0 1\n"
                            "SomeFutureSection 2\nany thing\ngoes here\n";
   write("g.mesh", text);
-  const TetMesh m = vdt::readTetMesh(path("g.mesh"));
+  const TetMesh m = vdt::readMesh3(path("g.mesh"));
   ASSERT_EQ(m.points.size(), 4u);
   EXPECT_EQ(m.points[3], glm::dvec3(0, 0, 1));
   ASSERT_EQ(m.tets.size(), 1u);
@@ -328,7 +328,7 @@ TEST_F(MeshIo3, MeditReadsOtherWritersLayouts) {
   // Content after End is not read.
   write("e.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices 4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n"
                   "Tetrahedra 1\n4 3 2 1 0\nEnd\nnot a section\n");
-  EXPECT_EQ(vdt::readTetMesh(path("e.mesh")).tets.at(0), (std::array<std::uint32_t, 4>{3, 2, 1, 0}));
+  EXPECT_EQ(vdt::readMesh3(path("e.mesh")).tets.at(0), (std::array<std::uint32_t, 4>{3, 2, 1, 0}));
 }
 
 // ----------------------------------------------------------- TetGen specifics
@@ -339,7 +339,7 @@ TEST_F(MeshIo3, TetgenHonoursFirstIndexAttributesMarkersAndRegions) {
   const std::string ele0 = "2 4 1\n0 0 1 2 3 -1\n1 1 2 3 4 2.5\n";
   write("z.node", node0);
   write("z.ele", ele0);
-  const TetMesh z = vdt::readTetMesh(path("z.ele"));
+  const TetMesh z = vdt::readMesh3(path("z.ele"));
   ASSERT_EQ(z.points.size(), 5u);
   EXPECT_EQ(z.points[4], glm::dvec3(1, 1, 1));
   EXPECT_EQ(z.tets, (std::vector<std::array<std::uint32_t, 4>>{{0, 1, 2, 3}, {1, 2, 3, 4}}));
@@ -347,7 +347,7 @@ TEST_F(MeshIo3, TetgenHonoursFirstIndexAttributesMarkersAndRegions) {
   // The same from 1, with a short .node header (TetGen's defaults).
   write("o.node", "5\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n5 1 1 1\n");
   write("o.ele", "2 4\n1 1 2 3 4\n2 2 3 4 5\n");
-  EXPECT_EQ(vdt::readTetMesh(path("o.ele")).tets, z.tets);
+  EXPECT_EQ(vdt::readMesh3(path("o.ele")).tets, z.tets);
 }
 
 // -------------------------------------------------------------------- VTK
@@ -360,7 +360,7 @@ TEST_F(MeshIo3, VtkParsesWithCountsCellTypesAndScalars) {
   TetFields fields;
   fields.cell.push_back({"min_dihedral_deg", {35.26, 45.0, 0.1, 1e-300, -3.5e200, 90.0}});
   fields.cell.push_back({"energy_ratio", {0.5, 0.25, 1.0 / 3.0, 0.0, 1.0, 0.75}});
-  vdt::writeTetMesh(path("m.vtk"), m, &fields);
+  vdt::writeMesh3(path("m.vtk"), m, &fields);
 
   const std::vector<std::string> ls = lines(slurp(dir_ / "m.vtk"));
   std::size_t i = 0;
@@ -411,14 +411,14 @@ TEST_F(MeshIo3, VtkParsesWithCountsCellTypesAndScalars) {
 }
 
 TEST_F(MeshIo3, VtkWithoutFieldsOrFlagsHasNoDataSections) {
-  vdt::writeTetMesh(path("plain.vtk"), kuhnCube());
+  vdt::writeMesh3(path("plain.vtk"), kuhnCube());
   const std::string text = slurp(dir_ / "plain.vtk");
   EXPECT_EQ(text.find("CELL_DATA"), std::string::npos);
   EXPECT_EQ(text.find("POINT_DATA"), std::string::npos);
   EXPECT_NE(text.find("CELL_TYPES 6\n"), std::string::npos);
   // Reading .vtk is not offered, and says so.
   try {
-    vdt::readTetMesh(path("plain.vtk"));
+    vdt::readMesh3(path("plain.vtk"));
     ADD_FAILURE() << "read a .vtk file";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(".vtk"), std::string::npos) << e.what();
@@ -534,7 +534,7 @@ TEST_F(MeshIo3, TetgenMalformedLinesNameFileAndLine) {
 TEST_F(MeshIo3, WritingIntoAMissingDirectoryThrowsAndLeavesNothing) {
   const TetMesh m = kuhnCube();
   for (const char* name : {"nowhere/a.mesh", "nowhere/a.ele", "nowhere/a.vtk"}) {
-    EXPECT_THROW(vdt::writeTetMesh(path(name), m), InputError) << name;
+    EXPECT_THROW(vdt::writeMesh3(path(name), m), InputError) << name;
     EXPECT_TRUE(listing().empty()) << name;
   }
 }
@@ -542,7 +542,7 @@ TEST_F(MeshIo3, WritingIntoAMissingDirectoryThrowsAndLeavesNothing) {
 TEST_F(MeshIo3, BadInputIsRefusedBeforeAnExistingFileIsTouched) {
   const TetMesh good = kuhnCube();
   for (const char* name : {"t.mesh", "t.ele", "t.vtk"})
-    vdt::writeTetMesh(path(name), good);
+    vdt::writeMesh3(path(name), good);
   const std::set<std::string> before = listing();
   const std::string mesh = slurp(dir_ / "t.mesh"), ele = slurp(dir_ / "t.ele"), node = slurp(dir_ / "t.node"),
                     vtk = slurp(dir_ / "t.vtk");
@@ -556,15 +556,15 @@ TEST_F(MeshIo3, BadInputIsRefusedBeforeAnExistingFileIsTouched) {
 
   TetFields wrongSize;
   wrongSize.cell.push_back({"energy_ratio", {1.0, 2.0}});
-  EXPECT_THROW(vdt::writeTetMesh(path("t.vtk"), good, &wrongSize), InputError);
+  EXPECT_THROW(vdt::writeMesh3(path("t.vtk"), good, &wrongSize), InputError);
   expectUnchanged("field of the wrong size");
   TetFields badName;
   badName.cell.push_back({"energy ratio", std::vector<double>(6, 1.0)});
-  EXPECT_THROW(vdt::writeTetMesh(path("t.vtk"), good, &badName), InputError);
+  EXPECT_THROW(vdt::writeMesh3(path("t.vtk"), good, &badName), InputError);
   expectUnchanged("field name with a blank");
   TetFields nonFinite;
   nonFinite.cell.push_back({"q", {1, 2, 3, std::nan(""), 5, 6}});
-  EXPECT_THROW(vdt::writeTetMesh(path("t.vtk"), good, &nonFinite), InputError);
+  EXPECT_THROW(vdt::writeMesh3(path("t.vtk"), good, &nonFinite), InputError);
   expectUnchanged("NaN field value");
 
   TetMesh outOfRange = good;
@@ -575,11 +575,11 @@ TEST_F(MeshIo3, BadInputIsRefusedBeforeAnExistingFileIsTouched) {
   shortFlags.boundary.assign(7, 1);
   for (const TetMesh* bad : {&outOfRange, &infinite, &shortFlags})
     for (const char* name : {"t.mesh", "t.ele", "t.vtk"}) {
-      EXPECT_THROW(vdt::writeTetMesh(path(name), *bad), InputError) << name;
+      EXPECT_THROW(vdt::writeMesh3(path(name), *bad), InputError) << name;
       expectUnchanged(name);
     }
   try {
-    vdt::writeTetMesh(path("t.obj"), good);
+    vdt::writeMesh3(path("t.obj"), good);
     ADD_FAILURE() << "wrote .obj";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(".mesh, .ele, .vtk"), std::string::npos) << e.what();
@@ -593,7 +593,7 @@ TEST_F(MeshIo3, TetgenPairFailingBeforeEitherRenameKeepsBoth) {
   const TetMesh m = kuhnCube();
   write("p.ele", "old ele\n");
   fs::create_directory(dir_ / "p.node");
-  EXPECT_THROW(vdt::writeTetMesh(path("p.ele"), m), InputError);
+  EXPECT_THROW(vdt::writeMesh3(path("p.ele"), m), InputError);
   EXPECT_EQ(slurp(dir_ / "p.ele"), "old ele\n");
   EXPECT_EQ(listing(), (std::set<std::string>{"p.ele", "p.node"}));
 }
@@ -602,7 +602,7 @@ TEST_F(MeshIo3, TetgenPairFailingAtTheSecondRenameSaysSo) {
   const TetMesh m = kuhnCube();
   fs::create_directory(dir_ / "q.ele"); // the .ele rename fails, after the .node's
   try {
-    vdt::writeTetMesh(path("q.ele"), m);
+    vdt::writeMesh3(path("q.ele"), m);
     ADD_FAILURE() << "renamed over a directory";
   } catch (const InputError& e) {
     const std::string msg = e.what();

@@ -68,7 +68,7 @@ TEST(PredicatesOrient2d, ClassroomExampleNaiveFailsExactDoesNot) {
   }
   std::size_t naive_wrong = 0;
   for (const auto& c : cases) {
-    naive_wrong += sign_of(Orient2d::naive(c)) != Orient2d::ref(c);
+    naive_wrong += signOf(Orient2d::naive(c)) != Orient2d::ref(c);
   }
   EXPECT_GT(naive_wrong, 0u) << "the naive formula was expected to fail somewhere";
   expect_matches_reference<Orient2d>(cases);
@@ -124,7 +124,7 @@ TEST(PredicatesIncircle, ClassroomExampleNaiveFailsExactDoesNot) {
   }
   std::size_t naive_wrong = 0;
   for (const auto& c : cases) {
-    naive_wrong += sign_of(Incircle::naive(c)) != Incircle::ref(c);
+    naive_wrong += signOf(Incircle::naive(c)) != Incircle::ref(c);
   }
   EXPECT_GT(naive_wrong, 0u) << "the naive formula was expected to fail somewhere";
   expect_matches_reference<Incircle>(cases);

@@ -59,7 +59,7 @@ TEST(PredicatesOrient3d, ClassroomExampleNaiveFailsExactDoesNot) {
   }
   std::size_t naive_wrong = 0;
   for (const auto& c : cases) {
-    naive_wrong += sign_of(Orient3d::naive(c)) != Orient3d::ref(c);
+    naive_wrong += signOf(Orient3d::naive(c)) != Orient3d::ref(c);
   }
   EXPECT_GT(naive_wrong, 0u) << "the naive formula was expected to fail somewhere";
   expect_matches_reference<Orient3d>(cases);
@@ -128,7 +128,7 @@ TEST(PredicatesInsphere, ClassroomExampleNaiveFailsExactDoesNot) {
   }
   std::size_t naive_wrong = 0;
   for (const auto& c : cases) {
-    naive_wrong += sign_of(Insphere::naive(c)) != Insphere::ref(c);
+    naive_wrong += signOf(Insphere::naive(c)) != Insphere::ref(c);
   }
   EXPECT_GT(naive_wrong, 0u) << "the naive formula was expected to fail somewhere";
   expect_matches_reference<Insphere>(cases);

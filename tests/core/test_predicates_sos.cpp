@@ -159,8 +159,8 @@ TEST(PredicatesSoS, CubeCornersHaveOnePerturbedDelaunayTetrahedralisation) {
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     auto shuffled = corners;
     std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(seed));
-    const auto r = delaunay3d(shuffled, Delaunay3Method::Incremental, seed);
-    const Validation3 v = validate(r.mesh);
+    const auto r = delaunay3(shuffled, Delaunay3Method::Incremental, seed);
+    const Validation3 v = validate3(r.mesh);
     ASSERT_TRUE(v.ok) << (v.problems.empty() ? "" : v.problems.front());
     EXPECT_GT(r.stats.degenerateTies, 0u);
     expectGloballyEmptySoS(r.mesh);

@@ -49,13 +49,13 @@ void expectNeighboursAreSharedFaces(const TetComplex& mesh) {
 }
 
 TEST(TetComplex, FiniteNeighboursAreTheSharedFaces) {
-  expectNeighboursAreSharedFaces(delaunay3d(randomPoints(400, 3)).mesh);
-  expectNeighboursAreSharedFaces(delaunay3d(grid(4)).mesh); // cospherical everywhere
+  expectNeighboursAreSharedFaces(delaunay3(randomPoints(400, 3)).mesh);
+  expectNeighboursAreSharedFaces(delaunay3(grid(4)).mesh); // cospherical everywhere
 }
 
 TEST(TetComplex, FiniteNeighboursSkipFreedSlots) {
   // Insertion frees and reuses slots; the indices still follow finiteTets().
-  TetComplex mesh = delaunay3d(randomPoints(200, 5)).mesh;
+  TetComplex mesh = delaunay3(randomPoints(200, 5)).mesh;
   const VertexId v = mesh.addPoint({0.5, 0.5, 0.5});
   ASSERT_NE(insertVertex(mesh, v, mesh.vertexTet[0]), kNoTet);
   expectNeighboursAreSharedFaces(mesh);

@@ -24,7 +24,7 @@ using namespace vdt::testing; // tet_test_util.h
   Validate3Options o;
   o.requireDelaunay = delaunay;
   o.requireConvexHull = convexHull;
-  return testing::passes(validate(mesh, o));
+  return testing::passes(validate3(mesh, o));
 }
 
 // The face of finite tet t shared with a finite neighbour, or -1.
@@ -183,7 +183,7 @@ TEST(TetFlips, Flip14SplitsOnlyFromStrictlyInside) {
 // Inside a Delaunay mesh: the split of the tet containing a new point, then
 // the Lawson repair, give the Delaunay tetrahedralisation with the point.
 TEST(TetFlips, Flip14ThenRepairInsertsAPoint) {
-  Delaunay3Result d = delaunay3d(randomPoints(100, 12));
+  Delaunay3Result d = delaunay3(randomPoints(100, 12));
   TetComplex& mesh = d.mesh;
   const glm::dvec3 q{0.5, 0.45, 0.55};
   const TetId t = locatePoint(mesh, q, 0);
@@ -195,13 +195,13 @@ TEST(TetFlips, Flip14ThenRepairInsertsAPoint) {
   const Repair3Stats s = lawsonRepair3(mesh, created);
   ASSERT_TRUE(s.delaunay); // insertion by flips never gets stuck (Joe 1991)
   EXPECT_TRUE(isValid(mesh, true));
-  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3d(mesh.points).mesh));
+  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
 }
 
 // Random 2-3 flips on a Delaunay mesh: refused flips change nothing, accepted
 // ones give a valid complex, and 3-2 on the new edge restores the tet set.
 TEST(TetFlips, RandomFlip23AndInverse) {
-  Delaunay3Result d = delaunay3d(randomPoints(200, 3));
+  Delaunay3Result d = delaunay3(randomPoints(200, 3));
   TetComplex& mesh = d.mesh;
   const auto original = tetSet(mesh);
   std::mt19937_64 rng(5);
@@ -234,7 +234,7 @@ TEST(TetFlips, RandomFlip23AndInverse) {
 // 3-2 on random edges: accepted exactly when an independent count says the
 // edge has degree 3 and the flip is geometric; result valid.
 TEST(TetFlips, RandomFlip32) {
-  Delaunay3Result d = delaunay3d(randomPoints(200, 4));
+  Delaunay3Result d = delaunay3(randomPoints(200, 4));
   TetComplex& mesh = d.mesh;
   std::mt19937_64 rng(6);
   int accepted = 0;
@@ -262,7 +262,7 @@ TEST(TetFlips, RandomFlip32) {
 // On a grid every cube is cospherical and coplanar quadruples abound: 4-4
 // flips are possible on many edges, each valid and undone by the reverse 4-4.
 TEST(TetFlips, GridFlip44AndInverse) {
-  Delaunay3Result d = delaunay3d(grid(4));
+  Delaunay3Result d = delaunay3(grid(4));
   TetComplex& mesh = d.mesh;
   const auto original = tetSet(mesh);
   int accepted = 0;
@@ -337,7 +337,7 @@ std::size_t jitter(TetComplex& mesh, double step, std::uint64_t seed) {
 }
 
 TEST(LawsonRepair3, DelaunayMeshNeedsNoFlip) {
-  Delaunay3Result d = delaunay3d(randomPoints(300, 8));
+  Delaunay3Result d = delaunay3(randomPoints(300, 8));
   const Repair3Stats s = lawsonRepair3(d.mesh);
   EXPECT_TRUE(s.delaunay);
   EXPECT_EQ(s.flips23 + s.flips32 + s.flips44, 0u);
@@ -347,7 +347,7 @@ TEST(LawsonRepair3, DelaunayMeshNeedsNoFlip) {
 TEST(LawsonRepair3, JitteredMeshRepairsToTheDelaunayOfTheMovedPoints) {
   int repaired = 0, flipped = 0;
   for (std::uint64_t trial = 0; trial < 12; ++trial) {
-    Delaunay3Result d = delaunay3d(randomPoints(250, 100 + trial));
+    Delaunay3Result d = delaunay3(randomPoints(250, 100 + trial));
     TetComplex& mesh = d.mesh;
     ASSERT_GT(jitter(mesh, 0.01, 200 + trial), 0u);
     ASSERT_TRUE(isValid(mesh, false));
@@ -361,14 +361,14 @@ TEST(LawsonRepair3, JitteredMeshRepairsToTheDelaunayOfTheMovedPoints) {
     ++repaired;
     EXPECT_EQ(s.stuckFaces, 0u);
     EXPECT_TRUE(isValid(mesh, true));
-    EXPECT_EQ(tetSet(mesh), tetSet(delaunay3d(mesh.points).mesh));
+    EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
   }
   EXPECT_GE(repaired, 9); // small moves: Lawson in 3D seldom gets stuck
   EXPECT_GE(flipped, 9);  // and the moves did break the Delaunay property
 }
 
 TEST(LawsonRepair3, SeededRepairOfOneMovedVertex) {
-  Delaunay3Result d = delaunay3d(randomPoints(400, 21));
+  Delaunay3Result d = delaunay3(randomPoints(400, 21));
   TetComplex& mesh = d.mesh;
   std::mt19937_64 rng(22);
   std::uniform_real_distribution<double> u(-0.03, 0.03);
@@ -400,7 +400,7 @@ TEST(LawsonRepair3, SeededRepairOfOneMovedVertex) {
     ASSERT_TRUE(isValid(mesh, true));
   }
   EXPECT_GE(repaired, 10);
-  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3d(mesh.points).mesh));
+  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
 }
 
 // Lawson flipping can get stuck in 3D. Whatever happens, the complex stays
@@ -410,7 +410,7 @@ TEST(LawsonRepair3, SeededRepairOfOneMovedVertex) {
 TEST(LawsonRepair3, StuckRepairReportsItsIllegalFaces) {
   int stuck = 0;
   for (std::uint64_t trial : {169u, 231u, 5u}) {
-    Delaunay3Result d = delaunay3d(randomPoints(250, 1000 + trial));
+    Delaunay3Result d = delaunay3(randomPoints(250, 1000 + trial));
     TetComplex& mesh = d.mesh;
     jitter(mesh, 0.09, trial);
     const Repair3Stats s = lawsonRepair3(mesh);
@@ -434,7 +434,7 @@ TEST(LawsonRepair3, GridWithJitterUsesAllFlipKinds) {
   // coplanar configurations through the perturbation.
   Repair3Stats total;
   for (std::uint64_t trial = 0; trial < 4; ++trial) {
-    Delaunay3Result d = delaunay3d(grid(6));
+    Delaunay3Result d = delaunay3(grid(6));
     TetComplex& mesh = d.mesh;
     jitter(mesh, 0.15, 300 + trial);
     const Repair3Stats s = lawsonRepair3(mesh);
@@ -443,7 +443,7 @@ TEST(LawsonRepair3, GridWithJitterUsesAllFlipKinds) {
     total.flips32 += s.flips32;
     total.flips44 += s.flips44;
     if (s.delaunay) {
-      EXPECT_EQ(tetSet(mesh), tetSet(delaunay3d(mesh.points).mesh));
+      EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
     }
   }
   EXPECT_GT(total.flips23, 0u);
@@ -451,7 +451,7 @@ TEST(LawsonRepair3, GridWithJitterUsesAllFlipKinds) {
 }
 
 TEST(LawsonRepair3, RaisedCancelStopsWithAValidComplex) {
-  Delaunay3Result d = delaunay3d(randomPoints(300, 31));
+  Delaunay3Result d = delaunay3(randomPoints(300, 31));
   jitter(d.mesh, 0.02, 32);
   std::atomic<bool> cancel{true};
   const Repair3Stats s = lawsonRepair3(d.mesh, {}, &cancel);

@@ -45,20 +45,20 @@ VertexId someInteriorVertex(const TetComplex& m, VertexId from = 0) {
 }
 
 TEST(Validate3, ValidComplexesPass) {
-  const auto r = delaunay3d(randomPoints(500, 1));
-  const Validation3 v = validate(r.mesh);
+  const auto r = delaunay3(randomPoints(500, 1));
+  const Validation3 v = validate3(r.mesh);
   EXPECT_TRUE(v.ok) << all(v);
   EXPECT_TRUE(v.problems.empty());
 
   const std::vector<dvec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   const Tet t{0, 1, 2, 3};
   const TetComplex single = TetComplex::fromTets(p, std::span(&t, 1));
-  const Validation3 s = validate(single);
+  const Validation3 s = validate3(single);
   EXPECT_TRUE(s.ok) << all(s);
 }
 
 TEST(Validate3, IsValidIsTheSameCheck) {
-  auto m = delaunay3d(randomPoints(300, 4)).mesh;
+  auto m = delaunay3(randomPoints(300, 4)).mesh;
   EXPECT_TRUE(m.isValid());
   const TetId t = someFiniteTet(m, 5);
   std::swap(m.tetVertex[t][0], m.tetVertex[t][1]);
@@ -67,12 +67,12 @@ TEST(Validate3, IsValidIsTheSameCheck) {
 }
 
 TEST(Validate3, SwappedVerticesAreCaught) {
-  auto m = delaunay3d(randomPoints(300, 2)).mesh;
+  auto m = delaunay3(randomPoints(300, 2)).mesh;
   const TetId t = someFiniteTet(m, 10);
   // Swap two vertices only: the faces no longer match the neighbours.
   auto a = m;
   std::swap(a.tetVertex[t][0], a.tetVertex[t][1]);
-  const Validation3 va = validate(a);
+  const Validation3 va = validate3(a);
   EXPECT_FALSE(va.ok);
   EXPECT_TRUE(mentions(va, "tet " + std::to_string(t))) << all(va);
   // Swap vertices and neighbours together: adjacency still matches as sets,
@@ -80,13 +80,13 @@ TEST(Validate3, SwappedVerticesAreCaught) {
   auto b = m;
   std::swap(b.tetVertex[t][0], b.tetVertex[t][1]);
   std::swap(b.tetNeighbor[t][0], b.tetNeighbor[t][1]);
-  const Validation3 vb = validate(b);
+  const Validation3 vb = validate3(b);
   EXPECT_FALSE(vb.ok);
   EXPECT_TRUE(mentions(vb, "inconsistently oriented")) << all(vb);
 }
 
 TEST(Validate3, InvertedTetFromAMovedVertexIsCaught) {
-  auto m = delaunay3d(randomPoints(300, 3)).mesh;
+  auto m = delaunay3(randomPoints(300, 3)).mesh;
   const VertexId v = someInteriorVertex(m);
   ASSERT_NE(v, kNoVertex);
   // Reflect the vertex through one of its star's faces: the tet across it
@@ -100,7 +100,7 @@ TEST(Validate3, InvertedTetFromAMovedVertexIsCaught) {
   const dvec3 centroid = (m.points[tv[f[0]]] + m.points[tv[f[1]]] + m.points[tv[f[2]]]) / 3.0;
   m.points[v] = centroid + (centroid - m.points[v]);
   ASSERT_LT(pred::orient3d(m.points[tv[0]], m.points[tv[1]], m.points[tv[2]], m.points[tv[3]]), 0);
-  const Validation3 r = validate(m);
+  const Validation3 r = validate3(m);
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(mentions(r, "tet " + std::to_string(t)) && mentions(r, "inverted")) << all(r);
 }
@@ -112,7 +112,7 @@ TEST(Validate3, FlatTetIsCaught) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       for (int k = 0; k < 3; ++k) pts.push_back({i, j, k});
-  auto m = delaunay3d(pts).mesh;
+  auto m = delaunay3(pts).mesh;
   const VertexId centre = 13;
   ASSERT_EQ(m.points[centre], dvec3(1, 1, 1));
   std::vector<TetId> star;
@@ -121,36 +121,36 @@ TEST(Validate3, FlatTetIsCaught) {
   const int i = m.indexOf(t, centre);
   const auto& tv = m.tetVertex[t];
   m.points[centre] = (m.points[tv[kFaceVertex[i][0]]] + m.points[tv[kFaceVertex[i][1]]]) / 2.0;
-  const Validation3 r = validate(m);
+  const Validation3 r = validate3(m);
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(mentions(r, "flat")) << all(r);
 }
 
 TEST(Validate3, BrokenNeighbourLinksAreCaught) {
-  const auto m = delaunay3d(randomPoints(300, 4)).mesh;
+  const auto m = delaunay3(randomPoints(300, 4)).mesh;
   const TetId t = someFiniteTet(m, 5), u = someFiniteTet(m, 40);
   ASSERT_NE(m.tetNeighbor[t][2], u);
   auto a = m;
   a.tetNeighbor[t][2] = u; // one-sided link to an unrelated tet
-  const Validation3 va = validate(a);
+  const Validation3 va = validate3(a);
   EXPECT_FALSE(va.ok);
   EXPECT_TRUE(mentions(va, "does not have it back")) << all(va);
 
   auto b = m;
   b.tetNeighbor[t][1] = kNoTet;
-  const Validation3 vb = validate(b);
+  const Validation3 vb = validate3(b);
   EXPECT_FALSE(vb.ok);
   EXPECT_TRUE(mentions(vb, "not a live tet")) << all(vb);
 
   auto c = m;
   c.tetVertex[t][3] = static_cast<VertexId>(c.points.size() + 5); // out of range: no crash
-  const Validation3 vc = validate(c);
+  const Validation3 vc = validate3(c);
   EXPECT_FALSE(vc.ok);
   EXPECT_TRUE(mentions(vc, "refers to vertex")) << all(vc);
 }
 
 TEST(Validate3, WrongVertexTetAndBoundaryFlagsAreCaught) {
-  const auto m = delaunay3d(randomPoints(300, 5)).mesh;
+  const auto m = delaunay3(randomPoints(300, 5)).mesh;
   const VertexId v = someInteriorVertex(m);
   ASSERT_NE(v, kNoVertex);
   auto a = m;
@@ -159,13 +159,13 @@ TEST(Validate3, WrongVertexTetAndBoundaryFlagsAreCaught) {
       a.vertexTet[v] = t;
       break;
     }
-  const Validation3 va = validate(a);
+  const Validation3 va = validate3(a);
   EXPECT_FALSE(va.ok);
   EXPECT_TRUE(mentions(va, "vertexTet of vertex " + std::to_string(v))) << all(va);
 
   auto b = m;
   b.vertexFlags[v] |= kVertexBoundary;
-  const Validation3 vb = validate(b);
+  const Validation3 vb = validate3(b);
   EXPECT_FALSE(vb.ok);
   EXPECT_TRUE(mentions(vb, "flagged boundary")) << all(vb);
 }
@@ -176,10 +176,10 @@ TEST(Validate3, NonConvexHullIsCaught) {
   const std::vector<dvec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 1}, {2, 2, -0.1}};
   const std::vector<Tet> tets{{0, 1, 2, 3}, {0, 1, 2, 4}};
   const TetComplex m = TetComplex::fromTets(p, tets);
-  const Validation3 r = validate(m, {.requireDelaunay = false, .requireConvexHull = true});
+  const Validation3 r = validate3(m, {.requireDelaunay = false, .requireConvexHull = true});
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(mentions(r, "not convex")) << all(r);
-  const Validation3 relaxed = validate(m, {.requireDelaunay = false, .requireConvexHull = false});
+  const Validation3 relaxed = validate3(m, {.requireDelaunay = false, .requireConvexHull = false});
   EXPECT_TRUE(relaxed.ok) << all(relaxed);
 }
 
@@ -190,14 +190,14 @@ TEST(Validate3, NonDelaunayFaceIsCaught) {
   const std::vector<dvec3> p{{-10, -10, 0}, {10, -10, 0}, {0, 10, 0}, {0, 0, 1}, {0, 0, -1}};
   const std::vector<Tet> tets{{0, 1, 2, 3}, {0, 1, 2, 4}};
   const TetComplex m = TetComplex::fromTets(p, tets);
-  const Validation3 r = validate(m);
+  const Validation3 r = validate3(m);
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(mentions(r, "not locally Delaunay")) << all(r);
-  const Validation3 relaxed = validate(m, {.requireDelaunay = false});
+  const Validation3 relaxed = validate3(m, {.requireDelaunay = false});
   EXPECT_TRUE(relaxed.ok) << all(relaxed);
   // The construction gives the Delaunay one: three tets around edge 3-4.
-  const auto d = delaunay3d(p);
-  EXPECT_TRUE(validate(d.mesh).ok);
+  const auto d = delaunay3(p);
+  EXPECT_TRUE(validate3(d.mesh).ok);
   EXPECT_EQ(d.mesh.finiteTetCount(), 3u);
 }
 
@@ -205,7 +205,7 @@ TEST(Validate3, NonDelaunayFaceIsCaught) {
 // sphere property; whenever a brute-force check says it did, the checker
 // must say so too.
 TEST(Validate3, MovedVertexBreakingDelaunayIsCaught) {
-  const auto base = delaunay3d(randomPoints(200, 6)).mesh;
+  const auto base = delaunay3(randomPoints(200, 6)).mesh;
   std::mt19937_64 rng(7);
   std::normal_distribution<double> g(0.0, 1.0);
   int nonDelaunay = 0;
@@ -221,12 +221,12 @@ TEST(Validate3, MovedVertexBreakingDelaunayIsCaught) {
     for (const Tet& t : m.finiteTets())
       for (VertexId w = 0; w < m.vertexCount() && empty; ++w)
         empty = pred::insphere(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]], m.points[w]) <= 0;
-    const Validation3 r = validate(m);
+    const Validation3 r = validate3(m);
     if (empty) continue;
     ++nonDelaunay;
     EXPECT_FALSE(r.ok) << "vertex " << v;
     EXPECT_TRUE(mentions(r, "not locally Delaunay")) << all(r);
-    EXPECT_TRUE(validate(m, {.requireDelaunay = false}).ok);
+    EXPECT_TRUE(validate3(m, {.requireDelaunay = false}).ok);
   }
   EXPECT_GE(nonDelaunay, 1); // the experiment did produce non-Delaunay cases
 }
@@ -236,15 +236,15 @@ TEST(Validate3, DisconnectedComplexFailsEuler) {
                              {5, 0, 0}, {6, 0, 0}, {5, 1, 0}, {5, 0, 1}};
   const std::vector<Tet> tets{{0, 1, 2, 3}, {4, 5, 6, 7}};
   const TetComplex m = TetComplex::fromTets(p, tets);
-  const Validation3 r = validate(m, {.requireDelaunay = false, .requireConvexHull = false});
+  const Validation3 r = validate3(m, {.requireDelaunay = false, .requireConvexHull = false});
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(mentions(r, "Euler")) << all(r);
 }
 
 TEST(Validate3, ManyProblemsAreListedBriefly) {
-  auto m = delaunay3d(randomPoints(300, 8)).mesh;
+  auto m = delaunay3(randomPoints(300, 8)).mesh;
   for (auto& f : m.vertexFlags) f ^= kVertexBoundary; // every flag wrong
-  const Validation3 r = validate(m);
+  const Validation3 r = validate3(m);
   EXPECT_FALSE(r.ok);
   EXPECT_LE(r.problems.size(), 11u);
   EXPECT_GE(r.problems.size(), 10u);

@@ -41,12 +41,12 @@ std::set<Tet> rebuildWithout(const TetComplex& mesh, const std::vector<VertexId>
       pts.push_back(mesh.points[v]);
       id.push_back(v);
     }
-  return tetSet(delaunay3d(pts).mesh, id);
+  return tetSet(delaunay3(pts).mesh, id);
 }
 
 
 ::testing::AssertionResult isDelaunay(const TetComplex& mesh) {
-  return testing::passes(validate(mesh));
+  return testing::passes(validate3(mesh));
 }
 
 std::vector<VertexId> interiorVertices(const TetComplex& mesh) {
@@ -59,7 +59,7 @@ std::vector<VertexId> interiorVertices(const TetComplex& mesh) {
 
 TEST(RemoveVertex, RandomPointsGiveTheDelaunayWithoutTheVertex) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    Delaunay3Result d = delaunay3d(randomPoints(150, seed));
+    Delaunay3Result d = delaunay3(randomPoints(150, seed));
     const auto interior = interiorVertices(d.mesh);
     ASSERT_GT(interior.size(), 10u);
     for (std::size_t k = 0; k < interior.size(); k += 9) {
@@ -74,7 +74,7 @@ TEST(RemoveVertex, RandomPointsGiveTheDelaunayWithoutTheVertex) {
 }
 
 TEST(RemoveVertex, SuccessiveRemovals) {
-  Delaunay3Result d = delaunay3d(randomPoints(200, 9));
+  Delaunay3Result d = delaunay3(randomPoints(200, 9));
   TetComplex& mesh = d.mesh;
   std::vector<VertexId> removed;
   for (VertexId v : interiorVertices(mesh)) {
@@ -95,7 +95,7 @@ TEST(RemoveVertex, SuccessiveRemovals) {
 // A grid: every cube is cospherical, so the hole's retriangulation is decided
 // by the perturbation, which must agree with the rebuild's.
 TEST(RemoveVertex, GridVerticesUnderThePerturbation) {
-  Delaunay3Result d = delaunay3d(grid(5));
+  Delaunay3Result d = delaunay3(grid(5));
   const auto interior = interiorVertices(d.mesh);
   ASSERT_EQ(interior.size(), 27u);
   for (VertexId v : interior) {
@@ -113,7 +113,7 @@ TEST(RemoveVertex, GridVerticesUnderThePerturbation) {
 }
 
 TEST(RemoveVertex, RefusesHullVertices) {
-  Delaunay3Result d = delaunay3d(randomPoints(100, 5));
+  Delaunay3Result d = delaunay3(randomPoints(100, 5));
   TetComplex& mesh = d.mesh;
   const ComplexState before(mesh);
   int hull = 0;
@@ -127,7 +127,7 @@ TEST(RemoveVertex, RefusesHullVertices) {
 }
 
 TEST(RelocateVertex, RandomMovesEqualARebuild) {
-  Delaunay3Result d = delaunay3d(cubeWithInterior(200, 3));
+  Delaunay3Result d = delaunay3(cubeWithInterior(200, 3));
   TetComplex& mesh = d.mesh;
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(0.02, 0.98);
@@ -140,15 +140,15 @@ TEST(RelocateVertex, RandomMovesEqualARebuild) {
     EXPECT_FALSE(mesh.isBoundary(v));
     if (trial % 8 == 0) {
       ASSERT_TRUE(isDelaunay(mesh));
-      EXPECT_EQ(tetSet(mesh), tetSet(delaunay3d(mesh.points).mesh));
+      EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
     }
   }
   ASSERT_TRUE(isDelaunay(mesh));
-  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3d(mesh.points).mesh));
+  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
 }
 
 TEST(RelocateVertex, SmallMovesOnAGrid) {
-  Delaunay3Result d = delaunay3d(grid(5));
+  Delaunay3Result d = delaunay3(grid(5));
   TetComplex& mesh = d.mesh;
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
@@ -157,9 +157,9 @@ TEST(RelocateVertex, SmallMovesOnAGrid) {
     ASSERT_TRUE(relocateVertex(mesh, v, to));
   }
   ASSERT_TRUE(isDelaunay(mesh));
-  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3d(mesh.points).mesh));
+  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
   // Back onto the grid, where every tie is the perturbation's again.
-  Delaunay3Result g = delaunay3d(grid(5));
+  Delaunay3Result g = delaunay3(grid(5));
   for (VertexId v : interiorVertices(mesh))
     ASSERT_TRUE(relocateVertex(mesh, v, g.mesh.points[v]));
   ASSERT_TRUE(isDelaunay(mesh));
@@ -175,7 +175,7 @@ TEST(RelocateVertex, MovesThatStuckLawsonFlips) {
   std::vector<glm::dvec3> p(250);
   for (auto& q : p)
     q = {unit(pointRng), unit(pointRng), unit(pointRng)};
-  Delaunay3Result d = delaunay3d(p);
+  Delaunay3Result d = delaunay3(p);
   TetComplex& mesh = d.mesh;
   std::mt19937_64 rng(169);
   std::uniform_real_distribution<double> u(-0.09, 0.09);
@@ -191,15 +191,15 @@ TEST(RelocateVertex, MovesThatStuckLawsonFlips) {
     // would be a hull vertex of the rebuild with it).
     std::vector<glm::dvec3> with = mesh.points;
     with.push_back(to);
-    EXPECT_TRUE(delaunay3d(with).mesh.isBoundary(static_cast<VertexId>(with.size() - 1)));
+    EXPECT_TRUE(delaunay3(with).mesh.isBoundary(static_cast<VertexId>(with.size() - 1)));
   }
   EXPECT_GT(moved, 100u);
   ASSERT_TRUE(isDelaunay(mesh));
-  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3d(mesh.points).mesh));
+  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
 }
 
 TEST(RelocateVertex, RefusedMovesChangeNothing) {
-  Delaunay3Result d = delaunay3d(cubeWithInterior(100, 6));
+  Delaunay3Result d = delaunay3(cubeWithInterior(100, 6));
   TetComplex& mesh = d.mesh;
   const auto interior = interiorVertices(mesh);
   const VertexId v = interior[0], w = interior[1];
@@ -222,7 +222,7 @@ TEST(RelocateVertex, RefusedMovesChangeNothing) {
   ASSERT_TRUE(relocateVertex(mesh, v, {0.25, 0.625, 1e-9}));
   EXPECT_FALSE(mesh.isBoundary(v));
   EXPECT_TRUE(isDelaunay(mesh));
-  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3d(mesh.points).mesh));
+  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
 }
 
 } // namespace

@@ -75,14 +75,14 @@ TEST(Evaluate3, LocalDelaunayOnFivePoints) {
     TetMesh two = bipyramid(h, h), three = threeAroundEdge(h, h);
     orientAll(two);
     orientAll(three);
-    const Quality3 q2 = evaluate3d(two), q3 = evaluate3d(three);
+    const Quality3 q2 = evaluate3(two), q3 = evaluate3(three);
     EXPECT_EQ(q2.delaunay, h == 1.0);
     EXPECT_EQ(q3.delaunay, h != 1.0);
     EXPECT_EQ(q2.inverted, 0u);
     EXPECT_EQ(q3.inverted, 0u);
     // The complex's adjacency gives the same answer as face matching.
-    EXPECT_EQ(evaluate3d(TetComplex::fromTets(two.points, two.tets)).delaunay, q2.delaunay);
-    EXPECT_EQ(evaluate3d(TetComplex::fromTets(three.points, three.tets)).delaunay, q3.delaunay);
+    EXPECT_EQ(evaluate3(TetComplex::fromTets(two.points, two.tets)).delaunay, q2.delaunay);
+    EXPECT_EQ(evaluate3(TetComplex::fromTets(three.points, three.tets)).delaunay, q3.delaunay);
   }
 }
 
@@ -93,15 +93,15 @@ TEST(Evaluate3, FoldedPairIsNotDelaunayWhicheverTetComesFirst) {
   for (int order = 0; order < 2; ++order) {
     SCOPED_TRACE(order);
     orientAll(m);
-    EXPECT_FALSE(evaluate3d(m).delaunay);
-    EXPECT_FALSE(evaluate3d(TetComplex::fromTets(m.points, m.tets)).delaunay);
+    EXPECT_FALSE(evaluate3(m).delaunay);
+    EXPECT_FALSE(evaluate3(TetComplex::fromTets(m.points, m.tets)).delaunay);
     std::swap(m.tets[0], m.tets[1]);
   }
 }
 
 TEST(Evaluate3, GridIsDelaunayWithCosphericalCubes) {
   const TetMesh m = kuhnGrid(3);
-  const Quality3 q = evaluate3d(m);
+  const Quality3 q = evaluate3(m);
   EXPECT_EQ(q.simplices, 6u * 27u);
   EXPECT_TRUE(q.delaunay);
   EXPECT_EQ(q.inverted, 0u);
@@ -115,7 +115,7 @@ TEST(Evaluate3, GridIsDelaunayWithCosphericalCubes) {
   // A vertex pushed into a neighbouring cube's circumsphere: not Delaunay.
   TetMesh moved = m;
   moved.points[(1 * 4 + 1) * 4 + 1] += V3(0.01, 0.02, -0.015);
-  EXPECT_FALSE(evaluate3d(moved).delaunay);
+  EXPECT_FALSE(evaluate3(moved).delaunay);
 }
 
 TEST(Evaluate3, AggregatesAgreeWithPerTetValues) {
@@ -127,7 +127,7 @@ TEST(Evaluate3, AggregatesAgreeWithPerTetValues) {
     if (p.x > 0 && p.y > 0 && p.z > 0 && p.x < 3 && p.y < 3 && p.z < 3)
       m.points[v] += V3(u(rng), u(rng), u(rng));
   }
-  const Quality3 q = evaluate3d(m);
+  const Quality3 q = evaluate3(m);
   const std::vector<TetQuality> tq = tetQualities(m.points, m.tets);
   double energy = 0, minD = 180, maxD = 0, minS = 1, minVL = 1, minRR = 1;
   std::size_t lt10 = 0, lt20 = 0, gt160 = 0, inverted = 0;
@@ -162,7 +162,7 @@ TEST(Evaluate3, AggregatesAgreeWithPerTetValues) {
   EXPECT_EQ(std::accumulate(q.dihedralHistogram.begin(), q.dihedralHistogram.end(), std::size_t{0}),
             6 * m.tets.size());
   // The overload on a complex reads the same tets (fromTets keeps their order).
-  expectSameReport(evaluate3d(TetComplex::fromTets(m.points, m.tets)), q);
+  expectSameReport(evaluate3(TetComplex::fromTets(m.points, m.tets)), q);
 }
 
 TEST(Evaluate3, SameReportForAnyThreadCount) {
@@ -170,7 +170,7 @@ TEST(Evaluate3, SameReportForAnyThreadCount) {
   testing::jitterInterior(m.points, 6, 0.2, 2);
   auto run = [&](std::size_t threads) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    return evaluate3d(m);
+    return evaluate3(m);
   };
   expectSameReport(run(1), run(2));
 }
@@ -178,17 +178,17 @@ TEST(Evaluate3, SameReportForAnyThreadCount) {
 TEST(Evaluate3, InvertedAndFlatTetsAreCountedNotRejected) {
   TetMesh m = kuhnGrid(2);
   std::swap(m.tets[5][0], m.tets[5][1]); // negatively oriented
-  Quality3 q = evaluate3d(m);
+  Quality3 q = evaluate3(m);
   EXPECT_EQ(q.inverted, 1u);
   EXPECT_LT(q.volumeLengthMin, 0.0);
-  EXPECT_NEAR(q.volumeLengthMin, -evaluate3d(kuhnGrid(2)).volumeLengthMin, 1e-15);
+  EXPECT_NEAR(q.volumeLengthMin, -evaluate3(kuhnGrid(2)).volumeLengthMin, 1e-15);
   EXPECT_TRUE(q.delaunay); // the circumsphere does not depend on orientation
   // The centre vertex moved onto the bottom face: its tets with three
   // vertices there become exactly flat, some others inverted.
   TetMesh flat = kuhnGrid(2);
   const std::uint32_t centre = (1 * 3 + 1) * 3 + 1;
   flat.points[centre] = V3(0.5, 0.5, 0);
-  ASSERT_NO_THROW(q = evaluate3d(flat));
+  ASSERT_NO_THROW(q = evaluate3(flat));
   EXPECT_GT(q.inverted, 0u);
   EXPECT_FALSE(q.delaunay);
   EXPECT_EQ(q.dihedralMinDeg, 0.0);
@@ -200,26 +200,26 @@ TEST(Evaluate3, InvertedAndFlatTetsAreCountedNotRejected) {
   TetMesh lone;
   lone.points = {V3(0, 0, 0), V3(1, 1, 0), V3(1, 0, 0), V3(0, 1, 0)};
   lone.tets = {{0, 1, 2, 3}};
-  EXPECT_FALSE(evaluate3d(lone).delaunay);
-  EXPECT_EQ(evaluate3d(lone).inverted, 1u);
+  EXPECT_FALSE(evaluate3(lone).delaunay);
+  EXPECT_EQ(evaluate3(lone).inverted, 1u);
   // A vertex id out of range is bad input.
   TetMesh bad = kuhnGrid(1);
   bad.tets[0][2] = 99;
-  EXPECT_THROW(evaluate3d(bad), InputError);
+  EXPECT_THROW(evaluate3(bad), InputError);
 }
 
 TEST(Evaluate3, RegularTetAndEmptyMesh) {
   TetMesh m;
   m.points = {V3(1, 1, 1), V3(1, -1, -1), V3(-1, 1, -1), V3(-1, -1, 1)};
   m.tets = {{0, 1, 2, 3}};
-  const Quality3 q = evaluate3d(m);
+  const Quality3 q = evaluate3(m);
   EXPECT_NEAR(q.energyRatio, 1.0, 1e-14);
   EXPECT_NEAR(q.volumeLengthMin, 1.0, 1e-14);
   EXPECT_NEAR(q.radiusRatioMin, 1.0, 1e-14);
   EXPECT_NEAR(q.minSineMin, 2 * std::sqrt(2.0) / 3, 1e-14);
   EXPECT_EQ(q.dihedralHistogram[70], 6u);
   EXPECT_TRUE(q.delaunay);
-  const Quality3 e = evaluate3d(TetMesh{});
+  const Quality3 e = evaluate3(TetMesh{});
   EXPECT_EQ(e.simplices, 0u);
   EXPECT_EQ(e.energyRatio, 0.0);
   EXPECT_EQ(e.dihedralHistogram.size(), 180u);
@@ -229,11 +229,11 @@ TEST(Evaluate3, InteriorSliversNeedFourInteriorVertices) {
   TetMesh m;
   m.points = {V3(0, 0, 0), V3(1, 1, 0), V3(1, 0, 1e-3), V3(0, 1, 1e-3)};
   m.tets = {{0, 1, 2, 3}};
-  EXPECT_EQ(evaluate3d(m).interiorSlivers, 0u); // no flags: the faces of one tet are all boundary
+  EXPECT_EQ(evaluate3(m).interiorSlivers, 0u); // no flags: the faces of one tet are all boundary
   m.boundary = {0, 0, 0, 0};
-  EXPECT_EQ(evaluate3d(m).interiorSlivers, 1u);
+  EXPECT_EQ(evaluate3(m).interiorSlivers, 1u);
   m.boundary = {0, 0, 1, 0};
-  EXPECT_EQ(evaluate3d(m).interiorSlivers, 0u);
+  EXPECT_EQ(evaluate3(m).interiorSlivers, 0u);
 }
 
 // qdelaunay's tetrahedralisation of random points (a tool independent of
@@ -269,7 +269,7 @@ TEST(Evaluate3, QhullDelaunayIsDelaunay) {
   std::remove(name);
   ASSERT_GT(m.tets.size(), m.points.size());
   orientAll(m);
-  const Quality3 q = evaluate3d(m);
+  const Quality3 q = evaluate3(m);
   EXPECT_TRUE(q.delaunay);
   EXPECT_EQ(q.inverted, 0u);
   EXPECT_GT(q.interiorSlivers, 0u); // random Delaunay meshes have slivers
@@ -291,7 +291,7 @@ TEST(Evaluate3, QhullDelaunayIsDelaunay) {
       TetMesh tm;
       tm.points = m.points;
       tm.tets = three;
-      const Quality3 local = evaluate3d(tm);
+      const Quality3 local = evaluate3(tm);
       if (local.inverted != 0 && local.inverted != 3)
         continue; // the union is not convex across this face
       std::vector<Tet> rest;
@@ -303,7 +303,7 @@ TEST(Evaluate3, QhullDelaunayIsDelaunay) {
       fm.points = m.points;
       fm.tets = rest;
       orientAll(fm);
-      EXPECT_FALSE(evaluate3d(fm).delaunay);
+      EXPECT_FALSE(evaluate3(fm).delaunay);
       flipped = true;
     }
   }

@@ -35,18 +35,18 @@ TetComplex kuhnGrid(int n, double jitter, std::uint64_t seed) {
 // A jittered Kuhn grid, its soup, and the energy gradient at its points.
 struct GridGradient {
   TetComplex complex;
-  TetSoup3 soup;
+  TetSoup soup;
   std::vector<V3> grad;
   EnergyWorkspace3 ws;
   GridGradient(int n, double jitter, std::uint64_t seed)
-      : complex(kuhnGrid(n, jitter, seed)), soup(TetSoup3::fromComplex(complex)) {
+      : complex(kuhnGrid(n, jitter, seed)), soup(TetSoup::fromComplex(complex)) {
     meshEnergyGradient3(soup, complex.points, ws, grad);
   }
 };
 
-TEST(TetSoup3, IncidenceListsEveryCornerOnceInOrder) {
+TEST(TetSoup, IncidenceListsEveryCornerOnceInOrder) {
   const TetComplex c = kuhnGrid(3, 0.1, 1);
-  const TetSoup3 s = TetSoup3::fromComplex(c);
+  const TetSoup s = TetSoup::fromComplex(c);
   ASSERT_EQ(s.tets, c.finiteTets());
   ASSERT_EQ(s.numVertices(), c.vertexCount());
   std::vector<int> seen(4 * s.tets.size(), 0);
@@ -60,12 +60,12 @@ TEST(TetSoup3, IncidenceListsEveryCornerOnceInOrder) {
       ++seen[corner];
     }
   EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int k) { return k == 1; }));
-  EXPECT_THROW(TetSoup3::fromTets(3, std::vector<Tet>{{0, 1, 2, 3}}), InputError);
+  EXPECT_THROW(TetSoup::fromTets(3, std::vector<Tet>{{0, 1, 2, 3}}), InputError);
 }
 
 TEST(MeshEnergy3, EnergyIsTheSumOfTetEnergies) {
   const TetComplex c = kuhnGrid(4, 0.2, 2);
-  const TetSoup3 s = TetSoup3::fromComplex(c);
+  const TetSoup s = TetSoup::fromComplex(c);
   EnergyWorkspace3 ws;
   const double e = meshEnergy3(s, c.points, ws);
   double plain = 0.0;
@@ -81,7 +81,7 @@ TEST(MeshEnergy3, EnergyIsTheSumOfTetEnergies) {
 TEST(MeshEnergy3, SpecTetsAsOneTetMeshes) {
   EnergyWorkspace3 ws;
   std::vector<V3> grad;
-  const TetSoup3 one = TetSoup3::fromTets(4, std::vector<Tet>{{0, 1, 2, 3}});
+  const TetSoup one = TetSoup::fromTets(4, std::vector<Tet>{{0, 1, 2, 3}});
   const std::vector<V3> regular = {V3(1, 1, 1), V3(1, -1, -1), V3(-1, 1, -1), V3(-1, -1, 1)};
   EXPECT_NEAR(meshEnergyGradient3(one, regular, ws, grad), 0.26889566016931, 1e-13);
   for (const V3& g : grad)
@@ -132,7 +132,7 @@ TEST(MeshEnergy3, GatherEqualsBruteForceScatterAndStarEnergy) {
 }
 
 TEST(MeshEnergy3, VertexInNoTetHasZeroGradient) {
-  const TetSoup3 s = TetSoup3::fromTets(5, std::vector<Tet>{{0, 1, 2, 3}});
+  const TetSoup s = TetSoup::fromTets(5, std::vector<Tet>{{0, 1, 2, 3}});
   const std::vector<V3> p = {V3(0, 0, 0), V3(1, 0, 0), V3(0.2, 0.9, 0), V3(0.3, 0.3, 0.8), V3(5, 5, 5)};
   EnergyWorkspace3 ws;
   std::vector<V3> grad(7, V3(1.0));
@@ -143,7 +143,7 @@ TEST(MeshEnergy3, VertexInNoTetHasZeroGradient) {
 
 TEST(MeshEnergy3, BitIdenticalForAnyThreadCount) {
   const TetComplex c = kuhnGrid(8, 0.25, 5); // 3072 tets: several blocks per thread
-  const TetSoup3 s = TetSoup3::fromComplex(c);
+  const TetSoup s = TetSoup::fromComplex(c);
   auto run = [&](int threads, std::vector<V3>& grad) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     EnergyWorkspace3 ws;
@@ -161,7 +161,7 @@ TEST(MeshEnergy3, BitIdenticalForAnyThreadCount) {
 
 TEST(MeshEnergy3, OrientationCheckIsExact) {
   const TetComplex c = kuhnGrid(3, 0.0, 6); // integer coordinates: the midpoint below is exact
-  const TetSoup3 s = TetSoup3::fromComplex(c);
+  const TetSoup s = TetSoup::fromComplex(c);
   EXPECT_TRUE(allTetsPositive(s, c.points));
   // Move an interior vertex onto the plane of a face of its star: that tet
   // becomes exactly flat, which counts as not positive.
@@ -185,7 +185,7 @@ TEST(MeshEnergy3, OrientationCheckIsExact) {
 
 TEST(MeshEnergy3, CancelledEvaluationReturnsPromptly) {
   const TetComplex c = kuhnGrid(6, 0.2, 7);
-  const TetSoup3 s = TetSoup3::fromComplex(c);
+  const TetSoup s = TetSoup::fromComplex(c);
   const std::atomic<bool> cancel{true};
   EnergyWorkspace3 ws;
   ws.cancel = &cancel;

@@ -17,7 +17,7 @@ Mesh2 sceneMesh(const std::string& domain, std::size_t n, std::uint64_t seed) {
   std::vector<glm::dvec2> pts;
   for (const auto& p : makeScene({domain, n, seed}))
     pts.push_back({p.x, p.y});
-  return delaunay2d(pts).mesh;
+  return delaunay2(pts).mesh;
 }
 
 std::vector<glm::dvec2> positions(const Mesh2& m) {
@@ -33,11 +33,11 @@ TEST(FastScheme, EnergyNeverDecreasesAndMeshStaysDelaunay) {
   double previous = opt.energy();
   std::size_t flips = 0;
   for (int k = 0; k < 60 && !opt.converged(); ++k) {
-    const IterationRecord r = opt.iterate();
+    const IterationRecord2 r = opt.iterate();
     EXPECT_GE(r.energy, previous) << "iteration " << r.iteration;
     previous = r.energy;
     flips += r.flips;
-    const Validation2 v = validateMesh2(opt.mesh());
+    const Validation2 v = validate2(opt.mesh());
     ASSERT_TRUE(v.valid) << "after iteration " << r.iteration << ": " << v.problem;
   }
   EXPECT_GT(flips, 0u) << "a random disk should need flips while it relaxes";
@@ -60,13 +60,13 @@ class DiskRing1000 : public ::testing::TestWithParam<std::uint64_t> {};
 
 TEST_P(DiskRing1000, ReproducesTheThesisFindings) {
   Mesh2 mesh = sceneMesh("disk-ring", 1000, GetParam());
-  const Quality2 before = evaluate2d(mesh);
+  const Quality2 before = evaluate2(mesh);
   Optimizer2 opt(std::move(mesh), {});
   for (int k = 0; k < 3000 && !opt.converged(); ++k)
     opt.iterate();
   ASSERT_TRUE(opt.converged()) << "no convergence in " << opt.iterations() << " iterations";
-  const Quality2 after = evaluate2d(opt.mesh());
-  ASSERT_TRUE(validateMesh2(opt.mesh()).valid);
+  const Quality2 after = evaluate2(opt.mesh());
+  ASSERT_TRUE(validate2(opt.mesh()).valid);
   EXPECT_TRUE(after.delaunay);
   EXPECT_EQ(after.inverted, 0u);
   EXPECT_GT(after.energy, before.energy);
@@ -91,10 +91,10 @@ TEST(FastScheme, StopsAtAStationaryPointNotAtASmallStep) {
   for (int k = 0; k < 3000 && !opt.converged(); ++k)
     opt.iterate();
   ASSERT_TRUE(opt.converged());
-  const TriangleSoup2 soup = TriangleSoup2::fromMesh(opt.mesh());
+  const TriangleSoup soup = TriangleSoup::fromMesh(opt.mesh());
   EnergyWorkspace2 ws;
   std::vector<glm::dvec2> grad;
-  meshEnergyGradient(soup, soup.pos, ws, grad);
+  meshEnergyGradient2(soup, soup.pos, ws, grad);
   double worst = 0.0;
   for (auto v : opt.mesh().vertices()) {
     if (opt.mesh().is_boundary(v))
@@ -126,13 +126,13 @@ TEST(FastScheme, ResultDoesNotDependOnThreadCount) {
 
 TEST(ThesisScheme, RaisesTheEnergyOn100Points) {
   Optimizer2Options o;
-  o.scheme = Scheme2::Thesis;
+  o.scheme = Scheme::Thesis;
   o.step = 1e-3;
   Optimizer2 opt(sceneMesh("disk", 100, 2), o);
   const double e0 = opt.energy();
   for (int k = 0; k < 20; ++k) {
-    const IterationRecord r = opt.iterate();
-    const Validation2 v = validateMesh2(opt.mesh());
+    const IterationRecord2 r = opt.iterate();
+    const Validation2 v = validate2(opt.mesh());
     ASSERT_TRUE(v.valid) << "after iteration " << r.iteration << ": " << v.problem;
   }
   EXPECT_GT(opt.energy(), e0);
@@ -140,7 +140,7 @@ TEST(ThesisScheme, RaisesTheEnergyOn100Points) {
 
 TEST(ThesisScheme, VertexStepsAddUpToIterationsExactly) {
   Optimizer2Options o;
-  o.scheme = Scheme2::Thesis;
+  o.scheme = Scheme::Thesis;
   o.step = 2e-3;
   Optimizer2 byIteration(sceneMesh("disk", 150, 4), o), byVertex(sceneMesh("disk", 150, 4), o);
   std::size_t interior = 0;
@@ -153,14 +153,14 @@ TEST(ThesisScheme, VertexStepsAddUpToIterationsExactly) {
   // One and a half iterations by vertex, then whole iterations: the mix must
   // visit vertices in the same order.
   for (; steps < interior + interior / 2; ++steps) {
-    const VertexStep s = byVertex.stepVertex();
+    const VertexStep2 s = byVertex.stepVertex();
     ASSERT_GE(s.vertex, 0);
     moved += s.moved ? 1 : 0;
     if (s.moved) {
       EXPECT_NEAR(glm::length(s.to - s.from), o.step, 1e-12);
     }
     completed += s.iterationDone ? 1 : 0;
-    ASSERT_TRUE(validateMesh2(byVertex.mesh()).valid);
+    ASSERT_TRUE(validate2(byVertex.mesh()).valid);
   }
   EXPECT_EQ(completed, 1);
   EXPECT_EQ(byVertex.verticesDoneThisIteration(), interior / 2);
@@ -178,8 +178,8 @@ TEST(FastScheme, RefusesVertexSteps) {
 }
 
 TEST(Optimizer2, ParseScheme) {
-  EXPECT_EQ(parseScheme("fast"), Scheme2::Fast);
-  EXPECT_EQ(parseScheme("thesis"), Scheme2::Thesis);
+  EXPECT_EQ(parseScheme("fast"), Scheme::Fast);
+  EXPECT_EQ(parseScheme("thesis"), Scheme::Thesis);
   EXPECT_ANY_THROW(parseScheme("newton"));
 }
 

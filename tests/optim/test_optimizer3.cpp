@@ -18,7 +18,7 @@ namespace vdt {
 namespace {
 
 TetComplex sceneComplex(const std::string& domain, std::size_t n, std::uint64_t seed) {
-  return delaunay3d(makeScene({domain, n, seed})).mesh;
+  return delaunay3(makeScene({domain, n, seed})).mesh;
 }
 
 // A lattice with jittered interior points: many nearly cospherical
@@ -35,7 +35,7 @@ TetComplex jitteredLattice(int k, double jitter, std::uint64_t seed) {
         if (inside) p += glm::dvec3(u(rng), u(rng), u(rng));
         pts.push_back(p / double(k - 1));
       }
-  return delaunay3d(pts).mesh;
+  return delaunay3(pts).mesh;
 }
 
 std::vector<std::array<VertexId, 4>> sortedTets(const TetComplex& m) {
@@ -46,12 +46,12 @@ std::vector<std::array<VertexId, 4>> sortedTets(const TetComplex& m) {
 }
 
 void expectValidDelaunay(const TetComplex& m, int iteration) {
-  const Validation3 v = validate(m);
+  const Validation3 v = validate3(m);
   ASSERT_TRUE(v.ok) << "after iteration " << iteration << ": "
                     << (v.problems.empty() ? std::string("?") : v.problems.front());
 }
 
-void runAndCheck(TetComplex mesh, Scheme2 scheme, int iterations, bool energyMonotone) {
+void runAndCheck(TetComplex mesh, Scheme scheme, int iterations, bool energyMonotone) {
   Optimizer3Options o;
   o.scheme = scheme;
   const std::vector<glm::dvec3> start = mesh.points;
@@ -75,30 +75,30 @@ void runAndCheck(TetComplex mesh, Scheme2 scheme, int iterations, bool energyMon
 }
 
 TEST(Optimizer3Fast, RandomCubeStaysValidDelaunayAndEnergyRises) {
-  runAndCheck(sceneComplex("cube", 400, 2), Scheme2::Fast, 25, true);
+  runAndCheck(sceneComplex("cube", 400, 2), Scheme::Fast, 25, true);
 }
 
 TEST(Optimizer3Fast, CubeShellStaysValidDelaunay) {
-  runAndCheck(sceneComplex("cube-shell", 600, 3), Scheme2::Fast, 20, true);
+  runAndCheck(sceneComplex("cube-shell", 600, 3), Scheme::Fast, 20, true);
 }
 
 TEST(Optimizer3Fast, JitteredLatticeStaysValidDelaunay) {
-  runAndCheck(jitteredLattice(7, 0.05, 4), Scheme2::Fast, 15, true);
+  runAndCheck(jitteredLattice(7, 0.05, 4), Scheme::Fast, 15, true);
 }
 
 TEST(Optimizer3Fast, ExactLatticeStaysValidDelaunay) {
   // Every cube of the lattice is cospherical: the starting complex is the
   // perturbed one, and the first moves leave a nearly degenerate mesh.
-  runAndCheck(jitteredLattice(6, 0.0, 1), Scheme2::Fast, 10, true);
+  runAndCheck(jitteredLattice(6, 0.0, 1), Scheme::Fast, 10, true);
 }
 
 TEST(Optimizer3Thesis, StaysValidDelaunay) {
-  runAndCheck(sceneComplex("cube", 200, 5), Scheme2::Thesis, 4, false);
+  runAndCheck(sceneComplex("cube", 200, 5), Scheme::Thesis, 4, false);
 }
 
 TEST(Optimizer3Thesis, VertexStepsAddUpToIterationsExactly) {
   Optimizer3Options o;
-  o.scheme = Scheme2::Thesis;
+  o.scheme = Scheme::Thesis;
   o.step = 0.01;
   o.threads = 1;
   const TetComplex mesh = sceneComplex("cube", 150, 8);
@@ -125,7 +125,7 @@ TEST(Optimizer3Thesis, VertexStepsAddUpToIterationsExactly) {
     }
     flips += s.flips;
     completed += s.iterationDone ? 1 : 0;
-    const Validation3 v = validate(byVertex.mesh());
+    const Validation3 v = validate3(byVertex.mesh());
     ASSERT_TRUE(v.ok) << "after vertex step " << steps << ": " << v.problems.front();
   }
   EXPECT_EQ(completed, 1);
@@ -177,10 +177,10 @@ TEST(Optimizer3Fast, FewerBadTetsOnTheCube) {
   // The target, on a small cube: the fraction of tets with a min
   // dihedral angle below 10° falls by at least 70 %.
   TetComplex mesh = sceneComplex("cube", 1000, 1);
-  const Quality3 before = evaluate3d(mesh);
+  const Quality3 before = evaluate3(mesh);
   Optimizer3 opt(std::move(mesh), {});
   for (int k = 0; k < 200 && !opt.converged(); ++k) opt.iterate();
-  const Quality3 after = evaluate3d(opt.mesh());
+  const Quality3 after = evaluate3(opt.mesh());
   EXPECT_GT(after.energy, before.energy);
   EXPECT_LE(after.fracMinDihedralLt10, 0.3 * before.fracMinDihedralLt10)
       << "before " << before.fracMinDihedralLt10 << ", after " << after.fracMinDihedralLt10;

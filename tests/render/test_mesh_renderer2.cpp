@@ -23,9 +23,9 @@ namespace {
 
 constexpr int W = 400, H = 300;
 
-// Where mesh point p lands in a picture rendered with renderSnapshot's framing.
+// Where mesh point p lands in a picture rendered with renderPicture2's framing.
 glm::dvec2 pixelOf(const Snapshot2& s, const Style2& style, int w, int h, glm::dvec2 p) {
-  return fitView(Box2::of(s.positions), style, w, h).meshToPixel(p, w, h);
+  return fitView2(Box2::of(s.positions), style, w, h).meshToPixel(p, w, h);
 }
 
 std::array<int, 3> expectedColor(float value, float lo, float hi) {
@@ -49,7 +49,7 @@ int countNear(const Image& image, PixelRect r, const std::array<int, 3>& c, int 
 TEST(MeshRenderer2, TrianglesAreFilledWithTheColourOfTheirValue) {
   const Snapshot2 s = twoTriangles(0.85f, 0.98f);
   const Style2 style; // energy ratio in [0.8, 1]
-  const Image image = renderSnapshot(s, style, W, H);
+  const Image image = renderPicture2(s, style, W, H);
   ASSERT_EQ(image.width, W);
   ASSERT_EQ(image.height, H);
   const auto low = pixelAt(image, pixelOf(s, style, W, H, {2.0 / 3, 1.0 / 3}));
@@ -67,7 +67,7 @@ TEST(MeshRenderer2, OtherQuantitiesAndRanges) {
   s.minAngleDeg = {15.0f, 45.0f};
   Style2 style;
   style.quantity = Quantity2::MinAngle; // [0, 60] degrees
-  Image image = renderSnapshot(s, style, W, H);
+  Image image = renderPicture2(s, style, W, H);
   EXPECT_LE(
       maxDifference(pixelAt(image, pixelOf(s, style, W, H, {2.0 / 3, 1.0 / 3})), expectedColor(15, 0, 60)),
       3);
@@ -77,7 +77,7 @@ TEST(MeshRenderer2, OtherQuantitiesAndRanges) {
 
   // Automatic range: the two values are the ends of the colour map.
   style.range().automatic = true;
-  image = renderSnapshot(s, style, W, H);
+  image = renderPicture2(s, style, W, H);
   EXPECT_LE(
       maxDifference(pixelAt(image, pixelOf(s, style, W, H, {2.0 / 3, 1.0 / 3})), expectedColor(0, 0, 1)), 3);
   EXPECT_LE(
@@ -87,7 +87,7 @@ TEST(MeshRenderer2, OtherQuantitiesAndRanges) {
   style = Style2{};
   style.quantity = Quantity2::RadiusRatio;
   style.range() = {false, 0.9f, 0.95f};
-  image = renderSnapshot(s, style, W, H); // both 0.83: below
+  image = renderPicture2(s, style, W, H); // both 0.83: below
   EXPECT_LE(
       maxDifference(pixelAt(image, pixelOf(s, style, W, H, {2.0 / 3, 1.0 / 3})), expectedColor(0, 0, 1)), 3);
 }
@@ -96,7 +96,7 @@ TEST(MeshRenderer2, BackgroundOutsideTheMesh) {
   const Snapshot2 s = twoTriangles();
   Style2 style;
   style.background = {0.2f, 0.4f, 0.6f, 1.0f};
-  const Image image = renderSnapshot(s, style, W, H);
+  const Image image = renderPicture2(s, style, W, H);
   const auto bg = rgb(style.background);
   // Left of the square, below it, and in the picture's corners.
   EXPECT_LE(maxDifference(pixelAt(image, pixelOf(s, style, W, H, {-0.15, 0.5})), bg), 1);
@@ -110,11 +110,11 @@ TEST(MeshRenderer2, EdgesAreDrawnOnSharedEdgesWhenOn) {
   Style2 style;
   style.edgeWidth = 3.0f; // the pixel containing the point is then fully covered
   const glm::dvec2 mid = pixelOf(s, style, W, H, {0.5, 0.5}); // on the diagonal
-  Image image = renderSnapshot(s, style, W, H);
+  Image image = renderPicture2(s, style, W, H);
   EXPECT_LE(maxDifference(pixelAt(image, mid), rgb(style.edgeColor)), 3) << show(pixelAt(image, mid));
   // The default 1-pixel line: anti-aliased, but clearly darker than both fills.
   style.edgeWidth = 1.0f;
-  image = renderSnapshot(s, style, W, H);
+  image = renderPicture2(s, style, W, H);
   double darkest = 1.0;
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx)
@@ -122,7 +122,7 @@ TEST(MeshRenderer2, EdgesAreDrawnOnSharedEdgesWhenOn) {
   EXPECT_LT(darkest, 0.5 * luminance(expectedColor(0.85f, 0.8f, 1.0f)));
 
   style.showEdges = false;
-  image = renderSnapshot(s, style, W, H);
+  image = renderPicture2(s, style, W, H);
   const auto c = pixelAt(image, mid);
   EXPECT_TRUE(maxDifference(c, expectedColor(0.85f, 0.8f, 1.0f)) <= 3 ||
               maxDifference(c, expectedColor(0.98f, 0.8f, 1.0f)) <= 3)
@@ -133,7 +133,7 @@ TEST(MeshRenderer2, FixedVerticesAreMarked) {
   const Snapshot2 s = twoTriangles(); // vertex 0 at (0, 0) is fixed
   Style2 style;
   style.showEdges = false;
-  Image image = renderSnapshot(s, style, W, H);
+  Image image = renderPicture2(s, style, W, H);
   const auto fixedPixel = pixelAt(image, pixelOf(s, style, W, H, {0, 0}));
   EXPECT_LE(maxDifference(fixedPixel, rgb(style.fixedColor)), 3) << show(fixedPixel);
   // The dot has the marker's size: dark a few pixels from the centre, not 10 pixels away.
@@ -145,7 +145,7 @@ TEST(MeshRenderer2, FixedVerticesAreMarked) {
   EXPECT_GT(maxDifference(freePixel, rgb(style.fixedColor)), 40) << show(freePixel);
 
   style.showFixed = false;
-  image = renderSnapshot(s, style, W, H);
+  image = renderPicture2(s, style, W, H);
   EXPECT_GT(maxDifference(pixelAt(image, pixelOf(s, style, W, H, {0, 0})), rgb(style.fixedColor)), 40);
 }
 
@@ -153,17 +153,17 @@ TEST(MeshRenderer2, FlippedEdgesAndHighlightedTriangle) {
   Snapshot2 s = twoTriangles();
   s.flippedEdges = {{2, 0}};
   Style2 style;
-  Image image = renderSnapshot(s, style, W, H);
+  Image image = renderPicture2(s, style, W, H);
   const glm::dvec2 diagonal = pixelOf(s, style, W, H, {0.5, 0.5});
   EXPECT_LE(maxDifference(pixelAt(image, diagonal), rgb(style.flippedColor)), 3)
       << show(pixelAt(image, diagonal));
   style.showFlipped = false;
-  image = renderSnapshot(s, style, W, H);
+  image = renderPicture2(s, style, W, H);
   EXPECT_GT(maxDifference(pixelAt(image, diagonal), rgb(style.flippedColor)), 60);
 
   style = Style2{};
   style.highlightTriangle = 0; // (0,0) (1,0) (1,1)
-  image = renderSnapshot(s, style, W, H);
+  image = renderPicture2(s, style, W, H);
   const glm::dvec2 bottom = pixelOf(s, style, W, H, {0.5, 0.0});
   const glm::dvec2 top = pixelOf(s, style, W, H, {0.5, 1.0}); // an edge of triangle 1 only
   EXPECT_LE(maxDifference(pixelAt(image, bottom), rgb(style.highlightColor)), 3)
@@ -174,7 +174,7 @@ TEST(MeshRenderer2, FlippedEdgesAndHighlightedTriangle) {
 TEST(MeshRenderer2, NotANumberShowsTheNanColour) {
   const Snapshot2 s = twoTriangles(std::numeric_limits<float>::quiet_NaN(), 0.9f);
   const Style2 style;
-  const Image image = renderSnapshot(s, style, W, H);
+  const Image image = renderPicture2(s, style, W, H);
   EXPECT_LE(maxDifference(pixelAt(image, pixelOf(s, style, W, H, {2.0 / 3, 1.0 / 3})), rgb(style.nanColor)),
             3);
   EXPECT_LE(maxDifference(pixelAt(image, pixelOf(s, style, W, H, {1.0 / 3, 2.0 / 3})),
@@ -189,7 +189,7 @@ TEST(MeshRenderer2, FarFromTheOriginLooksTheSame) {
   const Snapshot2 near = twoTriangles(), far = twoTriangles(0.85f, 0.98f, offset);
   Style2 style;
   style.edgeWidth = 3.0f;
-  const Image a = renderSnapshot(near, style, W, H), b = renderSnapshot(far, style, W, H);
+  const Image a = renderPicture2(near, style, W, H), b = renderPicture2(far, style, W, H);
   int different = 0;
   for (std::size_t i = 0; i < a.rgba.size(); ++i)
     different += std::abs(a.rgba[i] - b.rgba[i]) > 8 ? 1 : 0;
@@ -200,8 +200,8 @@ TEST(MeshRenderer2, ColourBarFollowsTheColourMapWithLabels) {
   const Snapshot2 s = twoTriangles();
   Style2 style;
   style.textColor = {0.8f, 0.0f, 0.6f, 1.0f}; // unlike anything else in the picture
-  const Image image = renderSnapshot(s, style, W, H);
-  const LegendLayout L = legendLayout(style, W, H);
+  const Image image = renderPicture2(s, style, W, H);
+  const LegendLayout L = legendLayout2(style, W, H);
   ASSERT_GT(L.bar.height, 50.0);
   const ColorMap map = ColorMap::viridis();
   const int x = static_cast<int>(L.bar.x + L.bar.width / 2);
@@ -217,7 +217,7 @@ TEST(MeshRenderer2, ColourBarFollowsTheColourMapWithLabels) {
   }
   // Tick labels right of the bar ("1.00" at the top, "0.80" at the bottom)
   // and the quantity's name above it are drawn in the text colour.
-  const UiMetrics m = uiMetrics(style);
+  const UiMetrics m = uiMetrics2(style);
   const auto ink = rgb(style.textColor);
   const double labelW = textWidth("0.00", m.textScale);
   EXPECT_GT(countNear(image, {L.labelX, L.bar.y - m.textHeight, labelW, 2 * m.textHeight}, ink, 10), 20);
@@ -231,7 +231,7 @@ TEST(MeshRenderer2, ColourBarFollowsTheColourMapWithLabels) {
   // No legend, no labels.
   style.showLegend = false;
   style.showTitle = false;
-  const Image bare = renderSnapshot(s, style, W, H);
+  const Image bare = renderPicture2(s, style, W, H);
   EXPECT_EQ(countNear(bare, {L.labelX, L.bar.y - m.textHeight, labelW, 2 * m.textHeight}, ink, 10), 0);
   EXPECT_EQ(countNear(bare, {m.margin, m.margin, 200, m.textHeight + 2}, ink, 10), 0);
 }
@@ -240,8 +240,8 @@ TEST(MeshRenderer2, DoubleSizeRenderHasTheSameColoursAtScaledPositions) {
   const Snapshot2 s = twoTriangles(0.85f, 0.98f);
   Style2 one, two;
   two.uiScale = 2.0f;
-  const Image a = renderSnapshot(s, one, W, H);
-  const Image b = renderSnapshot(s, two, 2 * W, 2 * H);
+  const Image a = renderPicture2(s, one, W, H);
+  const Image b = renderPicture2(s, two, 2 * W, 2 * H);
   ASSERT_EQ(b.width, 2 * a.width);
   ASSERT_EQ(b.height, 2 * a.height);
   for (glm::dvec2 p : {glm::dvec2(2.0 / 3, 1.0 / 3), glm::dvec2(1.0 / 3, 2.0 / 3), glm::dvec2(0.9, 0.1)}) {
@@ -249,7 +249,7 @@ TEST(MeshRenderer2, DoubleSizeRenderHasTheSameColoursAtScaledPositions) {
     EXPECT_LE(maxDifference(pixelAt(a, pa), pixelAt(b, 2.0 * pa)), 3) << p.x << ", " << p.y;
   }
   // The colour bar too: the UI scales with the picture.
-  const LegendLayout L = legendLayout(one, W, H);
+  const LegendLayout L = legendLayout2(one, W, H);
   const glm::dvec2 barMiddle{L.bar.x + L.bar.width / 2, L.bar.y + L.bar.height / 2};
   EXPECT_LE(maxDifference(pixelAt(a, barMiddle), pixelAt(b, 2.0 * barMiddle)), 6);
 }
@@ -257,7 +257,7 @@ TEST(MeshRenderer2, DoubleSizeRenderHasTheSameColoursAtScaledPositions) {
 TEST(MeshRenderer2, FramebufferLargerThanTheContextGivesTheSamePicture) {
   const Snapshot2 s = twoTriangles();
   const Style2 style;
-  const Image direct = renderSnapshot(s, style, 640, 480);
+  const Image direct = renderPicture2(s, style, 640, 480);
 
   OffscreenContext context(32, 32);
   Image viaFbo;
@@ -266,7 +266,7 @@ TEST(MeshRenderer2, FramebufferLargerThanTheContextGivesTheSamePicture) {
     renderer.update(s);
     Framebuffer fbo(640, 480);
     fbo.bind();
-    renderer.draw(fitView(renderer.bounds(), style, 640, 480), style, 640, 480);
+    renderer.draw(fitView2(renderer.bounds(), style, 640, 480), style, 640, 480);
     viaFbo = readPixels(640, 480);
     Framebuffer::bindDefault();
   }
@@ -364,7 +364,7 @@ TEST(MeshRenderer2, EmptySnapshotAndBadInput) {
   // Missing per-triangle values are drawn as not-a-number, not read past the end.
   Snapshot2 partial = twoTriangles();
   partial.energyRatio.clear();
-  const Image image = renderSnapshot(partial, Style2{}, W, H);
+  const Image image = renderPicture2(partial, Style2{}, W, H);
   EXPECT_LE(maxDifference(pixelAt(image, pixelOf(partial, Style2{}, W, H, {2.0 / 3, 1.0 / 3})),
                           rgb(Style2{}.nanColor)),
             3);

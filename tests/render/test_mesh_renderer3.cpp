@@ -471,13 +471,13 @@ TEST(MeshRenderer3, GeometryIsRebuiltOnlyWhenWhatIsShownChanges) {
 
 // --- Pictures ----------------------------------------------------------------
 
-TEST(RenderTetMesh, ColourBarFollowsTheColourMap) {
+TEST(Picture3, ColourBarFollowsTheColourMap) {
   const TetMesh m = cubeLattice(2);
-  RenderTet3Options o;
+  Picture3Options o;
   o.width = 480;
   o.height = 360;
   o.style.textColor = {0.8f, 0.0f, 0.6f, 1.0f};
-  const Image image = renderTetMesh(m, std::vector<double>(m.tets.size(), 45.0), "quality", o);
+  const Image image = renderPicture3(m, std::vector<double>(m.tets.size(), 45.0), "quality", o);
   o.style.quantityName = "quality";
   const LegendLayout L = legendLayout3(o.style, o.width, o.height);
   ASSERT_GT(L.bar.height, 50.0);
@@ -511,7 +511,7 @@ TEST(RenderTetMesh, ColourBarFollowsTheColourMap) {
   EXPECT_LE(L.labelPos.x + um.textHeight, o.width);
 }
 
-TEST(RenderTetMesh, WritesAPngOfTheRequestedSize) {
+TEST(Picture3, WritesAPngOfTheRequestedSize) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("vdt_test_tetmesh_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -521,10 +521,10 @@ TEST(RenderTetMesh, WritesAPngOfTheRequestedSize) {
   std::mt19937 rng(3);
   for (double& v : values)
     v = std::uniform_real_distribution<double>(0.0, 70.0)(rng);
-  RenderTet3Options o;
+  Picture3Options o;
   o.width = 321;
   o.height = 203;
-  renderTetMeshPng(m, values, "min dihedral angle (deg)", o, path);
+  writePicture3(m, values, "min dihedral angle (deg)", o, path);
   int w = 0, h = 0, n = 0;
   unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
   ASSERT_NE(data, nullptr) << stbi_failure_reason();
@@ -537,6 +537,6 @@ TEST(RenderTetMesh, WritesAPngOfTheRequestedSize) {
   stbi_image_free(data);
   EXPECT_GT(coloured, w * h / 10);
   EXPECT_LT(coloured, w * h * 9 / 10);
-  EXPECT_THROW(renderTetMeshPng(m, values, "", o, (dir / "missing" / "mesh.png").string()), InputError);
+  EXPECT_THROW(writePicture3(m, values, "", o, (dir / "missing" / "mesh.png").string()), InputError);
   std::filesystem::remove_all(dir);
 }

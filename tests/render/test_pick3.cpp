@@ -26,7 +26,7 @@ namespace {
 constexpr int kW = 640, kH = 480;
 
 TetMesh cubeMesh() {
-  return delaunay3d(makeScene({"cube", 300, 1})).mesh.toTetMesh();
+  return delaunay3(makeScene({"cube", 300, 1})).mesh.toTetMesh();
 }
 
 glm::dvec3 centroid(const TetMesh& m, std::size_t t) {

@@ -82,11 +82,11 @@ TEST_F(Png, RenderedPictureRoundTripsWithTopRowFirst) {
   Style2 style;
   style.background = {1.0f, 0.0f, 0.0f, 1.0f};
   const std::string path = (dir_ / "mesh.png").string();
-  renderSnapshotPng(s, style, 320, 200, path);
+  writePicture2(s, style, 320, 200, path);
   const Image back = load(path);
   ASSERT_EQ(back.width, 320);
   ASSERT_EQ(back.height, 200);
-  EXPECT_EQ(back.rgba, renderSnapshot(s, style, 320, 200).rgba);
+  EXPECT_EQ(back.rgba, renderPicture2(s, style, 320, 200).rgba);
   // The title is at the top of the file (rows top-down): dark text pixels in the top rows.
   int dark = 0;
   for (int y = 0; y < 40; ++y)

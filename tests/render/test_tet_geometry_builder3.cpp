@@ -62,7 +62,7 @@ TetGeometryOptions sliced(double position, double shrink) {
 }
 
 TEST(TetComplexNeighbours, AreThoseThatFaceMatchingFinds) {
-  const TetComplex complex = delaunay3d(makeScene({"cube", 500, 2})).mesh;
+  const TetComplex complex = delaunay3(makeScene({"cube", 500, 2})).mesh;
   EXPECT_EQ(complex.finiteNeighbours(), tetNeighbours(complex.toTetMesh()));
 }
 

@@ -129,33 +129,33 @@ TEST(View2, ScaledViewFramesTheSamePartOfTheMesh) {
   }
 }
 
-TEST(Layout2, FitViewKeepsTheMeshClearOfTitleAndLegend) {
+TEST(PictureLayout, FitViewKeepsTheMeshClearOfTitleAndLegend) {
   Style2 style;
   const Box2 disk = box({-1, -1}, {1, 1});
   for (auto [w, h] : {std::pair{1280, 800}, std::pair{800, 800}, std::pair{400, 900}}) {
-    const View2 v = fitView(disk, style, w, h);
-    const LegendLayout legend = legendLayout(style, w, h);
+    const View2 v = fitView2(disk, style, w, h);
+    const LegendLayout legend = legendLayout2(style, w, h);
     const glm::dvec2 lo = v.meshToPixel(disk.lo, w, h), hi = v.meshToPixel(disk.hi, w, h);
     EXPECT_GE(lo.x, 0.0) << w << "x" << h;
     EXPECT_LE(hi.x, legend.column.x) << w << "x" << h;
-    EXPECT_GE(hi.y, meshArea(style, w, h).y) << w << "x" << h; // below the title line
+    EXPECT_GE(hi.y, meshArea2(style, w, h).y) << w << "x" << h; // below the title line
     EXPECT_LE(lo.y, h);
     EXPECT_LT(legend.bar.x + legend.bar.width, w);
     EXPECT_GT(legend.bar.height, 0.0);
   }
   // Without the legend and title, the mesh may use the whole picture.
   style.showLegend = style.showTitle = false;
-  const PixelRect all = meshArea(style, 1280, 800);
+  const PixelRect all = meshArea2(style, 1280, 800);
   EXPECT_EQ(all.width, 1280.0);
   EXPECT_EQ(all.height, 800.0);
 }
 
-TEST(Layout2, UiScalesWithUiScale) {
+TEST(PictureLayout, UiScalesWithUiScale) {
   Style2 one, two;
   two.uiScale = 2.0f;
-  const LegendLayout a = legendLayout(one, 640, 400), b = legendLayout(two, 1280, 800);
+  const LegendLayout a = legendLayout2(one, 640, 400), b = legendLayout2(two, 1280, 800);
   EXPECT_NEAR(b.bar.width, 2.0 * a.bar.width, 1.0);
   EXPECT_NEAR(b.bar.height, 2.0 * a.bar.height, 2.0);
   EXPECT_NEAR(b.bar.x, 2.0 * a.bar.x, 2.0);
-  EXPECT_EQ(uiMetrics(two).textScale, 2.0f * uiMetrics(one).textScale);
+  EXPECT_EQ(uiMetrics2(two).textScale, 2.0f * uiMetrics2(one).textScale);
 }

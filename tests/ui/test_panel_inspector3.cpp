@@ -22,7 +22,7 @@ namespace vdt::ui {
 namespace {
 
 SnapshotPtr3 cubeSnapshot() {
-  const TetComplex mesh = delaunay3d(makeScene({"cube", 300, 1})).mesh;
+  const TetComplex mesh = delaunay3(makeScene({"cube", 300, 1})).mesh;
   return std::make_shared<Snapshot3>(makeSnapshot3(mesh, 0, 1.0));
 }
 

@@ -23,29 +23,29 @@ Mesh2 diskMesh(std::size_t n, std::uint64_t seed) {
   std::vector<glm::dvec2> pts;
   for (const auto& p : makeScene({"disk", n, seed}))
     pts.push_back({p.x, p.y});
-  return delaunay2d(pts).mesh;
+  return delaunay2(pts).mesh;
 }
 
-class Panels : public HeadlessPanels {
+class Panels2 : public HeadlessPanels {
 protected:
   void SetUp() override {
     HeadlessPanels::SetUp();
     const Mesh2 mesh = diskMesh(200, 1);
-    energy0_ = evaluate2d(mesh).energy;
+    energy0_ = evaluate2(mesh).energy;
     in_.snapshot = std::make_shared<const Snapshot2>(makeSnapshot2(mesh, 0, energy0_));
     in_.status.hasScene = true;
     in_.status.initialEnergy = energy0_;
     in_.status.energy = energy0_;
   }
-  void drawFrame() override { drawPanels(in_, state_, commands_); }
+  void drawFrame() override { drawPanels2(in_, state_, commands_); }
 
   double energy0_ = 0.0;
-  PanelInputs in_;
-  PanelState state_;
-  UiCommands commands_;
+  PanelInputs2 in_;
+  PanelState2 state_;
+  UiCommands2 commands_;
 };
 
-TEST_F(Panels, RenderARealSnapshot) {
+TEST_F(Panels2, RenderARealSnapshot) {
   frame();
   ImDrawData* d = frame();
   ASSERT_NE(d, nullptr);
@@ -70,7 +70,7 @@ TEST_F(Panels, RenderARealSnapshot) {
   EXPECT_GT(m.max.y - m.min.y, 450.0f);
 }
 
-TEST_F(Panels, NoSnapshotYet) {
+TEST_F(Panels2, NoSnapshotYet) {
   in_.snapshot = nullptr;
   in_.status = {};
   frame();
@@ -79,7 +79,7 @@ TEST_F(Panels, NoSnapshotYet) {
   EXPECT_TRUE(commands_.empty());
 }
 
-TEST_F(Panels, ClickOnStepEmitsOneStep) {
+TEST_F(Panels2, ClickOnStepEmitsOneStep) {
   frame();
   frame();
   click(state_.optimiser.stepRect.centre());
@@ -89,14 +89,14 @@ TEST_F(Panels, ClickOnStepEmitsOneStep) {
   EXPECT_EQ(step->n, 1);
 }
 
-TEST_F(Panels, StepVertexOnlyInTheThesisScheme) {
+TEST_F(Panels2, StepVertexOnlyInTheThesisScheme) {
   frame();
   frame();
   EXPECT_TRUE(state_.optimiser.stepVertexRect.empty()) << "the fast scheme has no vertex steps";
   pressKey(state_.keys.stepVertex);
   EXPECT_EQ(commands_.count<StepVertex>(), 0u);
 
-  state_.optimiser.options.scheme = Scheme2::Thesis;
+  state_.optimiser.options.scheme = Scheme::Thesis;
   frame();
   frame();
   ASSERT_FALSE(state_.optimiser.stepVertexRect.empty());
@@ -108,7 +108,7 @@ TEST_F(Panels, StepVertexOnlyInTheThesisScheme) {
   EXPECT_EQ(commands_.count<StepVertex>(), 1u);
 }
 
-TEST_F(Panels, TheOtherDimensionRegeneratesInIt) {
+TEST_F(Panels2, TheOtherDimensionRegeneratesInIt) {
   settle();
   ASSERT_FALSE(state_.scene.otherDimensionRect.empty());
   commands_.clear();
@@ -117,7 +117,7 @@ TEST_F(Panels, TheOtherDimensionRegeneratesInIt) {
   EXPECT_EQ(std::get<Regenerate>(commands_.list.back()).spec.domain, "cube");
 }
 
-TEST_F(Panels, PlayThenPause) {
+TEST_F(Panels2, PlayThenPause) {
   frame();
   frame();
   click(state_.optimiser.playPauseRect.centre());
@@ -129,7 +129,7 @@ TEST_F(Panels, PlayThenPause) {
   EXPECT_TRUE(std::holds_alternative<Pause>(commands_.list[1]));
 }
 
-TEST_F(Panels, IterationsPerFrameSliderPacesPlay) {
+TEST_F(Panels2, IterationsPerFrameSliderPacesPlay) {
   frame();
   frame();
   commands_.clear();
@@ -144,7 +144,7 @@ TEST_F(Panels, IterationsPerFrameSliderPacesPlay) {
   EXPECT_EQ(std::get<Play>(commands_.list.front()).perFrame, k) << "Play carries the pace";
 }
 
-TEST_F(Panels, ClickOnResetAndRegenerate) {
+TEST_F(Panels2, ClickOnResetAndRegenerate) {
   frame();
   frame();
   click(state_.optimiser.resetRect.centre());
@@ -159,7 +159,7 @@ TEST_F(Panels, ClickOnResetAndRegenerate) {
   EXPECT_EQ(r->spec.seed, 9u);
 }
 
-TEST_F(Panels, KeysEmitTheSameCommands) {
+TEST_F(Panels2, KeysEmitTheSameCommands) {
   frame();
   frame();
   const KeyMap k;
@@ -198,7 +198,7 @@ TEST_F(Panels, KeysEmitTheSameCommands) {
   EXPECT_TRUE(std::holds_alternative<FitView>(commands_.list.back()));
 }
 
-TEST_F(Panels, KeyTableCanBeOverridden) {
+TEST_F(Panels2, KeyTableCanBeOverridden) {
   state_.keys.playPause = 300; // some other backend's code
   frame();
   frame();
@@ -209,7 +209,7 @@ TEST_F(Panels, KeyTableCanBeOverridden) {
   EXPECT_TRUE(std::holds_alternative<Play>(commands_.list[0]));
 }
 
-TEST_F(Panels, KeysGoToATextFieldBeingEdited) {
+TEST_F(Panels2, KeysGoToATextFieldBeingEdited) {
   frame();
   frame();
   click(state_.scene.pathRect.centre()); // the file path field takes focus
@@ -219,7 +219,7 @@ TEST_F(Panels, KeysGoToATextFieldBeingEdited) {
   EXPECT_TRUE(commands_.empty());
 }
 
-TEST_F(Panels, HoverOverPlotsShowsATooltip) {
+TEST_F(Panels2, HoverOverPlotsShowsATooltip) {
   frame();
   frame();
   const PanelRect p = state_.layout.plots;
@@ -233,14 +233,14 @@ TEST_F(Panels, HoverOverPlotsShowsATooltip) {
   EXPECT_TRUE(tooltip->Active);
 }
 
-TEST_F(Panels, RunHistoryFollowsIterationsAndResets) {
+TEST_F(Panels2, RunHistoryFollowsIterationsAndResets) {
   Mesh2 mesh = diskMesh(200, 1);
   Optimizer2 opt(std::move(mesh), {});
   frame();
   std::vector<IterationSummary2> history;
   std::vector<double> minAngles{state_.run.current().angleMinDeg};
   for (int k = 0; k < 3; ++k) {
-    const IterationRecord r = opt.iterate();
+    const IterationRecord2 r = opt.iterate();
     history.push_back({r.iteration, r.energy, r.maxDisplacement, r.flips, r.seconds});
     in_.snapshot =
         std::make_shared<const Snapshot2>(makeSnapshot2(opt.mesh(), r.iteration, r.energy, r.flippedEdges));
@@ -266,11 +266,11 @@ TEST_F(Panels, RunHistoryFollowsIterationsAndResets) {
   EXPECT_DOUBLE_EQ(state_.run.minAngleDeg()[0], minAngles[0]);
 }
 
-TEST_F(Panels, IterationZeroComesWithTheSnapshotWhenNoFrameShowedIt) {
+TEST_F(Panels2, IterationZeroComesWithTheSnapshotWhenNoFrameShowedIt) {
   Mesh2 mesh = diskMesh(200, 1);
   const auto initial = std::make_shared<const Snapshot2>(makeSnapshot2(mesh, 0, energy0_));
   Optimizer2 opt(std::move(mesh), {});
-  IterationRecord r;
+  IterationRecord2 r;
   for (int k = 0; k < 5; ++k)
     r = opt.iterate();
   auto later = std::make_shared<Snapshot2>(makeSnapshot2(opt.mesh(), r.iteration, r.energy, r.flippedEdges));
@@ -278,15 +278,15 @@ TEST_F(Panels, IterationZeroComesWithTheSnapshotWhenNoFrameShowedIt) {
   RunHistoryView run;
   run.observe(later); // the first snapshot this view sees is iteration 5
   ASSERT_TRUE(run.hasInitial());
-  EXPECT_EQ(run.initial().anglesDeg, computeMetrics(*initial).anglesDeg);
+  EXPECT_EQ(run.initial().anglesDeg, computeMetrics2(*initial).anglesDeg);
   EXPECT_NE(run.initial().anglesDeg, run.current().anglesDeg);
 }
 
-class OptionSliders : public Panels, public ::testing::WithParamInterface<float> {
+class OptionSliders : public Panels2, public ::testing::WithParamInterface<float> {
 protected:
   // Press on a slider at `where` (0 left .. 1 right), drag a little,
   // release; returns the options sent.
-  Optimizer2Options drag(ItemRect OptimiserPanelState::*slider, float where) {
+  Optimizer2Options drag(ItemRect OptimiserPanelState2::*slider, float where) {
     frame();
     frame();
     ImGuiIO& io = ImGui::GetIO();
@@ -302,7 +302,7 @@ protected:
     io.MouseDown[0] = false;
     frame();
     EXPECT_EQ(commands_.list.size(), 1u);
-    const auto* set = commands_.list.empty() ? nullptr : std::get_if<SetOptions>(&commands_.list[0]);
+    const auto* set = commands_.list.empty() ? nullptr : std::get_if<SetOptions2>(&commands_.list[0]);
     EXPECT_NE(set, nullptr);
     return set ? set->options : Optimizer2Options{};
   }
@@ -310,7 +310,7 @@ protected:
 
 TEST_P(OptionSliders, ToleranceIsSentOnRelease) {
   state_.optimiser.options.threads = 3;
-  const Optimizer2Options o = drag(&OptimiserPanelState::tolRect, GetParam());
+  const Optimizer2Options o = drag(&OptimiserPanelState2::tolRect, GetParam());
   EXPECT_GE(o.tol, 1e-16);
   EXPECT_LE(o.tol, 1e-2);
   EXPECT_EQ(o.threads, 3) << "the whole options travel, not just the edited field";
@@ -318,13 +318,13 @@ TEST_P(OptionSliders, ToleranceIsSentOnRelease) {
 }
 
 TEST_P(OptionSliders, StepStaysInItsRangeOnALogScale) {
-  for (Scheme2 scheme : {Scheme2::Thesis, Scheme2::Fast}) {
-    SCOPED_TRACE(scheme == Scheme2::Thesis ? "thesis" : "fast");
+  for (Scheme scheme : {Scheme::Thesis, Scheme::Fast}) {
+    SCOPED_TRACE(scheme == Scheme::Thesis ? "thesis" : "fast");
     commands_.clear();
     state_.optimiser.options.scheme = scheme;
     state_.optimiser.options.step = 0.0;
-    const Optimizer2Options o = drag(&OptimiserPanelState::stepSliderRect, GetParam());
-    const double lo = scheme == Scheme2::Thesis ? 1e-6 : 1e-3, hi = scheme == Scheme2::Thesis ? 1e-1 : 1.0;
+    const Optimizer2Options o = drag(&OptimiserPanelState2::stepSliderRect, GetParam());
+    const double lo = scheme == Scheme::Thesis ? 1e-6 : 1e-3, hi = scheme == Scheme::Thesis ? 1e-1 : 1.0;
     EXPECT_GE(o.step, lo);
     EXPECT_LE(o.step, hi);
     // Log scale: the position along the slider is the position in log10(ε).

@@ -21,7 +21,7 @@ class Panels3 : public HeadlessPanels {
 protected:
   void SetUp() override {
     HeadlessPanels::SetUp();
-    const TetComplex mesh = delaunay3d(makeScene({"cube", 300, 1})).mesh;
+    const TetComplex mesh = delaunay3(makeScene({"cube", 300, 1})).mesh;
     auto s = std::make_shared<Snapshot3>(makeSnapshot3(mesh, 0, 123.0));
     s->initialHistogram = std::make_shared<const std::vector<std::size_t>>(s->quality.dihedralHistogram);
     in_.snapshot = s;
@@ -183,7 +183,7 @@ TEST_F(Panels3, StepVertexOnlyInTheThesisScheme) {
   pressKey(state_.keys.common.stepVertex);
   EXPECT_EQ(commands_.count<StepVertex>(), 0u);
 
-  state_.optimiser.options.scheme = Scheme2::Thesis;
+  state_.optimiser.options.scheme = Scheme::Thesis;
   settle();
   ASSERT_FALSE(state_.optimiser.stepVertexRect.empty());
   commands_.clear();

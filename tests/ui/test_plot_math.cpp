@@ -1,6 +1,6 @@
 // The arithmetic under the panels: nice ticks, binning, cross ratios from a
 // snapshot's triangles (SPEC §1.2), the quality figures against the quality
-// report of optim/evaluate2d, the inspector's numbers, the energy series.
+// report of optim/evaluate2, the inspector's numbers, the energy series.
 #include "core/tri/delaunay2.h"
 #include "core/tri/quality2.h"
 #include "core/points/scenes.h"
@@ -23,7 +23,7 @@ Mesh2 diskMesh(std::size_t n, std::uint64_t seed) {
   std::vector<glm::dvec2> pts;
   for (const auto& p : makeScene({"disk", n, seed}))
     pts.push_back({p.x, p.y});
-  return delaunay2d(pts).mesh;
+  return delaunay2(pts).mesh;
 }
 
 double mantissa(double step) {
@@ -173,11 +173,11 @@ TEST(CrossRatio, SnapshotAgreesWithTheMesh) {
     EXPECT_NEAR(fromSnapshot[i], fromMesh[i], 1e-12 * fromMesh[i]);
 }
 
-TEST(SnapshotMetrics, AgreeWithTheQualityReport) {
+TEST(SnapshotMetrics2, AgreeWithTheQualityReport) {
   const Mesh2 mesh = diskMesh(500, 2);
-  const Quality2 q = evaluate2d(mesh);
+  const Quality2 q = evaluate2(mesh);
   const Snapshot2 s = makeSnapshot2(mesh, 0, q.energy);
-  const SnapshotMetrics m = computeMetrics(s);
+  const SnapshotMetrics2 m = computeMetrics2(s);
   EXPECT_EQ(m.anglesDeg.size(), 3 * s.triangles.size());
   EXPECT_NEAR(m.angleMinDeg, q.angleMinDeg, 1e-9);
   EXPECT_NEAR(m.angleMaxDeg, q.angleMaxDeg, 1e-9);
@@ -188,7 +188,7 @@ TEST(SnapshotMetrics, AgreeWithTheQualityReport) {
   EXPECT_EQ(binCounts(m.anglesDeg, 0.0, 180.0, 1.0), q.angleHistogram);
 }
 
-TEST(Inspector, TriangleNumbers) {
+TEST(Inspector2, TriangleNumbers) {
   const Mesh2 mesh = diskMesh(100, 4);
   const Snapshot2 s = makeSnapshot2(mesh, 0, 0.0);
   for (int t : {0, int(s.triangles.size()) / 2, int(s.triangles.size()) - 1}) {
@@ -214,13 +214,13 @@ TEST(EnergySeries, DeficitToTheBestEnergy) {
   st.initialEnergy = 10.0;
   const std::vector<IterationSummary2> h{{1, 11.0, 0, 0, 0}, {2, 11.5, 0, 0, 0}, {3, 11.75, 0, 0, 0}};
   std::vector<double> x, y;
-  energySeries(st, h, false, x, y);
+  energySeries2(st, h, false, x, y);
   EXPECT_EQ(x, (std::vector<double>{0, 1, 2, 3}));
   EXPECT_EQ(y, (std::vector<double>{10.0, 11.0, 11.5, 11.75}));
-  energySeries(st, h, true, x, y);
+  energySeries2(st, h, true, x, y);
   EXPECT_EQ(y, (std::vector<double>{1.75, 0.75, 0.25, 0.0})) << "the 0 is left for the log plot to drop";
   st.hasScene = false;
-  energySeries(st, h, false, x, y);
+  energySeries2(st, h, false, x, y);
   EXPECT_TRUE(x.empty());
 }
 

@@ -46,7 +46,7 @@ Mesh2 sceneMesh(const std::string& domain, std::size_t n, std::uint64_t seed) {
   std::vector<glm::dvec2> pts;
   for (const auto& p : makeScene({domain, n, seed}))
     pts.push_back({p.x, p.y});
-  return delaunay2d(pts).mesh;
+  return delaunay2(pts).mesh;
 }
 
 // Built once: the Delaunay mesh of 10^5 points takes a while on its own.
@@ -95,7 +95,7 @@ bool waitIdleAt(const OptimizationWorker2& w, int iteration) {
 }
 
 
-class WorkerStepping : public ::testing::TestWithParam<Scheme2> {};
+class WorkerStepping : public ::testing::TestWithParam<Scheme> {};
 
 TEST_P(WorkerStepping, StepOneAtATimeEqualsHeadlessIterations) {
   const Mesh2 mesh = sceneMesh("disk-ring", 600, 5);
@@ -113,7 +113,7 @@ TEST_P(WorkerStepping, StepOneAtATimeEqualsHeadlessIterations) {
   for (int k = 1; k <= K; ++k) {
     worker.step(1);
     ASSERT_TRUE(waitIdleAt(worker, k)) << "step " << k;
-    const IterationRecord r = headless.iterate();
+    const IterationRecord2 r = headless.iterate();
     const SnapshotPtr2 s = worker.latest();
     ASSERT_TRUE(bitwiseEqual(s->positions, positions(headless.mesh()))) << "after step " << k;
     EXPECT_EQ(s->triangles, triangles(headless.mesh())) << "after step " << k;
@@ -147,12 +147,12 @@ TEST_P(WorkerStepping, StepManyAtOnceEqualsHeadlessIterations) {
   EXPECT_EQ(worker.history().size(), std::size_t(K));
 }
 
-INSTANTIATE_TEST_SUITE_P(Schemes, WorkerStepping, ::testing::Values(Scheme2::Fast, Scheme2::Thesis),
-                         [](const auto& p) { return p.param == Scheme2::Fast ? "fast" : "thesis"; });
+INSTANTIATE_TEST_SUITE_P(Schemes, WorkerStepping, ::testing::Values(Scheme::Fast, Scheme::Thesis),
+                         [](const auto& p) { return p.param == Scheme::Fast ? "fast" : "thesis"; });
 
-TEST(Worker, VertexStepsShowEachMoveAndAddUpToAnIteration) {
+TEST(Worker2, VertexStepsShowEachMoveAndAddUpToAnIteration) {
   Optimizer2Options o;
-  o.scheme = Scheme2::Thesis;
+  o.scheme = Scheme::Thesis;
   o.step = 2e-3;
   const Mesh2 mesh = sceneMesh("disk", 120, 3);
   std::size_t interior = 0;
@@ -180,7 +180,7 @@ TEST(Worker, VertexStepsShowEachMoveAndAddUpToAnIteration) {
   EXPECT_EQ(done->positions, positions(headless.mesh()));
 }
 
-TEST(Worker, VertexStepsNeedTheThesisScheme) {
+TEST(Worker2, VertexStepsNeedTheThesisScheme) {
   OptimizationWorker2 worker(sceneMesh("disk", 60, 1), Optimizer2Options{});
   ASSERT_TRUE(waitIdleAt(worker, 0));
   worker.stepVertex();
@@ -188,13 +188,13 @@ TEST(Worker, VertexStepsNeedTheThesisScheme) {
   EXPECT_NE(worker.status().error.find("thesis"), std::string::npos);
 }
 
-TEST(Worker, SchemeChangeRebuildsFromTheCurrentMesh) {
+TEST(Worker2, SchemeChangeRebuildsFromTheCurrentMesh) {
   const Mesh2 mesh = sceneMesh("disk", 500, 2);
   OptimizationWorker2 worker(mesh);
   worker.step(3);
   ASSERT_TRUE(waitIdleAt(worker, 3));
   Optimizer2Options thesis;
-  thesis.scheme = Scheme2::Thesis;
+  thesis.scheme = Scheme::Thesis;
   worker.setOptions(thesis);
   worker.step(2);
   ASSERT_TRUE(waitIdleAt(worker, 5));
@@ -207,10 +207,10 @@ TEST(Worker, SchemeChangeRebuildsFromTheCurrentMesh) {
     then.iterate();
   EXPECT_TRUE(bitwiseEqual(worker.latest()->positions, positions(then.mesh())));
   EXPECT_EQ(worker.latest()->energy, then.energy());
-  EXPECT_EQ(worker.options().scheme, Scheme2::Thesis);
+  EXPECT_EQ(worker.options().scheme, Scheme::Thesis);
 }
 
-TEST(Worker, PlayThenPauseLeavesAWholeIterationOnShow) {
+TEST(Worker2, PlayThenPauseLeavesAWholeIterationOnShow) {
   const Mesh2 mesh = sceneMesh("disk-ring", 3000, 7);
   OptimizationWorker2 worker(mesh);
   ASSERT_TRUE(waitIdleAt(worker, 0));
@@ -235,7 +235,7 @@ TEST(Worker, PlayThenPauseLeavesAWholeIterationOnShow) {
   EXPECT_EQ(s->energy, headless.energy());
 }
 
-TEST(Worker, HistoryHasTheMinAngleOfEveryIterationAndSnapshotsKnowIterationZero) {
+TEST(Worker2, HistoryHasTheMinAngleOfEveryIterationAndSnapshotsKnowIterationZero) {
   const Mesh2 mesh = sceneMesh("disk", 150, 5);
   OptimizationWorker2 worker(mesh);
   ASSERT_TRUE(waitIdleAt(worker, 0));
@@ -245,10 +245,10 @@ TEST(Worker, HistoryHasTheMinAngleOfEveryIterationAndSnapshotsKnowIterationZero)
   const auto history = worker.history();
   ASSERT_EQ(history.size(), 6u);
   Optimizer2 headless(mesh, {});
-  EXPECT_DOUBLE_EQ(worker.status().initialMinAngleDeg, evaluate2d(headless.mesh()).angleMinDeg);
+  EXPECT_DOUBLE_EQ(worker.status().initialMinAngleDeg, evaluate2(headless.mesh()).angleMinDeg);
   for (const IterationSummary2& row : history) {
     headless.iterate();
-    EXPECT_NEAR(row.minAngleDeg, evaluate2d(headless.mesh()).angleMinDeg, 1e-9) << "iteration " << row.iteration;
+    EXPECT_NEAR(row.minAngleDeg, evaluate2(headless.mesh()).angleMinDeg, 1e-9) << "iteration " << row.iteration;
   }
   // The snapshots the worker publishes carry iteration 0, for the overlays
   // of a window that never showed it.
@@ -258,7 +258,7 @@ TEST(Worker, HistoryHasTheMinAngleOfEveryIterationAndSnapshotsKnowIterationZero)
   EXPECT_EQ(last->initial->positions, first->positions);
 }
 
-TEST(Worker, PlayStopsByItselfAtConvergence) {
+TEST(Worker2, PlayStopsByItselfAtConvergence) {
   const Mesh2 mesh = sceneMesh("disk", 200, 3);
   OptimizationWorker2 worker(mesh);
   worker.play();
@@ -281,14 +281,14 @@ TEST(Worker, PlayStopsByItselfAtConvergence) {
   ASSERT_TRUE(waitIdleAt(worker, status.iteration + 1));
 }
 
-TEST(Worker, ResetDuringALongIterationShowsIterationZeroAtOnce) {
+TEST(Worker2, ResetDuringALongIterationShowsIterationZeroAtOnce) {
   OptimizationWorker2 worker(bigMesh());
   ASSERT_TRUE(waitIdleAt(worker, 0));
   const SnapshotPtr2 initial = worker.latest();
   worker.play();
   // Wait for one published iteration, then for the next to be under way.
   ASSERT_TRUE(waitUntil(
-      [&] { return worker.latest()->iteration >= 1 && worker.status().phase == WorkerPhase2::Iterating; }));
+      [&] { return worker.latest()->iteration >= 1 && worker.status().phase == WorkerPhase::Iterating; }));
   std::this_thread::sleep_for(20ms);
   const SnapshotPtr2 before = worker.latest();
 
@@ -317,13 +317,13 @@ TEST(Worker, ResetDuringALongIterationShowsIterationZeroAtOnce) {
 
 // At several points of an iteration, since how soon the optimiser notices
 // the cancel flag depends on where it is.
-TEST(Worker, DestructionDuringALongIterationReturns) {
+TEST(Worker2, DestructionDuringALongIterationReturns) {
   for (const double fraction : {0.0, 0.3, 0.6, 0.9}) {
     auto worker = std::make_unique<OptimizationWorker2>(bigMesh());
     worker->play();
     ASSERT_TRUE(waitUntil([&] {
       const SnapshotPtr2 s = worker->latest();
-      return s && s->iteration >= 1 && worker->status().phase == WorkerPhase2::Iterating;
+      return s && s->iteration >= 1 && worker->status().phase == WorkerPhase::Iterating;
     }));
     const double iterationSeconds = worker->history().front().seconds;
     std::this_thread::sleep_for(std::chrono::duration<double>(fraction * iterationSeconds));
@@ -331,7 +331,7 @@ TEST(Worker, DestructionDuringALongIterationReturns) {
   }
 }
 
-TEST(Worker, ResetRightAfterLoadShowsTheNewScene) {
+TEST(Worker2, ResetRightAfterLoadShowsTheNewScene) {
   const Mesh2 a = sceneMesh("disk", 400, 1), b = sceneMesh("square", 300, 2);
   OptimizationWorker2 worker(a);
   worker.step(2);
@@ -355,7 +355,7 @@ TEST(Worker, ResetRightAfterLoadShowsTheNewScene) {
   EXPECT_TRUE(bitwiseEqual(worker.latest()->positions, positions(headless.mesh())));
 }
 
-TEST(Worker, InvalidOptionsAreReportedAndTheWorkerGoesOn) {
+TEST(Worker2, InvalidOptionsAreReportedAndTheWorkerGoesOn) {
   const Mesh2 mesh = sceneMesh("disk", 300, 4);
   OptimizationWorker2 worker(mesh);
   Optimizer2Options bad;
@@ -378,7 +378,7 @@ TEST(Worker, InvalidOptionsAreReportedAndTheWorkerGoesOn) {
   EXPECT_TRUE(worker.status().error.empty());
 }
 
-TEST(Worker, RefusedVertexStepIsReportedAndTheWorkerGoesOn) {
+TEST(Worker2, RefusedVertexStepIsReportedAndTheWorkerGoesOn) {
   const Mesh2 mesh = sceneMesh("disk", 300, 4);
   OptimizationWorker2 worker(mesh); // fast scheme: no vertex steps
   ASSERT_TRUE(waitIdleAt(worker, 0));
@@ -392,7 +392,7 @@ TEST(Worker, RefusedVertexStepIsReportedAndTheWorkerGoesOn) {
   EXPECT_TRUE(bitwiseEqual(worker.latest()->positions, positions(headless.mesh())));
 }
 
-TEST(Worker, LoadRefusesAMeshWithoutTriangles) {
+TEST(Worker2, LoadRefusesAMeshWithoutTriangles) {
   EXPECT_THROW(OptimizationWorker2{Mesh2{}}, InputError);
   OptimizationWorker2 worker(sceneMesh("disk", 50, 1));
   ASSERT_TRUE(waitIdleAt(worker, 0));
@@ -403,7 +403,7 @@ TEST(Worker, LoadRefusesAMeshWithoutTriangles) {
   EXPECT_TRUE(worker.status().idle);
 }
 
-TEST(Worker, WithoutASceneCommandsDoNothing) {
+TEST(Worker2, WithoutASceneCommandsDoNothing) {
   OptimizationWorker2 worker;
   worker.play();
   worker.step(3);
@@ -413,7 +413,7 @@ TEST(Worker, WithoutASceneCommandsDoNothing) {
   EXPECT_FALSE(worker.status().hasScene);
 }
 
-TEST(Worker, PublishIntervalSkipsSnapshotsButNotTheLastState) {
+TEST(Worker2, PublishIntervalSkipsSnapshotsButNotTheLastState) {
   const Mesh2 mesh = sceneMesh("disk", 500, 6);
   OptimizationWorker2 worker(mesh);
   ASSERT_TRUE(waitIdleAt(worker, 0));
@@ -430,7 +430,7 @@ TEST(Worker, PublishIntervalSkipsSnapshotsButNotTheLastState) {
   EXPECT_TRUE(bitwiseEqual(s->positions, positions(headless.mesh())));
 }
 
-TEST(Worker, AnIdleWorkerSleeps) {
+TEST(Worker2, AnIdleWorkerSleeps) {
   OptimizationWorker2 worker(sceneMesh("disk", 500, 1));
   ASSERT_TRUE(waitIdleAt(worker, 0));
   // Asleep: nothing published, nothing running (its CPU use is measured by
@@ -438,7 +438,7 @@ TEST(Worker, AnIdleWorkerSleeps) {
   const SnapshotPtr2 s = worker.latest();
   std::this_thread::sleep_for(300ms);
   EXPECT_EQ(worker.latest(), s);
-  EXPECT_EQ(worker.status().phase, WorkerPhase2::Idle);
+  EXPECT_EQ(worker.status().phase, WorkerPhase::Idle);
   EXPECT_TRUE(worker.status().idle);
 }
 

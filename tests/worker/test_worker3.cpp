@@ -23,7 +23,7 @@ using namespace std::chrono_literals;
 
 
 TetComplex cubeMesh(std::size_t n, std::uint64_t seed, const std::string& domain = "cube") {
-  return delaunay3d(makeScene({domain, n, seed})).mesh;
+  return delaunay3(makeScene({domain, n, seed})).mesh;
 }
 
 // Built once: the big scene for the latency tests.
@@ -66,7 +66,7 @@ bool idle(const OptimizationWorker3& w) {
     return ::testing::AssertionFailure() << "quality counts " << s.quality.simplices << " tets";
   try {
     const TetComplex c = TetComplex::fromTets(m.points, m.tets);
-    const Validation3 v = validate(c);
+    const Validation3 v = validate3(c);
     if (!v.ok)
       return ::testing::AssertionFailure() << "iteration " << s.iteration << ": "
                                            << (v.problems.empty() ? "invalid" : v.problems.front());
@@ -141,7 +141,7 @@ TEST(Worker3, StepNGivesExactlyNHeadlessIterations) {
 
 TEST(Worker3, VertexStepsShowEachVertexAndAddUpToAnIteration) {
   Optimizer3Options o = oneThread();
-  o.scheme = Scheme2::Thesis;
+  o.scheme = Scheme::Thesis;
   o.step = 0.01;
   const TetComplex mesh = cubeMesh(120, 6);
   Optimizer3 headless(mesh, o);
@@ -253,7 +253,7 @@ TEST(Worker3, ResetDuringALongIterationGoesBackToIterationZeroAtOnce) {
   const double e0 = w.status().initialEnergy;
   w.play();
   ASSERT_TRUE(waitFor([&] { return w.status().iteration >= 1; }, 60s));
-  ASSERT_TRUE(waitFor([&] { return w.status().phase == WorkerPhase3::Iterating; }, 60s));
+  ASSERT_TRUE(waitFor([&] { return w.status().phase == WorkerPhase::Iterating; }, 60s));
   w.reset();
   // reset() itself published iteration 0: no wait for the worker.
   const SnapshotPtr3 s = w.latest();
@@ -280,7 +280,7 @@ TEST(Worker3, ResetDuringALongIterationGoesBackToIterationZeroAtOnce) {
 TEST(Worker3, DestructionWhilePlayingReturns) {
   auto w = std::make_unique<OptimizationWorker3>(bigMesh());
   w->play();
-  ASSERT_TRUE(waitFor([&] { return w->status().phase == WorkerPhase3::Iterating; }, 60s));
+  ASSERT_TRUE(waitFor([&] { return w->status().phase == WorkerPhase::Iterating; }, 60s));
   w.reset(); // joins the thread: returning at all is the property (bench_worker_latency times it)
 }
 
@@ -320,12 +320,12 @@ TEST(Worker3, OptionsChangeKeepsTheRunGoing) {
   w.step(1);
   ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest()->iteration == 1; }));
   Optimizer3Options o = oneThread();
-  o.scheme = Scheme2::Thesis;
+  o.scheme = Scheme::Thesis;
   w.setOptions(o);
   w.step(1);
   ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest()->iteration == 2; }));
   EXPECT_TRUE(validSnapshot(*w.latest()));
-  EXPECT_EQ(w.options().scheme, Scheme2::Thesis);
+  EXPECT_EQ(w.options().scheme, Scheme::Thesis);
 
   Optimizer3Options bad = o;
   bad.tol = -1.0;

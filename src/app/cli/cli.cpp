@@ -117,7 +117,7 @@ int runCli(int argc, char** argv) {
     if (*tri)
       return runTriangulate(scene, out);
     if (*optimize)
-      return runOptimize(scene, opt, out);
+      return runOptimize2(scene, opt, out);
     if (*eval)
       return runEval(file);
     if (*render) {

@@ -11,8 +11,8 @@ namespace vdt {
 
 int runEval(const std::string& file) {
   // A mesh is evaluated as it is; a point file is triangulated first.
-  if (isTetMeshPath(file)) {
-    std::cout << toJson(evaluate3d(readTetMesh(file))).dump(2) << "\n";
+  if (isMesh3Path(file)) {
+    std::cout << toJson(evaluate3(readMesh3(file))).dump(2) << "\n";
     return 0;
   }
   Mesh2 mesh;
@@ -23,12 +23,12 @@ int runEval(const std::string& file) {
     scene.in = file;
     std::cerr << "note: " << file << " holds points; evaluating their Delaunay triangulation\n";
     if (sceneDimension(scene) == 3) {
-      std::cout << toJson(evaluate3d(loadScene3(scene).mesh)).dump(2) << "\n";
+      std::cout << toJson(evaluate3(loadScene3(scene).mesh)).dump(2) << "\n";
       return 0;
     }
-    mesh = loadScene(scene).mesh;
+    mesh = loadScene2(scene).mesh;
   }
-  std::cout << toJson(evaluate2d(mesh)).dump(2) << "\n";
+  std::cout << toJson(evaluate2(mesh)).dump(2) << "\n";
   return 0;
 }
 

@@ -31,7 +31,7 @@ void checkOptions(const OptimizeOptions& o) {
 
 } // namespace
 
-int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir) {
+int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir) {
   checkOptions(opts);
   if (sceneDimension(scene) == 3)
     return runOptimize3(scene, opts, outDir);
@@ -39,18 +39,18 @@ int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const st
   const std::string ext = meshExtension(opts.format, "a 2D mesh", {"off", "obj", "ply"});
   const std::filesystem::path dir = prepareOutputDirectory(outDir);
 
-  SceneMesh s = loadScene(scene);
+  SceneMesh2 s = loadScene2(scene);
   if (scene.delaunay != "incremental")
     std::cerr << "note: --delaunay " << scene.delaunay
               << " applies to 3D; 2D meshes are built incrementally\n";
-  writeMesh2(s.mesh, (dir / ("before" + ext)).string());
+  writeMesh2((dir / ("before" + ext)).string(), s.mesh);
   auto picture = [&](const Mesh2& mesh, int iteration, double energy, const char* name) {
     writePicture(opts, dir, s.description, name, iteration, {},
                  [&](const PictureOptions& p, const std::string& path) {
-                   writeMeshPicture(mesh, iteration, energy, p, path);
+                   writeMeshPicture2(mesh, iteration, energy, p, path);
                  });
   };
-  const Quality2 before = evaluate2d(s.mesh);
+  const Quality2 before = evaluate2(s.mesh);
   RunReport report;
   report.dim = 2;
   report.scene = s.description;
@@ -63,13 +63,13 @@ int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const st
   const IterationsRun run = runIterations(
       optimizer, opts,
       [](const Mesh2& mesh) {
-        const Validation2 v = validateMesh2(mesh);
+        const Validation2 v = validate2(mesh);
         return v.valid ? std::string() : v.problem;
       },
-      [](const IterationRecord&) { return ""; });
-  const Quality2 after = evaluate2d(optimizer.mesh());
+      [](const IterationRecord2&) { return ""; });
+  const Quality2 after = evaluate2(optimizer.mesh());
 
-  writeMesh2(optimizer.mesh(), (dir / ("after" + ext)).string());
+  writeMesh2((dir / ("after" + ext)).string(), optimizer.mesh());
   picture(optimizer.mesh(), optimizer.iterations(), optimizer.energy(), "after");
   report.iterations = optimizer.iterations();
   report.converged = optimizer.converged();

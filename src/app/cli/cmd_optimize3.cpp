@@ -25,14 +25,14 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
     std::fprintf(stderr, "Delaunay (%s) of %s: %zu tets in %.3f s\n", scene.delaunay.c_str(), s.description.c_str(),
                  s.mesh.finiteTetCount(), s.seconds);
   const TetMesh beforeMesh = s.mesh.toTetMesh();
-  writeTetMesh((dir / ("before" + ext)).string(), beforeMesh);
+  writeMesh3((dir / ("before" + ext)).string(), beforeMesh);
   auto picture = [&](const TetMesh& mesh, int iteration, const char* name) {
     PictureOptions p;
     p.colorBy = "min-dihedral";
     writePicture(opts, dir, s.description, name, iteration, p,
-                 [&](const PictureOptions& q, const std::string& path) { writeTetMeshPicture(mesh, q, path); });
+                 [&](const PictureOptions& q, const std::string& path) { writeMeshPicture3(mesh, q, path); });
   };
-  const Quality3 before = evaluate3d(s.mesh);
+  const Quality3 before = evaluate3(s.mesh);
   RunReport report;
   report.dim = 3;
   report.scene = s.description;
@@ -46,17 +46,17 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   const IterationsRun run = runIterations(
       optimizer, opts,
       [](const TetComplex& mesh) {
-        const Validation3 v = validate(mesh);
+        const Validation3 v = validate3(mesh);
         return v.ok ? std::string() : v.problems.empty() ? std::string("?") : v.problems.front();
       },
       [&](const IterationRecord3& r) {
         stuckFaces += r.stuckFaces;
         return r.stuckRepairs > 0 ? "  (flips stuck: rebuilt)" : "";
       });
-  const Quality3 after = evaluate3d(optimizer.mesh());
+  const Quality3 after = evaluate3(optimizer.mesh());
   const TetMesh afterMesh = optimizer.mesh().toTetMesh();
 
-  writeTetMesh((dir / ("after" + ext)).string(), afterMesh);
+  writeMesh3((dir / ("after" + ext)).string(), afterMesh);
   picture(afterMesh, optimizer.iterations(), "after");
   report.iterations = optimizer.iterations();
   report.converged = optimizer.converged();

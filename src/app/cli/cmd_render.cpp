@@ -15,7 +15,7 @@ namespace {
 int renderTetFile(const std::string& file, const PictureOptions& picture, const std::string& out) {
   PictureOptions p = picture;
   if (p.title.empty()) p.title = file;
-  writeTetMeshPicture(readTetMesh(file), p, out); // drawn as it is
+  writeMeshPicture3(readMesh3(file), p, out); // drawn as it is
   std::cout << "wrote " << out << " (" << p.width << "x" << p.height << ", " << file << ")\n";
   return 0;
 }
@@ -27,7 +27,7 @@ int runRender(const SceneOptions& scene, const std::string& file, const PictureO
   if (out.size() < 4 || out.substr(out.size() - 4) != ".png") throw InputError("--out " + out + ": expected a .png file");
   if (!file.empty() && (!scene.in.empty() || scene.random != 0))
     throw InputError("give a FILE or a SCENE (--in/--random), not both");
-  if (!file.empty() && isTetMeshPath(file))
+  if (!file.empty() && isMesh3Path(file))
     return renderTetFile(file, picture, out);
   {
     SceneOptions s = scene;
@@ -36,7 +36,7 @@ int runRender(const SceneOptions& scene, const std::string& file, const PictureO
       SceneMesh3 sm = loadScene3(s);
       PictureOptions p = picture;
       if (p.title.empty()) p.title = sm.description;
-      writeTetMeshPicture(sm.mesh.toTetMesh(), p, out);
+      writeMeshPicture3(sm.mesh.toTetMesh(), p, out);
       std::cout << "wrote " << out << " (" << p.width << "x" << p.height << ", " << sm.description << ")\n";
       return 0;
     }
@@ -49,16 +49,16 @@ int runRender(const SceneOptions& scene, const std::string& file, const PictureO
   } else {
     SceneOptions s = scene;
     if (!file.empty()) s.in = file;
-    SceneMesh sm = loadScene(s);
+    SceneMesh2 sm = loadScene2(s);
     mesh = std::move(sm.mesh);
     what = sm.description;
   }
-  const TriangleSoup2 soup = TriangleSoup2::fromMesh(mesh);
+  const TriangleSoup soup = TriangleSoup::fromMesh(mesh);
   EnergyWorkspace2 ws;
-  const double energy = meshEnergy(soup, soup.pos, ws);
+  const double energy = meshEnergy2(soup, soup.pos, ws);
   PictureOptions p = picture;
   if (p.title.empty()) p.title = what;
-  writeMeshPicture(mesh, 0, energy, p, out);
+  writeMeshPicture2(mesh, 0, energy, p, out);
   std::cout << "wrote " << out << " (" << p.width << "x" << p.height << ", " << what << ")\n";
   return 0;
 }

@@ -10,10 +10,10 @@ namespace vdt {
 
 int runTriangulate(const SceneOptions& scene, const std::string& out) {
   if (sceneDimension(scene) == 3) {
-    if (!isTetMeshPath(out))
+    if (!isMesh3Path(out))
       throw InputError("--out " + out + ": a 3D mesh is written as .mesh, .ele (with its .node) or .vtk");
     SceneMesh3 s = loadScene3(scene);
-    writeTetMesh(out, s.mesh.toTetMesh());
+    writeMesh3(out, s.mesh.toTetMesh());
     std::cout << "wrote " << out << ": " << s.mesh.vertexCount() << " vertices, " << s.mesh.finiteTetCount()
               << " tets (" << s.description << "; " << scene.delaunay << " construction, " << s.seconds
               << " s)\n";
@@ -21,8 +21,8 @@ int runTriangulate(const SceneOptions& scene, const std::string& out) {
   }
   if (!isMesh2Path(out))
     throw InputError("--out " + out + ": a 2D mesh is written as .off, .obj or .ply");
-  SceneMesh s = loadScene(scene);
-  writeMesh2(s.mesh, out);
+  SceneMesh2 s = loadScene2(scene);
+  writeMesh2(out, s.mesh);
   std::cout << "wrote " << out << ": " << s.mesh.n_vertices() << " vertices, " << s.mesh.n_faces()
             << " triangles (" << s.description << ")\n";
   return 0;

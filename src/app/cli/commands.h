@@ -26,7 +26,7 @@ struct OptimizeOptions {
 int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir);
 
 int runTriangulate(const SceneOptions& scene, const std::string& out);
-int runOptimize(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir);
+int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir);
 int runEval(const std::string& file);
 int runRender(const SceneOptions& scene, const std::string& file, const PictureOptions& picture,
               const std::string& out);

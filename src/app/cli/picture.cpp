@@ -23,7 +23,7 @@ void parseSize(const std::string& text, int& width, int& height) {
     throw InputError("--size " + text + ": expected WIDTHxHEIGHT, each 16 to 16384, e.g. 1920x1080");
 }
 
-void writeMeshPicture(const Mesh2& mesh, int iteration, double energy, const PictureOptions& options,
+void writeMeshPicture2(const Mesh2& mesh, int iteration, double energy, const PictureOptions& options,
                       const std::string& path) {
   render::Style2 style;
   if (options.colorBy.empty() || options.colorBy == "energy-ratio")
@@ -39,11 +39,11 @@ void writeMeshPicture(const Mesh2& mesh, int iteration, double energy, const Pic
   style.uiScale = static_cast<float>(std::max(1.0, std::min(options.width / 1280.0, options.height / 800.0)));
   Snapshot2 snapshot = makeSnapshot2(mesh, iteration, energy);
   snapshot.connectivityVersion = snapshot.positionsVersion = 1;
-  render::renderSnapshotPng(snapshot, style, options.width, options.height, path);
+  render::writePicture2(snapshot, style, options.width, options.height, path);
 }
 
-void writeTetMeshPicture(const TetMesh& mesh, const PictureOptions& options, const std::string& path) {
-  render::RenderTet3Options r;
+void writeMeshPicture3(const TetMesh& mesh, const PictureOptions& options, const std::string& path) {
+  render::Picture3Options r;
   r.width = options.width;
   r.height = options.height;
   r.style.title = options.title;
@@ -70,7 +70,7 @@ void writeTetMeshPicture(const TetMesh& mesh, const PictureOptions& options, con
   } else {
     throw InputError("--color-by " + by + ": a 3D mesh is coloured by min-dihedral, energy-ratio or radius-ratio");
   }
-  render::renderTetMeshPng(mesh, values, name, r, path);
+  render::writePicture3(mesh, values, name, r, path);
 }
 
 } // namespace vdt

@@ -20,11 +20,11 @@ struct PictureOptions {
 // Parses "WxH" (e.g. 1920x1080); throws InputError naming the option.
 void parseSize(const std::string& text, int& width, int& height);
 
-void writeMeshPicture(const Mesh2& mesh, int iteration, double energy, const PictureOptions& options,
+void writeMeshPicture2(const Mesh2& mesh, int iteration, double energy, const PictureOptions& options,
                       const std::string& path);
 
 // A 3D mesh: the cut-away view (tets behind a slice through the middle,
 // shrunk), coloured per tet, with a colour bar.
-void writeTetMeshPicture(const TetMesh& mesh, const PictureOptions& options, const std::string& path);
+void writeMeshPicture3(const TetMesh& mesh, const PictureOptions& options, const std::string& path);
 
 } // namespace vdt

@@ -35,7 +35,7 @@ int sceneDimension(const SceneOptions& opts) {
     return opts.domain.empty() ? 2 : sceneDimension(opts.domain);
   if (isMesh2Path(opts.in))
     return 2;
-  if (isTetMeshPath(opts.in))
+  if (isMesh3Path(opts.in))
     return 3;
   return readPoints(opts.in).dim;
 }
@@ -56,7 +56,7 @@ std::string describe(const SceneSpec& spec) {
   return spec.domain + ", " + std::to_string(spec.n) + " points, seed " + std::to_string(spec.seed);
 }
 
-// Runs the Delaunay construction build() into `out` (a SceneMesh or
+// Runs the Delaunay construction build() into `out` (a SceneMesh2 or
 // SceneMesh3 with its description set), naming the scene in its errors,
 // and warns on stderr about merged duplicates.
 template <class Scene, class Build> void triangulateInto(Scene& out, Build&& build) {
@@ -77,12 +77,12 @@ template <class Scene, class Build> void triangulateInto(Scene& out, Build&& bui
 
 } // namespace
 
-SceneMesh loadScene(const SceneOptions& opts) {
+SceneMesh2 loadScene2(const SceneOptions& opts) {
   requireScene(opts);
   std::vector<glm::dvec2> pts;
-  SceneMesh out;
+  SceneMesh2 out;
   if (!opts.in.empty()) {
-    if (isTetMeshPath(opts.in))
+    if (isMesh3Path(opts.in))
       wrongDimension(opts.in, 3);
     if (isMesh2Path(opts.in)) {
       const Mesh2 m = readMesh2(opts.in);
@@ -107,7 +107,7 @@ SceneMesh loadScene(const SceneOptions& opts) {
       pts.emplace_back(p.x, p.y);
     out.description = describe(spec);
   }
-  triangulateInto(out, [&] { return delaunay2d(pts); });
+  triangulateInto(out, [&] { return delaunay2(pts); });
   return out;
 }
 
@@ -118,8 +118,8 @@ SceneMesh3 loadScene3(const SceneOptions& opts) {
   if (!opts.in.empty()) {
     if (isMesh2Path(opts.in))
       wrongDimension(opts.in, 2);
-    if (isTetMeshPath(opts.in)) {
-      pts = readTetMesh(opts.in).points;
+    if (isMesh3Path(opts.in)) {
+      pts = readMesh3(opts.in).points;
     } else {
       pts = readPoints(opts.in).points; // 2D points (z = 0) are reported as coplanar below
     }
@@ -135,7 +135,7 @@ SceneMesh3 loadScene3(const SceneOptions& opts) {
       opts.delaunay == "quickhull" ? Delaunay3Method::QuickHull : Delaunay3Method::Incremental;
   triangulateInto(out, [&] {
     const auto start = std::chrono::steady_clock::now();
-    Delaunay3Result dt = delaunay3d(pts, method);
+    Delaunay3Result dt = delaunay3(pts, method);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return dt;
   });

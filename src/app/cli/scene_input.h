@@ -25,7 +25,7 @@ struct SceneOptions {
 // Adds the SCENE options to a subcommand.
 void addSceneOptions(CLI::App& cmd, SceneOptions& opts);
 
-struct SceneMesh {
+struct SceneMesh2 {
   Mesh2 mesh;
   std::string description; // e.g. "disk-ring, 1000 points, seed 1" or the file name
   std::size_t inputPoints = 0;
@@ -38,7 +38,7 @@ int sceneDimension(const SceneOptions& opts);
 
 // Builds the 2D Delaunay mesh of the scene. Warns on stderr about merged
 // duplicates. Throws InputError for bad input or a 3D scene.
-SceneMesh loadScene(const SceneOptions& opts);
+SceneMesh2 loadScene2(const SceneOptions& opts);
 
 struct SceneMesh3 {
   TetComplex mesh;

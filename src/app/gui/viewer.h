@@ -1,7 +1,7 @@
 #pragma once
 // The interactive visualiser: a GLFW window over the optimisation thread,
 // the mesh drawn by the render layer and the ImGui panels of the ui layer.
-// One Viewer owns the window, the worker, the renderer and the panels; all GL
+// One Viewer2 owns the window, the worker, the renderer and the panels; all GL
 // work happens on the thread that runs it.
 #include "app/cli/scene_input.h"
 

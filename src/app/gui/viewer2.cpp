@@ -22,7 +22,7 @@
 namespace vdt {
 namespace {
 
-constexpr const char* kNoDisplay =
+constexpr const char* kNoDisplay2 =
     "vdt: no display: the visualiser needs a window (DISPLAY is not set or cannot be opened).\n"
     "Headless, the same pictures and results come from:\n"
     "  vdt render --random 1000 --domain disk-ring --out mesh.png\n"
@@ -39,9 +39,9 @@ Mesh2 meshOfSnapshot(const Snapshot2& s) {
   return m;
 }
 
-class Viewer : public WorkerSession<OptimizationWorker2> {
+class Viewer2 : public WorkerSession<OptimizationWorker2> {
 public:
-  Viewer(GLFWwindow* window, const ViewerOptions& options) : WorkerSession(window, options) {
+  Viewer2(GLFWwindow* window, const ViewerOptions& options) : WorkerSession(window, options) {
     panels_.optimiser.options = worker_.options();
   }
 
@@ -54,7 +54,7 @@ public:
     }
     if (scene.in.empty())
       panels_.scene.spec = {scene.domain.empty() ? "disk" : scene.domain, scene.random, scene.seed};
-    load(loadScene(scene));
+    load(loadScene2(scene));
     panels_.optimiser.perFrame = options_.perFrame;
     if (options_.play)
       applyOne(ui::Play{options_.perFrame});
@@ -68,9 +68,9 @@ private:
   }
 
   void buildUi() override {
-    ui::PanelInputs in{snapshot_, status_, history_, message_, messageIsError_};
+    ui::PanelInputs2 in{snapshot_, status_, history_, message_, messageIsError_};
     commands_.clear();
-    ui::drawPanels(in, panels_, commands_);
+    ui::drawPanels2(in, panels_, commands_);
     handleMouse();
     drawGradientArrows();
     drawVertexStep();
@@ -94,7 +94,7 @@ private:
 
   render::Style2 style(double scale = 1.0) const {
     render::Style2 s;
-    const ui::ViewSettings& v = panels_.view;
+    const ui::ViewSettings2& v = panels_.view;
     s.quantity = static_cast<render::Quantity2>(v.colourBy);
     s.showEdges = v.showEdges;
     s.showFixed = v.showFixed;
@@ -108,7 +108,7 @@ private:
 
   void drawMesh(double scale, int w, int h) override {
     if (needFit_ && scale == 1.0) {
-      view_ = render::fitView(renderer_.bounds(), style(), w, h);
+      view_ = render::fitView2(renderer_.bounds(), style(), w, h);
       needFit_ = false;
     }
     renderer_.draw(scale == 1.0 ? view_ : view_.scaled(scale), style(scale), w, h);
@@ -221,7 +221,7 @@ private:
 
   using WorkerSession::applyOne;
   void applyOne(const ui::StepVertex&) { worker_.stepVertex(); }
-  void applyOne(const ui::SetOptions& o) { worker_.setOptions(o.options); }
+  void applyOne(const ui::SetOptions2& o) { worker_.setOptions(o.options); }
   void applyOne(const ui::FitView&) { needFit_ = true; }
   void applyOne(const ui::Regenerate& r) {
     SceneOptions scene;
@@ -230,20 +230,20 @@ private:
     scene.seed = r.spec.seed;
     if (sceneDimension(scene.domain) == 3)
       return switchTo(scene); // the 3D view opens in this window
-    load(loadScene(scene));
+    load(loadScene2(scene));
   }
   void applyOne(const ui::LoadFile& f) {
     SceneOptions scene;
     scene.in = f.path;
     if (sceneDimension(scene) == 3)
       return switchTo(scene);
-    load(loadScene(scene));
+    load(loadScene2(scene));
   }
   void applyOne(const ui::Screenshot& s) { saveScreenshot(s); }
   void applyOne(const ui::ExportMesh& e) {
     if (!snapshot_)
       return;
-    writeMesh2(meshOfSnapshot(*snapshot_), e.path);
+    writeMesh2(e.path, meshOfSnapshot(*snapshot_));
     saySaved("mesh of iteration " + std::to_string(snapshot_->iteration), e.path);
   }
   void applyOne(const ui::ExportHistory& e) {
@@ -260,7 +260,7 @@ private:
     saySaved("history", e.path);
   }
 
-  void load(SceneMesh scene) {
+  void load(SceneMesh2 scene) {
     stopPacing();
     worker_.load(scene.mesh);
     renderer_.invalidate();
@@ -272,20 +272,20 @@ private:
   render::MeshRenderer2 renderer_;
   render::View2 view_;
   bool needFit_ = true;
-  ui::PanelState panels_;
-  ui::UiCommands commands_; // of the frame drawn last
+  ui::PanelState2 panels_;
+  ui::UiCommands2 commands_; // of the frame drawn last
   ui::PointerGesture gesture_; // the press on the mesh in progress, window coordinates
 };
 
 } // namespace
 
 ViewEnd runView2(GLFWwindow* window, const ViewerOptions& options) {
-  return runSession<Viewer>(window, options);
+  return runSession<Viewer2>(window, options);
 }
 
 int runViewer(const ViewerOptions& options) {
   const bool threeD = sceneDimension(options.scene) == 3; // a 3D file, --dim 3 or a 3D domain
-  return runInWindow(options, threeD ? kNoDisplay3 : kNoDisplay, [&](GLFWwindow* window) {
+  return runInWindow(options, threeD ? kNoDisplay3 : kNoDisplay2, [&](GLFWwindow* window) {
     ViewerOptions o = options;
     for (;;) {
       const ViewEnd end = sceneDimension(o.scene) == 3 ? runView3(window, o) : runView2(window, o);

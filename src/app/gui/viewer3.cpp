@@ -363,7 +363,7 @@ private:
   void applyOne(const ui::ExportMesh& e) {
     if (!snapshot_)
       return;
-    writeTetMesh(e.path, *snapshot_->mesh);
+    writeMesh3(e.path, *snapshot_->mesh);
     saySaved("mesh of iteration " + std::to_string(snapshot_->iteration), e.path);
   }
   void applyOne(const ui::ExportHistory& e) {

@@ -25,7 +25,7 @@
 namespace vdt::predicates {
 namespace {
 
-inline int sign_of(double value) {
+inline int signOf(double value) {
   return (value > 0.0) - (value < 0.0);
 }
 
@@ -34,7 +34,7 @@ inline int sign_of(double value) {
 // rounding error y: x + y equals the exact result (barring overflow).
 
 // Knuth's Two-Sum: a + b = x + y for any a, b.
-inline void two_sum(double a, double b, double& x, double& y) {
+inline void twoSum(double a, double b, double& x, double& y) {
   x = a + b;
   const double b_virtual = x - a;
   const double a_virtual = x - b_virtual;
@@ -44,14 +44,14 @@ inline void two_sum(double a, double b, double& x, double& y) {
 }
 
 // Dekker's Fast-Two-Sum: a + b = x + y, provided |a| >= |b| (or a == 0).
-inline void fast_two_sum(double a, double b, double& x, double& y) {
+inline void fastTwoSum(double a, double b, double& x, double& y) {
   x = a + b;
   const double b_virtual = x - a;
   y = b - b_virtual;
 }
 
 // Two-Diff: a - b = x + y for any a, b.
-inline void two_diff(double a, double b, double& x, double& y) {
+inline void twoDiff(double a, double b, double& x, double& y) {
   x = a - b;
   const double b_virtual = a - x;
   const double a_virtual = x + b_virtual;
@@ -62,7 +62,7 @@ inline void two_diff(double a, double b, double& x, double& y) {
 
 // Two-Product: a * b = x + y. The fused multiply-add computes a * b - x with
 // a single rounding, and that difference is representable, so it is exact.
-inline void two_product(double a, double b, double& x, double& y) {
+inline void twoProduct(double a, double b, double& x, double& y) {
   x = a * b;
   y = std::fma(a, b, -x);
 }
@@ -77,7 +77,7 @@ template <std::size_t N> struct Expansion {
   double c[N];
   std::size_t n = 0;
 
-  int sign() const { return n == 0 ? 0 : sign_of(c[n - 1]); }
+  int sign() const { return n == 0 ? 0 : signOf(c[n - 1]); }
 
   // Shewchuk's approximation of the value: the components summed in
   // floating point, smallest first.
@@ -96,7 +96,7 @@ template <std::size_t N> struct Expansion {
 // Returns the number of components written to h (at most en + fn). h must not
 // alias e or f.
 template <bool Negate>
-std::size_t sum_kernel(const double* e, std::size_t en, const double* f, std::size_t fn, double* h) {
+std::size_t sumKernel(const double* e, std::size_t en, const double* f, std::size_t fn, double* h) {
   std::size_t i = 0;
   std::size_t j = 0;
   const auto next = [&]() -> double {
@@ -116,12 +116,12 @@ std::size_t sum_kernel(const double* e, std::size_t en, const double* f, std::si
   }
   std::size_t k = 0;
   double err = 0.0;
-  fast_two_sum(next(), q, q, err); // the second component dominates the first
+  fastTwoSum(next(), q, q, err); // the second component dominates the first
   if (err != 0.0) {
     h[k++] = err;
   }
   for (std::size_t m = 2; m < total; ++m) {
-    two_sum(q, next(), q, err);
+    twoSum(q, next(), q, err);
     if (err != 0.0) {
       h[k++] = err;
     }
@@ -134,25 +134,25 @@ std::size_t sum_kernel(const double* e, std::size_t en, const double* f, std::si
 
 // h = b * e, Shewchuk's scale-expansion with zero elimination. Returns the
 // number of components (at most 2 en). h must not alias e.
-std::size_t scale_kernel(const double* e, std::size_t en, double b, double* h) {
+std::size_t scaleKernel(const double* e, std::size_t en, double b, double* h) {
   if (en == 0 || b == 0.0) {
     return 0;
   }
   std::size_t k = 0;
   double q = 0.0;
   double err = 0.0;
-  two_product(e[0], b, q, err);
+  twoProduct(e[0], b, q, err);
   h[k] = err;
   k += err != 0.0;
   for (std::size_t i = 1; i < en; ++i) {
     double product_hi = 0.0;
     double product_lo = 0.0;
-    two_product(e[i], b, product_hi, product_lo);
+    twoProduct(e[i], b, product_hi, product_lo);
     double partial = 0.0;
-    two_sum(q, product_lo, partial, err);
+    twoSum(q, product_lo, partial, err);
     h[k] = err;
     k += err != 0.0;
-    fast_two_sum(product_hi, partial, q, err);
+    fastTwoSum(product_hi, partial, q, err);
     h[k] = err;
     k += err != 0.0;
   }
@@ -175,7 +175,7 @@ template <std::size_t N> Expansion<N>& compress(Expansion<N>& e) {
   for (std::size_t i = e.n - 1; i-- > 0;) {
     double big = 0.0;
     double small = 0.0;
-    fast_two_sum(q, g[i], big, small);
+    fastTwoSum(q, g[i], big, small);
     if (small != 0.0) {
       g[bottom--] = big;
       q = small;
@@ -188,7 +188,7 @@ template <std::size_t N> Expansion<N>& compress(Expansion<N>& e) {
   for (std::size_t i = bottom + 1; i < e.n; ++i) {
     double big = 0.0;
     double small = 0.0;
-    fast_two_sum(g[i], q, big, small);
+    fastTwoSum(g[i], q, big, small);
     g[top] = small;
     top += small != 0.0;
     q = big;
@@ -206,7 +206,7 @@ template <std::size_t N> Expansion<N> compressed(Expansion<N> e) {
 inline Expansion<2> product(double a, double b) {
   double hi = 0.0;
   double lo = 0.0;
-  two_product(a, b, hi, lo);
+  twoProduct(a, b, hi, lo);
   Expansion<2> h;
   if (lo != 0.0) {
     h.c[h.n++] = lo;
@@ -220,20 +220,20 @@ inline Expansion<2> product(double a, double b) {
 template <std::size_t A, std::size_t B>
 Expansion<A + B> operator+(const Expansion<A>& e, const Expansion<B>& f) {
   Expansion<A + B> h;
-  h.n = sum_kernel<false>(e.c, e.n, f.c, f.n, h.c);
+  h.n = sumKernel<false>(e.c, e.n, f.c, f.n, h.c);
   return h;
 }
 
 template <std::size_t A, std::size_t B>
 Expansion<A + B> operator-(const Expansion<A>& e, const Expansion<B>& f) {
   Expansion<A + B> h;
-  h.n = sum_kernel<true>(e.c, e.n, f.c, f.n, h.c);
+  h.n = sumKernel<true>(e.c, e.n, f.c, f.n, h.c);
   return h;
 }
 
 template <std::size_t A> Expansion<2 * A> operator*(const Expansion<A>& e, double b) {
   Expansion<2 * A> h;
-  h.n = scale_kernel(e.c, e.n, b, h.c);
+  h.n = scaleKernel(e.c, e.n, b, h.c);
   return h;
 }
 
@@ -253,10 +253,10 @@ Expansion<2 * A * B> operator*(const Expansion<A>& e, const Expansion<B>& f) {
 
   double scaled[2 * std::max(A, B)];
   double sum[2 * A * B];
-  h.n = scale_kernel(longer, longer_n, shorter[0], h.c);
+  h.n = scaleKernel(longer, longer_n, shorter[0], h.c);
   for (std::size_t j = 1; j < shorter_n; ++j) {
-    const std::size_t scaled_n = scale_kernel(longer, longer_n, shorter[j], scaled);
-    const std::size_t sum_n = sum_kernel<false>(h.c, h.n, scaled, scaled_n, sum);
+    const std::size_t scaled_n = scaleKernel(longer, longer_n, shorter[j], scaled);
+    const std::size_t sum_n = sumKernel<false>(h.c, h.n, scaled, scaled_n, sum);
     std::copy(sum, sum + sum_n, h.c);
     h.n = sum_n;
   }
@@ -269,7 +269,7 @@ template <bool Negate, std::size_t C, std::size_t B>
 void accumulate(Expansion<C>& acc, const Expansion<B>& t) {
   assert(acc.n + t.n <= C);
   double sum[C];
-  const std::size_t sum_n = sum_kernel<Negate>(acc.c, acc.n, t.c, t.n, sum);
+  const std::size_t sum_n = sumKernel<Negate>(acc.c, acc.n, t.c, t.n, sum);
   std::copy(sum, sum + sum_n, acc.c);
   acc.n = sum_n;
 }

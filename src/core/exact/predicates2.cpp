@@ -25,7 +25,7 @@ namespace {
   const Point2 a{p[0][0], p[0][1]};
   const Point2 b{p[1][0], p[1][1]};
   const Point2 c{p[2][0], p[2][1]};
-  return orient_from_crosses(cross(a, b), cross(b, c), cross(a, c)).sign();
+  return orientFromCrosses(cross(a, b), cross(b, c), cross(a, c)).sign();
 }
 
 [[gnu::noinline]] int incircle_exact(const glm::dvec2& pa, const glm::dvec2& pb, const glm::dvec2& pc,
@@ -49,10 +49,10 @@ namespace {
   // det[[x y x^2+y^2 1]] for rows a, b, c, d, expanded along the lift column:
   //   la O(b,c,d) - lb O(a,c,d) + lc O(a,b,d) - ld O(a,b,c).
   // It equals Shewchuk's incircle determinant on differences to d.
-  auto term_a = orient_from_crosses(bc, cd, bd) * lift[0];
-  auto term_b = orient_from_crosses(ac, cd, ad) * lift[1];
-  auto term_c = orient_from_crosses(ab, bd, ad) * lift[2];
-  auto term_d = orient_from_crosses(ab, bc, ac) * lift[3];
+  auto term_a = orientFromCrosses(bc, cd, bd) * lift[0];
+  auto term_b = orientFromCrosses(ac, cd, ad) * lift[1];
+  auto term_c = orientFromCrosses(ab, bd, ad) * lift[2];
+  auto term_d = orientFromCrosses(ab, bc, ac) * lift[3];
   return ((compress(term_a) - compress(term_b)) + (compress(term_c) - compress(term_d))).sign();
 }
 
@@ -61,11 +61,11 @@ namespace {
 
 [[gnu::noinline]] int orient2d_adapt(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c,
                                      double permanent) {
-  if (stage_b_applies(permanent, kMinPermanent2)) {
+  if (stageBApplies(permanent, kMinPermanent2)) {
     const Difference d[4] = {difference(a.x, c.x), difference(b.x, c.x), difference(a.y, c.y),
                              difference(b.y, c.y)};
     const double acx = d[0].value, bcx = d[1].value, acy = d[2].value, bcy = d[3].value;
-    const int sign = stage_b_sign(product(acx, bcy) - product(acy, bcx), d, kOrient2dBoundB * permanent);
+    const int sign = stageBSign(product(acx, bcy) - product(acy, bcx), d, kOrient2dBoundB * permanent);
     if (sign != 2) {
       return sign;
     }
@@ -75,7 +75,7 @@ namespace {
 
 [[gnu::noinline]] int incircle_adapt(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c,
                                      const glm::dvec2& pd, double permanent) {
-  if (stage_b_applies(permanent, kMinPermanent4)) {
+  if (stageBApplies(permanent, kMinPermanent4)) {
     const Difference d[6] = {difference(a.x, pd.x), difference(b.x, pd.x), difference(c.x, pd.x),
                              difference(a.y, pd.y), difference(b.y, pd.y), difference(c.y, pd.y)};
     const double adx = d[0].value, bdx = d[1].value, cdx = d[2].value;
@@ -86,7 +86,7 @@ namespace {
     const Expansion<4> bc = compressed(product(bdx, cdy) - product(cdx, bdy));
     const Expansion<4> ca = compressed(product(cdx, ady) - product(adx, cdy));
     const Expansion<4> ab = compressed(product(adx, bdy) - product(bdx, ady));
-    const int sign = stage_b_sign((alift * bc + blift * ca) + clift * ab, d, kIncircleBoundB * permanent);
+    const int sign = stageBSign((alift * bc + blift * ca) + clift * ab, d, kIncircleBoundB * permanent);
     if (sign != 2) {
       return sign;
     }
@@ -111,7 +111,7 @@ int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
   const double permanent = std::fabs(left) + std::fabs(right);
   const double bound = kOrient2dBound * permanent;
   if (permanent > kMinPermanent2 && (det > bound || -det > bound)) {
-    return sign_of(det);
+    return signOf(det);
   }
   return orient2d_adapt(a, b, c, permanent);
 }
@@ -140,7 +140,7 @@ int incircle(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, cons
                            (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
   const double bound = kIncircleBound * permanent;
   if (permanent > kMinPermanent4 && (det > bound || -det > bound)) {
-    return sign_of(det);
+    return signOf(det);
   }
   return incircle_adapt(a, b, c, d, permanent);
 }

@@ -44,9 +44,9 @@ inline Expansion<96> orient3d_from_orients(const Point3& pi, const Point3& pj, c
   const Expansion<4> bc = cross(q[1], q[2]);
   const Expansion<4> bd = cross(q[1], q[3]);
   const Expansion<4> cd = cross(q[2], q[3]);
-  return orient3d_from_orients(q[0], q[1], q[2], q[3], orient_from_crosses(bc, cd, bd),
-                               orient_from_crosses(ac, cd, ad), orient_from_crosses(ab, bd, ad),
-                               orient_from_crosses(ab, bc, ac))
+  return orient3d_from_orients(q[0], q[1], q[2], q[3], orientFromCrosses(bc, cd, bd),
+                               orientFromCrosses(ac, cd, ad), orientFromCrosses(ab, bd, ad),
+                               orientFromCrosses(ab, bc, ac))
       .sign();
 }
 
@@ -77,7 +77,7 @@ inline Expansion<96> orient3d_from_orients(const Point3& pi, const Point3& pj, c
   for (std::size_t i = 0; i < kPoints; ++i) {
     for (std::size_t j = i + 1; j < kPoints; ++j) {
       for (std::size_t k = j + 1; k < kPoints; ++k) {
-        orients[mask(i, j, k)] = orient_from_crosses(crosses[i][j], crosses[j][k], crosses[i][k]);
+        orients[mask(i, j, k)] = orientFromCrosses(crosses[i][j], crosses[j][k], crosses[i][k]);
       }
     }
   }
@@ -116,7 +116,7 @@ inline Expansion<96> orient3d_from_orients(const Point3& pi, const Point3& pj, c
 
 [[gnu::noinline]] int orient3d_adapt(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                                      const glm::dvec3& pd, double permanent) {
-  if (stage_b_applies(permanent, kMinPermanent3)) {
+  if (stageBApplies(permanent, kMinPermanent3)) {
     const Difference d[9] = {difference(a.x, pd.x), difference(b.x, pd.x), difference(c.x, pd.x),
                              difference(a.y, pd.y), difference(b.y, pd.y), difference(c.y, pd.y),
                              difference(a.z, pd.z), difference(b.z, pd.z), difference(c.z, pd.z)};
@@ -126,7 +126,7 @@ inline Expansion<96> orient3d_from_orients(const Point3& pi, const Point3& pj, c
     const Expansion<4> bc = compressed(product(bdx, cdy) - product(cdx, bdy));
     const Expansion<4> ca = compressed(product(cdx, ady) - product(adx, cdy));
     const Expansion<4> ab = compressed(product(adx, bdy) - product(bdx, ady));
-    const int sign = stage_b_sign((bc * adz + ca * bdz) + ab * cdz, d, kOrient3dBoundB * permanent);
+    const int sign = stageBSign((bc * adz + ca * bdz) + ab * cdz, d, kOrient3dBoundB * permanent);
     if (sign != 2) {
       return sign;
     }
@@ -136,7 +136,7 @@ inline Expansion<96> orient3d_from_orients(const Point3& pi, const Point3& pj, c
 
 [[gnu::noinline]] int insphere_adapt(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                                      const glm::dvec3& pd, const glm::dvec3& e, double permanent) {
-  if (stage_b_applies(permanent, kMinPermanent5)) {
+  if (stageBApplies(permanent, kMinPermanent5)) {
     const Difference d[12] = {difference(a.x, e.x),  difference(b.x, e.x),  difference(c.x, e.x),
                               difference(pd.x, e.x), difference(a.y, e.y),  difference(b.y, e.y),
                               difference(c.y, e.y),  difference(pd.y, e.y), difference(a.z, e.z),
@@ -161,7 +161,7 @@ inline Expansion<96> orient3d_from_orients(const Point3& pi, const Point3& pj, c
     for (std::size_t i = 0; i < 4; ++i) {
       lift[i] = compressed((product(p[i].x, p[i].x) + product(p[i].y, p[i].y)) + product(p[i].z, p[i].z));
     }
-    const int sign = stage_b_sign((abc * lift[3] - dab * lift[2]) + (cda * lift[1] - bcd * lift[0]), d,
+    const int sign = stageBSign((abc * lift[3] - dab * lift[2]) + (cda * lift[1] - bcd * lift[0]), d,
                                   kInsphereBoundB * permanent);
     if (sign != 2) {
       return sign;
@@ -200,7 +200,7 @@ int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, cons
                            (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
   const double bound = kOrient3dBound * permanent;
   if (permanent > kMinPermanent3 && (det > bound || -det > bound)) {
-    return sign_of(det);
+    return signOf(det);
   }
   return orient3d_adapt(a, b, c, d, permanent);
 }
@@ -269,7 +269,7 @@ int insphere(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, cons
                            (bcplus * aezplus + acplus * bezplus + abplus * cezplus) * dlift;
   const double bound = kInsphereBound * permanent;
   if (permanent > kMinPermanent5 && (det > bound || -det > bound)) {
-    return sign_of(det);
+    return signOf(det);
   }
   return insphere_adapt(a, b, c, d, e, permanent);
 }

@@ -139,7 +139,7 @@ template <class P> Expansion<4> cross(const P& p, const P& q) {
 }
 
 // O(p, q, r) from precomputed crosses pq = cross(p, q), qr, pr.
-inline Expansion<12> orient_from_crosses(const Expansion<4>& pq, const Expansion<4>& qr,
+inline Expansion<12> orientFromCrosses(const Expansion<4>& pq, const Expansion<4>& qr,
                                          const Expansion<4>& pr) {
   return compressed((pq + qr) - pr);
 }
@@ -154,7 +154,7 @@ inline double pow2(int k) {
 
 // Multiplies x by 2^k exactly (unless the result is subnormal, which only
 // happens when the inputs of one call span more than the guaranteed range).
-inline double scale_by_pow2(double x, int k) {
+inline double scaleByPow2(double x, int k) {
   if (k > 1023) {
     return (x * pow2(1023)) * pow2(k - 1023);
   }
@@ -182,7 +182,7 @@ template <std::size_t K, std::size_t D> bool normalize(double (&p)[K][D], int t)
   if (shift != 0) {
     for (auto& point : p) {
       for (double& v : point) {
-        v = scale_by_pow2(v, shift);
+        v = scaleByPow2(v, shift);
       }
     }
   }
@@ -191,7 +191,7 @@ template <std::size_t K, std::size_t D> bool normalize(double (&p)[K][D], int t)
   for (std::size_t i = 0; i + 1 < K; ++i) {
     for (std::size_t d = 0; d < D; ++d) {
       double tail = 0.0;
-      two_diff(p[i][d], p[K - 1][d], diff[i][d], tail);
+      twoDiff(p[i][d], p[K - 1][d], diff[i][d], tail);
       if (tail != 0.0) {
         return true; // keep the scaled original coordinates
       }
@@ -221,11 +221,11 @@ struct Difference {
 };
 inline Difference difference(double x, double y) {
   Difference d;
-  two_diff(x, y, d.value, d.tail);
+  twoDiff(x, y, d.value, d.tail);
   return d;
 }
 
-template <std::size_t N> bool tails_vanish(const Difference (&d)[N]) {
+template <std::size_t N> bool tailsVanish(const Difference (&d)[N]) {
   bool vanish = true;
   for (const Difference& x : d) {
     vanish &= x.tail == 0.0;
@@ -235,18 +235,18 @@ template <std::size_t N> bool tails_vanish(const Difference (&d)[N]) {
 
 // Returns the sign, or 2 when stage B cannot decide.
 template <std::size_t N, std::size_t M>
-int stage_b_sign(const Expansion<N>& det, const Difference (&d)[M], double bound) {
-  if (tails_vanish(d)) {
+int stageBSign(const Expansion<N>& det, const Difference (&d)[M], double bound) {
+  if (tailsVanish(d)) {
     return det.sign();
   }
   const double estimate = det.estimate();
   if (estimate > bound || -estimate > bound) {
-    return sign_of(estimate);
+    return signOf(estimate);
   }
   return 2;
 }
 
-inline bool stage_b_applies(double permanent, double min_permanent) {
+inline bool stageBApplies(double permanent, double min_permanent) {
   return permanent > min_permanent && permanent < kMaxPermanent;
 }
 

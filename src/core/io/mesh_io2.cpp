@@ -156,7 +156,7 @@ Mesh2 readMesh2(const std::string& path) {
   throw InputError(path + ": unknown mesh format");
 }
 
-void writeMesh2(const Mesh2& mesh, const std::string& path) {
+void writeMesh2(const std::string& path, const Mesh2& mesh) {
   const std::optional<Format> format = formatOf(path);
   if (!format)
     throw InputError("cannot write " + path + ": unknown mesh file extension (accepted: .off, .obj, .ply)");

@@ -26,7 +26,7 @@ Mesh2 readMesh2(const std::string& path);
 // that reads back to the same double (PLY declares them double). Elements
 // marked deleted are skipped and the vertices renumbered. Throws InputError
 // for an unknown extension, a non-finite coordinate or a failed write.
-void writeMesh2(const Mesh2& mesh, const std::string& path);
+void writeMesh2(const std::string& path, const Mesh2& mesh);
 
 // True for the extensions readMesh2/writeMesh2 accept (.off, .obj, .ply, any case).
 bool isMesh2Path(const std::string& path);

@@ -148,11 +148,11 @@ void checkWritable(const std::string& path, const TetMesh& mesh, const TetFields
 
 } // namespace
 
-bool isTetMeshPath(const std::string& path) {
+bool isMesh3Path(const std::string& path) {
   return formatOf(path).has_value();
 }
 
-TetMesh readTetMesh(const std::string& path) {
+TetMesh readMesh3(const std::string& path) {
   const std::optional<Format> format = formatOf(path);
   if (!format)
     throw InputError(path + ": unknown tetrahedral mesh file extension (accepted: .mesh, .ele)");
@@ -167,7 +167,7 @@ TetMesh readTetMesh(const std::string& path) {
   throw InputError(path + ": .vtk files are written, not read; give a .mesh or .ele file");
 }
 
-void writeTetMesh(const std::string& path, const TetMesh& mesh, const TetFields* fields) {
+void writeMesh3(const std::string& path, const TetMesh& mesh, const TetFields* fields) {
   const std::optional<Format> format = formatOf(path);
   if (!format)
     throw InputError("cannot write " + path +

@@ -18,9 +18,9 @@ struct TetFields {
   std::vector<std::pair<std::string, std::vector<double>>> cell;
 };
 
-// True for the extensions readTetMesh/writeTetMesh know (.mesh, .ele, .vtk,
+// True for the extensions readMesh3/writeMesh3 know (.mesh, .ele, .vtk,
 // any case). .vtk is write only.
-bool isTetMeshPath(const std::string& path);
+bool isMesh3Path(const std::string& path);
 
 // Reads a tetrahedral mesh; the format follows the extension, case-insensitively.
 //  .mesh  ASCII Medit (MeshVersionFormatted 1-4, Dimension 3): Vertices and
@@ -40,7 +40,7 @@ bool isTetMeshPath(const std::string& path);
 // range, a tet that repeats a vertex, a count that disagrees with the body, a
 // file that ends early), and for a 2D file, a file without tetrahedra, a
 // binary or .vtk file.
-TetMesh readTetMesh(const std::string& path);
+TetMesh readMesh3(const std::string& path);
 
 // Writes atomically (atomic_file.h) as ASCII; the format follows the extension:
 //  .mesh  MeshVersionFormatted 2: Vertices (reference 1 for a boundary vertex
@@ -60,6 +60,6 @@ TetMesh readTetMesh(const std::string& path);
 // non-finite coordinate, a tet index out of range, a boundary array or field
 // of the wrong size, a bad field name or a non-finite field value; and for a
 // failed write (then no temporary is left and no existing file is clobbered).
-void writeTetMesh(const std::string& path, const TetMesh& mesh, const TetFields* fields = nullptr);
+void writeMesh3(const std::string& path, const TetMesh& mesh, const TetFields* fields = nullptr);
 
 } // namespace vdt

@@ -60,7 +60,7 @@ std::uint64_t hilbertIndex2(std::uint32_t x, std::uint32_t y, int order) {
   return d;
 }
 
-std::vector<std::uint32_t> brioHilbertOrder(std::span<const glm::dvec2> points, std::uint64_t seed) {
+std::vector<std::uint32_t> brioHilbertOrder2(std::span<const glm::dvec2> points, std::uint64_t seed) {
   const std::size_t n = points.size();
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);

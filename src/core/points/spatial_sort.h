@@ -17,13 +17,13 @@ std::uint64_t hilbertIndex2(std::uint32_t x, std::uint32_t y, int order);
 
 // A permutation of 0..points.size()-1 in BRIO + Hilbert order, reproducible
 // for a given seed.
-std::vector<std::uint32_t> brioHilbertOrder(std::span<const glm::dvec2> points, std::uint64_t seed);
+std::vector<std::uint32_t> brioHilbertOrder2(std::span<const glm::dvec2> points, std::uint64_t seed);
 
 // Hilbert index of (x, y, z) in [0, 2^order)^3 (order <= 21): consecutive
 // indices are face-adjacent cells.
 std::uint64_t hilbertIndex3(std::uint32_t x, std::uint32_t y, std::uint32_t z, int order);
 
-// The 3D counterpart of brioHilbertOrder.
+// The 3D counterpart of brioHilbertOrder2.
 std::vector<std::uint32_t> brioHilbertOrder3(std::span<const glm::dvec3> points, std::uint64_t seed);
 
 } // namespace vdt

@@ -346,7 +346,7 @@ TetId insertVertex(TetComplex& mesh, VertexId v, TetId hint) {
   return inserter.insert(v, hint, true);
 }
 
-Delaunay3Result delaunay3d(std::span<const glm::dvec3> input, Delaunay3Method method, std::uint64_t seed) {
+Delaunay3Result delaunay3(std::span<const glm::dvec3> input, Delaunay3Method method, std::uint64_t seed) {
   Delaunay3Result result;
   Delaunay3Stats& stats = result.stats;
   stats.inputPoints = input.size();

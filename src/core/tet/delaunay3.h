@@ -38,7 +38,7 @@ enum class Delaunay3Method { Incremental, QuickHull };
 // vertices marked boundary. Exact predicates with the symbolic perturbation
 // of predicates_sos.h: no flat tet ever, grids and cospherical sets included.
 // Throws InputError for fewer than 4 distinct points or all points coplanar.
-Delaunay3Result delaunay3d(std::span<const glm::dvec3> points, Delaunay3Method method = Delaunay3Method::Incremental,
+Delaunay3Result delaunay3(std::span<const glm::dvec3> points, Delaunay3Method method = Delaunay3Method::Incremental,
                            std::uint64_t seed = 0x5eed);
 
 // --- Pieces for other algorithms (vertex relocation, repair) ---------------

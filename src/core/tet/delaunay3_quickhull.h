@@ -15,7 +15,7 @@
 
 namespace vdt {
 
-// Points must be distinct (delaunay3d() merges duplicates before calling).
+// Points must be distinct (delaunay3() merges duplicates before calling).
 // Throws InputError for fewer than 4 points or all points coplanar.
 TetComplex quickhullDelaunay3(std::span<const glm::dvec3> points, Delaunay3Stats* stats = nullptr);
 

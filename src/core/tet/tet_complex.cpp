@@ -175,7 +175,7 @@ TetMesh TetComplex::toTetMesh() const {
 bool TetComplex::isValid(bool requireDelaunay) const {
   Validate3Options options;
   options.requireDelaunay = requireDelaunay;
-  return validate(*this, options).ok;
+  return validate3(*this, options).ok;
 }
 
 double TetComplex::bytesPerTet() const {

@@ -128,7 +128,7 @@ public:
 
   // The full invariant check of validate3.h (adjacency, exact orientation,
   // convex hull, volumes, Euler characteristic, Delaunay), for tests and
-  // debug runs; validate() gives the problems found.
+  // debug runs; validate3() gives the problems found.
   bool isValid(bool requireDelaunay = true) const;
 
   // Bytes held per live tet by the tet arrays (capacity included), for the

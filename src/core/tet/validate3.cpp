@@ -280,7 +280,7 @@ void checkDelaunay(const TetComplex& m, Report& rep) {
 
 } // namespace
 
-Validation3 validate(const TetComplex& mesh, const Validate3Options& options) {
+Validation3 validate3(const TetComplex& mesh, const Validate3Options& options) {
   Validation3 r;
   Report rep(r);
   checkIds(mesh, rep);

@@ -27,6 +27,6 @@ struct Validate3Options {
 // volumes sum to the hull volume (relative 1e-9, a floating sanity check);
 // Euler characteristic V − E + F − T = 1 of the finite complex; and, when
 // asked, every interior face is locally Delaunay under the perturbation.
-Validation3 validate(const TetComplex& mesh, const Validate3Options& options = {});
+Validation3 validate3(const TetComplex& mesh, const Validate3Options& options = {});
 
 } // namespace vdt

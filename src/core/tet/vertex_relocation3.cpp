@@ -97,7 +97,7 @@ bool removeVertex(TetComplex& mesh, VertexId v) {
     s.linkPoints.push_back(mesh.points[w]);
   Delaunay3Result local;
   try {
-    local = delaunay3d(s.linkPoints);
+    local = delaunay3(s.linkPoints);
   } catch (const InputError&) {
     return false; // a flat link: not the star of an interior vertex
   }

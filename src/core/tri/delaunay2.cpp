@@ -165,7 +165,7 @@ private:
 
 } // namespace
 
-Delaunay2Result delaunay2d(std::span<const glm::dvec2> input, std::uint64_t seed) {
+Delaunay2Result delaunay2(std::span<const glm::dvec2> input, std::uint64_t seed) {
   Delaunay2Result result;
   Delaunay2Stats& stats = result.stats;
   stats.inputPoints = input.size();
@@ -200,7 +200,7 @@ Delaunay2Result delaunay2d(std::span<const glm::dvec2> input, std::uint64_t seed
   if (pts.size() < 3)
     throw InputError("need at least 3 distinct points to triangulate, got " + std::to_string(pts.size()));
 
-  std::vector<std::uint32_t> order = brioHilbertOrder(pts, seed);
+  std::vector<std::uint32_t> order = brioHilbertOrder2(pts, seed);
   // The first triangle: the first point, the next, and the first point not
   // collinear with them. The collinear ones skipped are inserted later.
   std::size_t third = 2;

@@ -35,6 +35,6 @@ struct Delaunay2Result {
 // is flipped only when the opposite point is strictly inside the circle, and a
 // point exactly on an edge splits the edge, so no zero-area triangle appears.
 // Throws InputError for fewer than 3 distinct points or all points collinear.
-Delaunay2Result delaunay2d(std::span<const glm::dvec2> points, std::uint64_t seed = 0x5eed);
+Delaunay2Result delaunay2(std::span<const glm::dvec2> points, std::uint64_t seed = 0x5eed);
 
 } // namespace vdt

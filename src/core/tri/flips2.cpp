@@ -54,8 +54,8 @@ void flipEdge(Mesh2& mesh, Mesh2::EdgeHandle e) {
     mesh.set_halfedge_handle(vb0, b1);
 }
 
-FlipResult lawsonFlips(Mesh2& mesh, std::span<const Mesh2::EdgeHandle> seeds) {
-  FlipResult result;
+Repair2Stats lawsonRepair2(Mesh2& mesh, std::span<const Mesh2::EdgeHandle> seeds) {
+  Repair2Stats result;
   // No "already queued" marks: they would cost O(edges) per call, and the
   // thesis scheme calls this once per vertex. A duplicate costs one test.
   std::vector<Mesh2::EdgeHandle> stack(seeds.begin(), seeds.end());
@@ -93,9 +93,9 @@ std::vector<Mesh2::EdgeHandle> illegalEdges(const Mesh2& mesh, const std::atomic
   return result;
 }
 
-FlipResult lawsonFlipsAll(Mesh2& mesh) {
+Repair2Stats lawsonRepairAll2(Mesh2& mesh) {
   const std::vector<Mesh2::EdgeHandle> seeds = illegalEdges(mesh);
-  return lawsonFlips(mesh, seeds);
+  return lawsonRepair2(mesh, seeds);
 }
 
 } // namespace vdt

@@ -24,7 +24,7 @@ bool isFlipConvex(const Mesh2& mesh, Mesh2::EdgeHandle e);
 // through assertions left on in Debian's build, a third of the flip cost.)
 void flipEdge(Mesh2& mesh, Mesh2::EdgeHandle e);
 
-struct FlipResult {
+struct Repair2Stats {
   std::size_t flips = 0;
   std::vector<int> flippedEdges; // edge indices flipped (an edge flipped twice appears twice)
 };
@@ -34,13 +34,13 @@ struct FlipResult {
 // terminates at a Delaunay triangulation of the same vertex set and hull,
 // from any valid triangulation. Each flip also raises the hyperbolic energy
 // (the Delaunay pair maximises it), so repair never lowers it.
-FlipResult lawsonFlips(Mesh2& mesh, std::span<const Mesh2::EdgeHandle> seeds);
+Repair2Stats lawsonRepair2(Mesh2& mesh, std::span<const Mesh2::EdgeHandle> seeds);
 
 // The illegal edges of the mesh, found in parallel (read-only). A raised
 // `cancel` skips the remaining work (the result is then incomplete).
 std::vector<Mesh2::EdgeHandle> illegalEdges(const Mesh2& mesh, const std::atomic<bool>* cancel = nullptr);
 
 // Lawson's algorithm over the whole mesh: seeded with illegalEdges(mesh).
-FlipResult lawsonFlipsAll(Mesh2& mesh);
+Repair2Stats lawsonRepairAll2(Mesh2& mesh);
 
 } // namespace vdt

@@ -40,7 +40,7 @@ std::vector<int> hullPointsWithCollinear(const std::vector<glm::dvec2>& pts) {
 
 } // namespace
 
-Validation2 validateMesh2(const Mesh2& mesh, bool requireDelaunay) {
+Validation2 validate2(const Mesh2& mesh, bool requireDelaunay) {
   Validation2 r;
   auto fail = [&](const std::string& what) {
     if (r.valid)

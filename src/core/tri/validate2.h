@@ -21,6 +21,6 @@ struct Validation2 {
 // triangle areas sum to the hull area (relative 1e-9, the only rounding
 // tolerance, since areas are sums of products); and, when requireDelaunay,
 // every interior edge locally Delaunay (exact incircle <= 0).
-Validation2 validateMesh2(const Mesh2& mesh, bool requireDelaunay = true);
+Validation2 validate2(const Mesh2& mesh, bool requireDelaunay = true);
 
 } // namespace vdt

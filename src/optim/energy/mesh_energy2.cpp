@@ -23,7 +23,7 @@ double compensatedSum(std::span<const double> values) {
   return sum + c;
 }
 
-double meshEnergy(const TriangleSoup2& soup, std::span<const glm::dvec2> pos, EnergyWorkspace2& ws) {
+double meshEnergy2(const TriangleSoup& soup, std::span<const glm::dvec2> pos, EnergyWorkspace2& ws) {
   ws.faceEnergy.resize(soup.tris.size());
   forEachInBlocks(soup.tris.size(), kGrain, ws.cancel, [&](std::size_t t) {
     const auto& tri = soup.tris[t];
@@ -32,7 +32,7 @@ double meshEnergy(const TriangleSoup2& soup, std::span<const glm::dvec2> pos, En
   return compensatedSum(ws.faceEnergy);
 }
 
-double meshEnergyGradient(const TriangleSoup2& soup, std::span<const glm::dvec2> pos, EnergyWorkspace2& ws,
+double meshEnergyGradient2(const TriangleSoup& soup, std::span<const glm::dvec2> pos, EnergyWorkspace2& ws,
                           std::vector<glm::dvec2>& grad) {
   ws.faceEnergy.resize(soup.tris.size());
   ws.cornerGrad.resize(3 * soup.tris.size());
@@ -47,7 +47,7 @@ double meshEnergyGradient(const TriangleSoup2& soup, std::span<const glm::dvec2>
   return compensatedSum(ws.faceEnergy);
 }
 
-bool allTrianglesPositive(const TriangleSoup2& soup, std::span<const glm::dvec2> pos,
+bool allTrianglesPositive(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
                           const std::atomic<bool>* cancel) {
   return allInBlocks(soup.tris.size(), kGrain, cancel, [&](std::size_t t) {
     const auto& tri = soup.tris[t];

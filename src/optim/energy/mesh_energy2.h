@@ -23,15 +23,15 @@ struct EnergyWorkspace2 {
 };
 
 // Total energy at positions `pos` (same indexing as soup.pos).
-double meshEnergy(const TriangleSoup2& soup, std::span<const glm::dvec2> pos, EnergyWorkspace2& ws);
+double meshEnergy2(const TriangleSoup& soup, std::span<const glm::dvec2> pos, EnergyWorkspace2& ws);
 
 // Total energy and its gradient (written to grad, sized to the vertex count).
-double meshEnergyGradient(const TriangleSoup2& soup, std::span<const glm::dvec2> pos, EnergyWorkspace2& ws,
+double meshEnergyGradient2(const TriangleSoup& soup, std::span<const glm::dvec2> pos, EnergyWorkspace2& ws,
                           std::vector<glm::dvec2>& grad);
 
 // True when every triangle is strictly positively oriented at `pos`
 // (exact orient2d): the move inverted or flattened nothing.
-bool allTrianglesPositive(const TriangleSoup2& soup, std::span<const glm::dvec2> pos,
+bool allTrianglesPositive(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
                           const std::atomic<bool>* cancel = nullptr);
 
 // Σ of values in index order with Neumaier compensation.

@@ -14,7 +14,7 @@ constexpr std::size_t kTetGrain = 1024;
 constexpr std::size_t kVertexGrain = 4096;
 } // namespace
 
-double meshEnergy3(const TetSoup3& soup, std::span<const glm::dvec3> pos, EnergyWorkspace3& ws) {
+double meshEnergy3(const TetSoup& soup, std::span<const glm::dvec3> pos, EnergyWorkspace3& ws) {
   ws.tetEnergy.resize(soup.tets.size());
   forEachInBlocks(soup.tets.size(), kTetGrain, ws.cancel, [&](std::size_t t) {
     const auto& v = soup.tets[t];
@@ -23,7 +23,7 @@ double meshEnergy3(const TetSoup3& soup, std::span<const glm::dvec3> pos, Energy
   return compensatedSum(ws.tetEnergy);
 }
 
-double meshEnergyGradient3(const TetSoup3& soup, std::span<const glm::dvec3> pos, EnergyWorkspace3& ws,
+double meshEnergyGradient3(const TetSoup& soup, std::span<const glm::dvec3> pos, EnergyWorkspace3& ws,
                            std::vector<glm::dvec3>& grad) {
   ws.tetEnergy.resize(soup.tets.size());
   ws.cornerGrad.resize(4 * soup.tets.size());
@@ -38,7 +38,7 @@ double meshEnergyGradient3(const TetSoup3& soup, std::span<const glm::dvec3> pos
   return compensatedSum(ws.tetEnergy);
 }
 
-StarEnergy3 vertexStarEnergy3(const TetSoup3& soup, std::span<const glm::dvec3> pos, std::uint32_t v) {
+StarEnergy3 vertexStarEnergy3(const TetSoup& soup, std::span<const glm::dvec3> pos, std::uint32_t v) {
   StarEnergy3 s;
   for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i) {
     const std::uint32_t corner = soup.incCorner[i];
@@ -50,7 +50,7 @@ StarEnergy3 vertexStarEnergy3(const TetSoup3& soup, std::span<const glm::dvec3> 
   return s;
 }
 
-bool allTetsPositive(const TetSoup3& soup, std::span<const glm::dvec3> pos, const std::atomic<bool>* cancel) {
+bool allTetsPositive(const TetSoup& soup, std::span<const glm::dvec3> pos, const std::atomic<bool>* cancel) {
   return allInBlocks(soup.tets.size(), kTetGrain, cancel, [&](std::size_t t) {
     const auto& v = soup.tets[t];
     return predicates::orient3d(pos[v[0]], pos[v[1]], pos[v[2]], pos[v[3]]) > 0;

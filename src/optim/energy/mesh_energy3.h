@@ -26,11 +26,11 @@ struct EnergyWorkspace3 {
 
 // Total energy at positions `pos` (indexed by vertex id; at least
 // soup.numVertices() entries).
-double meshEnergy3(const TetSoup3& soup, std::span<const glm::dvec3> pos, EnergyWorkspace3& ws);
+double meshEnergy3(const TetSoup& soup, std::span<const glm::dvec3> pos, EnergyWorkspace3& ws);
 
 // Total energy and its gradient (written to grad, sized to soup.numVertices();
 // a vertex in no tet gets 0).
-double meshEnergyGradient3(const TetSoup3& soup, std::span<const glm::dvec3> pos, EnergyWorkspace3& ws,
+double meshEnergyGradient3(const TetSoup& soup, std::span<const glm::dvec3> pos, EnergyWorkspace3& ws,
                            std::vector<glm::dvec3>& grad);
 
 // The energy of the tets around vertex v and its gradient at v (the thesis
@@ -40,12 +40,12 @@ struct StarEnergy3 {
   double energy = 0.0;
   glm::dvec3 grad{0.0};
 };
-StarEnergy3 vertexStarEnergy3(const TetSoup3& soup, std::span<const glm::dvec3> pos, std::uint32_t v);
+StarEnergy3 vertexStarEnergy3(const TetSoup& soup, std::span<const glm::dvec3> pos, std::uint32_t v);
 
 // True when every tet is strictly positively oriented at `pos` (exact
 // orient3d): the move inverted or flattened nothing. A raised cancel flag
 // makes it return false.
-bool allTetsPositive(const TetSoup3& soup, std::span<const glm::dvec3> pos,
+bool allTetsPositive(const TetSoup& soup, std::span<const glm::dvec3> pos,
                      const std::atomic<bool>* cancel = nullptr);
 
 } // namespace vdt

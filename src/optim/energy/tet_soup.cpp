@@ -6,14 +6,14 @@
 
 namespace vdt {
 
-TetSoup3 TetSoup3::fromComplex(const TetComplex& complex) {
-  TetSoup3 s;
+TetSoup TetSoup::fromComplex(const TetComplex& complex) {
+  TetSoup s;
   s.updateConnectivity(complex);
   return s;
 }
 
-TetSoup3 TetSoup3::fromTets(std::size_t vertexCount, std::span<const std::array<std::uint32_t, 4>> tets) {
-  TetSoup3 s;
+TetSoup TetSoup::fromTets(std::size_t vertexCount, std::span<const std::array<std::uint32_t, 4>> tets) {
+  TetSoup s;
   s.tets.assign(tets.begin(), tets.end());
   for (std::size_t t = 0; t < s.tets.size(); ++t)
     for (std::uint32_t v : s.tets[t])
@@ -24,12 +24,12 @@ TetSoup3 TetSoup3::fromTets(std::size_t vertexCount, std::span<const std::array<
   return s;
 }
 
-void TetSoup3::updateConnectivity(const TetComplex& complex) {
+void TetSoup::updateConnectivity(const TetComplex& complex) {
   tets = complex.finiteTets();
   buildIncidence(complex.vertexCount());
 }
 
-void TetSoup3::buildIncidence(std::size_t vertexCount) {
+void TetSoup::buildIncidence(std::size_t vertexCount) {
   if (tets.size() > (std::size_t{1} << 30))
     throw InputError(std::to_string(tets.size()) + " tets: more than the 2^30 this build supports");
   incStart.assign(vertexCount + 1, 0);

@@ -12,7 +12,7 @@
 
 namespace vdt {
 
-struct TetSoup3 {
+struct TetSoup {
   std::vector<std::array<std::uint32_t, 4>> tets; // positively oriented when built from a complex
   // Incidence: for vertex v, entries incStart[v]..incStart[v+1] of incCorner
   // hold 4·t + k for each tet t whose corner k is v, in increasing order.
@@ -20,10 +20,10 @@ struct TetSoup3 {
   std::vector<std::uint32_t> incCorner;
 
   // The complex's finite tets, in slot order.
-  static TetSoup3 fromComplex(const TetComplex& complex);
+  static TetSoup fromComplex(const TetComplex& complex);
   // Any tets over vertices 0..vertexCount−1. Throws InputError for a vertex
   // id out of range or more than 2^30 tets (corner ids are 32-bit).
-  static TetSoup3 fromTets(std::size_t vertexCount, std::span<const std::array<std::uint32_t, 4>> tets);
+  static TetSoup fromTets(std::size_t vertexCount, std::span<const std::array<std::uint32_t, 4>> tets);
   void updateConnectivity(const TetComplex& complex); // after flips
 
   std::size_t numVertices() const { return incStart.empty() ? 0 : incStart.size() - 1; }

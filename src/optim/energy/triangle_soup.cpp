@@ -2,8 +2,8 @@
 
 namespace vdt {
 
-TriangleSoup2 TriangleSoup2::fromMesh(const Mesh2& mesh) {
-  TriangleSoup2 s;
+TriangleSoup TriangleSoup::fromMesh(const Mesh2& mesh) {
+  TriangleSoup s;
   s.pos.resize(mesh.n_vertices());
   s.fixed.resize(mesh.n_vertices());
   for (auto v : mesh.vertices()) {
@@ -14,7 +14,7 @@ TriangleSoup2 TriangleSoup2::fromMesh(const Mesh2& mesh) {
   return s;
 }
 
-void TriangleSoup2::updateConnectivity(const Mesh2& mesh) {
+void TriangleSoup::updateConnectivity(const Mesh2& mesh) {
   tris.resize(mesh.n_faces());
   for (auto f : mesh.faces()) {
     auto h = mesh.halfedge_handle(f);

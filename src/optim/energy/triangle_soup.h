@@ -11,7 +11,7 @@
 
 namespace vdt {
 
-struct TriangleSoup2 {
+struct TriangleSoup {
   std::vector<glm::dvec2> pos;
   std::vector<std::array<std::uint32_t, 3>> tris; // counter-clockwise
   std::vector<char> fixed;                        // 1 for boundary vertices
@@ -20,7 +20,7 @@ struct TriangleSoup2 {
   std::vector<std::uint32_t> incStart;
   std::vector<std::uint32_t> incCorner;
 
-  static TriangleSoup2 fromMesh(const Mesh2& mesh);
+  static TriangleSoup fromMesh(const Mesh2& mesh);
   void updateConnectivity(const Mesh2& mesh); // after flips; keeps pos/fixed
   std::size_t numVertices() const { return pos.size(); }
 };

@@ -11,7 +11,7 @@
 
 namespace vdt {
 
-Quality2 evaluate2d(const Mesh2& mesh) {
+Quality2 evaluate2(const Mesh2& mesh) {
   Quality2 q;
   q.simplices = mesh.n_faces();
   std::vector<double> degrees;

@@ -21,6 +21,6 @@ struct Quality2 {
   std::vector<std::size_t> angleHistogram; // 180 bins of 1°
 };
 
-Quality2 evaluate2d(const Mesh2& mesh);
+Quality2 evaluate2(const Mesh2& mesh);
 
 } // namespace vdt

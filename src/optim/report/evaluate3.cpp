@@ -144,7 +144,7 @@ struct FaceRecord {
 
 } // namespace
 
-Quality3 evaluate3d(const TetMesh& mesh) {
+Quality3 evaluate3(const TetMesh& mesh) {
   const std::span<const glm::dvec3> p(mesh.points);
   const std::size_t nv = p.size();
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
@@ -192,7 +192,7 @@ Quality3 evaluate3d(const TetMesh& mesh) {
   return q;
 }
 
-Quality3 evaluate3d(const TetComplex& complex, TetResults3* perTet, const std::atomic<bool>* cancel) {
+Quality3 evaluate3(const TetComplex& complex, TetResults3* perTet, const std::atomic<bool>* cancel) {
   if (raised(cancel))
     return {};
   // Finite tets in slot order, and each slot's index among them.

@@ -43,9 +43,9 @@ struct Quality3 {
 
 // Boundary vertices (for interiorSlivers): mesh.boundary when it has one
 // flag per point, else the vertices of faces that belong to a single tet.
-Quality3 evaluate3d(const TetMesh& mesh);
+Quality3 evaluate3(const TetMesh& mesh);
 
-// The per-tet values evaluate3d computes on the way, for callers that also
+// The per-tet values evaluate3 computes on the way, for callers that also
 // colour by them (the visualiser's snapshots), in the order of
 // TetComplex::finiteTets().
 struct TetResults3 {
@@ -58,7 +58,7 @@ struct TetResults3 {
 // per-tet values, so a caller never computes them twice. Once *cancel is
 // raised (it may be null) the remaining work is skipped and the result
 // means nothing (the visualiser's worker abandons a snapshot so).
-Quality3 evaluate3d(const TetComplex& complex, TetResults3* perTet = nullptr,
+Quality3 evaluate3(const TetComplex& complex, TetResults3* perTet = nullptr,
                     const std::atomic<bool>* cancel = nullptr);
 
 // E / E_reg of every tet, in order, in parallel (a quality in [0, 1] for

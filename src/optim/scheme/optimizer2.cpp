@@ -26,31 +26,31 @@ constexpr double kReach = 0.3;
 
 } // namespace
 
-Scheme2 parseScheme(const std::string& name) {
+Scheme parseScheme(const std::string& name) {
   if (name == "fast")
-    return Scheme2::Fast;
+    return Scheme::Fast;
   if (name == "thesis")
-    return Scheme2::Thesis;
+    return Scheme::Thesis;
   throw InputError("unknown scheme '" + name + "' (expected fast or thesis)");
 }
 
 Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options) : mesh_(std::move(mesh)), options_(options) {
   if (options_.step <= 0.0)
-    options_.step = options_.scheme == Scheme2::Thesis ? 1e-3 : 0.1;
+    options_.step = options_.scheme == Scheme::Thesis ? 1e-3 : 0.1;
   arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
                                 : std::make_unique<tbb::task_arena>();
-  soup_ = TriangleSoup2::fromMesh(mesh_);
+  soup_ = TriangleSoup::fromMesh(mesh_);
   for (std::uint32_t v = 0; v < soup_.numVertices(); ++v)
     if (!soup_.fixed[v])
       interior_.push_back(v);
-  arena_->execute([&] { energy_ = meshEnergy(soup_, soup_.pos, ws_); });
+  arena_->execute([&] { energy_ = meshEnergy2(soup_, soup_.pos, ws_); });
 }
 
 Optimizer2::~Optimizer2() = default;
 
-IterationRecord Optimizer2::iterate() {
-  IterationRecord rec;
-  arena_->execute([&] { rec = options_.scheme == Scheme2::Fast ? iterateFast() : iterateThesis(); });
+IterationRecord2 Optimizer2::iterate() {
+  IterationRecord2 rec;
+  arena_->execute([&] { rec = options_.scheme == Scheme::Fast ? iterateFast() : iterateThesis(); });
   return rec;
 }
 
@@ -81,15 +81,15 @@ void Optimizer2::writeBack() {
   }
 }
 
-IterationRecord Optimizer2::iterateFast() {
+IterationRecord2 Optimizer2::iterateFast() {
   const auto start = Clock::now();
   // The mesh's side of fastIteration (fast_ascent.h).
   struct Hooks {
     Optimizer2& o;
     double energyGradient(std::vector<glm::dvec2>& grad) {
-      return meshEnergyGradient(o.soup_, o.soup_.pos, o.ws_, grad);
+      return meshEnergyGradient2(o.soup_, o.soup_.pos, o.ws_, grad);
     }
-    double energy(const std::vector<glm::dvec2>& q) { return meshEnergy(o.soup_, q, o.ws_); }
+    double energy(const std::vector<glm::dvec2>& q) { return meshEnergy2(o.soup_, q, o.ws_); }
     bool positive(const std::vector<glm::dvec2>& q) { return allTrianglesPositive(o.soup_, q, o.cancel_); }
     void scales(std::vector<double>& h, std::vector<double>& reach) {
       std::vector<double> hv, rv;
@@ -102,12 +102,12 @@ IterationRecord Optimizer2::iterateFast() {
       }
     }
     std::vector<glm::dvec2>& positions() { return o.soup_.pos; }
-    bool repair(IterationRecord& rec) {
+    bool repair(IterationRecord2& rec) {
       o.writeBack();
       const std::vector<Mesh2::EdgeHandle> illegal = illegalEdges(o.mesh_, o.cancel_);
       if (o.cancelRequested())
         return false;
-      FlipResult flips = lawsonFlips(o.mesh_, illegal);
+      Repair2Stats flips = lawsonRepair2(o.mesh_, illegal);
       if (flips.flips > 0)
         o.soup_.updateConnectivity(o.mesh_);
       rec.flips = flips.flips;
@@ -116,7 +116,7 @@ IterationRecord Optimizer2::iterateFast() {
     }
     bool cancelled() const { return o.cancelRequested(); }
   } hooks{*this};
-  IterationRecord rec = fastIteration<glm::dvec2, IterationRecord>(ascent_, hooks, interior_, options_.step,
+  IterationRecord2 rec = fastIteration<glm::dvec2, IterationRecord2>(ascent_, hooks, interior_, options_.step,
                                                                    options_.tol, converged_);
   if (rec.cancelled)
     return rec;
@@ -127,7 +127,7 @@ IterationRecord Optimizer2::iterateFast() {
   return rec;
 }
 
-bool Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord& rec, VertexStep* step) {
+bool Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord2& rec, VertexStep2* step) {
   const Mesh2::VertexHandle v(static_cast<int>(vi));
   auto tick = Clock::now();
   glm::dvec2 g(0.0);
@@ -177,7 +177,7 @@ bool Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord& rec, Vertex
   for (auto fh : mesh_.vf_range(v))
     for (auto e : mesh_.fe_range(fh))
       seeds.push_back(e);
-  FlipResult flips = lawsonFlips(mesh_, seeds);
+  Repair2Stats flips = lawsonRepair2(mesh_, seeds);
   rec.flips += flips.flips;
   rec.flippedEdges.insert(rec.flippedEdges.end(), flips.flippedEdges.begin(), flips.flippedEdges.end());
   rec.secondsRepair += since(tick);
@@ -189,13 +189,13 @@ bool Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord& rec, Vertex
   return true;
 }
 
-IterationRecord Optimizer2::finishThesisIteration() {
-  IterationRecord rec = std::move(pending_);
+IterationRecord2 Optimizer2::finishThesisIteration() {
+  IterationRecord2 rec = std::move(pending_);
   pending_ = {};
   const auto tick = Clock::now();
-  soup_ = TriangleSoup2::fromMesh(mesh_);
+  soup_ = TriangleSoup::fromMesh(mesh_);
   const double e0 = energy_;
-  energy_ = meshEnergy(soup_, soup_.pos, ws_);
+  energy_ = meshEnergy2(soup_, soup_.pos, ws_);
   rec.secondsEnergy += since(tick);
   if (cancelRequested()) { // the energy is meaningless then
     rec.cancelled = true;
@@ -211,13 +211,13 @@ IterationRecord Optimizer2::finishThesisIteration() {
   return rec;
 }
 
-IterationRecord Optimizer2::iterateThesis() {
+IterationRecord2 Optimizer2::iterateThesis() {
   // Goes on from where stepVertex() left off, so any mix of vertex steps
   // and iterations visits the vertices in the same order.
   const auto start = Clock::now();
   for (; cursor_ < interior_.size(); ++cursor_) {
     if (cancelRequested()) {
-      IterationRecord rec = std::move(pending_);
+      IterationRecord2 rec = std::move(pending_);
       pending_ = {};
       rec.cancelled = true;
       return rec;
@@ -228,11 +228,11 @@ IterationRecord Optimizer2::iterateThesis() {
   return finishThesisIteration();
 }
 
-VertexStep Optimizer2::stepVertex() {
-  if (options_.scheme != Scheme2::Thesis)
+VertexStep2 Optimizer2::stepVertex() {
+  if (options_.scheme != Scheme::Thesis)
     throw InputError(
         "stepping one vertex needs the thesis scheme; the fast scheme moves all vertices at once");
-  VertexStep step;
+  VertexStep2 step;
   arena_->execute([&] {
     const auto start = Clock::now();
     if (cursor_ < interior_.size())

@@ -16,15 +16,15 @@
 
 namespace vdt {
 
-enum class Scheme2 {
+enum class Scheme {
   Fast,   // all vertices at once, preconditioned L-BFGS, line search, Lawson repair
   Thesis, // the thesis' Algorithm 2: per vertex, normalised gradient, step ε, flips
 };
 
-Scheme2 parseScheme(const std::string& name); // "fast" | "thesis"; throws InputError
+Scheme parseScheme(const std::string& name); // "fast" | "thesis"; throws InputError
 
 struct Optimizer2Options {
-  Scheme2 scheme = Scheme2::Fast;
+  Scheme scheme = Scheme::Fast;
   // Thesis: the step ε in the mesh's units. Fast: the first trial step as a
   // fraction of each vertex's mean edge length. <= 0 picks the default
   // (1e-3 for the thesis scheme, 0.1 for fast).
@@ -33,7 +33,7 @@ struct Optimizer2Options {
   int threads = 0;    // 0: all hardware threads
 };
 
-struct IterationRecord {
+struct IterationRecord2 {
   int iteration = 0;   // 1-based number of the iteration just done
   double energy = 0.0; // after the iteration
   double maxDisplacement = 0.0;
@@ -49,13 +49,13 @@ struct IterationRecord {
 };
 
 // One vertex of the thesis scheme, for stepping through an iteration.
-struct VertexStep {
+struct VertexStep2 {
   int vertex = -1;               // the vertex visited (-1: none)
   glm::dvec2 from{0.0}, to{0.0}; // its position before and after
   bool moved = false;            // false: zero gradient, or the move would invert a triangle
   std::vector<int> flippedEdges; // edges the flips after this move changed
   bool iterationDone = false;    // this vertex was the last of an iteration
-  IterationRecord iteration;     // that iteration's record, when iterationDone
+  IterationRecord2 iteration;     // that iteration's record, when iterationDone
 };
 
 class Optimizer2 {
@@ -65,12 +65,12 @@ public:
   Optimizer2(const Optimizer2&) = delete;
   Optimizer2& operator=(const Optimizer2&) = delete;
 
-  IterationRecord iterate();
+  IterationRecord2 iterate();
 
   // Thesis scheme only (throws InputError otherwise): moves the next interior
   // vertex and repairs around it. Finishing the last vertex completes an
   // iteration, so n·(interior vertices) steps equal n iterations exactly.
-  VertexStep stepVertex();
+  VertexStep2 stepVertex();
   // Interior vertices already visited in the current thesis iteration.
   std::size_t verticesDoneThisIteration() const { return cursor_; }
 
@@ -94,10 +94,10 @@ public:
   const Optimizer2Options& options() const { return options_; }
 
 private:
-  IterationRecord iterateFast();
-  IterationRecord iterateThesis();
-  bool moveVertexThesis(std::uint32_t vertex, IterationRecord& rec, VertexStep* step);
-  IterationRecord finishThesisIteration();
+  IterationRecord2 iterateFast();
+  IterationRecord2 iterateThesis();
+  bool moveVertexThesis(std::uint32_t vertex, IterationRecord2& rec, VertexStep2* step);
+  IterationRecord2 finishThesisIteration();
   void writeBack();
   // Per interior vertex: mean incident edge length, and how far it may move.
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
@@ -108,14 +108,14 @@ private:
   Optimizer2Options options_;
   const std::atomic<bool>* cancel_ = nullptr;
   std::unique_ptr<tbb::task_arena> arena_;
-  TriangleSoup2 soup_;
+  TriangleSoup soup_;
   EnergyWorkspace2 ws_;
   std::vector<std::uint32_t> interior_;
   double energy_ = 0.0;
   int iteration_ = 0;
   bool converged_ = false;
   std::size_t cursor_ = 0;  // thesis: next interior vertex of the current iteration
-  IterationRecord pending_; // thesis: the current iteration's record so far
+  IterationRecord2 pending_; // thesis: the current iteration's record so far
 
   FastAscent<glm::dvec2> ascent_; // fast scheme: L-BFGS memory and convergence count
 };

@@ -29,10 +29,10 @@ constexpr double kReach = 0.3;
 } // namespace
 
 Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options) : mesh_(std::move(mesh)), options_(options) {
-  if (options_.step <= 0.0) options_.step = options_.scheme == Scheme2::Thesis ? 1e-3 : 0.1;
+  if (options_.step <= 0.0) options_.step = options_.scheme == Scheme::Thesis ? 1e-3 : 0.1;
   arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
                                 : std::make_unique<tbb::task_arena>();
-  soup_ = TetSoup3::fromComplex(mesh_);
+  soup_ = TetSoup::fromComplex(mesh_);
   pos_ = mesh_.points;
   for (VertexId v = 0; v < mesh_.vertexCount(); ++v)
     if (!mesh_.isBoundary(v) && mesh_.vertexTet[v] != kNoTet) interior_.push_back(v);
@@ -43,7 +43,7 @@ Optimizer3::~Optimizer3() = default;
 
 IterationRecord3 Optimizer3::iterate() {
   IterationRecord3 rec;
-  arena_->execute([&] { rec = options_.scheme == Scheme2::Fast ? iterateFast() : iterateThesis(); });
+  arena_->execute([&] { rec = options_.scheme == Scheme::Fast ? iterateFast() : iterateThesis(); });
   return rec;
 }
 
@@ -79,7 +79,7 @@ void Optimizer3::rebuild() {
   // Vertex ids survive: the points are distinct (no tet is flat), so the
   // v-th distinct point is vertex v. The fixed set is the caller's, kept.
   std::vector<std::uint8_t> flags = mesh_.vertexFlags;
-  Delaunay3Result dt = delaunay3d(mesh_.points);
+  Delaunay3Result dt = delaunay3(mesh_.points);
   mesh_ = std::move(dt.mesh);
   mesh_.vertexFlags = std::move(flags);
 }
@@ -204,7 +204,7 @@ IterationRecord3 Optimizer3::finishThesisIteration() {
   IterationRecord3 rec = std::exchange(pending_, IterationRecord3{});
   cursor_ = 0;
   const auto tick = Clock::now();
-  soup_ = TetSoup3::fromComplex(mesh_);
+  soup_ = TetSoup::fromComplex(mesh_);
   pos_ = mesh_.points;
   const double e0 = energy_;
   energy_ = meshEnergy3(soup_, pos_, ws_);
@@ -239,7 +239,7 @@ IterationRecord3 Optimizer3::iterateThesis() {
 }
 
 VertexStep3 Optimizer3::stepVertex() {
-  if (options_.scheme != Scheme2::Thesis)
+  if (options_.scheme != Scheme::Thesis)
     throw InputError("stepping one vertex needs the thesis scheme; the fast scheme moves all vertices at once");
   VertexStep3 step;
   arena_->execute([&] {

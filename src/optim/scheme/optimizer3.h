@@ -9,7 +9,7 @@
 #include "core/tet/tet_complex.h"
 #include "optim/scheme/fast_ascent.h"
 #include "optim/energy/mesh_energy3.h"
-#include "optim/scheme/optimizer2.h" // Scheme2, parseScheme
+#include "optim/scheme/optimizer2.h" // Scheme, parseScheme
 #include "optim/energy/tet_soup.h"
 
 #include <atomic>
@@ -20,7 +20,7 @@
 namespace vdt {
 
 struct Optimizer3Options {
-  Scheme2 scheme = Scheme2::Fast;
+  Scheme scheme = Scheme::Fast;
   // Thesis: the step ε in mesh units. Fast: the first trial step as a
   // fraction of each vertex's mean edge length. <= 0 picks the default
   // (1e-3 for the thesis scheme, 0.1 for fast).
@@ -50,7 +50,7 @@ struct IterationRecord3 {
 };
 
 // One vertex of the thesis scheme, for stepping through an iteration (the
-// 3D VertexStep).
+// 3D VertexStep2).
 struct VertexStep3 {
   VertexId vertex = kNoVertex;   // the vertex visited (kNoVertex: none)
   glm::dvec3 from{0.0}, to{0.0}; // its position before and after
@@ -119,7 +119,7 @@ private:
   Optimizer3Options options_;
   const std::atomic<bool>* cancel_ = nullptr;
   std::unique_ptr<tbb::task_arena> arena_;
-  TetSoup3 soup_;
+  TetSoup soup_;
   std::vector<glm::dvec3> pos_; // the complex's points, mirrored for the line search's trial copies
   EnergyWorkspace3 ws_;
   std::vector<VertexId> interior_;

@@ -33,7 +33,7 @@ struct Snapshot3 {
   // the renderer need not match faces (never null in a published snapshot).
   std::shared_ptr<const TetNeighbours> neighbours;
   std::shared_ptr<const TetValues3> values;  // never null in a published snapshot
-  Quality3 quality;                 // the state's quality report (evaluate3d)
+  Quality3 quality;                 // the state's quality report (evaluate3)
   std::size_t vertices = 0;         // in the triangulation (duplicates merged away are not)
   std::size_t boundaryVertices = 0;
   IterationRecord3 last;            // the iteration that produced this state (zeros for iteration 0)

@@ -190,7 +190,7 @@ WorkerStatus2 OptimizationWorker2::status() const {
   s.stepsLeft = stepsLeft_;
   s.phase = phase_;
   s.idle = !playing_ && stepsLeft_ == 0 && vertexStepsLeft_ == 0 && queue_.empty() &&
-           phase_ == WorkerPhase2::Idle && !unpublished_;
+           phase_ == WorkerPhase::Idle && !unpublished_;
   s.converged = converged_;
   s.iteration = iteration_;
   s.energy = energy_;
@@ -249,9 +249,9 @@ void OptimizationWorker2::run() {
       --stepsLeft_;
     if (work == Work::StepVertex)
       --vertexStepsLeft_;
-    phase_ = work == Work::Commands                              ? WorkerPhase2::Preparing
-             : work == Work::Iterate || work == Work::StepVertex ? WorkerPhase2::Iterating
-                                                                 : WorkerPhase2::Publishing;
+    phase_ = work == Work::Commands                              ? WorkerPhase::Preparing
+             : work == Work::Iterate || work == Work::StepVertex ? WorkerPhase::Iterating
+                                                                 : WorkerPhase::Publishing;
     lock.unlock();
     try {
       switch (work) {
@@ -282,7 +282,7 @@ void OptimizationWorker2::run() {
       fail("unknown error in the optimisation thread");
     }
     lock.lock();
-    phase_ = WorkerPhase2::Idle;
+    phase_ = WorkerPhase::Idle;
   }
 }
 
@@ -390,7 +390,7 @@ void OptimizationWorker2::prepareSpare(std::uint64_t generation) {
 
 void OptimizationWorker2::iterateOnce(std::uint64_t generation) {
   pristine_ = false; // even a cancelled iteration leaves its mark (the L-BFGS memory)
-  IterationRecord record = optimizer_->iterate();
+  IterationRecord2 record = optimizer_->iterate();
   if (record.cancelled || stop_)
     return; // a reset, load or the stop is pending, and it discards this state
   ++done_;
@@ -414,17 +414,17 @@ void OptimizationWorker2::iterateOnce(std::uint64_t generation) {
     const bool stopping = !playing_ && stepsLeft_ == 0;
     publishNow = stopping || Clock::now() - lastPublish_ >= publishInterval_;
     if (publishNow)
-      phase_ = WorkerPhase2::Publishing;
+      phase_ = WorkerPhase::Publishing;
   }
   if (publishNow)
     publishCurrent(generation);
 }
 
 void OptimizationWorker2::stepVertexOnce(std::uint64_t generation) {
-  if (optimizer_->options().scheme != Scheme2::Thesis)
+  if (optimizer_->options().scheme != Scheme::Thesis)
     throw InputError("Step vertex needs the thesis scheme: the fast scheme moves all vertices at once");
   pristine_ = false;
-  VertexStep step = optimizer_->stepVertex();
+  VertexStep2 step = optimizer_->stepVertex();
   if (stop_)
     return;
   movedSincePublish_ = movedSincePublish_ || step.moved;
@@ -437,14 +437,14 @@ void OptimizationWorker2::stepVertexOnce(std::uint64_t generation) {
       return;
     if (step.iterationDone) {
       ++done_;
-      const IterationRecord& r = step.iteration;
+      const IterationRecord2& r = step.iteration;
       history_.push_back({done_, r.energy, r.maxDisplacement, r.flips, r.seconds, minAngleDeg(optimizer_->mesh())});
       iteration_ = done_;
       energy_ = r.energy;
       converged_ = optimizer_->converged();
     }
     unpublished_ = true;
-    phase_ = WorkerPhase2::Publishing;
+    phase_ = WorkerPhase::Publishing;
   }
   publishCurrent(generation);
 }

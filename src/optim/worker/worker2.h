@@ -39,7 +39,7 @@ struct WorkerStatus2 {
   bool hasScene = false;
   bool playing = false; // play() in effect: iterating until pause() or convergence
   int stepsLeft = 0;    // iterations still owed to step()
-  WorkerPhase2 phase = WorkerPhase2::Idle;
+  WorkerPhase phase = WorkerPhase::Idle;
   // Nothing is running, queued or waiting to be published: latest() is the
   // worker's current state and history() ends at it.
   bool idle = true;
@@ -148,7 +148,7 @@ private:
   int stepsLeft_ = 0;
   int vertexStepsLeft_ = 0;
   bool unpublished_ = false; // an iteration is done whose state latest() does not show yet
-  WorkerPhase2 phase_ = WorkerPhase2::Idle;
+  WorkerPhase phase_ = WorkerPhase::Idle;
   bool converged_ = false;
   int iteration_ = 0;
   double energy_ = 0.0;

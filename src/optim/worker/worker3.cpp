@@ -44,7 +44,7 @@ Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy,
   // One pass gives the summary and the per-tet values to colour by, in the
   // order of mesh->tets (finite tets in slot order).
   TetResults3 perTet;
-  Quality3 e = evaluate3d(complex, &perTet, cancel);
+  Quality3 e = evaluate3(complex, &perTet, cancel);
   if (cancel && cancel->load(std::memory_order_relaxed))
     return {};
   auto values = std::make_shared<TetValues3>();
@@ -198,7 +198,7 @@ WorkerStatus3 OptimizationWorker3::status() const {
   s.playing = playing_;
   s.stepsLeft = stepsLeft_;
   s.phase = phase_;
-  s.idle = !pending_.any() && phase_ == WorkerPhase3::Idle &&
+  s.idle = !pending_.any() && phase_ == WorkerPhase::Idle &&
            !(ready_ && (playing_ || stepsLeft_ > 0 || vertexStepsLeft_ > 0));
   s.converged = converged_;
   s.iteration = iteration_;
@@ -239,13 +239,13 @@ void OptimizationWorker3::run() {
       // Every cancel request so far came with a command taken here (or the
       // stop), so the state it abandons is about to be replaced.
       cancel_ = false;
-      phase_ = WorkerPhase3::Preparing;
+      phase_ = WorkerPhase::Preparing;
     } else {
       if (vertexStep)
         --vertexStepsLeft_;
       else if (stepsLeft_ > 0)
         --stepsLeft_;
-      phase_ = WorkerPhase3::Iterating;
+      phase_ = WorkerPhase::Iterating;
     }
     lock.unlock();
     try {
@@ -261,7 +261,7 @@ void OptimizationWorker3::run() {
       fail("unknown error in the optimisation thread");
     }
     lock.lock();
-    phase_ = WorkerPhase3::Idle;
+    phase_ = WorkerPhase::Idle;
   }
 }
 
@@ -359,7 +359,7 @@ void OptimizationWorker3::iterateOnce(std::uint64_t generation) {
   ++done_;
   {
     std::lock_guard lock(mutex_);
-    phase_ = WorkerPhase3::Publishing;
+    phase_ = WorkerPhase::Publishing;
   }
   // The snapshot takes longer than a reset may wait at 10^5 vertices (half a
   // second): it stops when the flag is raised, and is dropped.
@@ -371,7 +371,7 @@ void OptimizationWorker3::iterateOnce(std::uint64_t generation) {
 }
 
 void OptimizationWorker3::stepVertexOnce(std::uint64_t generation) {
-  if (optimizer_->options().scheme != Scheme2::Thesis) {
+  if (optimizer_->options().scheme != Scheme::Thesis) {
     // Refused before anything changed: reported, the optimiser stays.
     std::lock_guard lock(mutex_);
     error_ = "Step vertex needs the thesis scheme: the fast scheme moves all vertices at once";
@@ -386,7 +386,7 @@ void OptimizationWorker3::stepVertexOnce(std::uint64_t generation) {
     ++done_;
   {
     std::lock_guard lock(mutex_);
-    phase_ = WorkerPhase3::Publishing;
+    phase_ = WorkerPhase::Publishing;
   }
   auto snapshot =
       std::make_shared<Snapshot3>(makeSnapshot3(optimizer_->mesh(), done_, optimizer_->energy(), &cancel_));

@@ -41,7 +41,7 @@ struct WorkerStatus3 {
   bool hasScene = false;
   bool playing = false; // play() in effect: iterating until pause() or convergence
   int stepsLeft = 0;    // iterations still owed to step()
-  WorkerPhase3 phase = WorkerPhase3::Idle;
+  WorkerPhase phase = WorkerPhase::Idle;
   // Nothing is running, queued or waiting to be published: latest() is the
   // worker's current state and history() ends at it.
   bool idle = true;
@@ -141,7 +141,7 @@ private:
   bool playing_ = false;
   int stepsLeft_ = 0;
   int vertexStepsLeft_ = 0;
-  WorkerPhase3 phase_ = WorkerPhase3::Idle;
+  WorkerPhase phase_ = WorkerPhase::Idle;
   bool converged_ = false;
   int iteration_ = 0;
   double energy_ = 0.0;

@@ -15,8 +15,6 @@ enum class WorkerPhase {
   Iterating,  // inside the optimiser's iterate()
   Publishing, // building the snapshot of the iteration just done
 };
-using WorkerPhase2 = WorkerPhase;
-using WorkerPhase3 = WorkerPhase;
 
 // stepsLeft + n, saturating at INT_MAX: step(n) calls add up.
 inline int addSteps(int stepsLeft, int n) {

@@ -302,8 +302,8 @@ struct MeshRenderer2::Impl {
   }
 
   void buildLegend(const Style2& style, int width, int height) {
-    const UiMetrics m = uiMetrics(style);
-    const LegendLayout L = legendLayout(style, width, height);
+    const UiMetrics m = uiMetrics2(style);
+    const LegendLayout L = legendLayout2(style, width, height);
     const auto [lo, hi] = displayRange(style);
     appendText(ui, quantityLabel(style.quantity), L.labelPos, m.textScale, style.textColor);
 
@@ -341,9 +341,9 @@ struct MeshRenderer2::Impl {
     if (style.showLegend)
       buildLegend(style, width, height);
     if (style.showTitle) {
-      const UiMetrics m = uiMetrics(style);
+      const UiMetrics m = uiMetrics2(style);
       const std::string title =
-          !style.title.empty() ? style.title : defaultTitle(iteration, energy, vertexCount, triangleCount);
+          !style.title.empty() ? style.title : defaultTitle2(iteration, energy, vertexCount, triangleCount);
       if (uploaded || !style.title.empty())
         appendText(ui, title, {m.margin, m.margin}, m.textScale, style.textColor);
     }

@@ -54,7 +54,7 @@ UiMetrics uiMetrics3(const Style3& style) {
   Style2 s;
   s.uiScale = style.uiScale;
   s.textScale = style.textScale;
-  return uiMetrics(s);
+  return uiMetrics2(s);
 }
 
 LegendLayout legendLayout3(const Style3& style, int width, int height) {

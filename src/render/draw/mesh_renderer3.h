@@ -74,7 +74,7 @@ struct Style3 {
 
 // Text sizes of a 3D picture: layout2's, from uiScale and textScale.
 UiMetrics uiMetrics3(const Style3& style);
-// The colour bar at the right edge, as layout2's legendLayout places it,
+// The colour bar at the right edge, as layout2's legendLayout2 places it,
 // except that the quantity's name reads upwards right of the tick labels:
 // labelPos is the top-left corner of the box it fills.
 LegendLayout legendLayout3(const Style3& style, int width, int height);

@@ -17,7 +17,7 @@ Image render(const Snapshot2& snapshot, const Style2& style, const std::optional
   { // the renderer's GL objects go before the context
     MeshRenderer2 renderer;
     renderer.update(snapshot);
-    renderer.draw(view ? *view : fitView(renderer.bounds(), style, width, height), style, width, height);
+    renderer.draw(view ? *view : fitView2(renderer.bounds(), style, width, height), style, width, height);
     glFinish();
     image = readPixels(width, height);
   }
@@ -26,18 +26,18 @@ Image render(const Snapshot2& snapshot, const Style2& style, const std::optional
 
 } // namespace
 
-Image renderSnapshot(const Snapshot2& snapshot, const Style2& style, int width, int height) {
+Image renderPicture2(const Snapshot2& snapshot, const Style2& style, int width, int height) {
   return render(snapshot, style, std::nullopt, width, height);
 }
 
-Image renderSnapshot(const Snapshot2& snapshot, const Style2& style, const View2& view, int width,
+Image renderPicture2(const Snapshot2& snapshot, const Style2& style, const View2& view, int width,
                      int height) {
   return render(snapshot, style, view, width, height);
 }
 
-void renderSnapshotPng(const Snapshot2& snapshot, const Style2& style, int width, int height,
+void writePicture2(const Snapshot2& snapshot, const Style2& style, int width, int height,
                        const std::string& path) {
-  writePng(renderSnapshot(snapshot, style, width, height), path);
+  writePng(renderPicture2(snapshot, style, width, height), path);
 }
 
 } // namespace vdt::render

@@ -13,14 +13,14 @@
 namespace vdt::render {
 
 // The mesh framed in the picture beside the legend (fitView).
-Image renderSnapshot(const Snapshot2& snapshot, const Style2& style, int width, int height);
+Image renderPicture2(const Snapshot2& snapshot, const Style2& style, int width, int height);
 // With a given view (e.g. the window's, View2::scaled for a larger picture).
-Image renderSnapshot(const Snapshot2& snapshot, const Style2& style, const View2& view, int width,
+Image renderPicture2(const Snapshot2& snapshot, const Style2& style, const View2& view, int width,
                      int height);
 
-// renderSnapshot, then writePng. Throws std::runtime_error when no context
+// renderPicture2, then writePng. Throws std::runtime_error when no context
 // can be made and vdt::InputError when the file cannot be written.
-void renderSnapshotPng(const Snapshot2& snapshot, const Style2& style, int width, int height,
+void writePicture2(const Snapshot2& snapshot, const Style2& style, int width, int height,
                        const std::string& path);
 
 } // namespace vdt::render

@@ -66,8 +66,8 @@ Box3 visibleBounds(const TetMesh& mesh, std::span<const double> values, const Te
 
 } // namespace
 
-Image renderTetMesh(const TetMesh& mesh, std::span<const double> perTetValue, const std::string& quantityName,
-                    const RenderTet3Options& options) {
+Image renderPicture3(const TetMesh& mesh, std::span<const double> perTetValue, const std::string& quantityName,
+                    const Picture3Options& options) {
   const int w = options.width, h = options.height;
   // A small default buffer: the picture is drawn into framebuffers of its
   // own size, which may exceed what OSMesa's buffer allows.
@@ -99,14 +99,14 @@ Image renderTetMesh(const TetMesh& mesh, std::span<const double> perTetValue, co
     glFinish();
     image = readPixels(w, h);
     Framebuffer::bindDefault();
-    checkGl("renderTetMesh");
+    checkGl("renderPicture3");
   }
   return image;
 }
 
-void renderTetMeshPng(const TetMesh& mesh, std::span<const double> perTetValue, const std::string& quantityName,
-                      const RenderTet3Options& options, const std::string& pngPath) {
-  writePng(renderTetMesh(mesh, perTetValue, quantityName, options), pngPath);
+void writePicture3(const TetMesh& mesh, std::span<const double> perTetValue, const std::string& quantityName,
+                      const Picture3Options& options, const std::string& pngPath) {
+  writePng(renderPicture3(mesh, perTetValue, quantityName, options), pngPath);
 }
 
 } // namespace vdt::render

@@ -12,7 +12,7 @@
 
 namespace vdt::render {
 
-struct RenderTet3Options {
+struct Picture3Options {
   int width = 1280;
   int height = 800;
   // The camera, fitted to the mesh's bounding box beside the legend.
@@ -29,12 +29,12 @@ struct RenderTet3Options {
 
 // Throws std::runtime_error when no context can be made, std::invalid_argument
 // for a tet naming a missing vertex.
-Image renderTetMesh(const TetMesh& mesh, std::span<const double> perTetValue, const std::string& quantityName,
-                    const RenderTet3Options& options);
+Image renderPicture3(const TetMesh& mesh, std::span<const double> perTetValue, const std::string& quantityName,
+                    const Picture3Options& options);
 
-// renderTetMesh, then writePng (vdt::InputError when the file cannot be
+// renderPicture3, then writePng (vdt::InputError when the file cannot be
 // written).
-void renderTetMeshPng(const TetMesh& mesh, std::span<const double> perTetValue, const std::string& quantityName,
-                      const RenderTet3Options& options, const std::string& pngPath);
+void writePicture3(const TetMesh& mesh, std::span<const double> perTetValue, const std::string& quantityName,
+                      const Picture3Options& options, const std::string& pngPath);
 
 } // namespace vdt::render

@@ -8,7 +8,7 @@
 
 namespace vdt::render {
 
-UiMetrics uiMetrics(const Style2& style) {
+UiMetrics uiMetrics2(const Style2& style) {
   const float s = std::max(style.uiScale, 0.25f);
   UiMetrics m{};
   m.margin = std::round(20.0f * s);
@@ -44,10 +44,10 @@ void placeLegendBar(LegendLayout& L, const LegendSizes& z, const UiMetrics& m, f
   L.labelX = L.tickX + m.gap;
 }
 
-LegendLayout legendLayout(const Style2& style, int width, int height) {
+LegendLayout legendLayout2(const Style2& style, int width, int height) {
   if (!style.showLegend)
     return hiddenLegend(width, height);
-  const UiMetrics m = uiMetrics(style);
+  const UiMetrics m = uiMetrics2(style);
   const float w = static_cast<float>(width), h = static_cast<float>(height);
   // Room for labels such as "0.85", "100", "-0.25" without depending on the
   // data, so the mesh does not move when the range changes.
@@ -78,14 +78,14 @@ PixelRect meshAreaBeside(const UiMetrics& m, const LegendLayout& L, bool showTit
   return {0.0, top, std::max(right, 1.0), std::max(height - top, 1.0)};
 }
 
-PixelRect meshArea(const Style2& style, int width, int height) {
-  return meshAreaBeside(uiMetrics(style), legendLayout(style, width, height), style.showTitle, style.showLegend,
+PixelRect meshArea2(const Style2& style, int width, int height) {
+  return meshAreaBeside(uiMetrics2(style), legendLayout2(style, width, height), style.showTitle, style.showLegend,
                         width, height);
 }
 
-View2 fitView(const Box2& bounds, const Style2& style, int width, int height) {
-  const PixelRect area = meshArea(style, width, height);
-  const double margin = uiMetrics(style).margin;
+View2 fitView2(const Box2& bounds, const Style2& style, int width, int height) {
+  const PixelRect area = meshArea2(style, width, height);
+  const double margin = uiMetrics2(style).margin;
   View2 view;
   view.fit(bounds, area, width, height, margin);
   if (bounds.empty())
@@ -107,7 +107,7 @@ float barY(const LegendLayout& layout, double v, double lo, double hi) {
   return static_cast<float>(layout.bar.y + layout.bar.height * (1.0 - u));
 }
 
-std::string defaultTitle(int iteration, double energy, std::size_t vertices, std::size_t triangles) {
+std::string defaultTitle2(int iteration, double energy, std::size_t vertices, std::size_t triangles) {
   char text[160];
   std::snprintf(text, sizeof text, "iteration %d   E = %.4f   %zu vertices, %zu triangles", iteration, energy,
                 vertices, triangles);

@@ -20,7 +20,7 @@ struct UiMetrics {
   float textHeight; // capital height in pixels
   float lineWidth;  // outlines and ticks, whole pixels
 };
-UiMetrics uiMetrics(const Style2& style);
+UiMetrics uiMetrics2(const Style2& style);
 
 struct LegendLayout {
   PixelRect column;   // the area the legend takes at the right edge
@@ -33,9 +33,9 @@ struct LegendLayout {
 // The legend for this style in a width x height picture (also when the
 // legend is off, so the picture does not jump when it is toggled: then the
 // column is empty).
-LegendLayout legendLayout(const Style2& style, int width, int height);
+LegendLayout legendLayout2(const Style2& style, int width, int height);
 
-// The pieces legendLayout and the 3D legend (mesh_renderer3.h, with the name
+// The pieces legendLayout2 and the 3D legend (mesh_renderer3.h, with the name
 // upright beside the labels) are both built from.
 struct LegendSizes {
   float barWidth;
@@ -55,15 +55,15 @@ PixelRect meshAreaBeside(const UiMetrics& m, const LegendLayout& legend, bool sh
                          int height);
 
 // Where the mesh is framed: the picture minus the title line and the legend.
-PixelRect meshArea(const Style2& style, int width, int height);
+PixelRect meshArea2(const Style2& style, int width, int height);
 
 // The view that frames `bounds` in meshArea with the UI margin around it.
-View2 fitView(const Box2& bounds, const Style2& style, int width, int height);
+View2 fitView2(const Box2& bounds, const Style2& style, int width, int height);
 
 // Pixel y of value v on the bar for the range [lo, hi] (clamped to the bar).
 float barY(const LegendLayout& layout, double v, double lo, double hi);
 
 // "iteration 12   E = 1833.3327   1000 vertices, 1946 triangles".
-std::string defaultTitle(int iteration, double energy, std::size_t vertices, std::size_t triangles);
+std::string defaultTitle2(int iteration, double energy, std::size_t vertices, std::size_t triangles);
 
 } // namespace vdt::render

@@ -14,7 +14,7 @@ void toDeficit(std::vector<double>& y) {
     e = best - e;
 }
 
-void energySeries(const WorkerStatus2& status, std::span<const IterationSummary2> history, bool deficit,
+void energySeries2(const WorkerStatus2& status, std::span<const IterationSummary2> history, bool deficit,
                   std::vector<double>& x, std::vector<double>& y) {
   iterationSeries(status.hasScene, status.initialEnergy, history,
                   [](const IterationSummary2& row) { return row.energy; }, x, y);
@@ -40,8 +40,8 @@ LinePlot energyPlot(const std::vector<double>& x, const std::vector<double>& y, 
   return plot;
 }
 
-void drawEnergyPanel(const WorkerStatus2& status, std::span<const IterationSummary2> history,
-                     const RunHistoryView& run, const Snapshot2* current, EnergyPanelState& state) {
+void drawEnergyPanel2(const WorkerStatus2& status, std::span<const IterationSummary2> history,
+                     const RunHistoryView& run, const Snapshot2* current, EnergyPanelState2& state) {
   ImGui::Checkbox("log deficit", &state.logDeficit);
   itemTooltip("Plot E_best - E_k on a log scale (E_best: the largest energy so far), "
               "which shows the convergence rate.");
@@ -49,7 +49,7 @@ void drawEnergyPanel(const WorkerStatus2& status, std::span<const IterationSumma
   ImGui::Checkbox("min angle", &state.showMinAngle);
 
   std::vector<double> x, y;
-  energySeries(status, history, state.logDeficit, x, y);
+  energySeries2(status, history, state.logDeficit, x, y);
   const LinePlot plot = energyPlot(x, y, state.logDeficit, status.initialEnergy, current != nullptr,
                                    current ? current->iteration : 0, current ? current->energy : 0.0);
   const float avail = ImGui::GetContentRegionAvail().y;

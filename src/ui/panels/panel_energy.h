@@ -13,7 +13,7 @@
 
 namespace vdt::ui {
 
-struct EnergyPanelState {
+struct EnergyPanelState2 {
   bool logDeficit = false; // plot E_best − E_k on a log axis
   bool showMinAngle = true;
 };
@@ -23,12 +23,12 @@ struct EnergyPanelState {
 // (the optimum as far as it is known); the zero at E_best itself and any
 // other non-positive value have no place on the log axis and are dropped by
 // the plot.
-void energySeries(const WorkerStatus2& status, std::span<const IterationSummary2> history, bool deficit,
+void energySeries2(const WorkerStatus2& status, std::span<const IterationSummary2> history, bool deficit,
                   std::vector<double>& x, std::vector<double>& y);
 
 // Draws into the current window, filling its remaining height.
-void drawEnergyPanel(const WorkerStatus2& status, std::span<const IterationSummary2> history,
-                     const RunHistoryView& run, const Snapshot2* current, EnergyPanelState& state);
+void drawEnergyPanel2(const WorkerStatus2& status, std::span<const IterationSummary2> history,
+                     const RunHistoryView& run, const Snapshot2* current, EnergyPanelState2& state);
 
 // --- Shared pieces ------------------------------------------------------------
 
@@ -52,7 +52,7 @@ void iterationSeries(bool hasScene, double initial, std::span<const Row> history
 // y replaced by max(y) − y (empty stays empty).
 void toDeficit(std::vector<double>& y);
 
-// The energy plot of energySeries' x and y (kept alive by the caller), with
+// The energy plot of energySeries2' x and y (kept alive by the caller), with
 // a marker at the snapshot shown (none when `hasCurrent` is false).
 LinePlot energyPlot(const std::vector<double>& x, const std::vector<double>& y, bool deficit,
                     double initialEnergy, bool hasCurrent, int currentIteration, double currentEnergy);

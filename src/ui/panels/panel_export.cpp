@@ -39,7 +39,7 @@ ExportRequests drawExportControls(ExportPanelState& state, const char* meshToolt
   return r;
 }
 
-void drawExportPanel(ExportPanelState& state, UiCommands& out) {
+void drawExportPanel(ExportPanelState& state, UiCommands2& out) {
   const ExportRequests r =
       drawExportControls(state, "The format follows the extension: .off .obj .ply",
                          "iteration,energy,max_displacement,flips,seconds (as history.csv of vdt optimize)");

@@ -17,7 +17,7 @@ struct ExportPanelState {
 };
 
 // Draws into the current window.
-void drawExportPanel(ExportPanelState& state, UiCommands& out);
+void drawExportPanel(ExportPanelState& state, UiCommands2& out);
 
 // --- Shared pieces ------------------------------------------------------------
 

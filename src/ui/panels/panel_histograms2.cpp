@@ -9,7 +9,7 @@ namespace vdt::ui {
 namespace {
 
 void refresh(HistogramPanelState::Cache& cache, const RunHistoryView& run, float lo, float hi, float bin,
-             const std::vector<double>& (*values)(const SnapshotMetrics&)) {
+             const std::vector<double>& (*values)(const SnapshotMetrics2&)) {
   if (cache.version == run.version() && cache.bin == bin && cache.lo == lo && cache.hi == hi)
     return;
   cache.version = run.version();
@@ -24,10 +24,10 @@ void refresh(HistogramPanelState::Cache& cache, const RunHistoryView& run, float
       std::count_if(now.begin(), now.end(), [&](double v) { return !(v >= double(lo) && v <= double(hi)); }));
 }
 
-const std::vector<double>& angles(const SnapshotMetrics& m) {
+const std::vector<double>& angles(const SnapshotMetrics2& m) {
   return m.anglesDeg;
 }
-const std::vector<double>& rhos(const SnapshotMetrics& m) {
+const std::vector<double>& rhos(const SnapshotMetrics2& m) {
   return m.crossRatios;
 }
 

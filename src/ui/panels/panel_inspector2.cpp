@@ -7,7 +7,7 @@
 
 namespace vdt::ui {
 
-void drawInspectorPanel(const Snapshot2* s, ViewSettings& view) {
+void drawInspectorPanel2(const Snapshot2* s, ViewSettings2& view) {
   const int count = s ? int(s->triangles.size()) : 0;
   ImGui::SetNextItemWidth(ImGui::CalcTextSize("0000000").x + 2.0f * ImGui::GetFrameHeight());
   if (ImGui::InputInt("triangle", &view.selectedTriangle))

@@ -8,6 +8,6 @@ namespace vdt::ui {
 
 // Draws into the current window. Edits view.selectedTriangle (typed index)
 // and view.showGradients. `s` may be null.
-void drawInspectorPanel(const Snapshot2* s, ViewSettings& view);
+void drawInspectorPanel2(const Snapshot2* s, ViewSettings2& view);
 
 } // namespace vdt::ui

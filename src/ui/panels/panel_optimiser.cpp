@@ -10,8 +10,8 @@ namespace {
 
 // The two schemes' ε mean different things (mesh units vs a fraction of
 // the local edge length), hence their own ranges.
-void stepRange(Scheme2 scheme, double& lo, double& hi) {
-  if (scheme == Scheme2::Thesis) {
+void stepRange(Scheme scheme, double& lo, double& hi) {
+  if (scheme == Scheme::Thesis) {
     lo = 1e-6;
     hi = 1e-1;
   } else {
@@ -26,8 +26,8 @@ float optionLabelWidth() {
 
 } // namespace
 
-double defaultStep(Scheme2 scheme) {
-  return scheme == Scheme2::Thesis ? 1e-3 : 0.1;
+double defaultStep(Scheme scheme) {
+  return scheme == Scheme::Thesis ? 1e-3 : 0.1;
 }
 
 const char* phaseName(WorkerPhase p) {
@@ -89,7 +89,7 @@ RunRequests runKeysPressed(const KeyMap& k) {
   return r;
 }
 
-bool drawSchemeOptions(Scheme2& scheme, double& step, double& tol, const char* schemeTooltip,
+bool drawSchemeOptions(Scheme& scheme, double& step, double& tol, const char* schemeTooltip,
                        const SchemeOptionRects& rects) {
   bool send = false;
   const float labelW = optionLabelWidth();
@@ -101,11 +101,11 @@ bool drawSchemeOptions(Scheme2& scheme, double& step, double& tol, const char* s
   itemTooltip("Each simplex's energy is the volume of the ideal hyperbolic simplex over it\n"
               "(Lobachevsky terms for triangles, the ideal 4-simplex volume for tets).\n"
               "ODT and CVT are not built yet: `vdt optimize --energy odt|cvt` refuses them.");
-  int index = scheme == Scheme2::Thesis ? 1 : 0;
+  int index = scheme == Scheme::Thesis ? 1 : 0;
   const char* schemes[] = {"fast", "thesis"};
   ImGui::SetNextItemWidth(-labelW);
   if (ImGui::Combo("scheme", &index, schemes, 2)) {
-    scheme = index == 1 ? Scheme2::Thesis : Scheme2::Fast;
+    scheme = index == 1 ? Scheme::Thesis : Scheme::Fast;
     step = 0.0; // the other scheme's ε has another unit: take its default
     send = true;
   }
@@ -116,7 +116,7 @@ bool drawSchemeOptions(Scheme2& scheme, double& step, double& tol, const char* s
   // the format's decimals, and takes %e as "-1 decimals" (10): a %e format
   // would break the slider below 10. Hence %f with enough decimals for the
   // range, and decades for the tolerance.
-  const bool thesis = scheme == Scheme2::Thesis;
+  const bool thesis = scheme == Scheme::Thesis;
   double lo = 0.0, hi = 0.0;
   stepRange(scheme, lo, hi);
   double eps = step > 0.0 ? step : defaultStep(scheme);
@@ -171,8 +171,8 @@ void drawWorkerProblems(bool hasScene, const std::string& error) {
   }
 }
 
-void drawOptimiserPanel(const WorkerStatus2& status, OptimiserPanelState& state, UiCommands& out) {
-  drawOptimiserControls<SetOptions>(status, state, out,
+void drawOptimiserPanel2(const WorkerStatus2& status, OptimiserPanelState2& state, UiCommands2& out) {
+  drawOptimiserControls<SetOptions2>(status, state, out,
                                     "fast: all vertices at once, L-BFGS + line search.\n"
                                     "thesis: Algorithm 2, vertex by vertex, normalised gradient step.");
   ImGui::Text("iterations %d   %s", status.iteration, phaseName(status.phase));

@@ -1,6 +1,6 @@
 #pragma once
 // Play/Pause, Step, Reset, the optimiser's options and the worker's state.
-// The pieces other than drawOptimiserPanel are shared with the 3D panels.
+// The pieces other than drawOptimiserPanel2 are shared with the 3D panels.
 #include "optim/worker/worker2.h"
 #include "ui/widgets/panel_common.h"
 #include "ui/panels/ui_commands.h"
@@ -9,9 +9,9 @@
 
 namespace vdt::ui {
 
-struct OptimiserPanelState {
+struct OptimiserPanelState2 {
   // The UI's copy of the options: the app sets it once (to what it gave the
-  // worker); every change here is sent as SetOptions.
+  // worker); every change here is sent as SetOptions2.
   Optimizer2Options options;
   int stepCount = 1; // iterations per Step click or key press
   int perFrame = 0;  // iterations per frame while playing; 0: as fast as possible
@@ -20,10 +20,10 @@ struct OptimiserPanelState {
 };
 
 // Draws into the current window.
-void drawOptimiserPanel(const WorkerStatus2& status, OptimiserPanelState& state, UiCommands& out);
+void drawOptimiserPanel2(const WorkerStatus2& status, OptimiserPanelState2& state, UiCommands2& out);
 
 // ε's default when Optimizer2Options::step is 0 (optimizer2.h).
-double defaultStep(Scheme2 scheme);
+double defaultStep(Scheme scheme);
 
 // --- Shared pieces ------------------------------------------------------------
 
@@ -67,7 +67,7 @@ struct SchemeOptionRects {
   ItemRect* stepSlider;
   ItemRect* tol;
 };
-bool drawSchemeOptions(Scheme2& scheme, double& step, double& tol, const char* schemeTooltip,
+bool drawSchemeOptions(Scheme& scheme, double& step, double& tol, const char* schemeTooltip,
                        const SchemeOptionRects& rects);
 
 // The threads slider (0: all cores). True when a change is to be sent.
@@ -89,7 +89,7 @@ void drawOptimiserControls(const Status& status, State& state, Commands& out, co
   const RunRequests run = drawRunButtons(status.playing, status.converged, state.stepCount, state.perFrame,
                                          state.playPauseRect, state.stepRect, state.resetRect, state.perFrameRect);
   pushRunCommands(run, status.playing, state.stepCount, state.perFrame, out);
-  if (drawStepVertexButton(state.options.scheme == Scheme2::Thesis, state.stepVertexRect))
+  if (drawStepVertexButton(state.options.scheme == Scheme::Thesis, state.stepVertexRect))
     out.push(StepVertex{});
   ImGui::EndDisabled();
 

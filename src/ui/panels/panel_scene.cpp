@@ -72,7 +72,7 @@ bool drawLoadRow(std::string& path, const char* hint, const char* tooltip, ItemR
   return load;
 }
 
-void drawScenePanel(ScenePanelState& state, ViewSettings& view, UiCommands& out) {
+void drawScenePanel2(ScenePanelState2& state, ViewSettings2& view, UiCommands2& out) {
   const float labelW = ImGui::CalcTextSize("colour by").x + ImGui::GetStyle().ItemInnerSpacing.x;
   if (drawSceneSpec(state.spec, {kDomains, nullptr, 3, 100'000'000, "Number of random points.", 2, "cube"}, labelW,
                     state.regenerateRect, state.otherDimensionRect))
@@ -86,7 +86,7 @@ void drawScenePanel(ScenePanelState& state, ViewSettings& view, UiCommands& out)
   int colour = int(view.colourBy);
   ImGui::SetNextItemWidth(-labelW);
   if (ImGui::Combo("colour by", &colour, kColourBy.data(), int(kColourBy.size())))
-    view.colourBy = ColourBy(colour);
+    view.colourBy = ColourBy2(colour);
   ImGui::Checkbox("edges", &view.showEdges);
   ImGui::SameLine();
   ImGui::Checkbox("fixed vertices", &view.showFixed);

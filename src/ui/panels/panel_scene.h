@@ -9,14 +9,14 @@
 
 namespace vdt::ui {
 
-struct ScenePanelState {
+struct ScenePanelState2 {
   SceneSpec spec;   // the app may set it to the scene it started with
   std::string path; // file to load
   ItemRect regenerateRect, pathRect, loadRect, otherDimensionRect;
 };
 
 // Draws into the current window.
-void drawScenePanel(ScenePanelState& state, ViewSettings& view, UiCommands& out);
+void drawScenePanel2(ScenePanelState2& state, ViewSettings2& view, UiCommands2& out);
 
 // --- Shared pieces ------------------------------------------------------------
 

@@ -13,7 +13,7 @@ const IterationSummary2* historyRow(std::span<const IterationSummary2> history, 
   return row.iteration == iteration ? &row : nullptr;
 }
 
-void drawStatisticsPanel(const Snapshot2* s, const SnapshotMetrics& m,
+void drawStatisticsPanel2(const Snapshot2* s, const SnapshotMetrics2& m,
                          std::span<const IterationSummary2> history) {
   if (!s) {
     ImGui::TextDisabled("no scene loaded");

@@ -13,7 +13,7 @@ namespace vdt::ui {
 const IterationSummary2* historyRow(std::span<const IterationSummary2> history, int iteration);
 
 // Draws into the current window. `s` may be null (no scene yet).
-void drawStatisticsPanel(const Snapshot2* s, const SnapshotMetrics& m,
+void drawStatisticsPanel2(const Snapshot2* s, const SnapshotMetrics2& m,
                          std::span<const IterationSummary2> history);
 
 } // namespace vdt::ui

@@ -5,14 +5,14 @@
 
 namespace vdt::ui {
 
-void handleShortcuts(const PanelInputs& in, PanelState& state, UiCommands& out) {
+void handleShortcuts2(const PanelInputs2& in, PanelState2& state, UiCommands2& out) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureKeyboard || io.KeyCtrl || io.KeyAlt || io.KeySuper)
     return;
   const KeyMap& k = state.keys;
   if (in.status.hasScene) {
     pushRunCommands(runKeysPressed(k), in.status.playing, state.optimiser.stepCount, state.optimiser.perFrame, out);
-    if (state.optimiser.options.scheme == Scheme2::Thesis && keyPressed(k.stepVertex, true))
+    if (state.optimiser.options.scheme == Scheme::Thesis && keyPressed(k.stepVertex, true))
       out.push(StepVertex{});
   }
   if (keyPressed(k.screenshot, false))
@@ -21,7 +21,7 @@ void handleShortcuts(const PanelInputs& in, PanelState& state, UiCommands& out) 
     out.push(FitView{});
 }
 
-void drawPanels(const PanelInputs& in, PanelState& state, UiCommands& out) {
+void drawPanels2(const PanelInputs2& in, PanelState2& state, UiCommands2& out) {
   state.run.observe(in.snapshot);
   const Snapshot2* snap = in.snapshot.get();
 
@@ -31,9 +31,9 @@ void drawPanels(const PanelInputs& in, PanelState& state, UiCommands& out) {
   placeWindow(state.layout.controls, relayout);
   if (ImGui::Begin("Controls", nullptr, flags)) {
     if (ImGui::CollapsingHeader("Optimiser", ImGuiTreeNodeFlags_DefaultOpen))
-      drawOptimiserPanel(in.status, state.optimiser, out);
+      drawOptimiserPanel2(in.status, state.optimiser, out);
     if (ImGui::CollapsingHeader("Scene and view", ImGuiTreeNodeFlags_DefaultOpen))
-      drawScenePanel(state.scene, state.view, out);
+      drawScenePanel2(state.scene, state.view, out);
     if (ImGui::CollapsingHeader("Export", ImGuiTreeNodeFlags_DefaultOpen))
       drawExportPanel(state.exporting, out);
     drawMessage(in.message, in.messageIsError);
@@ -46,9 +46,9 @@ void drawPanels(const PanelInputs& in, PanelState& state, UiCommands& out) {
   placeWindow(state.layout.details, relayout);
   if (ImGui::Begin("Mesh", nullptr, flags)) {
     if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen))
-      drawStatisticsPanel(snap, state.run.current(), in.history);
+      drawStatisticsPanel2(snap, state.run.current(), in.history);
     if (ImGui::CollapsingHeader("Inspector", ImGuiTreeNodeFlags_DefaultOpen))
-      drawInspectorPanel(snap, state.view);
+      drawInspectorPanel2(snap, state.view);
   }
   ImGui::End();
 
@@ -61,7 +61,7 @@ void drawPanels(const PanelInputs& in, PanelState& state, UiCommands& out) {
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
       ImGui::PushID("energy");
-      drawEnergyPanel(in.status, in.history, state.run, snap, state.energy);
+      drawEnergyPanel2(in.status, in.history, state.run, snap, state.energy);
       ImGui::PopID();
       ImGui::TableSetColumnIndex(1);
       ImGui::PushID("angles");
@@ -76,7 +76,7 @@ void drawPanels(const PanelInputs& in, PanelState& state, UiCommands& out) {
   }
   ImGui::End();
 
-  handleShortcuts(in, state, out);
+  handleShortcuts2(in, state, out);
 }
 
 } // namespace vdt::ui

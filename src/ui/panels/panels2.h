@@ -2,9 +2,9 @@
 // All panels in their default arrangement, and the keyboard shortcuts.
 //
 // Each frame, between ImGui::NewFrame() and ImGui::Render(), the app calls
-//   PanelInputs in{worker.latest(), worker.status(), history, message, isError};
-//   ui::UiCommands commands;
-//   ui::drawPanels(in, panelState, commands);
+//   PanelInputs2 in{worker.latest(), worker.status(), history, message, isError};
+//   ui::UiCommands2 commands;
+//   ui::drawPanels2(in, panelState, commands);
 // and then applies commands.list in order and reads panelState.view.
 #include "core/tri/snapshot2.h"
 #include "optim/worker/worker2.h"
@@ -22,7 +22,7 @@
 
 namespace vdt::ui {
 
-struct PanelInputs {
+struct PanelInputs2 {
   SnapshotPtr2 snapshot;                      // the newest one; null before the first scene
   WorkerStatus2 status;                       // taken in the same frame
   std::span<const IterationSummary2> history; // the worker's history, iteration 1 first
@@ -31,13 +31,13 @@ struct PanelInputs {
   bool messageIsError = false;
 };
 
-struct PanelState {
-  OptimiserPanelState optimiser;
-  ScenePanelState scene;
+struct PanelState2 {
+  OptimiserPanelState2 optimiser;
+  ScenePanelState2 scene;
   ExportPanelState exporting;
-  EnergyPanelState energy;
+  EnergyPanelState2 energy;
   HistogramPanelState histograms;
-  ViewSettings view;
+  ViewSettings2 view;
   KeyMap keys;
   RunHistoryView run;
 
@@ -47,10 +47,10 @@ struct PanelState {
   ImVec2 layoutDisplaySize{0.0f, 0.0f};
 };
 
-void drawPanels(const PanelInputs& in, PanelState& state, UiCommands& out);
+void drawPanels2(const PanelInputs2& in, PanelState2& state, UiCommands2& out);
 
 // The shortcuts of state.keys, unless ImGui wants the keyboard (a text field
-// is active). drawPanels calls it; separate for apps with their own layout.
-void handleShortcuts(const PanelInputs& in, PanelState& state, UiCommands& out);
+// is active). drawPanels2 calls it; separate for apps with their own layout.
+void handleShortcuts2(const PanelInputs2& in, PanelState2& state, UiCommands2& out);
 
 } // namespace vdt::ui

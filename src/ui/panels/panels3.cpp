@@ -290,7 +290,7 @@ void handleShortcuts3(const PanelInputs3& in, PanelState3& state, UiCommands3& o
   if (in.status.hasScene) {
     pushRunCommands(runKeysPressed(k.common), in.status.playing, state.optimiser.stepCount, state.optimiser.perFrame,
                     out);
-    if (state.optimiser.options.scheme == Scheme2::Thesis && keyPressed(k.common.stepVertex, true))
+    if (state.optimiser.options.scheme == Scheme::Thesis && keyPressed(k.common.stepVertex, true))
       out.push(StepVertex{});
   }
   if (keyPressed(k.common.screenshot, false))

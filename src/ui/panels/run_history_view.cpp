@@ -21,7 +21,7 @@ bool RunHistoryView::observe(const SnapshotPtr2& snapshot) {
   if (!restart && it == last_->iteration) {
     // Same iteration republished (the worker's reset copy): refresh only.
     last_ = snapshot;
-    current_ = computeMetrics(*snapshot);
+    current_ = computeMetrics2(*snapshot);
     ++version_;
     return true;
   }
@@ -32,13 +32,13 @@ bool RunHistoryView::observe(const SnapshotPtr2& snapshot) {
     hasInitial_ = false;
   }
   last_ = snapshot;
-  current_ = computeMetrics(*snapshot);
+  current_ = computeMetrics2(*snapshot);
   if (it == 0) {
     initial_ = current_;
     hasInitial_ = true;
   } else if (!hasInitial_ && snapshot->initial) {
     // The run was ahead of the first frame: iteration 0 comes with the snapshot.
-    initial_ = computeMetrics(*snapshot->initial);
+    initial_ = computeMetrics2(*snapshot->initial);
     hasInitial_ = true;
   }
   iterations_.push_back(double(it));

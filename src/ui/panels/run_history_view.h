@@ -25,11 +25,11 @@ public:
   void clear();
 
   // Metrics of the newest snapshot observed (empty before the first).
-  const SnapshotMetrics& current() const { return current_; }
+  const SnapshotMetrics2& current() const { return current_; }
   // Iteration 0 of the current run; hasInitial() is false when the UI missed
   // it (it joined the run later), then the histograms show no overlay.
   bool hasInitial() const { return hasInitial_; }
-  const SnapshotMetrics& initial() const { return initial_; }
+  const SnapshotMetrics2& initial() const { return initial_; }
 
   // One point per snapshot seen, in increasing iteration.
   const std::vector<double>& iterations() const { return iterations_; }
@@ -40,8 +40,8 @@ public:
 
 private:
   SnapshotPtr2 last_; // kept, not just its address: a freed address can be reused
-  SnapshotMetrics current_;
-  SnapshotMetrics initial_;
+  SnapshotMetrics2 current_;
+  SnapshotMetrics2 initial_;
   bool hasInitial_ = false;
   std::vector<double> iterations_, minAngleDeg_, fracAngles50to70_;
   std::uint64_t version_ = 0;

@@ -49,8 +49,8 @@ std::vector<double> snapshotCrossRatios(std::span<const glm::dvec2> positions,
   return rho;
 }
 
-SnapshotMetrics computeMetrics(const Snapshot2& s) {
-  SnapshotMetrics m;
+SnapshotMetrics2 computeMetrics2(const Snapshot2& s) {
+  SnapshotMetrics2 m;
   m.anglesDeg.reserve(3 * s.triangles.size());
   std::size_t in50to70 = 0, minBelow30 = 0;
   m.angleMinDeg = s.triangles.empty() ? 0.0 : 180.0;

@@ -1,7 +1,7 @@
 #pragma once
 // Quantities the panels show, computed from a Snapshot2 alone (the panels
 // never see the optimiser's mesh). Definitions follow the quality report of
-// SPEC §3 (optim/evaluate2d), so the panel agrees with `vdt eval`.
+// SPEC §3 (optim/evaluate2), so the panel agrees with `vdt eval`.
 #include "core/tri/snapshot2.h"
 
 #include <array>
@@ -12,7 +12,7 @@
 
 namespace vdt::ui {
 
-struct SnapshotMetrics {
+struct SnapshotMetrics2 {
   std::vector<double> anglesDeg;   // 3 per triangle, in triangle order
   std::vector<double> crossRatios; // one per interior edge (SPEC §1.2)
   double angleMinDeg = 0.0, angleMaxDeg = 0.0;
@@ -22,7 +22,7 @@ struct SnapshotMetrics {
   double energyRatio = 0.0;          // energy / (triangles · 3Λ(π/3))
 };
 
-SnapshotMetrics computeMetrics(const Snapshot2& s);
+SnapshotMetrics2 computeMetrics2(const Snapshot2& s);
 
 // ρ of every interior edge of the snapshot's triangles. Each edge is seen
 // from the triangle on its left: for counter-clockwise (a, b, c), edge ab has

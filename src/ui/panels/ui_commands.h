@@ -29,7 +29,7 @@ struct Step {
 };
 struct StepVertex {}; // thesis scheme: the next vertex only
 struct Reset {};
-struct SetOptions {
+struct SetOptions2 {
   Optimizer2Options options;
 };
 struct Regenerate {
@@ -50,10 +50,10 @@ struct ExportHistory {
 };
 struct FitView {}; // frame the whole mesh again
 
-using UiCommand = std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions, Regenerate, LoadFile,
+using UiCommand2 = std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions2, Regenerate, LoadFile,
                                Screenshot, ExportMesh, ExportHistory, FitView>;
 
-// The commands of one frame, for the 2D (UiCommand) and the 3D (UiCommand3,
+// The commands of one frame, for the 2D (UiCommand2) and the 3D (UiCommand3,
 // panels3.h) variants alike.
 template <class Command> struct CommandList {
   std::vector<Command> list;
@@ -72,15 +72,15 @@ template <class Command> struct CommandList {
   }
 };
 
-using UiCommands = CommandList<UiCommand>;
+using UiCommands2 = CommandList<UiCommand2>;
 
 // The order of render::Quantity2, so the app can convert with a static_cast
 // (ui may not include render).
-enum class ColourBy { EnergyRatio, MinAngle, RadiusRatio };
+enum class ColourBy2 { EnergyRatio, MinAngle, RadiusRatio };
 
 // Read by the app every frame; the panels change it in place.
-struct ViewSettings {
-  ColourBy colourBy = ColourBy::EnergyRatio;
+struct ViewSettings2 {
+  ColourBy2 colourBy = ColourBy2::EnergyRatio;
   bool showEdges = true;
   bool showFixed = true;   // dots on the fixed (boundary) vertices
   bool showFlipped = true; // highlight the edges flipped in the last iteration
