@@ -25,15 +25,19 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-double seconds(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double seconds(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // Wall time of `qdelaunay` on the points, or a negative value when it is not installed.
 double timeQhull(const std::vector<glm::dvec3>& pts) {
   const std::string path = "/tmp/vdt_bench_qhull_" + std::to_string(getpid()) + ".txt";
   FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) return -1.0;
+  if (!f)
+    return -1.0;
   std::fprintf(f, "3\n%zu\n", pts.size());
-  for (const auto& p : pts) std::fprintf(f, "%.17g %.17g %.17g\n", p.x, p.y, p.z);
+  for (const auto& p : pts)
+    std::fprintf(f, "%.17g %.17g %.17g\n", p.x, p.y, p.z);
   std::fclose(f);
   const std::string cmd = "qdelaunay TI " + path + " s Qt > /dev/null 2>&1";
   const auto t = Clock::now();
@@ -49,17 +53,21 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> sizes;
   bool quickhull = true;
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--no-quickhull") == 0) quickhull = false;
-    else sizes.push_back(std::strtoull(argv[i], nullptr, 10));
+    if (std::strcmp(argv[i], "--no-quickhull") == 0)
+      quickhull = false;
+    else
+      sizes.push_back(std::strtoull(argv[i], nullptr, 10));
   }
-  if (sizes.empty()) sizes = {100000, 1000000};
+  if (sizes.empty())
+    sizes = {100000, 1000000};
   std::printf("%9s %10s %10s %10s %10s %9s %8s %s\n", "points", "vdt incr", "vdt qhull", "CGAL", "qdelaunay",
               "tets", "B/tet", "(seconds; one run each)");
   for (std::size_t n : sizes) {
     std::mt19937_64 rng(42);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::vector<glm::dvec3> pts(n);
-    for (auto& p : pts) p = {u(rng), u(rng), u(rng)};
+    for (auto& p : pts)
+      p = {u(rng), u(rng), u(rng)};
 
     auto t = Clock::now();
     const vdt::Delaunay3Result inc = vdt::delaunay3(pts, vdt::Delaunay3Method::Incremental);
@@ -77,7 +85,8 @@ int main(int argc, char** argv) {
 
     std::vector<K::Point_3> cgalPts;
     cgalPts.reserve(n);
-    for (const auto& p : pts) cgalPts.emplace_back(p.x, p.y, p.z);
+    for (const auto& p : pts)
+      cgalPts.emplace_back(p.x, p.y, p.z);
     t = Clock::now();
     std::size_t cgalTets = 0;
     {

@@ -2,8 +2,8 @@
 // scene), with its breakdown: energy + gradient, move (direction, line
 // search, inversion checks), repair (Lawson flips). Prints figures only.
 // Usage: bench_iteration2 [N] [iterations] [threads]
-#include "core/tri/delaunay2.h"
 #include "core/points/scenes.h"
+#include "core/tri/delaunay2.h"
 #include "optim/scheme/optimizer2.h"
 
 #include <cstdio>

@@ -3,8 +3,8 @@
 // inversion checks), repair (Lawson flips, and the rebuild fallback when they
 // get stuck). Prints figures only.
 // Usage: bench_iteration3 [N] [iterations] [threads]
-#include "core/tet/delaunay3.h"
 #include "core/points/scenes.h"
+#include "core/tet/delaunay3.h"
 #include "optim/scheme/optimizer3.h"
 
 #include <chrono>
@@ -23,20 +23,20 @@ int main(int argc, char** argv) {
   vdt::Optimizer3 opt(std::move(mesh), o);
   std::printf("cube, %zu vertices (%zu interior), %zu tets, Delaunay %.3f s, threads %d\n", n,
               opt.interiorVertexCount(), opt.mesh().finiteTetCount(), build, o.threads);
-  std::printf("%5s %10s %10s %10s %10s %8s %7s %7s\n", "iter", "total[ms]", "energy", "move", "repair", "flips",
-              "trials", "stuck");
+  std::printf("%5s %10s %10s %10s %10s %8s %7s %7s\n", "iter", "total[ms]", "energy", "move", "repair",
+              "flips", "trials", "stuck");
   double sum = 0, sumE = 0, sumM = 0, sumR = 0;
   for (int k = 0; k < iters; ++k) {
     const vdt::IterationRecord3 r = opt.iterate();
     std::printf("%5d %10.2f %10.2f %10.2f %10.2f %8zu %7d %7zu\n", r.iteration, 1e3 * r.seconds,
-                1e3 * r.secondsEnergy, 1e3 * r.secondsMove, 1e3 * r.secondsRepair, r.flips, r.lineSearchTrials,
-                r.stuckRepairs);
+                1e3 * r.secondsEnergy, 1e3 * r.secondsMove, 1e3 * r.secondsRepair, r.flips,
+                r.lineSearchTrials, r.stuckRepairs);
     sum += r.seconds;
     sumE += r.secondsEnergy;
     sumM += r.secondsMove;
     sumR += r.secondsRepair;
   }
-  std::printf("mean  %10.2f %10.2f %10.2f %10.2f\n", 1e3 * sum / iters, 1e3 * sumE / iters, 1e3 * sumM / iters,
-              1e3 * sumR / iters);
+  std::printf("mean  %10.2f %10.2f %10.2f %10.2f\n", 1e3 * sum / iters, 1e3 * sumE / iters,
+              1e3 * sumM / iters, 1e3 * sumR / iters);
   return 0;
 }

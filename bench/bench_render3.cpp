@@ -7,13 +7,13 @@
 // draw or in the background (as the window does).
 // Prints figures; asserts nothing.
 // Usage: bench_render3 [N] [ITERATIONS] [SHRINK]   (default 15000 points: ~10^5 tets; 5; 0.9)
-#include "core/tet/delaunay3.h"
 #include "core/points/scenes.h"
+#include "core/tet/delaunay3.h"
 #include "optim/scheme/optimizer3.h"
 #include "optim/worker/worker3.h"
+#include "render/draw/mesh_renderer3.h"
 #include "render/gl/framebuffer.h"
 #include "render/gl/gl_loader.h"
-#include "render/draw/mesh_renderer3.h"
 #include "render/gl/offscreen_context.h"
 
 #include <chrono>
@@ -22,7 +22,9 @@
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
 } // namespace
 
 int main(int argc, char** argv) {
@@ -78,8 +80,8 @@ int main(int argc, char** argv) {
       for (int c = 0; k > 0 && c < kColumns; ++c)
         sum[c] += ms[c] / iters;
     }
-    std::printf("mean  %9.1f | %11.1f %11.1f | %11.1f %11.1f | %9.1f   (%zu triangles drawn)\n", sum[0], sum[1],
-                sum[2], sum[3], sum[4], sum[5], here.drawnTriangles());
+    std::printf("mean  %9.1f | %11.1f %11.1f | %11.1f %11.1f | %9.1f   (%zu triangles drawn)\n", sum[0],
+                sum[1], sum[2], sum[3], sum[4], sum[5], here.drawnTriangles());
   }
   return 0;
 }

@@ -4,9 +4,9 @@
 // at several points of an iteration, and the CPU an idle worker uses.
 // Prints figures; asserts nothing.
 // Usage: bench_worker_latency [N2D] [N3D]   (default 100000 10000)
-#include "core/tri/delaunay2.h"
-#include "core/tet/delaunay3.h"
 #include "core/points/scenes.h"
+#include "core/tet/delaunay3.h"
+#include "core/tri/delaunay2.h"
 #include "optim/worker/worker2.h"
 #include "optim/worker/worker3.h"
 
@@ -20,20 +20,27 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
 
 const char* phaseName(vdt::WorkerPhase p) {
   switch (p) {
-  case vdt::WorkerPhase::Idle: return "idle";
-  case vdt::WorkerPhase::Preparing: return "preparing";
-  case vdt::WorkerPhase::Iterating: return "iterating";
-  case vdt::WorkerPhase::Publishing: return "publishing";
+  case vdt::WorkerPhase::Idle:
+    return "idle";
+  case vdt::WorkerPhase::Preparing:
+    return "preparing";
+  case vdt::WorkerPhase::Iterating:
+    return "iterating";
+  case vdt::WorkerPhase::Publishing:
+    return "publishing";
   }
   return "?";
 }
 
 template <class F> void waitUntil(F done) {
-  while (!done()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (!done())
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 // reset() during an iteration, then destruction at 0, 30, 60, 90 % of one.
@@ -77,7 +84,8 @@ int main(int argc, char** argv) {
   const std::size_t n2 = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 100000;
   const std::size_t n3 = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 10000;
   std::vector<glm::dvec2> pts;
-  for (const auto& p : vdt::makeScene({"disk", n2, 1})) pts.push_back({p.x, p.y});
+  for (const auto& p : vdt::makeScene({"disk", n2, 1}))
+    pts.push_back({p.x, p.y});
   const vdt::Mesh2 mesh2 = vdt::delaunay2(pts).mesh;
   char what[64];
   std::snprintf(what, sizeof what, "2D, %zu vertices", n2);

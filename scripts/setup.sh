@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev python3-glad libstb-dev libimgui-dev libglfw3-dev xvfb xauth
   qhull-bin tetgen # reference tools: tests and benchmarks compare against them
   xdotool          # real mouse clicks and drags in the window tests
+  clang-format     # the test command checks every file against .clang-format
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -9,11 +9,11 @@
 #include <stb/stb_image.h>
 
 #include <array>
-#include <set>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -26,7 +26,8 @@ using vdt_test::runVdt;
 
 // Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23).
 std::pair<unsigned, unsigned> pngSize(const std::string& bytes) {
-  if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0) return {0, 0};
+  if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0)
+    return {0, 0};
   auto be32 = [&](std::size_t i) {
     return (unsigned(std::uint8_t(bytes[i])) << 24) | (unsigned(std::uint8_t(bytes[i + 1])) << 16) |
            (unsigned(std::uint8_t(bytes[i + 2])) << 8) | unsigned(std::uint8_t(bytes[i + 3]));
@@ -60,7 +61,8 @@ TEST_F(Cli2, WithoutADisplayTheViewerSaysSoAndNamesTheHeadlessCommands) {
 // script would drive it. The screenshot must show the mesh (viridis colours
 // in the middle) and the panels (ImGui's dark window background at the left).
 TEST_F(Cli2, ViewerWindowUnderXvfbShowsMeshAndPanels) {
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run not installed";
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run not installed";
   const RunResult r = runVdt("gui --play --frames 60 --screenshot " + path("w.png"),
                              "xvfb-run -a -s '-screen 0 1280x800x24' ");
   ASSERT_EQ(r.code, 0) << r.out;
@@ -75,20 +77,24 @@ TEST_F(Cli2, ViewerWindowUnderXvfbShowsMeshAndPanels) {
   };
   // Panels: ImGui's dark theme at the bottom of the left column.
   const auto panel = at(150, 760);
-  EXPECT_LT(panel[0] + panel[1] + panel[2], 3 * 80) << "panel pixel " << panel[0] << "," << panel[1] << "," << panel[2];
+  EXPECT_LT(panel[0] + panel[1] + panel[2], 3 * 80)
+      << "panel pixel " << panel[0] << "," << panel[1] << "," << panel[2];
   // Mesh: the middle of the view holds many distinct colours (viridis fill
   // and dark edges), not a flat background.
   std::set<std::array<int, 3>> colours;
   for (int y = 200; y < 320; y += 3)
-    for (int x = 560; x < 720; x += 3) colours.insert(at(x, y));
+    for (int x = 560; x < 720; x += 3)
+      colours.insert(at(x, y));
   EXPECT_GT(colours.size(), 30u);
   stbi_image_free(px);
 }
 
 TEST_F(Cli2, ViewerScreenshotAtTwiceTheWindowSize) {
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run not installed";
-  const RunResult r = runVdt("gui --random 200 --frames 3 --screenshot-scale 2 --screenshot " + path("w2.png"),
-                             "xvfb-run -a -s '-screen 0 1280x800x24' ");
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run not installed";
+  const RunResult r =
+      runVdt("gui --random 200 --frames 3 --screenshot-scale 2 --screenshot " + path("w2.png"),
+             "xvfb-run -a -s '-screen 0 1280x800x24' ");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(pngSize(read(path("w2.png"))), std::make_pair(2560u, 1600u));
 }

@@ -26,9 +26,19 @@ protected:
   }
 };
 
-const char* kQ3Keys[] = {"simplices", "energy", "energy_ratio", "delaunay", "inverted", "dihedral_min_deg",
-                         "dihedral_max_deg", "frac_min_dihedral_lt_10", "frac_min_dihedral_lt_20",
-                         "frac_max_dihedral_gt_160", "min_sine_min", "volume_length_min", "radius_ratio_min",
+const char* kQ3Keys[] = {"simplices",
+                         "energy",
+                         "energy_ratio",
+                         "delaunay",
+                         "inverted",
+                         "dihedral_min_deg",
+                         "dihedral_max_deg",
+                         "frac_min_dihedral_lt_10",
+                         "frac_min_dihedral_lt_20",
+                         "frac_max_dihedral_gt_160",
+                         "min_sine_min",
+                         "volume_length_min",
+                         "radius_ratio_min",
                          "dihedral_histogram"};
 
 TEST_F(Cli3, BothConstructionsWriteTheSameMeshInEveryFormat) {
@@ -41,7 +51,8 @@ TEST_F(Cli3, BothConstructionsWriteTheSameMeshInEveryFormat) {
   ASSERT_EQ(runVdt("triangulate --random 3000 --dim 3 --seed 4 --out " + path("m.vtk")).code, 0);
   EXPECT_NE(read(path("m.vtk")).find("UNSTRUCTURED_GRID"), std::string::npos);
   const nlohmann::json qa = evalJson(path("inc.mesh")), qb = evalJson(path("qh.ele"));
-  for (const char* k : kQ3Keys) EXPECT_TRUE(qa.contains(k)) << k;
+  for (const char* k : kQ3Keys)
+    EXPECT_TRUE(qa.contains(k)) << k;
   EXPECT_EQ(qa["simplices"], qb["simplices"]);
   EXPECT_EQ(qa["energy"], qb["energy"]) << "same tets, summed in a fixed order";
   EXPECT_TRUE(qa["delaunay"].get<bool>());
@@ -67,20 +78,23 @@ TEST_F(Cli3, OptimizeWritesStatsHistoryMeshesAndPictures) {
                         "before.png", "after.png"})
     EXPECT_TRUE(fs::exists(path("res/" + std::string(f)))) << f;
   const nlohmann::json s = nlohmann::json::parse(read(path("res/stats.json")));
-  for (const char* k : {"dim", "vertices", "boundary_vertices", "iterations", "seconds", "converged", "before",
-                        "after"})
+  for (const char* k :
+       {"dim", "vertices", "boundary_vertices", "iterations", "seconds", "converged", "before", "after"})
     EXPECT_TRUE(s.contains(k)) << k;
   EXPECT_EQ(s["dim"], 3);
   EXPECT_EQ(s["vertices"], 400);
-  for (const char* k : kQ3Keys) EXPECT_TRUE(s["after"].contains(k)) << k;
+  for (const char* k : kQ3Keys)
+    EXPECT_TRUE(s["after"].contains(k)) << k;
   EXPECT_GT(s["after"]["energy"].get<double>(), s["before"]["energy"].get<double>());
   EXPECT_TRUE(s["after"]["delaunay"].get<bool>());
   EXPECT_EQ(s["after"]["inverted"], 0);
-  EXPECT_LT(s["after"]["frac_min_dihedral_lt_10"].get<double>(), s["before"]["frac_min_dihedral_lt_10"].get<double>());
+  EXPECT_LT(s["after"]["frac_min_dihedral_lt_10"].get<double>(),
+            s["before"]["frac_min_dihedral_lt_10"].get<double>());
   // after.ele holds what stats.json describes.
   const nlohmann::json q = evalJson(path("res/after.ele"));
   EXPECT_EQ(q["simplices"], s["after"]["simplices"]);
-  EXPECT_NEAR(q["energy"].get<double>(), s["after"]["energy"].get<double>(), 1e-9 * q["energy"].get<double>());
+  EXPECT_NEAR(q["energy"].get<double>(), s["after"]["energy"].get<double>(),
+              1e-9 * q["energy"].get<double>());
   // One history row per iteration plus the header and iteration 0.
   const std::string h = read(path("res/history.csv"));
   EXPECT_EQ(std::count(h.begin(), h.end(), '\n'), s["iterations"].get<long>() + 2);

@@ -54,13 +54,15 @@ class Viewer3Cli : public vdt_test::ScratchDirTest {
 protected:
   Viewer3Cli() : ScratchDirTest("vdt_viewer3d_") {}
   void SetUp() override {
-    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run not installed";
+    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+      GTEST_SKIP() << "xvfb-run not installed";
     ScratchDirTest::SetUp();
   }
 };
 
 TEST_F(Viewer3Cli, WindowShowsTetsColourBarAndPanels) {
-  const ViewerRun r = runUnderXvfb("gui --random 300 --dim 3 --play --frames 30 --screenshot " + path("w3.png"));
+  const ViewerRun r =
+      runUnderXvfb("gui --random 300 --dim 3 --play --frames 30 --screenshot " + path("w3.png"));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("cube, 300 points"), std::string::npos) << r.out;
   const Png png(path("w3.png"));
@@ -100,8 +102,10 @@ TEST_F(Viewer3Cli, WindowShowsTetsColourBarAndPanels) {
 }
 
 TEST_F(Viewer3Cli, MeshViewAloneAtTwiceTheSize) {
-  const ViewerRun r = runUnderXvfb("gui --random 200 --domain cube-shell --frames 3 --no-panels --screenshot-scale 2 "
-                             "--screenshot " + path("m3.png"));
+  const ViewerRun r =
+      runUnderXvfb("gui --random 200 --domain cube-shell --frames 3 --no-panels --screenshot-scale 2 "
+                   "--screenshot " +
+                   path("m3.png"));
   ASSERT_EQ(r.code, 0) << r.out;
   const Png png(path("m3.png"));
   ASSERT_NE(png.px, nullptr);

@@ -29,21 +29,24 @@ protected:
   // window showed. The window sits at the screen's origin (no window
   // manager), so pointer positions are window positions.
   vdt_test::RunResult runWithPointer(const std::string& args, const std::string& actions) {
-    write("drive.sh", "cd \"$(dirname \"$0\")\"\n" // screenshots go to the scratch directory
-                      "log=\"$1\"; shift\n"
-                      "timeout 120 \"$@\" > \"$log\" 2>&1 &\n"
-                      "pid=$!\n"
-                      "i=0\n"
-                      "until grep -q '^vdt: loaded' \"$log\" || [ $i -ge 300 ]; do sleep 0.1; i=$((i+1)); done\n"
-                      "timeout 30 xdotool search --sync --name 'vdt' > /dev/null\n"
-                      "sleep 0.5\n"
-                      "timeout 30 xdotool " + actions + "\n"
-                      // Ctrl+Q, held for a few frames as a hand would.
-                      "timeout 30 xdotool keydown ctrl keydown q sleep 0.3 keyup q keyup ctrl\n"
-                      "wait $pid\n"
-                      "code=$?\n"
-                      "cat \"$log\"\n"
-                      "exit $code\n");
+    write("drive.sh",
+          "cd \"$(dirname \"$0\")\"\n" // screenshots go to the scratch directory
+          "log=\"$1\"; shift\n"
+          "timeout 120 \"$@\" > \"$log\" 2>&1 &\n"
+          "pid=$!\n"
+          "i=0\n"
+          "until grep -q '^vdt: loaded' \"$log\" || [ $i -ge 300 ]; do sleep 0.1; i=$((i+1)); done\n"
+          "timeout 30 xdotool search --sync --name 'vdt' > /dev/null\n"
+          "sleep 0.5\n"
+          "timeout 30 xdotool " +
+              actions +
+              "\n"
+              // Ctrl+Q, held for a few frames as a hand would.
+              "timeout 30 xdotool keydown ctrl keydown q sleep 0.3 keyup q keyup ctrl\n"
+              "wait $pid\n"
+              "code=$?\n"
+              "cat \"$log\"\n"
+              "exit $code\n");
     return vdt_test::runCommand("xvfb-run -a -s '-screen 0 1280x800x24' sh " + path("drive.sh") + " " +
                                 path("vdt.log") + " " + VDT_EXECUTABLE + " " + args);
   }
@@ -60,7 +63,8 @@ TEST_F(ViewerMouse, In3DAClickInspectsATetAndADragOrbits) {
   const auto r = runWithPointer(std::string("gui --random 300 --dim 3"), kClickThenDrag);
   ASSERT_EQ(r.code, 0) << r.out;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(r.out, m, std::regex("camera yaw (-?[0-9.]+) pitch (-?[0-9.]+), tet ([0-9]+) inspected")))
+  ASSERT_TRUE(std::regex_search(
+      r.out, m, std::regex("camera yaw (-?[0-9.]+) pitch (-?[0-9.]+), tet ([0-9]+) inspected")))
       << r.out;
   // From yaw 30, pitch 20: (-310, 40) pixels at 0.4 degrees each.
   EXPECT_DOUBLE_EQ(std::stod(m[1]), 30.0 + 0.4 * 310);
@@ -68,9 +72,10 @@ TEST_F(ViewerMouse, In3DAClickInspectsATetAndADragOrbits) {
 }
 
 TEST_F(ViewerMouse, In3DAClickOnTheBackgroundClearsTheInspector) {
-  const auto r = runWithPointer(std::string("gui --random 300 --dim 3"),
-                                "mousemove 640 260 sleep 0.5 click 1 sleep 0.5 mousemove 330 20 sleep 0.5 click 1 "
-                                "sleep 0.5");
+  const auto r =
+      runWithPointer(std::string("gui --random 300 --dim 3"),
+                     "mousemove 640 260 sleep 0.5 click 1 sleep 0.5 mousemove 330 20 sleep 0.5 click 1 "
+                     "sleep 0.5");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("window closed after"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("camera yaw 30.0 pitch 20.0\n"), std::string::npos) << r.out; // no tet, no orbit
@@ -106,11 +111,13 @@ TEST_F(ViewerMouse, TheDimensionChoiceSwitchesTheViewInTheSameWindow) {
   const auto r = runWithPointer("gui --random 300 --domain disk-ring",
                                 std::string(kClick3DRadio) + " " + kClick2DRadio + " " + kClick3DRadio);
   ASSERT_EQ(r.code, 0) << r.out;
-  const std::size_t a = r.out.find("loaded disk-ring, 300 points"), b = r.out.find("loaded cube, 300 points", a),
+  const std::size_t a = r.out.find("loaded disk-ring, 300 points"),
+                    b = r.out.find("loaded cube, 300 points", a),
                     c = r.out.find("loaded disk-ring, 300 points", b), d = r.out.find("loaded cube", c);
   EXPECT_NE(d, std::string::npos) << "2D, then 3D, 2D and 3D again:\n" << r.out;
   EXPECT_NE(r.out.find("window closed after"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("camera yaw 30.0 pitch 20.0"), std::string::npos) << "the 3D view closed last:\n" << r.out;
+  EXPECT_NE(r.out.find("camera yaw 30.0 pitch 20.0"), std::string::npos) << "the 3D view closed last:\n"
+                                                                         << r.out;
 }
 
 // Idle, the window waits for input instead of redrawing ten times a second
@@ -127,9 +134,10 @@ TEST_F(ViewerMouse, AnIdleWindowDrawsOnlyForInput) {
 }
 
 TEST_F(ViewerMouse, TwoScreenshotsInOneSecondKeepBoth) {
-  const auto r = runWithPointer("gui --random 200 --domain disk-ring",
-                                "mousemove 640 300 keydown s sleep 0.2 keyup s sleep 0.2 keydown s sleep 0.2 keyup s "
-                                "sleep 0.5");
+  const auto r =
+      runWithPointer("gui --random 200 --domain disk-ring",
+                     "mousemove 640 300 keydown s sleep 0.2 keyup s sleep 0.2 keydown s sleep 0.2 keyup s "
+                     "sleep 0.5");
   ASSERT_EQ(r.code, 0) << r.out;
   int pngs = 0;
   for (const auto& f : std::filesystem::directory_iterator(dir))

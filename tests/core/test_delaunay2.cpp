@@ -1,10 +1,10 @@
 // Delaunay construction: exact validity on random, degenerate and nearly
 // degenerate inputs, and agreement with CGAL where the triangulation is unique.
-#include "core/tri/delaunay2.h"
 #include "core/base/errors.h"
-#include "core/tri/flips2.h"
 #include "core/exact/predicates.h"
 #include "core/points/scenes.h"
+#include "core/tri/delaunay2.h"
+#include "core/tri/flips2.h"
 #include "core/tri/validate2.h"
 
 #include <CGAL/Delaunay_triangulation_2.h>

@@ -2,11 +2,11 @@
 // degenerate inputs, global emptiness by brute force, agreement with qhull,
 // uniqueness of the perturbed result across insertion orders, point
 // location, single insertions and the 3D Hilbert order.
-#include "core/tet/delaunay3.h"
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/exact/predicates_sos.h"
 #include "core/points/spatial_sort.h"
+#include "core/tet/delaunay3.h"
 #include "core/tet/validate3.h"
 #include "tet_test_util.h"
 
@@ -44,7 +44,8 @@ std::vector<dvec3> cubeShell(int m, std::size_t interior, std::uint64_t seed) {
           p.push_back(dvec3{i, j, k} / double(m));
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.01, 0.99);
-  for (std::size_t n = 0; n < interior; ++n) p.push_back({u(rng), u(rng), u(rng)});
+  for (std::size_t n = 0; n < interior; ++n)
+    p.push_back({u(rng), u(rng), u(rng)});
   return p;
 }
 
@@ -55,13 +56,15 @@ std::vector<dvec3> integerSphere(int r2) {
   for (int x = -r; x <= r; ++x)
     for (int y = -r; y <= r; ++y)
       for (int z = -r; z <= r; ++z)
-        if (x * x + y * y + z * z == r2) p.push_back({x, y, z});
+        if (x * x + y * y + z * z == r2)
+          p.push_back({x, y, z});
   return p;
 }
 
 std::string firstProblems(const Validation3& v) {
   std::string s;
-  for (const auto& p : v.problems) s += "\n  " + p;
+  for (const auto& p : v.problems)
+    s += "\n  " + p;
   return s;
 }
 
@@ -72,7 +75,8 @@ void expectValid(const TetComplex& m) {
 
 std::vector<Tet> sortedTets(const TetComplex& m) {
   std::vector<Tet> out = m.finiteTets();
-  for (auto& t : out) std::sort(t.begin(), t.end());
+  for (auto& t : out)
+    std::sort(t.begin(), t.end());
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -82,7 +86,8 @@ double volume(const TetComplex& m) {
   for (const Tet& t : m.finiteTets()) {
     const dvec3 a = m.points[t[0]] - m.points[t[3]], b = m.points[t[1]] - m.points[t[3]],
                 c = m.points[t[2]] - m.points[t[3]];
-    v += (a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x)) / 6.0;
+    v +=
+        (a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x)) / 6.0;
   }
   return v;
 }
@@ -93,7 +98,8 @@ void expectEmptyCircumspheres(const TetComplex& m) {
   std::size_t bad = 0;
   for (const Tet& t : m.finiteTets())
     for (VertexId v = 0; v < m.vertexCount(); ++v)
-      if (pred::insphere(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]], m.points[v]) > 0) ++bad;
+      if (pred::insphere(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]], m.points[v]) > 0)
+        ++bad;
   EXPECT_EQ(bad, 0u);
 }
 
@@ -105,14 +111,16 @@ std::vector<Tet> qhullTets(const std::vector<dvec3>& pts) {
     std::ofstream out(file);
     out.precision(17);
     out << "3\n" << pts.size() << "\n";
-    for (const auto& p : pts) out << p.x << " " << p.y << " " << p.z << "\n";
+    for (const auto& p : pts)
+      out << p.x << " " << p.y << " " << p.z << "\n";
   }
   const std::string cmd = "qdelaunay Qt i < '" + file.string() + "' 2>&1";
   FILE* pipe = ::popen(cmd.c_str(), "r");
   std::string text;
   if (pipe) {
     char buf[4096];
-    while (std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) text.append(buf, n);
+    while (std::size_t n = std::fread(buf, 1, sizeof buf, pipe))
+      text.append(buf, n);
     const int status = ::pclose(pipe);
     EXPECT_EQ(status, 0) << "qdelaunay failed (is qhull-bin installed?):\n" << text.substr(0, 500);
   } else {
@@ -128,7 +136,8 @@ std::vector<Tet> qhullTets(const std::vector<dvec3>& pts) {
   }
   for (std::size_t k = 0; k < count; ++k) {
     Tet t{};
-    for (auto& v : t) in >> v;
+    for (auto& v : t)
+      in >> v;
     std::sort(t.begin(), t.end());
     tets.push_back(t);
   }
@@ -195,7 +204,8 @@ void checkLattice(const std::vector<dvec3>& pts, double expectedVolume) {
   const auto rev = delaunay3(reversed, Delaunay3Method::Incremental, 1);
   std::vector<Tet> mapped;
   for (Tet t : rev.mesh.finiteTets()) {
-    for (auto& v : t) v = static_cast<VertexId>(pts.size() - 1 - v);
+    for (auto& v : t)
+      v = static_cast<VertexId>(pts.size() - 1 - v);
     std::sort(t.begin(), t.end());
     mapped.push_back(t);
   }
@@ -203,15 +213,20 @@ void checkLattice(const std::vector<dvec3>& pts, double expectedVolume) {
   EXPECT_EQ(mapped, tets);
 }
 
-TEST(Delaunay3, Lattice6IsValidAndUnique) { checkLattice(grid(6), 125.0); }
+TEST(Delaunay3, Lattice6IsValidAndUnique) {
+  checkLattice(grid(6), 125.0);
+}
 
-TEST(Delaunay3, Lattice10IsValidAndUnique) { checkLattice(grid(10), 729.0); }
+TEST(Delaunay3, Lattice10IsValidAndUnique) {
+  checkLattice(grid(10), 729.0);
+}
 
 TEST(Delaunay3, LatticeWithRandomInteriorPointsIsValidAndUnique) {
   auto pts = grid(6);
   std::mt19937_64 rng(41);
   std::uniform_real_distribution<double> u(0.0, 5.0);
-  for (int k = 0; k < 300; ++k) pts.push_back({u(rng), u(rng), u(rng)});
+  for (int k = 0; k < 300; ++k)
+    pts.push_back({u(rng), u(rng), u(rng)});
   checkLattice(pts, 125.0);
 }
 
@@ -221,7 +236,8 @@ TEST(Delaunay3, CospherePointsAreValidAndUnique) {
   const auto r = delaunay3(pts, Delaunay3Method::Incremental, 1);
   expectValid(r.mesh);
   // Every point is on the hull.
-  for (VertexId v = 0; v < r.mesh.vertexCount(); ++v) EXPECT_TRUE(r.mesh.isBoundary(v));
+  for (VertexId v = 0; v < r.mesh.vertexCount(); ++v)
+    EXPECT_TRUE(r.mesh.isBoundary(v));
   for (std::uint64_t seed : {2u, 3u})
     EXPECT_EQ(sortedTets(delaunay3(pts, Delaunay3Method::Incremental, seed).mesh), sortedTets(r.mesh));
   // With the centre added, it is the only interior vertex.
@@ -253,7 +269,8 @@ TEST(Delaunay3, PointsOnAFewPlanes) {
   std::mt19937_64 rng(61);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<dvec3> pts;
-  for (int k = 0; k < 600; ++k) pts.push_back({u(rng), u(rng), double(k % 3)});
+  for (int k = 0; k < 600; ++k)
+    pts.push_back({u(rng), u(rng), double(k % 3)});
   const auto r = delaunay3(pts);
   expectValid(r.mesh);
 }
@@ -261,7 +278,8 @@ TEST(Delaunay3, PointsOnAFewPlanes) {
 TEST(Delaunay3, DuplicatesAreMerged) {
   auto pts = randomPoints(300, 71);
   std::vector<dvec3> input = pts;
-  for (std::size_t k = 0; k < 100; ++k) input.push_back(pts[(k * 37) % pts.size()]);
+  for (std::size_t k = 0; k < 100; ++k)
+    input.push_back(pts[(k * 37) % pts.size()]);
   input.push_back(pts[0]);
   std::shuffle(input.begin() + 1, input.end(), std::mt19937_64(72));
   const auto r = delaunay3(input);
@@ -290,8 +308,10 @@ TEST(Delaunay3, DegenerateInputThrows) {
   // Four points, but only three distinct.
   EXPECT_THROW(delaunay3(std::vector<dvec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}}), InputError);
   std::vector<dvec3> line, plane;
-  for (int k = 0; k < 50; ++k) line.push_back({k, 2 * k, -k});
-  for (int k = 0; k < 50; ++k) plane.push_back({k % 7, k / 7, 0.5 * (k % 7) + 0.25 * (k / 7)});
+  for (int k = 0; k < 50; ++k)
+    line.push_back({k, 2 * k, -k});
+  for (int k = 0; k < 50; ++k)
+    plane.push_back({k % 7, k / 7, 0.5 * (k % 7) + 0.25 * (k / 7)});
   EXPECT_THROW(delaunay3(line), InputError);
   EXPECT_THROW(delaunay3(plane), InputError);
   try {
@@ -333,7 +353,8 @@ TEST(Delaunay3, LocatePointFindsAContainingTet) {
     const TetId t = locatePoint(m, m.points[v], 0);
     for (int i = 0; i < 4; ++i) {
       const auto& f = kFaceVertex[i];
-      if (m.isGhost(t)) break;
+      if (m.isGhost(t))
+        break;
       const auto& tv = m.tetVertex[t];
       EXPECT_GE(pred::orient3d(m.points[tv[f[0]]], m.points[tv[f[1]]], m.points[tv[f[2]]], m.points[v]), 0);
     }
@@ -346,12 +367,14 @@ TEST(Delaunay3, InsertVertexKeepsTheComplexValid) {
   std::mt19937_64 rng(102);
   std::uniform_real_distribution<double> inside(0.05, 0.95), wide(-0.6, 1.6);
   std::vector<dvec3> extra;
-  for (int k = 0; k < 30; ++k) extra.push_back({inside(rng), inside(rng), inside(rng)}); // interior
-  extra.push_back({0.375, 0.625, 1.0});  // on a hull face: coplanar, inside hull faces' circumcircles
-  extra.push_back({0.125, 0.0, 0.375});  // on the hull plane y = 0
-  extra.push_back({0.0, 0.125, 0.0});    // on a hull edge
-  for (int k = 0; k < 10; ++k) extra.push_back({wide(rng), wide(rng), wide(rng)}); // mostly outside
-  extra.push_back({3.0, 3.0, 3.0});      // far outside: many old hull vertices become interior
+  for (int k = 0; k < 30; ++k)
+    extra.push_back({inside(rng), inside(rng), inside(rng)}); // interior
+  extra.push_back({0.375, 0.625, 1.0}); // on a hull face: coplanar, inside hull faces' circumcircles
+  extra.push_back({0.125, 0.0, 0.375}); // on the hull plane y = 0
+  extra.push_back({0.0, 0.125, 0.0});   // on a hull edge
+  for (int k = 0; k < 10; ++k)
+    extra.push_back({wide(rng), wide(rng), wide(rng)}); // mostly outside
+  extra.push_back({3.0, 3.0, 3.0});                     // far outside: many old hull vertices become interior
   TetId hint = 0;
   for (const dvec3& p : extra) {
     const VertexId v = m.addPoint(p);
@@ -363,7 +386,8 @@ TEST(Delaunay3, InsertVertexKeepsTheComplexValid) {
       EXPECT_TRUE(m.isBoundary(v));
     }
     const Validation3 check = validate3(m);
-    ASSERT_TRUE(check.ok) << "after inserting (" << p.x << ", " << p.y << ", " << p.z << ")" << firstProblems(check);
+    ASSERT_TRUE(check.ok) << "after inserting (" << p.x << ", " << p.y << ", " << p.z << ")"
+                          << firstProblems(check);
   }
   // The result equals the construction from scratch (uniqueness).
   EXPECT_EQ(sortedTets(m), sortedTets(delaunay3(m.points).mesh));
@@ -380,17 +404,18 @@ TEST(Delaunay3, InsertVertexIntoALatticeOnFacesEdgesAndCentres) {
   TetComplex& m = r.mesh;
   std::vector<dvec3> extra;
   for (double a : {0.5, 1.5, 2.5}) {
-    extra.push_back({a, 0.0, 1.5});   // hull face y = 0, cocircular with a grid square
-    extra.push_back({3.0, a, a});     // hull face x = 3
-    extra.push_back({0.0, 0.0, a});   // hull edge
-    extra.push_back({a, 1.5, 1.5});   // interior, cospherical with the cube around it
-    extra.push_back({1.0, a, 2.0});   // interior grid edge midpoint
+    extra.push_back({a, 0.0, 1.5}); // hull face y = 0, cocircular with a grid square
+    extra.push_back({3.0, a, a});   // hull face x = 3
+    extra.push_back({0.0, 0.0, a}); // hull edge
+    extra.push_back({a, 1.5, 1.5}); // interior, cospherical with the cube around it
+    extra.push_back({1.0, a, 2.0}); // interior grid edge midpoint
   }
   for (const dvec3& p : extra) {
     const VertexId v = m.addPoint(p);
     ASSERT_NE(insertVertex(m, v, m.vertexTet[0]), kNoTet);
     const Validation3 check = validate3(m);
-    ASSERT_TRUE(check.ok) << "after inserting (" << p.x << ", " << p.y << ", " << p.z << ")" << firstProblems(check);
+    ASSERT_TRUE(check.ok) << "after inserting (" << p.x << ", " << p.y << ", " << p.z << ")"
+                          << firstProblems(check);
   }
   EXPECT_EQ(sortedTets(m), sortedTets(delaunay3(m.points).mesh));
 }
@@ -444,11 +469,13 @@ TEST(SpatialSort3, BrioOrderIsAReproduciblePermutation) {
   EXPECT_NE(a, c);
   auto sorted = a;
   std::sort(sorted.begin(), sorted.end());
-  for (std::uint32_t i = 0; i < sorted.size(); ++i) ASSERT_EQ(sorted[i], i);
+  for (std::uint32_t i = 0; i < sorted.size(); ++i)
+    ASSERT_EQ(sorted[i], i);
   // The last round (half the points) follows the curve: consecutive points
   // are close, far closer than random pairs (mean distance ~0.66).
   double sum = 0;
-  for (std::size_t k = a.size() / 2 + 1; k < a.size(); ++k) sum += glm::length(pts[a[k]] - pts[a[k - 1]]);
+  for (std::size_t k = a.size() / 2 + 1; k < a.size(); ++k)
+    sum += glm::length(pts[a[k]] - pts[a[k - 1]]);
   EXPECT_LT(sum / double(a.size() / 2), 0.15);
 }
 

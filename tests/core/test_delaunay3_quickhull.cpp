@@ -2,12 +2,12 @@
 // agreement with qhull's qdelaunay on random sets, exact validity of the
 // complex (orientation, adjacency, empty spheres, volume), grids with every
 // cube cospherical, independence of the input order, and bad input.
-#include "core/tet/delaunay3.h"
-#include "core/tet/delaunay3_quickhull.h"
-#include "core/tet/delaunay3_quickhull_detail.h"
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/exact/predicates_sos.h"
+#include "core/tet/delaunay3.h"
+#include "core/tet/delaunay3_quickhull.h"
+#include "core/tet/delaunay3_quickhull_detail.h"
 #include "core/tet/validate3.h"
 
 #include <gtest/gtest.h>
@@ -36,7 +36,8 @@ std::vector<glm::dvec3> randomPoints(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<glm::dvec3> p(n);
-  for (auto& q : p) q = {u(rng), u(rng), u(rng)};
+  for (auto& q : p)
+    q = {u(rng), u(rng), u(rng)};
   return p;
 }
 
@@ -44,14 +45,16 @@ std::vector<glm::dvec3> lattice(int m) {
   std::vector<glm::dvec3> p;
   for (int i = 0; i < m; ++i)
     for (int j = 0; j < m; ++j)
-      for (int k = 0; k < m; ++k) p.push_back({double(i), double(j), double(k)});
+      for (int k = 0; k < m; ++k)
+        p.push_back({double(i), double(j), double(k)});
   return p;
 }
 
 // Sorted vertex sets of the finite tets, sorted: comparable across methods.
 std::vector<Tet> tetSet(const TetComplex& mesh) {
   std::vector<Tet> s = mesh.finiteTets();
-  for (Tet& t : s) std::sort(t.begin(), t.end());
+  for (Tet& t : s)
+    std::sort(t.begin(), t.end());
   std::sort(s.begin(), s.end());
   return s;
 }
@@ -60,12 +63,14 @@ double tetVolume(const TetComplex& m, const Tet& t) {
   const glm::dvec3 a = m.points[t[0]];
   const glm::dvec3 u = m.points[t[1]] - a, v = m.points[t[2]] - a, w = m.points[t[3]] - a;
   // orient3d's sign convention: det[a−d, b−d, c−d] > 0 for positive tets.
-  return -(u.x * (v.y * w.z - v.z * w.y) - u.y * (v.x * w.z - v.z * w.x) + u.z * (v.x * w.y - v.y * w.x)) / 6.0;
+  return -(u.x * (v.y * w.z - v.z * w.y) - u.y * (v.x * w.z - v.z * w.x) + u.z * (v.x * w.y - v.y * w.x)) /
+         6.0;
 }
 
 double volumeSum(const TetComplex& m) {
   double s = 0.0;
-  for (const Tet& t : m.finiteTets()) s += tetVolume(m, t);
+  for (const Tet& t : m.finiteTets())
+    s += tetVolume(m, t);
   return s;
 }
 
@@ -74,22 +79,26 @@ double volumeSum(const TetComplex& m) {
 std::string writeQhullInput(const std::vector<glm::dvec3>& pts) {
   char name[] = "/tmp/vdt_qhull_XXXXXX";
   const int fd = mkstemp(name);
-  if (fd < 0) return {};
+  if (fd < 0)
+    return {};
   close(fd);
   std::ofstream out(name);
   out.precision(17);
   out << "3\n" << pts.size() << "\n";
-  for (const auto& p : pts) out << p.x << ' ' << p.y << ' ' << p.z << '\n';
+  for (const auto& p : pts)
+    out << p.x << ' ' << p.y << ' ' << p.z << '\n';
   return name;
 }
 
 std::string runTool(const std::string& command) {
   std::string text;
   FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return text;
+  if (!pipe)
+    return text;
   char buf[4096];
   std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) text.append(buf, n);
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0)
+    text.append(buf, n);
   pclose(pipe);
   return text;
 }
@@ -103,7 +112,8 @@ std::vector<Tet> qhullTets(const std::vector<glm::dvec3>& pts) {
   in >> count;
   std::vector<Tet> tets(count);
   for (Tet& t : tets) {
-    for (VertexId& v : t) in >> v;
+    for (VertexId& v : t)
+      in >> v;
     std::sort(t.begin(), t.end());
   }
   EXPECT_TRUE(static_cast<bool>(in)) << "qdelaunay output could not be parsed";
@@ -123,12 +133,15 @@ double qhullVolume(const std::vector<glm::dvec3>& pts, std::vector<VertexId>& ex
   std::size_t n = 0;
   fx >> n;
   extreme.resize(n);
-  for (VertexId& v : extreme) fx >> v;
+  for (VertexId& v : extreme)
+    fx >> v;
   std::sort(extreme.begin(), extreme.end());
   return volume;
 }
 
-bool toolsPresent() { return access(kQdelaunay, X_OK) == 0 && access(kQconvex, X_OK) == 0; }
+bool toolsPresent() {
+  return access(kQdelaunay, X_OK) == 0 && access(kQconvex, X_OK) == 0;
+}
 
 // --- The complex ------------------------------------------------------------
 
@@ -138,7 +151,8 @@ bool toolsPresent() { return access(kQdelaunay, X_OK) == 0 && access(kQconvex, X
 void expectValidComplex(const TetComplex& m) {
   std::size_t flat = 0, negative = 0, asym = 0, badGhost = 0, badFace = 0;
   for (TetId t = 0; t < m.tetSlots(); ++t) {
-    if (!m.isLive(t)) continue;
+    if (!m.isLive(t))
+      continue;
     const Tet& v = m.tetVertex[t];
     for (int i = 0; i < 4; ++i) {
       const TetId n = m.tetNeighbor[t][i];
@@ -149,8 +163,10 @@ void expectValidComplex(const TetComplex& m) {
       // The neighbour holds the three face vertices and not vertex i.
       int shared = 0;
       for (int j = 0; j < 4; ++j)
-        if (j != i && m.indexOf(n, v[j]) >= 0) ++shared;
-      if (shared != 3 || m.indexOf(n, v[i]) >= 0) ++badFace;
+        if (j != i && m.indexOf(n, v[j]) >= 0)
+          ++shared;
+      if (shared != 3 || m.indexOf(n, v[i]) >= 0)
+        ++badFace;
     }
     const int k = m.infiniteIndex(t);
     if (k < 0) {
@@ -160,14 +176,16 @@ void expectValidComplex(const TetComplex& m) {
       continue;
     }
     int infinite = 0;
-    for (VertexId x : v) infinite += x == kInfinite ? 1 : 0;
+    for (VertexId x : v)
+      infinite += x == kInfinite ? 1 : 0;
     const TetId inner = m.tetNeighbor[t][k];
     if (infinite != 1 || inner >= m.tetSlots() || !m.isFinite(inner)) {
       ++badGhost;
       continue;
     }
     const int* f = kFaceVertex[k];
-    if (orient3d(m.points[v[f[0]]], m.points[v[f[1]]], m.points[v[f[2]]], m.points[m.mirrorVertex(t, k)]) >= 0)
+    if (orient3d(m.points[v[f[0]]], m.points[v[f[1]]], m.points[v[f[2]]], m.points[m.mirrorVertex(t, k)]) >=
+        0)
       ++badGhost;
   }
   EXPECT_EQ(flat, 0u) << "flat finite tets";
@@ -180,12 +198,15 @@ void expectValidComplex(const TetComplex& m) {
   for (TetId t = 0; t < m.tetSlots(); ++t)
     if (m.isLive(t) && m.isGhost(t))
       for (VertexId x : m.tetVertex[t])
-        if (x != kInfinite) onHull[x] = 1;
+        if (x != kInfinite)
+          onHull[x] = 1;
   std::size_t badLink = 0, badFlag = 0;
   for (VertexId v = 0; v < m.vertexCount(); ++v) {
     const TetId t = m.vertexTet[v];
-    if (t == kNoTet || !m.isLive(t) || m.indexOf(t, v) < 0) ++badLink;
-    if (m.isBoundary(v) != (onHull[v] != 0)) ++badFlag;
+    if (t == kNoTet || !m.isLive(t) || m.indexOf(t, v) < 0)
+      ++badLink;
+    if (m.isBoundary(v) != (onHull[v] != 0))
+      ++badFlag;
   }
   EXPECT_EQ(badLink, 0u) << "vertexTet not pointing at a live tet holding the vertex";
   EXPECT_EQ(badFlag, 0u) << "boundary flags differ from the hull vertices";
@@ -196,12 +217,15 @@ void expectValidComplex(const TetComplex& m) {
 void expectLocallyDelaunay(const TetComplex& m) {
   std::size_t bad = 0;
   for (TetId t = 0; t < m.tetSlots(); ++t) {
-    if (!m.isFinite(t)) continue;
+    if (!m.isFinite(t))
+      continue;
     const Tet& v = m.tetVertex[t];
     for (int i = 0; i < 4; ++i) {
-      if (!m.isFinite(m.tetNeighbor[t][i])) continue;
+      if (!m.isFinite(m.tetNeighbor[t][i]))
+        continue;
       const VertexId q = m.mirrorVertex(t, i);
-      if (predicates::insphereSoS(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]], m.points[q]) > 0)
+      if (predicates::insphereSoS(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]],
+                                  m.points[q]) > 0)
         ++bad;
     }
   }
@@ -213,11 +237,13 @@ void expectLocallyDelaunay(const TetComplex& m) {
 void expectEmptySpheresAndConvexHull(const TetComplex& m) {
   std::size_t inside = 0, insidePerturbed = 0, beyond = 0;
   for (TetId t = 0; t < m.tetSlots(); ++t) {
-    if (!m.isLive(t)) continue;
+    if (!m.isLive(t))
+      continue;
     const Tet& v = m.tetVertex[t];
     const int k = m.infiniteIndex(t);
     for (VertexId q = 0; q < m.vertexCount(); ++q) {
-      if (m.indexOf(t, q) >= 0) continue;
+      if (m.indexOf(t, q) >= 0)
+        continue;
       if (k >= 0) {
         const int* f = kFaceVertex[k];
         beyond += orient3d(m.points[v[f[0]]], m.points[v[f[1]]], m.points[v[f[2]]], m.points[q]) > 0 ? 1 : 0;
@@ -245,7 +271,8 @@ TetComplex build(const std::vector<glm::dvec3>& pts, QuickHullCounters* counters
 
 TEST(QuickHull3, QhullToolsArePresent) {
   // The cross-checks below need qhull (Debian qhull-bin): fail, never skip.
-  EXPECT_TRUE(toolsPresent()) << kQdelaunay << " and " << kQconvex << " are required (apt-get install qhull-bin)";
+  EXPECT_TRUE(toolsPresent()) << kQdelaunay << " and " << kQconvex
+                              << " are required (apt-get install qhull-bin)";
 }
 
 TEST(QuickHull3, RandomSetsEqualQdelaunay) {
@@ -276,7 +303,8 @@ TEST(QuickHull3, RandomComplexIsValidAndFillsTheHull) {
     EXPECT_NEAR(volumeSum(m), hullVolume, 1e-6 * hullVolume); // qconvex prints 16 digits
     std::vector<VertexId> ours;
     for (VertexId v = 0; v < m.vertexCount(); ++v)
-      if (m.isBoundary(v)) ours.push_back(v);
+      if (m.isBoundary(v))
+        ours.push_back(v);
     EXPECT_EQ(ours, extreme) << "hull vertices differ from qconvex's";
   }
 }
@@ -313,7 +341,8 @@ TEST(QuickHull3, LatticesAreValidWithoutFlatTets) {
       const bool face = p.x == 0 || p.y == 0 || p.z == 0 || p.x == n - 1 || p.y == n - 1 || p.z == n - 1;
       EXPECT_EQ(m.isBoundary(v), face) << "vertex " << v;
     }
-    if (n <= 5) expectEmptySpheresAndConvexHull(m);
+    if (n <= 5)
+      expectEmptySpheresAndConvexHull(m);
   }
 }
 
@@ -321,10 +350,13 @@ TEST(QuickHull3, LatticeWithRandomInteriorPoints) {
   auto pts = lattice(6);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0.0, 5.0);
-  for (int i = 0; i < 300; ++i) pts.push_back({u(rng), u(rng), u(rng)});
+  for (int i = 0; i < 300; ++i)
+    pts.push_back({u(rng), u(rng), u(rng)});
   // Points on the cube's faces and edges, coplanar with hull faces.
-  for (int i = 0; i < 60; ++i) pts.push_back({0.0, u(rng), u(rng)});
-  for (int i = 0; i < 20; ++i) pts.push_back({u(rng), 5.0, 0.0});
+  for (int i = 0; i < 60; ++i)
+    pts.push_back({0.0, u(rng), u(rng)});
+  for (int i = 0; i < 20; ++i)
+    pts.push_back({u(rng), 5.0, 0.0});
   const TetComplex m = build(pts);
   expectValidComplex(m);
   expectLocallyDelaunay(m);
@@ -340,11 +372,13 @@ TEST(QuickHull3, ResultDoesNotDependOnInputOrder) {
     std::iota(perm.begin(), perm.end(), VertexId{0});
     std::shuffle(perm.begin(), perm.end(), rng);
     std::vector<glm::dvec3> shuffled(pts.size());
-    for (std::size_t i = 0; i < pts.size(); ++i) shuffled[i] = pts[perm[i]];
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      shuffled[i] = pts[perm[i]];
     const auto a = tetSet(build(pts));
     auto b = tetSet(build(shuffled));
     for (Tet& t : b) {
-      for (VertexId& v : t) v = perm[v];
+      for (VertexId& v : t)
+        v = perm[v];
       std::sort(t.begin(), t.end());
     }
     std::sort(b.begin(), b.end());
@@ -358,7 +392,8 @@ TEST(QuickHull3, CoplanarAndCosphericalSpecialSets) {
   std::vector<glm::dvec3> sphere;
   for (int i = -1; i <= 1; i += 2)
     for (int j = -1; j <= 1; j += 2)
-      for (int k = -1; k <= 1; k += 2) sphere.push_back({double(i), double(j), double(k)});
+      for (int k = -1; k <= 1; k += 2)
+        sphere.push_back({double(i), double(j), double(k)});
   for (int s = -1; s <= 1; s += 2) {
     sphere.push_back({std::sqrt(3.0) * s, 0, 0}); // not exactly on the sphere: fine
     sphere.push_back({0, 0, 0.5 * s});
@@ -374,12 +409,14 @@ TEST(QuickHull3, DuplicatesAreLeftOutOfTheTriangulation) {
   auto pts = randomPoints(300, 4);
   const auto ref = tetSet(build(pts));
   auto withCopies = pts;
-  for (std::size_t i = 0; i < 50; ++i) withCopies.push_back(pts[i * 3]);
+  for (std::size_t i = 0; i < 50; ++i)
+    withCopies.push_back(pts[i * 3]);
   Delaunay3Stats stats;
   const TetComplex m = quickhullDelaunay3(withCopies, &stats);
   EXPECT_EQ(stats.duplicates, 50u);
   EXPECT_EQ(tetSet(m), ref);
-  for (std::size_t i = pts.size(); i < withCopies.size(); ++i) EXPECT_EQ(m.vertexTet[i], kNoTet);
+  for (std::size_t i = pts.size(); i < withCopies.size(); ++i)
+    EXPECT_EQ(m.vertexTet[i], kNoTet);
 }
 
 TEST(QuickHull3, CountsAreConsistent) {
@@ -398,22 +435,26 @@ TEST(QuickHull3, CountsAreConsistent) {
 void expectValidates(const TetComplex& m) {
   const Validation3 v = validate3(m);
   std::string problems;
-  for (const auto& p : v.problems) problems += p + "\n";
+  for (const auto& p : v.problems)
+    problems += p + "\n";
   EXPECT_TRUE(v.ok) << problems;
 }
 
 // Two independent constructions of the same (perturbed, hence unique)
 // Delaunay tetrahedralisation.
 TEST(QuickHull3, EqualsIncrementalAndValidates) {
-  std::vector<std::vector<glm::dvec3>> sets{randomPoints(3000, 31), randomPoints(500, 32), lattice(5), lattice(8)};
+  std::vector<std::vector<glm::dvec3>> sets{randomPoints(3000, 31), randomPoints(500, 32), lattice(5),
+                                            lattice(8)};
   auto mixed = lattice(4);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.0, 3.0);
-  for (int i = 0; i < 100; ++i) mixed.push_back({u(rng), u(rng), u(rng)});
+  for (int i = 0; i < 100; ++i)
+    mixed.push_back({u(rng), u(rng), u(rng)});
   sets.push_back(mixed);
   // Nearly cospherical: the floating filter fails often, exact stages decide.
   auto sphere = randomPoints(400, 33);
-  for (auto& p : sphere) p /= std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
+  for (auto& p : sphere)
+    p /= std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
   sphere.push_back({0, 0, 0});
   sets.push_back(sphere);
   for (std::size_t k = 0; k < sets.size(); ++k) {
@@ -436,10 +477,12 @@ TEST(QuickHull3, BadInputThrows) {
   EXPECT_THROW(quickhullDelaunay3(repeated), InputError);
   std::vector<glm::dvec3> plane;
   for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) plane.push_back({double(i), double(j), 0.5 * i - 0.25 * j});
+    for (int j = 0; j < 6; ++j)
+      plane.push_back({double(i), double(j), 0.5 * i - 0.25 * j});
   EXPECT_THROW(quickhullDelaunay3(plane), InputError);
   std::vector<glm::dvec3> line;
-  for (int i = 0; i < 10; ++i) line.push_back({double(i), 2.0 * i, -1.0 * i});
+  for (int i = 0; i < 10; ++i)
+    line.push_back({double(i), 2.0 * i, -1.0 * i});
   EXPECT_THROW(quickhullDelaunay3(line), InputError);
   auto nan = randomPoints(10, 1);
   nan[3].y = std::nan("");

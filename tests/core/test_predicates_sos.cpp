@@ -1,9 +1,9 @@
 // Symbolic perturbation of the 3D Delaunay predicates: never zero, equal to
 // the exact predicate where that decides, and consistent, i.e. the sign of
 // one perturbed 5-point determinant however the points are ordered.
-#include "core/tet/delaunay3.h"
 #include "core/exact/predicates.h"
 #include "core/exact/predicates_sos.h"
+#include "core/tet/delaunay3.h"
 #include "core/tet/validate3.h"
 
 #include <gtest/gtest.h>
@@ -31,14 +31,19 @@ dvec3 gridPoint(std::mt19937_64& rng, int m) {
 std::array<dvec3, 5> degenerateCase(std::mt19937_64& rng) {
   for (;;) {
     std::array<dvec3, 5> p;
-    for (auto& q : p) q = gridPoint(rng, 2);
+    for (auto& q : p)
+      q = gridPoint(rng, 2);
     bool distinct = true;
     for (int i = 0; i < 5; ++i)
-      for (int j = 0; j < i; ++j) distinct = distinct && p[i] != p[j];
-    if (!distinct) continue;
+      for (int j = 0; j < i; ++j)
+        distinct = distinct && p[i] != p[j];
+    if (!distinct)
+      continue;
     const int o = pred::orient3d(p[0], p[1], p[2], p[3]);
-    if (o == 0) continue;
-    if (o < 0) std::swap(p[0], p[1]);
+    if (o == 0)
+      continue;
+    if (o < 0)
+      std::swap(p[0], p[1]);
     return p;
   }
 }
@@ -46,7 +51,8 @@ std::array<dvec3, 5> degenerateCase(std::mt19937_64& rng) {
 int parity(const std::array<int, 5>& perm) {
   int inversions = 0;
   for (int i = 0; i < 5; ++i)
-    for (int j = i + 1; j < 5; ++j) inversions += perm[i] > perm[j] ? 1 : 0;
+    for (int j = i + 1; j < 5; ++j)
+      inversions += perm[i] > perm[j] ? 1 : 0;
   return inversions % 2 == 0 ? 1 : -1;
 }
 
@@ -81,7 +87,8 @@ TEST(PredicatesSoS, ConsistentUnderAllOrderingsOfTheFivePoints) {
     std::array<int, 5> perm{0, 1, 2, 3, 4};
     do {
       const dvec3 &a = p[perm[0]], &b = p[perm[1]], &c = p[perm[2]], &d = p[perm[3]], &e = p[perm[4]];
-      if (pred::orient3d(a, b, c, d) <= 0) continue;
+      if (pred::orient3d(a, b, c, d) <= 0)
+        continue;
       ASSERT_EQ(parity(perm) * pred::insphereSoS(a, b, c, d, e), base)
           << "case " << k << " ordering " << perm[0] << perm[1] << perm[2] << perm[3] << perm[4];
     } while (std::next_permutation(perm.begin(), perm.end()));
@@ -94,7 +101,8 @@ TEST(PredicatesSoS, DependsOnCoordinatesNotOnArgumentIdentity) {
   for (int k = 0; k < 1000; ++k) {
     const auto p = degenerateCase(rng);
     const std::array<dvec3, 5> q = p;
-    EXPECT_EQ(pred::insphereSoS(p[0], p[1], p[2], p[3], p[4]), pred::insphereSoS(q[0], q[1], q[2], q[3], q[4]));
+    EXPECT_EQ(pred::insphereSoS(p[0], p[1], p[2], p[3], p[4]),
+              pred::insphereSoS(q[0], q[1], q[2], q[3], q[4]));
   }
 }
 
@@ -145,16 +153,19 @@ using Tet = std::array<VertexId, 4>;
 void expectGloballyEmptySoS(const TetComplex& m) {
   for (const Tet& t : m.finiteTets())
     for (VertexId v = 0; v < m.vertexCount(); ++v) {
-      if (std::find(t.begin(), t.end(), v) != t.end()) continue;
-      EXPECT_LT(pred::insphereSoS(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]], m.points[v]), 0)
-          << "vertex " << v << " in the perturbed sphere of (" << t[0] << ", " << t[1] << ", " << t[2] << ", " << t[3]
-          << ")";
+      if (std::find(t.begin(), t.end(), v) != t.end())
+        continue;
+      EXPECT_LT(
+          pred::insphereSoS(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]], m.points[v]), 0)
+          << "vertex " << v << " in the perturbed sphere of (" << t[0] << ", " << t[1] << ", " << t[2] << ", "
+          << t[3] << ")";
     }
 }
 
 TEST(PredicatesSoS, CubeCornersHaveOnePerturbedDelaunayTetrahedralisation) {
   std::vector<dvec3> corners;
-  for (int i = 0; i < 8; ++i) corners.push_back({i & 1, (i >> 1) & 1, (i >> 2) & 1});
+  for (int i = 0; i < 8; ++i)
+    corners.push_back({i & 1, (i >> 1) & 1, (i >> 2) & 1});
   std::vector<Tet> first;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     auto shuffled = corners;
@@ -177,7 +188,8 @@ TEST(PredicatesSoS, CubeCornersHaveOnePerturbedDelaunayTetrahedralisation) {
     }
     std::sort(tets.begin(), tets.end());
     std::vector<Tet> asIds;
-    for (const auto& k : tets) asIds.push_back({VertexId(k[0]), VertexId(k[1]), VertexId(k[2]), VertexId(k[3])});
+    for (const auto& k : tets)
+      asIds.push_back({VertexId(k[0]), VertexId(k[1]), VertexId(k[2]), VertexId(k[3])});
     if (seed == 1) {
       first = asIds;
     } else {

@@ -206,7 +206,8 @@ TEST(TetQuality, RotatedSliversMatchReference) {
       const glm::dmat3 rot(1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y),
                            2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x),
                            2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y));
-      const std::array<V3, 4> p = {rot * V3(0, 0, 0), rot * V3(1, 1, 0), rot * V3(1, 0, h), rot * V3(0, 1, h)};
+      const std::array<V3, 4> p = {rot * V3(0, 0, 0), rot * V3(1, 1, 0), rot * V3(1, 0, h),
+                                   rot * V3(0, 1, h)};
       expectMatchesReference(p, 1e-10, 1e-13 / h);
     }
   }
@@ -224,8 +225,8 @@ TEST(TetQuality, ExactlyFlatTetGivesLimits) {
   EXPECT_EQ(q.volumeLength, 0.0);
   EXPECT_EQ(q.radiusRatio, 0.0);
   // Coincident points and a needle of three coincident points: no NaN.
-  for (const auto& d : {std::array<V3, 4>{V3(1), V3(1), V3(1), V3(1)},
-                        std::array<V3, 4>{V3(0), V3(0), V3(0), V3(1, 2, 3)}}) {
+  for (const auto& d :
+       {std::array<V3, 4>{V3(1), V3(1), V3(1), V3(1)}, std::array<V3, 4>{V3(0), V3(0), V3(0), V3(1, 2, 3)}}) {
     const TetQuality z = quality(d);
     for (double a : z.dihedralDeg)
       EXPECT_FALSE(std::isnan(a));
@@ -273,9 +274,9 @@ TEST(TetQuality, InvariantUnderSimilarities) {
     double w = g(rng), x = g(rng), y = g(rng), z = g(rng);
     const double n = std::sqrt(w * w + x * x + y * y + z * z);
     w /= n, x /= n, y /= n, z /= n;
-    const glm::dmat3 rot(1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y), 2 * (x * y - w * z),
-                         1 - 2 * (x * x + z * z), 2 * (y * z + w * x), 2 * (x * z + w * y), 2 * (y * z - w * x),
-                         1 - 2 * (x * x + y * y));
+    const glm::dmat3 rot(1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y),
+                         2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x),
+                         2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y));
     const double scale = std::exp(4.0 * u(rng));
     const V3 shift(u(rng), u(rng), u(rng));
     std::array<V3, 4> t;

@@ -44,7 +44,8 @@ void expectNeighboursAreSharedFaces(const TetComplex& mesh) {
     }
   // The open faces are the hull's: one ghost tet each.
   std::size_t ghosts = 0;
-  for (TetId t = 0; t < mesh.tetSlots(); ++t) ghosts += mesh.isLive(t) && mesh.isGhost(t) ? 1 : 0;
+  for (TetId t = 0; t < mesh.tetSlots(); ++t)
+    ghosts += mesh.isLive(t) && mesh.isGhost(t) ? 1 : 0;
   EXPECT_EQ(open, ghosts);
 }
 

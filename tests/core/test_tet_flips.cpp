@@ -3,8 +3,8 @@
 // each other; the repair of jittered Delaunay meshes gives exactly the
 // Delaunay tetrahedralisation of the moved points (unique under the
 // perturbation) whenever it reports success.
-#include "core/tet/delaunay3.h"
 #include "core/exact/predicates.h"
+#include "core/tet/delaunay3.h"
 #include "core/tet/tet_flips.h"
 #include "core/tet/validate3.h"
 #include "tet_test_util.h"

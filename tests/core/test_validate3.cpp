@@ -1,8 +1,8 @@
 // The tet complex checker: it passes valid complexes and catches each kind
 // of corruption (inverted or flat tets, broken links, wrong vertexTet or
 // boundary flags, non-convex hulls, non-Delaunay faces, wrong topology).
-#include "core/tet/delaunay3.h"
 #include "core/exact/predicates.h"
+#include "core/tet/delaunay3.h"
 #include "core/tet/validate3.h"
 #include "tet_test_util.h"
 
@@ -22,7 +22,8 @@ namespace pred = predicates;
 
 std::string all(const Validation3& v) {
   std::string s;
-  for (const auto& p : v.problems) s += p + "\n";
+  for (const auto& p : v.problems)
+    s += p + "\n";
   return s;
 }
 
@@ -33,14 +34,16 @@ bool mentions(const Validation3& v, const std::string& word) {
 
 TetId someFiniteTet(const TetComplex& m, std::size_t skip = 0) {
   for (TetId t = 0; t < m.tetSlots(); ++t)
-    if (m.isFinite(t) && skip-- == 0) return t;
+    if (m.isFinite(t) && skip-- == 0)
+      return t;
   return kNoTet;
 }
 
 // A vertex all of whose incident tets are finite.
 VertexId someInteriorVertex(const TetComplex& m, VertexId from = 0) {
   for (VertexId v = from; v < m.vertexCount(); ++v)
-    if (!m.isBoundary(v)) return v;
+    if (!m.isBoundary(v))
+      return v;
   return kNoVertex;
 }
 
@@ -111,7 +114,8 @@ TEST(Validate3, FlatTetIsCaught) {
   std::vector<dvec3> pts;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k) pts.push_back({i, j, k});
+      for (int k = 0; k < 3; ++k)
+        pts.push_back({i, j, k});
   auto m = delaunay3(pts).mesh;
   const VertexId centre = 13;
   ASSERT_EQ(m.points[centre], dvec3(1, 1, 1));
@@ -215,14 +219,18 @@ TEST(Validate3, MovedVertexBreakingDelaunayIsCaught) {
     m.points[v] += 0.04 * dvec3(g(rng), g(rng), g(rng));
     bool positive = true;
     for (const Tet& t : m.finiteTets())
-      positive = positive && pred::orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) > 0;
-    if (!positive) continue;
+      positive =
+          positive && pred::orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) > 0;
+    if (!positive)
+      continue;
     bool empty = true;
     for (const Tet& t : m.finiteTets())
       for (VertexId w = 0; w < m.vertexCount() && empty; ++w)
-        empty = pred::insphere(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]], m.points[w]) <= 0;
+        empty =
+            pred::insphere(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]], m.points[w]) <= 0;
     const Validation3 r = validate3(m);
-    if (empty) continue;
+    if (empty)
+      continue;
     ++nonDelaunay;
     EXPECT_FALSE(r.ok) << "vertex " << v;
     EXPECT_TRUE(mentions(r, "not locally Delaunay")) << all(r);
@@ -243,7 +251,8 @@ TEST(Validate3, DisconnectedComplexFailsEuler) {
 
 TEST(Validate3, ManyProblemsAreListedBriefly) {
   auto m = delaunay3(randomPoints(300, 8)).mesh;
-  for (auto& f : m.vertexFlags) f ^= kVertexBoundary; // every flag wrong
+  for (auto& f : m.vertexFlags)
+    f ^= kVertexBoundary; // every flag wrong
   const Validation3 r = validate3(m);
   EXPECT_FALSE(r.ok);
   EXPECT_LE(r.problems.size(), 11u);

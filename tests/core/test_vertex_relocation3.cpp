@@ -44,7 +44,6 @@ std::set<Tet> rebuildWithout(const TetComplex& mesh, const std::vector<VertexId>
   return tetSet(delaunay3(pts).mesh, id);
 }
 
-
 ::testing::AssertionResult isDelaunay(const TetComplex& mesh) {
   return testing::passes(validate3(mesh));
 }

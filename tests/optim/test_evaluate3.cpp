@@ -5,9 +5,9 @@
 #include "core/base/errors.h"
 #include "core/tet/quality3.h"
 #include "core/tet/tet_complex.h"
-#include "optim/report/evaluate3.h"
-#include "optim/energy/tet_energy.h"
 #include "kuhn_grid_test_util.h"
+#include "optim/energy/tet_energy.h"
+#include "optim/report/evaluate3.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

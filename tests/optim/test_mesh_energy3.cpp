@@ -5,10 +5,10 @@
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/tet/tet_complex.h"
+#include "kuhn_grid_test_util.h"
 #include "optim/energy/mesh_energy3.h"
 #include "optim/energy/tet_energy.h"
 #include "optim/energy/tet_soup.h"
-#include "kuhn_grid_test_util.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -29,7 +29,8 @@ using Tet = std::array<std::uint32_t, 4>;
 TetComplex kuhnGrid(int n, double jitter, std::uint64_t seed) {
   std::vector<V3> pts = testing::kuhnGridPoints(n);
   testing::jitterInterior(pts, n, jitter, seed);
-  return TetComplex::fromTets(std::move(pts), testing::kuhnGridTets(n)); // reorients, checks the mesh is manifold
+  return TetComplex::fromTets(std::move(pts),
+                              testing::kuhnGridTets(n)); // reorients, checks the mesh is manifold
 }
 
 // A jittered Kuhn grid, its soup, and the energy gradient at its points.
@@ -117,7 +118,8 @@ TEST(MeshEnergy3, GatherEqualsBruteForceScatterAndStarEnergy) {
   std::vector<V3> scatter(c.vertexCount(), V3(0.0));
   std::vector<double> star(c.vertexCount(), 0.0);
   for (const Tet& t : s.tets) {
-    const TetEnergyGradient eg = tetEnergyGradient(c.points[t[0]], c.points[t[1]], c.points[t[2]], c.points[t[3]]);
+    const TetEnergyGradient eg =
+        tetEnergyGradient(c.points[t[0]], c.points[t[1]], c.points[t[2]], c.points[t[3]]);
     for (std::size_t k = 0; k < 4; ++k) {
       scatter[t[k]] += eg.grad[k];
       star[t[k]] += eg.energy;

@@ -1,8 +1,8 @@
 // The optimiser schemes: energy never decreases (fast), the mesh is valid and
 // Delaunay after every iteration, and the thesis' Chapter 4 findings on the
 // disk-ring scene are reproduced at the converged optimum.
-#include "core/tri/delaunay2.h"
 #include "core/points/scenes.h"
+#include "core/tri/delaunay2.h"
 #include "core/tri/validate2.h"
 #include "optim/report/evaluate2.h"
 #include "optim/scheme/optimizer2.h"

@@ -3,9 +3,9 @@
 // boundary vertices stay put, the flip repair reaches exactly the complex a
 // rebuild gives, results do not depend on the thread count, and quality
 // improves the way the issue asks.
-#include "core/tet/delaunay3.h"
 #include "core/base/errors.h"
 #include "core/points/scenes.h"
+#include "core/tet/delaunay3.h"
 #include "core/tet/validate3.h"
 #include "optim/report/evaluate3.h"
 #include "optim/scheme/optimizer3.h"
@@ -32,7 +32,8 @@ TetComplex jitteredLattice(int k, double jitter, std::uint64_t seed) {
       for (int l = 0; l < k; ++l) {
         glm::dvec3 p(i, j, l);
         const bool inside = i > 0 && j > 0 && l > 0 && i < k - 1 && j < k - 1 && l < k - 1;
-        if (inside) p += glm::dvec3(u(rng), u(rng), u(rng));
+        if (inside)
+          p += glm::dvec3(u(rng), u(rng), u(rng));
         pts.push_back(p / double(k - 1));
       }
   return delaunay3(pts).mesh;
@@ -40,7 +41,8 @@ TetComplex jitteredLattice(int k, double jitter, std::uint64_t seed) {
 
 std::vector<std::array<VertexId, 4>> sortedTets(const TetComplex& m) {
   auto tets = m.finiteTets();
-  for (auto& t : tets) std::sort(t.begin(), t.end());
+  for (auto& t : tets)
+    std::sort(t.begin(), t.end());
   std::sort(tets.begin(), tets.end());
   return tets;
 }
@@ -179,7 +181,8 @@ TEST(Optimizer3Fast, FewerBadTetsOnTheCube) {
   TetComplex mesh = sceneComplex("cube", 1000, 1);
   const Quality3 before = evaluate3(mesh);
   Optimizer3 opt(std::move(mesh), {});
-  for (int k = 0; k < 200 && !opt.converged(); ++k) opt.iterate();
+  for (int k = 0; k < 200 && !opt.converged(); ++k)
+    opt.iterate();
   const Quality3 after = evaluate3(opt.mesh());
   EXPECT_GT(after.energy, before.energy);
   EXPECT_LE(after.fracMinDihedralLt10, 0.3 * before.fracMinDihedralLt10)

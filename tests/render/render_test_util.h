@@ -1,7 +1,7 @@
 #pragma once
 // Small meshes built by hand and pixel comparisons for the render tests.
-#include "core/tri/snapshot2.h"
 #include "core/tet/tet_mesh.h"
+#include "core/tri/snapshot2.h"
 #include "render/gl/image.h"
 
 #include <glm/vec3.hpp>

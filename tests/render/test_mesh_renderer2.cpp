@@ -1,13 +1,13 @@
 // Pixels of offscreen renders (OSMesa, no display): what a user would check
 // by looking, asserted.
-#include "render/view/color_map.h"
-#include "render/gl/framebuffer.h"
-#include "render/gl/gl_loader.h"
-#include "render/view/picture_layout.h"
 #include "render/draw/mesh_renderer2.h"
-#include "render/gl/offscreen_context.h"
 #include "render/draw/picture2.h"
 #include "render/draw/screen_text.h"
+#include "render/gl/framebuffer.h"
+#include "render/gl/gl_loader.h"
+#include "render/gl/offscreen_context.h"
+#include "render/view/color_map.h"
+#include "render/view/picture_layout.h"
 #include "render_test_util.h"
 
 #include <gtest/gtest.h>

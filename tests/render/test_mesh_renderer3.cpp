@@ -1,12 +1,12 @@
 // The tetrahedral mesh renderer: which faces are built (no GL), and pixels of
 // offscreen renders (OSMesa, no display).
 #include "core/base/errors.h"
-#include "render/view/color_map.h"
 #include "render/draw/mesh_renderer3.h"
-#include "render/gl/offscreen_context.h"
 #include "render/draw/picture3.h"
-#include "render/view/tet_geometry3.h"
 #include "render/draw/screen_text.h"
+#include "render/gl/offscreen_context.h"
+#include "render/view/color_map.h"
+#include "render/view/tet_geometry3.h"
 #include "render_test_util.h"
 
 // stbi_load comes from libstb, as in test_png.cpp (one definition per test
@@ -218,7 +218,7 @@ TEST(TetGeometry3, FilterShowsOnlyWorseTets) {
   std::vector<std::uint8_t> visible = visibleTets(m, values, o, box);
   for (std::size_t t = 0; t < values.size(); ++t)
     EXPECT_EQ(visible[t], t < 10 || t == 40 ? 1 : 0) << t; // NaN counts as worse
-  o.filter.showBelow = false; // worse = larger
+  o.filter.showBelow = false;                              // worse = larger
   visible = visibleTets(m, values, o, box);
   for (std::size_t t = 0; t < values.size(); ++t)
     EXPECT_EQ(visible[t], t > 10 ? 1 : 0) << t;
@@ -245,7 +245,7 @@ TEST(TetGeometry3, NormalsPointOutOfEachTetAndShrinkMovesTowardsTheCentroid) {
         const glm::dvec3 p = glm::dvec3(v.position[0], v.position[1], v.position[2]) + g.origin;
         mid += p / 3.0;
         EXPECT_NEAR(glm::length(p - c), shrink * std::sqrt(3.0), 1e-6); // vertices at radius sqrt(3)
-        EXPECT_EQ(v.value, kNoValue); // no values given
+        EXPECT_EQ(v.value, kNoValue);                                   // no values given
       }
       const auto& v = g.vertices[i];
       const glm::dvec3 n(v.normal[0], v.normal[1], v.normal[2]);

@@ -4,8 +4,8 @@
 // first, under the slice and the filter as drawn.
 #include "render/view/pick3.h"
 
-#include "core/tet/delaunay3.h"
 #include "core/points/scenes.h"
+#include "core/tet/delaunay3.h"
 
 #include <glm/geometric.hpp>
 
@@ -71,7 +71,8 @@ struct Reference {
   double entry = std::numeric_limits<double>::infinity();
   double margin = std::numeric_limits<double>::infinity();
 };
-Reference firstByClipping(const TetMesh& m, std::span<const std::uint8_t> visible, double k, const Ray3& ray) {
+Reference firstByClipping(const TetMesh& m, std::span<const std::uint8_t> visible, double k,
+                          const Ray3& ray) {
   Reference r;
   for (std::size_t t = 0; t < m.tets.size(); ++t) {
     if (!visible[t])

@@ -1,6 +1,6 @@
 #include "core/base/errors.h"
-#include "render/gl/image.h"
 #include "render/draw/picture2.h"
+#include "render/gl/image.h"
 #include "render_test_util.h"
 
 #include <stb/stb_image.h>

@@ -3,11 +3,11 @@
 // back to the caller, and a renderer building in the background draws the
 // same pictures as one building at draw. Also: the neighbours a TetComplex
 // hands over are those face matching finds.
-#include "core/tet/delaunay3.h"
 #include "core/points/scenes.h"
+#include "core/tet/delaunay3.h"
 #include "render/draw/mesh_renderer3.h"
-#include "render/gl/offscreen_context.h"
 #include "render/draw/tet_geometry_builder3.h"
+#include "render/gl/offscreen_context.h"
 #include "render_test_util.h"
 
 #include <gtest/gtest.h>
@@ -24,7 +24,8 @@ using namespace vdt::render::testing;
 namespace {
 
 bool sameGeometry(const TetGeometry3& a, const TetGeometry3& b) {
-  return a.origin == b.origin && a.visibleTetCount == b.visibleTetCount && a.vertices.size() == b.vertices.size() &&
+  return a.origin == b.origin && a.visibleTetCount == b.visibleTetCount &&
+         a.vertices.size() == b.vertices.size() &&
          (a.vertices.empty() ||
           std::memcmp(a.vertices.data(), b.vertices.data(), a.vertices.size() * sizeof(TetVertex3)) == 0);
 }
@@ -35,7 +36,9 @@ struct Scene {
   std::shared_ptr<const std::vector<double>> values;
   Box3 bounds;
 
-  TetGeometryInput input(const TetGeometryOptions& options) const { return {mesh, neighbours, values, options, bounds}; }
+  TetGeometryInput input(const TetGeometryOptions& options) const {
+    return {mesh, neighbours, values, options, bounds};
+  }
   TetGeometry3 direct(const TetGeometryOptions& options) const {
     return buildTetGeometry(*mesh, *values, *neighbours, options, bounds);
   }

@@ -4,9 +4,9 @@
 // and for none, and typing an index selects that tet.
 #include "ui/panels/panel_inspector3.h"
 
+#include "core/points/scenes.h"
 #include "core/tet/delaunay3.h"
 #include "core/tet/quality3.h"
-#include "core/points/scenes.h"
 #include "headless_panels.h"
 #include "optim/energy/tet_energy.h"
 #include "optim/worker/worker3.h"
@@ -65,7 +65,8 @@ TEST(Inspector3, NumbersAgreeWithTheSnapshotAndTheQualityMeasures) {
           q2[i][axis] += d;
           return tetEnergy(q2[0], q2[1], q2[2], q2[3]);
         };
-        EXPECT_NEAR(r.gradient[i][axis], (at(h) - at(-h)) / (2.0 * h), 1e-5 * (1.0 + std::abs(r.gradient[i][axis])));
+        EXPECT_NEAR(r.gradient[i][axis], (at(h) - at(-h)) / (2.0 * h),
+                    1e-5 * (1.0 + std::abs(r.gradient[i][axis])));
       }
     }
   }

@@ -1,12 +1,12 @@
 // The panels in a headless ImGui context (no GL backend): they draw with a
 // real snapshot, simulated clicks and key presses emit exactly the commands
 // they stand for, and the run history follows iterations and resets.
-#include "core/tri/delaunay2.h"
 #include "core/points/scenes.h"
+#include "core/tri/delaunay2.h"
+#include "headless_panels.h"
 #include "optim/report/evaluate2.h"
 #include "optim/scheme/optimizer2.h"
 #include "optim/worker/snapshot_builder2.h"
-#include "headless_panels.h"
 #include "ui/panels/panels2.h"
 
 #include <gtest/gtest.h>

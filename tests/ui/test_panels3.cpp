@@ -2,10 +2,10 @@
 // a real snapshot, simulated clicks and key presses emit exactly the
 // commands they stand for or change the view settings they name, and the
 // plot series follow the worker's history.
-#include "core/tet/delaunay3.h"
 #include "core/points/scenes.h"
-#include "optim/worker/worker3.h"
+#include "core/tet/delaunay3.h"
 #include "headless_panels.h"
+#include "optim/worker/worker3.h"
 #include "ui/panels/panels3.h"
 
 #include <gtest/gtest.h>

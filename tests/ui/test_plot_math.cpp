@@ -1,15 +1,15 @@
 // The arithmetic under the panels: nice ticks, binning, cross ratios from a
 // snapshot's triangles (SPEC §1.2), the quality figures against the quality
 // report of optim/evaluate2, the inspector's numbers, the energy series.
+#include "core/points/scenes.h"
 #include "core/tri/delaunay2.h"
 #include "core/tri/quality2.h"
-#include "core/points/scenes.h"
+#include "optim/energy/triangle_energy.h"
 #include "optim/report/evaluate2.h"
 #include "optim/worker/snapshot_builder2.h"
-#include "optim/energy/triangle_energy.h"
 #include "ui/panels/panel_energy.h"
-#include "ui/widgets/plot_widget.h"
 #include "ui/panels/snapshot_metrics2.h"
+#include "ui/widgets/plot_widget.h"
 
 #include <algorithm>
 #include <cmath>

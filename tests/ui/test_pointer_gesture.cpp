@@ -37,7 +37,7 @@ TEST(PointerGesture, AShakyClickWithinTheSlopMovesNothing) {
 TEST(PointerGesture, ADragMovesTheWholeWayAndDoesNotPick) {
   PointerGesture g;
   g.press(1, {10, 10});
-  EXPECT_EQ(g.update({12, 10}, true).drag, dvec2(0.0)); // still within the slop
+  EXPECT_EQ(g.update({12, 10}, true).drag, dvec2(0.0));  // still within the slop
   EXPECT_EQ(g.update({15, 10}, true).drag, dvec2(5, 0)); // beyond: the way from the press
   EXPECT_TRUE(g.dragging());
   EXPECT_EQ(g.update({15, 30}, true).drag, dvec2(0, 20));

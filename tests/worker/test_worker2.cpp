@@ -1,12 +1,12 @@
 // The optimisation worker: stepping gives the headless run bit for bit, reset
 // and destruction do not wait for a long iteration, pause leaves a whole
 // iteration on show, and errors inside the worker become a status.
-#include "core/tri/delaunay2.h"
 #include "core/base/errors.h"
 #include "core/points/scenes.h"
+#include "core/tri/delaunay2.h"
+#include "optim/report/evaluate2.h"
 #include "optim/scheme/optimizer2.h"
 #include "optim/worker/snapshot_builder2.h"
-#include "optim/report/evaluate2.h"
 #include "optim/worker/worker2.h"
 
 #include <algorithm>
@@ -93,7 +93,6 @@ bool waitIdleAt(const OptimizationWorker2& w, int iteration) {
     return s.idle && s.iteration == iteration && w.latest() && w.latest()->iteration == iteration;
   });
 }
-
 
 class WorkerStepping : public ::testing::TestWithParam<Scheme> {};
 
@@ -248,7 +247,8 @@ TEST(Worker2, HistoryHasTheMinAngleOfEveryIterationAndSnapshotsKnowIterationZero
   EXPECT_DOUBLE_EQ(worker.status().initialMinAngleDeg, evaluate2(headless.mesh()).angleMinDeg);
   for (const IterationSummary2& row : history) {
     headless.iterate();
-    EXPECT_NEAR(row.minAngleDeg, evaluate2(headless.mesh()).angleMinDeg, 1e-9) << "iteration " << row.iteration;
+    EXPECT_NEAR(row.minAngleDeg, evaluate2(headless.mesh()).angleMinDeg, 1e-9)
+        << "iteration " << row.iteration;
   }
   // The snapshots the worker publishes carry iteration 0, for the overlays
   // of a window that never showed it.

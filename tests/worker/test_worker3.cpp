@@ -1,9 +1,9 @@
 // The 3D optimisation worker: stepping gives exactly the headless run, every
 // published snapshot is a valid Delaunay complex, pause leaves a whole
 // iteration on show, reset and destruction do not wait for a long iteration.
-#include "core/tet/delaunay3.h"
 #include "core/base/errors.h"
 #include "core/points/scenes.h"
+#include "core/tet/delaunay3.h"
 #include "core/tet/validate3.h"
 #include "optim/scheme/optimizer3.h"
 #include "optim/worker/worker3.h"
@@ -20,7 +20,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
-
 
 TetComplex cubeMesh(std::size_t n, std::uint64_t seed, const std::string& domain = "cube") {
   return delaunay3(makeScene({domain, n, seed})).mesh;
@@ -68,8 +67,8 @@ bool idle(const OptimizationWorker3& w) {
     const TetComplex c = TetComplex::fromTets(m.points, m.tets);
     const Validation3 v = validate3(c);
     if (!v.ok)
-      return ::testing::AssertionFailure() << "iteration " << s.iteration << ": "
-                                           << (v.problems.empty() ? "invalid" : v.problems.front());
+      return ::testing::AssertionFailure()
+             << "iteration " << s.iteration << ": " << (v.problems.empty() ? "invalid" : v.problems.front());
   } catch (const std::exception& e) {
     return ::testing::AssertionFailure() << "iteration " << s.iteration << ": " << e.what();
   }
@@ -152,8 +151,10 @@ TEST(Worker3, VertexStepsShowEachVertexAndAddUpToAnIteration) {
   ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest(); }));
   for (std::size_t k = 0; k < interior; ++k) {
     w.stepVertex();
-    ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest()->vertexStep.vertex != kNoVertex &&
-                                     (w.latest()->verticesDone == k + 1 || w.latest()->iteration == 1); }));
+    ASSERT_TRUE(waitFor([&] {
+      return idle(w) && w.latest()->vertexStep.vertex != kNoVertex &&
+             (w.latest()->verticesDone == k + 1 || w.latest()->iteration == 1);
+    }));
     const SnapshotPtr3 s = w.latest();
     EXPECT_FALSE(s->mesh->boundary[s->vertexStep.vertex]);
     EXPECT_EQ(s->mesh->points[s->vertexStep.vertex], s->vertexStep.to);
@@ -332,7 +333,8 @@ TEST(Worker3, OptionsChangeKeepsTheRunGoing) {
   w.setOptions(bad);
   ASSERT_TRUE(waitFor([&] { return idle(w) && !w.status().error.empty(); }));
   w.step(1);
-  ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest()->iteration == 3; })) << "the old options stay in force";
+  ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest()->iteration == 3; }))
+      << "the old options stay in force";
 }
 
 TEST(Worker3, BadMeshesAreRefusedAtTheCall) {

@@ -1,14 +1,14 @@
 #include "app/cli/cli.h"
 
 #include "app/cli/commands.h"
-#include "core/base/errors.h"
 #include "app/gui/viewer.h"
+#include "core/base/errors.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <iostream>
 #include <string>
 #include <vector>
-#include <iostream>
 
 namespace vdt {
 
@@ -24,16 +24,20 @@ int runCli(int argc, char** argv) {
   addSceneOptions(*gui, scene);
   ViewerOptions viewer;
   std::string windowSize = "1280x800";
-  gui->add_option("--frames", viewer.frames, "Run this many frames, then exit (for scripts)")->check(CLI::PositiveNumber);
-  gui->add_option("--screenshot", viewer.screenshot, "With --frames: save the window as this PNG before exiting");
+  gui->add_option("--frames", viewer.frames, "Run this many frames, then exit (for scripts)")
+      ->check(CLI::PositiveNumber);
+  gui->add_option("--screenshot", viewer.screenshot,
+                  "With --frames: save the window as this PNG before exiting");
   gui->add_option("--screenshot-scale", viewer.screenshotScale, "Screenshot size in window sizes: 1, 2 or 4")
       ->check(CLI::IsMember({1, 2, 4}));
   gui->add_flag("!--no-panels", viewer.screenshotPanels, "Screenshot of the mesh view alone");
   gui->add_flag("--play", viewer.play, "Start the optimiser at once");
   gui->add_option("--per-frame", viewer.perFrame,
-                  "Iterations per displayed frame while playing (0: as fast as possible; the panel has the same control)")
+                  "Iterations per displayed frame while playing (0: as fast as possible; the panel has the "
+                  "same control)")
       ->check(CLI::Range(0, 20));
-  gui->add_option("--scheme", viewer.scheme, "Optimiser scheme at start: fast | thesis (the panel can change it)")
+  gui->add_option("--scheme", viewer.scheme,
+                  "Optimiser scheme at start: fast | thesis (the panel can change it)")
       ->capture_default_str()
       ->check(CLI::IsMember({"fast", "thesis"}));
   gui->add_option("--step", viewer.step,
@@ -44,7 +48,8 @@ int runCli(int argc, char** argv) {
 
   auto* tri = app.add_subcommand("triangulate", "Delaunay mesh of the scene's points");
   addSceneOptions(*tri, scene);
-  tri->add_option("--out", out, "Output mesh: .off .obj .ply (2D); .mesh .ele (+.node) .vtk (3D)")->required();
+  tri->add_option("--out", out, "Output mesh: .off .obj .ply (2D); .mesh .ele (+.node) .vtk (3D)")
+      ->required();
 
   auto* optimize =
       app.add_subcommand("optimize", "Run the optimiser headless and write results to a directory");
@@ -73,9 +78,10 @@ int runCli(int argc, char** argv) {
   optimize->add_option("--boundary", opt.boundary, "fixed | slide")
       ->capture_default_str()
       ->check(CLI::IsMember({"fixed", "slide"}));
-  optimize->add_option("--format", opt.format,
-                       "Mesh format of before.* and after.*: off | obj | ply (2D, default off); mesh | ele | vtk "
-                       "(3D, default mesh)")
+  optimize
+      ->add_option("--format", opt.format,
+                   "Mesh format of before.* and after.*: off | obj | ply (2D, default off); mesh | ele | vtk "
+                   "(3D, default mesh)")
       ->check(CLI::IsMember({"off", "obj", "ply", "mesh", "ele", "vtk"}));
   optimize->add_flag("--quiet", opt.quiet, "No progress lines on stderr");
   optimize->add_flag("!--no-pictures", opt.pictures, "Skip before.png and after.png");
@@ -85,7 +91,8 @@ int runCli(int argc, char** argv) {
   auto* eval = app.add_subcommand("eval", "Energy and quality of a mesh as it is, JSON on stdout");
   eval->add_option("FILE", file, "Mesh (.off .obj .ply; .mesh .ele) or point file")->required();
 
-  auto* render = app.add_subcommand("render", "Offscreen picture of a mesh, point file or scene (no display needed)");
+  auto* render =
+      app.add_subcommand("render", "Offscreen picture of a mesh, point file or scene (no display needed)");
   std::string size = "1280x800";
   PictureOptions picture;
   render->add_option("FILE", file,
@@ -93,9 +100,11 @@ int runCli(int argc, char** argv) {
   addSceneOptions(*render, scene);
   render->add_option("--out", out, "Output picture (.png)")->required();
   render->add_option("--size", size, "Picture size WIDTHxHEIGHT")->capture_default_str();
-  render->add_option("--color-by", picture.colorBy,
-                     "2D: energy-ratio | min-angle | radius-ratio; 3D: min-dihedral | energy-ratio | radius-ratio "
-                     "(default: energy-ratio in 2D, min-dihedral in 3D)")
+  render
+      ->add_option(
+          "--color-by", picture.colorBy,
+          "2D: energy-ratio | min-angle | radius-ratio; 3D: min-dihedral | energy-ratio | radius-ratio "
+          "(default: energy-ratio in 2D, min-dihedral in 3D)")
       ->check(CLI::IsMember({"energy-ratio", "min-angle", "radius-ratio", "min-dihedral"}));
   render->add_option("--title", picture.title, "Title line (default: the input's name)");
 

@@ -1,9 +1,9 @@
 #include "app/cli/commands.h"
 
+#include "app/cli/report_json.h"
 #include "core/io/mesh_io2.h"
 #include "core/io/mesh_io3.h"
 #include "optim/report/evaluate3.h"
-#include "app/cli/report_json.h"
 
 #include <iostream>
 

@@ -1,12 +1,12 @@
 #include "app/cli/commands.h"
 
+#include "app/cli/optimize_run.h"
+#include "app/cli/picture.h"
+#include "app/cli/report_json.h"
 #include "core/base/errors.h"
 #include "core/io/mesh_io2.h"
 #include "core/tri/validate2.h"
 #include "optim/scheme/optimizer2.h"
-#include "app/cli/optimize_run.h"
-#include "app/cli/picture.h"
-#include "app/cli/report_json.h"
 
 #include <filesystem>
 #include <iostream>
@@ -77,8 +77,8 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   report.energyBefore = before.energy;
   report.energyAfter = after.energy;
   writeRunFiles(dir, run.history, runStats(report, opts, toJson(before), toJson(after)));
-  printOptimized(report) << ", min angle " << before.angleMinDeg << "° -> " << after.angleMinDeg << "°; wrote "
-                         << outDir << "\n";
+  printOptimized(report) << ", min angle " << before.angleMinDeg << "° -> " << after.angleMinDeg
+                         << "°; wrote " << outDir << "\n";
   return 0;
 }
 

@@ -1,13 +1,13 @@
 // `vdt optimize` on a 3D scene: the tetrahedral counterpart of cmd_optimize2.cpp.
 #include "app/cli/commands.h"
 
+#include "app/cli/optimize_run.h"
+#include "app/cli/picture.h"
+#include "app/cli/report_json.h"
 #include "core/io/mesh_io3.h"
 #include "core/tet/validate3.h"
 #include "optim/report/evaluate3.h"
 #include "optim/scheme/optimizer3.h"
-#include "app/cli/optimize_run.h"
-#include "app/cli/picture.h"
-#include "app/cli/report_json.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -22,8 +22,8 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
 
   SceneMesh3 s = loadScene3(scene);
   if (!opts.quiet)
-    std::fprintf(stderr, "Delaunay (%s) of %s: %zu tets in %.3f s\n", scene.delaunay.c_str(), s.description.c_str(),
-                 s.mesh.finiteTetCount(), s.seconds);
+    std::fprintf(stderr, "Delaunay (%s) of %s: %zu tets in %.3f s\n", scene.delaunay.c_str(),
+                 s.description.c_str(), s.mesh.finiteTetCount(), s.seconds);
   const TetMesh beforeMesh = s.mesh.toTetMesh();
   writeMesh3((dir / ("before" + ext)).string(), beforeMesh);
   auto picture = [&](const TetMesh& mesh, int iteration, const char* name) {
@@ -66,17 +66,14 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   const RepairCounts3& rc = optimizer.repairCounts();
   nlohmann::json stats = runStats(report, opts, toJson(before), toJson(after));
   stats["delaunay_construction"] = scene.delaunay;
-  stats["repair"] = {{"flip_repairs", rc.flipRepairs},
-                     {"rebuilds", rc.rebuilds},
-                     {"stuck_faces", stuckFaces},
-                     {"flips_2_3", rc.flips23},
-                     {"flips_3_2", rc.flips32},
-                     {"flips_4_4", rc.flips44},
+  stats["repair"] = {{"flip_repairs", rc.flipRepairs},    {"rebuilds", rc.rebuilds},
+                     {"stuck_faces", stuckFaces},         {"flips_2_3", rc.flips23},
+                     {"flips_3_2", rc.flips32},           {"flips_4_4", rc.flips44},
                      {"rejected_moves", rc.rejectedMoves}};
   writeRunFiles(dir, run.history, stats);
   printOptimized(report) << ", min dihedral " << before.dihedralMinDeg << "° -> " << after.dihedralMinDeg
-                         << "°, tets with min dihedral < 10°: " << before.fracMinDihedralLt10 * 100.0 << "% -> "
-                         << after.fracMinDihedralLt10 * 100.0 << "%; wrote " << outDir << "\n";
+                         << "°, tets with min dihedral < 10°: " << before.fracMinDihedralLt10 * 100.0
+                         << "% -> " << after.fracMinDihedralLt10 * 100.0 << "%; wrote " << outDir << "\n";
   return 0;
 }
 

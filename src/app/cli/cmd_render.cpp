@@ -1,11 +1,11 @@
 #include "app/cli/commands.h"
 
+#include "app/cli/picture.h"
 #include "core/base/errors.h"
 #include "core/io/mesh_io2.h"
 #include "core/io/mesh_io3.h"
 #include "optim/energy/mesh_energy2.h"
 #include "optim/energy/triangle_soup.h"
-#include "app/cli/picture.h"
 
 #include <iostream>
 
@@ -14,7 +14,8 @@ namespace {
 
 int renderTetFile(const std::string& file, const PictureOptions& picture, const std::string& out) {
   PictureOptions p = picture;
-  if (p.title.empty()) p.title = file;
+  if (p.title.empty())
+    p.title = file;
   writeMeshPicture3(readMesh3(file), p, out); // drawn as it is
   std::cout << "wrote " << out << " (" << p.width << "x" << p.height << ", " << file << ")\n";
   return 0;
@@ -24,18 +25,21 @@ int renderTetFile(const std::string& file, const PictureOptions& picture, const 
 
 int runRender(const SceneOptions& scene, const std::string& file, const PictureOptions& picture,
               const std::string& out) {
-  if (out.size() < 4 || out.substr(out.size() - 4) != ".png") throw InputError("--out " + out + ": expected a .png file");
+  if (out.size() < 4 || out.substr(out.size() - 4) != ".png")
+    throw InputError("--out " + out + ": expected a .png file");
   if (!file.empty() && (!scene.in.empty() || scene.random != 0))
     throw InputError("give a FILE or a SCENE (--in/--random), not both");
   if (!file.empty() && isMesh3Path(file))
     return renderTetFile(file, picture, out);
   {
     SceneOptions s = scene;
-    if (!file.empty()) s.in = file;
+    if (!file.empty())
+      s.in = file;
     if (sceneDimension(s) == 3) {
       SceneMesh3 sm = loadScene3(s);
       PictureOptions p = picture;
-      if (p.title.empty()) p.title = sm.description;
+      if (p.title.empty())
+        p.title = sm.description;
       writeMeshPicture3(sm.mesh.toTetMesh(), p, out);
       std::cout << "wrote " << out << " (" << p.width << "x" << p.height << ", " << sm.description << ")\n";
       return 0;
@@ -48,7 +52,8 @@ int runRender(const SceneOptions& scene, const std::string& file, const PictureO
     what = file;
   } else {
     SceneOptions s = scene;
-    if (!file.empty()) s.in = file;
+    if (!file.empty())
+      s.in = file;
     SceneMesh2 sm = loadScene2(s);
     mesh = std::move(sm.mesh);
     what = sm.description;
@@ -57,7 +62,8 @@ int runRender(const SceneOptions& scene, const std::string& file, const PictureO
   EnergyWorkspace2 ws;
   const double energy = meshEnergy2(soup, soup.pos, ws);
   PictureOptions p = picture;
-  if (p.title.empty()) p.title = what;
+  if (p.title.empty())
+    p.title = what;
   writeMeshPicture2(mesh, 0, energy, p, out);
   std::cout << "wrote " << out << " (" << p.width << "x" << p.height << ", " << what << ")\n";
   return 0;

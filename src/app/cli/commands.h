@@ -19,7 +19,7 @@ struct OptimizeOptions {
   std::string boundary = "fixed";
   std::string format; // empty: off (2D), mesh (3D)
   bool quiet = false;
-  bool check = false; // validate the mesh (exactly) after every iteration
+  bool check = false;   // validate the mesh (exactly) after every iteration
   bool pictures = true; // before.png and after.png
 };
 

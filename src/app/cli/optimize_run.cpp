@@ -5,7 +5,8 @@
 
 namespace vdt {
 
-std::string meshExtension(const std::string& format, const char* meshKind, std::initializer_list<const char*> formats) {
+std::string meshExtension(const std::string& format, const char* meshKind,
+                          std::initializer_list<const char*> formats) {
   const std::string chosen = format.empty() ? *formats.begin() : format;
   std::string names;
   std::size_t k = 0;
@@ -20,9 +21,12 @@ std::string meshExtension(const std::string& format, const char* meshKind, std::
   return "." + chosen;
 }
 
-std::string historyHeader() { return "iteration,energy,max_displacement,flips,seconds\n"; }
+std::string historyHeader() {
+  return "iteration,energy,max_displacement,flips,seconds\n";
+}
 
-std::string historyRow(int iteration, double energy, double maxDisplacement, std::size_t flips, double seconds) {
+std::string historyRow(int iteration, double energy, double maxDisplacement, std::size_t flips,
+                       double seconds) {
   char line[160];
   std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%zu,%.6f\n", iteration, energy, maxDisplacement, flips,
                 seconds);
@@ -54,7 +58,8 @@ nlohmann::json runStats(const RunReport& run, const OptimizeOptions& opts, nlohm
   };
 }
 
-void writeRunFiles(const std::filesystem::path& dir, const std::string& history, const nlohmann::json& stats) {
+void writeRunFiles(const std::filesystem::path& dir, const std::string& history,
+                   const nlohmann::json& stats) {
   writeTextAtomically((dir / "history.csv").string(), history);
   writeTextAtomically((dir / "stats.json").string(), stats.dump(2) + "\n");
 }

@@ -30,10 +30,12 @@ template <class Options> Options optimizerOptions(const OptimizeOptions& opts) {
 
 // ".FORMAT" of --format, one of `formats` (the first when none is given);
 // throws InputError naming what `meshKind` ("a 2D mesh") is written as.
-std::string meshExtension(const std::string& format, const char* meshKind, std::initializer_list<const char*> formats);
+std::string meshExtension(const std::string& format, const char* meshKind,
+                          std::initializer_list<const char*> formats);
 
 std::string historyHeader();
-std::string historyRow(int iteration, double energy, double maxDisplacement, std::size_t flips, double seconds);
+std::string historyRow(int iteration, double energy, double maxDisplacement, std::size_t flips,
+                       double seconds);
 // Creates DIR (and parents); throws InputError with the reason when it cannot.
 std::filesystem::path prepareOutputDirectory(const std::string& outDir);
 

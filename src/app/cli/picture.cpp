@@ -1,9 +1,9 @@
 #include "app/cli/picture.h"
 
 #include "core/base/errors.h"
-#include "optim/worker/snapshot_builder2.h"
 #include "core/tet/quality3.h"
 #include "optim/report/evaluate3.h"
+#include "optim/worker/snapshot_builder2.h"
 #include "render/draw/picture2.h"
 #include "render/draw/picture3.h"
 
@@ -24,7 +24,7 @@ void parseSize(const std::string& text, int& width, int& height) {
 }
 
 void writeMeshPicture2(const Mesh2& mesh, int iteration, double energy, const PictureOptions& options,
-                      const std::string& path) {
+                       const std::string& path) {
   render::Style2 style;
   if (options.colorBy.empty() || options.colorBy == "energy-ratio")
     style.quantity = render::Quantity2::EnergyRatio;
@@ -47,7 +47,8 @@ void writeMeshPicture3(const TetMesh& mesh, const PictureOptions& options, const
   r.width = options.width;
   r.height = options.height;
   r.style.title = options.title;
-  r.style.uiScale = static_cast<float>(std::max(1.0, std::min(options.width / 1280.0, options.height / 800.0)));
+  r.style.uiScale =
+      static_cast<float>(std::max(1.0, std::min(options.width / 1280.0, options.height / 800.0)));
   std::vector<double> values;
   std::string name;
   const std::string by = options.colorBy.empty() ? "min-dihedral" : options.colorBy;
@@ -59,7 +60,8 @@ void writeMeshPicture3(const TetMesh& mesh, const PictureOptions& options, const
   } else if (by == "min-dihedral" || by == "radius-ratio") {
     const std::vector<TetQuality> q = tetQualities(mesh.points, mesh.tets);
     values.reserve(q.size());
-    for (const TetQuality& t : q) values.push_back(by == "min-dihedral" ? t.minDihedralDeg : t.radiusRatio);
+    for (const TetQuality& t : q)
+      values.push_back(by == "min-dihedral" ? t.minDihedralDeg : t.radiusRatio);
     if (by == "radius-ratio") {
       name = "radius ratio 3r / R";
       r.style.rangeLo = 0.0;
@@ -68,7 +70,8 @@ void writeMeshPicture3(const TetMesh& mesh, const PictureOptions& options, const
       name = "min dihedral angle (deg)";
     }
   } else {
-    throw InputError("--color-by " + by + ": a 3D mesh is coloured by min-dihedral, energy-ratio or radius-ratio");
+    throw InputError("--color-by " + by +
+                     ": a 3D mesh is coloured by min-dihedral, energy-ratio or radius-ratio");
   }
   render::writePicture3(mesh, values, name, r, path);
 }

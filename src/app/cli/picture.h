@@ -1,8 +1,8 @@
 #pragma once
 // Offscreen pictures for the headless subcommands (`vdt render`, the PNGs
 // of `vdt optimize`), drawn by the same renderer as the window.
-#include "core/tri/mesh2.h"
 #include "core/tet/tet_mesh.h"
+#include "core/tri/mesh2.h"
 
 #include <string>
 
@@ -14,14 +14,14 @@ struct PictureOptions {
   // 2D: energy-ratio | min-angle | radius-ratio; 3D: min-dihedral |
   // energy-ratio | radius-ratio. Empty: energy-ratio (2D), min-dihedral (3D).
   std::string colorBy;
-  std::string title;                    // empty: "iteration K   E = ..."
+  std::string title; // empty: "iteration K   E = ..."
 };
 
 // Parses "WxH" (e.g. 1920x1080); throws InputError naming the option.
 void parseSize(const std::string& text, int& width, int& height);
 
 void writeMeshPicture2(const Mesh2& mesh, int iteration, double energy, const PictureOptions& options,
-                      const std::string& path);
+                       const std::string& path);
 
 // A 3D mesh: the cut-away view (tets behind a slice through the middle,
 // shrunk), coloured per tet, with a colour bar.

@@ -6,11 +6,8 @@ namespace {
 // The keys of both dimensions' reports; each adds its own measures.
 template <class Quality> nlohmann::json sharedKeys(const Quality& q) {
   return {
-      {"simplices", q.simplices},
-      {"energy", q.energy},
-      {"energy_ratio", q.energyRatio},
-      {"delaunay", q.delaunay},
-      {"inverted", q.inverted},
+      {"simplices", q.simplices}, {"energy", q.energy},     {"energy_ratio", q.energyRatio},
+      {"delaunay", q.delaunay},   {"inverted", q.inverted},
   };
 }
 

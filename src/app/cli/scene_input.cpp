@@ -13,7 +13,8 @@
 namespace vdt {
 
 void addSceneOptions(CLI::App& cmd, SceneOptions& opts) {
-  auto* in = cmd.add_option("--in", opts.in, "Point file (.xyz .txt .node), 2D mesh (.off .obj .ply) or 3D mesh (.mesh .ele)");
+  auto* in = cmd.add_option("--in", opts.in,
+                            "Point file (.xyz .txt .node), 2D mesh (.off .obj .ply) or 3D mesh (.mesh .ele)");
   auto* random =
       cmd.add_option("--random", opts.random, "Generate N random points instead of reading a file");
   in->excludes(random);

@@ -1,8 +1,8 @@
 #pragma once
 // SCENE on the command line: `--in FILE` or `--random N [--dim 2|3]
 // [--domain NAME] [--seed S]`, resolved to a 2D or 3D Delaunay mesh.
-#include "core/tri/delaunay2.h"
 #include "core/tet/delaunay3.h"
+#include "core/tri/delaunay2.h"
 
 #include <cstdint>
 #include <string>

@@ -14,13 +14,13 @@ struct GLFWwindow;
 namespace vdt {
 
 struct ViewerOptions {
-  SceneOptions scene;     // empty: disk-ring, 1000 points, seed 1
-  int frames = 0;         // > 0: run this many frames, then exit (scripts, tests)
-  std::string screenshot; // with frames: save the window here first
+  SceneOptions scene;      // empty: disk-ring, 1000 points, seed 1
+  int frames = 0;          // > 0: run this many frames, then exit (scripts, tests)
+  std::string screenshot;  // with frames: save the window here first
   int screenshotScale = 1; // 1, 2 or 4 times the window
   bool screenshotPanels = true;
-  bool play = false;      // start the optimiser at once
-  int perFrame = 0;       // with play: at most this many iterations per frame (0: no limit)
+  bool play = false;           // start the optimiser at once
+  int perFrame = 0;            // with play: at most this many iterations per frame (0: no limit)
   std::string scheme = "fast"; // the optimiser's scheme at start: fast | thesis
   double step = 0.0;           // its step (0: the scheme's default)
   int width = 1280;

@@ -5,13 +5,13 @@
 #include <imgui.h>
 
 #include "core/base/atomic_file.h"
-#include "core/io/mesh_io2.h"
 #include "core/exact/predicates.h"
+#include "core/io/mesh_io2.h"
 #include "core/points/scenes.h"
 #include "optim/energy/triangle_energy.h"
 #include "optim/worker/worker2.h"
-#include "render/view/picture_layout.h"
 #include "render/draw/mesh_renderer2.h"
+#include "render/view/picture_layout.h"
 #include "ui/panels/panels2.h"
 #include "ui/widgets/pointer_gesture.h"
 
@@ -273,7 +273,7 @@ private:
   render::View2 view_;
   bool needFit_ = true;
   ui::PanelState2 panels_;
-  ui::UiCommands2 commands_; // of the frame drawn last
+  ui::UiCommands2 commands_;   // of the frame drawn last
   ui::PointerGesture gesture_; // the press on the mesh in progress, window coordinates
 };
 

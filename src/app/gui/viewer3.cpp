@@ -21,9 +21,7 @@
 #include <cstdio>
 
 namespace vdt {
-namespace {
-
-} // namespace
+namespace {} // namespace
 
 const char* const kNoDisplay3 =
     "vdt: no display: the visualiser needs a window (DISPLAY is not set or cannot be opened).\n"
@@ -216,9 +214,9 @@ private:
     if (r.width < 16 || r.height < 16)
       return;
     const std::vector<double>& values = ui::colourValues(*snapshot_->values, panels_.view.colourBy);
-    panels_.view.selectedTet = render::pickTetAtPixel(*snapshot_->mesh, values, style().geometry,
-                                                      renderer_.bounds(), view_, toPixel(at), int(r.width),
-                                                      int(r.height));
+    panels_.view.selectedTet =
+        render::pickTetAtPixel(*snapshot_->mesh, values, style().geometry, renderer_.bounds(), view_,
+                               toPixel(at), int(r.width), int(r.height));
   }
 
   // The inspected tet over the mesh view: its true (unshrunk) edges, its
@@ -307,7 +305,8 @@ private:
     dl->PopClipRect();
   }
 
-  void drawGradientArrows(const std::array<glm::dvec3, 4>& p, const std::array<ImVec2, 4>& q, ImDrawList* dl) {
+  void drawGradientArrows(const std::array<glm::dvec3, 4>& p, const std::array<ImVec2, 4>& q,
+                          ImDrawList* dl) {
     const TetEnergyGradient g = tetEnergyGradient(p[0], p[1], p[2], p[3]);
     double longestEdge = 0.0, longestGrad = 0.0;
     for (std::size_t i = 0; i < 4; ++i) {
@@ -330,7 +329,8 @@ private:
         continue; // along the line of sight: no direction to show
       const glm::dvec2 u = d / len, n(-u.y, u.x);
       auto at = [&](double back, double side) {
-        return ImVec2(float(double(b.x) - u.x * back + n.x * side), float(double(b.y) - u.y * back + n.y * side));
+        return ImVec2(float(double(b.x) - u.x * back + n.x * side),
+                      float(double(b.y) - u.y * back + n.y * side));
       };
       dl->AddTriangleFilled(b, at(10, 5), at(10, -5), colour);
     }
@@ -395,8 +395,8 @@ private:
   ui::PanelState3 panels_;
   SnapshotPtr3 uploaded_; // what the renderer holds
   ui::ColourBy3 uploadedColour_ = ui::ColourBy3::MinDihedral;
-  ui::UiCommands3 commands_; // of the frame drawn last
-  ui::PointerGesture gesture_; // the press on the mesh in progress, window coordinates
+  ui::UiCommands3 commands_;      // of the frame drawn last
+  ui::PointerGesture gesture_;    // the press on the mesh in progress, window coordinates
   SnapshotPtr3 starOf_;           // the snapshot whose vertex step star_ holds
   std::vector<std::size_t> star_; // tets around that step's vertex
 };

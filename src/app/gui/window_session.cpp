@@ -238,7 +238,9 @@ void WindowSession::saveScreenshot(int scale, bool withPanels, const std::string
       false);
 }
 
-void WindowSession::saveScreenshot(const ui::Screenshot& s) { saveScreenshot(s.scale, s.withPanels, timestampedName()); }
+void WindowSession::saveScreenshot(const ui::Screenshot& s) {
+  saveScreenshot(s.scale, s.withPanels, timestampedName());
+}
 
 void WindowSession::announceLoaded(const std::string& description, std::size_t duplicates) {
   const std::string title = "vdt - " + description;

@@ -5,8 +5,8 @@
 // the frame loop, the dropped file and the wheel, the mesh view's offscreen
 // target and its blit into the window, screenshots and the message line.
 // All GL work happens on the thread that runs the window.
-#include "ui/panels/panels2.h"
 #include "app/gui/viewer.h"
+#include "ui/panels/panels2.h"
 
 #include "render/gl/framebuffer.h"
 #include "render/view/view2.h"
@@ -99,7 +99,9 @@ protected:
   // Ends this session after the frame: the other dimension's view opens
   // `scene` in the same window (viewer.h's runViewer).
   void switchTo(const SceneOptions& scene) { nextScene_ = scene; }
-  void saySaved(const std::string& what, const std::string& path) { say(what + " saved to " + absolute(path), false); }
+  void saySaved(const std::string& what, const std::string& path) {
+    say(what + " saved to " + absolute(path), false);
+  }
   // The message line of the panels, echoed on stdout (stderr for errors).
   void say(const std::string& text, bool error);
   static std::string absolute(const std::string& path);

@@ -2,9 +2,9 @@
 // The part of a visualiser that follows its optimisation worker, the same
 // for OptimizationWorker2 and OptimizationWorker3: this frame's snapshot,
 // status and history, and the panels' play / pause / step / reset.
+#include "app/gui/window_session.h"
 #include "optim/scheme/optimizer2.h" // parseScheme
 #include "ui/panels/ui_commands.h"
-#include "app/gui/window_session.h"
 
 #include <cstdio>
 #include <string>
@@ -35,7 +35,8 @@ protected:
       if (status_.converged || !status_.hasScene || !status_.error.empty()) {
         perFrame_ = 0;
       } else {
-        if (status_.idle) worker_.step(perFrame_);
+        if (status_.idle)
+          worker_.step(perFrame_);
         status_.playing = true; // the panels show Pause for a paced run too
       }
     }
@@ -66,12 +67,15 @@ protected:
   // A derived viewer adds its own with `using WorkerSession::applyOne;`.
   void applyOne(const ui::Play& p) {
     perFrame_ = p.perFrame;
-    if (perFrame_ == 0) worker_.play();
+    if (perFrame_ == 0)
+      worker_.play();
   }
   void applyOne(const ui::SetPace& p) {
     const bool running = perFrame_ > 0 || status_.playing;
-    if (!running) return;
-    worker_.pause(); // a free run stops after the iteration in flight; a paced one goes on from the next frame
+    if (!running)
+      return;
+    worker_
+        .pause(); // a free run stops after the iteration in flight; a paced one goes on from the next frame
     applyOne(ui::Play{p.perFrame});
   }
   void applyOne(const ui::Pause&) {

@@ -162,7 +162,7 @@ inline Expansion<96> orient3d_from_orients(const Point3& pi, const Point3& pj, c
       lift[i] = compressed((product(p[i].x, p[i].x) + product(p[i].y, p[i].y)) + product(p[i].z, p[i].z));
     }
     const int sign = stageBSign((abc * lift[3] - dab * lift[2]) + (cda * lift[1] - bcd * lift[0]), d,
-                                  kInsphereBoundB * permanent);
+                                kInsphereBoundB * permanent);
     if (sign != 2) {
       return sign;
     }

@@ -140,7 +140,7 @@ template <class P> Expansion<4> cross(const P& p, const P& q) {
 
 // O(p, q, r) from precomputed crosses pq = cross(p, q), qr, pr.
 inline Expansion<12> orientFromCrosses(const Expansion<4>& pq, const Expansion<4>& qr,
-                                         const Expansion<4>& pr) {
+                                       const Expansion<4>& pr) {
   return compressed((pq + qr) - pr);
 }
 

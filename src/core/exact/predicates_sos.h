@@ -21,8 +21,10 @@ namespace vdt::predicates {
 
 // Strict lexicographic order on (x, y, z): the rank of the perturbation.
 inline bool lexicographicLess(const glm::dvec3& a, const glm::dvec3& b) {
-  if (a.x != b.x) return a.x < b.x;
-  if (a.y != b.y) return a.y < b.y;
+  if (a.x != b.x)
+    return a.x < b.x;
+  if (a.y != b.y)
+    return a.y < b.y;
   return a.z < b.z;
 }
 

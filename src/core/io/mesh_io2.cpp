@@ -42,7 +42,8 @@ using mesh_io2d_detail::RawMesh;
 enum class Format { Off, Obj, Ply };
 
 std::optional<Format> formatOf(const std::string& path) {
-  return formatByExtension<Format>(path, {{".off", Format::Off}, {".obj", Format::Obj}, {".ply", Format::Ply}});
+  return formatByExtension<Format>(path,
+                                   {{".off", Format::Off}, {".obj", Format::Obj}, {".ply", Format::Ply}});
 }
 
 // OpenMesh reports a rejected face on omerr and has no way to hand the reason

@@ -1,11 +1,11 @@
 #include "core/io/mesh_io3.h"
 
 #include "core/base/atomic_file.h"
-#include "core/tet/tet_complex.h" // kFaceVertex
 #include "core/base/errors.h"
+#include "core/exact/predicates.h"
 #include "core/io/file_extension.h"
 #include "core/io/mesh_io3_detail.h"
-#include "core/exact/predicates.h"
+#include "core/tet/tet_complex.h" // kFaceVertex
 
 #include <algorithm>
 #include <charconv>
@@ -104,8 +104,8 @@ namespace {
 enum class Format { Medit, Tetgen, Vtk };
 
 std::optional<Format> formatOf(const std::string& path) {
-  return formatByExtension<Format>(path,
-                                   {{".mesh", Format::Medit}, {".ele", Format::Tetgen}, {".vtk", Format::Vtk}});
+  return formatByExtension<Format>(
+      path, {{".mesh", Format::Medit}, {".ele", Format::Tetgen}, {".vtk", Format::Vtk}});
 }
 
 // Everything a formatter relies on, checked before any file is created, so a

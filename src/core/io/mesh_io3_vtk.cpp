@@ -1,8 +1,8 @@
 // Legacy ASCII VTK (version 3.0 of the "VTK File Formats" document): the one
 // format ParaView, VisIt and meshio all read without plugins, and the one
 // with room for per-tet quality arrays.
-#include "core/io/mesh_io3_detail.h"
 #include "core/exact/predicates.h"
+#include "core/io/mesh_io3_detail.h"
 
 namespace vdt::mesh_io3d_detail {
 

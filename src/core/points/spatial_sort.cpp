@@ -22,7 +22,8 @@ template <class Vec> std::pair<Vec, Vec> boundsOf(std::span<const Vec> points) {
 
 // BRIO rounds [0, n/2^k), ..., [n/4, n/2), [n/2, n) of a shuffled order, each
 // sorted by key.
-void sortRoundsByKey(std::vector<std::uint32_t>& order, const std::vector<std::uint64_t>& key, std::uint64_t seed) {
+void sortRoundsByKey(std::vector<std::uint32_t>& order, const std::vector<std::uint64_t>& key,
+                     std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::shuffle(order.begin(), order.end(), rng);
   std::size_t end = order.size();
@@ -108,11 +109,14 @@ std::uint64_t hilbertIndex3(std::uint32_t x, std::uint32_t y, std::uint32_t z, i
   c[2] ^= c[1];
   std::uint32_t t = 0;
   for (std::uint32_t q = top; q > 1; q >>= 1)
-    if (c[2] & q) t ^= q - 1;
-  for (auto& ci : c) ci ^= t;
+    if (c[2] & q)
+      t ^= q - 1;
+  for (auto& ci : c)
+    ci ^= t;
   std::uint64_t d = 0;
   for (int b = order - 1; b >= 0; --b)
-    for (int i = 0; i < 3; ++i) d = (d << 1) | ((c[i] >> b) & 1u);
+    for (int i = 0; i < 3; ++i)
+      d = (d << 1) | ((c[i] >> b) & 1u);
   return d;
 }
 
@@ -120,7 +124,8 @@ std::vector<std::uint32_t> brioHilbertOrder3(std::span<const glm::dvec3> points,
   const std::size_t n = points.size();
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
-  if (n < 2) return order;
+  if (n < 2)
+    return order;
 
   const auto [lo, hi] = boundsOf(points);
   constexpr int kOrder = 21; // 63 bits of index: 2^21 cells per axis

@@ -1,10 +1,10 @@
 #include "core/tet/delaunay3.h"
 
-#include "core/tet/delaunay3_quickhull.h"
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/exact/predicates_sos.h"
 #include "core/points/spatial_sort.h"
+#include "core/tet/delaunay3_quickhull.h"
 
 #include <algorithm>
 #include <bit>
@@ -22,7 +22,8 @@ using predicates::orient3d;
 
 int infiniteSlot(const std::array<VertexId, 4>& v) {
   for (int i = 0; i < 4; ++i)
-    if (v[i] == kInfinite) return i;
+    if (v[i] == kInfinite)
+      return i;
   return -1;
 }
 
@@ -41,29 +42,36 @@ std::uint32_t nextRandom(std::uint32_t& state) {
 TetId locateByScan(const TetComplex& m, const dvec3& q) {
   const auto& P = m.points;
   for (TetId t = 0; t < m.tetSlots(); ++t) {
-    if (!m.isLive(t) || m.isGhost(t)) continue;
+    if (!m.isLive(t) || m.isGhost(t))
+      continue;
     const auto& tv = m.tetVertex[t];
     bool inside = true;
     for (int i = 0; i < 4 && inside; ++i) {
       const auto& f = kFaceVertex[i];
       inside = orient3d(P[tv[f[0]]], P[tv[f[1]]], P[tv[f[2]]], q) >= 0;
     }
-    if (inside) return t;
+    if (inside)
+      return t;
   }
   for (TetId t = 0; t < m.tetSlots(); ++t) {
-    if (!m.isLive(t)) continue;
+    if (!m.isLive(t))
+      continue;
     const auto& tv = m.tetVertex[t];
     const int inf = infiniteSlot(tv);
-    if (inf < 0) continue;
+    if (inf < 0)
+      continue;
     const auto& f = kFaceVertex[inf];
-    if (orient3d(P[tv[f[0]]], P[tv[f[1]]], P[tv[f[2]]], q) > 0) return t;
+    if (orient3d(P[tv[f[0]]], P[tv[f[1]]], P[tv[f[2]]], q) > 0)
+      return t;
   }
-  throw std::logic_error("locatePoint: no tet contains the point; the complex is not a triangulation of a convex set");
+  throw std::logic_error(
+      "locatePoint: no tet contains the point; the complex is not a triangulation of a convex set");
 }
 
 TetId anyLiveTet(const TetComplex& m) {
   for (TetId t = 0; t < m.tetSlots(); ++t)
-    if (m.isLive(t)) return t;
+    if (m.isLive(t))
+      return t;
   throw std::logic_error("locatePoint: the complex has no tets");
 }
 
@@ -73,11 +81,13 @@ TetId anyLiveTet(const TetComplex& m) {
 // On a (perturbed) Delaunay complex the walk visits each tet at most once.
 TetId walk(const TetComplex& m, const dvec3& q, TetId t, std::uint32_t& rng, std::size_t& steps) {
   const auto& P = m.points;
-  if (t >= m.tetSlots() || !m.isLive(t)) t = anyLiveTet(m);
+  if (t >= m.tetSlots() || !m.isLive(t))
+    t = anyLiveTet(m);
   const std::size_t limit = m.tetSlots() + 16;
   TetId prev = kNoTet;
   for (std::size_t n = 0;; ++n) {
-    if (n > limit) return locateByScan(m, q);
+    if (n > limit)
+      return locateByScan(m, q);
     ++steps;
     const auto& tv = m.tetVertex[t];
     const int inf = infiniteSlot(tv);
@@ -85,7 +95,8 @@ TetId walk(const TetComplex& m, const dvec3& q, TetId t, std::uint32_t& rng, std
       // A ghost contains q when q is strictly beyond its hull face;
       // otherwise continue in the finite tet behind that face.
       const auto& f = kFaceVertex[inf];
-      if (orient3d(P[tv[f[0]]], P[tv[f[1]]], P[tv[f[2]]], q) > 0) return t;
+      if (orient3d(P[tv[f[0]]], P[tv[f[1]]], P[tv[f[2]]], q) > 0)
+        return t;
       prev = t;
       t = m.tetNeighbor[t][inf];
       continue;
@@ -95,14 +106,16 @@ TetId walk(const TetComplex& m, const dvec3& q, TetId t, std::uint32_t& rng, std
     for (int k = 0; k < 4; ++k) {
       const int i = (first + k) & 3;
       const TetId nb = m.tetNeighbor[t][i];
-      if (nb == prev) continue; // q is on our side of the face we came through
+      if (nb == prev)
+        continue; // q is on our side of the face we came through
       const auto& f = kFaceVertex[i];
       if (orient3d(P[tv[f[0]]], P[tv[f[1]]], P[tv[f[2]]], q) < 0) {
         next = nb;
         break;
       }
     }
-    if (next == kNoTet) return t; // q is in the closed tet
+    if (next == kNoTet)
+      return t; // q is in the closed tet
     prev = t;
     t = next;
   }
@@ -142,7 +155,8 @@ struct InsertScratch {
   std::uint32_t rng = 0x9e3779b9u;
 
   void beginMarks(std::size_t slots) {
-    if (mark.size() < slots) mark.resize(std::max(slots, mark.size() * 2), 0u);
+    if (mark.size() < slots)
+      mark.resize(std::max(slots, mark.size() * 2), 0u);
     if (stamp >= 0xfffffff0u) {
       std::fill(mark.begin(), mark.end(), 0u);
       stamp = 0;
@@ -157,7 +171,8 @@ struct InsertScratch {
       edgeStamp = 0;
     }
     if (edgeStamp == 0xffffffffu) {
-      for (auto& e : edges) e.stamp = 0;
+      for (auto& e : edges)
+        e.stamp = 0;
       edgeStamp = 0;
     }
     ++edgeStamp;
@@ -166,7 +181,8 @@ struct InsertScratch {
   // Returns the entry for the key, inserting (tet, face) if it was absent;
   // `found` tells which.
   EdgeSlot& edgeSlot(VertexId a, VertexId b, bool& found) {
-    if (a > b) std::swap(a, b);
+    if (a > b)
+      std::swap(a, b);
     const std::uint64_t key = (std::uint64_t{a} << 32) | b;
     const std::size_t maskBits = edges.size() - 1;
     std::size_t h = static_cast<std::size_t>((key * 0x9e3779b97f4a7c15ull) >> 32) & maskBits;
@@ -197,7 +213,8 @@ public:
     const TetId start = walk(m_, q, hint, s_.rng, stats_.walkSteps);
     if (!m_.isGhost(start))
       for (VertexId w : m_.tetVertex[start])
-        if (m_.points[w] == q) return kNoTet;
+        if (m_.points[w] == q)
+          return kNoTet;
 
     // The cavity: tets in conflict with q, grown from the located tet (in
     // conflict: q is in its closed tet but no vertex of it, hence strictly
@@ -212,7 +229,8 @@ public:
       const TetId t = s_.cavity[k];
       for (int i = 0; i < 4; ++i) {
         const TetId n = m_.tetNeighbor[t][i];
-        if (s_.mark[n] == inCavity) continue;
+        if (s_.mark[n] == inCavity)
+          continue;
         if (s_.mark[n] != outside) {
           if (inConflict(n, q)) {
             s_.mark[n] = inCavity;
@@ -236,16 +254,19 @@ public:
     if (maintainHullFlags) {
       s_.oldHull.clear();
       for (TetId t : s_.cavity) {
-        if (!m_.isGhost(t)) continue;
+        if (!m_.isGhost(t))
+          continue;
         hullChanged = true;
         for (VertexId w : m_.tetVertex[t])
-          if (w != kInfinite) s_.oldHull.push_back(w);
+          if (w != kInfinite)
+            s_.oldHull.push_back(w);
       }
     }
 
     // Replace the cavity by the star of v: one new tet per boundary face,
     // in the freed slots first.
-    for (TetId t : s_.cavity) m_.freeTet(t);
+    for (TetId t : s_.cavity)
+      m_.freeTet(t);
     s_.created.clear();
     s_.beginEdges(s_.boundary.size());
     for (const auto& b : s_.boundary) {
@@ -262,11 +283,13 @@ public:
       // of the two vertices other than k and v: its neighbour is the new tet
       // on the other boundary face through that edge.
       for (int k = 0; k < 4; ++k) {
-        if (k == b.face) continue;
+        if (k == b.face)
+          continue;
         VertexId e[2];
         int ne = 0;
         for (int j = 0; j < 4; ++j)
-          if (j != k && j != b.face) e[ne++] = b.vertices[j];
+          if (j != k && j != b.face)
+            e[ne++] = b.vertices[j];
         bool found = false;
         InsertScratch::EdgeSlot& slot = s_.edgeSlot(e[0], e[1], found);
         if (found) {
@@ -278,7 +301,8 @@ public:
       }
     }
 
-    if (maintainHullFlags) updateHullFlags(v, hullChanged);
+    if (maintainHullFlags)
+      updateHullFlags(v, hullChanged);
     return s_.created.front();
   }
 
@@ -296,7 +320,8 @@ private:
     const auto& f = kFaceVertex[inf];
     const dvec3 &a = P[tv[f[0]]], &b = P[tv[f[1]]], &c = P[tv[f[2]]];
     const int o = orient3d(a, b, c, q);
-    if (o != 0) return o > 0;
+    if (o != 0)
+      return o > 0;
     // q is in the plane of the hull face: decided by abc's circumcircle.
     ++stats_.degenerateTies;
     return predicates::ghostConflictSoS(a, b, c, P[m_.mirrorVertex(t, inf)], q) > 0;
@@ -306,13 +331,14 @@ private:
   // can have joined it.
   void updateHullFlags(VertexId v, bool hullChanged) {
     m_.vertexFlags[v] = static_cast<std::uint8_t>(m_.vertexFlags[v] & ~kVertexBoundary);
-    if (!hullChanged) return;
+    if (!hullChanged)
+      return;
     m_.vertexFlags[v] |= kVertexBoundary;
     for (VertexId w : s_.oldHull) {
       m_.incidentTets(w, s_.star);
       const bool onHull = std::any_of(s_.star.begin(), s_.star.end(), [&](TetId t) { return m_.isGhost(t); });
       m_.vertexFlags[w] = static_cast<std::uint8_t>(onHull ? (m_.vertexFlags[w] | kVertexBoundary)
-                                                            : (m_.vertexFlags[w] & ~kVertexBoundary));
+                                                           : (m_.vertexFlags[w] & ~kVertexBoundary));
     }
   }
 
@@ -325,7 +351,8 @@ bool collinear(const dvec3& a, const dvec3& b, const dvec3& c) {
   // Three points are collinear iff their projections on the three
   // coordinate planes all are.
   using predicates::orient2d;
-  return orient2d({a.x, a.y}, {b.x, b.y}, {c.x, c.y}) == 0 && orient2d({a.y, a.z}, {b.y, b.z}, {c.y, c.z}) == 0 &&
+  return orient2d({a.x, a.y}, {b.x, b.y}, {c.x, c.y}) == 0 &&
+         orient2d({a.y, a.z}, {b.y, b.z}, {c.y, c.z}) == 0 &&
          orient2d({a.z, a.x}, {b.z, b.x}, {c.z, c.x}) == 0;
 }
 
@@ -335,7 +362,8 @@ TetId locatePoint(const TetComplex& mesh, const glm::dvec3& q, TetId hint, std::
   std::uint32_t rng = 0x2545f491u;
   std::size_t n = 0;
   const TetId t = walk(mesh, q, hint, rng, n);
-  if (steps) *steps += n;
+  if (steps)
+    *steps += n;
   return t;
 }
 
@@ -360,7 +388,8 @@ Delaunay3Result delaunay3(std::span<const glm::dvec3> input, Delaunay3Method met
   std::vector<std::uint32_t> byCoord(input.size());
   std::iota(byCoord.begin(), byCoord.end(), 0u);
   std::sort(byCoord.begin(), byCoord.end(), [&](std::uint32_t a, std::uint32_t b) {
-    if (input[a] != input[b]) return predicates::lexicographicLess(input[a], input[b]);
+    if (input[a] != input[b])
+      return predicates::lexicographicLess(input[a], input[b]);
     return a < b;
   });
   std::vector<std::uint32_t> representative(input.size());
@@ -399,14 +428,16 @@ Delaunay3Result delaunay3(std::span<const glm::dvec3> input, Delaunay3Method met
   // are inserted later like any other.
   const dvec3 &a = pts[order[0]], &b = pts[order[1]];
   std::size_t third = 2;
-  while (third < order.size() && collinear(a, b, pts[order[third]])) ++third;
+  while (third < order.size() && collinear(a, b, pts[order[third]]))
+    ++third;
   if (third == order.size())
     throw InputError("all " + std::to_string(pts.size()) + " distinct points are collinear");
   std::rotate(order.begin() + 2, order.begin() + static_cast<std::ptrdiff_t>(third),
               order.begin() + static_cast<std::ptrdiff_t>(third) + 1);
   const dvec3& c = pts[order[2]];
   std::size_t fourth = 3;
-  while (fourth < order.size() && orient3d(a, b, c, pts[order[fourth]]) == 0) ++fourth;
+  while (fourth < order.size() && orient3d(a, b, c, pts[order[fourth]]) == 0)
+    ++fourth;
   if (fourth == order.size())
     throw InputError("all " + std::to_string(pts.size()) + " distinct points are coplanar");
   std::rotate(order.begin() + 3, order.begin() + static_cast<std::ptrdiff_t>(fourth),
@@ -417,9 +448,11 @@ Delaunay3Result delaunay3(std::span<const glm::dvec3> input, Delaunay3Method met
   // reaches the point reads of the predicates), and map the ids back after.
   const std::size_t n = pts.size();
   std::vector<glm::dvec3> ranked(n);
-  for (std::size_t k = 0; k < n; ++k) ranked[k] = pts[order[k]];
+  for (std::size_t k = 0; k < n; ++k)
+    ranked[k] = pts[order[k]];
   std::array<VertexId, 4> first{0, 1, 2, 3};
-  if (orient3d(ranked[0], ranked[1], ranked[2], ranked[3]) < 0) std::swap(first[0], first[1]);
+  if (orient3d(ranked[0], ranked[1], ranked[2], ranked[3]) < 0)
+    std::swap(first[0], first[1]);
   TetComplex& mesh = result.mesh;
   mesh = TetComplex::fromTets(std::move(ranked), std::span(&first, 1));
   // A Delaunay tetrahedralisation of uniform points has about 6.8 tets per
@@ -435,14 +468,17 @@ Delaunay3Result delaunay3(std::span<const glm::dvec3> input, Delaunay3Method met
   TetId last = 0;
   for (std::size_t k = 4; k < n; ++k) {
     const TetId t = inserter.insert(static_cast<VertexId>(k), last, false);
-    if (t != kNoTet) last = t;
+    if (t != kNoTet)
+      last = t;
   }
 
   for (auto& tv : mesh.tetVertex)
     for (VertexId& w : tv)
-      if (w != kInfinite && w != kNoVertex) w = order[w];
+      if (w != kInfinite && w != kNoVertex)
+        w = order[w];
   std::vector<TetId> vertexTet(n);
-  for (std::size_t k = 0; k < n; ++k) vertexTet[order[k]] = mesh.vertexTet[k];
+  for (std::size_t k = 0; k < n; ++k)
+    vertexTet[order[k]] = mesh.vertexTet[k];
   mesh.vertexTet = std::move(vertexTet);
   mesh.points = std::move(pts);
   mesh.markHullVertices();

@@ -16,9 +16,9 @@ namespace vdt {
 
 struct Delaunay3Stats {
   std::size_t inputPoints = 0;
-  std::size_t duplicates = 0;   // points merged into an earlier identical one
-  std::size_t walkSteps = 0;    // tets visited by point location
-  std::size_t cavityTets = 0;   // tets removed by insertions, in total
+  std::size_t duplicates = 0;     // points merged into an earlier identical one
+  std::size_t walkSteps = 0;      // tets visited by point location
+  std::size_t cavityTets = 0;     // tets removed by insertions, in total
   std::size_t degenerateTies = 0; // conflict tests decided by the perturbation (finite and ghost)
 };
 
@@ -38,8 +38,8 @@ enum class Delaunay3Method { Incremental, QuickHull };
 // vertices marked boundary. Exact predicates with the symbolic perturbation
 // of predicates_sos.h: no flat tet ever, grids and cospherical sets included.
 // Throws InputError for fewer than 4 distinct points or all points coplanar.
-Delaunay3Result delaunay3(std::span<const glm::dvec3> points, Delaunay3Method method = Delaunay3Method::Incremental,
-                           std::uint64_t seed = 0x5eed);
+Delaunay3Result delaunay3(std::span<const glm::dvec3> points,
+                          Delaunay3Method method = Delaunay3Method::Incremental, std::uint64_t seed = 0x5eed);
 
 // --- Pieces for other algorithms (vertex relocation, repair) ---------------
 

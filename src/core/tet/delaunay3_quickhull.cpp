@@ -10,11 +10,11 @@
 // point), so the lower hull is the Delaunay complex as soon as the loop ends.
 #include "core/tet/delaunay3_quickhull.h"
 
-#include "core/tet/delaunay3_quickhull_detail.h"
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/exact/predicates_sos.h"
 #include "core/points/spatial_sort.h"
+#include "core/tet/delaunay3_quickhull_detail.h"
 
 #include <glm/geometric.hpp>
 
@@ -63,7 +63,8 @@ bool collinear(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& q) {
   // The cross product (b − a) × (q − a) vanishes iff all three coordinate
   // projections are degenerate.
   using predicates::orient2d;
-  return orient2d({a.x, a.y}, {b.x, b.y}, {q.x, q.y}) == 0 && orient2d({a.y, a.z}, {b.y, b.z}, {q.y, q.z}) == 0 &&
+  return orient2d({a.x, a.y}, {b.x, b.y}, {q.x, q.y}) == 0 &&
+         orient2d({a.y, a.z}, {b.y, b.z}, {q.y, q.z}) == 0 &&
          orient2d({a.z, a.x}, {b.z, b.x}, {q.z, q.x}) == 0;
 }
 
@@ -90,7 +91,8 @@ public:
     while (!pending_.empty()) {
       const TetId t = pending_.back();
       pending_.pop_back();
-      if (!mesh_.isLive(t) || head_[t] == kNoVertex) continue;
+      if (!mesh_.isLive(t) || head_[t] == kNoVertex)
+        continue;
       addPoint(t, farthest_[t]);
     }
   }
@@ -117,7 +119,8 @@ private:
     const glm::dvec3& b = P(v[f[1]]);
     const glm::dvec3& c = P(v[f[2]]);
     const int o = orient3d(a, b, c, P(q));
-    if (o != 0) return o > 0;
+    if (o != 0)
+      return o > 0;
     ++stats_.degenerateTies; // q is in the plane of the hull face
     return predicates::ghostConflictSoS(a, b, c, P(mesh_.mirrorVertex(t, k)), P(q)) > 0;
   }
@@ -205,7 +208,8 @@ private:
     for (VertexId q : ids) {
       const glm::dvec3 x = glm::cross(ab, P(q) - P(a));
       const double d = glm::dot(x, x);
-      if (d > best) best = d, c = q;
+      if (d > best)
+        best = d, c = q;
     }
     if (collinear(P(a), P(b), P(c))) {
       c = kNoVertex;
@@ -214,7 +218,8 @@ private:
           c = q;
           break;
         }
-      if (c == kNoVertex) throw InputError("cannot tetrahedralise: all points are collinear");
+      if (c == kNoVertex)
+        throw InputError("cannot tetrahedralise: all points are collinear");
     }
 
     const glm::dvec3 n = glm::cross(ab, P(c) - P(a));
@@ -222,7 +227,8 @@ private:
     best = -1.0;
     for (VertexId q : ids) {
       const double h = std::abs(glm::dot(n, P(q) - P(a)));
-      if (h > best) best = h, d = q;
+      if (h > best)
+        best = h, d = q;
     }
     if (orient3d(P(a), P(b), P(c), P(d)) == 0) {
       d = kNoVertex;
@@ -231,9 +237,11 @@ private:
           d = q;
           break;
         }
-      if (d == kNoVertex) throw InputError("cannot tetrahedralise: all points are coplanar");
+      if (d == kNoVertex)
+        throw InputError("cannot tetrahedralise: all points are coplanar");
     }
-    if (orient3d(P(a), P(b), P(c), P(d)) < 0) return {b, a, c, d};
+    if (orient3d(P(a), P(b), P(c), P(d)) < 0)
+      return {b, a, c, d};
     return {a, b, c, d};
   }
 
@@ -252,14 +260,16 @@ private:
     // Ghost faces 0..2 hold ∞ and an edge of the simplex: pair them up.
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 3; ++j) {
-        if (mesh_.tetNeighbor[ghost[i]][j] != kNoTet) continue;
+        if (mesh_.tetNeighbor[ghost[i]][j] != kNoTet)
+          continue;
         const auto& gv = mesh_.tetVertex[ghost[i]];
         const VertexId x = gv[(j + 1) % 3], y = gv[(j + 2) % 3];
         for (int k = i + 1; k < 4; ++k)
           for (int l = 0; l < 3; ++l) {
             const auto& hv = mesh_.tetVertex[ghost[k]];
             const VertexId u = hv[(l + 1) % 3], w = hv[(l + 2) % 3];
-            if ((u == x && w == y) || (u == y && w == x)) mesh_.link(ghost[i], j, ghost[k], l);
+            if ((u == x && w == y) || (u == y && w == x))
+              mesh_.link(ghost[i], j, ghost[k], l);
           }
       }
   }
@@ -267,9 +277,11 @@ private:
   // Every other point goes to the outside set of the first facet it sees.
   void partitionInitial(std::span<const VertexId> ids, const std::array<VertexId, 4>& s) {
     std::array<TetId, 5> facets{};
-    for (TetId t = 0; t < 5; ++t) facets[t] = t;
+    for (TetId t = 0; t < 5; ++t)
+      facets[t] = t;
     for (VertexId q : ids) {
-      if (q == s[0] || q == s[1] || q == s[2] || q == s[3]) continue;
+      if (q == s[0] || q == s[1] || q == s[2] || q == s[3])
+        continue;
       bool placed = false;
       for (TetId t : facets) {
         ++counters_.partitionTests;
@@ -279,7 +291,8 @@ private:
           break;
         }
       }
-      if (!placed) placeByScan(q);
+      if (!placed)
+        placeByScan(q);
     }
   }
 
@@ -317,10 +330,12 @@ private:
         if (mark_[n] != stamp_) {
           mark_[n] = stamp_;
           visible_[n] = sees(n, p) ? 1 : 0;
-          if (visible_[n]) cavity_.push_back(n);
+          if (visible_[n])
+            cavity_.push_back(n);
         }
         // Horizon ridge: between a visible and a non-visible facet.
-        if (!visible_[n]) horizon_.push_back({mesh_.tetVertex[t], n, i, mesh_.neighborIndex(n, t)});
+        if (!visible_[n])
+          horizon_.push_back({mesh_.tetVertex[t], n, i, mesh_.neighborIndex(n, t)});
       }
       ranges_.push_back({begin, static_cast<std::uint32_t>(horizon_.size())});
     }
@@ -332,7 +347,8 @@ private:
     for (std::size_t k = 0; k < cavity_.size(); ++k) {
       const TetId t = cavity_[k];
       for (VertexId q = head_[t]; q != kNoVertex; q = next_[q])
-        if (q != p) orphans_.push_back({q, ranges_[k].first, ranges_[k].second});
+        if (q != p)
+          orphans_.push_back({q, ranges_[k].first, ranges_[k].second});
       head_[t] = kNoVertex;
       mesh_.freeTet(t);
     }
@@ -354,7 +370,8 @@ private:
     // Reassign the orphans: each sees a new facet or is inside the hull.
     counters_.reassignments += orphans_.size();
     for (const Orphan& o : orphans_) {
-      if (!placeAmongNew(o, p)) placeByScan(o.q);
+      if (!placeAmongNew(o, p))
+        placeByScan(o.q);
     }
   }
 
@@ -372,7 +389,8 @@ private:
       return true;
     }
     for (TetId t : newTets_) {
-      if (t == guess) continue;
+      if (t == guess)
+        continue;
       ++counters_.partitionTests;
       if (sees(t, o.q)) {
         addToOutsideSet(t, o.q);
@@ -388,17 +406,21 @@ private:
   TetId walkStar(TetId t, VertexId p, VertexId q) {
     for (int step = 0; step < 32; ++step) {
       const auto& v = mesh_.tetVertex[t];
-      if (mesh_.isGhost(t)) return t;
+      if (mesh_.isGhost(t))
+        return t;
       const int ip = mesh_.indexOf(t, p);
       int exit = -1;
       for (int j = 0; j < 4 && exit < 0; ++j) {
-        if (j == ip) continue;
+        if (j == ip)
+          continue;
         std::array<glm::dvec3, 4> x{P(v[0]), P(v[1]), P(v[2]), P(v[3])};
         x[j] = P(q);
         ++counters_.walkOrientTests;
-        if (orient3d(x[0], x[1], x[2], x[3]) < 0) exit = j;
+        if (orient3d(x[0], x[1], x[2], x[3]) < 0)
+          exit = j;
       }
-      if (exit < 0) return t;
+      if (exit < 0)
+        return t;
       t = mesh_.tetNeighbor[t][exit];
     }
     return t;
@@ -409,7 +431,8 @@ private:
   // that edge in a small open-addressing table, reused across steps.
   void linkNewFacets(VertexId p) {
     std::size_t want = 16;
-    while (want < newTets_.size() * 6) want *= 2;
+    while (want < newTets_.size() * 6)
+      want *= 2;
     if (edgeTable_.size() < want) {
       edgeTable_.assign(want, EdgeEntry{});
       tableStamp_ = 0;
@@ -423,13 +446,16 @@ private:
       const auto& v = mesh_.tetVertex[t];
       const int ip = mesh_.indexOf(t, p);
       for (int j = 0; j < 4; ++j) {
-        if (j == ip) continue;
+        if (j == ip)
+          continue;
         VertexId x = kNoVertex, y = kNoVertex;
         for (int m = 0; m < 4; ++m) {
-          if (m == ip || m == j) continue;
+          if (m == ip || m == j)
+            continue;
           (x == kNoVertex ? x : y) = v[m];
         }
-        if (x > y) std::swap(x, y);
+        if (x > y)
+          std::swap(x, y);
         const std::uint64_t key = (std::uint64_t{x} << 32) | y;
         std::size_t slot = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 32) & mask;
         for (;; slot = (slot + 1) & mask) {
@@ -448,7 +474,8 @@ private:
         }
       }
     }
-    if (unmatched != 0) throw std::logic_error("quickhull: the new facets do not close up around the horizon");
+    if (unmatched != 0)
+      throw std::logic_error("quickhull: the new facets do not close up around the horizon");
   }
 
   struct EdgeEntry {
@@ -498,7 +525,8 @@ std::vector<VertexId> distinctInHilbertOrder(std::span<const glm::dvec3> points,
   }
   const std::size_t n = points.size();
   glm::dvec3 lo(0.0), hi(0.0);
-  if (n > 0) lo = hi = points[0];
+  if (n > 0)
+    lo = hi = points[0];
   for (const auto& p : points) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
@@ -517,14 +545,17 @@ std::vector<VertexId> distinctInHilbertOrder(std::span<const glm::dvec3> points,
   std::vector<VertexId> order(n);
   std::iota(order.begin(), order.end(), VertexId{0});
   std::sort(order.begin(), order.end(), [&](VertexId a, VertexId b) {
-    if (key[a] != key[b]) return key[a] < key[b];
-    if (points[a] != points[b]) return predicates::lexicographicLess(points[a], points[b]);
+    if (key[a] != key[b])
+      return key[a] < key[b];
+    if (points[a] != points[b])
+      return predicates::lexicographicLess(points[a], points[b]);
     return a < b;
   });
   std::vector<VertexId> ids;
   ids.reserve(n);
   for (std::size_t k = 0; k < n; ++k)
-    if (k == 0 || points[order[k]] != points[order[k - 1]]) ids.push_back(order[k]);
+    if (k == 0 || points[order[k]] != points[order[k - 1]])
+      ids.push_back(order[k]);
   duplicates = n - ids.size();
   return ids;
 }
@@ -533,7 +564,8 @@ std::vector<VertexId> distinctInHilbertOrder(std::span<const glm::dvec3> points,
 
 TetComplex quickhullDelaunay3(std::span<const glm::dvec3> points, Delaunay3Stats* stats,
                               QuickHullCounters* counters) {
-  if (points.size() >= kInfinite) throw InputError("too many points: " + std::to_string(points.size()));
+  if (points.size() >= kInfinite)
+    throw InputError("too many points: " + std::to_string(points.size()));
   Delaunay3Stats localStats;
   QuickHullCounters localCounters;
   Delaunay3Stats& st = stats ? *stats : localStats;
@@ -553,7 +585,8 @@ TetComplex quickhullDelaunay3(std::span<const glm::dvec3> points, Delaunay3Stats
   const std::size_t m = original.size();
   TetComplex mesh;
   mesh.points.resize(m);
-  for (std::size_t i = 0; i < m; ++i) mesh.points[i] = points[original[i]];
+  for (std::size_t i = 0; i < m; ++i)
+    mesh.points[i] = points[original[i]];
   mesh.vertexTet.assign(m, kNoTet);
   mesh.vertexFlags.assign(m, 0);
   // About 6.7 tets per point for random points, plus the ghosts.
@@ -569,9 +602,11 @@ TetComplex quickhullDelaunay3(std::span<const glm::dvec3> points, Delaunay3Stats
   mesh.compact();
   for (auto& tv : mesh.tetVertex)
     for (VertexId& x : tv)
-      if (x != kInfinite) x = original[x];
+      if (x != kInfinite)
+        x = original[x];
   std::vector<TetId> vertexTet(points.size(), kNoTet);
-  for (std::size_t i = 0; i < m; ++i) vertexTet[original[i]] = mesh.vertexTet[i];
+  for (std::size_t i = 0; i < m; ++i)
+    vertexTet[original[i]] = mesh.vertexTet[i];
   mesh.points.assign(points.begin(), points.end());
   mesh.vertexTet = std::move(vertexTet);
   mesh.vertexFlags.assign(points.size(), 0);

@@ -45,7 +45,8 @@ double powerOfTwoScale(double m) {
 
 } // namespace
 
-TetQuality tetQuality(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, const glm::dvec3& p3) {
+TetQuality tetQuality(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
+                      const glm::dvec3& p3) {
   TetQuality q;
   const Vec* p[4] = {&p0, &p1, &p2, &p3};
   Vec e[6];

@@ -26,21 +26,24 @@ bool TetComplex::isGhost(TetId t) const {
 
 std::size_t TetComplex::finiteTetCount() const {
   std::size_t n = 0;
-  for (TetId t = 0; t < tetSlots(); ++t) n += isFinite(t) ? 1 : 0;
+  for (TetId t = 0; t < tetSlots(); ++t)
+    n += isFinite(t) ? 1 : 0;
   return n;
 }
 
 int TetComplex::indexOf(TetId t, VertexId v) const {
   const auto& tv = tetVertex[t];
   for (int i = 0; i < 4; ++i)
-    if (tv[i] == v) return i;
+    if (tv[i] == v)
+      return i;
   return -1;
 }
 
 int TetComplex::neighborIndex(TetId t, TetId n) const {
   const auto& tn = tetNeighbor[t];
   for (int i = 0; i < 4; ++i)
-    if (tn[i] == n) return i;
+    if (tn[i] == n)
+      return i;
   return -1;
 }
 
@@ -62,7 +65,8 @@ TetId TetComplex::allocateTet(const std::array<VertexId, 4>& v, const std::array
     tetNeighbor.push_back(n);
   }
   for (VertexId x : v)
-    if (x != kInfinite) vertexTet[x] = t;
+    if (x != kInfinite)
+      vertexTet[x] = t;
   return t;
 }
 
@@ -76,7 +80,8 @@ std::vector<TetId> TetComplex::liveTets() const {
   std::vector<TetId> out;
   out.reserve(liveTetCount());
   for (TetId t = 0; t < tetSlots(); ++t)
-    if (isLive(t)) out.push_back(t);
+    if (isLive(t))
+      out.push_back(t);
   return out;
 }
 
@@ -84,33 +89,40 @@ void TetComplex::compact() {
   std::vector<TetId> newId(tetSlots(), kNoTet);
   TetId next = 0;
   for (TetId t = 0; t < tetSlots(); ++t)
-    if (isLive(t)) newId[t] = next++;
+    if (isLive(t))
+      newId[t] = next++;
   for (TetId t = 0; t < tetSlots(); ++t) {
-    if (!isLive(t)) continue;
+    if (!isLive(t))
+      continue;
     const TetId d = newId[t];
     tetVertex[d] = tetVertex[t];
-    for (int i = 0; i < 4; ++i) tetNeighbor[d][i] = newId[tetNeighbor[t][i]];
+    for (int i = 0; i < 4; ++i)
+      tetNeighbor[d][i] = newId[tetNeighbor[t][i]];
   }
   tetVertex.resize(next);
   tetNeighbor.resize(next);
   freeSlots_.clear();
   for (TetId& t : vertexTet)
-    if (t != kNoTet) t = newId[t];
+    if (t != kNoTet)
+      t = newId[t];
 }
 
 void TetComplex::incidentTets(VertexId v, std::vector<TetId>& out) const {
   out.clear();
   const TetId start = vertexTet[v];
-  if (start == kNoTet) return;
+  if (start == kNoTet)
+    return;
   out.push_back(start);
   // Breadth-first over the star: out doubles as the queue. A star holds a
   // few dozen tets, so a linear membership test beats a hash set.
   for (std::size_t k = 0; k < out.size(); ++k) {
     const TetId t = out[k];
     for (int i = 0; i < 4; ++i) {
-      if (tetVertex[t][i] == v) continue; // the face opposite v does not contain v
+      if (tetVertex[t][i] == v)
+        continue; // the face opposite v does not contain v
       const TetId n = tetNeighbor[t][i];
-      if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+      if (std::find(out.begin(), out.end(), n) == out.end())
+        out.push_back(n);
     }
   }
 }
@@ -121,15 +133,18 @@ void TetComplex::adjacentVertices(VertexId v, std::vector<VertexId>& out) const 
   out.clear();
   for (TetId t : star)
     for (VertexId w : tetVertex[t])
-      if (w != v && std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+      if (w != v && std::find(out.begin(), out.end(), w) == out.end())
+        out.push_back(w);
 }
 
 void TetComplex::markHullVertices() {
   std::fill(vertexFlags.begin(), vertexFlags.end(), std::uint8_t{0});
   for (TetId t = 0; t < tetSlots(); ++t) {
-    if (!isLive(t) || !isGhost(t)) continue;
+    if (!isLive(t) || !isGhost(t))
+      continue;
     for (VertexId w : tetVertex[t])
-      if (w != kInfinite) vertexFlags[w] |= kVertexBoundary;
+      if (w != kInfinite)
+        vertexFlags[w] |= kVertexBoundary;
   }
 }
 
@@ -137,7 +152,8 @@ std::vector<std::array<VertexId, 4>> TetComplex::finiteTets() const {
   std::vector<std::array<VertexId, 4>> out;
   out.reserve(tetSlots());
   for (TetId t = 0; t < tetSlots(); ++t)
-    if (isFinite(t)) out.push_back(tetVertex[t]);
+    if (isFinite(t))
+      out.push_back(tetVertex[t]);
   return out;
 }
 
@@ -148,11 +164,13 @@ TetNeighbours TetComplex::finiteNeighbours() const {
   std::vector<std::int32_t> index(tetSlots(), -1);
   std::int32_t next = 0;
   for (TetId t = 0; t < tetSlots(); ++t)
-    if (isFinite(t)) index[t] = next++;
+    if (isFinite(t))
+      index[t] = next++;
   TetNeighbours out;
   out.reserve(static_cast<std::size_t>(next));
   for (TetId t = 0; t < tetSlots(); ++t) {
-    if (index[t] < 0) continue;
+    if (index[t] < 0)
+      continue;
     std::array<std::int32_t, 4> n{};
     for (std::size_t i = 0; i < 4; ++i) {
       const TetId m = tetNeighbor[t][i];
@@ -168,7 +186,8 @@ TetMesh TetComplex::toTetMesh() const {
   m.points = points;
   m.tets = finiteTets();
   m.boundary.resize(points.size());
-  for (std::size_t v = 0; v < points.size(); ++v) m.boundary[v] = isBoundary(static_cast<VertexId>(v)) ? 1 : 0;
+  for (std::size_t v = 0; v < points.size(); ++v)
+    m.boundary[v] = isBoundary(static_cast<VertexId>(v)) ? 1 : 0;
   return m;
 }
 
@@ -180,7 +199,8 @@ bool TetComplex::isValid(bool requireDelaunay) const {
 
 double TetComplex::bytesPerTet() const {
   const std::size_t live = liveTetCount();
-  if (live == 0) return 0.0;
+  if (live == 0)
+    return 0.0;
   const double bytes = static_cast<double>(tetVertex.capacity() * sizeof(tetVertex[0]) +
                                            tetNeighbor.capacity() * sizeof(tetNeighbor[0]) +
                                            freeSlots_.capacity() * sizeof(TetId));
@@ -223,8 +243,10 @@ TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std
         throw InputError("tet " + std::to_string(k) + " refers to vertex " + std::to_string(x) + " of " +
                          std::to_string(nv));
     const int o = predicates::orient3d(c.points[v[0]], c.points[v[1]], c.points[v[2]], c.points[v[3]]);
-    if (o == 0) throw InputError("tet " + std::to_string(k) + " is flat (its four vertices are coplanar)");
-    if (o < 0) std::swap(v[0], v[1]);
+    if (o == 0)
+      throw InputError("tet " + std::to_string(k) + " is flat (its four vertices are coplanar)");
+    if (o < 0)
+      std::swap(v[0], v[1]);
     c.allocateTet(v);
   }
   const std::size_t finite = c.tetSlots();
@@ -233,14 +255,18 @@ TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std
   std::vector<FaceRecord> faces;
   faces.reserve(finite * 4);
   for (TetId t = 0; t < finite; ++t)
-    for (int i = 0; i < 4; ++i) faces.push_back({sortedFace(c.tetVertex[t], i), t, i});
-  std::sort(faces.begin(), faces.end(), [](const FaceRecord& a, const FaceRecord& b) { return a.key < b.key; });
+    for (int i = 0; i < 4; ++i)
+      faces.push_back({sortedFace(c.tetVertex[t], i), t, i});
+  std::sort(faces.begin(), faces.end(),
+            [](const FaceRecord& a, const FaceRecord& b) { return a.key < b.key; });
 
   std::vector<FaceRecord> hull;
   for (std::size_t k = 0; k < faces.size();) {
     std::size_t e = k + 1;
-    while (e < faces.size() && faces[e].key == faces[k].key) ++e;
-    if (e - k > 2) throw InputError("face (" + faceName(faces[k].key) + ") is shared by more than two tets");
+    while (e < faces.size() && faces[e].key == faces[k].key)
+      ++e;
+    if (e - k > 2)
+      throw InputError("face (" + faceName(faces[k].key) + ") is shared by more than two tets");
     if (e - k == 2) {
       c.link(faces[k].tet, faces[k].index, faces[k + 1].tet, faces[k + 1].index);
     } else {
@@ -267,11 +293,13 @@ TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std
     // vertices other than local j.
     for (int j = 0; j < 3; ++j) {
       std::array<VertexId, 2> key{c.tetVertex[g][(j + 1) % 3], c.tetVertex[g][(j + 2) % 3]};
-      if (key[0] > key[1]) std::swap(key[0], key[1]);
+      if (key[0] > key[1])
+        std::swap(key[0], key[1]);
       edges.push_back({key, g, j});
     }
   }
-  std::sort(edges.begin(), edges.end(), [](const EdgeRecord& a, const EdgeRecord& b) { return a.key < b.key; });
+  std::sort(edges.begin(), edges.end(),
+            [](const EdgeRecord& a, const EdgeRecord& b) { return a.key < b.key; });
   for (std::size_t k = 0; k < edges.size(); k += 2) {
     if (k + 1 >= edges.size() || edges[k + 1].key != edges[k].key ||
         (k + 2 < edges.size() && edges[k + 2].key == edges[k].key))

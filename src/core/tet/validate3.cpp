@@ -20,7 +20,8 @@ public:
   explicit Report(Validation3& r) : r_(r) {}
   void add(const std::string& what) {
     r_.ok = false;
-    if (count_++ < kMaxProblems) r_.problems.push_back(what);
+    if (count_++ < kMaxProblems)
+      r_.problems.push_back(what);
   }
   std::size_t count() const { return count_; }
   void finish() {
@@ -34,15 +35,17 @@ private:
 };
 
 std::string vertexName(VertexId v) {
-  if (v == kInfinite) return "inf";
-  if (v == kNoVertex) return "none";
+  if (v == kInfinite)
+    return "inf";
+  if (v == kNoVertex)
+    return "none";
   return std::to_string(v);
 }
 
 std::string tetName(const TetComplex& m, TetId t) {
   const auto& v = m.tetVertex[t];
-  return "tet " + std::to_string(t) + " (" + vertexName(v[0]) + ", " + vertexName(v[1]) + ", " + vertexName(v[2]) +
-         ", " + vertexName(v[3]) + ")";
+  return "tet " + std::to_string(t) + " (" + vertexName(v[0]) + ", " + vertexName(v[1]) + ", " +
+         vertexName(v[2]) + ", " + vertexName(v[3]) + ")";
 }
 
 std::array<VertexId, 3> faceOf(const std::array<VertexId, 4>& v, int i) {
@@ -58,13 +61,15 @@ std::array<VertexId, 3> sorted(std::array<VertexId, 3> f) {
 // orders? That is how two consistently oriented tets see their common face.
 bool oppositeOrientation(const std::array<VertexId, 3>& x, const std::array<VertexId, 3>& y) {
   for (int p = 0; p < 3; ++p)
-    if (x[p] == y[0]) return y[1] == x[(p + 2) % 3] && y[2] == x[(p + 1) % 3];
+    if (x[p] == y[0])
+      return y[1] == x[(p + 2) % 3] && y[2] == x[(p + 1) % 3];
   return false;
 }
 
 double signedVolume(const dvec3& a, const dvec3& b, const dvec3& c, const dvec3& d) {
   const dvec3 u = a - d, v = b - d, w = c - d;
-  return (u.x * (v.y * w.z - v.z * w.y) - u.y * (v.x * w.z - v.z * w.x) + u.z * (v.x * w.y - v.y * w.x)) / 6.0;
+  return (u.x * (v.y * w.z - v.z * w.y) - u.y * (v.x * w.z - v.z * w.x) + u.z * (v.x * w.y - v.y * w.x)) /
+         6.0;
 }
 
 // Ids and sizes: anything wrong here would make the later checks read out of
@@ -72,27 +77,34 @@ double signedVolume(const dvec3& a, const dvec3& b, const dvec3& c, const dvec3&
 void checkIds(const TetComplex& m, Report& rep) {
   const std::size_t nv = m.points.size(), slots = m.tetSlots();
   if (m.vertexTet.size() != nv || m.vertexFlags.size() != nv)
-    rep.add("vertex arrays differ in size: " + std::to_string(nv) + " points, " + std::to_string(m.vertexTet.size()) +
-            " vertexTet, " + std::to_string(m.vertexFlags.size()) + " vertexFlags");
+    rep.add("vertex arrays differ in size: " + std::to_string(nv) + " points, " +
+            std::to_string(m.vertexTet.size()) + " vertexTet, " + std::to_string(m.vertexFlags.size()) +
+            " vertexFlags");
   if (m.tetNeighbor.size() != slots)
     rep.add("tet arrays differ in size: " + std::to_string(slots) + " tetVertex, " +
             std::to_string(m.tetNeighbor.size()) + " tetNeighbor");
-  if (rep.count() > 0) return;
+  if (rep.count() > 0)
+    return;
   for (TetId t = 0; t < slots; ++t) {
-    if (!m.isLive(t)) continue;
+    if (!m.isLive(t))
+      continue;
     const auto& v = m.tetVertex[t];
     int infinite = 0;
     for (int i = 0; i < 4; ++i) {
-      if (v[i] == kInfinite) ++infinite;
-      else if (v[i] >= nv) rep.add(tetName(m, t) + " refers to vertex " + vertexName(v[i]) + " of " + std::to_string(nv));
+      if (v[i] == kInfinite)
+        ++infinite;
+      else if (v[i] >= nv)
+        rep.add(tetName(m, t) + " refers to vertex " + vertexName(v[i]) + " of " + std::to_string(nv));
       for (int j = 0; j < i; ++j)
-        if (v[i] == v[j]) rep.add(tetName(m, t) + " repeats vertex " + vertexName(v[i]));
+        if (v[i] == v[j])
+          rep.add(tetName(m, t) + " repeats vertex " + vertexName(v[i]));
       const TetId n = m.tetNeighbor[t][i];
       if (n >= slots || !m.isLive(n) || n == t)
         rep.add(tetName(m, t) + " has neighbour " + (n == kNoTet ? std::string("none") : std::to_string(n)) +
                 " across face " + std::to_string(i) + ", not a live tet");
     }
-    if (infinite > 1) rep.add(tetName(m, t) + " has more than one infinite vertex");
+    if (infinite > 1)
+      rep.add(tetName(m, t) + " has more than one infinite vertex");
   }
 }
 
@@ -104,7 +116,8 @@ void checkAdjacency(const TetComplex& m, Report& rep) {
   std::vector<FaceKey> faces;
   faces.reserve(m.liveTetCount() * 4);
   for (TetId t = 0; t < m.tetSlots(); ++t) {
-    if (!m.isLive(t)) continue;
+    if (!m.isLive(t))
+      continue;
     const auto& tv = m.tetVertex[t];
     for (int i = 0; i < 4; ++i) {
       const TetId n = m.tetNeighbor[t][i];
@@ -117,8 +130,8 @@ void checkAdjacency(const TetComplex& m, Report& rep) {
       }
       const auto x = faceOf(tv, i), y = faceOf(m.tetVertex[n], j);
       if (sorted(x) != sorted(y))
-        rep.add(tetName(m, t) + " and its neighbour " + tetName(m, n) + " do not share the three vertices of face " +
-                std::to_string(i));
+        rep.add(tetName(m, t) + " and its neighbour " + tetName(m, n) +
+                " do not share the three vertices of face " + std::to_string(i));
       else if (!oppositeOrientation(x, y))
         rep.add(tetName(m, t) + " and its neighbour " + tetName(m, n) + " are inconsistently oriented");
     }
@@ -129,7 +142,8 @@ void checkAdjacency(const TetComplex& m, Report& rep) {
   std::sort(faces.begin(), faces.end(), [](const FaceKey& a, const FaceKey& b) { return a.key < b.key; });
   for (std::size_t k = 0; k < faces.size();) {
     std::size_t e = k + 1;
-    while (e < faces.size() && faces[e].key == faces[k].key) ++e;
+    while (e < faces.size() && faces[e].key == faces[k].key)
+      ++e;
     if (e - k != 2)
       rep.add("face (" + vertexName(faces[k].key[0]) + ", " + vertexName(faces[k].key[1]) + ", " +
               vertexName(faces[k].key[2]) + ") is in " + std::to_string(e - k) + " tets, not 2");
@@ -142,35 +156,42 @@ void checkVertices(const TetComplex& m, Report& rep, std::vector<char>& used, st
   used.assign(nv, 0);
   onHull.assign(nv, 0);
   for (TetId t = 0; t < m.tetSlots(); ++t) {
-    if (!m.isLive(t)) continue;
+    if (!m.isLive(t))
+      continue;
     const bool ghost = m.isGhost(t);
     for (VertexId w : m.tetVertex[t]) {
-      if (w == kInfinite) continue;
+      if (w == kInfinite)
+        continue;
       used[w] = 1;
-      if (ghost) onHull[w] = 1;
+      if (ghost)
+        onHull[w] = 1;
     }
   }
   for (VertexId v = 0; v < nv; ++v) {
     const TetId t = m.vertexTet[v];
     if (t == kNoTet) {
-      if (used[v]) rep.add("vertex " + std::to_string(v) + " is in tets but has no vertexTet");
+      if (used[v])
+        rep.add("vertex " + std::to_string(v) + " is in tets but has no vertexTet");
     } else if (t >= m.tetSlots() || !m.isLive(t) || m.indexOf(t, v) < 0) {
       rep.add("vertexTet of vertex " + std::to_string(v) + " is tet " + std::to_string(t) +
               ", not a live tet containing it");
     }
     if (m.isBoundary(v) != (onHull[v] != 0))
-      rep.add("vertex " + std::to_string(v) + (onHull[v] ? " is on the hull but not flagged boundary"
-                                                         : " is flagged boundary but not on the hull"));
+      rep.add("vertex " + std::to_string(v) +
+              (onHull[v] ? " is on the hull but not flagged boundary"
+                         : " is flagged boundary but not on the hull"));
   }
 }
 
 void checkOrientation(const TetComplex& m, Report& rep) {
   const auto& P = m.points;
   for (TetId t = 0; t < m.tetSlots(); ++t) {
-    if (!m.isFinite(t)) continue;
+    if (!m.isFinite(t))
+      continue;
     const auto& v = m.tetVertex[t];
     const int o = orient3d(P[v[0]], P[v[1]], P[v[2]], P[v[3]]);
-    if (o <= 0) rep.add(tetName(m, t) + (o == 0 ? " is flat" : " is inverted"));
+    if (o <= 0)
+      rep.add(tetName(m, t) + (o == 0 ? " is flat" : " is inverted"));
   }
 }
 
@@ -181,23 +202,27 @@ void checkOrientation(const TetComplex& m, Report& rep) {
 void checkHull(const TetComplex& m, const Validate3Options& opt, Report& rep) {
   const auto& P = m.points;
   for (TetId g = 0; g < m.tetSlots(); ++g) {
-    if (!m.isLive(g)) continue;
+    if (!m.isLive(g))
+      continue;
     const int inf = m.infiniteIndex(g);
-    if (inf < 0) continue;
+    if (inf < 0)
+      continue;
     const auto f = faceOf(m.tetVertex[g], inf);
     const dvec3 &a = P[f[0]], &b = P[f[1]], &c = P[f[2]];
     const VertexId inner = m.mirrorVertex(g, inf);
     for (int j = 0; j < 4; ++j) {
-      if (j == inf) continue;
+      if (j == inf)
+        continue;
       const TetId h = m.tetNeighbor[g][j];
       const VertexId d = m.mirrorVertex(g, j);
-      if (d == kInfinite) continue; // reported by checkAdjacency
+      if (d == kInfinite)
+        continue; // reported by checkAdjacency
       if (opt.requireConvexHull && orient3d(a, b, c, P[d]) > 0)
         rep.add("hull not convex: vertex " + std::to_string(d) + " of ghost " + tetName(m, h) +
                 " is beyond the hull face of ghost " + tetName(m, g));
       else if (opt.requireDelaunay && predicates::ghostConflictSoS(a, b, c, P[inner], P[d]) > 0)
-        rep.add("hull face of ghost " + tetName(m, g) + " is not Delaunay in its plane: vertex " + std::to_string(d) +
-                " is inside its circumcircle");
+        rep.add("hull face of ghost " + tetName(m, g) + " is not Delaunay in its plane: vertex " +
+                std::to_string(d) + " is inside its circumcircle");
     }
   }
 }
@@ -207,21 +232,25 @@ void checkVolume(const TetComplex& m, Report& rep) {
   double tets = 0, tetsAbs = 0, hull = 0, hullAbs = 0;
   const dvec3* ref = nullptr;
   for (TetId t = 0; t < m.tetSlots(); ++t) {
-    if (!m.isFinite(t)) continue;
+    if (!m.isFinite(t))
+      continue;
     const auto& v = m.tetVertex[t];
     const double vol = signedVolume(P[v[0]], P[v[1]], P[v[2]], P[v[3]]);
     tets += vol;
     tetsAbs += std::abs(vol);
-    if (!ref) ref = &P[v[0]];
+    if (!ref)
+      ref = &P[v[0]];
   }
   if (!ref) {
     rep.add("the complex has no finite tets");
     return;
   }
   for (TetId g = 0; g < m.tetSlots(); ++g) {
-    if (!m.isLive(g)) continue;
+    if (!m.isLive(g))
+      continue;
     const int inf = m.infiniteIndex(g);
-    if (inf < 0) continue;
+    if (inf < 0)
+      continue;
     const auto f = faceOf(m.tetVertex[g], inf);
     // The hull face is oriented outwards, so it is negative with an inner point.
     const double vol = -signedVolume(P[f[0]], P[f[1]], P[f[2]], *ref);
@@ -241,7 +270,8 @@ void checkEuler(const TetComplex& m, const std::vector<char>& used, Report& rep)
   std::vector<std::uint64_t> edges;
   edges.reserve(m.liveTetCount() * 6);
   for (TetId t = 0; t < m.tetSlots(); ++t) {
-    if (!m.isLive(t)) continue;
+    if (!m.isLive(t))
+      continue;
     if (m.isGhost(t)) {
       ++ghosts;
       continue;
@@ -258,18 +288,21 @@ void checkEuler(const TetComplex& m, const std::vector<char>& used, Report& rep)
   const auto f = static_cast<long long>((4 * tets + ghosts) / 2);
   const long long chi = vtx - e + f - static_cast<long long>(tets);
   if (chi != 1)
-    rep.add("Euler characteristic V - E + F - T = " + std::to_string(vtx) + " - " + std::to_string(e) + " + " +
-            std::to_string(f) + " - " + std::to_string(tets) + " = " + std::to_string(chi) + ", not 1");
+    rep.add("Euler characteristic V - E + F - T = " + std::to_string(vtx) + " - " + std::to_string(e) +
+            " + " + std::to_string(f) + " - " + std::to_string(tets) + " = " + std::to_string(chi) +
+            ", not 1");
 }
 
 void checkDelaunay(const TetComplex& m, Report& rep) {
   const auto& P = m.points;
   for (TetId t = 0; t < m.tetSlots(); ++t) {
-    if (!m.isFinite(t)) continue;
+    if (!m.isFinite(t))
+      continue;
     const auto& v = m.tetVertex[t];
     for (int i = 0; i < 4; ++i) {
       const TetId n = m.tetNeighbor[t][i];
-      if (n < t || m.isGhost(n)) continue; // each finite-finite face once
+      if (n < t || m.isGhost(n))
+        continue; // each finite-finite face once
       const VertexId d = m.mirrorVertex(t, i);
       if (predicates::insphereSoS(P[v[0]], P[v[1]], P[v[2]], P[v[3]], P[d]) > 0)
         rep.add("face " + std::to_string(i) + " of " + tetName(m, t) + " is not locally Delaunay: vertex " +
@@ -284,7 +317,8 @@ Validation3 validate3(const TetComplex& mesh, const Validate3Options& options) {
   Validation3 r;
   Report rep(r);
   checkIds(mesh, rep);
-  if (rep.count() == 0) checkAdjacency(mesh, rep);
+  if (rep.count() == 0)
+    checkAdjacency(mesh, rep);
   if (rep.count() == 0) {
     // Combinatorics are sound: the geometric checks can follow neighbours.
     std::vector<char> used, onHull;
@@ -293,7 +327,8 @@ Validation3 validate3(const TetComplex& mesh, const Validate3Options& options) {
     checkHull(mesh, options, rep);
     checkVolume(mesh, rep);
     checkEuler(mesh, used, rep);
-    if (options.requireDelaunay) checkDelaunay(mesh, rep);
+    if (options.requireDelaunay)
+      checkDelaunay(mesh, rep);
   }
   rep.finish();
   return r;

@@ -14,7 +14,7 @@ struct Validation3 {
 };
 
 struct Validate3Options {
-  bool requireDelaunay = true; // every interior face locally Delaunay (insphereSoS < 0)
+  bool requireDelaunay = true;   // every interior face locally Delaunay (insphereSoS < 0)
   bool requireConvexHull = true; // every hull edge convex (ghost faces)
 };
 

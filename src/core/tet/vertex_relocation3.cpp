@@ -1,9 +1,9 @@
 #include "core/tet/vertex_relocation3.h"
 
-#include "core/tet/delaunay3.h"
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/exact/predicates_sos.h"
+#include "core/tet/delaunay3.h"
 #include "core/tet/tet_local_topology.h"
 
 #include <algorithm>

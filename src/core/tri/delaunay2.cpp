@@ -1,9 +1,9 @@
 #include "core/tri/delaunay2.h"
 
 #include "core/base/errors.h"
-#include "core/tri/flips2.h"
 #include "core/exact/predicates.h"
 #include "core/points/spatial_sort.h"
+#include "core/tri/flips2.h"
 
 #include <algorithm>
 #include <numeric>

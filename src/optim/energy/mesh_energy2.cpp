@@ -33,7 +33,7 @@ double meshEnergy2(const TriangleSoup& soup, std::span<const glm::dvec2> pos, En
 }
 
 double meshEnergyGradient2(const TriangleSoup& soup, std::span<const glm::dvec2> pos, EnergyWorkspace2& ws,
-                          std::vector<glm::dvec2>& grad) {
+                           std::vector<glm::dvec2>& grad) {
   ws.faceEnergy.resize(soup.tris.size());
   ws.cornerGrad.resize(3 * soup.tris.size());
   forEachInBlocks(soup.tris.size(), kGrain, ws.cancel, [&](std::size_t t) {

@@ -27,7 +27,7 @@ double meshEnergy2(const TriangleSoup& soup, std::span<const glm::dvec2> pos, En
 
 // Total energy and its gradient (written to grad, sized to the vertex count).
 double meshEnergyGradient2(const TriangleSoup& soup, std::span<const glm::dvec2> pos, EnergyWorkspace2& ws,
-                          std::vector<glm::dvec2>& grad);
+                           std::vector<glm::dvec2>& grad);
 
 // True when every triangle is strictly positively oriented at `pos`
 // (exact orient2d): the move inverted or flattened nothing.

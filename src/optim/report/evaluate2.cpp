@@ -1,7 +1,7 @@
 #include "optim/report/evaluate2.h"
 
-#include "core/tri/flips2.h"
 #include "core/exact/predicates.h"
+#include "core/tri/flips2.h"
 #include "core/tri/quality2.h"
 #include "optim/energy/triangle_energy.h"
 

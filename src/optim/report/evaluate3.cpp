@@ -61,8 +61,8 @@ bool locallyDelaunay(std::span<const glm::dvec3> p, std::span<const Tet> tets, c
   return oB != 0 && notInSphere(p, B, oB, apexA);
 }
 
-bool allPairsDelaunay(std::span<const glm::dvec3> p, std::span<const Tet> tets, const std::vector<FacePair>& pairs,
-                      const std::atomic<bool>* cancel = nullptr) {
+bool allPairsDelaunay(std::span<const glm::dvec3> p, std::span<const Tet> tets,
+                      const std::vector<FacePair>& pairs, const std::atomic<bool>* cancel = nullptr) {
   std::atomic<bool> ok{true};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pairs.size(), kGrain), [&](const auto& r) {
     if (raised(cancel))
@@ -75,8 +75,9 @@ bool allPairsDelaunay(std::span<const glm::dvec3> p, std::span<const Tet> tets, 
 }
 
 // Everything but the Delaunay test. `boundary[v]` nonzero for boundary vertices.
-Quality3 summarise(std::span<const glm::dvec3> p, std::span<const Tet> tets, std::span<const std::uint8_t> boundary,
-                   TetResults3* perTet = nullptr, const std::atomic<bool>* cancel = nullptr) {
+Quality3 summarise(std::span<const glm::dvec3> p, std::span<const Tet> tets,
+                   std::span<const std::uint8_t> boundary, TetResults3* perTet = nullptr,
+                   const std::atomic<bool>* cancel = nullptr) {
   Quality3 q;
   const std::size_t m = tets.size();
   q.simplices = m;

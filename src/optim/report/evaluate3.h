@@ -26,11 +26,11 @@ struct Quality3 {
   // face is shared by more than two tets. The circumsphere is the geometric
   // one, so a mesh whose tets are all negatively oriented can be Delaunay.
   bool delaunay = false;
-  std::size_t inverted = 0; // tets with orient3d <= 0
+  std::size_t inverted = 0;                          // tets with orient3d <= 0
   double dihedralMinDeg = 0.0, dihedralMaxDeg = 0.0; // over all six angles of all tets
-  double fracMinDihedralLt10 = 0.0;  // tets whose smallest dihedral angle is below 10°
-  double fracMinDihedralLt20 = 0.0;  // ... below 20°
-  double fracMaxDihedralGt160 = 0.0; // tets whose largest dihedral angle is above 160°
+  double fracMinDihedralLt10 = 0.0;                  // tets whose smallest dihedral angle is below 10°
+  double fracMinDihedralLt20 = 0.0;                  // ... below 20°
+  double fracMaxDihedralGt160 = 0.0;                 // tets whose largest dihedral angle is above 160°
   double minSineMin = 0.0;
   double volumeLengthMin = 0.0; // negative when a tet is inverted
   double radiusRatioMin = 0.0;
@@ -59,7 +59,7 @@ struct TetResults3 {
 // raised (it may be null) the remaining work is skipped and the result
 // means nothing (the visualiser's worker abandons a snapshot so).
 Quality3 evaluate3(const TetComplex& complex, TetResults3* perTet = nullptr,
-                    const std::atomic<bool>* cancel = nullptr);
+                   const std::atomic<bool>* cancel = nullptr);
 
 // E / E_reg of every tet, in order, in parallel (a quality in [0, 1] for
 // colouring). Vertex ids must index `points` (not checked).

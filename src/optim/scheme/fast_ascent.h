@@ -19,8 +19,7 @@
 
 namespace vdt {
 
-template <class Vec>
-struct AscentStep {
+template <class Vec> struct AscentStep {
   bool accepted = false;
   bool cancelled = false;
   double energy = 0.0;          // at the accepted positions (e0 when none)
@@ -29,8 +28,7 @@ struct AscentStep {
   double energySeconds = 0.0;   // time spent in the energy callback
 };
 
-template <class Vec>
-class FastAscent {
+template <class Vec> class FastAscent {
 public:
   static constexpr double kMaxRelativeMove = 0.5; // cap per vertex, in units of its local length h
   static constexpr double kArmijo = 1e-4;
@@ -44,31 +42,37 @@ public:
   // energy(trial) and cancelled() are the caller's.
   template <class Positive, class Energy, class Cancelled>
   AscentStep<Vec> move(double e0, std::span<const std::uint32_t> interior, const std::vector<Vec>& g,
-                       const std::vector<double>& h, const std::vector<double>& reach, const std::vector<Vec>& pos,
-                       std::vector<Vec>& trial, double firstStep, Positive&& positive, Energy&& energy,
-                       Cancelled&& cancelled) {
+                       const std::vector<double>& h, const std::vector<double>& reach,
+                       const std::vector<Vec>& pos, std::vector<Vec>& trial, double firstStep,
+                       Positive&& positive, Energy&& energy, Cancelled&& cancelled) {
     using Clock = std::chrono::steady_clock;
     AscentStep<Vec> out;
     out.energy = e0;
     const std::size_t m = interior.size();
     // f = −E is minimised, as in the textbook L-BFGS.
     std::vector<Vec> gf(m);
-    for (std::size_t i = 0; i < m; ++i) gf[i] = -g[i];
-    if (haveLastStep_) memory_.push(lastStep_, lastGrad_, gf);
+    for (std::size_t i = 0; i < m; ++i)
+      gf[i] = -g[i];
+    if (haveLastStep_)
+      memory_.push(lastStep_, lastGrad_, gf);
     std::vector<double> precond(m);
-    for (std::size_t i = 0; i < m; ++i) precond[i] = h[i] * h[i];
+    for (std::size_t i = 0; i < m; ++i)
+      precond[i] = h[i] * h[i];
 
     auto maxRelative = [&](const std::vector<Vec>& p) {
       double r = 0.0;
-      for (std::size_t i = 0; i < m; ++i) r = std::max(r, glm::length(p[i]) / h[i]);
+      for (std::size_t i = 0; i < m; ++i)
+        r = std::max(r, glm::length(p[i]) / h[i]);
       return r;
     };
     auto gradientDirection = [&] {
       std::vector<Vec> p(m);
-      for (std::size_t i = 0; i < m; ++i) p[i] = precond[i] * g[i];
+      for (std::size_t i = 0; i < m; ++i)
+        p[i] = precond[i] * g[i];
       const double r = maxRelative(p);
       if (r > 0.0)
-        for (auto& pi : p) pi *= firstStep / r;
+        for (auto& pi : p)
+          pi *= firstStep / r;
       return p;
     };
 
@@ -82,7 +86,8 @@ public:
         p = gradientDirection();
         slope = blockDot(p, g);
       }
-      if (!(slope > 0.0)) break; // zero gradient: nothing to do
+      if (!(slope > 0.0))
+        break; // zero gradient: nothing to do
       const double r = maxRelative(p);
       double alpha = r > kMaxRelativeMove ? kMaxRelativeMove / r : 1.0;
       for (int t = 0; t < kMaxTrials; ++t, alpha *= 0.5) {
@@ -95,12 +100,14 @@ public:
         for (std::size_t i = 0; i < m; ++i) {
           Vec si = alpha * p[i];
           const double len = glm::length(si);
-          if (len > reach[i]) si *= reach[i] / len;
+          if (len > reach[i])
+            si *= reach[i] / len;
           step[i] = si;
           stepSlope += glm::dot(si, g[i]);
           trial[interior[i]] = pos[interior[i]] + si;
         }
-        if (!positive(trial)) continue;
+        if (!positive(trial))
+          continue;
         const auto te = Clock::now();
         const double e = energy(trial);
         out.energySeconds += std::chrono::duration<double>(Clock::now() - te).count();
@@ -114,10 +121,12 @@ public:
           break;
         }
       }
-      if (!out.accepted) memory_.clear(); // retry once along the plain gradient
+      if (!out.accepted)
+        memory_.clear(); // retry once along the plain gradient
     }
     if (out.accepted) {
-      for (const Vec& si : step) out.maxDisplacement = std::max(out.maxDisplacement, glm::length(si));
+      for (const Vec& si : step)
+        out.maxDisplacement = std::max(out.maxDisplacement, glm::length(si));
       lastStep_ = std::move(step);
       lastGrad_ = std::move(gf);
       haveLastStep_ = true;
@@ -177,7 +186,8 @@ Record fastIteration(FastAscent<Vec>& ascent, Mesh& mesh, std::span<const std::u
   std::vector<double> h, reach;
   mesh.scales(h, reach);
   std::vector<Vec> g(interior.size());
-  for (std::size_t i = 0; i < interior.size(); ++i) g[i] = grad[interior[i]];
+  for (std::size_t i = 0; i < interior.size(); ++i)
+    g[i] = grad[interior[i]];
   std::vector<Vec> trial;
   const AscentStep<Vec> step = ascent.move(
       e0, interior, g, h, reach, mesh.positions(), trial, firstStep,
@@ -218,4 +228,3 @@ Record fastIteration(FastAscent<Vec>& ascent, Mesh& mesh, std::span<const std::u
 }
 
 } // namespace vdt
-

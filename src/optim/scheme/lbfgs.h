@@ -11,16 +11,14 @@
 
 namespace vdt {
 
-template <class Vec>
-double blockDot(const std::vector<Vec>& a, const std::vector<Vec>& b) {
+template <class Vec> double blockDot(const std::vector<Vec>& a, const std::vector<Vec>& b) {
   double s = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i)
     s += glm::dot(a[i], b[i]);
   return s;
 }
 
-template <class Vec>
-class LbfgsMemory {
+template <class Vec> class LbfgsMemory {
 public:
   static constexpr std::size_t kPairs = 8; // pairs (s, y) kept
 

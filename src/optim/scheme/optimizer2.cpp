@@ -1,8 +1,8 @@
 #include "optim/scheme/optimizer2.h"
 
 #include "core/base/errors.h"
-#include "core/tri/flips2.h"
 #include "core/exact/predicates.h"
+#include "core/tri/flips2.h"
 #include "optim/energy/triangle_energy.h"
 
 #include <algorithm>
@@ -117,7 +117,7 @@ IterationRecord2 Optimizer2::iterateFast() {
     bool cancelled() const { return o.cancelRequested(); }
   } hooks{*this};
   IterationRecord2 rec = fastIteration<glm::dvec2, IterationRecord2>(ascent_, hooks, interior_, options_.step,
-                                                                   options_.tol, converged_);
+                                                                     options_.tol, converged_);
   if (rec.cancelled)
     return rec;
   ++iteration_;

@@ -4,9 +4,9 @@
 // optimiser owns its mesh and has no global state, so a worker thread can
 // drive it and publish snapshots between iterations.
 #include "core/tri/mesh2.h"
-#include "optim/scheme/fast_ascent.h"
 #include "optim/energy/mesh_energy2.h"
 #include "optim/energy/triangle_soup.h"
+#include "optim/scheme/fast_ascent.h"
 
 #include <atomic>
 #include <memory>
@@ -55,7 +55,7 @@ struct VertexStep2 {
   bool moved = false;            // false: zero gradient, or the move would invert a triangle
   std::vector<int> flippedEdges; // edges the flips after this move changed
   bool iterationDone = false;    // this vertex was the last of an iteration
-  IterationRecord2 iteration;     // that iteration's record, when iterationDone
+  IterationRecord2 iteration;    // that iteration's record, when iterationDone
 };
 
 class Optimizer2 {
@@ -114,7 +114,7 @@ private:
   double energy_ = 0.0;
   int iteration_ = 0;
   bool converged_ = false;
-  std::size_t cursor_ = 0;  // thesis: next interior vertex of the current iteration
+  std::size_t cursor_ = 0;   // thesis: next interior vertex of the current iteration
   IterationRecord2 pending_; // thesis: the current iteration's record so far
 
   FastAscent<glm::dvec2> ascent_; // fast scheme: L-BFGS memory and convergence count

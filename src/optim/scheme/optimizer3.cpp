@@ -1,8 +1,8 @@
 #include "optim/scheme/optimizer3.h"
 
-#include "core/tet/delaunay3.h"
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
+#include "core/tet/delaunay3.h"
 #include "core/tet/tet_flips.h"
 #include "optim/energy/tet_energy.h"
 
@@ -11,15 +11,17 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
-#include <utility>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <utility>
 
 namespace vdt {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // Per-vertex cap, as a fraction of the smallest altitude from the vertex in
 // its tets: if only it moved, no tet could flatten; the exact check covers
@@ -28,14 +30,17 @@ constexpr double kReach = 0.3;
 
 } // namespace
 
-Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options) : mesh_(std::move(mesh)), options_(options) {
-  if (options_.step <= 0.0) options_.step = options_.scheme == Scheme::Thesis ? 1e-3 : 0.1;
+Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options)
+    : mesh_(std::move(mesh)), options_(options) {
+  if (options_.step <= 0.0)
+    options_.step = options_.scheme == Scheme::Thesis ? 1e-3 : 0.1;
   arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
                                 : std::make_unique<tbb::task_arena>();
   soup_ = TetSoup::fromComplex(mesh_);
   pos_ = mesh_.points;
   for (VertexId v = 0; v < mesh_.vertexCount(); ++v)
-    if (!mesh_.isBoundary(v) && mesh_.vertexTet[v] != kNoTet) interior_.push_back(v);
+    if (!mesh_.isBoundary(v) && mesh_.vertexTet[v] != kNoTet)
+      interior_.push_back(v);
   arena_->execute([&] { energy_ = meshEnergy3(soup_, pos_, ws_); });
 }
 
@@ -67,7 +72,8 @@ void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>&
         sum += glm::length(b - a) + glm::length(c - a) + glm::length(d - a);
         const double sixV = std::abs(glm::dot(b - a, glm::cross(c - a, d - a)));
         const double twiceArea = glm::length(glm::cross(c - b, d - b));
-        if (twiceArea > 0.0) minAltitude = std::min(minAltitude, sixV / twiceArea);
+        if (twiceArea > 0.0)
+          minAltitude = std::min(minAltitude, sixV / twiceArea);
       }
       meanEdge[j] = n > 0 ? sum / (3.0 * n) : 0.0;
       reach[j] = std::isfinite(minAltitude) ? kReach * minAltitude : 0.0;
@@ -98,7 +104,8 @@ void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec) 
   counts_.flips23 += r.flips23;
   counts_.flips32 += r.flips32;
   counts_.flips44 += r.flips44;
-  if (cancelRequested()) return;
+  if (cancelRequested())
+    return;
   if (r.delaunay) {
     ++counts_.flipRepairs;
   } else {
@@ -114,24 +121,30 @@ IterationRecord3 Optimizer3::iterateFast() {
   // The complex's side of fastIteration (fast_ascent.h).
   struct Hooks {
     Optimizer3& o;
-    double energyGradient(std::vector<glm::dvec3>& grad) { return meshEnergyGradient3(o.soup_, o.pos_, o.ws_, grad); }
+    double energyGradient(std::vector<glm::dvec3>& grad) {
+      return meshEnergyGradient3(o.soup_, o.pos_, o.ws_, grad);
+    }
     double energy(const std::vector<glm::dvec3>& q) { return meshEnergy3(o.soup_, q, o.ws_); }
     bool positive(const std::vector<glm::dvec3>& q) { return allTetsPositive(o.soup_, q, o.cancel_); }
     void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
     std::vector<glm::dvec3>& positions() { return o.pos_; }
     bool repair(IterationRecord3& rec) {
-      for (VertexId v : o.interior_) o.mesh_.points[v] = o.pos_[v];
+      for (VertexId v : o.interior_)
+        o.mesh_.points[v] = o.pos_[v];
       o.repair({}, rec);
-      if (o.cancelRequested()) return false;
+      if (o.cancelRequested())
+        return false;
       const bool changed = rec.flips > 0 || rec.stuckRepairs > 0 || o.options_.alwaysRebuild;
-      if (changed) o.soup_.updateConnectivity(o.mesh_);
+      if (changed)
+        o.soup_.updateConnectivity(o.mesh_);
       return changed;
     }
     bool cancelled() const { return o.cancelRequested(); }
   } hooks{*this};
   IterationRecord3 rec = fastIteration<glm::dvec3, IterationRecord3>(ascent_, hooks, interior_, options_.step,
                                                                      options_.tol, converged_);
-  if (rec.cancelled) return rec;
+  if (rec.cancelled)
+    return rec;
   ++iteration_;
   energy_ = rec.energy;
   rec.iteration = iteration_;
@@ -154,7 +167,8 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, VertexStep3
   mesh_.incidentTets(v, star);
   glm::dvec3 g(0.0);
   for (TetId t : star) {
-    if (mesh_.isGhost(t)) continue;
+    if (mesh_.isGhost(t))
+      continue;
     const auto& tv = mesh_.tetVertex[t];
     const auto& P = mesh_.points;
     const TetEnergyGradient eg = tetEnergyGradient(P[tv[0]], P[tv[1]], P[tv[2]], P[tv[3]]);
@@ -164,12 +178,14 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, VertexStep3
 
   tick = Clock::now();
   const double len = glm::length(g);
-  if (!(len > 0.0)) return;
+  if (!(len > 0.0))
+    return;
   const glm::dvec3 old = mesh_.points[v];
   const glm::dvec3 moved = old + (options_.step / len) * g;
   bool ok = true;
   for (TetId t : star) {
-    if (mesh_.isGhost(t)) continue; // an interior vertex has no ghost tet; kept for safety
+    if (mesh_.isGhost(t))
+      continue; // an interior vertex has no ghost tet; kept for safety
     std::array<glm::dvec3, 4> q;
     for (int k = 0; k < 4; ++k) {
       const VertexId w = mesh_.tetVertex[t][k];
@@ -240,7 +256,8 @@ IterationRecord3 Optimizer3::iterateThesis() {
 
 VertexStep3 Optimizer3::stepVertex() {
   if (options_.scheme != Scheme::Thesis)
-    throw InputError("stepping one vertex needs the thesis scheme; the fast scheme moves all vertices at once");
+    throw InputError(
+        "stepping one vertex needs the thesis scheme; the fast scheme moves all vertices at once");
   VertexStep3 step;
   arena_->execute([&] {
     const auto start = Clock::now();

@@ -7,10 +7,10 @@
 // tetrahedralisation is unique, so the fallback gives exactly the complex a
 // perfect flip sequence would have reached; it only costs more.
 #include "core/tet/tet_complex.h"
-#include "optim/scheme/fast_ascent.h"
 #include "optim/energy/mesh_energy3.h"
-#include "optim/scheme/optimizer2.h" // Scheme, parseScheme
 #include "optim/energy/tet_soup.h"
+#include "optim/scheme/fast_ascent.h"
+#include "optim/scheme/optimizer2.h" // Scheme, parseScheme
 
 #include <atomic>
 #include <memory>
@@ -129,9 +129,9 @@ private:
   RepairCounts3 counts_;
 
   FastAscent<glm::dvec3> ascent_; // fast scheme: L-BFGS memory and convergence count
-  std::size_t cursor_ = 0;         // thesis: next interior vertex of the current iteration
-  IterationRecord3 pending_;       // thesis: the current iteration's record so far
-  std::vector<TetId> thesisStar_;  // thesis: scratch for a vertex's star
+  std::size_t cursor_ = 0;        // thesis: next interior vertex of the current iteration
+  IterationRecord3 pending_;      // thesis: the current iteration's record so far
+  std::vector<TetId> thesisStar_; // thesis: scratch for a vertex's star
 };
 
 } // namespace vdt

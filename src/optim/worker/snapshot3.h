@@ -28,15 +28,15 @@ struct TetValues3 {
 };
 
 struct Snapshot3 {
-  std::shared_ptr<const TetMesh> mesh;       // never null in a published snapshot
+  std::shared_ptr<const TetMesh> mesh; // never null in a published snapshot
   // mesh->tets' face neighbours, read off the optimiser's complex so that
   // the renderer need not match faces (never null in a published snapshot).
   std::shared_ptr<const TetNeighbours> neighbours;
-  std::shared_ptr<const TetValues3> values;  // never null in a published snapshot
-  Quality3 quality;                 // the state's quality report (evaluate3)
-  std::size_t vertices = 0;         // in the triangulation (duplicates merged away are not)
+  std::shared_ptr<const TetValues3> values; // never null in a published snapshot
+  Quality3 quality;                         // the state's quality report (evaluate3)
+  std::size_t vertices = 0;                 // in the triangulation (duplicates merged away are not)
   std::size_t boundaryVertices = 0;
-  IterationRecord3 last;            // the iteration that produced this state (zeros for iteration 0)
+  IterationRecord3 last; // the iteration that produced this state (zeros for iteration 0)
   // The thesis scheme's vertex step that produced this state (vertex ==
   // kNoVertex when it is an iteration's), and how many interior vertices
   // the current iteration has visited.

@@ -404,7 +404,8 @@ void OptimizationWorker2::iterateOnce(std::uint64_t generation) {
     std::lock_guard lock(mutex_);
     if (generation_ != generation)
       return;
-    history_.push_back({done_, record.energy, record.maxDisplacement, record.flips, record.seconds, minAngle});
+    history_.push_back(
+        {done_, record.energy, record.maxDisplacement, record.flips, record.seconds, minAngle});
     iteration_ = done_;
     energy_ = record.energy;
     converged_ = converged;
@@ -438,7 +439,8 @@ void OptimizationWorker2::stepVertexOnce(std::uint64_t generation) {
     if (step.iterationDone) {
       ++done_;
       const IterationRecord2& r = step.iteration;
-      history_.push_back({done_, r.energy, r.maxDisplacement, r.flips, r.seconds, minAngleDeg(optimizer_->mesh())});
+      history_.push_back(
+          {done_, r.energy, r.maxDisplacement, r.flips, r.seconds, minAngleDeg(optimizer_->mesh())});
       iteration_ = done_;
       energy_ = r.energy;
       converged_ = optimizer_->converged();

@@ -48,7 +48,7 @@ struct WorkerStatus2 {
   double energy = 0.0;        // after iteration `iteration`
   double initialEnergy = 0.0; // at iteration 0
   double initialMinAngleDeg = 0.0;
-  std::string error;          // the last error raised inside the worker; cleared by reset() and load()
+  std::string error; // the last error raised inside the worker; cleared by reset() and load()
 };
 
 class OptimizationWorker2 {

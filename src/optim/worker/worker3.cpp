@@ -2,8 +2,8 @@
 
 #include "core/base/errors.h"
 #include "core/tet/quality3.h"
-#include "optim/report/evaluate3.h"
 #include "optim/energy/tet_energy.h" // kTetEnergyMax
+#include "optim/report/evaluate3.h"
 
 #include <cmath>
 #include <utility>
@@ -37,7 +37,8 @@ bool sameOptions(const Optimizer3Options& a, const Optimizer3Options& b) {
 
 } // namespace
 
-Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy, const std::atomic<bool>* cancel) {
+Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy,
+                        const std::atomic<bool>* cancel) {
   if (cancel && cancel->load(std::memory_order_relaxed))
     return {};
   auto mesh = std::make_shared<TetMesh>(complex.toTetMesh());
@@ -338,7 +339,8 @@ void OptimizationWorker3::restart(std::optional<TetComplex> scene, bool shown, s
     if (superseded(generation))
       return;
     auto first = std::make_shared<Snapshot3>(makeSnapshot3(*initialMesh_, 0, optimizer_->energy()));
-    first->initialHistogram = std::make_shared<const std::vector<std::size_t>>(first->quality.dihedralHistogram);
+    first->initialHistogram =
+        std::make_shared<const std::vector<std::size_t>>(first->quality.dihedralHistogram);
     initialSnapshot_ = first;
     publishInitial();
   }
@@ -363,7 +365,8 @@ void OptimizationWorker3::iterateOnce(std::uint64_t generation) {
   }
   // The snapshot takes longer than a reset may wait at 10^5 vertices (half a
   // second): it stops when the flag is raised, and is dropped.
-  auto snapshot = std::make_shared<Snapshot3>(makeSnapshot3(optimizer_->mesh(), done_, record.energy, &cancel_));
+  auto snapshot =
+      std::make_shared<Snapshot3>(makeSnapshot3(optimizer_->mesh(), done_, record.energy, &cancel_));
   if (superseded(generation) || cancel_)
     return;
   snapshot->last = record;
@@ -419,7 +422,8 @@ void OptimizationWorker3::publishState(std::shared_ptr<Snapshot3> snapshot, cons
       return;
     if (record) {
       history_.push_back({done_, record->energy, record->maxDisplacement, record->flips, record->stuckRepairs,
-                          record->seconds, snapshot->quality.dihedralMinDeg, snapshot->quality.fracMinDihedralLt10});
+                          record->seconds, snapshot->quality.dihedralMinDeg,
+                          snapshot->quality.fracMinDihedralLt10});
       iteration_ = done_;
       energy_ = record->energy;
       converged_ = converged;
@@ -457,7 +461,8 @@ void OptimizationWorker3::restartStatusLocked() {
   converged_ = false;
 }
 
-SnapshotPtr3 OptimizationWorker3::publishLocked(std::shared_ptr<Snapshot3> snapshot, bool moved, bool flipped) {
+SnapshotPtr3 OptimizationWorker3::publishLocked(std::shared_ptr<Snapshot3> snapshot, bool moved,
+                                                bool flipped) {
   return published_.publish(std::move(snapshot), moved, flipped);
 }
 

@@ -7,9 +7,9 @@
 // iteration: every lock is held only for bookkeeping, never while the
 // optimiser or the snapshot builder runs. reset(), load() and the destructor
 // abandon the iteration in flight through the optimiser's cancel flag.
-#include "optim/worker/snapshot3.h"
 #include "core/tet/tet_complex.h"
 #include "optim/scheme/optimizer3.h"
+#include "optim/worker/snapshot3.h"
 #include "optim/worker/worker_common.h"
 
 #include <atomic>
@@ -120,7 +120,8 @@ private:
   void stepVertexOnce(std::uint64_t generation);
   // Publishes the optimiser's state as iteration done_ (record: the
   // iteration that produced it, when it just finished one).
-  void publishState(std::shared_ptr<Snapshot3> snapshot, const IterationRecord3* record, std::uint64_t generation);
+  void publishState(std::shared_ptr<Snapshot3> snapshot, const IterationRecord3* record,
+                    std::uint64_t generation);
   void fail(const std::string& message);
   std::unique_ptr<Optimizer3> makeOptimizer(TetComplex mesh);
   bool superseded(std::uint64_t generation) const;
@@ -165,7 +166,7 @@ private:
   // The worker thread's own state.
   std::optional<TetComplex> initialMesh_;
   SnapshotPtr3 initialSnapshot_;
-  std::shared_ptr<const TetMesh> lastPublishedMesh_; // to tell what the next snapshot changes
+  std::shared_ptr<const TetMesh> lastPublishedMesh_;  // to tell what the next snapshot changes
   std::optional<IterationRecord3> lastPublishedLast_; // the last whole iteration's record, for vertex steps
   std::unique_ptr<Optimizer3> optimizer_;
   Optimizer3Options options_;      // in force

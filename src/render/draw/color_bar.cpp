@@ -1,8 +1,8 @@
 #include "render/draw/color_bar.h"
 
-#include "render/view/color_map.h"
-#include "render/gl/gl_loader.h"
 #include "render/draw/screen_text.h"
+#include "render/gl/gl_loader.h"
+#include "render/view/color_map.h"
 
 #include <cstdint>
 
@@ -18,8 +18,8 @@ ColorMapTexture::ColorMapTexture() {
   glBindTexture(GL_TEXTURE_1D, 0);
 }
 
-void addTickLabels(BarLabels& labels, const Ticks& ticks, const LegendLayout& L, const UiMetrics& m, double lo,
-                   double hi, bool makeWay) {
+void addTickLabels(BarLabels& labels, const Ticks& ticks, const LegendLayout& L, const UiMetrics& m,
+                   double lo, double hi, bool makeWay) {
   for (double v : ticks.values) {
     const float y = barY(L, v, lo, hi);
     const bool crowded = makeWay && std::any_of(labels.begin(), labels.end(), [&](const auto& l) {

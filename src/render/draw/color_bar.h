@@ -4,9 +4,9 @@
 // and its overlay geometry (out-of-range markers, frame, gradient, ticks and
 // labels) at a LegendLayout. The renderers differ in where the quantity's
 // name goes and which values get labels; the rest is here.
+#include "render/draw/screen_overlay.h"
 #include "render/gl/gl_objects.h"
 #include "render/view/picture_layout.h"
-#include "render/draw/screen_overlay.h"
 #include "render/view/ticks.h"
 
 #include <glm/vec4.hpp>

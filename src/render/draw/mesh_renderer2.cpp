@@ -1,13 +1,13 @@
 #include "render/draw/mesh_renderer2.h"
 
 #include "render/draw/color_bar.h"
+#include "render/draw/screen_overlay.h"
+#include "render/draw/screen_text.h"
 #include "render/gl/gl_helpers.h"
 #include "render/gl/gl_loader.h"
 #include "render/gl/gl_objects.h"
-#include "render/view/picture_layout.h"
-#include "render/draw/screen_overlay.h"
 #include "render/gl/shader_program.h"
-#include "render/draw/screen_text.h"
+#include "render/view/picture_layout.h"
 
 #include <algorithm>
 #include <array>

@@ -1,14 +1,14 @@
 #include "render/draw/mesh_renderer3.h"
 
 #include "render/draw/color_bar.h"
+#include "render/draw/screen_overlay.h"
+#include "render/draw/screen_text.h"
+#include "render/draw/tet_geometry_builder3.h"
 #include "render/gl/gl_helpers.h"
 #include "render/gl/gl_loader.h"
 #include "render/gl/gl_objects.h"
-#include "render/draw/screen_overlay.h"
 #include "render/gl/shader_program.h"
 #include "render/view/style2.h"
-#include "render/draw/tet_geometry_builder3.h"
-#include "render/draw/screen_text.h"
 #include "render/view/ticks.h"
 
 #include <glm/ext/matrix_transform.hpp>
@@ -85,8 +85,8 @@ LegendLayout legendLayout3(const Style3& style, int width, int height) {
 }
 
 PixelRect meshArea3(const Style3& style, int width, int height) {
-  return meshAreaBeside(uiMetrics3(style), legendLayout3(style, width, height), style.showTitle, style.showLegend,
-                        width, height);
+  return meshAreaBeside(uiMetrics3(style), legendLayout3(style, width, height), style.showTitle,
+                        style.showLegend, width, height);
 }
 
 View3 fitView3(const Box3& bounds, const Style3& style, int width, int height, double yawDeg,
@@ -264,8 +264,9 @@ struct MeshRenderer3::Impl {
       buildLegend(style, width, height);
     if (style.showTitle && (hasMesh || !style.title.empty())) {
       const UiMetrics m = uiMetrics3(style);
-      const std::string title =
-          !style.title.empty() ? style.title : defaultTitle3(mesh->points.size(), mesh->tets.size(), shownTets);
+      const std::string title = !style.title.empty()
+                                    ? style.title
+                                    : defaultTitle3(mesh->points.size(), mesh->tets.size(), shownTets);
       appendText(ui, title, {m.margin, m.margin}, m.textScale, style.textColor);
     }
     glEnable(GL_BLEND);
@@ -283,8 +284,8 @@ void MeshRenderer3::setMesh(const TetMesh& mesh, std::span<const double> values)
   setMesh(std::make_shared<const TetMesh>(mesh), nullptr, values);
 }
 
-void MeshRenderer3::setMesh(std::shared_ptr<const TetMesh> mesh, std::shared_ptr<const TetNeighbours> neighbours,
-                            std::span<const double> values) {
+void MeshRenderer3::setMesh(std::shared_ptr<const TetMesh> mesh,
+                            std::shared_ptr<const TetNeighbours> neighbours, std::span<const double> values) {
   if (!mesh)
     throw std::invalid_argument("MeshRenderer3::setMesh: no mesh");
   // Checked before anything is replaced.
@@ -293,8 +294,9 @@ void MeshRenderer3::setMesh(std::shared_ptr<const TetMesh> mesh, std::shared_ptr
   } else {
     checkTetIndices(*mesh);
     if (neighbours->size() != mesh->tets.size())
-      throw std::invalid_argument("MeshRenderer3::setMesh: neighbours of " + std::to_string(neighbours->size()) +
-                                  " tets for a mesh of " + std::to_string(mesh->tets.size()));
+      throw std::invalid_argument("MeshRenderer3::setMesh: neighbours of " +
+                                  std::to_string(neighbours->size()) + " tets for a mesh of " +
+                                  std::to_string(mesh->tets.size()));
   }
   Impl& d = *impl_;
   d.mesh = std::move(mesh);

@@ -1,9 +1,9 @@
 #include "render/draw/picture2.h"
 
-#include "render/gl/gl_loader.h"
-#include "render/view/picture_layout.h"
 #include "render/draw/mesh_renderer2.h"
+#include "render/gl/gl_loader.h"
 #include "render/gl/offscreen_context.h"
+#include "render/view/picture_layout.h"
 
 #include <optional>
 
@@ -36,7 +36,7 @@ Image renderPicture2(const Snapshot2& snapshot, const Style2& style, const View2
 }
 
 void writePicture2(const Snapshot2& snapshot, const Style2& style, int width, int height,
-                       const std::string& path) {
+                   const std::string& path) {
   writePng(renderPicture2(snapshot, style, width, height), path);
 }
 

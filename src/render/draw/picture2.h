@@ -21,6 +21,6 @@ Image renderPicture2(const Snapshot2& snapshot, const Style2& style, const View2
 // renderPicture2, then writePng. Throws std::runtime_error when no context
 // can be made and vdt::InputError when the file cannot be written.
 void writePicture2(const Snapshot2& snapshot, const Style2& style, int width, int height,
-                       const std::string& path);
+                   const std::string& path);
 
 } // namespace vdt::render

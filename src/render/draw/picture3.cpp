@@ -66,8 +66,8 @@ Box3 visibleBounds(const TetMesh& mesh, std::span<const double> values, const Te
 
 } // namespace
 
-Image renderPicture3(const TetMesh& mesh, std::span<const double> perTetValue, const std::string& quantityName,
-                    const Picture3Options& options) {
+Image renderPicture3(const TetMesh& mesh, std::span<const double> perTetValue,
+                     const std::string& quantityName, const Picture3Options& options) {
   const int w = options.width, h = options.height;
   // A small default buffer: the picture is drawn into framebuffers of its
   // own size, which may exceed what OSMesa's buffer allows.
@@ -105,7 +105,7 @@ Image renderPicture3(const TetMesh& mesh, std::span<const double> perTetValue, c
 }
 
 void writePicture3(const TetMesh& mesh, std::span<const double> perTetValue, const std::string& quantityName,
-                      const Picture3Options& options, const std::string& pngPath) {
+                   const Picture3Options& options, const std::string& pngPath) {
   writePng(renderPicture3(mesh, perTetValue, quantityName, options), pngPath);
 }
 

@@ -4,8 +4,8 @@
 // silhouettes are smooth in a figure), the pixels. For `vdt render` and
 // `vdt optimize` on 3D meshes, and tests.
 #include "core/tet/tet_mesh.h"
-#include "render/gl/image.h"
 #include "render/draw/mesh_renderer3.h"
+#include "render/gl/image.h"
 
 #include <span>
 #include <string>
@@ -29,12 +29,12 @@ struct Picture3Options {
 
 // Throws std::runtime_error when no context can be made, std::invalid_argument
 // for a tet naming a missing vertex.
-Image renderPicture3(const TetMesh& mesh, std::span<const double> perTetValue, const std::string& quantityName,
-                    const Picture3Options& options);
+Image renderPicture3(const TetMesh& mesh, std::span<const double> perTetValue,
+                     const std::string& quantityName, const Picture3Options& options);
 
 // renderPicture3, then writePng (vdt::InputError when the file cannot be
 // written).
 void writePicture3(const TetMesh& mesh, std::span<const double> perTetValue, const std::string& quantityName,
-                      const Picture3Options& options, const std::string& pngPath);
+                   const Picture3Options& options, const std::string& pngPath);
 
 } // namespace vdt::render

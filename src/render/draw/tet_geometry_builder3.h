@@ -23,7 +23,7 @@ namespace vdt::render {
 
 struct TetGeometryInput {
   std::shared_ptr<const TetMesh> mesh;
-  std::shared_ptr<const TetNeighbours> neighbours; // of mesh->tets
+  std::shared_ptr<const TetNeighbours> neighbours;   // of mesh->tets
   std::shared_ptr<const std::vector<double>> values; // per tet; may be shorter (missing: no value)
   TetGeometryOptions options;
   Box3 bounds; // of mesh->points

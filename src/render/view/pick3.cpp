@@ -28,7 +28,8 @@ Ray3 pixelRay(const View3& view, const glm::dvec2& pixel, int width, int height)
   return ray;
 }
 
-std::optional<double> rayTriangle(const Ray3& ray, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+std::optional<double> rayTriangle(const Ray3& ray, const glm::dvec3& a, const glm::dvec3& b,
+                                  const glm::dvec3& c) {
   const glm::dvec3 e1 = b - a, e2 = c - a;
   const glm::dvec3 p = glm::cross(ray.direction, e2);
   const double det = glm::dot(e1, p);
@@ -70,7 +71,8 @@ TetHit pickTet(const TetMesh& mesh, std::span<const std::uint8_t> visible, doubl
     for (auto& q : p)
       q = c + k * (q - c);
     for (const auto& f : kFaces) {
-      const std::optional<double> hit = rayTriangle(ray, p[std::size_t(f[0])], p[std::size_t(f[1])], p[std::size_t(f[2])]);
+      const std::optional<double> hit =
+          rayTriangle(ray, p[std::size_t(f[0])], p[std::size_t(f[1])], p[std::size_t(f[2])]);
       if (hit && (best.tet < 0 || *hit < best.distance)) {
         best.tet = int(t);
         best.distance = *hit;

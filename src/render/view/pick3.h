@@ -32,7 +32,8 @@ Ray3 pixelRay(const View3& view, const glm::dvec2& pixel, int width, int height)
 // Möller–Trumbore: the distance t > 0 along the ray (in units of
 // ray.direction) to where it crosses the triangle abc, either side facing;
 // nullopt when it misses or runs parallel to the plane.
-std::optional<double> rayTriangle(const Ray3& ray, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
+std::optional<double> rayTriangle(const Ray3& ray, const glm::dvec3& a, const glm::dvec3& b,
+                                  const glm::dvec3& c);
 
 struct TetHit {
   int tet = -1; // -1: the ray meets no visible tet

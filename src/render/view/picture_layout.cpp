@@ -19,7 +19,8 @@ UiMetrics uiMetrics2(const Style2& style) {
   return m;
 }
 
-LegendSizes legendSizes(const UiMetrics& m, float uiScale, std::string_view labelSample, std::string_view name) {
+LegendSizes legendSizes(const UiMetrics& m, float uiScale, std::string_view labelSample,
+                        std::string_view name) {
   const float s = std::max(uiScale, 0.25f);
   LegendSizes z{};
   z.barWidth = std::round(18.0f * s);
@@ -71,16 +72,16 @@ LegendLayout legendLayout2(const Style2& style, int width, int height) {
   return L;
 }
 
-PixelRect meshAreaBeside(const UiMetrics& m, const LegendLayout& L, bool showTitle, bool showLegend, int width,
-                         int height) {
+PixelRect meshAreaBeside(const UiMetrics& m, const LegendLayout& L, bool showTitle, bool showLegend,
+                         int width, int height) {
   const double top = showTitle ? m.margin + m.textHeight : 0.0;
   const double right = showLegend ? L.column.x : width;
   return {0.0, top, std::max(right, 1.0), std::max(height - top, 1.0)};
 }
 
 PixelRect meshArea2(const Style2& style, int width, int height) {
-  return meshAreaBeside(uiMetrics2(style), legendLayout2(style, width, height), style.showTitle, style.showLegend,
-                        width, height);
+  return meshAreaBeside(uiMetrics2(style), legendLayout2(style, width, height), style.showTitle,
+                        style.showLegend, width, height);
 }
 
 View2 fitView2(const Box2& bounds, const Style2& style, int width, int height) {

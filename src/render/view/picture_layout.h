@@ -44,15 +44,16 @@ struct LegendSizes {
   float labelWidth; // room for tick labels as wide as labelSample
   float nameWidth;  // the quantity's name
 };
-LegendSizes legendSizes(const UiMetrics& m, float uiScale, std::string_view labelSample, std::string_view name);
+LegendSizes legendSizes(const UiMetrics& m, float uiScale, std::string_view labelSample,
+                        std::string_view name);
 // The layout of a legend that is off: an empty column at the right edge.
 LegendLayout hiddenLegend(int width, int height);
 // Puts the bar at (barX, barY) and the ticks and labels right of it.
-void placeLegendBar(LegendLayout& layout, const LegendSizes& sizes, const UiMetrics& m, float barX, float barY,
-                    float barHeight);
+void placeLegendBar(LegendLayout& layout, const LegendSizes& sizes, const UiMetrics& m, float barX,
+                    float barY, float barHeight);
 // The picture minus the title line (when shown) and the legend column.
-PixelRect meshAreaBeside(const UiMetrics& m, const LegendLayout& legend, bool showTitle, bool showLegend, int width,
-                         int height);
+PixelRect meshAreaBeside(const UiMetrics& m, const LegendLayout& legend, bool showTitle, bool showLegend,
+                         int width, int height);
 
 // Where the mesh is framed: the picture minus the title line and the legend.
 PixelRect meshArea2(const Style2& style, int width, int height);

@@ -118,8 +118,8 @@ std::vector<std::uint8_t> visibleTets(const TetMesh& mesh, std::span<const doubl
       keep = glm::dot(options.slice.normal, centroid(mesh, mesh.tets[t])) <= offset + tolerance;
     if (keep && options.filter.enabled) {
       const double v = valueOf(values, t);
-      keep = !std::isfinite(v) || (options.filter.showBelow ? v < options.filter.threshold
-                                                             : v > options.filter.threshold);
+      keep = !std::isfinite(v) ||
+             (options.filter.showBelow ? v < options.filter.threshold : v > options.filter.threshold);
     }
     visible[t] = keep ? 1 : 0;
   }
@@ -151,7 +151,8 @@ TetGeometry3 buildTetGeometry(const TetMesh& mesh, std::span<const double> value
     std::size_t faces = 0;
     if (visible[t]) {
       ++out.visibleTetCount;
-      for (int f = 0; f < 4; ++f) faces += drawsFace(t, f) ? 1 : 0;
+      for (int f = 0; f < 4; ++f)
+        faces += drawsFace(t, f) ? 1 : 0;
     }
     firstVertex[t + 1] = firstVertex[t] + 3 * faces;
   }
@@ -187,10 +188,10 @@ TetGeometry3 buildTetGeometry(const TetMesh& mesh, std::span<const double> value
       normal = length > 0.0 && std::isfinite(length) ? normal / length : glm::dvec3(0.0, 0.0, 1.0);
       for (const glm::dvec3* q : {&a, b, d}) {
         const glm::dvec3 r = *q - out.origin;
-        out.vertices[k++] = {{static_cast<float>(r.x), static_cast<float>(r.y), static_cast<float>(r.z)},
-                             {static_cast<float>(normal.x), static_cast<float>(normal.y),
-                              static_cast<float>(normal.z)},
-                             value};
+        out.vertices[k++] = {
+            {static_cast<float>(r.x), static_cast<float>(r.y), static_cast<float>(r.z)},
+            {static_cast<float>(normal.x), static_cast<float>(normal.y), static_cast<float>(normal.z)},
+            value};
       }
     }
   });

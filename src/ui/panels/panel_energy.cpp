@@ -15,9 +15,10 @@ void toDeficit(std::vector<double>& y) {
 }
 
 void energySeries2(const WorkerStatus2& status, std::span<const IterationSummary2> history, bool deficit,
-                  std::vector<double>& x, std::vector<double>& y) {
-  iterationSeries(status.hasScene, status.initialEnergy, history,
-                  [](const IterationSummary2& row) { return row.energy; }, x, y);
+                   std::vector<double>& x, std::vector<double>& y) {
+  iterationSeries(
+      status.hasScene, status.initialEnergy, history, [](const IterationSummary2& row) { return row.energy; },
+      x, y);
   if (deficit)
     toDeficit(y);
 }
@@ -41,7 +42,7 @@ LinePlot energyPlot(const std::vector<double>& x, const std::vector<double>& y, 
 }
 
 void drawEnergyPanel2(const WorkerStatus2& status, std::span<const IterationSummary2> history,
-                     const RunHistoryView& run, const Snapshot2* current, EnergyPanelState2& state) {
+                      const RunHistoryView& run, const Snapshot2* current, EnergyPanelState2& state) {
   ImGui::Checkbox("log deficit", &state.logDeficit);
   itemTooltip("Plot E_best - E_k on a log scale (E_best: the largest energy so far), "
               "which shows the convergence rate.");
@@ -64,8 +65,9 @@ void drawEnergyPanel2(const WorkerStatus2& status, std::span<const IterationSumm
     angle.yLabel = "min angle (deg)";
     // From the worker's history: every iteration, also those no frame showed.
     std::vector<double> ax, ay;
-    iterationSeries(status.hasScene, status.initialMinAngleDeg, history,
-                    [](const IterationSummary2& row) { return row.minAngleDeg; }, ax, ay);
+    iterationSeries(
+        status.hasScene, status.initialMinAngleDeg, history,
+        [](const IterationSummary2& row) { return row.minAngleDeg; }, ax, ay);
     angle.series.push_back({"min angle", ax, ay, 0});
     if (current && !run.iterations().empty()) {
       angle.hasMarker = true;

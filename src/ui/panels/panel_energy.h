@@ -5,8 +5,8 @@
 // with the 3D panels.
 #include "core/tri/snapshot2.h"
 #include "optim/worker/worker2.h"
-#include "ui/widgets/plot_widget.h"
 #include "ui/panels/run_history_view.h"
+#include "ui/widgets/plot_widget.h"
 
 #include <span>
 #include <vector>
@@ -24,11 +24,11 @@ struct EnergyPanelState2 {
 // other non-positive value have no place on the log axis and are dropped by
 // the plot.
 void energySeries2(const WorkerStatus2& status, std::span<const IterationSummary2> history, bool deficit,
-                  std::vector<double>& x, std::vector<double>& y);
+                   std::vector<double>& x, std::vector<double>& y);
 
 // Draws into the current window, filling its remaining height.
 void drawEnergyPanel2(const WorkerStatus2& status, std::span<const IterationSummary2> history,
-                     const RunHistoryView& run, const Snapshot2* current, EnergyPanelState2& state);
+                      const RunHistoryView& run, const Snapshot2* current, EnergyPanelState2& state);
 
 // --- Shared pieces ------------------------------------------------------------
 

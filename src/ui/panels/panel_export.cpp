@@ -4,7 +4,8 @@
 
 namespace vdt::ui {
 
-ExportRequests drawExportControls(ExportPanelState& state, const char* meshTooltip, const char* historyTooltip) {
+ExportRequests drawExportControls(ExportPanelState& state, const char* meshTooltip,
+                                  const char* historyTooltip) {
   ExportRequests r;
   r.screenshot = ImGui::Button("Screenshot (S)");
   state.screenshotRect = lastItemRect();

@@ -1,8 +1,8 @@
 #pragma once
 // Screenshot, mesh and history export; the app writes the files. Shared with
 // the 3D panels, which name other mesh formats.
-#include "ui/widgets/panel_common.h"
 #include "ui/panels/ui_commands.h"
+#include "ui/widgets/panel_common.h"
 
 #include <string>
 
@@ -26,7 +26,8 @@ struct ExportRequests {
 };
 
 // The panel's widgets; the tooltips name the formats (null: none).
-ExportRequests drawExportControls(ExportPanelState& state, const char* meshTooltip, const char* historyTooltip);
+ExportRequests drawExportControls(ExportPanelState& state, const char* meshTooltip,
+                                  const char* historyTooltip);
 
 template <class Commands>
 void pushExportCommands(const ExportRequests& r, const ExportPanelState& state, Commands& out) {

@@ -1,8 +1,8 @@
 #pragma once
 // Distributions of the current snapshot with iteration 0 as an outline: the
 // interior angles and the cross ratio ρ of the interior edges (SPEC §1.2).
-#include "ui/widgets/plot_widget.h"
 #include "ui/panels/run_history_view.h"
+#include "ui/widgets/plot_widget.h"
 
 #include <cstdint>
 

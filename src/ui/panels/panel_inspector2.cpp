@@ -1,7 +1,7 @@
 #include "ui/panels/panel_inspector2.h"
 
-#include "ui/widgets/panel_common.h"
 #include "ui/panels/snapshot_metrics2.h"
+#include "ui/widgets/panel_common.h"
 
 #include <algorithm>
 

@@ -125,8 +125,10 @@ bool drawInspectorPanel3(const Snapshot3* s, ViewSettings3& view, ItemRect* fiel
     ImGui::EndTable();
   }
   ImGui::Text("energy %.10f   ratio %.6f", t.energy, t.energyRatio);
-  itemTooltip("The volume of the ideal hyperbolic 4-simplex over the tet; the ratio is to the regular tet's.");
-  ImGui::Text("min sine %.4f   vol-length %.4f   radius ratio %.4f", t.minSine, t.volumeLength, t.radiusRatio);
+  itemTooltip(
+      "The volume of the ideal hyperbolic 4-simplex over the tet; the ratio is to the regular tet's.");
+  ImGui::Text("min sine %.4f   vol-length %.4f   radius ratio %.4f", t.minSine, t.volumeLength,
+              t.radiusRatio);
   itemTooltip("Regular tet: min sine 2*sqrt(2)/3 = 0.9428, volume-length 1, radius ratio 3r/R 1.");
   return true;
 }

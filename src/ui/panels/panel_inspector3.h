@@ -4,8 +4,8 @@
 // energy ratio, the quality measures, and the energy gradient at each vertex
 // (the app draws those as arrows).
 #include "optim/worker/snapshot3.h"
-#include "ui/widgets/panel_common.h"
 #include "ui/panels/panels3.h"
+#include "ui/widgets/panel_common.h"
 
 #include <array>
 #include <cstdint>
@@ -18,7 +18,7 @@ struct TetInspection {
   int tet = -1;
   std::array<std::uint32_t, 4> vertices{};
   std::array<glm::dvec3, 4> positions{};
-  std::array<bool, 4> boundary{}; // on the hull (the mesh's boundary flags; false when it has none)
+  std::array<bool, 4> boundary{};      // on the hull (the mesh's boundary flags; false when it has none)
   std::array<double, 6> dihedralDeg{}; // at the edges 01, 02, 03, 12, 13, 23
   std::array<double, 4> phiDeg{};      // φ_i for the face opposite vertex i
   double energy = 0.0;

@@ -44,8 +44,9 @@ const char* phaseName(WorkerPhase p) {
   return "?";
 }
 
-RunRequests drawRunButtons(bool playing, bool converged, int& stepCount, int& perFrame, ItemRect& playPauseRect,
-                           ItemRect& stepRect, ItemRect& resetRect, ItemRect& perFrameRect) {
+RunRequests drawRunButtons(bool playing, bool converged, int& stepCount, int& perFrame,
+                           ItemRect& playPauseRect, ItemRect& stepRect, ItemRect& resetRect,
+                           ItemRect& perFrameRect) {
   RunRequests r;
   const float buttonW = ImGui::CalcTextSize("Pause (Space)").x + 2.0f * ImGui::GetStyle().FramePadding.x;
   // "###" keeps one ID while the label flips, so a click that starts on
@@ -73,7 +74,8 @@ RunRequests drawRunButtons(bool playing, bool converged, int& stepCount, int& pe
 
   // Slow motion for watching a run: at most this many iterations between
   // two displayed frames (0: the worker runs free, the window shows its newest).
-  r.paceChanged = ImGui::SliderInt("pace", &perFrame, 0, 20, perFrame == 0 ? "as fast as possible" : "%d per frame");
+  r.paceChanged =
+      ImGui::SliderInt("pace", &perFrame, 0, 20, perFrame == 0 ? "as fast as possible" : "%d per frame");
   perFrameRect = lastItemRect();
   perFrame = std::clamp(perFrame, 0, 20);
   itemTooltip("While playing: iterations per displayed frame (0: no limit).");
@@ -173,8 +175,8 @@ void drawWorkerProblems(bool hasScene, const std::string& error) {
 
 void drawOptimiserPanel2(const WorkerStatus2& status, OptimiserPanelState2& state, UiCommands2& out) {
   drawOptimiserControls<SetOptions2>(status, state, out,
-                                    "fast: all vertices at once, L-BFGS + line search.\n"
-                                    "thesis: Algorithm 2, vertex by vertex, normalised gradient step.");
+                                     "fast: all vertices at once, L-BFGS + line search.\n"
+                                     "thesis: Algorithm 2, vertex by vertex, normalised gradient step.");
   ImGui::Text("iterations %d   %s", status.iteration, phaseName(status.phase));
   ImGui::Text("converged: %s", status.converged ? "yes" : "no");
   drawWorkerProblems(status.hasScene, status.error);

@@ -2,8 +2,8 @@
 // Play/Pause, Step, Reset, the optimiser's options and the worker's state.
 // The pieces other than drawOptimiserPanel2 are shared with the 3D panels.
 #include "optim/worker/worker2.h"
-#include "ui/widgets/panel_common.h"
 #include "ui/panels/ui_commands.h"
+#include "ui/widgets/panel_common.h"
 
 #include <string>
 
@@ -36,8 +36,9 @@ struct RunRequests {
 
 // The Play/Pause, Step (with its count) and Reset buttons on one line; the
 // caller disables them while there is no scene.
-RunRequests drawRunButtons(bool playing, bool converged, int& stepCount, int& perFrame, ItemRect& playPauseRect,
-                           ItemRect& stepRect, ItemRect& resetRect, ItemRect& perFrameRect);
+RunRequests drawRunButtons(bool playing, bool converged, int& stepCount, int& perFrame,
+                           ItemRect& playPauseRect, ItemRect& stepRect, ItemRect& resetRect,
+                           ItemRect& perFrameRect);
 // The same from the keyboard (Space, N or Right, R).
 RunRequests runKeysPressed(const KeyMap& keys);
 
@@ -86,8 +87,9 @@ template <class SetOptionsCommand, class Status, class State, class Commands>
 void drawOptimiserControls(const Status& status, State& state, Commands& out, const char* schemeTooltip) {
   ImGui::BeginDisabled(!status.hasScene);
   // Drawn first: the buttons may change stepCount and perFrame this frame.
-  const RunRequests run = drawRunButtons(status.playing, status.converged, state.stepCount, state.perFrame,
-                                         state.playPauseRect, state.stepRect, state.resetRect, state.perFrameRect);
+  const RunRequests run =
+      drawRunButtons(status.playing, status.converged, state.stepCount, state.perFrame, state.playPauseRect,
+                     state.stepRect, state.resetRect, state.perFrameRect);
   pushRunCommands(run, status.playing, state.stepCount, state.perFrame, out);
   if (drawStepVertexButton(state.options.scheme == Scheme::Thesis, state.stepVertexRect))
     out.push(StepVertex{});

@@ -74,12 +74,13 @@ bool drawLoadRow(std::string& path, const char* hint, const char* tooltip, ItemR
 
 void drawScenePanel2(ScenePanelState2& state, ViewSettings2& view, UiCommands2& out) {
   const float labelW = ImGui::CalcTextSize("colour by").x + ImGui::GetStyle().ItemInnerSpacing.x;
-  if (drawSceneSpec(state.spec, {kDomains, nullptr, 3, 100'000'000, "Number of random points.", 2, "cube"}, labelW,
-                    state.regenerateRect, state.otherDimensionRect))
+  if (drawSceneSpec(state.spec, {kDomains, nullptr, 3, 100'000'000, "Number of random points.", 2, "cube"},
+                    labelW, state.regenerateRect, state.otherDimensionRect))
     out.push(Regenerate{state.spec});
-  if (drawLoadRow(state.path, "mesh or points file",
-                  ".off .obj .ply meshes (re-triangulated), .xyz .txt .node points; or drop a file on the window.",
-                  state.pathRect, state.loadRect))
+  if (drawLoadRow(
+          state.path, "mesh or points file",
+          ".off .obj .ply meshes (re-triangulated), .xyz .txt .node points; or drop a file on the window.",
+          state.pathRect, state.loadRect))
     out.push(LoadFile{state.path});
 
   ImGui::Separator();

@@ -1,8 +1,8 @@
 #pragma once
 // The scene (built-in point set or a file) and what the view shows. The
 // scene and file rows are shared with the 3D panels.
-#include "ui/widgets/panel_common.h"
 #include "ui/panels/ui_commands.h"
+#include "ui/widgets/panel_common.h"
 
 #include <span>
 #include <string>
@@ -27,7 +27,7 @@ struct SceneChoices {
   const char* domainTooltip; // null: none
   int minN, maxN;
   const char* nTooltip;
-  int dimension;                 // 2 or 3: the window's
+  int dimension;                    // 2 or 3: the window's
   const char* otherDimensionDomain; // the domain a switch to the other dimension starts with
 };
 

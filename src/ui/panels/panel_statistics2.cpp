@@ -14,7 +14,7 @@ const IterationSummary2* historyRow(std::span<const IterationSummary2> history, 
 }
 
 void drawStatisticsPanel2(const Snapshot2* s, const SnapshotMetrics2& m,
-                         std::span<const IterationSummary2> history) {
+                          std::span<const IterationSummary2> history) {
   if (!s) {
     ImGui::TextDisabled("no scene loaded");
     return;

@@ -14,6 +14,6 @@ const IterationSummary2* historyRow(std::span<const IterationSummary2> history, 
 
 // Draws into the current window. `s` may be null (no scene yet).
 void drawStatisticsPanel2(const Snapshot2* s, const SnapshotMetrics2& m,
-                         std::span<const IterationSummary2> history);
+                          std::span<const IterationSummary2> history);
 
 } // namespace vdt::ui

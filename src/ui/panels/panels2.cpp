@@ -11,7 +11,8 @@ void handleShortcuts2(const PanelInputs2& in, PanelState2& state, UiCommands2& o
     return;
   const KeyMap& k = state.keys;
   if (in.status.hasScene) {
-    pushRunCommands(runKeysPressed(k), in.status.playing, state.optimiser.stepCount, state.optimiser.perFrame, out);
+    pushRunCommands(runKeysPressed(k), in.status.playing, state.optimiser.stepCount, state.optimiser.perFrame,
+                    out);
     if (state.optimiser.options.scheme == Scheme::Thesis && keyPressed(k.stepVertex, true))
       out.push(StepVertex{});
   }
@@ -37,9 +38,10 @@ void drawPanels2(const PanelInputs2& in, PanelState2& state, UiCommands2& out) {
     if (ImGui::CollapsingHeader("Export", ImGuiTreeNodeFlags_DefaultOpen))
       drawExportPanel(state.exporting, out);
     drawMessage(in.message, in.messageIsError);
-    drawKeysHint("Keys: Space play/pause, N or Right step, V vertex step (thesis), R reset, S screenshot, F fit view, "
-                 "Ctrl+Q quit. "
-                 "Mouse: click inspects a triangle, drag pans, wheel zooms.");
+    drawKeysHint(
+        "Keys: Space play/pause, N or Right step, V vertex step (thesis), R reset, S screenshot, F fit view, "
+        "Ctrl+Q quit. "
+        "Mouse: click inspects a triangle, drag pans, wheel zooms.");
   }
   ImGui::End();
 

@@ -11,11 +11,11 @@
 #include "ui/panels/panel_energy.h"
 #include "ui/panels/panel_export.h"
 #include "ui/panels/panel_histograms2.h"
-#include "ui/widgets/panel_layout.h"
 #include "ui/panels/panel_optimiser.h"
 #include "ui/panels/panel_scene.h"
 #include "ui/panels/run_history_view.h"
 #include "ui/panels/ui_commands.h"
+#include "ui/widgets/panel_layout.h"
 
 #include <span>
 #include <string>

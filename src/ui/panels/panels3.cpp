@@ -12,7 +12,7 @@ namespace {
 
 constexpr std::array<const char*, 2> kDomains3{"cube", "cube-shell"};
 constexpr std::array<const char*, kColourBy3Count> kColourNames{"min dihedral angle (deg)", "energy ratio",
-                                                                 "radius ratio 3r/R"};
+                                                                "radius ratio 3r/R"};
 constexpr std::array<const char*, 3> kAxes{"x", "y", "z"};
 constexpr double kRegularDihedralDeg = 70.528779365509308630; // arccos(1/3)
 
@@ -33,12 +33,18 @@ void drawScene(ScenePanelState3& state, UiCommands3& out) {
   const SceneChoices choices{kDomains3,
                              "cube: uniform random points in the unit cube.\n"
                              "cube-shell: a grid on the cube's surface, random points inside.",
-                             9, 10'000'000, "Number of points.", 3, "disk-ring"};
-  if (drawSceneSpec(state.spec, choices, labelWidth("domain"), state.regenerateRect, state.otherDimensionRect))
+                             9,
+                             10'000'000,
+                             "Number of points.",
+                             3,
+                             "disk-ring"};
+  if (drawSceneSpec(state.spec, choices, labelWidth("domain"), state.regenerateRect,
+                    state.otherDimensionRect))
     out.push(Regenerate{state.spec});
-  if (drawLoadRow(state.path, "3D points or mesh file",
-                  ".mesh .node .ele .vtk meshes (re-triangulated) or xyz points; or drop a file on the window.",
-                  state.pathRect, state.loadRect))
+  if (drawLoadRow(
+          state.path, "3D points or mesh file",
+          ".mesh .node .ele .vtk meshes (re-triangulated) or xyz points; or drop a file on the window.",
+          state.pathRect, state.loadRect))
     out.push(LoadFile{state.path});
 }
 
@@ -82,7 +88,8 @@ void drawView(ViewSettings3& view, ViewPanelState3& rects, UiCommands3& out) {
   float& threshold = view.filterThreshold[int(view.colourBy)];
   const float hi = float(colourByMax(view.colourBy));
   ImGui::SetNextItemWidth(-labelW);
-  ImGui::SliderFloat("threshold", &threshold, 0.0f, hi, view.colourBy == ColourBy3::MinDihedral ? "%.1f deg" : "%.3f");
+  ImGui::SliderFloat("threshold", &threshold, 0.0f, hi,
+                     view.colourBy == ColourBy3::MinDihedral ? "%.1f deg" : "%.3f");
   rects.thresholdSliderRect = lastFrameRect("threshold");
   ImGui::EndDisabled();
   threshold = std::clamp(threshold, 0.0f, hi);
@@ -140,7 +147,8 @@ void drawStatistics(const PanelInputs3& in) {
   if (s->vertexStep.vertex != kNoVertex) {
     const VertexStep3& v = s->vertexStep;
     row("vertex step", "vertex %u (%zu done)", v.vertex, s->verticesDone);
-    row("  move", "%s", v.moved ? (v.rebuilt ? "moved, flips stuck: rebuilt" : "moved") : "skipped (would invert a tet)");
+    row("  move", "%s",
+        v.moved ? (v.rebuilt ? "moved, flips stuck: rebuilt" : "moved") : "skipped (would invert a tet)");
     row("  flips", "%zu", v.flips);
   }
   // The history counts every iteration, also those the UI was not shown.
@@ -246,8 +254,9 @@ const std::vector<double>& colourValues(const TetValues3& values, ColourBy3 c) {
 
 void energySeries3(const WorkerStatus3& status, std::span<const IterationSummary3> history, bool deficit,
                    std::vector<double>& x, std::vector<double>& y) {
-  iterationSeries(status.hasScene, status.initialEnergy, history,
-                  [](const IterationSummary3& row) { return row.energy; }, x, y);
+  iterationSeries(
+      status.hasScene, status.initialEnergy, history, [](const IterationSummary3& row) { return row.energy; },
+      x, y);
   if (deficit)
     toDeficit(y);
 }
@@ -257,7 +266,9 @@ void minDihedralSeries3(const WorkerStatus3& status, std::span<const IterationSu
   iterationSeries(
       status.hasScene,
       sliverFraction ? 100.0 * status.initialFracMinDihedralLt10 : status.initialMinDihedralDeg, history,
-      [&](const IterationSummary3& row) { return sliverFraction ? 100.0 * row.fracMinDihedralLt10 : row.minDihedralDeg; },
+      [&](const IterationSummary3& row) {
+        return sliverFraction ? 100.0 * row.fracMinDihedralLt10 : row.minDihedralDeg;
+      },
       x, y);
 }
 
@@ -288,8 +299,8 @@ void handleShortcuts3(const PanelInputs3& in, PanelState3& state, UiCommands3& o
     return;
   }
   if (in.status.hasScene) {
-    pushRunCommands(runKeysPressed(k.common), in.status.playing, state.optimiser.stepCount, state.optimiser.perFrame,
-                    out);
+    pushRunCommands(runKeysPressed(k.common), in.status.playing, state.optimiser.stepCount,
+                    state.optimiser.perFrame, out);
     if (state.optimiser.options.scheme == Scheme::Thesis && keyPressed(k.common.stepVertex, true))
       out.push(StepVertex{});
   }
@@ -322,9 +333,11 @@ void drawPanels3(const PanelInputs3& in, PanelState3& state, UiCommands3& out) {
                                             nullptr),
                          state.exporting, out);
     drawMessage(in.message, in.messageIsError);
-    drawKeysHint("Keys: Space play/pause, N or Right step, V vertex step (thesis), R reset, S screenshot, F fit view, "
-                 "W wireframe, X slice, Shift+arrows orbit, Ctrl+Q quit. Mouse: left click inspects a tet, left drag orbits, right or "
-                 "middle drag pans, wheel zooms.");
+    drawKeysHint(
+        "Keys: Space play/pause, N or Right step, V vertex step (thesis), R reset, S screenshot, F fit view, "
+        "W wireframe, X slice, Shift+arrows orbit, Ctrl+Q quit. Mouse: left click inspects a tet, left drag "
+        "orbits, right or "
+        "middle drag pans, wheel zooms.");
   }
   ImGui::End();
 

@@ -13,10 +13,10 @@
 #include "core/points/scenes.h"
 #include "optim/worker/snapshot3.h"
 #include "optim/worker/worker3.h"
-#include "ui/widgets/panel_common.h"
 #include "ui/panels/panels2.h"
-#include "ui/widgets/plot_widget.h"
 #include "ui/panels/ui_commands.h"
+#include "ui/widgets/panel_common.h"
+#include "ui/widgets/plot_widget.h"
 
 #include <span>
 #include <string>
@@ -36,8 +36,8 @@ struct Orbit3 {       // turn the camera (keyboard)
   double yawDeg = 0.0, pitchDeg = 0.0;
 };
 
-using UiCommand3 = std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions3, Regenerate, LoadFile, Screenshot,
-                                ExportMesh, ExportHistory, FitView, ResetView3, Orbit3>;
+using UiCommand3 = std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions3, Regenerate,
+                                LoadFile, Screenshot, ExportMesh, ExportHistory, FitView, ResetView3, Orbit3>;
 
 using UiCommands3 = CommandList<UiCommand3>;
 
@@ -58,10 +58,10 @@ struct ViewSettings3 {
   ColourBy3 colourBy = ColourBy3::MinDihedral;
   bool wireframe = true; // the tets' edges over their faces
   bool showLegend = true;
-  bool slice = true;     // cut away the tets beyond a plane
-  int sliceAxis = 0;     // 0 x, 1 y, 2 z
+  bool slice = true;          // cut away the tets beyond a plane
+  int sliceAxis = 0;          // 0 x, 1 y, 2 z
   float slicePosition = 0.5f; // 0: at the mesh's low end (nothing left), 1: at its high end (all)
-  float shrink = 0.9f;   // 1: tets at full size
+  float shrink = 0.9f;        // 1: tets at full size
   // Show only the tets worse (smaller) than the threshold, in the units of
   // the quantity coloured by; one threshold per quantity.
   bool filter = false;
@@ -89,7 +89,8 @@ struct OptimiserPanelState3 {
   Optimizer3Options options;
   int stepCount = 1;
   int perFrame = 0; // iterations per frame while playing; 0: as fast as possible
-  ItemRect playPauseRect, stepRect, resetRect, schemeRect, stepSliderRect, tolRect, perFrameRect, stepVertexRect;
+  ItemRect playPauseRect, stepRect, resetRect, schemeRect, stepSliderRect, tolRect, perFrameRect,
+      stepVertexRect;
 };
 
 struct ScenePanelState3 {
@@ -106,7 +107,7 @@ struct ViewPanelState3 {
 struct PlotsState3 {
   bool logDeficit = false;
   bool sliverFraction = false; // plot the share of tets with min dihedral < 10° instead of the minimum
-  int binDeg = 1; // dihedral histogram bin width: 1, 2, 3, 5 or 10 degrees
+  int binDeg = 1;              // dihedral histogram bin width: 1, 2, 3, 5 or 10 degrees
   bool showInitial = true;
 };
 

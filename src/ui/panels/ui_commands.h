@@ -50,8 +50,8 @@ struct ExportHistory {
 };
 struct FitView {}; // frame the whole mesh again
 
-using UiCommand2 = std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions2, Regenerate, LoadFile,
-                               Screenshot, ExportMesh, ExportHistory, FitView>;
+using UiCommand2 = std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions2, Regenerate,
+                                LoadFile, Screenshot, ExportMesh, ExportHistory, FitView>;
 
 // The commands of one frame, for the 2D (UiCommand2) and the 3D (UiCommand3,
 // panels3.h) variants alike.
