@@ -4,6 +4,7 @@
 // by Cramer's rule, the inradius from the face areas.
 #include "core/exact/predicates.h"
 #include "core/tet/quality3.h"
+#include "core/tet/tet_numbering.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -42,7 +43,6 @@ LD norm(const L3& a) {
   return std::sqrt(dot(a, a));
 }
 
-constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 constexpr LD kDeg = 180.0L / std::numbers::pi_v<LD>;
 
 struct Reference {
@@ -55,7 +55,7 @@ Reference reference(const std::array<V3, 4>& p) {
   Reference r{};
   r.minSine = 1;
   for (int k = 0; k < 6; ++k) {
-    const int a = kEdge[k][0], b = kEdge[k][1];
+    const int a = kEdgeVertex[k][0], b = kEdgeVertex[k][1];
     int others[2], n = 0;
     for (int i = 0; i < 4; ++i)
       if (i != a && i != b)
@@ -75,7 +75,7 @@ Reference reference(const std::array<V3, 4>& p) {
   const L3 a = sub(p[0], p[3]), b = sub(p[1], p[3]), c = sub(p[2], p[3]);
   const LD sixV = dot(a, cross(b, c));
   LD sumSq = 0;
-  for (const auto& e : kEdge) {
+  for (const auto& e : kEdgeVertex) {
     const L3 d = sub(p[e[1]], p[e[0]]);
     sumSq += dot(d, d);
   }

@@ -8,6 +8,7 @@
 // double differences.
 #include "tet_energy_test_util.h"
 
+#include "core/tet/tet_numbering.h"
 #include "optim/energy/tet_energy.h"
 
 #include <gtest/gtest.h>
@@ -182,7 +183,7 @@ Reference reference(const Tet& t, bool derivatives = true) {
 
   Reference r{};
   Dual sum(0);
-  const int ev[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  const auto& ev = vdt::kEdgeVertex;
   for (int k = 0; k < 6; ++k) {
     int fi = -1, fj = -1;
     for (int f = 0; f < 4; ++f)

@@ -3,6 +3,7 @@
 // energy and its gradient under scaling, similarities and vertex permutations.
 #include "tet_energy_test_util.h"
 
+#include "core/tet/tet_numbering.h"
 #include "optim/energy/tet_energy.h"
 
 #include <gtest/gtest.h>
@@ -273,11 +274,10 @@ TEST(TetEnergy, InvariantUnderSimilaritiesAndPermutations) {
       for (std::size_t k = 0; k < 4; ++k)
         EXPECT_LT(glm::length(gp.grad[k] - g.grad[p[k]]), (thin ? 1e-10 : 1e-13) * G) << it;
       const auto ap = vdt::idealSimplexAngles(tp[0], tp[1], tp[2], tp[3]);
-      const std::size_t ev[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
       for (std::size_t e = 0; e < 6; ++e) {
-        const std::size_t a = std::min(p[ev[e][0]], p[ev[e][1]]), b = std::max(p[ev[e][0]], p[ev[e][1]]);
-        const std::size_t orig = a == 0 ? b - 1 : a + b;
-        EXPECT_NEAR(ap[e], ang[orig], 1e-14) << it;
+        const auto& [a, b] = vdt::kEdgeVertex[e];
+        const int orig = vdt::kEdgeIndex[p[std::size_t(a)]][p[std::size_t(b)]];
+        EXPECT_NEAR(ap[e], ang[std::size_t(orig)], 1e-14) << it;
       }
       for (std::size_t i = 0; i < 4; ++i) // the face angles of a thin tet are ill-conditioned, ~1e-16/ε
         EXPECT_NEAR(ap[6 + i], ang[6 + p[i]], thin ? 1e-11 : 1e-14) << it;

@@ -1,6 +1,7 @@
 // The tetrahedral mesh renderer: which faces are built (no GL), and pixels of
 // offscreen renders (OSMesa, no display).
 #include "core/base/errors.h"
+#include "core/tet/tet_numbering.h"
 #include "render/draw/mesh_renderer3.h"
 #include "render/draw/picture3.h"
 #include "render/draw/screen_text.h"
@@ -381,9 +382,8 @@ TEST(MeshRenderer3, WireframeDrawsTheEdgesOfVisibleFaces) {
   const View3 view = fitted(Box3::of(m.points));
   const Image image = draw(m, {40.0}, style, view);
   // Faces turned to the eye; points just inside their edges, and their centres.
-  const int face[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
   int checked = 0;
-  for (const auto& f : face) {
+  for (const auto& f : kFaceVertexReversed) {
     const glm::dvec3 a = m.points[f[0]], b = m.points[f[1]], c = m.points[f[2]];
     const glm::dvec3 centre = (a + b + c) / 3.0;
     if (glm::dot(centre, view.eye() - centre) <= 0.0) // outward normal = centre direction

@@ -6,6 +6,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/errors.h"
 #include "core/io/mesh_io3.h"
+#include "core/tet/tet_numbering.h"
 #include "optim/energy/tet_energy.h"
 #include "optim/worker/worker3.h"
 #include "render/draw/mesh_renderer3.h"
@@ -240,9 +241,8 @@ private:
     const ui::PanelRect& area = panels_.layout.mesh;
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     dl->PushClipRect(area.min, area.max, true);
-    static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
     for (std::size_t t : star_)
-      for (const auto& e : kEdges) {
+      for (const auto& e : kEdgeVertex) {
         bool frontA = false, frontB = false;
         const ImVec2 a = toScreen(m.points[m.tets[t][std::size_t(e[0])]], frontA);
         const ImVec2 b = toScreen(m.points[m.tets[t][std::size_t(e[1])]], frontB);
@@ -287,10 +287,9 @@ private:
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     dl->PushClipRect(area.min, area.max, true);
     const ImU32 outline = IM_COL32(0, 0, 0, 230), edge = IM_COL32(255, 200, 0, 255);
-    static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-    for (const auto& e : kEdges)
+    for (const auto& e : kEdgeVertex)
       dl->AddLine(q[std::size_t(e[0])], q[std::size_t(e[1])], outline, 5.0f);
-    for (const auto& e : kEdges)
+    for (const auto& e : kEdgeVertex)
       dl->AddLine(q[std::size_t(e[0])], q[std::size_t(e[1])], edge, 2.5f);
     if (panels_.view.showGradients)
       drawGradientArrows(p, q, dl);

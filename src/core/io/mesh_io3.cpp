@@ -5,7 +5,7 @@
 #include "core/exact/predicates.h"
 #include "core/io/file_extension.h"
 #include "core/io/mesh_io3_detail.h"
-#include "core/tet/tet_complex.h" // kFaceVertex
+#include "core/tet/tet_numbering.h"
 
 #include <algorithm>
 #include <charconv>

@@ -1,7 +1,7 @@
 #include "core/tet/quality3.h"
 
 #include "core/exact/predicates.h"
-#include "core/tet/tet_complex.h" // kFaceVertex
+#include "core/tet/tet_numbering.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,13 +24,7 @@ namespace {
 
 using Vec = glm::dvec3;
 
-// Edge k joins kEdge[k][0] and kEdge[k][1] (the order of tet_energy.h); the
-// two faces meeting at it are those opposite the other two vertices.
-constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-constexpr int kEdgeFaces[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
-// kEdgeIndex[a][b] for a < b: the edge joining a and b.
-constexpr int kEdgeIndex[4][4] = {{-1, 0, 1, 2}, {-1, -1, 3, 4}, {-1, -1, -1, 5}, {-1, -1, -1, -1}};
-// Face i's vertices: TetComplex's kFaceVertex, whose N_i = (b − a) × (c − a)
+// Face i's vertices are kFaceVertex[i], whose N_i = (b − a) × (c − a)
 // points into the tet when det[p1 − p0, p2 − p0, p3 − p0] > 0 (i.e. for a
 // negative tet in TetComplex's convention; the other way round for a
 // positive one). Only the consistency of the four matters.
@@ -52,7 +46,7 @@ TetQuality tetQuality(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dve
   Vec e[6];
   double m = 0.0;
   for (int k = 0; k < 6; ++k) {
-    e[k] = *p[kEdge[k][1]] - *p[kEdge[k][0]];
+    e[k] = *p[kEdgeVertex[k][1]] - *p[kEdgeVertex[k][0]];
     m = std::max({m, std::abs(e[k].x), std::abs(e[k].y), std::abs(e[k].z)});
   }
   if (!(m > 0.0) || !std::isfinite(m))
@@ -65,7 +59,7 @@ TetQuality tetQuality(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dve
   }
   // Scaled edge vector from vertex a to vertex b (a ≠ b), and its squared length.
   auto edge = [&](int a, int b) { return a < b ? e[kEdgeIndex[a][b]] : -e[kEdgeIndex[b][a]]; };
-  auto edgeSq = [&](int a, int b) { return l2[a < b ? kEdgeIndex[a][b] : kEdgeIndex[b][a]]; };
+  auto edgeSq = [&](int a, int b) { return l2[kEdgeIndex[a][b]]; };
 
   Vec N[4];
   double crossBound2[4]; // product of the squared lengths of the two edges crossed for N_i
@@ -111,7 +105,7 @@ TetQuality tetQuality(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dve
   for (int k = 0; k < 6; ++k) {
     sumSq += l2[k];
     const double S = absD * std::sqrt(l2[k]);
-    const double C = -glm::dot(N[kEdgeFaces[k][0]], N[kEdgeFaces[k][1]]);
+    const double C = -glm::dot(N[kEdgeFace[k][0]], N[kEdgeFace[k][1]]);
     const double deg = std::atan2(S, C) * kToDeg;
     q.dihedralDeg[static_cast<std::size_t>(k)] = deg;
     q.minDihedralDeg = std::min(q.minDihedralDeg, deg);

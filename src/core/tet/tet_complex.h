@@ -21,6 +21,7 @@
 // that is not in the triangulation (not inserted yet, removed, a duplicate)
 // has vertexTet[v] == kNoTet.
 #include "core/tet/tet_mesh.h"
+#include "core/tet/tet_numbering.h" // kFaceVertex
 
 #include <array>
 #include <cstdint>
@@ -36,12 +37,6 @@ using TetId = std::uint32_t;
 inline constexpr TetId kNoTet = 0xffffffffu;
 inline constexpr VertexId kNoVertex = 0xffffffffu;
 inline constexpr VertexId kInfinite = 0xfffffffeu; // the symbolic vertex at infinity
-
-// kFaceVertex[i]: the local indices of face i (opposite vertex i), ordered so
-// that (face, vertex i) is an even permutation of (0, 1, 2, 3): for a
-// positive tet, orient3d(face, p_i) > 0, i.e. the face seen from outside is
-// counter-clockwise in Shewchuk's convention.
-inline constexpr int kFaceVertex[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
 
 // Vertex bits in TetComplex::vertexFlags.
 inline constexpr std::uint8_t kVertexBoundary = 1; // on the convex hull: fixed by the optimiser

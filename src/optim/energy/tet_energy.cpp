@@ -1,5 +1,7 @@
 #include "optim/energy/tet_energy.h"
 
+#include "core/tet/tet_numbering.h"
+
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
@@ -34,13 +36,8 @@ using Vec = glm::dvec3;
 
 constexpr double kPi = std::numbers::pi;
 
-// Edge k joins kEdgeV[k][0] → kEdgeV[k][1]; e_k = p_b − p_a. Order 01, 02, 03, 12, 13, 23 (the header's).
-constexpr int kEdgeV[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-// The two faces meeting at edge k (the faces opposite the other two vertices).
-constexpr int kEdgeFaces[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
-// The three edges of face i.
-constexpr int kFaceEdges[4][3] = {{3, 4, 5}, {1, 2, 5}, {0, 2, 4}, {0, 1, 3}};
-// N_i = e_x × e_y for the two edges of face i other than its m-th edge kFaceEdges[i][m], each pair ordered
+// Edges, faces and their tables are tet_numbering.h's: e_k = p_b − p_a for edge k = (a, b) = kEdgeVertex[k].
+// N_i = e_x × e_y for the two edges of face i other than its m-th edge kFaceEdge[i][m], each pair ordered
 // so that all three choices give the same vector (N_1 = e_03 × e_02 = e_23 × e_03 = e_23 × e_02, ...).
 // The cross product of the two SHORTER edges loses the least to cancellation (they enclose the largest
 // angle), which matters on needles and wedges where two long edges of a face are almost parallel.
@@ -55,11 +52,6 @@ constexpr int kFaceCross[4][3][2] = {
 // three long, nearly parallel edges, and the circumcentre relative to it loses a factor (L/ε)²).
 constexpr int kRelabel[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
 
-// The index of edge (a, b), a < b, in the order 01 02 03 12 13 23.
-constexpr int edgeIndex(int a, int b) {
-  return a == 0 ? b - 1 : a + b;
-}
-
 // Under relabelling q, edge k is ±(input edge `source`), so that no branch is needed.
 struct RelabelledEdge {
   int source;
@@ -72,8 +64,8 @@ constexpr RelabelTable makeRelabelTable() {
   RelabelTable table{};
   for (int q = 0; q < 4; ++q)
     for (int k = 0; k < 6; ++k) {
-      const int a = kRelabel[q][kEdgeV[k][0]], b = kRelabel[q][kEdgeV[k][1]];
-      table.edge[q][k] = a < b ? RelabelledEdge{edgeIndex(a, b), 1.0} : RelabelledEdge{edgeIndex(b, a), -1.0};
+      const int a = kRelabel[q][kEdgeVertex[k][0]], b = kRelabel[q][kEdgeVertex[k][1]];
+      table.edge[q][k] = {kEdgeIndex[a][b], a < b ? 1.0 : -1.0};
     }
   return table;
 }
@@ -130,7 +122,7 @@ Tet setup(const Vec& q0, const Vec& q1, const Vec& q2, const Vec& q3) {
   Vec raw[6];
   Vec maxAbs(0.0);
   for (int k = 0; k < 6; ++k) {
-    raw[k] = *in[kEdgeV[k][1]] - *in[kEdgeV[k][0]];
+    raw[k] = *in[kEdgeVertex[k][1]] - *in[kEdgeVertex[k][0]];
     // std::abs, not glm::abs: the latter is a branch, mispredicted half the time.
     maxAbs = glm::max(maxAbs, Vec(std::abs(raw[k].x), std::abs(raw[k].y), std::abs(raw[k].z)));
   }
@@ -157,7 +149,7 @@ Tet setup(const Vec& q0, const Vec& q1, const Vec& q2, const Vec& q3) {
     t.len[k] = std::sqrt(t.sq[k]);
   }
   for (int i = 0; i < 4; ++i) {
-    const int* fe = kFaceEdges[i];
+    const int* fe = kFaceEdge[i];
     // Branch-free: bool arithmetic instead of ?: (which compiles to unpredictable jumps).
     const int m01 = int(t.sq[fe[1]] > t.sq[fe[0]]);
     const int c2 = int(t.sq[fe[2]] > std::max(t.sq[fe[0]], t.sq[fe[1]]));
@@ -185,10 +177,10 @@ Tet setup(const Vec& q0, const Vec& q1, const Vec& q2, const Vec& q3) {
   t.Q = -(t.sq[0] * t.N[1] + t.sq[1] * t.N[2] + t.sq[2] * t.N[3]);
   for (int k = 0; k < 6; ++k) {
     t.lenProd[k] = t.len[k];
-    t.C[k] = -glm::dot(t.N[kEdgeFaces[k][0]], t.N[kEdgeFaces[k][1]]);
+    t.C[k] = -glm::dot(t.N[kEdgeFace[k][0]], t.N[kEdgeFace[k][1]]);
   }
   for (int i = 0; i < 4; ++i) {
-    const int* fe = kFaceEdges[i];
+    const int* fe = kFaceEdge[i];
     t.lenProd[6 + i] = t.len[fe[0]] * t.len[fe[1]] * t.len[fe[2]];
     t.C[6 + i] = -glm::dot(t.Q, t.N[i]);
   }
@@ -266,13 +258,13 @@ TetEnergyGradient tetEnergyGradient(const glm::dvec3& p0, const glm::dvec3& p1, 
   for (int k = 0; k < 6; ++k) {
     aAbsD += aS[k] * t.lenProd[k];
     aLen[k] += aS[k] * t.absD;
-    const int i = kEdgeFaces[k][0], j = kEdgeFaces[k][1];
+    const int i = kEdgeFace[k][0], j = kEdgeFace[k][1];
     aN[i] -= aC[k] * t.N[j];
     aN[j] -= aC[k] * t.N[i];
   }
   for (int i = 0; i < 4; ++i) {
     const double as = aS[6 + i];
-    const int* fe = kFaceEdges[i];
+    const int* fe = kFaceEdge[i];
     aAbsD += as * t.lenProd[6 + i];
     const double s = as * t.absD;
     aLen[fe[0]] += s * t.len[fe[1]] * t.len[fe[2]];
@@ -306,8 +298,8 @@ TetEnergyGradient tetEnergyGradient(const glm::dvec3& p0, const glm::dvec3& p1, 
   const int* perm = kRelabel[t.base];
   for (int k = 0; k < 6; ++k) {
     const Vec g = t.scale * ae[k];
-    r.grad[static_cast<std::size_t>(perm[kEdgeV[k][1]])] += g;
-    r.grad[static_cast<std::size_t>(perm[kEdgeV[k][0]])] -= g;
+    r.grad[static_cast<std::size_t>(perm[kEdgeVertex[k][1]])] += g;
+    r.grad[static_cast<std::size_t>(perm[kEdgeVertex[k][0]])] -= g;
   }
   return r;
 }

@@ -1,5 +1,7 @@
 #include "render/view/pick3.h"
 
+#include "core/tet/tet_numbering.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -54,7 +56,6 @@ std::optional<double> rayTriangle(const Ray3& ray, const glm::dvec3& a, const gl
 
 TetHit pickTet(const TetMesh& mesh, std::span<const std::uint8_t> visible, double shrink, const Ray3& ray) {
   const double k = std::clamp(std::isfinite(shrink) ? shrink : 1.0, 0.0, 1.0);
-  static constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
   TetHit best;
   const std::size_t n = std::min(mesh.tets.size(), visible.size());
   for (std::size_t t = 0; t < n; ++t) {
@@ -70,7 +71,7 @@ TetHit pickTet(const TetMesh& mesh, std::span<const std::uint8_t> visible, doubl
     c *= 0.25;
     for (auto& q : p)
       q = c + k * (q - c);
-    for (const auto& f : kFaces) {
+    for (const auto& f : kFaceVertexReversed) {
       const std::optional<double> hit =
           rayTriangle(ray, p[std::size_t(f[0])], p[std::size_t(f[1])], p[std::size_t(f[2])]);
       if (hit && (best.tet < 0 || *hit < best.distance)) {

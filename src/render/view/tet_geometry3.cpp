@@ -1,5 +1,7 @@
 #include "render/view/tet_geometry3.h"
 
+#include "core/tet/tet_numbering.h"
+
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
 
@@ -11,9 +13,6 @@
 
 namespace vdt::render {
 namespace {
-
-// Face i of a tet is the one opposite vertex i.
-constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 
 struct FaceKey {
   std::array<std::uint32_t, 3> v; // sorted vertex ids
@@ -64,7 +63,7 @@ TetNeighbours tetNeighbours(const TetMesh& mesh) {
   auto sortedFace = [&](std::size_t t, int f) {
     std::array<std::uint32_t, 3> v{};
     for (int j = 0; j < 3; ++j)
-      v[static_cast<std::size_t>(j)] = mesh.tets[t][static_cast<std::size_t>(kFace[f][j])];
+      v[static_cast<std::size_t>(j)] = mesh.tets[t][static_cast<std::size_t>(kFaceVertexReversed[f][j])];
     std::sort(v.begin(), v.end());
     return v;
   };
@@ -172,9 +171,9 @@ TetGeometry3 buildTetGeometry(const TetMesh& mesh, std::span<const double> value
     for (int f = 0; f < 4; ++f) {
       if (!drawsFace(t, f))
         continue;
-      const glm::dvec3& a = p[kFace[f][0]];
-      const glm::dvec3* b = &p[kFace[f][1]];
-      const glm::dvec3* d = &p[kFace[f][2]];
+      const glm::dvec3& a = p[kFaceVertexReversed[f][0]];
+      const glm::dvec3* b = &p[kFaceVertexReversed[f][1]];
+      const glm::dvec3* d = &p[kFaceVertexReversed[f][2]];
       glm::dvec3 normal = glm::cross(*b - a, *d - a);
       const double length = glm::length(normal);
       // Out of the tet and counter-clockwise seen from outside, whatever the

@@ -1,6 +1,7 @@
 #include "ui/panels/panel_inspector3.h"
 
 #include "core/tet/quality3.h"
+#include "core/tet/tet_numbering.h"
 #include "optim/energy/tet_energy.h"
 
 #include <glm/geometric.hpp>
@@ -12,8 +13,6 @@
 namespace vdt::ui {
 
 namespace {
-
-constexpr const char* kEdgeNames[6] = {"01", "02", "03", "12", "13", "23"};
 
 double degrees(double radians) {
   return radians * (180.0 / std::numbers::pi);
@@ -112,7 +111,7 @@ bool drawInspectorPanel3(const Snapshot3* s, ViewSettings3& view, ItemRect* fiel
     for (std::size_t k = 0; k < 6; ++k) {
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
-      ImGui::TextUnformatted(kEdgeNames[k]);
+      ImGui::Text("%d%d", kEdgeVertex[k][0], kEdgeVertex[k][1]);
       ImGui::TableSetColumnIndex(1);
       ImGui::Text("%.4f", t.dihedralDeg[k]);
       if (k < 4) {
