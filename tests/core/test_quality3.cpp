@@ -124,10 +124,9 @@ const std::array<V3, 4> kRegular = {V3(1, 1, 1), V3(1, -1, -1), V3(-1, 1, -1), V
 TEST(TetQuality, RegularTetIsPerfect) {
   ASSERT_GT(predicates::orient3d(kRegular[0], kRegular[1], kRegular[2], kRegular[3]), 0);
   const TetQuality q = quality(kRegular);
-  const double dihedral = std::acos(1.0 / 3.0) * 180.0 / std::numbers::pi; // 70.5288°
-  EXPECT_NEAR(dihedral, 70.528779365509, 1e-11);
+  EXPECT_NEAR(kRegularTetDihedralDeg, std::acos(1.0 / 3.0) * 180.0 / std::numbers::pi, 1e-13);
   for (double d : q.dihedralDeg)
-    EXPECT_NEAR(d, dihedral, 1e-12);
+    EXPECT_NEAR(d, kRegularTetDihedralDeg, 1e-12);
   EXPECT_NEAR(q.minSine, 2.0 * std::numbers::sqrt2 / 3.0, 1e-15);
   EXPECT_NEAR(q.volumeLength, 1.0, 1e-15);
   EXPECT_NEAR(q.radiusRatio, 1.0, 1e-15);

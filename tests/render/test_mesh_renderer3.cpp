@@ -1,6 +1,7 @@
 // The tetrahedral mesh renderer: which faces are built (no GL), and pixels of
 // offscreen renders (OSMesa, no display).
 #include "core/base/errors.h"
+#include "core/tet/quality3.h"
 #include "core/tet/tet_numbering.h"
 #include "render/draw/mesh_renderer3.h"
 #include "render/draw/picture3.h"

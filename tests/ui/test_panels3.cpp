@@ -4,6 +4,7 @@
 // plot series follow the worker's history.
 #include "core/points/scenes.h"
 #include "core/tet/delaunay3.h"
+#include "core/tet/quality3.h"
 #include "headless_panels.h"
 #include "optim/worker/worker3.h"
 #include "ui/panels/panels3.h"
@@ -105,9 +106,9 @@ TEST_F(Panels3, ViewControlsChangeTheSettings) {
   click(state_.viewRects.filterRect.centre());
   EXPECT_TRUE(state_.view.filter);
   frame();
-  // The threshold is in the quantity's units: min dihedral runs to 70.53°.
+  // The threshold is in the quantity's units: min dihedral runs to the regular tet's.
   dragSlider(state_.viewRects.thresholdSliderRect, 0.25f);
-  EXPECT_NEAR(state_.view.threshold(), 0.25 * 70.53, 2.0);
+  EXPECT_NEAR(state_.view.threshold(), 0.25 * kRegularTetDihedralDeg, 2.0);
   state_.view.colourBy = ColourBy3::EnergyRatio;
   settle();
   EXPECT_FLOAT_EQ(state_.view.threshold(), 0.5f) << "each quantity keeps its own threshold";
@@ -276,7 +277,7 @@ TEST(Panels3Pieces, ColourValuesPickTheNamedArray) {
   EXPECT_EQ(colourValues(v, ColourBy3::MinDihedral)[0], 1.0);
   EXPECT_EQ(colourValues(v, ColourBy3::EnergyRatio)[0], 2.0);
   EXPECT_EQ(colourValues(v, ColourBy3::RadiusRatio)[0], 3.0);
-  EXPECT_NEAR(colourByMax(ColourBy3::MinDihedral), 70.5288, 1e-4);
+  EXPECT_EQ(colourByMax(ColourBy3::MinDihedral), kRegularTetDihedralDeg);
   EXPECT_EQ(colourByMax(ColourBy3::RadiusRatio), 1.0);
 }
 

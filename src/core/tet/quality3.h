@@ -11,6 +11,10 @@
 
 namespace vdt {
 
+// arccos(1/3) in degrees: every dihedral angle of the regular tet, and the
+// most that a tet's smallest one can be (the top of its colour scale).
+inline constexpr double kRegularTetDihedralDeg = 70.528779365509308630;
+
 struct TetQuality {
   // Interior dihedral angles in degrees at the edges 01, 02, 03, 12, 13, 23
   // (the order of tet_energy.h). Orientation does not matter: an inverted

@@ -12,6 +12,7 @@
 //
 // Needs a current OpenGL 3.3 core context with GL loaded, for construction,
 // every call and destruction: all on the thread that owns the context.
+#include "core/tet/quality3.h" // kRegularTetDihedralDeg
 #include "core/tet/tet_mesh.h"
 #include "render/view/picture_layout.h"
 #include "render/view/tet_geometry3.h"
@@ -26,17 +27,13 @@
 
 namespace vdt::render {
 
-// The minimum dihedral angle's range: 0 (flat) to that of the regular tet,
-// arccos(1/3) = 70.53 degrees.
-inline constexpr double kRegularTetDihedralDeg = 70.528779365509308630;
-
 struct Style3 {
   TetGeometryOptions geometry; // shrink 0.9, slice through the middle of x
 
   // Colours: the value range; automatic takes the data's minimum and maximum.
   std::string quantityName = "min dihedral angle (deg)";
   bool autoRange = false;
-  double rangeLo = 0.0;
+  double rangeLo = 0.0; // the minimum dihedral angle's range: flat to regular
   double rangeHi = kRegularTetDihedralDeg;
 
   // Lighting, in linear light: ambient + diffuse * cos(angle to the light) +

@@ -1,5 +1,6 @@
 #include "ui/panels/panels3.h"
 
+#include "core/tet/quality3.h" // kRegularTetDihedralDeg
 #include "ui/panels/panel_inspector3.h"
 
 #include <algorithm>
@@ -14,7 +15,6 @@ constexpr std::array<const char*, 2> kDomains3{"cube", "cube-shell"};
 constexpr std::array<const char*, kColourBy3Count> kColourNames{"min dihedral angle (deg)", "energy ratio",
                                                                 "radius ratio 3r/R"};
 constexpr std::array<const char*, 3> kAxes{"x", "y", "z"};
-constexpr double kRegularDihedralDeg = 70.528779365509308630; // arccos(1/3)
 
 float labelWidth(const char* widest) {
   return ImGui::CalcTextSize(widest).x + ImGui::GetStyle().ItemInnerSpacing.x;
@@ -237,7 +237,7 @@ const char* colourByName(ColourBy3 c) {
 }
 
 double colourByMax(ColourBy3 c) {
-  return c == ColourBy3::MinDihedral ? kRegularDihedralDeg : 1.0;
+  return c == ColourBy3::MinDihedral ? kRegularTetDihedralDeg : 1.0;
 }
 
 const std::vector<double>& colourValues(const TetValues3& values, ColourBy3 c) {
