@@ -34,7 +34,8 @@ namespace {
 
 using Vec = glm::dvec3;
 
-constexpr double kPi = std::numbers::pi;
+// E = 4π²/3 − (π/3)·Σ angles: each of the 10 angles weighs −π/3.
+constexpr double kAngleWeight = std::numbers::pi / 3.0;
 
 // Edges, faces and their tables are tet_numbering.h's: e_k = p_b − p_a for edge k = (a, b) = kEdgeVertex[k].
 // N_i = e_x × e_y for the two edges of face i other than its m-th edge kFaceEdge[i][m], each pair ordered
@@ -208,7 +209,7 @@ double energyOf(const Tet& t) {
     }
   }
   // A flat tet's angles sum to 4π up to rounding; E ≥ 0 holds exactly.
-  return std::max(0.0, -(kPi / 3.0) * std::atan2(im, re));
+  return std::max(0.0, -kAngleWeight * std::atan2(im, re));
 }
 
 } // namespace
@@ -242,7 +243,7 @@ TetEnergyGradient tetEnergyGradient(const glm::dvec3& p0, const glm::dvec3& p1, 
   r.energy = energyOf(t);
 
   // Adjoints: w = dE/d(angle) = −π/3 for every angle.
-  constexpr double w = -kPi / 3.0;
+  constexpr double w = -kAngleWeight;
   double aS[10], aC[10];
   for (int k = 0; k < 10; ++k) {
     const double den = sq(t.S[k]) + sq(t.C[k]);
