@@ -3,6 +3,7 @@
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/exact/predicates_sos.h"
+#include "core/points/merge_duplicates.h"
 #include "core/points/spatial_sort.h"
 #include "core/tet/delaunay3_quickhull.h"
 
@@ -384,31 +385,10 @@ Delaunay3Result delaunay3(std::span<const glm::dvec3> input, Delaunay3Method met
   if (input.size() >= kInfinite)
     throw InputError("too many points (" + std::to_string(input.size()) + ") for 32-bit vertex ids");
 
-  // Merge exact duplicates, keeping first occurrences in input order.
-  std::vector<std::uint32_t> byCoord(input.size());
-  std::iota(byCoord.begin(), byCoord.end(), 0u);
-  std::sort(byCoord.begin(), byCoord.end(), [&](std::uint32_t a, std::uint32_t b) {
-    if (input[a] != input[b])
-      return predicates::lexicographicLess(input[a], input[b]);
-    return a < b;
-  });
-  std::vector<std::uint32_t> representative(input.size());
-  for (std::size_t k = 0; k < byCoord.size(); ++k) {
-    const bool same = k > 0 && input[byCoord[k]] == input[byCoord[k - 1]];
-    representative[byCoord[k]] = same ? representative[byCoord[k - 1]] : byCoord[k];
-  }
-  std::vector<glm::dvec3> pts;
-  pts.reserve(input.size());
-  result.vertexOfInput.resize(input.size());
-  for (std::size_t i = 0; i < input.size(); ++i) {
-    if (representative[i] == i) {
-      result.vertexOfInput[i] = static_cast<VertexId>(pts.size());
-      pts.push_back(input[i]);
-    } else {
-      result.vertexOfInput[i] = result.vertexOfInput[representative[i]];
-      ++stats.duplicates;
-    }
-  }
+  MergedPoints<glm::dvec3> merged = mergeDuplicates(input);
+  stats.duplicates = merged.duplicates;
+  result.vertexOfInput = std::move(merged.indexOf);
+  std::vector<glm::dvec3> pts = std::move(merged.points);
   if (pts.size() < 4)
     throw InputError("need at least 4 distinct points to tetrahedralise, got " + std::to_string(pts.size()));
 

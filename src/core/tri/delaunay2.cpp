@@ -2,6 +2,7 @@
 
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
+#include "core/points/merge_duplicates.h"
 #include "core/points/spatial_sort.h"
 #include "core/tri/flips2.h"
 
@@ -173,30 +174,10 @@ Delaunay2Result delaunay2(std::span<const glm::dvec2> input, std::uint64_t seed)
     if (!std::isfinite(input[i].x) || !std::isfinite(input[i].y))
       throw InputError("point " + std::to_string(i + 1) + " has a coordinate that is not a finite number");
 
-  // Merge exact duplicates, keeping first occurrences in input order.
-  std::vector<std::uint32_t> byCoord(input.size());
-  std::iota(byCoord.begin(), byCoord.end(), 0u);
-  std::sort(byCoord.begin(), byCoord.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return input[a].x < input[b].x ||
-           (input[a].x == input[b].x && (input[a].y < input[b].y || (input[a].y == input[b].y && a < b)));
-  });
-  std::vector<std::uint32_t> representative(input.size());
-  for (std::size_t k = 0; k < byCoord.size(); ++k) {
-    const bool same = k > 0 && input[byCoord[k]] == input[byCoord[k - 1]];
-    representative[byCoord[k]] = same ? representative[byCoord[k - 1]] : byCoord[k];
-  }
-  std::vector<glm::dvec2> pts;
-  pts.reserve(input.size());
-  result.vertexOfInput.resize(input.size());
-  for (std::size_t i = 0; i < input.size(); ++i) {
-    if (representative[i] == i) {
-      result.vertexOfInput[i] = static_cast<std::uint32_t>(pts.size());
-      pts.push_back(input[i]);
-    } else {
-      result.vertexOfInput[i] = result.vertexOfInput[representative[i]];
-      ++stats.duplicates;
-    }
-  }
+  MergedPoints<glm::dvec2> merged = mergeDuplicates(input);
+  stats.duplicates = merged.duplicates;
+  result.vertexOfInput = std::move(merged.indexOf);
+  const std::vector<glm::dvec2> pts = std::move(merged.points);
   if (pts.size() < 3)
     throw InputError("need at least 3 distinct points to triangulate, got " + std::to_string(pts.size()));
 
