@@ -40,10 +40,10 @@ std::vector<glm::dvec2> lattice(int m, double jitter = 0.0, std::uint64_t seed =
 }
 
 void expectValid(const Mesh2& mesh) {
-  const Validation2 v = validate2(mesh);
-  EXPECT_TRUE(v.valid) << v.problem;
-  EXPECT_EQ(v.nonDelaunayEdges, 0u);
-  EXPECT_EQ(v.nonPositiveTriangles, 0u);
+  const Validation v = validate2(mesh);
+  EXPECT_TRUE(v.ok) << v.firstProblem();
+  EXPECT_EQ(v.notDelaunay, 0u);
+  EXPECT_EQ(v.notPositive, 0u);
 }
 
 using Triangle = std::array<int, 3>;
@@ -209,8 +209,8 @@ TEST(LawsonRepair2, RestoreDelaunayAfterVerticesMove) {
     if (!ok)
       mesh.set_point(v, old);
   }
-  ASSERT_FALSE(validate2(mesh).valid) << "the perturbation should have broken the Delaunay property";
-  EXPECT_TRUE(validate2(mesh, false).valid);
+  ASSERT_FALSE(validate2(mesh).ok) << "the perturbation should have broken the Delaunay property";
+  EXPECT_TRUE(validate2(mesh, {.requireDelaunay = false}).ok);
   const Repair2Stats fr = lawsonRepairAll2(mesh);
   EXPECT_GT(fr.flips, 0u);
   expectValid(mesh);
@@ -223,10 +223,10 @@ TEST(Validation2, DetectsANonDelaunayEdgeAndAFlipRepairsIt) {
        d = mesh.add_vertex({0, 2, 0});
   mesh.add_face(a, b, d);
   mesh.add_face(b, c, d);
-  const Validation2 v = validate2(mesh);
-  EXPECT_FALSE(v.valid);
-  EXPECT_EQ(v.nonDelaunayEdges, 1u);
-  EXPECT_TRUE(validate2(mesh, false).valid);
+  const Validation v = validate2(mesh);
+  EXPECT_FALSE(v.ok);
+  EXPECT_EQ(v.notDelaunay, 1u);
+  EXPECT_TRUE(validate2(mesh, {.requireDelaunay = false}).ok);
   EXPECT_EQ(lawsonRepairAll2(mesh).flips, 1u);
   expectValid(mesh);
 }
@@ -235,9 +235,9 @@ TEST(Validation2, DetectsAnInvertedTriangle) {
   Mesh2 mesh;
   auto a = mesh.add_vertex({0, 0, 0}), b = mesh.add_vertex({1, 0, 0}), c = mesh.add_vertex({0, 1, 0});
   mesh.add_face(a, c, b); // clockwise
-  const Validation2 v = validate2(mesh);
-  EXPECT_FALSE(v.valid);
-  EXPECT_EQ(v.nonPositiveTriangles, 1u);
+  const Validation v = validate2(mesh);
+  EXPECT_FALSE(v.ok);
+  EXPECT_EQ(v.notPositive, 1u);
 }
 
 } // namespace

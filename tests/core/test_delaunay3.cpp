@@ -1,4 +1,4 @@
-// 3D Delaunay construction: exact validity (validate3d) on random and
+// 3D Delaunay construction: exact validity (validate3) on random and
 // degenerate inputs, global emptiness by brute force, agreement with qhull,
 // uniqueness of the perturbed result across insertion orders, point
 // location, single insertions and the 3D Hilbert order.
@@ -61,7 +61,7 @@ std::vector<dvec3> integerSphere(int r2) {
   return p;
 }
 
-std::string firstProblems(const Validation3& v) {
+std::string firstProblems(const Validation& v) {
   std::string s;
   for (const auto& p : v.problems)
     s += "\n  " + p;
@@ -69,7 +69,7 @@ std::string firstProblems(const Validation3& v) {
 }
 
 void expectValid(const TetComplex& m) {
-  const Validation3 v = validate3(m);
+  const Validation v = validate3(m);
   EXPECT_TRUE(v.ok) << firstProblems(v);
 }
 
@@ -385,7 +385,7 @@ TEST(Delaunay3, InsertVertexKeepsTheComplexValid) {
     if (p.y == 0.0 || p.z == 1.0 || p.x == 0.0) {
       EXPECT_TRUE(m.isBoundary(v));
     }
-    const Validation3 check = validate3(m);
+    const Validation check = validate3(m);
     ASSERT_TRUE(check.ok) << "after inserting (" << p.x << ", " << p.y << ", " << p.z << ")"
                           << firstProblems(check);
   }
@@ -413,7 +413,7 @@ TEST(Delaunay3, InsertVertexIntoALatticeOnFacesEdgesAndCentres) {
   for (const dvec3& p : extra) {
     const VertexId v = m.addPoint(p);
     ASSERT_NE(insertVertex(m, v, m.vertexTet[0]), kNoTet);
-    const Validation3 check = validate3(m);
+    const Validation check = validate3(m);
     ASSERT_TRUE(check.ok) << "after inserting (" << p.x << ", " << p.y << ", " << p.z << ")"
                           << firstProblems(check);
   }

@@ -433,7 +433,7 @@ TEST(QuickHull3, CountsAreConsistent) {
 }
 
 void expectValidates(const TetComplex& m) {
-  const Validation3 v = validate3(m);
+  const Validation v = validate3(m);
   std::string problems;
   for (const auto& p : v.problems)
     problems += p + "\n";

@@ -171,7 +171,7 @@ TEST(PredicatesSoS, CubeCornersHaveOnePerturbedDelaunayTetrahedralisation) {
     auto shuffled = corners;
     std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(seed));
     const auto r = delaunay3(shuffled, Delaunay3Method::Incremental, seed);
-    const Validation3 v = validate3(r.mesh);
+    const Validation v = validate3(r.mesh);
     ASSERT_TRUE(v.ok) << (v.problems.empty() ? "" : v.problems.front());
     EXPECT_GT(r.stats.degenerateTies, 0u);
     expectGloballyEmptySoS(r.mesh);

@@ -1,5 +1,5 @@
 // Bistellar flips and the 3D Lawson repair: every flip leaves a valid complex
-// (validate3d, exact predicates) or refuses and changes nothing; flips undo
+// (validate3, exact predicates) or refuses and changes nothing; flips undo
 // each other; the repair of jittered Delaunay meshes gives exactly the
 // Delaunay tetrahedralisation of the moved points (unique under the
 // perturbation) whenever it reports success.
@@ -21,7 +21,7 @@ namespace {
 using namespace vdt::testing; // tet_test_util.h
 
 ::testing::AssertionResult isValid(const TetComplex& mesh, bool delaunay, bool convexHull = true) {
-  Validate3Options o;
+  ValidateOptions o;
   o.requireDelaunay = delaunay;
   o.requireConvexHull = convexHull;
   return testing::passes(validate3(mesh, o));

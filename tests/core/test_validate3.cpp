@@ -5,6 +5,7 @@
 #include "core/tet/delaunay3.h"
 #include "core/tet/validate3.h"
 #include "tet_test_util.h"
+#include "validation_test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -16,21 +17,11 @@ namespace vdt {
 namespace {
 
 using glm::dvec3;
+using testing::allProblems;
+using testing::mentions;
 using testing::randomPoints;
 using testing::Tet;
 namespace pred = predicates;
-
-std::string all(const Validation3& v) {
-  std::string s;
-  for (const auto& p : v.problems)
-    s += p + "\n";
-  return s;
-}
-
-bool mentions(const Validation3& v, const std::string& word) {
-  return std::any_of(v.problems.begin(), v.problems.end(),
-                     [&](const std::string& p) { return p.find(word) != std::string::npos; });
-}
 
 TetId someFiniteTet(const TetComplex& m, std::size_t skip = 0) {
   for (TetId t = 0; t < m.tetSlots(); ++t)
@@ -49,15 +40,17 @@ VertexId someInteriorVertex(const TetComplex& m, VertexId from = 0) {
 
 TEST(Validate3, ValidComplexesPass) {
   const auto r = delaunay3(randomPoints(500, 1));
-  const Validation3 v = validate3(r.mesh);
-  EXPECT_TRUE(v.ok) << all(v);
+  const Validation v = validate3(r.mesh);
+  EXPECT_TRUE(v.ok) << allProblems(v);
   EXPECT_TRUE(v.problems.empty());
+  EXPECT_EQ(v.notDelaunay, 0u);
+  EXPECT_EQ(v.notPositive, 0u);
 
   const std::vector<dvec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   const Tet t{0, 1, 2, 3};
   const TetComplex single = TetComplex::fromTets(p, std::span(&t, 1));
-  const Validation3 s = validate3(single);
-  EXPECT_TRUE(s.ok) << all(s);
+  const Validation s = validate3(single);
+  EXPECT_TRUE(s.ok) << allProblems(s);
 }
 
 TEST(Validate3, IsValidIsTheSameCheck) {
@@ -75,17 +68,17 @@ TEST(Validate3, SwappedVerticesAreCaught) {
   // Swap two vertices only: the faces no longer match the neighbours.
   auto a = m;
   std::swap(a.tetVertex[t][0], a.tetVertex[t][1]);
-  const Validation3 va = validate3(a);
+  const Validation va = validate3(a);
   EXPECT_FALSE(va.ok);
-  EXPECT_TRUE(mentions(va, "tet " + std::to_string(t))) << all(va);
+  EXPECT_TRUE(mentions(va, "tet " + std::to_string(t))) << allProblems(va);
   // Swap vertices and neighbours together: adjacency still matches as sets,
   // but the tet is now inverted relative to its neighbours.
   auto b = m;
   std::swap(b.tetVertex[t][0], b.tetVertex[t][1]);
   std::swap(b.tetNeighbor[t][0], b.tetNeighbor[t][1]);
-  const Validation3 vb = validate3(b);
+  const Validation vb = validate3(b);
   EXPECT_FALSE(vb.ok);
-  EXPECT_TRUE(mentions(vb, "inconsistently oriented")) << all(vb);
+  EXPECT_TRUE(mentions(vb, "inconsistently oriented")) << allProblems(vb);
 }
 
 TEST(Validate3, InvertedTetFromAMovedVertexIsCaught) {
@@ -103,9 +96,10 @@ TEST(Validate3, InvertedTetFromAMovedVertexIsCaught) {
   const dvec3 centroid = (m.points[tv[f[0]]] + m.points[tv[f[1]]] + m.points[tv[f[2]]]) / 3.0;
   m.points[v] = centroid + (centroid - m.points[v]);
   ASSERT_LT(pred::orient3d(m.points[tv[0]], m.points[tv[1]], m.points[tv[2]], m.points[tv[3]]), 0);
-  const Validation3 r = validate3(m);
+  const Validation r = validate3(m);
   EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(mentions(r, "tet " + std::to_string(t)) && mentions(r, "inverted")) << all(r);
+  EXPECT_TRUE(mentions(r, "tet " + std::to_string(t)) && mentions(r, "inverted")) << allProblems(r);
+  EXPECT_GE(r.notPositive, 1u);
 }
 
 TEST(Validate3, FlatTetIsCaught) {
@@ -125,9 +119,10 @@ TEST(Validate3, FlatTetIsCaught) {
   const int i = m.indexOf(t, centre);
   const auto& tv = m.tetVertex[t];
   m.points[centre] = (m.points[tv[kFaceVertex[i][0]]] + m.points[tv[kFaceVertex[i][1]]]) / 2.0;
-  const Validation3 r = validate3(m);
+  const Validation r = validate3(m);
   EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(mentions(r, "flat")) << all(r);
+  EXPECT_TRUE(mentions(r, "flat")) << allProblems(r);
+  EXPECT_GE(r.notPositive, 1u);
 }
 
 TEST(Validate3, BrokenNeighbourLinksAreCaught) {
@@ -136,21 +131,21 @@ TEST(Validate3, BrokenNeighbourLinksAreCaught) {
   ASSERT_NE(m.tetNeighbor[t][2], u);
   auto a = m;
   a.tetNeighbor[t][2] = u; // one-sided link to an unrelated tet
-  const Validation3 va = validate3(a);
+  const Validation va = validate3(a);
   EXPECT_FALSE(va.ok);
-  EXPECT_TRUE(mentions(va, "does not have it back")) << all(va);
+  EXPECT_TRUE(mentions(va, "does not have it back")) << allProblems(va);
 
   auto b = m;
   b.tetNeighbor[t][1] = kNoTet;
-  const Validation3 vb = validate3(b);
+  const Validation vb = validate3(b);
   EXPECT_FALSE(vb.ok);
-  EXPECT_TRUE(mentions(vb, "not a live tet")) << all(vb);
+  EXPECT_TRUE(mentions(vb, "not a live tet")) << allProblems(vb);
 
   auto c = m;
   c.tetVertex[t][3] = static_cast<VertexId>(c.points.size() + 5); // out of range: no crash
-  const Validation3 vc = validate3(c);
+  const Validation vc = validate3(c);
   EXPECT_FALSE(vc.ok);
-  EXPECT_TRUE(mentions(vc, "refers to vertex")) << all(vc);
+  EXPECT_TRUE(mentions(vc, "refers to vertex")) << allProblems(vc);
 }
 
 TEST(Validate3, WrongVertexTetAndBoundaryFlagsAreCaught) {
@@ -163,15 +158,15 @@ TEST(Validate3, WrongVertexTetAndBoundaryFlagsAreCaught) {
       a.vertexTet[v] = t;
       break;
     }
-  const Validation3 va = validate3(a);
+  const Validation va = validate3(a);
   EXPECT_FALSE(va.ok);
-  EXPECT_TRUE(mentions(va, "vertexTet of vertex " + std::to_string(v))) << all(va);
+  EXPECT_TRUE(mentions(va, "vertexTet of vertex " + std::to_string(v))) << allProblems(va);
 
   auto b = m;
   b.vertexFlags[v] |= kVertexBoundary;
-  const Validation3 vb = validate3(b);
+  const Validation vb = validate3(b);
   EXPECT_FALSE(vb.ok);
-  EXPECT_TRUE(mentions(vb, "flagged boundary")) << all(vb);
+  EXPECT_TRUE(mentions(vb, "flagged boundary")) << allProblems(vb);
 }
 
 // Two tets on one face whose apexes lie so that the segment between them
@@ -180,11 +175,11 @@ TEST(Validate3, NonConvexHullIsCaught) {
   const std::vector<dvec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 1}, {2, 2, -0.1}};
   const std::vector<Tet> tets{{0, 1, 2, 3}, {0, 1, 2, 4}};
   const TetComplex m = TetComplex::fromTets(p, tets);
-  const Validation3 r = validate3(m, {.requireDelaunay = false, .requireConvexHull = true});
+  const Validation r = validate3(m, {.requireDelaunay = false, .requireConvexHull = true});
   EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(mentions(r, "not convex")) << all(r);
-  const Validation3 relaxed = validate3(m, {.requireDelaunay = false, .requireConvexHull = false});
-  EXPECT_TRUE(relaxed.ok) << all(relaxed);
+  EXPECT_TRUE(mentions(r, "not convex")) << allProblems(r);
+  const Validation relaxed = validate3(m, {.requireDelaunay = false, .requireConvexHull = false});
+  EXPECT_TRUE(relaxed.ok) << allProblems(relaxed);
 }
 
 // A flat triangle with one apex on each side, so close that each apex is
@@ -194,11 +189,14 @@ TEST(Validate3, NonDelaunayFaceIsCaught) {
   const std::vector<dvec3> p{{-10, -10, 0}, {10, -10, 0}, {0, 10, 0}, {0, 0, 1}, {0, 0, -1}};
   const std::vector<Tet> tets{{0, 1, 2, 3}, {0, 1, 2, 4}};
   const TetComplex m = TetComplex::fromTets(p, tets);
-  const Validation3 r = validate3(m);
+  const Validation r = validate3(m);
   EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(mentions(r, "not locally Delaunay")) << all(r);
-  const Validation3 relaxed = validate3(m, {.requireDelaunay = false});
-  EXPECT_TRUE(relaxed.ok) << all(relaxed);
+  EXPECT_TRUE(mentions(r, "not locally Delaunay")) << allProblems(r);
+  EXPECT_EQ(r.notDelaunay, 1u);
+  EXPECT_EQ(r.notPositive, 0u);
+  const Validation relaxed = validate3(m, {.requireDelaunay = false});
+  EXPECT_TRUE(relaxed.ok) << allProblems(relaxed);
+  EXPECT_EQ(relaxed.notDelaunay, 0u);
   // The construction gives the Delaunay one: three tets around edge 3-4.
   const auto d = delaunay3(p);
   EXPECT_TRUE(validate3(d.mesh).ok);
@@ -228,12 +226,12 @@ TEST(Validate3, MovedVertexBreakingDelaunayIsCaught) {
       for (VertexId w = 0; w < m.vertexCount() && empty; ++w)
         empty =
             pred::insphere(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]], m.points[w]) <= 0;
-    const Validation3 r = validate3(m);
+    const Validation r = validate3(m);
     if (empty)
       continue;
     ++nonDelaunay;
     EXPECT_FALSE(r.ok) << "vertex " << v;
-    EXPECT_TRUE(mentions(r, "not locally Delaunay")) << all(r);
+    EXPECT_TRUE(mentions(r, "not locally Delaunay")) << allProblems(r);
     EXPECT_TRUE(validate3(m, {.requireDelaunay = false}).ok);
   }
   EXPECT_GE(nonDelaunay, 1); // the experiment did produce non-Delaunay cases
@@ -244,20 +242,20 @@ TEST(Validate3, DisconnectedComplexFailsEuler) {
                              {5, 0, 0}, {6, 0, 0}, {5, 1, 0}, {5, 0, 1}};
   const std::vector<Tet> tets{{0, 1, 2, 3}, {4, 5, 6, 7}};
   const TetComplex m = TetComplex::fromTets(p, tets);
-  const Validation3 r = validate3(m, {.requireDelaunay = false, .requireConvexHull = false});
+  const Validation r = validate3(m, {.requireDelaunay = false, .requireConvexHull = false});
   EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(mentions(r, "Euler")) << all(r);
+  EXPECT_TRUE(mentions(r, "Euler")) << allProblems(r);
 }
 
 TEST(Validate3, ManyProblemsAreListedBriefly) {
   auto m = delaunay3(randomPoints(300, 8)).mesh;
   for (auto& f : m.vertexFlags)
     f ^= kVertexBoundary; // every flag wrong
-  const Validation3 r = validate3(m);
+  const Validation r = validate3(m);
   EXPECT_FALSE(r.ok);
   EXPECT_LE(r.problems.size(), 11u);
   EXPECT_GE(r.problems.size(), 10u);
-  EXPECT_NE(r.problems.back().find("more problems"), std::string::npos) << all(r);
+  EXPECT_NE(r.problems.back().find("more problems"), std::string::npos) << allProblems(r);
 }
 
 } // namespace

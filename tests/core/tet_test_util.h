@@ -3,6 +3,7 @@
 // tests (construction, validation, flips, vertex removal and relocation).
 #include "core/tet/tet_complex.h"
 #include "core/tet/validate3.h"
+#include "validation_test_util.h" // passes
 
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>
@@ -67,15 +68,5 @@ struct ComplexState {
         vertexFlags(m.vertexFlags), live(m.liveTetCount()) {}
   bool operator==(const ComplexState&) const = default;
 };
-
-// Success, or a failure listing the validator's problems.
-inline ::testing::AssertionResult passes(const Validation3& r) {
-  if (r.ok)
-    return ::testing::AssertionSuccess();
-  auto f = ::testing::AssertionFailure();
-  for (const auto& p : r.problems)
-    f << p << "; ";
-  return f;
-}
 
 } // namespace vdt::testing

@@ -37,8 +37,8 @@ TEST(FastScheme, EnergyNeverDecreasesAndMeshStaysDelaunay) {
     EXPECT_GE(r.energy, previous) << "iteration " << r.iteration;
     previous = r.energy;
     flips += r.flips;
-    const Validation2 v = validate2(opt.mesh());
-    ASSERT_TRUE(v.valid) << "after iteration " << r.iteration << ": " << v.problem;
+    const Validation v = validate2(opt.mesh());
+    ASSERT_TRUE(v.ok) << "after iteration " << r.iteration << ": " << v.firstProblem();
   }
   EXPECT_GT(flips, 0u) << "a random disk should need flips while it relaxes";
   // Boundary vertices did not move.
@@ -66,7 +66,7 @@ TEST_P(DiskRing1000, ReproducesTheThesisFindings) {
     opt.iterate();
   ASSERT_TRUE(opt.converged()) << "no convergence in " << opt.iterations() << " iterations";
   const Quality2 after = evaluate2(opt.mesh());
-  ASSERT_TRUE(validate2(opt.mesh()).valid);
+  ASSERT_TRUE(validate2(opt.mesh()).ok);
   EXPECT_TRUE(after.delaunay);
   EXPECT_EQ(after.inverted, 0u);
   EXPECT_GT(after.energy, before.energy);
@@ -132,8 +132,8 @@ TEST(ThesisScheme, RaisesTheEnergyOn100Points) {
   const double e0 = opt.energy();
   for (int k = 0; k < 20; ++k) {
     const IterationRecord2 r = opt.iterate();
-    const Validation2 v = validate2(opt.mesh());
-    ASSERT_TRUE(v.valid) << "after iteration " << r.iteration << ": " << v.problem;
+    const Validation v = validate2(opt.mesh());
+    ASSERT_TRUE(v.ok) << "after iteration " << r.iteration << ": " << v.firstProblem();
   }
   EXPECT_GT(opt.energy(), e0);
 }
@@ -160,7 +160,7 @@ TEST(ThesisScheme, VertexStepsAddUpToIterationsExactly) {
       EXPECT_NEAR(glm::length(s.to - s.from), o.step, 1e-12);
     }
     completed += s.iterationDone ? 1 : 0;
-    ASSERT_TRUE(validate2(byVertex.mesh()).valid);
+    ASSERT_TRUE(validate2(byVertex.mesh()).ok);
   }
   EXPECT_EQ(completed, 1);
   EXPECT_EQ(byVertex.verticesDoneThisIteration(), interior / 2);

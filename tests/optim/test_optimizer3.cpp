@@ -48,7 +48,7 @@ std::vector<std::array<VertexId, 4>> sortedTets(const TetComplex& m) {
 }
 
 void expectValidDelaunay(const TetComplex& m, int iteration) {
-  const Validation3 v = validate3(m);
+  const Validation v = validate3(m);
   ASSERT_TRUE(v.ok) << "after iteration " << iteration << ": "
                     << (v.problems.empty() ? std::string("?") : v.problems.front());
 }
@@ -127,7 +127,7 @@ TEST(Optimizer3Thesis, VertexStepsAddUpToIterationsExactly) {
     }
     flips += s.flips;
     completed += s.iterationDone ? 1 : 0;
-    const Validation3 v = validate3(byVertex.mesh());
+    const Validation v = validate3(byVertex.mesh());
     ASSERT_TRUE(v.ok) << "after vertex step " << steps << ": " << v.problems.front();
   }
   EXPECT_EQ(completed, 1);

@@ -65,7 +65,7 @@ bool idle(const OptimizationWorker3& w) {
     return ::testing::AssertionFailure() << "quality counts " << s.quality.simplices << " tets";
   try {
     const TetComplex c = TetComplex::fromTets(m.points, m.tets);
-    const Validation3 v = validate3(c);
+    const Validation v = validate3(c);
     if (!v.ok)
       return ::testing::AssertionFailure()
              << "iteration " << s.iteration << ": " << (v.problems.empty() ? "invalid" : v.problems.front());

@@ -61,11 +61,7 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   Optimizer2 optimizer(std::move(s.mesh), o);
   picture(optimizer.mesh(), 0, optimizer.energy(), "before");
   const IterationsRun run = runIterations(
-      optimizer, opts,
-      [](const Mesh2& mesh) {
-        const Validation2 v = validate2(mesh);
-        return v.valid ? std::string() : v.problem;
-      },
+      optimizer, opts, [](const Mesh2& mesh) { return validate2(mesh).firstProblem(); },
       [](const IterationRecord2&) { return ""; });
   const Quality2 after = evaluate2(optimizer.mesh());
 

@@ -44,11 +44,7 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   Optimizer3 optimizer(std::move(s.mesh), o);
   std::size_t stuckFaces = 0;
   const IterationsRun run = runIterations(
-      optimizer, opts,
-      [](const TetComplex& mesh) {
-        const Validation3 v = validate3(mesh);
-        return v.ok ? std::string() : v.problems.empty() ? std::string("?") : v.problems.front();
-      },
+      optimizer, opts, [](const TetComplex& mesh) { return validate3(mesh).firstProblem(); },
       [&](const IterationRecord3& r) {
         stuckFaces += r.stuckFaces;
         return r.stuckRepairs > 0 ? "  (flips stuck: rebuilt)" : "";

@@ -192,7 +192,7 @@ TetMesh TetComplex::toTetMesh() const {
 }
 
 bool TetComplex::isValid(bool requireDelaunay) const {
-  Validate3Options options;
+  ValidateOptions options;
   options.requireDelaunay = requireDelaunay;
   return validate3(*this, options).ok;
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace vdt {
 namespace {
@@ -13,26 +14,7 @@ namespace {
 using glm::dvec3;
 using predicates::orient3d;
 
-constexpr std::size_t kMaxProblems = 10;
-
-class Report {
-public:
-  explicit Report(Validation3& r) : r_(r) {}
-  void add(const std::string& what) {
-    r_.ok = false;
-    if (count_++ < kMaxProblems)
-      r_.problems.push_back(what);
-  }
-  std::size_t count() const { return count_; }
-  void finish() {
-    if (count_ > kMaxProblems)
-      r_.problems.push_back("... and " + std::to_string(count_ - kMaxProblems) + " more problems");
-  }
-
-private:
-  Validation3& r_;
-  std::size_t count_ = 0;
-};
+using Report = ValidationReport;
 
 std::string vertexName(VertexId v) {
   if (v == kInfinite)
@@ -191,7 +173,7 @@ void checkOrientation(const TetComplex& m, Report& rep) {
     const auto& v = m.tetVertex[t];
     const int o = orient3d(P[v[0]], P[v[1]], P[v[2]], P[v[3]]);
     if (o <= 0)
-      rep.add(tetName(m, t) + (o == 0 ? " is flat" : " is inverted"));
+      rep.addNotPositive(tetName(m, t) + (o == 0 ? " is flat" : " is inverted"));
   }
 }
 
@@ -199,7 +181,7 @@ void checkOrientation(const TetComplex& m, Report& rep) {
 // other ghost's finite vertex must not be beyond this ghost's hull face
 // (convexity) and, when coplanar with it, must not be inside its
 // circumcircle (the hull faces of a plane are Delaunay in that plane).
-void checkHull(const TetComplex& m, const Validate3Options& opt, Report& rep) {
+void checkHull(const TetComplex& m, const ValidateOptions& opt, Report& rep) {
   const auto& P = m.points;
   for (TetId g = 0; g < m.tetSlots(); ++g) {
     if (!m.isLive(g))
@@ -305,17 +287,17 @@ void checkDelaunay(const TetComplex& m, Report& rep) {
         continue; // each finite-finite face once
       const VertexId d = m.mirrorVertex(t, i);
       if (predicates::insphereSoS(P[v[0]], P[v[1]], P[v[2]], P[v[3]], P[d]) > 0)
-        rep.add("face " + std::to_string(i) + " of " + tetName(m, t) + " is not locally Delaunay: vertex " +
-                std::to_string(d) + " of " + tetName(m, n) + " is inside its circumsphere");
+        rep.addNotDelaunay("face " + std::to_string(i) + " of " + tetName(m, t) +
+                           " is not locally Delaunay: vertex " + std::to_string(d) + " of " + tetName(m, n) +
+                           " is inside its circumsphere");
     }
   }
 }
 
 } // namespace
 
-Validation3 validate3(const TetComplex& mesh, const Validate3Options& options) {
-  Validation3 r;
-  Report rep(r);
+Validation validate3(const TetComplex& mesh, const ValidateOptions& options) {
+  Report rep;
   checkIds(mesh, rep);
   if (rep.count() == 0)
     checkAdjacency(mesh, rep);
@@ -330,8 +312,7 @@ Validation3 validate3(const TetComplex& mesh, const Validate3Options& options) {
     if (options.requireDelaunay)
       checkDelaunay(mesh, rep);
   }
-  rep.finish();
-  return r;
+  return std::move(rep).finish();
 }
 
 } // namespace vdt

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 namespace vdt {
@@ -38,38 +39,75 @@ std::vector<int> hullPointsWithCollinear(const std::vector<glm::dvec2>& pts) {
   return hull;
 }
 
+// The convex hull's area by the shoelace formula over the hull vertices in
+// angular order (strict hull corners suffice; collinear points add no area).
+double convexHullArea(const std::vector<glm::dvec2>& pts) {
+  double hullArea = 0.0;
+  std::vector<int> idx(pts.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::sort(idx.begin(), idx.end(), [&](int a, int b) {
+    return pts[a].x < pts[b].x || (pts[a].x == pts[b].x && pts[a].y < pts[b].y);
+  });
+  std::vector<int> h;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t base = h.size();
+    for (std::size_t k = 0; k < idx.size(); ++k) {
+      const int i = pass == 0 ? idx[k] : idx[idx.size() - 1 - k];
+      while (h.size() >= base + 2 && orient2d(pts[h[h.size() - 2]], pts[h.back()], pts[i]) <= 0)
+        h.pop_back();
+      h.push_back(i);
+    }
+    h.pop_back();
+  }
+  for (std::size_t k = 0; k < h.size(); ++k) {
+    const auto& a = pts[h[k]];
+    const auto& b = pts[h[(k + 1) % h.size()]];
+    hullArea += 0.5 * (a.x * b.y - a.y * b.x);
+  }
+  return hullArea;
+}
+
+// The area inside the boundary loops (holes taken out) by the shoelace
+// formula: the boundary halfedges run clockwise, each opposite a
+// counter-clockwise triangle's.
+double enclosedArea(const Mesh2& mesh, const std::vector<glm::dvec2>& pts) {
+  double area = 0.0;
+  for (auto h : mesh.halfedges()) {
+    if (!mesh.is_boundary(h))
+      continue;
+    const auto& a = pts[static_cast<std::size_t>(mesh.from_vertex_handle(h).idx())];
+    const auto& b = pts[static_cast<std::size_t>(mesh.to_vertex_handle(h).idx())];
+    area -= 0.5 * (a.x * b.y - a.y * b.x);
+  }
+  return area;
+}
+
 } // namespace
 
-Validation2 validate2(const Mesh2& mesh, bool requireDelaunay) {
-  Validation2 r;
-  auto fail = [&](const std::string& what) {
-    if (r.valid)
-      r.problem = what;
-    r.valid = false;
-  };
-
+Validation validate2(const Mesh2& mesh, const ValidateOptions& options) {
+  ValidationReport rep;
   if (mesh.n_faces() == 0) {
-    fail("mesh has no triangles");
-    return r;
+    rep.add("mesh has no triangles");
+    return std::move(rep).finish();
   }
   for (auto h : mesh.halfedges()) {
     if (mesh.opposite_halfedge_handle(mesh.opposite_halfedge_handle(h)) != h)
-      fail("opposite of opposite differs");
+      rep.add("opposite of opposite differs");
     if (mesh.prev_halfedge_handle(mesh.next_halfedge_handle(h)) != h)
-      fail("prev of next differs");
+      rep.add("prev of next differs");
     if (mesh.from_vertex_handle(h) != mesh.to_vertex_handle(mesh.opposite_halfedge_handle(h)))
-      fail("halfedge endpoints disagree with its opposite");
+      rep.add("halfedge endpoints disagree with its opposite");
     if (!mesh.is_boundary(h)) {
       auto n3 = mesh.next_halfedge_handle(mesh.next_halfedge_handle(mesh.next_halfedge_handle(h)));
       if (n3 != h)
-        fail("a face is not a triangle");
+        rep.add("a face is not a triangle");
       if (mesh.face_handle(mesh.next_halfedge_handle(h)) != mesh.face_handle(h))
-        fail("face cycle leaves its face");
+        rep.add("face cycle leaves its face");
     }
   }
   for (auto v : mesh.vertices())
     if (mesh.is_isolated(v))
-      fail("isolated vertex " + std::to_string(v.idx()));
+      rep.add("isolated vertex " + std::to_string(v.idx()));
 
   std::vector<glm::dvec2> pts(mesh.n_vertices());
   for (auto v : mesh.vertices())
@@ -81,14 +119,12 @@ Validation2 validate2(const Mesh2& mesh, bool requireDelaunay) {
     const glm::dvec2 a = pts[static_cast<std::size_t>((fv++)->idx())];
     const glm::dvec2 b = pts[static_cast<std::size_t>((fv++)->idx())];
     const glm::dvec2 c = pts[static_cast<std::size_t>(fv->idx())];
-    if (orient2d(a, b, c) <= 0) {
-      ++r.nonPositiveTriangles;
-      fail("triangle " + std::to_string(f.idx()) + " is not positively oriented");
-    }
+    if (orient2d(a, b, c) <= 0)
+      rep.addNotPositive("triangle " + std::to_string(f.idx()) + " is not positively oriented");
     area += 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
   }
 
-  // One boundary loop, holding exactly the hull points.
+  // One boundary loop, holding exactly the hull points when the hull is required.
   std::vector<char> onBoundary(pts.size(), 0);
   std::size_t loops = 0;
   std::vector<char> seen(mesh.n_halfedges(), 0);
@@ -102,53 +138,31 @@ Validation2 validate2(const Mesh2& mesh, bool requireDelaunay) {
     }
   }
   if (loops != 1)
-    fail("expected one boundary loop, found " + std::to_string(loops));
-  const std::vector<int> hull = hullPointsWithCollinear(pts);
-  std::vector<char> onHull(pts.size(), 0);
-  for (int i : hull)
-    onHull[static_cast<std::size_t>(i)] = 1;
-  if (onHull != onBoundary)
-    fail("boundary vertices differ from the convex hull's points");
+    rep.add("expected one boundary loop, found " + std::to_string(loops));
+  if (options.requireConvexHull) {
+    const std::vector<int> hull = hullPointsWithCollinear(pts);
+    std::vector<char> onHull(pts.size(), 0);
+    for (int i : hull)
+      onHull[static_cast<std::size_t>(i)] = 1;
+    if (onHull != onBoundary)
+      rep.add("boundary vertices differ from the convex hull's points");
+  }
 
   const long euler = static_cast<long>(mesh.n_vertices()) - static_cast<long>(mesh.n_edges()) +
                      static_cast<long>(mesh.n_faces());
   if (euler != 1)
-    fail("Euler characteristic " + std::to_string(euler) + ", a disk has 1");
+    rep.add("Euler characteristic " + std::to_string(euler) + ", a disk has 1");
 
-  // Hull area by the shoelace formula over the hull vertices in angular
-  // order (strict hull corners suffice; collinear points add no area).
-  double hullArea = 0.0;
-  {
-    std::vector<int> idx(pts.size());
-    std::iota(idx.begin(), idx.end(), 0);
-    std::sort(idx.begin(), idx.end(), [&](int a, int b) {
-      return pts[a].x < pts[b].x || (pts[a].x == pts[b].x && pts[a].y < pts[b].y);
-    });
-    std::vector<int> h;
-    for (int pass = 0; pass < 2; ++pass) {
-      const std::size_t base = h.size();
-      for (std::size_t k = 0; k < idx.size(); ++k) {
-        const int i = pass == 0 ? idx[k] : idx[idx.size() - 1 - k];
-        while (h.size() >= base + 2 && orient2d(pts[h[h.size() - 2]], pts[h.back()], pts[i]) <= 0)
-          h.pop_back();
-        h.push_back(i);
-      }
-      h.pop_back();
-    }
-    for (std::size_t k = 0; k < h.size(); ++k) {
-      const auto& a = pts[h[k]];
-      const auto& b = pts[h[(k + 1) % h.size()]];
-      hullArea += 0.5 * (a.x * b.y - a.y * b.x);
-    }
-  }
-  if (!(std::abs(area - hullArea) <= 1e-9 * std::abs(hullArea))) {
+  const double expected = options.requireConvexHull ? convexHullArea(pts) : enclosedArea(mesh, pts);
+  if (!(std::abs(area - expected) <= 1e-9 * std::abs(expected))) {
     std::ostringstream s;
     s.precision(17);
-    s << "triangle areas sum to " << area << ", hull area is " << hullArea;
-    fail(s.str());
+    s << "triangle areas sum to " << area
+      << (options.requireConvexHull ? ", hull area is " : ", the boundary encloses ") << expected;
+    rep.add(s.str());
   }
 
-  if (requireDelaunay) {
+  if (options.requireDelaunay) {
     for (auto e : mesh.edges()) {
       if (mesh.is_boundary(e))
         continue;
@@ -159,13 +173,11 @@ Validation2 validate2(const Mesh2& mesh, bool requireDelaunay) {
           pts[static_cast<std::size_t>(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)).idx())];
       const auto& d = pts[static_cast<std::size_t>(
           mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h))).idx())];
-      if (incircle(a, b, c, d) > 0) {
-        ++r.nonDelaunayEdges;
-        fail("edge " + std::to_string(e.idx()) + " is not locally Delaunay");
-      }
+      if (incircle(a, b, c, d) > 0)
+        rep.addNotDelaunay("edge " + std::to_string(e.idx()) + " is not locally Delaunay");
     }
   }
-  return r;
+  return std::move(rep).finish();
 }
 
 } // namespace vdt
