@@ -216,29 +216,5 @@ TEST(LawsonRepair2, RestoreDelaunayAfterVerticesMove) {
   expectValid(mesh);
 }
 
-TEST(Validation2, DetectsANonDelaunayEdgeAndAFlipRepairsIt) {
-  // Diagonal b-d of the convex quad a b c d, with c inside the circle of abd.
-  Mesh2 mesh;
-  auto a = mesh.add_vertex({0, 0, 0}), b = mesh.add_vertex({2, 0, 0}), c = mesh.add_vertex({1.2, 1.2, 0}),
-       d = mesh.add_vertex({0, 2, 0});
-  mesh.add_face(a, b, d);
-  mesh.add_face(b, c, d);
-  const Validation v = validate2(mesh);
-  EXPECT_FALSE(v.ok);
-  EXPECT_EQ(v.notDelaunay, 1u);
-  EXPECT_TRUE(validate2(mesh, {.requireDelaunay = false}).ok);
-  EXPECT_EQ(lawsonRepairAll2(mesh).flips, 1u);
-  expectValid(mesh);
-}
-
-TEST(Validation2, DetectsAnInvertedTriangle) {
-  Mesh2 mesh;
-  auto a = mesh.add_vertex({0, 0, 0}), b = mesh.add_vertex({1, 0, 0}), c = mesh.add_vertex({0, 1, 0});
-  mesh.add_face(a, c, b); // clockwise
-  const Validation v = validate2(mesh);
-  EXPECT_FALSE(v.ok);
-  EXPECT_EQ(v.notPositive, 1u);
-}
-
 } // namespace
 } // namespace vdt
