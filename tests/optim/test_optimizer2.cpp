@@ -154,7 +154,7 @@ TEST(ThesisScheme, VertexStepsAddUpToIterationsExactly) {
   // visit vertices in the same order.
   for (; steps < interior + interior / 2; ++steps) {
     const VertexStep2 s = byVertex.stepVertex();
-    ASSERT_GE(s.vertex, 0);
+    ASSERT_NE(s.vertex, VertexStep2::kNone);
     moved += s.moved ? 1 : 0;
     if (s.moved) {
       EXPECT_NEAR(glm::length(s.to - s.from), o.step, 1e-12);

@@ -116,7 +116,7 @@ TEST(Optimizer3Thesis, VertexStepsAddUpToIterationsExactly) {
   int completed = 0;
   for (std::size_t steps = 0; steps < interior + interior / 2; ++steps) {
     const VertexStep3 s = byVertex.stepVertex();
-    ASSERT_NE(s.vertex, kNoVertex);
+    ASSERT_NE(s.vertex, VertexStep3::kNone);
     ASSERT_FALSE(byVertex.mesh().isBoundary(s.vertex));
     EXPECT_EQ(byVertex.mesh().points[s.vertex], s.to);
     if (s.moved) {
@@ -125,7 +125,7 @@ TEST(Optimizer3Thesis, VertexStepsAddUpToIterationsExactly) {
     } else {
       EXPECT_EQ(s.to, s.from);
     }
-    flips += s.flips;
+    flips += s.repair.flips;
     completed += s.iterationDone ? 1 : 0;
     const Validation3 v = validate3(byVertex.mesh());
     ASSERT_TRUE(v.ok) << "after vertex step " << steps << ": " << v.problems.front();

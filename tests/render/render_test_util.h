@@ -1,7 +1,7 @@
 #pragma once
 // Small meshes built by hand and pixel comparisons for the render tests.
 #include "core/tet/tet_mesh.h"
-#include "core/tri/snapshot2.h"
+#include "core/tri/mesh_state2.h"
 #include "render/gl/image.h"
 
 #include <glm/vec3.hpp>
@@ -19,9 +19,9 @@ namespace vdt::render::testing {
 // The unit square split along its diagonal (0,0)-(1,1) into a lower-right
 // triangle 0 (energy ratio lowValue) and an upper-left triangle 1
 // (highValue); vertex 0 at (0,0) fixed. Offset moves the whole mesh.
-inline Snapshot2 twoTriangles(float lowValue = 0.85f, float highValue = 0.98f,
-                              glm::dvec2 offset = {0.0, 0.0}) {
-  Snapshot2 s;
+inline MeshState2 twoTriangles(float lowValue = 0.85f, float highValue = 0.98f,
+                               glm::dvec2 offset = {0.0, 0.0}) {
+  MeshState2 s;
   s.positions = {offset + glm::dvec2(0, 0), offset + glm::dvec2(1, 0), offset + glm::dvec2(1, 1),
                  offset + glm::dvec2(0, 1)};
   s.triangles = {{0, 1, 2}, {0, 2, 3}};

@@ -24,7 +24,7 @@ namespace {
 constexpr int W = 400, H = 300;
 
 // Where mesh point p lands in a picture rendered with renderPicture2's framing.
-glm::dvec2 pixelOf(const Snapshot2& s, const Style2& style, int w, int h, glm::dvec2 p) {
+glm::dvec2 pixelOf(const MeshState2& s, const Style2& style, int w, int h, glm::dvec2 p) {
   return fitView2(Box2::of(s.positions), style, w, h).meshToPixel(p, w, h);
 }
 
@@ -47,7 +47,7 @@ int countNear(const Image& image, PixelRect r, const std::array<int, 3>& c, int 
 } // namespace
 
 TEST(MeshRenderer2, TrianglesAreFilledWithTheColourOfTheirValue) {
-  const Snapshot2 s = twoTriangles(0.85f, 0.98f);
+  const MeshState2 s = twoTriangles(0.85f, 0.98f);
   const Style2 style; // energy ratio in [0.8, 1]
   const Image image = renderPicture2(s, style, W, H);
   ASSERT_EQ(image.width, W);
@@ -63,7 +63,7 @@ TEST(MeshRenderer2, TrianglesAreFilledWithTheColourOfTheirValue) {
 }
 
 TEST(MeshRenderer2, OtherQuantitiesAndRanges) {
-  Snapshot2 s = twoTriangles();
+  MeshState2 s = twoTriangles();
   s.minAngleDeg = {15.0f, 45.0f};
   Style2 style;
   style.quantity = Quantity2::MinAngle; // [0, 60] degrees
@@ -93,7 +93,7 @@ TEST(MeshRenderer2, OtherQuantitiesAndRanges) {
 }
 
 TEST(MeshRenderer2, BackgroundOutsideTheMesh) {
-  const Snapshot2 s = twoTriangles();
+  const MeshState2 s = twoTriangles();
   Style2 style;
   style.background = {0.2f, 0.4f, 0.6f, 1.0f};
   const Image image = renderPicture2(s, style, W, H);
@@ -106,7 +106,7 @@ TEST(MeshRenderer2, BackgroundOutsideTheMesh) {
 }
 
 TEST(MeshRenderer2, EdgesAreDrawnOnSharedEdgesWhenOn) {
-  const Snapshot2 s = twoTriangles();
+  const MeshState2 s = twoTriangles();
   Style2 style;
   style.edgeWidth = 3.0f; // the pixel containing the point is then fully covered
   const glm::dvec2 mid = pixelOf(s, style, W, H, {0.5, 0.5}); // on the diagonal
@@ -130,7 +130,7 @@ TEST(MeshRenderer2, EdgesAreDrawnOnSharedEdgesWhenOn) {
 }
 
 TEST(MeshRenderer2, FixedVerticesAreMarked) {
-  const Snapshot2 s = twoTriangles(); // vertex 0 at (0, 0) is fixed
+  const MeshState2 s = twoTriangles(); // vertex 0 at (0, 0) is fixed
   Style2 style;
   style.showEdges = false;
   Image image = renderPicture2(s, style, W, H);
@@ -150,7 +150,7 @@ TEST(MeshRenderer2, FixedVerticesAreMarked) {
 }
 
 TEST(MeshRenderer2, FlippedEdgesAndHighlightedTriangle) {
-  Snapshot2 s = twoTriangles();
+  MeshState2 s = twoTriangles();
   s.flippedEdges = {{2, 0}};
   Style2 style;
   Image image = renderPicture2(s, style, W, H);
@@ -172,7 +172,7 @@ TEST(MeshRenderer2, FlippedEdgesAndHighlightedTriangle) {
 }
 
 TEST(MeshRenderer2, NotANumberShowsTheNanColour) {
-  const Snapshot2 s = twoTriangles(std::numeric_limits<float>::quiet_NaN(), 0.9f);
+  const MeshState2 s = twoTriangles(std::numeric_limits<float>::quiet_NaN(), 0.9f);
   const Style2 style;
   const Image image = renderPicture2(s, style, W, H);
   EXPECT_LE(maxDifference(pixelAt(image, pixelOf(s, style, W, H, {2.0 / 3, 1.0 / 3})), rgb(style.nanColor)),
@@ -186,7 +186,7 @@ TEST(MeshRenderer2, FarFromTheOriginLooksTheSame) {
   // Positions are uploaded relative to the mesh, so a square at 10^6 keeps
   // its sub-pixel geometry (absolute floats would be off by ~12 pixels here).
   const glm::dvec2 offset{1.0e6, -2.0e6};
-  const Snapshot2 near = twoTriangles(), far = twoTriangles(0.85f, 0.98f, offset);
+  const MeshState2 near = twoTriangles(), far = twoTriangles(0.85f, 0.98f, offset);
   Style2 style;
   style.edgeWidth = 3.0f;
   const Image a = renderPicture2(near, style, W, H), b = renderPicture2(far, style, W, H);
@@ -197,7 +197,7 @@ TEST(MeshRenderer2, FarFromTheOriginLooksTheSame) {
 }
 
 TEST(MeshRenderer2, ColourBarFollowsTheColourMapWithLabels) {
-  const Snapshot2 s = twoTriangles();
+  const MeshState2 s = twoTriangles();
   Style2 style;
   style.textColor = {0.8f, 0.0f, 0.6f, 1.0f}; // unlike anything else in the picture
   const Image image = renderPicture2(s, style, W, H);
@@ -237,7 +237,7 @@ TEST(MeshRenderer2, ColourBarFollowsTheColourMapWithLabels) {
 }
 
 TEST(MeshRenderer2, DoubleSizeRenderHasTheSameColoursAtScaledPositions) {
-  const Snapshot2 s = twoTriangles(0.85f, 0.98f);
+  const MeshState2 s = twoTriangles(0.85f, 0.98f);
   Style2 one, two;
   two.uiScale = 2.0f;
   const Image a = renderPicture2(s, one, W, H);
@@ -255,7 +255,7 @@ TEST(MeshRenderer2, DoubleSizeRenderHasTheSameColoursAtScaledPositions) {
 }
 
 TEST(MeshRenderer2, FramebufferLargerThanTheContextGivesTheSamePicture) {
-  const Snapshot2 s = twoTriangles();
+  const MeshState2 s = twoTriangles();
   const Style2 style;
   const Image direct = renderPicture2(s, style, 640, 480);
 
@@ -280,7 +280,7 @@ TEST(MeshRenderer2, FramebufferLargerThanTheContextGivesTheSamePicture) {
 TEST(MeshRenderer2, UploadsOnlyWhatChanged) {
   OffscreenContext context(64, 64);
   MeshRenderer2 renderer;
-  Snapshot2 s = twoTriangles();
+  MeshState2 s = twoTriangles();
   const Style2 style;
   renderer.update(s);
   EXPECT_EQ(renderer.uploads().connectivity, 1u);
@@ -334,7 +334,7 @@ TEST(MeshRenderer2, DataRangeAndDisplayRange) {
   OffscreenContext context(16, 16);
   MeshRenderer2 renderer;
   EXPECT_FALSE(renderer.dataRange(Quantity2::EnergyRatio));
-  Snapshot2 s = twoTriangles(0.3f, std::numeric_limits<float>::quiet_NaN());
+  MeshState2 s = twoTriangles(0.3f, std::numeric_limits<float>::quiet_NaN());
   renderer.update(s);
   const auto r = renderer.dataRange(Quantity2::EnergyRatio);
   ASSERT_TRUE(r);
@@ -352,17 +352,17 @@ TEST(MeshRenderer2, EmptySnapshotAndBadInput) {
   OffscreenContext context(64, 64);
   MeshRenderer2 renderer;
   renderer.draw(View2{}, Style2{}, 64, 64); // before any update: background and legend only
-  Snapshot2 empty;
+  MeshState2 empty;
   renderer.update(empty);
   renderer.draw(View2{}, Style2{}, 64, 64);
   EXPECT_TRUE(renderer.bounds().empty());
 
-  Snapshot2 bad = twoTriangles();
+  MeshState2 bad = twoTriangles();
   bad.triangles[1][2] = 7;
   ++bad.connectivityVersion;
   EXPECT_THROW(renderer.update(bad), std::invalid_argument);
   // Missing per-triangle values are drawn as not-a-number, not read past the end.
-  Snapshot2 partial = twoTriangles();
+  MeshState2 partial = twoTriangles();
   partial.energyRatio.clear();
   const Image image = renderPicture2(partial, Style2{}, W, H);
   EXPECT_LE(maxDifference(pixelAt(image, pixelOf(partial, Style2{}, W, H, {2.0 / 3, 1.0 / 3})),
@@ -392,7 +392,7 @@ TEST(MeshRenderer2, EdgeCountOfAGrid) {
   // An n x n grid of squares, each split in two: (n+1)^2 vertices, 2n^2
   // triangles, n(n+1) horizontal + n(n+1) vertical + n^2 diagonal edges.
   const std::uint32_t n = 7;
-  Snapshot2 s;
+  MeshState2 s;
   for (std::uint32_t j = 0; j <= n; ++j)
     for (std::uint32_t i = 0; i <= n; ++i)
       s.positions.push_back({i, j});

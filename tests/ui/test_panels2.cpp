@@ -6,7 +6,7 @@
 #include "headless_panels.h"
 #include "optim/report/evaluate2.h"
 #include "optim/scheme/optimizer2.h"
-#include "optim/worker/snapshot_builder2.h"
+#include "optim/worker/snapshot2.h"
 #include "ui/panels/panels2.h"
 
 #include <gtest/gtest.h>
@@ -34,7 +34,7 @@ protected:
     energy0_ = evaluate2(mesh).energy;
     in_.snapshot = std::make_shared<const Snapshot2>(makeSnapshot2(mesh, 0, energy0_));
     in_.status.hasScene = true;
-    in_.status.initialEnergy = energy0_;
+    in_.status.initial.energy = energy0_;
     in_.status.energy = energy0_;
   }
   void drawFrame() override { drawPanels2(in_, state_, commands_); }
@@ -237,11 +237,11 @@ TEST_F(Panels2, RunHistoryFollowsIterationsAndResets) {
   Mesh2 mesh = diskMesh(200, 1);
   Optimizer2 opt(std::move(mesh), {});
   frame();
-  std::vector<IterationSummary2> history;
+  std::vector<HistoryRow> history;
   std::vector<double> minAngles{state_.run.current().angleMinDeg};
   for (int k = 0; k < 3; ++k) {
     const IterationRecord2 r = opt.iterate();
-    history.push_back({r.iteration, r.energy, r.maxDisplacement, r.flips, r.seconds});
+    history.push_back(historyRow(r));
     in_.snapshot =
         std::make_shared<const Snapshot2>(makeSnapshot2(opt.mesh(), r.iteration, r.energy, r.flippedEdges));
     in_.status.iteration = r.iteration;

@@ -23,12 +23,11 @@ protected:
     HeadlessPanels::SetUp();
     const TetComplex mesh = delaunay3(makeScene({"cube", 300, 1})).mesh;
     auto s = std::make_shared<Snapshot3>(makeSnapshot3(mesh, 0, 123.0));
-    s->initialHistogram = std::make_shared<const std::vector<std::size_t>>(s->quality.dihedralHistogram);
     in_.snapshot = s;
     in_.status.hasScene = true;
-    in_.status.initialEnergy = 123.0;
+    in_.status.initial.energy = 123.0;
     in_.status.energy = 123.0;
-    in_.status.initialMinDihedralDeg = s->quality.dihedralMinDeg;
+    in_.status.initial.minAngleDeg = s->quality.dihedralMinDeg;
     in_.shownTets = s->quality.simplices / 2;
   }
   void drawFrame() override { drawPanels3(in_, state_, commands_); }
@@ -239,20 +238,20 @@ TEST(Panels3Pieces, MergeBinsKeepsTheCounts) {
 }
 
 TEST(Panels3Pieces, SeriesStartAtIterationZero) {
-  WorkerStatus3 st;
+  WorkerStatus st;
   std::vector<double> x, y;
   energySeries3(st, {}, false, x, y);
   EXPECT_TRUE(x.empty()) << "no scene, no curve";
   st.hasScene = true;
-  st.initialEnergy = 10.0;
-  st.initialMinDihedralDeg = 1.5;
-  std::vector<IterationSummary3> h(2);
+  st.initial.energy = 10.0;
+  st.initial.minAngleDeg = 1.5;
+  std::vector<HistoryRow> h(2);
   h[0].iteration = 1;
   h[0].energy = 12.0;
-  h[0].minDihedralDeg = 3.0;
+  h[0].minAngleDeg = 3.0;
   h[1].iteration = 2;
   h[1].energy = 13.0;
-  h[1].minDihedralDeg = 4.0;
+  h[1].minAngleDeg = 4.0;
   energySeries3(st, h, false, x, y);
   EXPECT_EQ(x, (std::vector<double>{0, 1, 2}));
   EXPECT_EQ(y, (std::vector<double>{10, 12, 13}));
@@ -261,9 +260,9 @@ TEST(Panels3Pieces, SeriesStartAtIterationZero) {
   minDihedralSeries3(st, h, false, x, y);
   EXPECT_EQ(x, (std::vector<double>{0, 1, 2}));
   EXPECT_EQ(y, (std::vector<double>{1.5, 3, 4}));
-  st.initialFracMinDihedralLt10 = 0.25;
-  h[0].fracMinDihedralLt10 = 0.125;
-  h[1].fracMinDihedralLt10 = 0.0;
+  st.initial.fracMinAngleLt10 = 0.25;
+  h[0].fracMinAngleLt10 = 0.125;
+  h[1].fracMinAngleLt10 = 0.0;
   minDihedralSeries3(st, h, true, x, y);
   EXPECT_EQ(y, (std::vector<double>{25, 12.5, 0})) << "in percent";
 }

@@ -6,7 +6,7 @@
 #include "core/tri/quality2.h"
 #include "optim/energy/triangle_energy.h"
 #include "optim/report/evaluate2.h"
-#include "optim/worker/snapshot_builder2.h"
+#include "optim/worker/snapshot2.h"
 #include "ui/panels/panel_energy.h"
 #include "ui/panels/snapshot_metrics2.h"
 #include "ui/widgets/plot_widget.h"
@@ -209,10 +209,10 @@ TEST(Inspector2, TriangleNumbers) {
 }
 
 TEST(EnergySeries, DeficitToTheBestEnergy) {
-  WorkerStatus2 st;
+  WorkerStatus st;
   st.hasScene = true;
-  st.initialEnergy = 10.0;
-  const std::vector<IterationSummary2> h{{1, 11.0, 0, 0, 0}, {2, 11.5, 0, 0, 0}, {3, 11.75, 0, 0, 0}};
+  st.initial.energy = 10.0;
+  const std::vector<HistoryRow> h{{1, 11.0, 0, 0, 0}, {2, 11.5, 0, 0, 0}, {3, 11.75, 0, 0, 0}};
   std::vector<double> x, y;
   energySeries2(st, h, false, x, y);
   EXPECT_EQ(x, (std::vector<double>{0, 1, 2, 3}));

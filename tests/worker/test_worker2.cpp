@@ -6,7 +6,7 @@
 #include "core/tri/delaunay2.h"
 #include "optim/report/evaluate2.h"
 #include "optim/scheme/optimizer2.h"
-#include "optim/worker/snapshot_builder2.h"
+#include "optim/worker/snapshot2.h"
 #include "optim/worker/worker2.h"
 
 #include <algorithm>
@@ -89,7 +89,7 @@ template <class Predicate> bool waitUntil(Predicate done, std::chrono::duration<
 
 bool waitIdleAt(const OptimizationWorker2& w, int iteration) {
   return waitUntil([&] {
-    const WorkerStatus2 s = w.status();
+    const WorkerStatus s = w.status();
     return s.idle && s.iteration == iteration && w.latest() && w.latest()->iteration == iteration;
   });
 }
@@ -106,7 +106,7 @@ TEST_P(WorkerStepping, StepOneAtATimeEqualsHeadlessIterations) {
   SnapshotPtr2 previous = worker.latest();
   EXPECT_TRUE(bitwiseEqual(previous->positions, positions(headless.mesh())));
   EXPECT_EQ(previous->energy, headless.energy());
-  EXPECT_EQ(worker.status().initialEnergy, headless.energy());
+  EXPECT_EQ(worker.status().initial.energy, headless.energy());
 
   constexpr int K = 12;
   for (int k = 1; k <= K; ++k) {
@@ -167,10 +167,10 @@ TEST(Worker2, VertexStepsShowEachMoveAndAddUpToAnIteration) {
     ASSERT_TRUE(waitUntil([&] { return worker.status().idle; }));
     const SnapshotPtr2 s = worker.latest();
     ASSERT_TRUE(s);
-    EXPECT_GE(s->movedVertex, 0);
+    EXPECT_NE(s->vertexStep.vertex, VertexStep2::kNone);
     if (k + 1 < interior) {
       EXPECT_EQ(s->iteration, 0);
-      EXPECT_EQ(s->verticesDone, int(k + 1));
+      EXPECT_EQ(s->verticesDone, k + 1);
     }
   }
   const SnapshotPtr2 done = worker.latest();
@@ -217,7 +217,7 @@ TEST(Worker2, PlayThenPauseLeavesAWholeIterationOnShow) {
   ASSERT_TRUE(waitUntil([&] { return worker.status().iteration >= 5; }));
   worker.pause(); // the iteration in flight completes and is published
   ASSERT_TRUE(waitUntil([&] { return worker.status().idle; }));
-  const WorkerStatus2 status = worker.status();
+  const WorkerStatus status = worker.status();
   const SnapshotPtr2 s = worker.latest();
   const auto history = worker.history();
   EXPECT_FALSE(status.playing);
@@ -244,8 +244,8 @@ TEST(Worker2, HistoryHasTheMinAngleOfEveryIterationAndSnapshotsKnowIterationZero
   const auto history = worker.history();
   ASSERT_EQ(history.size(), 6u);
   Optimizer2 headless(mesh, {});
-  EXPECT_DOUBLE_EQ(worker.status().initialMinAngleDeg, evaluate2(headless.mesh()).angleMinDeg);
-  for (const IterationSummary2& row : history) {
+  EXPECT_DOUBLE_EQ(worker.status().initial.minAngleDeg, evaluate2(headless.mesh()).angleMinDeg);
+  for (const HistoryRow& row : history) {
     headless.iterate();
     EXPECT_NEAR(row.minAngleDeg, evaluate2(headless.mesh()).angleMinDeg, 1e-9)
         << "iteration " << row.iteration;
@@ -263,7 +263,7 @@ TEST(Worker2, PlayStopsByItselfAtConvergence) {
   OptimizationWorker2 worker(mesh);
   worker.play();
   ASSERT_TRUE(waitUntil([&] { return worker.status().idle && worker.status().converged; }));
-  const WorkerStatus2 status = worker.status();
+  const WorkerStatus status = worker.status();
   EXPECT_FALSE(status.playing);
 
   Optimizer2 headless(mesh, {});

@@ -86,16 +86,15 @@ TEST(Worker3, FirstSnapshotIsIterationZeroOfTheScene) {
   EXPECT_TRUE(validSnapshot(*s));
   EXPECT_TRUE(s->quality.delaunay);
   EXPECT_EQ(s->quality.inverted, 0u);
-  ASSERT_NE(s->initialHistogram, nullptr);
-  EXPECT_EQ(*s->initialHistogram, s->quality.dihedralHistogram);
+  EXPECT_EQ(s->initial, nullptr) << "iteration 0 is its own starting state";
   const Optimizer3 reference(mesh, oneThread());
   EXPECT_DOUBLE_EQ(s->energy, reference.energy());
-  const WorkerStatus3 st = w.status();
+  const WorkerStatus st = w.status();
   EXPECT_TRUE(st.hasScene);
   EXPECT_EQ(st.iteration, 0);
-  EXPECT_DOUBLE_EQ(st.initialEnergy, reference.energy());
-  EXPECT_DOUBLE_EQ(st.initialMinDihedralDeg, s->quality.dihedralMinDeg);
-  EXPECT_DOUBLE_EQ(st.initialFracMinDihedralLt10, s->quality.fracMinDihedralLt10);
+  EXPECT_DOUBLE_EQ(st.initial.energy, reference.energy());
+  EXPECT_DOUBLE_EQ(st.initial.minAngleDeg, s->quality.dihedralMinDeg);
+  EXPECT_DOUBLE_EQ(st.initial.fracMinAngleLt10, s->quality.fracMinDihedralLt10);
   // Per-tet values are the tets' own: the smallest one is the mesh's minimum.
   double lo = 180.0;
   for (double d : s->values->minDihedralDeg)
@@ -130,6 +129,10 @@ TEST(Worker3, StepNGivesExactlyNHeadlessIterations) {
   EXPECT_DOUBLE_EQ(s->energy, reference.energy());
   EXPECT_EQ(s->last.flips, last.flips);
   EXPECT_TRUE(validSnapshot(*s));
+  // Later states carry the run's iteration 0, for the histogram overlay.
+  ASSERT_NE(s->initial, nullptr);
+  EXPECT_EQ(s->initial->iteration, 0);
+  EXPECT_EQ(s->initial->mesh->points, mesh.points);
 
   w.step(2);
   ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest()->iteration == 5; }));
@@ -152,7 +155,7 @@ TEST(Worker3, VertexStepsShowEachVertexAndAddUpToAnIteration) {
   for (std::size_t k = 0; k < interior; ++k) {
     w.stepVertex();
     ASSERT_TRUE(waitFor([&] {
-      return idle(w) && w.latest()->vertexStep.vertex != kNoVertex &&
+      return idle(w) && w.latest()->vertexStep.vertex != VertexStep3::kNone &&
              (w.latest()->verticesDone == k + 1 || w.latest()->iteration == 1);
     }));
     const SnapshotPtr3 s = w.latest();
@@ -175,7 +178,7 @@ TEST(Worker3, VertexStepsShowEachVertexAndAddUpToAnIteration) {
   ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest()->iteration == 2; }));
   headless.iterate();
   EXPECT_EQ(w.latest()->mesh->points, headless.mesh().points);
-  EXPECT_EQ(w.latest()->vertexStep.vertex, kNoVertex);
+  EXPECT_EQ(w.latest()->vertexStep.vertex, VertexStep3::kNone);
 }
 
 TEST(Worker3, ASnapshotStopsWhenCancelledAndIsWholeOtherwise) {
@@ -225,7 +228,7 @@ TEST(Worker3, EveryPublishedSnapshotIsValid) {
       },
       60s));
   EXPECT_GE(checked, 2);
-  EXPECT_GT(w.latest()->energy, w.status().initialEnergy) << "the optimiser raises the energy";
+  EXPECT_GT(w.latest()->energy, w.status().initial.energy) << "the optimiser raises the energy";
 }
 
 TEST(Worker3, PlayThenPauseStops) {
@@ -251,7 +254,7 @@ TEST(Worker3, ResetDuringALongIterationGoesBackToIterationZeroAtOnce) {
   OptimizationWorker3 w(bigMesh());
   ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest(); }, 60s));
   const SnapshotPtr3 initial = w.latest();
-  const double e0 = w.status().initialEnergy;
+  const double e0 = w.status().initial.energy;
   w.play();
   ASSERT_TRUE(waitFor([&] { return w.status().iteration >= 1; }, 60s));
   ASSERT_TRUE(waitFor([&] { return w.status().phase == WorkerPhase::Iterating; }, 60s));
@@ -262,7 +265,7 @@ TEST(Worker3, ResetDuringALongIterationGoesBackToIterationZeroAtOnce) {
   EXPECT_EQ(s->mesh, initial->mesh) << "the iteration-0 state, shared rather than copied";
   EXPECT_DOUBLE_EQ(s->energy, e0);
   EXPECT_NE(s->positionsVersion, initial->positionsVersion) << "a renderer sees the change";
-  const WorkerStatus3 st = w.status();
+  const WorkerStatus st = w.status();
   EXPECT_EQ(st.iteration, 0);
   EXPECT_FALSE(st.playing);
   EXPECT_DOUBLE_EQ(st.energy, e0);

@@ -21,18 +21,6 @@ std::string meshExtension(const std::string& format, const char* meshKind,
   return "." + chosen;
 }
 
-std::string historyHeader() {
-  return "iteration,energy,max_displacement,flips,seconds\n";
-}
-
-std::string historyRow(int iteration, double energy, double maxDisplacement, std::size_t flips,
-                       double seconds) {
-  char line[160];
-  std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%zu,%.6f\n", iteration, energy, maxDisplacement, flips,
-                seconds);
-  return line;
-}
-
 std::filesystem::path prepareOutputDirectory(const std::string& outDir) {
   std::error_code ec;
   std::filesystem::create_directories(outDir, ec);

@@ -5,7 +5,8 @@
 // history and progress, the pictures (which may fail without a GL context),
 // and the files and summary line of the run.
 #include "app/cli/commands.h"
-#include "optim/scheme/optimizer2.h" // parseScheme
+#include "optim/scheme/run_history.h"
+#include "optim/scheme/scheme.h"
 
 #include <chrono>
 #include <cstdio>
@@ -33,9 +34,6 @@ template <class Options> Options optimizerOptions(const OptimizeOptions& opts) {
 std::string meshExtension(const std::string& format, const char* meshKind,
                           std::initializer_list<const char*> formats);
 
-std::string historyHeader();
-std::string historyRow(int iteration, double energy, double maxDisplacement, std::size_t flips,
-                       double seconds);
 // Creates DIR (and parents); throws InputError with the reason when it cannot.
 std::filesystem::path prepareOutputDirectory(const std::string& outDir);
 
@@ -69,8 +67,9 @@ template <class Optimizer, class Problem, class OnIteration>
 IterationsRun runIterations(Optimizer& optimizer, const OptimizeOptions& opts, Problem&& problem,
                             OnIteration&& onIteration) {
   IterationsRun run;
-  run.history = historyHeader();
-  run.history += historyRow(0, optimizer.energy(), 0.0, 0, 0.0);
+  HistoryRow initial;
+  initial.energy = optimizer.energy();
+  run.history = historyCsvHeader() + historyCsvLine(initial);
   const auto start = std::chrono::steady_clock::now();
   auto lastReport = start;
   for (int k = 0; k < opts.iters && !optimizer.converged(); ++k) {
@@ -81,7 +80,7 @@ IterationsRun runIterations(Optimizer& optimizer, const OptimizeOptions& opts, P
       if (!what.empty())
         throw std::logic_error("mesh invalid after iteration " + std::to_string(r.iteration) + ": " + what);
     }
-    run.history += historyRow(r.iteration, r.energy, r.maxDisplacement, r.flips, r.seconds);
+    run.history += historyCsvLine(historyRow(r));
     const auto now = std::chrono::steady_clock::now();
     if (!opts.quiet &&
         (now - lastReport > std::chrono::seconds(1) || optimizer.converged() || k + 1 == opts.iters)) {

@@ -3,7 +3,7 @@
 #include "core/base/errors.h"
 #include "core/tet/quality3.h"
 #include "optim/report/evaluate3.h"
-#include "optim/worker/snapshot_builder2.h"
+#include "optim/worker/snapshot2.h"
 #include "render/draw/picture2.h"
 #include "render/draw/picture3.h"
 

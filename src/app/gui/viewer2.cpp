@@ -206,15 +206,15 @@ private:
 
   // A thesis vertex step: where the vertex was, where it went.
   void drawVertexStep() {
-    if (!snapshot_ || snapshot_->movedVertex < 0)
+    if (!snapshot_ || snapshot_->vertexStep.vertex == VertexStep2::kNone)
       return;
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    const ImVec2 from = toScreen(snapshot_->movedFrom), to = toScreen(snapshot_->movedTo);
+    const ImVec2 from = toScreen(snapshot_->vertexStep.from), to = toScreen(snapshot_->vertexStep.to);
     dl->AddCircle(from, 6.0f, IM_COL32(120, 120, 120, 255), 16, 2.0f);
     dl->AddLine(from, to, IM_COL32(220, 20, 60, 255), 2.0f);
     dl->AddCircleFilled(to, 5.0f, IM_COL32(220, 20, 60, 255));
     char label[64];
-    std::snprintf(label, sizeof label, "vertex %d (%d done)", snapshot_->movedVertex,
+    std::snprintf(label, sizeof label, "vertex %u (%zu done)", snapshot_->vertexStep.vertex,
                   snapshot_->verticesDone);
     dl->AddText(ImVec2(to.x + 8.0f, to.y - 8.0f), IM_COL32(20, 20, 20, 255), label);
   }
@@ -245,19 +245,6 @@ private:
       return;
     writeMesh2(e.path, meshOfSnapshot(*snapshot_));
     saySaved("mesh of iteration " + std::to_string(snapshot_->iteration), e.path);
-  }
-  void applyOne(const ui::ExportHistory& e) {
-    std::string csv = "iteration,energy,max_displacement,flips,seconds\n";
-    char line[160];
-    std::snprintf(line, sizeof line, "0,%.17g,0,0,0\n", status_.initialEnergy);
-    csv += line;
-    for (const auto& h : history_) {
-      std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%zu,%.6f\n", h.iteration, h.energy, h.maxDisplacement,
-                    h.flips, h.seconds);
-      csv += line;
-    }
-    writeTextAtomically(e.path, csv);
-    saySaved("history", e.path);
   }
 
   void load(SceneMesh2 scene) {

@@ -226,7 +226,7 @@ private:
   // The thesis scheme's last vertex step: the edges of the vertex's star
   // after its flips, where it was (ring) and is (dot), and its number.
   void drawVertexStep() {
-    if (!snapshot_ || snapshot_->vertexStep.vertex == kNoVertex)
+    if (!snapshot_ || snapshot_->vertexStep.vertex == VertexStep3::kNone)
       return;
     const VertexStep3& step = snapshot_->vertexStep;
     const TetMesh& m = *snapshot_->mesh;
@@ -365,20 +365,6 @@ private:
       return;
     writeMesh3(e.path, *snapshot_->mesh);
     saySaved("mesh of iteration " + std::to_string(snapshot_->iteration), e.path);
-  }
-  void applyOne(const ui::ExportHistory& e) {
-    std::string csv = "iteration,energy,max_displacement,flips,stuck_repairs,min_dihedral_deg,seconds\n";
-    char line[200];
-    std::snprintf(line, sizeof line, "0,%.17g,0,0,0,%.17g,0\n", status_.initialEnergy,
-                  status_.initialMinDihedralDeg);
-    csv += line;
-    for (const auto& h : history_) {
-      std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%zu,%zu,%.17g,%.6f\n", h.iteration, h.energy,
-                    h.maxDisplacement, h.flips, h.stuckRepairs, h.minDihedralDeg, h.seconds);
-      csv += line;
-    }
-    writeTextAtomically(e.path, csv);
-    saySaved("history", e.path);
   }
 
   void load(SceneMesh3 scene) {

@@ -3,7 +3,9 @@
 // for OptimizationWorker2 and OptimizationWorker3: this frame's snapshot,
 // status and history, and the panels' play / pause / step / reset.
 #include "app/gui/window_session.h"
-#include "optim/scheme/optimizer2.h" // parseScheme
+#include "core/base/atomic_file.h"
+#include "optim/scheme/run_history.h"
+#include "optim/scheme/scheme.h"
 #include "ui/panels/ui_commands.h"
 
 #include <cstdio>
@@ -89,6 +91,11 @@ protected:
   void applyOne(const ui::Reset&) {
     perFrame_ = 0;
     worker_.reset();
+  }
+  // The columns of `vdt optimize`'s history.csv, from this frame's history.
+  void applyOne(const ui::ExportHistory& e) {
+    writeTextAtomically(e.path, historyCsv(status_.initial, history_));
+    saySaved("history", e.path);
   }
   // Loading another scene ends a paced run, as it ends a free one.
   void stopPacing() { perFrame_ = 0; }

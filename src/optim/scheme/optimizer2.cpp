@@ -1,5 +1,7 @@
 #include "optim/scheme/optimizer2.h"
 
+#include "optim/scheme/optimizer_base_impl.h"
+
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/tri/flips2.h"
@@ -10,14 +12,10 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <string>
 
 namespace vdt {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // Per-vertex cap, as a fraction of the smallest altitude among the vertex's
 // triangles: if every vertex keeps within it, no triangle can flatten (up to
@@ -26,19 +24,8 @@ constexpr double kReach = 0.3;
 
 } // namespace
 
-Scheme parseScheme(const std::string& name) {
-  if (name == "fast")
-    return Scheme::Fast;
-  if (name == "thesis")
-    return Scheme::Thesis;
-  throw InputError("unknown scheme '" + name + "' (expected fast or thesis)");
-}
-
-Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options) : mesh_(std::move(mesh)), options_(options) {
-  if (options_.step <= 0.0)
-    options_.step = options_.scheme == Scheme::Thesis ? 1e-3 : 0.1;
-  arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
-                                : std::make_unique<tbb::task_arena>();
+Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options)
+    : OptimizerBase(options), mesh_(std::move(mesh)) {
   soup_ = TriangleSoup::fromMesh(mesh_);
   for (std::uint32_t v = 0; v < soup_.numVertices(); ++v)
     if (!soup_.fixed[v])
@@ -46,13 +33,17 @@ Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options) : mesh_(std::move(
   arena_->execute([&] { energy_ = meshEnergy2(soup_, soup_.pos, ws_); });
 }
 
-Optimizer2::~Optimizer2() = default;
-
-IterationRecord2 Optimizer2::iterate() {
-  IterationRecord2 rec;
-  arena_->execute([&] { rec = options_.scheme == Scheme::Fast ? iterateFast() : iterateThesis(); });
-  return rec;
+void Optimizer2::checkMesh(const Mesh2& mesh) {
+  if (mesh.n_faces() == 0)
+    throw InputError("the mesh has no triangles");
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+      throw InputError("vertex " + std::to_string(v.idx()) + " has a coordinate that is not a finite number");
+  }
 }
+
+Optimizer2::~Optimizer2() = default;
 
 void Optimizer2::localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const {
   meanEdge.assign(soup_.numVertices(), 0.0);
@@ -81,53 +72,45 @@ void Optimizer2::writeBack() {
   }
 }
 
-IterationRecord2 Optimizer2::iterateFast() {
-  const auto start = Clock::now();
-  // The mesh's side of fastIteration (fast_ascent.h).
-  struct Hooks {
-    Optimizer2& o;
-    double energyGradient(std::vector<glm::dvec2>& grad) {
-      return meshEnergyGradient2(o.soup_, o.soup_.pos, o.ws_, grad);
+// The mesh's side of fastIteration (fast_ascent.h).
+struct Optimizer2::FastHooks {
+  Optimizer2& o;
+  double energyGradient(std::vector<glm::dvec2>& grad) {
+    return meshEnergyGradient2(o.soup_, o.soup_.pos, o.ws_, grad);
+  }
+  double energy(const std::vector<glm::dvec2>& q) { return meshEnergy2(o.soup_, q, o.ws_); }
+  bool positive(const std::vector<glm::dvec2>& q) { return allTrianglesPositive(o.soup_, q, o.cancel_); }
+  void scales(std::vector<double>& h, std::vector<double>& reach) {
+    std::vector<double> hv, rv;
+    o.localScales(hv, rv);
+    h.resize(o.interior_.size());
+    reach.resize(o.interior_.size());
+    for (std::size_t i = 0; i < o.interior_.size(); ++i) {
+      h[i] = hv[o.interior_[i]];
+      reach[i] = rv[o.interior_[i]];
     }
-    double energy(const std::vector<glm::dvec2>& q) { return meshEnergy2(o.soup_, q, o.ws_); }
-    bool positive(const std::vector<glm::dvec2>& q) { return allTrianglesPositive(o.soup_, q, o.cancel_); }
-    void scales(std::vector<double>& h, std::vector<double>& reach) {
-      std::vector<double> hv, rv;
-      o.localScales(hv, rv);
-      h.resize(o.interior_.size());
-      reach.resize(o.interior_.size());
-      for (std::size_t i = 0; i < o.interior_.size(); ++i) {
-        h[i] = hv[o.interior_[i]];
-        reach[i] = rv[o.interior_[i]];
-      }
-    }
-    std::vector<glm::dvec2>& positions() { return o.soup_.pos; }
-    bool repair(IterationRecord2& rec) {
-      o.writeBack();
-      const std::vector<Mesh2::EdgeHandle> illegal = illegalEdges(o.mesh_, o.cancel_);
-      if (o.cancelRequested())
-        return false;
-      Repair2Stats flips = lawsonRepair2(o.mesh_, illegal);
-      if (flips.flips > 0)
-        o.soup_.updateConnectivity(o.mesh_);
-      rec.flips = flips.flips;
-      rec.flippedEdges = std::move(flips.flippedEdges);
-      return flips.flips > 0;
-    }
-    bool cancelled() const { return o.cancelRequested(); }
-  } hooks{*this};
-  IterationRecord2 rec = fastIteration<glm::dvec2, IterationRecord2>(ascent_, hooks, interior_, options_.step,
-                                                                     options_.tol, converged_);
-  if (rec.cancelled)
-    return rec;
-  ++iteration_;
-  energy_ = rec.energy;
-  rec.iteration = iteration_;
-  rec.seconds = since(start);
-  return rec;
+  }
+  std::vector<glm::dvec2>& positions() { return o.soup_.pos; }
+  bool repair(IterationRecord2& rec) {
+    o.writeBack();
+    const std::vector<Mesh2::EdgeHandle> illegal = illegalEdges(o.mesh_, o.cancel_);
+    if (o.cancelRequested())
+      return false;
+    Repair2Stats flips = lawsonRepair2(o.mesh_, illegal);
+    if (flips.flips > 0)
+      o.soup_.updateConnectivity(o.mesh_);
+    rec.flips = flips.flips;
+    rec.flippedEdges = std::move(flips.flippedEdges);
+    return flips.flips > 0;
+  }
+  bool cancelled() const { return o.cancelRequested(); }
+};
+
+Optimizer2::FastHooks Optimizer2::fastHooks() {
+  return FastHooks{*this};
 }
 
-bool Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord2& rec, VertexStep2* step) {
+void Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord2& rec, Step* step) {
   const Mesh2::VertexHandle v(static_cast<int>(vi));
   auto tick = Clock::now();
   glm::dvec2 g(0.0);
@@ -147,11 +130,11 @@ bool Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord2& rec, Verte
   const double len = glm::length(g);
   const glm::dvec2 old = pos2(mesh_, v);
   if (step) {
-    step->vertex = static_cast<int>(vi);
+    step->vertex = vi;
     step->from = step->to = old;
   }
   if (!(len > 0.0))
-    return false;
+    return;
   const glm::dvec2 moved = old + (options_.step / len) * g;
   // The thesis moves unconditionally; a move that would invert a triangle
   // is skipped here so the mesh stays valid (counted in rejectedMoves).
@@ -167,7 +150,7 @@ bool Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord2& rec, Verte
   rec.secondsMove += since(tick);
   if (!ok) {
     ++rec.rejectedMoves;
-    return false;
+    return;
   }
   mesh_.set_point(v, {moved.x, moved.y, 0.0});
   rec.maxDisplacement = std::max(rec.maxDisplacement, options_.step);
@@ -184,66 +167,16 @@ bool Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord2& rec, Verte
   if (step) {
     step->to = moved;
     step->moved = true;
-    step->flippedEdges = std::move(flips.flippedEdges);
+    step->repair.flips = flips.flips;
+    step->repair.flippedEdges = std::move(flips.flippedEdges);
   }
-  return true;
 }
 
-IterationRecord2 Optimizer2::finishThesisIteration() {
-  IterationRecord2 rec = std::move(pending_);
-  pending_ = {};
-  const auto tick = Clock::now();
+double Optimizer2::sweepEnergy() {
   soup_ = TriangleSoup::fromMesh(mesh_);
-  const double e0 = energy_;
-  energy_ = meshEnergy2(soup_, soup_.pos, ws_);
-  rec.secondsEnergy += since(tick);
-  if (cancelRequested()) { // the energy is meaningless then
-    rec.cancelled = true;
-    return rec;
-  }
-  ++iteration_;
-  const double rel = std::abs(energy_ - e0) / std::max(std::abs(e0), 1e-300);
-  converged_ = rel < options_.tol;
-  rec.iteration = iteration_;
-  rec.energy = energy_;
-  rec.seconds += since(tick);
-  cursor_ = 0;
-  return rec;
+  return meshEnergy2(soup_, soup_.pos, ws_);
 }
 
-IterationRecord2 Optimizer2::iterateThesis() {
-  // Goes on from where stepVertex() left off, so any mix of vertex steps
-  // and iterations visits the vertices in the same order.
-  const auto start = Clock::now();
-  for (; cursor_ < interior_.size(); ++cursor_) {
-    if (cancelRequested()) {
-      IterationRecord2 rec = std::move(pending_);
-      pending_ = {};
-      rec.cancelled = true;
-      return rec;
-    }
-    moveVertexThesis(interior_[cursor_], pending_, nullptr);
-  }
-  pending_.seconds += since(start);
-  return finishThesisIteration();
-}
-
-VertexStep2 Optimizer2::stepVertex() {
-  if (options_.scheme != Scheme::Thesis)
-    throw InputError(
-        "stepping one vertex needs the thesis scheme; the fast scheme moves all vertices at once");
-  VertexStep2 step;
-  arena_->execute([&] {
-    const auto start = Clock::now();
-    if (cursor_ < interior_.size())
-      moveVertexThesis(interior_[cursor_++], pending_, &step);
-    pending_.seconds += since(start);
-    if (cursor_ >= interior_.size()) {
-      step.iterationDone = true;
-      step.iteration = finishThesisIteration();
-    }
-  });
-  return step;
-}
+template class OptimizerBase<Optimizer2, glm::dvec2, Optimizer2Options, IterationRecord2>;
 
 } // namespace vdt

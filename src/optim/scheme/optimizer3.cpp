@@ -1,5 +1,7 @@
 #include "optim/scheme/optimizer3.h"
 
+#include "optim/scheme/optimizer_base_impl.h"
+
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/tet/delaunay3.h"
@@ -11,17 +13,13 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <string>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <utility>
 
 namespace vdt {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // Per-vertex cap, as a fraction of the smallest altitude from the vertex in
 // its tets: if only it moved, no tet could flatten; the exact check covers
@@ -31,11 +29,7 @@ constexpr double kReach = 0.3;
 } // namespace
 
 Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options)
-    : mesh_(std::move(mesh)), options_(options) {
-  if (options_.step <= 0.0)
-    options_.step = options_.scheme == Scheme::Thesis ? 1e-3 : 0.1;
-  arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
-                                : std::make_unique<tbb::task_arena>();
+    : OptimizerBase(options), mesh_(std::move(mesh)) {
   soup_ = TetSoup::fromComplex(mesh_);
   pos_ = mesh_.points;
   for (VertexId v = 0; v < mesh_.vertexCount(); ++v)
@@ -44,13 +38,17 @@ Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options)
   arena_->execute([&] { energy_ = meshEnergy3(soup_, pos_, ws_); });
 }
 
-Optimizer3::~Optimizer3() = default;
-
-IterationRecord3 Optimizer3::iterate() {
-  IterationRecord3 rec;
-  arena_->execute([&] { rec = options_.scheme == Scheme::Fast ? iterateFast() : iterateThesis(); });
-  return rec;
+void Optimizer3::checkMesh(const TetComplex& mesh) {
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+    const glm::dvec3& p = mesh.points[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw InputError("vertex " + std::to_string(v) + " has a coordinate that is not a finite number");
+  }
+  if (mesh.finiteTetCount() == 0)
+    throw InputError("the mesh has no tetrahedra");
 }
+
+Optimizer3::~Optimizer3() = default;
 
 void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const {
   // Per interior vertex (index into interior_), as FastAscent wants them.
@@ -116,43 +114,35 @@ void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec) 
   }
 }
 
-IterationRecord3 Optimizer3::iterateFast() {
-  const auto start = Clock::now();
-  // The complex's side of fastIteration (fast_ascent.h).
-  struct Hooks {
-    Optimizer3& o;
-    double energyGradient(std::vector<glm::dvec3>& grad) {
-      return meshEnergyGradient3(o.soup_, o.pos_, o.ws_, grad);
-    }
-    double energy(const std::vector<glm::dvec3>& q) { return meshEnergy3(o.soup_, q, o.ws_); }
-    bool positive(const std::vector<glm::dvec3>& q) { return allTetsPositive(o.soup_, q, o.cancel_); }
-    void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
-    std::vector<glm::dvec3>& positions() { return o.pos_; }
-    bool repair(IterationRecord3& rec) {
-      for (VertexId v : o.interior_)
-        o.mesh_.points[v] = o.pos_[v];
-      o.repair({}, rec);
-      if (o.cancelRequested())
-        return false;
-      const bool changed = rec.flips > 0 || rec.stuckRepairs > 0 || o.options_.alwaysRebuild;
-      if (changed)
-        o.soup_.updateConnectivity(o.mesh_);
-      return changed;
-    }
-    bool cancelled() const { return o.cancelRequested(); }
-  } hooks{*this};
-  IterationRecord3 rec = fastIteration<glm::dvec3, IterationRecord3>(ascent_, hooks, interior_, options_.step,
-                                                                     options_.tol, converged_);
-  if (rec.cancelled)
-    return rec;
-  ++iteration_;
-  energy_ = rec.energy;
-  rec.iteration = iteration_;
-  rec.seconds = since(start);
-  return rec;
+// The complex's side of fastIteration (fast_ascent.h).
+struct Optimizer3::FastHooks {
+  Optimizer3& o;
+  double energyGradient(std::vector<glm::dvec3>& grad) {
+    return meshEnergyGradient3(o.soup_, o.pos_, o.ws_, grad);
+  }
+  double energy(const std::vector<glm::dvec3>& q) { return meshEnergy3(o.soup_, q, o.ws_); }
+  bool positive(const std::vector<glm::dvec3>& q) { return allTetsPositive(o.soup_, q, o.cancel_); }
+  void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
+  std::vector<glm::dvec3>& positions() { return o.pos_; }
+  bool repair(IterationRecord3& rec) {
+    for (VertexId v : o.interior_)
+      o.mesh_.points[v] = o.pos_[v];
+    o.repair({}, rec);
+    if (o.cancelRequested())
+      return false;
+    const bool changed = rec.flips > 0 || rec.stuckRepairs > 0 || o.options_.alwaysRebuild;
+    if (changed)
+      o.soup_.updateConnectivity(o.mesh_);
+    return changed;
+  }
+  bool cancelled() const { return o.cancelRequested(); }
+};
+
+Optimizer3::FastHooks Optimizer3::fastHooks() {
+  return FastHooks{*this};
 }
 
-void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, VertexStep3* step) {
+void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, Step* step) {
   // The thesis' scheme: each interior vertex in turn moves by ε along its
   // normalised energy gradient, then Lawson flips around it. A move that
   // would invert a tet is skipped (the thesis moved unconditionally), and
@@ -211,65 +201,17 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, VertexStep3
   if (step) {
     step->to = moved;
     step->moved = true;
-    step->flips = rec.flips - flipsBefore;
-    step->rebuilt = rec.stuckRepairs > stuckBefore;
+    step->repair.flips = rec.flips - flipsBefore;
+    step->repair.stuckRepairs = rec.stuckRepairs - stuckBefore;
   }
 }
 
-IterationRecord3 Optimizer3::finishThesisIteration() {
-  IterationRecord3 rec = std::exchange(pending_, IterationRecord3{});
-  cursor_ = 0;
-  const auto tick = Clock::now();
+double Optimizer3::sweepEnergy() {
   soup_ = TetSoup::fromComplex(mesh_);
   pos_ = mesh_.points;
-  const double e0 = energy_;
-  energy_ = meshEnergy3(soup_, pos_, ws_);
-  rec.secondsEnergy += since(tick);
-  rec.seconds += since(tick);
-  if (cancelRequested()) { // the energy is meaningless then
-    rec.cancelled = true;
-    return rec;
-  }
-  ++iteration_;
-  const double rel = std::abs(energy_ - e0) / std::max(std::abs(e0), 1e-300);
-  converged_ = rel < options_.tol;
-  rec.iteration = iteration_;
-  rec.energy = energy_;
-  return rec;
+  return meshEnergy3(soup_, pos_, ws_);
 }
 
-IterationRecord3 Optimizer3::iterateThesis() {
-  // Goes on from where stepVertex() left off, so any mix of vertex steps
-  // and iterations visits the vertices in the same order.
-  const auto start = Clock::now();
-  for (; cursor_ < interior_.size(); ++cursor_) {
-    if (cancelRequested()) {
-      IterationRecord3 rec = std::exchange(pending_, IterationRecord3{});
-      rec.cancelled = true;
-      return rec;
-    }
-    moveVertexThesis(interior_[cursor_], pending_, nullptr);
-  }
-  pending_.seconds += since(start);
-  return finishThesisIteration();
-}
-
-VertexStep3 Optimizer3::stepVertex() {
-  if (options_.scheme != Scheme::Thesis)
-    throw InputError(
-        "stepping one vertex needs the thesis scheme; the fast scheme moves all vertices at once");
-  VertexStep3 step;
-  arena_->execute([&] {
-    const auto start = Clock::now();
-    if (cursor_ < interior_.size())
-      moveVertexThesis(interior_[cursor_++], pending_, &step);
-    pending_.seconds += since(start);
-    if (cursor_ >= interior_.size()) {
-      step.iterationDone = true;
-      step.iteration = finishThesisIteration();
-    }
-  });
-  return step;
-}
+template class OptimizerBase<Optimizer3, glm::dvec3, Optimizer3Options, IterationRecord3>;
 
 } // namespace vdt

@@ -9,8 +9,7 @@
 #include "core/tet/tet_complex.h"
 #include "optim/energy/mesh_energy3.h"
 #include "optim/energy/tet_soup.h"
-#include "optim/scheme/fast_ascent.h"
-#include "optim/scheme/optimizer2.h" // Scheme, parseScheme
+#include "optim/scheme/optimizer_base.h"
 
 #include <atomic>
 #include <memory>
@@ -19,46 +18,11 @@
 
 namespace vdt {
 
-struct Optimizer3Options {
-  Scheme scheme = Scheme::Fast;
-  // Thesis: the step ε in mesh units. Fast: the first trial step as a
-  // fraction of each vertex's mean edge length. <= 0 picks the default
-  // (1e-3 for the thesis scheme, 0.1 for fast).
-  double step = 0.0;
-  double tol = 1e-10;
-  int threads = 0; // 0: all hardware threads
+struct Optimizer3Options : OptimizerOptions {
   // Skip the flips and always rebuild: the reference the flip repair is
   // tested against (both must give the same complex), and a comparison.
   bool alwaysRebuild = false;
-};
-
-struct IterationRecord3 {
-  int iteration = 0;
-  double energy = 0.0;
-  double maxDisplacement = 0.0;
-  std::size_t flips = 0; // 2-3 + 3-2 + 4-4
-  std::size_t flips23 = 0, flips32 = 0, flips44 = 0;
-  double seconds = 0.0;
-  double secondsEnergy = 0.0; // energy + gradient evaluations
-  double secondsMove = 0.0;   // direction, line search, inversion checks
-  double secondsRepair = 0.0; // flips, fallback, soup rebuild
-  int lineSearchTrials = 0;
-  std::size_t rejectedMoves = 0; // thesis: moves that would invert a tet, skipped
-  std::size_t stuckRepairs = 0;  // Lawson repairs that got stuck (then rebuilt)
-  std::size_t stuckFaces = 0;    // illegal faces no flip could remove, over those repairs
-  bool cancelled = false;
-};
-
-// One vertex of the thesis scheme, for stepping through an iteration (the
-// 3D VertexStep2).
-struct VertexStep3 {
-  VertexId vertex = kNoVertex;   // the vertex visited (kNoVertex: none)
-  glm::dvec3 from{0.0}, to{0.0}; // its position before and after
-  bool moved = false;            // false: zero gradient, or the move would invert a tet
-  std::size_t flips = 0;         // the repair's flips after this move
-  bool rebuilt = false;          // the flips got stuck and the complex was rebuilt
-  bool iterationDone = false;    // this vertex was the last of an iteration
-  IterationRecord3 iteration;    // that iteration's record, when iterationDone
+  bool operator==(const Optimizer3Options&) const = default;
 };
 
 // Totals over the optimiser's life, for reports.
@@ -69,23 +33,12 @@ struct RepairCounts3 {
   std::size_t rejectedMoves = 0;
 };
 
-class Optimizer3 {
+class Optimizer3 : public OptimizerBase<Optimizer3, glm::dvec3, Optimizer3Options, IterationRecord3> {
 public:
+  using Mesh = TetComplex;
+
   Optimizer3(TetComplex mesh, Optimizer3Options options);
   ~Optimizer3();
-  Optimizer3(const Optimizer3&) = delete;
-  Optimizer3& operator=(const Optimizer3&) = delete;
-
-  IterationRecord3 iterate();
-
-  // Thesis scheme only (throws InputError otherwise): moves the next interior
-  // vertex and repairs around it, as iterate() does for each vertex in turn.
-  // Finishing the last vertex completes an iteration, so n·(interior
-  // vertices) steps equal n iterations exactly; iterate() after some steps
-  // finishes the iteration they began.
-  VertexStep3 stepVertex();
-  // Interior vertices already visited in the current thesis iteration.
-  std::size_t verticesDoneThisIteration() const { return cursor_; }
 
   // As Optimizer2::setCancelFlag: abandon the iteration in progress, leaving
   // a partial state that the caller must discard.
@@ -95,42 +48,30 @@ public:
   }
 
   const TetComplex& mesh() const { return mesh_; }
-  double energy() const { return energy_; }
-  int iterations() const { return iteration_; }
-  bool converged() const { return converged_; }
+
+  // Throws InputError for a complex with no finite tet or with a coordinate that is not finite:
+  // the meshes no optimiser can start from.
+  static void checkMesh(const TetComplex& mesh);
   const RepairCounts3& repairCounts() const { return counts_; }
-  const Optimizer3Options& options() const { return options_; }
-  std::size_t interiorVertexCount() const { return interior_.size(); }
 
 private:
-  IterationRecord3 iterateFast();
-  IterationRecord3 iterateThesis();
-  // Moves one vertex of the thesis scheme and repairs; fills `step` if given.
-  void moveVertexThesis(VertexId v, IterationRecord3& rec, VertexStep3* step);
-  IterationRecord3 finishThesisIteration();
+  friend class OptimizerBase<Optimizer3, glm::dvec3, Optimizer3Options, IterationRecord3>;
+  struct FastHooks;
+  FastHooks fastHooks();
+  // One thesis move of v and the repair around it, added to rec.
+  void moveVertexThesis(VertexId v, IterationRecord3& rec, Step* step);
+  double sweepEnergy();
   // Restores the Delaunay property after moves (flips, else rebuild) and
   // refreshes the soup. `seeds`: tets to start from (empty: all).
   void repair(const std::vector<TetId>& seeds, IterationRecord3& rec);
   void rebuild();
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
-  bool cancelRequested() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
 
   TetComplex mesh_;
-  Optimizer3Options options_;
-  const std::atomic<bool>* cancel_ = nullptr;
-  std::unique_ptr<tbb::task_arena> arena_;
   TetSoup soup_;
   std::vector<glm::dvec3> pos_; // the complex's points, mirrored for the line search's trial copies
   EnergyWorkspace3 ws_;
-  std::vector<VertexId> interior_;
-  double energy_ = 0.0;
-  int iteration_ = 0;
-  bool converged_ = false;
   RepairCounts3 counts_;
-
-  FastAscent<glm::dvec3> ascent_; // fast scheme: L-BFGS memory and convergence count
-  std::size_t cursor_ = 0;        // thesis: next interior vertex of the current iteration
-  IterationRecord3 pending_;      // thesis: the current iteration's record so far
   std::vector<TetId> thesisStar_; // thesis: scratch for a vertex's star
 };
 

@@ -143,7 +143,7 @@ struct MeshRenderer2::Impl {
     checkGl("MeshRenderer2 setup");
   }
 
-  void uploadConnectivity(const Snapshot2& s) {
+  void uploadConnectivity(const MeshState2& s) {
     for (const auto& t : s.triangles)
       for (std::uint32_t v : t)
         if (v >= s.positions.size())
@@ -164,7 +164,7 @@ struct MeshRenderer2::Impl {
     ++counters.connectivity;
   }
 
-  void uploadPositions(const Snapshot2& s, bool newOrigin) {
+  void uploadPositions(const MeshState2& s, bool newOrigin) {
     box = Box2::of(s.positions);
     if (newOrigin || s.positions.size() != vertexCount)
       origin = box.empty() ? glm::dvec2(0.0) : box.center();
@@ -183,7 +183,7 @@ struct MeshRenderer2::Impl {
     ++counters.positions;
   }
 
-  void takeValues(const Snapshot2& s) {
+  void takeValues(const MeshState2& s) {
     const std::vector<float>* sources[kQuantity2Count] = {&s.energyRatio, &s.minAngleDeg, &s.radiusRatio};
     for (int q = 0; q < kQuantity2Count; ++q) {
       auto& v = values[static_cast<std::size_t>(q)];
@@ -356,7 +356,7 @@ struct MeshRenderer2::Impl {
 MeshRenderer2::MeshRenderer2() : impl_(std::make_unique<Impl>()) {}
 MeshRenderer2::~MeshRenderer2() = default;
 
-void MeshRenderer2::update(const Snapshot2& s) {
+void MeshRenderer2::update(const MeshState2& s) {
   Impl& d = *impl_;
   const bool first = !d.uploaded;
   const bool connectivity = first || s.connectivityVersion != d.connectivityVersion ||

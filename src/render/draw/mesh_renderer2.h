@@ -1,5 +1,5 @@
 #pragma once
-// Draws a Snapshot2: triangles filled by a per-triangle quantity through the
+// Draws a MeshState2: triangles filled by a per-triangle quantity through the
 // colour map, edges, fixed vertices, the edges flipped in the last iteration,
 // a highlighted triangle, then the colour bar and the title line.
 //
@@ -20,7 +20,7 @@
 //
 // Needs a current OpenGL 3.3 core context with GL loaded, for construction,
 // every call and destruction: all on the thread that owns the context.
-#include "core/tri/snapshot2.h"
+#include "core/tri/mesh_state2.h"
 #include "render/view/style2.h"
 #include "render/view/view2.h"
 
@@ -45,13 +45,13 @@ public:
   MeshRenderer2(const MeshRenderer2&) = delete;
   MeshRenderer2& operator=(const MeshRenderer2&) = delete;
 
-  // Takes the snapshot's data, uploading what changed since the last update:
+  // Takes the state's data, uploading what changed since the last update:
   // connectivity when connectivityVersion (or the triangle or vertex count)
   // differs, positions when positionsVersion (or the vertex count) differs.
   // Versions are compared for equality: a new scene must not reuse the
   // previous one's numbers. Throws std::invalid_argument for a triangle
   // naming a vertex that does not exist.
-  void update(const Snapshot2& snapshot);
+  void update(const MeshState2& state);
   // Forgets what was uploaded: the next update uploads everything.
   void invalidate();
 
@@ -60,11 +60,11 @@ public:
   void draw(const View2& view, const Style2& style, int width, int height);
 
   const UploadCounters& uploads() const;
-  // Unique edges of the last snapshot's triangles.
+  // Unique edges of the last state's triangles.
   std::size_t edgeCount() const;
-  // Bounding box of the last snapshot's positions (empty before the first).
+  // Bounding box of the last state's positions (empty before the first).
   Box2 bounds() const;
-  // Minimum and maximum of the finite values of q in the last snapshot.
+  // Minimum and maximum of the finite values of q in the last state.
   std::optional<std::pair<float, float>> dataRange(Quantity2 q) const;
   // The range the colours use for this style: fixed, or from the data.
   std::pair<float, float> displayRange(const Style2& style) const;

@@ -10,13 +10,13 @@
 namespace vdt::render {
 namespace {
 
-Image render(const Snapshot2& snapshot, const Style2& style, const std::optional<View2>& view, int width,
+Image render(const MeshState2& state, const Style2& style, const std::optional<View2>& view, int width,
              int height) {
   OffscreenContext context(width, height);
   Image image;
   { // the renderer's GL objects go before the context
     MeshRenderer2 renderer;
-    renderer.update(snapshot);
+    renderer.update(state);
     renderer.draw(view ? *view : fitView2(renderer.bounds(), style, width, height), style, width, height);
     glFinish();
     image = readPixels(width, height);
@@ -26,18 +26,17 @@ Image render(const Snapshot2& snapshot, const Style2& style, const std::optional
 
 } // namespace
 
-Image renderPicture2(const Snapshot2& snapshot, const Style2& style, int width, int height) {
-  return render(snapshot, style, std::nullopt, width, height);
+Image renderPicture2(const MeshState2& state, const Style2& style, int width, int height) {
+  return render(state, style, std::nullopt, width, height);
 }
 
-Image renderPicture2(const Snapshot2& snapshot, const Style2& style, const View2& view, int width,
-                     int height) {
-  return render(snapshot, style, view, width, height);
+Image renderPicture2(const MeshState2& state, const Style2& style, const View2& view, int width, int height) {
+  return render(state, style, view, width, height);
 }
 
-void writePicture2(const Snapshot2& snapshot, const Style2& style, int width, int height,
+void writePicture2(const MeshState2& state, const Style2& style, int width, int height,
                    const std::string& path) {
-  writePng(renderPicture2(snapshot, style, width, height), path);
+  writePng(renderPicture2(state, style, width, height), path);
 }
 
 } // namespace vdt::render

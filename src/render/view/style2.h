@@ -8,7 +8,7 @@
 
 namespace vdt::render {
 
-// The per-triangle quantities of Snapshot2 (SPEC §1.4).
+// The per-triangle quantities of MeshState2 (SPEC §1.4).
 enum class Quantity2 { EnergyRatio, MinAngle, RadiusRatio };
 inline constexpr int kQuantity2Count = 3;
 

@@ -14,11 +14,11 @@ void toDeficit(std::vector<double>& y) {
     e = best - e;
 }
 
-void energySeries2(const WorkerStatus2& status, std::span<const IterationSummary2> history, bool deficit,
+void energySeries2(const WorkerStatus& status, std::span<const HistoryRow> history, bool deficit,
                    std::vector<double>& x, std::vector<double>& y) {
   iterationSeries(
-      status.hasScene, status.initialEnergy, history, [](const IterationSummary2& row) { return row.energy; },
-      x, y);
+      status.hasScene, status.initial.energy, history, [](const HistoryRow& row) { return row.energy; }, x,
+      y);
   if (deficit)
     toDeficit(y);
 }
@@ -41,7 +41,7 @@ LinePlot energyPlot(const std::vector<double>& x, const std::vector<double>& y, 
   return plot;
 }
 
-void drawEnergyPanel2(const WorkerStatus2& status, std::span<const IterationSummary2> history,
+void drawEnergyPanel2(const WorkerStatus& status, std::span<const HistoryRow> history,
                       const RunHistoryView& run, const Snapshot2* current, EnergyPanelState2& state) {
   ImGui::Checkbox("log deficit", &state.logDeficit);
   itemTooltip("Plot E_best - E_k on a log scale (E_best: the largest energy so far), "
@@ -51,7 +51,7 @@ void drawEnergyPanel2(const WorkerStatus2& status, std::span<const IterationSumm
 
   std::vector<double> x, y;
   energySeries2(status, history, state.logDeficit, x, y);
-  const LinePlot plot = energyPlot(x, y, state.logDeficit, status.initialEnergy, current != nullptr,
+  const LinePlot plot = energyPlot(x, y, state.logDeficit, status.initial.energy, current != nullptr,
                                    current ? current->iteration : 0, current ? current->energy : 0.0);
   const float avail = ImGui::GetContentRegionAvail().y;
   const float spacing = ImGui::GetStyle().ItemSpacing.y;
@@ -66,8 +66,8 @@ void drawEnergyPanel2(const WorkerStatus2& status, std::span<const IterationSumm
     // From the worker's history: every iteration, also those no frame showed.
     std::vector<double> ax, ay;
     iterationSeries(
-        status.hasScene, status.initialMinAngleDeg, history,
-        [](const IterationSummary2& row) { return row.minAngleDeg; }, ax, ay);
+        status.hasScene, status.initial.minAngleDeg, history,
+        [](const HistoryRow& row) { return row.minAngleDeg; }, ax, ay);
     angle.series.push_back({"min angle", ax, ay, 0});
     if (current && !run.iterations().empty()) {
       angle.hasMarker = true;

@@ -3,7 +3,7 @@
 // or as the deficit to the best energy on a log scale, and the minimum angle
 // of each snapshot the UI saw. The series and the energy plot are shared
 // with the 3D panels.
-#include "core/tri/snapshot2.h"
+#include "optim/worker/snapshot2.h"
 #include "optim/worker/worker2.h"
 #include "ui/panels/run_history_view.h"
 #include "ui/widgets/plot_widget.h"
@@ -23,11 +23,11 @@ struct EnergyPanelState2 {
 // (the optimum as far as it is known); the zero at E_best itself and any
 // other non-positive value have no place on the log axis and are dropped by
 // the plot.
-void energySeries2(const WorkerStatus2& status, std::span<const IterationSummary2> history, bool deficit,
+void energySeries2(const WorkerStatus& status, std::span<const HistoryRow> history, bool deficit,
                    std::vector<double>& x, std::vector<double>& y);
 
 // Draws into the current window, filling its remaining height.
-void drawEnergyPanel2(const WorkerStatus2& status, std::span<const IterationSummary2> history,
+void drawEnergyPanel2(const WorkerStatus& status, std::span<const HistoryRow> history,
                       const RunHistoryView& run, const Snapshot2* current, EnergyPanelState2& state);
 
 // --- Shared pieces ------------------------------------------------------------

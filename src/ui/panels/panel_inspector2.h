@@ -1,7 +1,7 @@
 #pragma once
 // The selected triangle: its vertices, angles, Λ terms, energy and the
 // energy gradient at each vertex (the app draws those as arrows).
-#include "core/tri/snapshot2.h"
+#include "optim/worker/snapshot2.h"
 #include "ui/panels/ui_commands.h"
 
 namespace vdt::ui {

@@ -26,10 +26,6 @@ float optionLabelWidth() {
 
 } // namespace
 
-double defaultStep(Scheme scheme) {
-  return scheme == Scheme::Thesis ? 1e-3 : 0.1;
-}
-
 const char* phaseName(WorkerPhase p) {
   switch (p) {
   case WorkerPhase::Idle:
@@ -173,7 +169,7 @@ void drawWorkerProblems(bool hasScene, const std::string& error) {
   }
 }
 
-void drawOptimiserPanel2(const WorkerStatus2& status, OptimiserPanelState2& state, UiCommands2& out) {
+void drawOptimiserPanel2(const WorkerStatus& status, OptimiserPanelState2& state, UiCommands2& out) {
   drawOptimiserControls<SetOptions2>(status, state, out,
                                      "fast: all vertices at once, L-BFGS + line search.\n"
                                      "thesis: Algorithm 2, vertex by vertex, normalised gradient step.");

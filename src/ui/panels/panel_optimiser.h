@@ -20,10 +20,7 @@ struct OptimiserPanelState2 {
 };
 
 // Draws into the current window.
-void drawOptimiserPanel2(const WorkerStatus2& status, OptimiserPanelState2& state, UiCommands2& out);
-
-// ε's default when Optimizer2Options::step is 0 (optimizer2.h).
-double defaultStep(Scheme scheme);
+void drawOptimiserPanel2(const WorkerStatus& status, OptimiserPanelState2& state, UiCommands2& out);
 
 // --- Shared pieces ------------------------------------------------------------
 

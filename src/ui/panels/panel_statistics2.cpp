@@ -6,15 +6,15 @@
 
 namespace vdt::ui {
 
-const IterationSummary2* historyRow(std::span<const IterationSummary2> history, int iteration) {
+const HistoryRow* historyRow(std::span<const HistoryRow> history, int iteration) {
   if (iteration < 1 || std::size_t(iteration) > history.size())
     return nullptr;
-  const IterationSummary2& row = history[std::size_t(iteration) - 1];
+  const HistoryRow& row = history[std::size_t(iteration) - 1];
   return row.iteration == iteration ? &row : nullptr;
 }
 
 void drawStatisticsPanel2(const Snapshot2* s, const SnapshotMetrics2& m,
-                          std::span<const IterationSummary2> history) {
+                          std::span<const HistoryRow> history) {
   if (!s) {
     ImGui::TextDisabled("no scene loaded");
     return;
@@ -31,7 +31,7 @@ void drawStatisticsPanel2(const Snapshot2* s, const SnapshotMetrics2& m,
   row("triangles", "%zu", s->triangles.size());
   // The snapshot's own flips; with a publish interval the history row also
   // counts those of iterations the UI was not shown.
-  const IterationSummary2* r = historyRow(history, s->iteration);
+  const HistoryRow* r = historyRow(history, s->iteration);
   if (r) {
     row("flips last iteration", "%zu", r->flips);
     row("iteration time", "%.2f ms", 1e3 * r->seconds);

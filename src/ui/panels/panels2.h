@@ -6,7 +6,7 @@
 //   ui::UiCommands2 commands;
 //   ui::drawPanels2(in, panelState, commands);
 // and then applies commands.list in order and reads panelState.view.
-#include "core/tri/snapshot2.h"
+#include "optim/worker/snapshot2.h"
 #include "optim/worker/worker2.h"
 #include "ui/panels/panel_energy.h"
 #include "ui/panels/panel_export.h"
@@ -23,9 +23,9 @@
 namespace vdt::ui {
 
 struct PanelInputs2 {
-  SnapshotPtr2 snapshot;                      // the newest one; null before the first scene
-  WorkerStatus2 status;                       // taken in the same frame
-  std::span<const IterationSummary2> history; // the worker's history, iteration 1 first
+  SnapshotPtr2 snapshot;               // the newest one; null before the first scene
+  WorkerStatus status;                 // taken in the same frame
+  std::span<const HistoryRow> history; // the worker's history, iteration 1 first
   // The app's reply to the last command (file written, load failed, ...).
   std::string message;
   bool messageIsError = false;

@@ -20,7 +20,7 @@ float labelWidth(const char* widest) {
   return ImGui::CalcTextSize(widest).x + ImGui::GetStyle().ItemInnerSpacing.x;
 }
 
-void drawOptimiser(const WorkerStatus3& status, OptimiserPanelState3& state, UiCommands3& out) {
+void drawOptimiser(const WorkerStatus& status, OptimiserPanelState3& state, UiCommands3& out) {
   drawOptimiserControls<SetOptions3>(status, state, out,
                                      "fast: all vertices at once, L-BFGS + line search.\n"
                                      "thesis: vertex by vertex, normalised gradient step.");
@@ -144,17 +144,18 @@ void drawStatistics(const PanelInputs3& in) {
   } else {
     row("flips last iteration", "%s", "-");
   }
-  if (s->vertexStep.vertex != kNoVertex) {
+  if (s->vertexStep.vertex != VertexStep3::kNone) {
     const VertexStep3& v = s->vertexStep;
     row("vertex step", "vertex %u (%zu done)", v.vertex, s->verticesDone);
     row("  move", "%s",
-        v.moved ? (v.rebuilt ? "moved, flips stuck: rebuilt" : "moved") : "skipped (would invert a tet)");
-    row("  flips", "%zu", v.flips);
+        v.moved ? (v.repair.stuckRepairs > 0 ? "moved, flips stuck: rebuilt" : "moved")
+                : "skipped (would invert a tet)");
+    row("  flips", "%zu", v.repair.flips);
   }
   // The history counts every iteration, also those the UI was not shown.
   std::size_t rebuilt = 0;
-  for (const IterationSummary3& r : in.history)
-    rebuilt += r.stuckRepairs > 0 ? 1 : 0;
+  for (const HistoryRow& r : in.history)
+    rebuilt += r.rebuilds > 0 ? 1 : 0;
   if (!in.history.empty())
     row("iterations rebuilt", "%zu of %zu", rebuilt, in.history.size());
   ImGui::EndTable();
@@ -172,7 +173,7 @@ void drawEnergyPlot(const PanelInputs3& in, PlotsState3& state) {
   std::vector<double> x, y;
   energySeries3(in.status, in.history, state.logDeficit, x, y);
   const Snapshot3* current = in.snapshot.get();
-  const LinePlot plot = energyPlot(x, y, state.logDeficit, in.status.initialEnergy, current != nullptr,
+  const LinePlot plot = energyPlot(x, y, state.logDeficit, in.status.initial.energy, current != nullptr,
                                    current ? current->iteration : 0, current ? current->energy : 0.0);
   drawLinePlot("##energy3", plot, ImVec2(-1.0f, plotHeight(1)));
 }
@@ -224,8 +225,10 @@ void drawDihedralHistogram(const Snapshot3* s, PlotsState3& state) {
   h.xLabel = "dihedral angle (deg)";
   if (s) {
     h.counts = mergeBins(s->quality.dihedralHistogram, state.binDeg);
-    if (state.showInitial && s->initialHistogram)
-      h.overlay = mergeBins(*s->initialHistogram, state.binDeg);
+    // Iteration 0 is its own overlay.
+    const Snapshot3* zero = s->initial ? s->initial.get() : s->iteration == 0 ? s : nullptr;
+    if (state.showInitial && zero)
+      h.overlay = mergeBins(zero->quality.dihedralHistogram, state.binDeg);
   }
   drawHistogram("##dihedral3", h, ImVec2(-1.0f, plotHeight(1)));
 }
@@ -252,23 +255,21 @@ const std::vector<double>& colourValues(const TetValues3& values, ColourBy3 c) {
   return values.minDihedralDeg;
 }
 
-void energySeries3(const WorkerStatus3& status, std::span<const IterationSummary3> history, bool deficit,
+void energySeries3(const WorkerStatus& status, std::span<const HistoryRow> history, bool deficit,
                    std::vector<double>& x, std::vector<double>& y) {
   iterationSeries(
-      status.hasScene, status.initialEnergy, history, [](const IterationSummary3& row) { return row.energy; },
-      x, y);
+      status.hasScene, status.initial.energy, history, [](const HistoryRow& row) { return row.energy; }, x,
+      y);
   if (deficit)
     toDeficit(y);
 }
 
-void minDihedralSeries3(const WorkerStatus3& status, std::span<const IterationSummary3> history,
-                        bool sliverFraction, std::vector<double>& x, std::vector<double>& y) {
+void minDihedralSeries3(const WorkerStatus& status, std::span<const HistoryRow> history, bool sliverFraction,
+                        std::vector<double>& x, std::vector<double>& y) {
   iterationSeries(
-      status.hasScene,
-      sliverFraction ? 100.0 * status.initialFracMinDihedralLt10 : status.initialMinDihedralDeg, history,
-      [&](const IterationSummary3& row) {
-        return sliverFraction ? 100.0 * row.fracMinDihedralLt10 : row.minDihedralDeg;
-      },
+      status.hasScene, sliverFraction ? 100.0 * status.initial.fracMinAngleLt10 : status.initial.minAngleDeg,
+      history,
+      [&](const HistoryRow& row) { return sliverFraction ? 100.0 * row.fracMinAngleLt10 : row.minAngleDeg; },
       x, y);
 }
 

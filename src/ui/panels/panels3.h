@@ -133,10 +133,10 @@ struct PanelState3 {
 };
 
 struct PanelInputs3 {
-  SnapshotPtr3 snapshot;                      // the newest one; null before the first scene
-  WorkerStatus3 status;                       // taken in the same frame
-  std::span<const IterationSummary3> history; // iteration 1 first
-  std::string message;                        // the app's reply to the last command
+  SnapshotPtr3 snapshot;               // the newest one; null before the first scene
+  WorkerStatus status;                 // taken in the same frame
+  std::span<const HistoryRow> history; // iteration 1 first
+  std::string message;                 // the app's reply to the last command
   bool messageIsError = false;
   std::size_t shownTets = 0; // tets the view shows after slice and filter (from the renderer)
 };
@@ -148,12 +148,12 @@ void handleShortcuts3(const PanelInputs3& in, PanelState3& state, UiCommands3& o
 
 // Energy (or E_best − E) against iteration: iteration 0 from the status,
 // then one point per history row.
-void energySeries3(const WorkerStatus3& status, std::span<const IterationSummary3> history, bool deficit,
+void energySeries3(const WorkerStatus& status, std::span<const HistoryRow> history, bool deficit,
                    std::vector<double>& x, std::vector<double>& y);
 // The minimum dihedral angle (or, with `sliverFraction`, the percentage of
 // tets whose minimum dihedral angle is below 10°) against iteration.
-void minDihedralSeries3(const WorkerStatus3& status, std::span<const IterationSummary3> history,
-                        bool sliverFraction, std::vector<double>& x, std::vector<double>& y);
+void minDihedralSeries3(const WorkerStatus& status, std::span<const HistoryRow> history, bool sliverFraction,
+                        std::vector<double>& x, std::vector<double>& y);
 // 1° bins summed `factor` at a time (the last bin takes what is left).
 std::vector<std::size_t> mergeBins(std::span<const std::size_t> bins, int factor);
 

@@ -4,7 +4,7 @@
 // histograms overlay (from the snapshot's `initial` when no frame showed
 // iteration 0). The min-angle plot takes the worker's history, which has
 // every iteration.
-#include "core/tri/snapshot2.h"
+#include "optim/worker/snapshot2.h"
 #include "ui/panels/snapshot_metrics2.h"
 
 #include <cstdint>

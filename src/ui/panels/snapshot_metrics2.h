@@ -2,7 +2,7 @@
 // Quantities the panels show, computed from a Snapshot2 alone (the panels
 // never see the optimiser's mesh). Definitions follow the quality report of
 // SPEC §3 (optim/evaluate2), so the panel agrees with `vdt eval`.
-#include "core/tri/snapshot2.h"
+#include "optim/worker/snapshot2.h"
 
 #include <array>
 #include <cstdint>

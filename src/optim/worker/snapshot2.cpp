@@ -1,4 +1,4 @@
-#include "optim/worker/snapshot_builder2.h"
+#include "optim/worker/snapshot2.h"
 
 #include "core/tri/quality2.h"
 #include "optim/energy/triangle_energy.h"

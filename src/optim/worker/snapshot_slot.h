@@ -1,30 +1,15 @@
 #pragma once
-// What the 2D and the 3D optimisation workers (worker2.h, worker3.h) have
-// in common: the phase they report and the step count they owe.
+// The newest published snapshot and its version counters. latest() takes
+// only the slot's own mutex, so the UI never waits behind the worker's
+// bookkeeping; publish() is called under the worker's mutex (which guards
+// the counters) and takes the slot's inside it, never the other way round.
 #include <cstdint>
-#include <limits>
 #include <memory>
 #include <mutex>
 #include <utility>
 
 namespace vdt {
 
-enum class WorkerPhase {
-  Idle,       // asleep on the condition variable
-  Preparing,  // building the optimiser and the iteration-0 snapshot of a scene, or applying new options
-  Iterating,  // inside the optimiser's iterate()
-  Publishing, // building the snapshot of the iteration just done
-};
-
-// stepsLeft + n, saturating at INT_MAX: step(n) calls add up.
-inline int addSteps(int stepsLeft, int n) {
-  return n > std::numeric_limits<int>::max() - stepsLeft ? std::numeric_limits<int>::max() : stepsLeft + n;
-}
-
-// The newest published snapshot and its version counters. latest() takes
-// only the slot's own mutex, so the UI never waits behind the worker's
-// bookkeeping; publish() is called under the worker's mutex (which guards
-// the counters) and takes the slot's inside it, never the other way round.
 template <class Snapshot> class SnapshotSlot {
 public:
   using Ptr = std::shared_ptr<const Snapshot>;

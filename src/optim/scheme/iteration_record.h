@@ -1,0 +1,51 @@
+#pragma once
+// What one iteration of an optimiser did, and what one vertex of the thesis
+// scheme did: the same fields in 2D and 3D, each dimension adding the
+// details of its Delaunay repair.
+#include <cstddef>
+#include <cstdint>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <vector>
+
+namespace vdt {
+
+struct IterationRecord {
+  int iteration = 0;   // 1-based number of the iteration just done
+  double energy = 0.0; // after the iteration
+  double maxDisplacement = 0.0;
+  std::size_t flips = 0;         // all the repair's flips
+  double seconds = 0.0;          // wall time of the whole iteration
+  double secondsEnergy = 0.0;    // energy + gradient evaluations
+  double secondsMove = 0.0;      // direction, line search, inversion checks
+  double secondsRepair = 0.0;    // flips, fallback, array rebuild
+  int lineSearchTrials = 0;      // fast scheme
+  std::size_t rejectedMoves = 0; // thesis scheme: moves skipped because they would invert a simplex
+  bool cancelled = false;        // abandoned through the optimiser's cancel flag
+};
+
+struct IterationRecord2 : IterationRecord {
+  std::vector<int> flippedEdges; // mesh edge indices flipped in this iteration
+};
+
+struct IterationRecord3 : IterationRecord {
+  std::size_t flips23 = 0, flips32 = 0, flips44 = 0; // flips adds them up
+  std::size_t stuckRepairs = 0; // Lawson repairs that got stuck, so the complex was rebuilt
+  std::size_t stuckFaces = 0;   // illegal faces no flip could remove, over those repairs
+};
+
+// One vertex of the thesis scheme, for stepping through an iteration.
+template <class Vec, class Record> struct VertexStep {
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  std::uint32_t vertex = kNone; // the vertex visited (kNone: this is not a vertex step)
+  Vec from{0.0}, to{0.0};       // its position before and after
+  bool moved = false;           // false: zero gradient, or the move would invert a simplex
+  Record repair;                // what the repair after this move did (flips, edges, rebuilds)
+  bool iterationDone = false;   // this vertex was the last of an iteration
+  Record iteration;             // that iteration's record, when iterationDone
+};
+
+using VertexStep2 = VertexStep<glm::dvec2, IterationRecord2>;
+using VertexStep3 = VertexStep<glm::dvec3, IterationRecord3>;
+
+} // namespace vdt

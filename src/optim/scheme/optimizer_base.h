@@ -1,0 +1,97 @@
+#pragma once
+// What the 2D and the 3D optimiser (optimizer2.h, optimizer3.h) do the same
+// way around their own mesh: the options and their defaults, the thread
+// arena, the cancel flag, the energy, iteration count and convergence, and
+// the loops of both schemes (SPEC §1.5):
+//  - fast: one fastIteration (fast_ascent.h) over all interior vertices;
+//  - thesis: a sweep over the interior vertices in a fixed order, which
+//    iterate() finishes and stepVertex() advances by one vertex, so any mix
+//    of the two visits the vertices in the same order and n·(interior
+//    vertices) steps are exactly n iterations.
+// The optimiser (Derived) supplies
+//   auto fastHooks()            the mesh side of fastIteration
+//   void moveVertexThesis(std::uint32_t v, Record& rec, Step* step)
+//                               one thesis move of v and its repair, added to rec
+//   double sweepEnergy()        the energy after a sweep (arrays rebuilt from the mesh)
+// and fills interior_ and energy_ in its constructor. The loops are defined
+// in optimizer_base_impl.h, instantiated by each optimiser's .cpp.
+#include "core/base/errors.h"
+#include "optim/scheme/fast_ascent.h"
+#include "optim/scheme/iteration_record.h"
+#include "optim/scheme/scheme.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <tbb/task_arena.h>
+#include <utility>
+#include <vector>
+
+namespace vdt {
+
+template <class Derived, class Vec, class OptionsT, class RecordT> class OptimizerBase {
+public:
+  using Options = OptionsT;
+  using Record = RecordT;
+  using Step = VertexStep<Vec, Record>;
+
+  explicit OptimizerBase(const Options& options) : options_(options) {
+    if (options_.step <= 0.0)
+      options_.step = defaultStep(options_.scheme);
+    arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
+                                  : std::make_unique<tbb::task_arena>();
+  }
+  OptimizerBase(const OptimizerBase&) = delete;
+  OptimizerBase& operator=(const OptimizerBase&) = delete;
+
+  // One iteration of the scheme; with the thesis scheme, the rest of the
+  // sweep that stepVertex() began.
+  Record iterate();
+
+  // Thesis scheme only (throws InputError otherwise): moves the next interior
+  // vertex and repairs around it. Finishing the last vertex completes an
+  // iteration.
+  Step stepVertex();
+
+  // Interior vertices already visited in the current thesis iteration.
+  std::size_t verticesDoneThisIteration() const { return cursor_; }
+  std::size_t interiorVertexCount() const { return interior_.size(); }
+
+  double energy() const { return energy_; }
+  int iterations() const { return iteration_; }
+  // The last iteration changed the energy by less than tol (relative), or
+  // no ascent step exists any more.
+  bool converged() const { return converged_; }
+  const Options& options() const { return options_; }
+
+protected:
+  using Clock = std::chrono::steady_clock;
+  static double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+  bool cancelRequested() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
+
+  Options options_;
+  const std::atomic<bool>* cancel_ = nullptr; // see the optimisers' setCancelFlag
+  std::unique_ptr<tbb::task_arena> arena_;
+  std::vector<std::uint32_t> interior_; // the vertices that move, in sweep order
+  double energy_ = 0.0;
+  int iteration_ = 0;
+  bool converged_ = false;
+
+private:
+  Derived& derived() { return static_cast<Derived&>(*this); }
+
+  Record iterateFast();
+  Record iterateThesis();
+  // The end of a thesis iteration: the energy of the moved mesh and the
+  // convergence test on its relative change.
+  Record finishSweep();
+
+  FastAscent<Vec> ascent_; // fast scheme: L-BFGS memory and convergence count
+  std::size_t cursor_ = 0; // thesis: next interior vertex of the current sweep
+  Record pending_;         // thesis: the current sweep's record so far
+};
+
+} // namespace vdt

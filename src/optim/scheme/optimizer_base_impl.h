@@ -1,0 +1,86 @@
+#pragma once
+// The loops of optimizer_base.h, for the optimisers' .cpp files: each
+// includes this and instantiates OptimizerBase over itself once its own
+// hooks are complete.
+#include "optim/scheme/optimizer_base.h"
+
+namespace vdt {
+
+template <class Derived, class Vec, class Options, class Record>
+Record OptimizerBase<Derived, Vec, Options, Record>::iterate() {
+  Record rec;
+  arena_->execute([&] { rec = options_.scheme == Scheme::Fast ? iterateFast() : iterateThesis(); });
+  return rec;
+}
+
+template <class Derived, class Vec, class Options, class Record>
+typename OptimizerBase<Derived, Vec, Options, Record>::Step
+OptimizerBase<Derived, Vec, Options, Record>::stepVertex() {
+  if (options_.scheme != Scheme::Thesis)
+    throw InputError(
+        "stepping one vertex needs the thesis scheme; the fast scheme moves all vertices at once");
+  Step step;
+  arena_->execute([&] {
+    const auto start = Clock::now();
+    if (cursor_ < interior_.size())
+      derived().moveVertexThesis(interior_[cursor_++], pending_, &step);
+    pending_.seconds += since(start);
+    if (cursor_ >= interior_.size()) {
+      step.iterationDone = true;
+      step.iteration = finishSweep();
+    }
+  });
+  return step;
+}
+
+template <class Derived, class Vec, class Options, class Record>
+Record OptimizerBase<Derived, Vec, Options, Record>::iterateFast() {
+  const auto start = Clock::now();
+  auto hooks = derived().fastHooks();
+  Record rec = fastIteration<Vec, Record>(ascent_, hooks, interior_, options_.step, options_.tol, converged_);
+  if (rec.cancelled)
+    return rec;
+  ++iteration_;
+  energy_ = rec.energy;
+  rec.iteration = iteration_;
+  rec.seconds = since(start);
+  return rec;
+}
+
+template <class Derived, class Vec, class Options, class Record>
+Record OptimizerBase<Derived, Vec, Options, Record>::iterateThesis() {
+  const auto start = Clock::now();
+  for (; cursor_ < interior_.size(); ++cursor_) {
+    if (cancelRequested()) {
+      Record rec = std::exchange(pending_, Record{});
+      rec.cancelled = true;
+      return rec;
+    }
+    derived().moveVertexThesis(interior_[cursor_], pending_, nullptr);
+  }
+  pending_.seconds += since(start);
+  return finishSweep();
+}
+
+template <class Derived, class Vec, class Options, class Record>
+Record OptimizerBase<Derived, Vec, Options, Record>::finishSweep() {
+  Record rec = std::exchange(pending_, Record{});
+  cursor_ = 0;
+  const auto tick = Clock::now();
+  const double e0 = energy_;
+  energy_ = derived().sweepEnergy();
+  rec.secondsEnergy += since(tick);
+  rec.seconds += since(tick);
+  if (cancelRequested()) { // the energy is meaningless then
+    rec.cancelled = true;
+    return rec;
+  }
+  ++iteration_;
+  const double rel = std::abs(energy_ - e0) / std::max(std::abs(e0), 1e-300);
+  converged_ = rel < options_.tol;
+  rec.iteration = iteration_;
+  rec.energy = energy_;
+  return rec;
+}
+
+} // namespace vdt

@@ -1,0 +1,30 @@
+#include "optim/scheme/scheme.h"
+
+#include "core/base/errors.h"
+
+#include <cmath>
+
+namespace vdt {
+
+Scheme parseScheme(const std::string& name) {
+  if (name == "fast")
+    return Scheme::Fast;
+  if (name == "thesis")
+    return Scheme::Thesis;
+  throw InputError("unknown scheme '" + name + "' (expected fast or thesis)");
+}
+
+double defaultStep(Scheme scheme) {
+  return scheme == Scheme::Thesis ? 1e-3 : 0.1;
+}
+
+void checkOptions(const OptimizerOptions& o) {
+  if (!std::isfinite(o.step))
+    throw InputError("optimiser step must be a finite number, got " + std::to_string(o.step));
+  if (!std::isfinite(o.tol) || o.tol < 0.0)
+    throw InputError("optimiser tolerance must be a finite number >= 0, got " + std::to_string(o.tol));
+  if (o.threads < 0)
+    throw InputError("optimiser threads must be >= 0, got " + std::to_string(o.threads));
+}
+
+} // namespace vdt

@@ -1,0 +1,216 @@
+#pragma once
+// The optimisation thread of the visualiser (DESIGN.md, Threads), one design
+// for both dimensions. One worker thread owns an optimiser and publishes an
+// immutable snapshot after each iteration (or thesis vertex step); the UI
+// thread takes the newest with latest() and sends commands. No call here
+// waits for an iteration: every lock is held only for bookkeeping, never
+// while the optimiser or the snapshot builder runs. reset(), load() and the
+// destructor abandon the iteration in flight through the optimiser's cancel
+// flag.
+//
+// A dimension (worker2.h, worker3.h) gives its Optimizer (with its Mesh,
+// Options, Record and Step types and a static checkMesh), its Snapshot
+// (whose mesh state compares itself: samePositions, sameConnectivity) and
+// two functions, overloaded on its types:
+//   Snapshot makeSnapshot(const Optimizer&, int iteration, const Record& shown,
+//                         const std::atomic<bool>* cancel)
+//                                 the optimiser's state (shown: the record whose flips
+//                                 it shows), cut short when *cancel is raised
+//   HistoryRow historyRow(const Record&, const Optimizer&, const Snapshot* state)
+//                                 the row of the iteration that left the optimiser as it
+//                                 is (state: its snapshot, when one was built)
+// The worker is defined in optimization_worker_impl.h and instantiated by
+// worker2.cpp and worker3.cpp.
+#include "optim/scheme/run_history.h"
+#include "optim/worker/snapshot_slot.h"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace vdt {
+
+enum class WorkerPhase {
+  Idle,       // asleep on the condition variable
+  Preparing,  // building the optimiser and the iteration-0 snapshot of a scene, or applying new options
+  Iterating,  // inside the optimiser's iterate() or stepVertex()
+  Publishing, // building the snapshot of the iteration just done
+};
+
+struct WorkerStatus {
+  bool hasScene = false;
+  bool playing = false; // play() in effect: iterating until pause() or convergence
+  int stepsLeft = 0;    // iterations still owed to step()
+  WorkerPhase phase = WorkerPhase::Idle;
+  // Nothing is running, queued or waiting to be published: latest() is the
+  // worker's current state and history() ends at it.
+  bool idle = true;
+  bool converged = false;
+  int iteration = 0;   // iterations done since the scene's iteration 0 (= history length)
+  double energy = 0.0; // after iteration `iteration`
+  HistoryRow initial;  // the scene's iteration 0: its energy and quality (the plots' first point)
+  std::string error;   // the last error raised inside the worker; cleared by reset() and load()
+};
+
+// stepsLeft + n, saturating at INT_MAX: step(n) calls add up.
+inline int addSteps(int stepsLeft, int n) {
+  return n > std::numeric_limits<int>::max() - stepsLeft ? std::numeric_limits<int>::max() : stepsLeft + n;
+}
+
+template <class Optimizer, class Snapshot> class OptimizationWorker {
+public:
+  using Mesh = typename Optimizer::Mesh;
+  using Options = typename Optimizer::Options;
+  using Record = typename Optimizer::Record;
+  using Step = typename Optimizer::Step;
+  using SnapshotPtr = std::shared_ptr<const Snapshot>;
+
+  // A worker with no scene: latest() stays null until load().
+  explicit OptimizationWorker(Options options = {});
+  // load(mesh) at once. Throws InputError for a mesh load() refuses.
+  explicit OptimizationWorker(const Mesh& mesh, Options options = {});
+  explicit OptimizationWorker(Mesh&& mesh, Options options = {});
+  explicit OptimizationWorker(std::unique_ptr<Mesh> mesh, Options options = {});
+  // Abandons the iteration in flight and joins the thread.
+  ~OptimizationWorker();
+  OptimizationWorker(const OptimizationWorker&) = delete;
+  OptimizationWorker& operator=(const OptimizationWorker&) = delete;
+
+  // Iterate until pause() or convergence. Ignored while converged: the
+  // optimiser would only repeat its last step (step() still iterates).
+  void play();
+  // Stop after the iteration in flight, which completes and is published, so
+  // the run stays a sequence of whole iterations.
+  void pause();
+  // Exactly n more iterations, then pause. Stops play.
+  void step(int n = 1);
+  // Thesis scheme: move the next interior vertex only, and publish the state
+  // with the step (Snapshot::vertexStep). Stops play. The last vertex of an
+  // iteration completes the iteration. Under the fast scheme it is refused
+  // in status().error.
+  void stepVertex();
+  // Back to iteration 0 of the current scene, paused. Once the worker has
+  // built the scene's iteration-0 snapshot, reset() publishes it before it
+  // returns (from a copy the worker prepared); the iteration in flight is
+  // abandoned and nothing from it is published.
+  void reset();
+  // A new scene, reset to it. A mesh that Optimizer::checkMesh refuses
+  // throws InputError here: the worker never sees it. The iteration in
+  // flight is abandoned, but latest() shows the old scene until the new
+  // one's optimiser and iteration-0 snapshot are built (phase Preparing):
+  // work in proportion to the mesh, not a wait. OpenMesh has no real move (a "move" copies), so
+  // the unique_ptr overload is the one that never copies a 2D mesh.
+  void load(const Mesh& mesh);
+  void load(Mesh&& mesh);
+  void load(std::unique_ptr<Mesh> mesh);
+  // Takes effect from the next iteration. An optimiser fixes its options at
+  // construction, so a change (of any field) rebuilds it from the current
+  // mesh: iteration numbers go on, the L-BFGS memory starts empty. Invalid
+  // values (checkOptions) are reported in status().error and the options in
+  // force stay.
+  void setOptions(const Options& options);
+  // Publish at most once per interval while playing or stepping; the state
+  // where the worker stops is always published. 0 (the default): after every
+  // iteration. Skipped iterations still appear in history() and the snapshot
+  // versions, and a snapshot shows the flips of its own iteration.
+  void setPublishInterval(std::chrono::duration<double> interval);
+
+  // The newest snapshot, or null before the first scene is ready.
+  SnapshotPtr latest() const;
+  WorkerStatus status() const;
+  std::vector<HistoryRow> history() const; // iteration 1 first
+  Options options() const;                 // as last requested
+
+private:
+  // Commands the worker has yet to apply; any number of them fold into one:
+  // the last scene, one restart for any number of resets, the last options.
+  struct Pending {
+    std::unique_ptr<Mesh> scene;
+    bool reset = false;
+    bool shown = false; // reset() already published the iteration-0 snapshot
+    std::optional<Options> options;
+    bool any() const { return scene || reset || options; }
+  };
+  using Clock = std::chrono::steady_clock;
+
+  void run();
+  void apply(Pending pending, std::uint64_t generation);
+  void restart(std::unique_ptr<Mesh> scene, bool shown, std::uint64_t generation);
+  void publishInitial(std::uint64_t generation);
+  void iterateOnce(std::uint64_t generation);
+  void stepVertexOnce(std::uint64_t generation);
+  void publishCurrent(std::uint64_t generation);
+  // The optimiser's state as iteration done_: `shown` gives the flips it
+  // shows, `step` the vertex step that made it (may be null). Null when
+  // cancelled.
+  std::shared_ptr<Snapshot> build(const Record& shown, const Step* step);
+  // Makes `snapshot` the latest unless superseded, versions bumped for what
+  // differs from the state the worker published before it.
+  void publish(std::shared_ptr<Snapshot> snapshot, std::uint64_t generation);
+  // Under mutex_: `snapshot` becomes the latest, with the versions bumped as
+  // told; returns the one it replaces, to be freed outside the lock.
+  SnapshotPtr publishLocked(std::shared_ptr<Snapshot> snapshot, bool moved, bool flipped);
+  void fail(const std::string& message);
+  std::unique_ptr<Optimizer> makeOptimizer(const Mesh& mesh);
+  bool superseded(std::uint64_t generation) const;
+  void restartStatusLocked();
+
+  // Shared with the UI thread, under mutex_. The generation counts reset()
+  // and load() calls: the worker tags its work with the generation it
+  // started under and drops any result whose generation is no longer current.
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  Pending pending_;
+  std::uint64_t generation_ = 0;
+  bool hasScene_ = false;
+  bool ready_ = false; // the worker has a usable optimiser for the current scene
+  bool playing_ = false;
+  int stepsLeft_ = 0;
+  int vertexStepsLeft_ = 0;
+  bool unpublished_ = false; // an iteration is done whose state latest() does not show yet
+  WorkerPhase phase_ = WorkerPhase::Idle;
+  bool converged_ = false;
+  int iteration_ = 0;
+  double energy_ = 0.0;
+  HistoryRow initial_;
+  std::string error_;
+  std::vector<HistoryRow> history_;
+  Options requestedOptions_;
+  Clock::duration publishInterval_{0};
+  // A copy of the scene's iteration-0 snapshot, made by the worker, so that
+  // reset() can publish it at once; null until the worker has finished with
+  // the scene's last reset or load.
+  std::shared_ptr<Snapshot> spare_;
+  SnapshotSlot<Snapshot> published_;
+
+  // Set (under mutex_) by reset(), load() and the destructor; the worker
+  // clears it when it takes the pending commands, so a set flag always has
+  // a command (or the stop) behind it that discards the abandoned state.
+  std::atomic<bool> cancel_{false};
+  std::atomic<bool> stop_{false};
+
+  // The worker thread's own state.
+  std::unique_ptr<Mesh> initialMesh_;
+  std::shared_ptr<const Snapshot> initialSnapshot_;
+  HistoryRow initialRow_;
+  std::unique_ptr<Optimizer> optimizer_;
+  Options options_;           // in force
+  Options builtOptions_;      // those optimizer_ was built with
+  bool pristine_ = false;     // optimizer_ is as built from the initial mesh: no iterate() since
+  int done_ = 0;              // iterations since iteration 0
+  Record lastRecord_;         // the last whole iteration's, for the snapshots of vertex steps
+  SnapshotPtr lastPublished_; // what the versions of the next snapshot compare against
+  Clock::time_point lastPublish_{};
+
+  std::thread thread_; // last: starts after every member above exists
+};
+
+} // namespace vdt

@@ -1,0 +1,45 @@
+#include "optim/worker/snapshot3.h"
+
+#include "optim/energy/tet_energy.h" // kTetEnergyMax
+
+namespace vdt {
+
+Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy,
+                        const std::atomic<bool>* cancel) {
+  if (cancel && cancel->load(std::memory_order_relaxed))
+    return {};
+  auto mesh = std::make_shared<TetMesh>(complex.toTetMesh());
+  // One pass gives the summary and the per-tet values to colour by, in the
+  // order of mesh->tets (finite tets in slot order).
+  TetResults3 perTet;
+  Quality3 e = evaluate3(complex, &perTet, cancel);
+  if (cancel && cancel->load(std::memory_order_relaxed))
+    return {};
+  auto values = std::make_shared<TetValues3>();
+  const std::size_t m = perTet.quality.size();
+  values->minDihedralDeg.resize(m);
+  values->radiusRatio.resize(m);
+  values->energyRatio.resize(m);
+  for (std::size_t t = 0; t < m; ++t) {
+    values->minDihedralDeg[t] = perTet.quality[t].minDihedralDeg;
+    values->radiusRatio[t] = perTet.quality[t].radiusRatio;
+    values->energyRatio[t] = perTet.energy[t] / kTetEnergyMax;
+  }
+
+  Snapshot3 s;
+  s.quality = std::move(e);
+  for (VertexId v = 0; v < complex.vertexCount(); ++v) {
+    if (complex.vertexTet[v] == kNoTet)
+      continue;
+    ++s.vertices;
+    s.boundaryVertices += complex.isBoundary(v) ? 1 : 0;
+  }
+  s.mesh = std::move(mesh);
+  s.neighbours = std::make_shared<const TetNeighbours>(complex.finiteNeighbours());
+  s.values = std::move(values);
+  s.iteration = iteration;
+  s.energy = energy;
+  return s;
+}
+
+} // namespace vdt
