@@ -84,8 +84,8 @@ std::vector<Tet> sortedTets(const TetComplex& m) {
 double volume(const TetComplex& m) {
   double v = 0;
   for (const Tet& t : m.finiteTets()) {
-    const dvec3 a = m.points[t[0]] - m.points[t[3]], b = m.points[t[1]] - m.points[t[3]],
-                c = m.points[t[2]] - m.points[t[3]];
+    const dvec3 a = m.point(t[0]) - m.point(t[3]), b = m.point(t[1]) - m.point(t[3]),
+                c = m.point(t[2]) - m.point(t[3]);
     v +=
         (a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x)) / 6.0;
   }
@@ -98,7 +98,7 @@ void expectEmptyCircumspheres(const TetComplex& m) {
   std::size_t bad = 0;
   for (const Tet& t : m.finiteTets())
     for (VertexId v = 0; v < m.vertexCount(); ++v)
-      if (pred::insphere(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]], m.points[v]) > 0)
+      if (pred::insphere(m.point(t[0]), m.point(t[1]), m.point(t[2]), m.point(t[3]), m.point(v)) > 0)
         ++bad;
   EXPECT_EQ(bad, 0u);
 }
@@ -155,8 +155,8 @@ TEST(Delaunay3, RandomPointsAreValid) {
     EXPECT_EQ(r.stats.duplicates, 0u);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       ASSERT_EQ(r.vertexOfInput[i], i);
-      ASSERT_EQ(r.mesh.points[i], pts[i]);
-      ASSERT_NE(r.mesh.vertexTet[i], kNoTet);
+      ASSERT_EQ(r.mesh.points()[i], pts[i]);
+      ASSERT_NE(r.mesh.vertexTet(static_cast<VertexId>(i)), kNoTet);
     }
     expectValid(r.mesh);
   }
@@ -237,7 +237,7 @@ TEST(Delaunay3, CospherePointsAreValidAndUnique) {
   expectValid(r.mesh);
   // Every point is on the hull.
   for (VertexId v = 0; v < r.mesh.vertexCount(); ++v)
-    EXPECT_TRUE(r.mesh.isBoundary(v));
+    EXPECT_TRUE(r.mesh.isOnHull(v));
   for (std::uint64_t seed : {2u, 3u})
     EXPECT_EQ(sortedTets(delaunay3(pts, Delaunay3Method::Incremental, seed).mesh), sortedTets(r.mesh));
   // With the centre added, it is the only interior vertex.
@@ -245,7 +245,7 @@ TEST(Delaunay3, CospherePointsAreValidAndUnique) {
   withCentre.push_back({0, 0, 0});
   const auto c = delaunay3(withCentre);
   expectValid(c.mesh);
-  EXPECT_FALSE(c.mesh.isBoundary(static_cast<VertexId>(pts.size())));
+  EXPECT_FALSE(c.mesh.isOnHull(static_cast<VertexId>(pts.size())));
 }
 
 TEST(Delaunay3, CubeShellIsValidAndUnique) {
@@ -255,9 +255,9 @@ TEST(Delaunay3, CubeShellIsValidAndUnique) {
   EXPECT_NEAR(volume(r.mesh), 1.0, 1e-9);
   // Boundary flags: exactly the points on the cube's surface.
   for (VertexId v = 0; v < r.mesh.vertexCount(); ++v) {
-    const dvec3& p = r.mesh.points[v];
+    const dvec3& p = r.mesh.point(v);
     const bool onSurface = p.x == 0 || p.x == 1 || p.y == 0 || p.y == 1 || p.z == 0 || p.z == 1;
-    EXPECT_EQ(r.mesh.isBoundary(v), onSurface) << "vertex " << v;
+    EXPECT_EQ(r.mesh.isOnHull(v), onSurface) << "vertex " << v;
   }
   for (std::uint64_t seed : {2u, 3u})
     EXPECT_EQ(sortedTets(delaunay3(pts, Delaunay3Method::Incremental, seed).mesh), sortedTets(r.mesh));
@@ -291,7 +291,7 @@ TEST(Delaunay3, DuplicatesAreMerged) {
   VertexId next = 0;
   for (std::size_t i = 0; i < input.size(); ++i) {
     const VertexId v = r.vertexOfInput[i];
-    EXPECT_EQ(r.mesh.points[v], input[i]);
+    EXPECT_EQ(r.mesh.point(v), input[i]);
     if (v == next) {
       ++next;
     } else {
@@ -336,27 +336,27 @@ TEST(Delaunay3, LocatePointFindsAContainingTet) {
     const TetId t = locatePoint(m, q, hint(rng), &steps);
     ASSERT_TRUE(m.isLive(t));
     EXPECT_GT(steps, 0u);
-    const auto& v = m.tetVertex[t];
+    const auto& v = m.tetVertices(t);
     const int inf = m.infiniteIndex(t);
     if (inf < 0) {
       for (int i = 0; i < 4; ++i) {
         const auto& f = kFaceVertex[i];
-        EXPECT_GE(pred::orient3d(m.points[v[f[0]]], m.points[v[f[1]]], m.points[v[f[2]]], q), 0);
+        EXPECT_GE(pred::orient3d(m.point(v[f[0]]), m.point(v[f[1]]), m.point(v[f[2]]), q), 0);
       }
     } else {
       const auto& f = kFaceVertex[inf];
-      EXPECT_GT(pred::orient3d(m.points[v[f[0]]], m.points[v[f[1]]], m.points[v[f[2]]], q), 0);
+      EXPECT_GT(pred::orient3d(m.point(v[f[0]]), m.point(v[f[1]]), m.point(v[f[2]]), q), 0);
     }
   }
   // A vertex is located in a tet that has it.
   for (VertexId v = 0; v < 50; ++v) {
-    const TetId t = locatePoint(m, m.points[v], 0);
+    const TetId t = locatePoint(m, m.point(v), 0);
     for (int i = 0; i < 4; ++i) {
       const auto& f = kFaceVertex[i];
       if (m.isGhost(t))
         break;
-      const auto& tv = m.tetVertex[t];
-      EXPECT_GE(pred::orient3d(m.points[tv[f[0]]], m.points[tv[f[1]]], m.points[tv[f[2]]], m.points[v]), 0);
+      const auto& tv = m.tetVertices(t);
+      EXPECT_GE(pred::orient3d(m.point(tv[f[0]]), m.point(tv[f[1]]), m.point(tv[f[2]]), m.point(v)), 0);
     }
   }
 }
@@ -383,19 +383,19 @@ TEST(Delaunay3, InsertVertexKeepsTheComplexValid) {
     ASSERT_NE(m.indexOf(t, v), -1);
     hint = t;
     if (p.y == 0.0 || p.z == 1.0 || p.x == 0.0) {
-      EXPECT_TRUE(m.isBoundary(v));
+      EXPECT_TRUE(m.isOnHull(v));
     }
     const Validation3 check = validate3(m);
     ASSERT_TRUE(check.ok) << "after inserting (" << p.x << ", " << p.y << ", " << p.z << ")"
                           << firstProblems(check);
   }
   // The result equals the construction from scratch (uniqueness).
-  EXPECT_EQ(sortedTets(m), sortedTets(delaunay3(m.points).mesh));
+  EXPECT_EQ(sortedTets(m), sortedTets(delaunay3(m.points()).mesh));
   // An existing point: nothing changes.
   const auto before = sortedTets(m);
-  const VertexId dup = m.addPoint(m.points[7]);
+  const VertexId dup = m.addPoint(m.point(7));
   EXPECT_EQ(insertVertex(m, dup, kNoTet), kNoTet);
-  EXPECT_EQ(m.vertexTet[dup], kNoTet);
+  EXPECT_EQ(m.vertexTet(dup), kNoTet);
   EXPECT_EQ(sortedTets(m), before);
 }
 
@@ -412,12 +412,12 @@ TEST(Delaunay3, InsertVertexIntoALatticeOnFacesEdgesAndCentres) {
   }
   for (const dvec3& p : extra) {
     const VertexId v = m.addPoint(p);
-    ASSERT_NE(insertVertex(m, v, m.vertexTet[0]), kNoTet);
+    ASSERT_NE(insertVertex(m, v, m.vertexTet(0)), kNoTet);
     const Validation3 check = validate3(m);
     ASSERT_TRUE(check.ok) << "after inserting (" << p.x << ", " << p.y << ", " << p.z << ")"
                           << firstProblems(check);
   }
-  EXPECT_EQ(sortedTets(m), sortedTets(delaunay3(m.points).mesh));
+  EXPECT_EQ(sortedTets(m), sortedTets(delaunay3(m.points()).mesh));
 }
 
 TEST(Delaunay3, StatsAreFilled) {

@@ -60,8 +60,8 @@ std::vector<Tet> tetSet(const TetComplex& mesh) {
 }
 
 double tetVolume(const TetComplex& m, const Tet& t) {
-  const glm::dvec3 a = m.points[t[0]];
-  const glm::dvec3 u = m.points[t[1]] - a, v = m.points[t[2]] - a, w = m.points[t[3]] - a;
+  const glm::dvec3 a = m.point(t[0]);
+  const glm::dvec3 u = m.point(t[1]) - a, v = m.point(t[2]) - a, w = m.point(t[3]) - a;
   // orient3d's sign convention: det[a−d, b−d, c−d] > 0 for positive tets.
   return -(u.x * (v.y * w.z - v.z * w.y) - u.y * (v.x * w.z - v.z * w.x) + u.z * (v.x * w.y - v.y * w.x)) /
          6.0;
@@ -153,9 +153,9 @@ void expectValidComplex(const TetComplex& m) {
   for (TetId t = 0; t < m.tetSlots(); ++t) {
     if (!m.isLive(t))
       continue;
-    const Tet& v = m.tetVertex[t];
+    const Tet& v = m.tetVertices(t);
     for (int i = 0; i < 4; ++i) {
-      const TetId n = m.tetNeighbor[t][i];
+      const TetId n = m.tetNeighbors(t)[i];
       if (n >= m.tetSlots() || !m.isLive(n) || m.neighborIndex(n, t) < 0) {
         ++asym;
         continue;
@@ -170,7 +170,7 @@ void expectValidComplex(const TetComplex& m) {
     }
     const int k = m.infiniteIndex(t);
     if (k < 0) {
-      const int o = orient3d(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]);
+      const int o = orient3d(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3]));
       flat += o == 0 ? 1 : 0;
       negative += o < 0 ? 1 : 0;
       continue;
@@ -178,14 +178,13 @@ void expectValidComplex(const TetComplex& m) {
     int infinite = 0;
     for (VertexId x : v)
       infinite += x == kInfinite ? 1 : 0;
-    const TetId inner = m.tetNeighbor[t][k];
+    const TetId inner = m.tetNeighbors(t)[k];
     if (infinite != 1 || inner >= m.tetSlots() || !m.isFinite(inner)) {
       ++badGhost;
       continue;
     }
     const int* f = kFaceVertex[k];
-    if (orient3d(m.points[v[f[0]]], m.points[v[f[1]]], m.points[v[f[2]]], m.points[m.mirrorVertex(t, k)]) >=
-        0)
+    if (orient3d(m.point(v[f[0]]), m.point(v[f[1]]), m.point(v[f[2]]), m.point(m.mirrorVertex(t, k))) >= 0)
       ++badGhost;
   }
   EXPECT_EQ(flat, 0u) << "flat finite tets";
@@ -197,15 +196,15 @@ void expectValidComplex(const TetComplex& m) {
   std::vector<std::uint8_t> onHull(m.vertexCount(), 0);
   for (TetId t = 0; t < m.tetSlots(); ++t)
     if (m.isLive(t) && m.isGhost(t))
-      for (VertexId x : m.tetVertex[t])
+      for (VertexId x : m.tetVertices(t))
         if (x != kInfinite)
           onHull[x] = 1;
   std::size_t badLink = 0, badFlag = 0;
   for (VertexId v = 0; v < m.vertexCount(); ++v) {
-    const TetId t = m.vertexTet[v];
+    const TetId t = m.vertexTet(v);
     if (t == kNoTet || !m.isLive(t) || m.indexOf(t, v) < 0)
       ++badLink;
-    if (m.isBoundary(v) != (onHull[v] != 0))
+    if (m.isOnHull(v) != (onHull[v] != 0))
       ++badFlag;
   }
   EXPECT_EQ(badLink, 0u) << "vertexTet not pointing at a live tet holding the vertex";
@@ -219,13 +218,12 @@ void expectLocallyDelaunay(const TetComplex& m) {
   for (TetId t = 0; t < m.tetSlots(); ++t) {
     if (!m.isFinite(t))
       continue;
-    const Tet& v = m.tetVertex[t];
+    const Tet& v = m.tetVertices(t);
     for (int i = 0; i < 4; ++i) {
-      if (!m.isFinite(m.tetNeighbor[t][i]))
+      if (!m.isFinite(m.tetNeighbors(t)[i]))
         continue;
       const VertexId q = m.mirrorVertex(t, i);
-      if (predicates::insphereSoS(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]],
-                                  m.points[q]) > 0)
+      if (predicates::insphereSoS(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3]), m.point(q)) > 0)
         ++bad;
     }
   }
@@ -239,17 +237,17 @@ void expectEmptySpheresAndConvexHull(const TetComplex& m) {
   for (TetId t = 0; t < m.tetSlots(); ++t) {
     if (!m.isLive(t))
       continue;
-    const Tet& v = m.tetVertex[t];
+    const Tet& v = m.tetVertices(t);
     const int k = m.infiniteIndex(t);
     for (VertexId q = 0; q < m.vertexCount(); ++q) {
       if (m.indexOf(t, q) >= 0)
         continue;
       if (k >= 0) {
         const int* f = kFaceVertex[k];
-        beyond += orient3d(m.points[v[f[0]]], m.points[v[f[1]]], m.points[v[f[2]]], m.points[q]) > 0 ? 1 : 0;
+        beyond += orient3d(m.point(v[f[0]]), m.point(v[f[1]]), m.point(v[f[2]]), m.point(q)) > 0 ? 1 : 0;
         continue;
       }
-      const auto& P = m.points;
+      const auto& P = m.points();
       inside += predicates::insphere(P[v[0]], P[v[1]], P[v[2]], P[v[3]], P[q]) > 0 ? 1 : 0;
       insidePerturbed += predicates::insphereSoS(P[v[0]], P[v[1]], P[v[2]], P[v[3]], P[q]) > 0 ? 1 : 0;
     }
@@ -303,7 +301,7 @@ TEST(QuickHull3, RandomComplexIsValidAndFillsTheHull) {
     EXPECT_NEAR(volumeSum(m), hullVolume, 1e-6 * hullVolume); // qconvex prints 16 digits
     std::vector<VertexId> ours;
     for (VertexId v = 0; v < m.vertexCount(); ++v)
-      if (m.isBoundary(v))
+      if (m.isOnHull(v))
         ours.push_back(v);
     EXPECT_EQ(ours, extreme) << "hull vertices differ from qconvex's";
   }
@@ -337,9 +335,9 @@ TEST(QuickHull3, LatticesAreValidWithoutFlatTets) {
     const double cube = std::pow(n - 1.0, 3.0);
     EXPECT_NEAR(volumeSum(m), cube, 1e-9 * cube);
     for (VertexId v = 0; v < m.vertexCount(); ++v) {
-      const auto& p = m.points[v];
+      const auto& p = m.point(v);
       const bool face = p.x == 0 || p.y == 0 || p.z == 0 || p.x == n - 1 || p.y == n - 1 || p.z == n - 1;
-      EXPECT_EQ(m.isBoundary(v), face) << "vertex " << v;
+      EXPECT_EQ(m.isOnHull(v), face) << "vertex " << v;
     }
     if (n <= 5)
       expectEmptySpheresAndConvexHull(m);
@@ -416,7 +414,7 @@ TEST(QuickHull3, DuplicatesAreLeftOutOfTheTriangulation) {
   EXPECT_EQ(stats.duplicates, 50u);
   EXPECT_EQ(tetSet(m), ref);
   for (std::size_t i = pts.size(); i < withCopies.size(); ++i)
-    EXPECT_EQ(m.vertexTet[i], kNoTet);
+    EXPECT_EQ(m.vertexTet(static_cast<VertexId>(i)), kNoTet);
 }
 
 TEST(QuickHull3, CountsAreConsistent) {

@@ -155,8 +155,7 @@ void expectGloballyEmptySoS(const TetComplex& m) {
     for (VertexId v = 0; v < m.vertexCount(); ++v) {
       if (std::find(t.begin(), t.end(), v) != t.end())
         continue;
-      EXPECT_LT(
-          pred::insphereSoS(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]], m.points[v]), 0)
+      EXPECT_LT(pred::insphereSoS(m.point(t[0]), m.point(t[1]), m.point(t[2]), m.point(t[3]), m.point(v)), 0)
           << "vertex " << v << " in the perturbed sphere of (" << t[0] << ", " << t[1] << ", " << t[2] << ", "
           << t[3] << ")";
     }
@@ -180,7 +179,7 @@ TEST(PredicatesSoS, CubeCornersHaveOnePerturbedDelaunayTetrahedralisation) {
     for (const Tet& t : r.mesh.finiteTets()) {
       std::array<int, 4> k{};
       for (int i = 0; i < 4; ++i) {
-        const dvec3& q = r.mesh.points[t[i]];
+        const dvec3& q = r.mesh.point(t[i]);
         k[i] = static_cast<int>(q.x) + 2 * static_cast<int>(q.y) + 4 * static_cast<int>(q.z);
       }
       std::sort(k.begin(), k.end());

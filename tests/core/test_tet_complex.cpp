@@ -58,7 +58,7 @@ TEST(TetComplex, FiniteNeighboursSkipFreedSlots) {
   // Insertion frees and reuses slots; the indices still follow finiteTets().
   TetComplex mesh = delaunay3(randomPoints(200, 5)).mesh;
   const VertexId v = mesh.addPoint({0.5, 0.5, 0.5});
-  ASSERT_NE(insertVertex(mesh, v, mesh.vertexTet[0]), kNoTet);
+  ASSERT_NE(insertVertex(mesh, v, mesh.vertexTet(0)), kNoTet);
   expectNeighboursAreSharedFaces(mesh);
 }
 

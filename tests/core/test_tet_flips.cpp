@@ -30,7 +30,7 @@ using namespace vdt::testing; // tet_test_util.h
 // The face of finite tet t shared with a finite neighbour, or -1.
 int interiorFace(const TetComplex& mesh, TetId t) {
   for (int i = 0; i < 4; ++i)
-    if (mesh.isFinite(mesh.tetNeighbor[t][i]))
+    if (mesh.isFinite(mesh.tetNeighbors(t)[i]))
       return i;
   return -1;
 }
@@ -79,7 +79,7 @@ TEST(TetFlips, Flip23RefusesANonConvexPair) {
   EXPECT_TRUE(ComplexState(mesh) == before);
   // A face to a ghost, and out-of-range arguments.
   int hullFace = 0;
-  while (mesh.isFinite(mesh.tetNeighbor[0][hullFace]))
+  while (mesh.isFinite(mesh.tetNeighbors(0)[hullFace]))
     ++hullFace;
   EXPECT_FALSE(flip23(mesh, 0, hullFace));
   EXPECT_FALSE(flip23(mesh, 0, 4));
@@ -195,7 +195,7 @@ TEST(TetFlips, Flip14ThenRepairInsertsAPoint) {
   const Repair3Stats s = lawsonRepair3(mesh, created);
   ASSERT_TRUE(s.delaunay); // insertion by flips never gets stuck (Joe 1991)
   EXPECT_TRUE(isValid(mesh, true));
-  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
+  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points()).mesh));
 }
 
 // Random 2-3 flips on a Delaunay mesh: refused flips change nothing, accepted
@@ -211,8 +211,8 @@ TEST(TetFlips, RandomFlip23AndInverse) {
     if (!mesh.isFinite(t))
       continue;
     const int i = static_cast<int>(rng() % 4);
-    const VertexId dApex = mesh.tetVertex[t][i];
-    const VertexId eApex = mesh.isLive(mesh.tetNeighbor[t][i]) ? mesh.mirrorVertex(t, i) : kNoVertex;
+    const VertexId dApex = mesh.tetVertices(t)[i];
+    const VertexId eApex = mesh.isLive(mesh.tetNeighbors(t)[i]) ? mesh.mirrorVertex(t, i) : kNoVertex;
     const ComplexState before(mesh);
     std::vector<TetId> created;
     if (!flip23(mesh, t, i, &created)) {
@@ -242,7 +242,7 @@ TEST(TetFlips, RandomFlip32) {
     const TetId t = static_cast<TetId>(rng() % mesh.tetSlots());
     if (!mesh.isFinite(t))
       continue;
-    const VertexId a = mesh.tetVertex[t][rng() % 4], b = mesh.tetVertex[t][rng() % 4];
+    const VertexId a = mesh.tetVertices(t)[rng() % 4], b = mesh.tetVertices(t)[rng() % 4];
     const int degree = a == b ? 0 : edgeDegree(mesh, a, b);
     const ComplexState before(mesh);
     const std::size_t finite = mesh.finiteTetCount();
@@ -274,7 +274,7 @@ TEST(TetFlips, GridFlip44AndInverse) {
         for (int k = 0; k < 4; ++k) {
           if (i >= j || k == i || k == j)
             continue;
-          const VertexId a = mesh.tetVertex[t][i], b = mesh.tetVertex[t][j], c = mesh.tetVertex[t][k];
+          const VertexId a = mesh.tetVertices(t)[i], b = mesh.tetVertices(t)[j], c = mesh.tetVertices(t)[k];
           const ComplexState before(mesh);
           std::vector<TetId> created;
           if (!flip44(mesh, t, a, b, c, &created)) {
@@ -285,7 +285,8 @@ TEST(TetFlips, GridFlip44AndInverse) {
           EXPECT_TRUE(isValid(mesh, false));
           EXPECT_EQ(edgeDegree(mesh, a, b), 0);
           // The new diagonal: c and the other vertex all four new tets share.
-          std::vector<VertexId> common(mesh.tetVertex[created[0]].begin(), mesh.tetVertex[created[0]].end());
+          std::vector<VertexId> common(mesh.tetVertices(created[0]).begin(),
+                                       mesh.tetVertices(created[0]).end());
           std::erase_if(common, [&](VertexId w) {
             return std::any_of(created.begin(), created.end(),
                                [&](TetId n) { return mesh.indexOf(n, w) < 0; });
@@ -317,21 +318,21 @@ std::size_t jitter(TetComplex& mesh, double step, std::uint64_t seed) {
   std::vector<TetId> star;
   std::size_t moved = 0;
   for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
-    if (mesh.isBoundary(v) || mesh.vertexTet[v] == kNoTet)
+    if (mesh.isOnHull(v) || mesh.vertexTet(v) == kNoTet)
       continue;
-    const glm::dvec3 old = mesh.points[v];
+    const glm::dvec3 old = mesh.point(v);
     const double dx = u(rng), dy = u(rng), dz = u(rng); // in this order, whatever the compiler
-    mesh.points[v] = old + glm::dvec3(dx, dy, dz);
+    mesh.setPoint(v, old + glm::dvec3(dx, dy, dz));
     mesh.incidentTets(v, star);
     const bool ok = std::all_of(star.begin(), star.end(), [&](TetId t) {
-      const auto& tv = mesh.tetVertex[t];
-      const auto& p = mesh.points;
+      const auto& tv = mesh.tetVertices(t);
+      const auto& p = mesh.points();
       return predicates::orient3d(p[tv[0]], p[tv[1]], p[tv[2]], p[tv[3]]) > 0;
     });
     if (ok)
       ++moved;
     else
-      mesh.points[v] = old;
+      mesh.setPoint(v, old);
   }
   return moved;
 }
@@ -361,7 +362,7 @@ TEST(LawsonRepair3, JitteredMeshRepairsToTheDelaunayOfTheMovedPoints) {
     ++repaired;
     EXPECT_EQ(s.stuckFaces, 0u);
     EXPECT_TRUE(isValid(mesh, true));
-    EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
+    EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points()).mesh));
   }
   EXPECT_GE(repaired, 9); // small moves: Lawson in 3D seldom gets stuck
   EXPECT_GE(flipped, 9);  // and the moves did break the Delaunay property
@@ -376,19 +377,19 @@ TEST(LawsonRepair3, SeededRepairOfOneMovedVertex) {
   int repaired = 0;
   for (int trial = 0; trial < 100 && repaired < 15; ++trial) {
     const VertexId v = static_cast<VertexId>(rng() % mesh.vertexCount());
-    if (mesh.isBoundary(v))
+    if (mesh.isOnHull(v))
       continue;
-    const glm::dvec3 old = mesh.points[v];
+    const glm::dvec3 old = mesh.point(v);
     const double dx = u(rng), dy = u(rng), dz = u(rng);
-    mesh.points[v] += glm::dvec3(dx, dy, dz);
+    mesh.setPoint(v, old + glm::dvec3(dx, dy, dz));
     mesh.incidentTets(v, star);
     const bool ok = std::all_of(star.begin(), star.end(), [&](TetId t) {
-      const auto& tv = mesh.tetVertex[t];
-      const auto& p = mesh.points;
+      const auto& tv = mesh.tetVertices(t);
+      const auto& p = mesh.points();
       return predicates::orient3d(p[tv[0]], p[tv[1]], p[tv[2]], p[tv[3]]) > 0;
     });
     if (!ok) {
-      mesh.points[v] = old;
+      mesh.setPoint(v, old);
       continue;
     }
     // Only the star's faces can have become illegal.
@@ -400,7 +401,7 @@ TEST(LawsonRepair3, SeededRepairOfOneMovedVertex) {
     ASSERT_TRUE(isValid(mesh, true));
   }
   EXPECT_GE(repaired, 10);
-  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
+  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points()).mesh));
 }
 
 // Lawson flipping can get stuck in 3D. Whatever happens, the complex stays
@@ -419,7 +420,7 @@ TEST(LawsonRepair3, StuckRepairReportsItsIllegalFaces) {
     for (TetId t = 0; t < mesh.tetSlots(); ++t)
       if (mesh.isLive(t))
         for (int i = 0; i < 4; ++i)
-          if (mesh.tetNeighbor[t][i] > t && !isLocallyDelaunay(mesh, t, i))
+          if (mesh.tetNeighbors(t)[i] > t && !isLocallyDelaunay(mesh, t, i))
             ++illegal;
     EXPECT_EQ(s.stuckFaces, illegal);
     EXPECT_EQ(s.delaunay, illegal == 0);
@@ -443,7 +444,7 @@ TEST(LawsonRepair3, GridWithJitterUsesAllFlipKinds) {
     total.flips32 += s.flips32;
     total.flips44 += s.flips44;
     if (s.delaunay) {
-      EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
+      EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points()).mesh));
     }
   }
   EXPECT_GT(total.flips23, 0u);

@@ -1,6 +1,6 @@
 // The tet complex checker: it passes valid complexes and catches each kind
 // of corruption (inverted or flat tets, broken links, wrong vertexTet or
-// boundary flags, non-convex hulls, non-Delaunay faces, wrong topology).
+// on-hull flags, non-convex hulls, non-Delaunay faces, wrong topology).
 #include "core/exact/predicates.h"
 #include "core/tet/delaunay3.h"
 #include "core/tet/validate3.h"
@@ -42,7 +42,7 @@ TetId someFiniteTet(const TetComplex& m, std::size_t skip = 0) {
 // A vertex all of whose incident tets are finite.
 VertexId someInteriorVertex(const TetComplex& m, VertexId from = 0) {
   for (VertexId v = from; v < m.vertexCount(); ++v)
-    if (!m.isBoundary(v))
+    if (!m.isOnHull(v))
       return v;
   return kNoVertex;
 }
@@ -64,7 +64,7 @@ TEST(Validate3, IsValidIsTheSameCheck) {
   auto m = delaunay3(randomPoints(300, 4)).mesh;
   EXPECT_TRUE(m.isValid());
   const TetId t = someFiniteTet(m, 5);
-  std::swap(m.tetVertex[t][0], m.tetVertex[t][1]);
+  std::swap(TetComplexDamage::tetVertices(m, t)[0], TetComplexDamage::tetVertices(m, t)[1]);
   EXPECT_FALSE(m.isValid());
   EXPECT_FALSE(m.isValid(false)) << "a broken tet is invalid with or without the Delaunay test";
 }
@@ -74,15 +74,15 @@ TEST(Validate3, SwappedVerticesAreCaught) {
   const TetId t = someFiniteTet(m, 10);
   // Swap two vertices only: the faces no longer match the neighbours.
   auto a = m;
-  std::swap(a.tetVertex[t][0], a.tetVertex[t][1]);
+  std::swap(TetComplexDamage::tetVertices(a, t)[0], TetComplexDamage::tetVertices(a, t)[1]);
   const Validation3 va = validate3(a);
   EXPECT_FALSE(va.ok);
   EXPECT_TRUE(mentions(va, "tet " + std::to_string(t))) << all(va);
   // Swap vertices and neighbours together: adjacency still matches as sets,
   // but the tet is now inverted relative to its neighbours.
   auto b = m;
-  std::swap(b.tetVertex[t][0], b.tetVertex[t][1]);
-  std::swap(b.tetNeighbor[t][0], b.tetNeighbor[t][1]);
+  std::swap(TetComplexDamage::tetVertices(b, t)[0], TetComplexDamage::tetVertices(b, t)[1]);
+  std::swap(TetComplexDamage::tetNeighbors(b, t)[0], TetComplexDamage::tetNeighbors(b, t)[1]);
   const Validation3 vb = validate3(b);
   EXPECT_FALSE(vb.ok);
   EXPECT_TRUE(mentions(vb, "inconsistently oriented")) << all(vb);
@@ -99,10 +99,10 @@ TEST(Validate3, InvertedTetFromAMovedVertexIsCaught) {
   const TetId t = star.front();
   const int i = m.indexOf(t, v);
   const auto& f = kFaceVertex[i];
-  const auto& tv = m.tetVertex[t];
-  const dvec3 centroid = (m.points[tv[f[0]]] + m.points[tv[f[1]]] + m.points[tv[f[2]]]) / 3.0;
-  m.points[v] = centroid + (centroid - m.points[v]);
-  ASSERT_LT(pred::orient3d(m.points[tv[0]], m.points[tv[1]], m.points[tv[2]], m.points[tv[3]]), 0);
+  const auto& tv = m.tetVertices(t);
+  const dvec3 centroid = (m.point(tv[f[0]]) + m.point(tv[f[1]]) + m.point(tv[f[2]])) / 3.0;
+  m.setPoint(v, centroid + (centroid - m.point(v)));
+  ASSERT_LT(pred::orient3d(m.point(tv[0]), m.point(tv[1]), m.point(tv[2]), m.point(tv[3])), 0);
   const Validation3 r = validate3(m);
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(mentions(r, "tet " + std::to_string(t)) && mentions(r, "inverted")) << all(r);
@@ -118,13 +118,13 @@ TEST(Validate3, FlatTetIsCaught) {
         pts.push_back({i, j, k});
   auto m = delaunay3(pts).mesh;
   const VertexId centre = 13;
-  ASSERT_EQ(m.points[centre], dvec3(1, 1, 1));
+  ASSERT_EQ(m.point(centre), dvec3(1, 1, 1));
   std::vector<TetId> star;
   m.incidentTets(centre, star);
   const TetId t = star.front();
   const int i = m.indexOf(t, centre);
-  const auto& tv = m.tetVertex[t];
-  m.points[centre] = (m.points[tv[kFaceVertex[i][0]]] + m.points[tv[kFaceVertex[i][1]]]) / 2.0;
+  const auto& tv = m.tetVertices(t);
+  m.setPoint(centre, (m.point(tv[kFaceVertex[i][0]]) + m.point(tv[kFaceVertex[i][1]])) / 2.0);
   const Validation3 r = validate3(m);
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(mentions(r, "flat")) << all(r);
@@ -133,34 +133,35 @@ TEST(Validate3, FlatTetIsCaught) {
 TEST(Validate3, BrokenNeighbourLinksAreCaught) {
   const auto m = delaunay3(randomPoints(300, 4)).mesh;
   const TetId t = someFiniteTet(m, 5), u = someFiniteTet(m, 40);
-  ASSERT_NE(m.tetNeighbor[t][2], u);
+  ASSERT_NE(m.tetNeighbors(t)[2], u);
   auto a = m;
-  a.tetNeighbor[t][2] = u; // one-sided link to an unrelated tet
+  TetComplexDamage::tetNeighbors(a, t)[2] = u; // one-sided link to an unrelated tet
   const Validation3 va = validate3(a);
   EXPECT_FALSE(va.ok);
   EXPECT_TRUE(mentions(va, "does not have it back")) << all(va);
 
   auto b = m;
-  b.tetNeighbor[t][1] = kNoTet;
+  TetComplexDamage::tetNeighbors(b, t)[1] = kNoTet;
   const Validation3 vb = validate3(b);
   EXPECT_FALSE(vb.ok);
   EXPECT_TRUE(mentions(vb, "not a live tet")) << all(vb);
 
   auto c = m;
-  c.tetVertex[t][3] = static_cast<VertexId>(c.points.size() + 5); // out of range: no crash
+  TetComplexDamage::tetVertices(c, t)[3] =
+      static_cast<VertexId>(c.vertexCount() + 5); // out of range: no crash
   const Validation3 vc = validate3(c);
   EXPECT_FALSE(vc.ok);
   EXPECT_TRUE(mentions(vc, "refers to vertex")) << all(vc);
 }
 
-TEST(Validate3, WrongVertexTetAndBoundaryFlagsAreCaught) {
+TEST(Validate3, WrongVertexTetAndOnHullFlagsAreCaught) {
   const auto m = delaunay3(randomPoints(300, 5)).mesh;
   const VertexId v = someInteriorVertex(m);
   ASSERT_NE(v, kNoVertex);
   auto a = m;
   for (TetId t = 0; t < a.tetSlots(); ++t)
     if (a.isLive(t) && a.indexOf(t, v) < 0) {
-      a.vertexTet[v] = t;
+      TetComplexDamage::setVertexTet(a, v, t);
       break;
     }
   const Validation3 va = validate3(a);
@@ -168,10 +169,10 @@ TEST(Validate3, WrongVertexTetAndBoundaryFlagsAreCaught) {
   EXPECT_TRUE(mentions(va, "vertexTet of vertex " + std::to_string(v))) << all(va);
 
   auto b = m;
-  b.vertexFlags[v] |= kVertexBoundary;
+  TetComplexDamage::flipOnHull(b, v);
   const Validation3 vb = validate3(b);
   EXPECT_FALSE(vb.ok);
-  EXPECT_TRUE(mentions(vb, "flagged boundary")) << all(vb);
+  EXPECT_TRUE(mentions(vb, "flagged on-hull")) << all(vb);
 }
 
 // Two tets on one face whose apexes lie so that the segment between them
@@ -216,18 +217,16 @@ TEST(Validate3, MovedVertexBreakingDelaunayIsCaught) {
   for (VertexId v = someInteriorVertex(base); v != kNoVertex && nonDelaunay < 5;
        v = someInteriorVertex(base, v + 1)) {
     auto m = base;
-    m.points[v] += 0.04 * dvec3(g(rng), g(rng), g(rng));
+    m.setPoint(v, m.point(v) + 0.04 * dvec3(g(rng), g(rng), g(rng)));
     bool positive = true;
     for (const Tet& t : m.finiteTets())
-      positive =
-          positive && pred::orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) > 0;
+      positive = positive && pred::orient3d(m.point(t[0]), m.point(t[1]), m.point(t[2]), m.point(t[3])) > 0;
     if (!positive)
       continue;
     bool empty = true;
     for (const Tet& t : m.finiteTets())
       for (VertexId w = 0; w < m.vertexCount() && empty; ++w)
-        empty =
-            pred::insphere(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]], m.points[w]) <= 0;
+        empty = pred::insphere(m.point(t[0]), m.point(t[1]), m.point(t[2]), m.point(t[3]), m.point(w)) <= 0;
     const Validation3 r = validate3(m);
     if (empty)
       continue;
@@ -251,8 +250,8 @@ TEST(Validate3, DisconnectedComplexFailsEuler) {
 
 TEST(Validate3, ManyProblemsAreListedBriefly) {
   auto m = delaunay3(randomPoints(300, 8)).mesh;
-  for (auto& f : m.vertexFlags)
-    f ^= kVertexBoundary; // every flag wrong
+  for (VertexId v = 0; v < m.vertexCount(); ++v)
+    TetComplexDamage::flipOnHull(m, v); // every flag wrong
   const Validation3 r = validate3(m);
   EXPECT_FALSE(r.ok);
   EXPECT_LE(r.problems.size(), 11u);

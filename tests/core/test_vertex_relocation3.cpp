@@ -38,7 +38,7 @@ std::set<Tet> rebuildWithout(const TetComplex& mesh, const std::vector<VertexId>
   std::vector<VertexId> id;
   for (VertexId v = 0; v < mesh.vertexCount(); ++v)
     if (std::find(removed.begin(), removed.end(), v) == removed.end()) {
-      pts.push_back(mesh.points[v]);
+      pts.push_back(mesh.point(v));
       id.push_back(v);
     }
   return tetSet(delaunay3(pts).mesh, id);
@@ -51,7 +51,7 @@ std::set<Tet> rebuildWithout(const TetComplex& mesh, const std::vector<VertexId>
 std::vector<VertexId> interiorVertices(const TetComplex& mesh) {
   std::vector<VertexId> out;
   for (VertexId v = 0; v < mesh.vertexCount(); ++v)
-    if (mesh.vertexTet[v] != kNoTet && !mesh.isBoundary(v))
+    if (mesh.vertexTet(v) != kNoTet && !mesh.isOnHull(v))
       out.push_back(v);
   return out;
 }
@@ -65,7 +65,7 @@ TEST(RemoveVertex, RandomPointsGiveTheDelaunayWithoutTheVertex) {
       TetComplex mesh = d.mesh;
       const VertexId v = interior[k];
       ASSERT_TRUE(removeVertex(mesh, v));
-      EXPECT_EQ(mesh.vertexTet[v], kNoTet);
+      EXPECT_EQ(mesh.vertexTet(v), kNoTet);
       ASSERT_TRUE(isDelaunay(mesh));
       EXPECT_EQ(tetSet(mesh), rebuildWithout(mesh, {v}));
     }
@@ -117,7 +117,7 @@ TEST(RemoveVertex, RefusesHullVertices) {
   const ComplexState before(mesh);
   int hull = 0;
   for (VertexId v = 0; v < mesh.vertexCount(); ++v)
-    if (mesh.isBoundary(v)) {
+    if (mesh.isOnHull(v)) {
       ++hull;
       EXPECT_FALSE(removeVertex(mesh, v));
     }
@@ -135,15 +135,15 @@ TEST(RelocateVertex, RandomMovesEqualARebuild) {
     const VertexId v = interior[rng() % interior.size()];
     const glm::dvec3 to{u(rng), u(rng), u(rng)};
     ASSERT_TRUE(relocateVertex(mesh, v, to));
-    EXPECT_EQ(mesh.points[v], to);
-    EXPECT_FALSE(mesh.isBoundary(v));
+    EXPECT_EQ(mesh.point(v), to);
+    EXPECT_FALSE(mesh.isOnHull(v));
     if (trial % 8 == 0) {
       ASSERT_TRUE(isDelaunay(mesh));
-      EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
+      EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points()).mesh));
     }
   }
   ASSERT_TRUE(isDelaunay(mesh));
-  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
+  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points()).mesh));
 }
 
 TEST(RelocateVertex, SmallMovesOnAGrid) {
@@ -152,15 +152,15 @@ TEST(RelocateVertex, SmallMovesOnAGrid) {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
   for (VertexId v : interiorVertices(mesh)) {
-    const glm::dvec3 to = mesh.points[v] + glm::dvec3(u(rng), u(rng), u(rng));
+    const glm::dvec3 to = mesh.point(v) + glm::dvec3(u(rng), u(rng), u(rng));
     ASSERT_TRUE(relocateVertex(mesh, v, to));
   }
   ASSERT_TRUE(isDelaunay(mesh));
-  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
+  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points()).mesh));
   // Back onto the grid, where every tie is the perturbation's again.
   Delaunay3Result g = delaunay3(grid(5));
   for (VertexId v : interiorVertices(mesh))
-    ASSERT_TRUE(relocateVertex(mesh, v, g.mesh.points[v]));
+    ASSERT_TRUE(relocateVertex(mesh, v, g.mesh.point(v)));
   ASSERT_TRUE(isDelaunay(mesh));
   EXPECT_EQ(tetSet(mesh), tetSet(g.mesh));
 }
@@ -181,20 +181,20 @@ TEST(RelocateVertex, MovesThatStuckLawsonFlips) {
   std::size_t moved = 0;
   for (VertexId v : interiorVertices(mesh)) {
     const double dx = u(rng), dy = u(rng), dz = u(rng);
-    const glm::dvec3 to = mesh.points[v] + glm::dvec3(dx, dy, dz);
+    const glm::dvec3 to = mesh.point(v) + glm::dvec3(dx, dy, dz);
     if (relocateVertex(mesh, v, to)) {
       ++moved;
       continue;
     }
     // Refused: `to` must be outside the hull (checked independently: it
     // would be a hull vertex of the rebuild with it).
-    std::vector<glm::dvec3> with = mesh.points;
+    std::vector<glm::dvec3> with = mesh.points();
     with.push_back(to);
-    EXPECT_TRUE(delaunay3(with).mesh.isBoundary(static_cast<VertexId>(with.size() - 1)));
+    EXPECT_TRUE(delaunay3(with).mesh.isOnHull(static_cast<VertexId>(with.size() - 1)));
   }
   EXPECT_GT(moved, 100u);
   ASSERT_TRUE(isDelaunay(mesh));
-  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
+  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points()).mesh));
 }
 
 TEST(RelocateVertex, RefusedMovesChangeNothing) {
@@ -206,7 +206,7 @@ TEST(RelocateVertex, RefusedMovesChangeNothing) {
   EXPECT_FALSE(relocateVertex(mesh, 0, {0.5, 0.5, 0.5}));    // a hull vertex (a cube corner)
   EXPECT_FALSE(relocateVertex(mesh, v, {1.5, 0.5, 0.5}));    // outside
   EXPECT_FALSE(relocateVertex(mesh, v, {-0.01, 0.5, 0.5}));  // just outside
-  EXPECT_FALSE(relocateVertex(mesh, v, mesh.points[w]));     // onto another vertex
+  EXPECT_FALSE(relocateVertex(mesh, v, mesh.point(w)));      // onto another vertex
   EXPECT_FALSE(relocateVertex(mesh, v, {1, 1, 1}));          // onto a hull vertex
   EXPECT_FALSE(relocateVertex(mesh, v, {0.25, 0.625, 0.0})); // on a hull face (z = 0)
   EXPECT_FALSE(relocateVertex(mesh, v, {0.5, 0.0, 0.0}));    // on a hull edge (a cube edge)
@@ -215,13 +215,13 @@ TEST(RelocateVertex, RefusedMovesChangeNothing) {
   EXPECT_FALSE(relocateVertex(mesh, static_cast<VertexId>(mesh.vertexCount()), {0.5, 0.5, 0.5}));
   EXPECT_TRUE(ComplexState(mesh) == before);
   // Staying put is a successful no-op.
-  EXPECT_TRUE(relocateVertex(mesh, v, mesh.points[v]));
+  EXPECT_TRUE(relocateVertex(mesh, v, mesh.point(v)));
   EXPECT_TRUE(ComplexState(mesh) == before);
   // Just inside the face is fine and leaves v interior.
   ASSERT_TRUE(relocateVertex(mesh, v, {0.25, 0.625, 1e-9}));
-  EXPECT_FALSE(mesh.isBoundary(v));
+  EXPECT_FALSE(mesh.isOnHull(v));
   EXPECT_TRUE(isDelaunay(mesh));
-  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points).mesh));
+  EXPECT_EQ(tetSet(mesh), tetSet(delaunay3(mesh.points()).mesh));
 }
 
 } // namespace

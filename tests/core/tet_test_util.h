@@ -54,17 +54,25 @@ inline std::set<Tet> tetSet(const TetComplex& mesh, const std::vector<VertexId>&
   return s;
 }
 
-// Everything a refused operation must leave alone.
+// Everything a refused operation must leave alone, as the accessors read it.
 struct ComplexState {
   std::vector<glm::dvec3> points;
-  std::vector<std::array<VertexId, 4>> tetVertex;
-  std::vector<std::array<TetId, 4>> tetNeighbor;
+  std::vector<std::array<VertexId, 4>> tetVertices;
+  std::vector<std::array<TetId, 4>> tetNeighbors;
   std::vector<TetId> vertexTet;
-  std::vector<std::uint8_t> vertexFlags;
+  std::vector<bool> onHull, fixed;
   std::size_t live;
-  explicit ComplexState(const TetComplex& m)
-      : points(m.points), tetVertex(m.tetVertex), tetNeighbor(m.tetNeighbor), vertexTet(m.vertexTet),
-        vertexFlags(m.vertexFlags), live(m.liveTetCount()) {}
+  explicit ComplexState(const TetComplex& m) : points(m.points()), live(m.liveTetCount()) {
+    for (TetId t = 0; t < m.tetSlots(); ++t) {
+      tetVertices.push_back(m.tetVertices(t));
+      tetNeighbors.push_back(m.tetNeighbors(t));
+    }
+    for (VertexId v = 0; v < m.vertexCount(); ++v) {
+      vertexTet.push_back(m.vertexTet(v));
+      onHull.push_back(m.isOnHull(v));
+      fixed.push_back(m.isFixed(v));
+    }
+  }
   bool operator==(const ComplexState&) const = default;
 };
 
@@ -79,3 +87,16 @@ inline ::testing::AssertionResult passes(const Validation3& r) {
 }
 
 } // namespace vdt::testing
+
+namespace vdt {
+
+// Writes no operation of TetComplex allows, for the tests that damage a
+// complex on purpose to see the checker catch it (TetComplex befriends it).
+struct TetComplexDamage {
+  static std::array<VertexId, 4>& tetVertices(TetComplex& m, TetId t) { return m.tetVertices_[t]; }
+  static std::array<TetId, 4>& tetNeighbors(TetComplex& m, TetId t) { return m.tetNeighbors_[t]; }
+  static void setVertexTet(TetComplex& m, VertexId v, TetId t) { m.vertexTet_[v] = t; }
+  static void flipOnHull(TetComplex& m, VertexId v) { m.vertexFlags_[v] ^= TetComplex::kOnHull; }
+};
+
+} // namespace vdt

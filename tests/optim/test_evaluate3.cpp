@@ -281,12 +281,12 @@ TEST(Evaluate3, QhullDelaunayIsDelaunay) {
     if (!c.isFinite(t))
       continue;
     for (int i = 0; i < 4 && !flipped; ++i) {
-      const TetId n = c.tetNeighbor[t][i];
+      const TetId n = c.tetNeighbors(t)[i];
       if (!c.isFinite(n))
         continue;
-      const VertexId d = c.tetVertex[t][i], e = c.mirrorVertex(t, i);
+      const VertexId d = c.tetVertices(t)[i], e = c.mirrorVertex(t, i);
       const int* f = kFaceVertex[i];
-      const VertexId a = c.tetVertex[t][f[0]], b = c.tetVertex[t][f[1]], cc = c.tetVertex[t][f[2]];
+      const VertexId a = c.tetVertices(t)[f[0]], b = c.tetVertices(t)[f[1]], cc = c.tetVertices(t)[f[2]];
       const std::vector<Tet> three = {{a, b, d, e}, {b, cc, d, e}, {cc, a, d, e}};
       TetMesh tm;
       tm.points = m.points;
@@ -297,7 +297,7 @@ TEST(Evaluate3, QhullDelaunayIsDelaunay) {
       std::vector<Tet> rest;
       for (TetId s = 0; s < c.tetSlots(); ++s)
         if (c.isFinite(s) && s != t && s != n)
-          rest.push_back(c.tetVertex[s]);
+          rest.push_back(c.tetVertices(s));
       rest.insert(rest.end(), three.begin(), three.end());
       TetMesh fm;
       fm.points = m.points;

@@ -41,7 +41,7 @@ struct GridGradient {
   EnergyWorkspace3 ws;
   GridGradient(int n, double jitter, std::uint64_t seed)
       : complex(kuhnGrid(n, jitter, seed)), soup(TetSoup::fromComplex(complex)) {
-    meshEnergyGradient3(soup, complex.points, ws, grad);
+    meshEnergyGradient3(soup, complex.points(), ws, grad);
   }
 };
 
@@ -68,15 +68,15 @@ TEST(MeshEnergy3, EnergyIsTheSumOfTetEnergies) {
   const TetComplex c = kuhnGrid(4, 0.2, 2);
   const TetSoup s = TetSoup::fromComplex(c);
   EnergyWorkspace3 ws;
-  const double e = meshEnergy3(s, c.points, ws);
+  const double e = meshEnergy3(s, c.points(), ws);
   double plain = 0.0;
   for (const Tet& t : s.tets)
-    plain += tetEnergy(c.points[t[0]], c.points[t[1]], c.points[t[2]], c.points[t[3]]);
+    plain += tetEnergy(c.point(t[0]), c.point(t[1]), c.point(t[2]), c.point(t[3]));
   EXPECT_NEAR(e, plain, 1e-13 * plain);
   EXPECT_GT(e, 0.0);
   EXPECT_LT(e, double(s.tets.size()) * kTetEnergyMax);
   std::vector<V3> grad;
-  EXPECT_EQ(meshEnergyGradient3(s, c.points, ws, grad), e); // line searches compare the two
+  EXPECT_EQ(meshEnergyGradient3(s, c.points(), ws, grad), e); // line searches compare the two
 }
 
 TEST(MeshEnergy3, SpecTetsAsOneTetMeshes) {
@@ -96,7 +96,7 @@ TEST(MeshEnergy3, SpecTetsAsOneTetMeshes) {
 TEST(MeshEnergy3, GradientMatchesFiniteDifferencesOfTheTotal) {
   GridGradient g(3, 0.2, 3);
   auto& [c, s, grad, ws] = g;
-  std::vector<V3> p = c.points;
+  std::vector<V3> p = c.points();
   const double h = 1e-5;
   double worst = 0.0;
   for (std::uint32_t v = 0; v < p.size(); ++v)
@@ -119,7 +119,7 @@ TEST(MeshEnergy3, GatherEqualsBruteForceScatterAndStarEnergy) {
   std::vector<double> star(c.vertexCount(), 0.0);
   for (const Tet& t : s.tets) {
     const TetEnergyGradient eg =
-        tetEnergyGradient(c.points[t[0]], c.points[t[1]], c.points[t[2]], c.points[t[3]]);
+        tetEnergyGradient(c.point(t[0]), c.point(t[1]), c.point(t[2]), c.point(t[3]));
     for (std::size_t k = 0; k < 4; ++k) {
       scatter[t[k]] += eg.grad[k];
       star[t[k]] += eg.energy;
@@ -127,7 +127,7 @@ TEST(MeshEnergy3, GatherEqualsBruteForceScatterAndStarEnergy) {
   }
   for (std::uint32_t v = 0; v < c.vertexCount(); ++v) {
     EXPECT_NEAR(glm::length(grad[v] - scatter[v]), 0.0, 1e-14) << v;
-    const StarEnergy3 st = vertexStarEnergy3(s, c.points, v);
+    const StarEnergy3 st = vertexStarEnergy3(s, c.points(), v);
     EXPECT_EQ(st.grad, grad[v]) << v; // same order: bit for bit
     EXPECT_NEAR(st.energy, star[v], 1e-14) << v;
   }
@@ -149,8 +149,8 @@ TEST(MeshEnergy3, BitIdenticalForAnyThreadCount) {
   auto run = [&](int threads, std::vector<V3>& grad) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     EnergyWorkspace3 ws;
-    const double e = meshEnergyGradient3(s, c.points, ws, grad);
-    EXPECT_EQ(meshEnergy3(s, c.points, ws), e);
+    const double e = meshEnergyGradient3(s, c.points(), ws, grad);
+    EXPECT_EQ(meshEnergy3(s, c.points(), ws), e);
     return e;
   };
   std::vector<V3> g1, g2, g4;
@@ -164,12 +164,12 @@ TEST(MeshEnergy3, BitIdenticalForAnyThreadCount) {
 TEST(MeshEnergy3, OrientationCheckIsExact) {
   const TetComplex c = kuhnGrid(3, 0.0, 6); // integer coordinates: the midpoint below is exact
   const TetSoup s = TetSoup::fromComplex(c);
-  EXPECT_TRUE(allTetsPositive(s, c.points));
+  EXPECT_TRUE(allTetsPositive(s, c.points()));
   // Move an interior vertex onto the plane of a face of its star: that tet
   // becomes exactly flat, which counts as not positive.
-  std::vector<V3> p = c.points;
+  std::vector<V3> p = c.points();
   const std::uint32_t v = (1 * 4 + 1) * 4 + 1; // grid vertex (1,1,1)
-  ASSERT_FALSE(c.isBoundary(v));
+  ASSERT_FALSE(c.isOnHull(v));
   const std::uint32_t corner = s.incCorner[s.incStart[v]];
   Tet t = s.tets[corner / 4];
   const std::size_t k = corner % 4;
@@ -179,10 +179,10 @@ TEST(MeshEnergy3, OrientationCheckIsExact) {
   ASSERT_EQ(predicates::orient3d(p[t[0]], p[t[1]], p[t[2]], p[t[3]]), 0);
   EXPECT_FALSE(allTetsPositive(s, p));
   // Through the face: inverted.
-  p[v] = c.points[v] + 3.0 * (0.5 * (a + b) - c.points[v]);
+  p[v] = c.point(v) + 3.0 * (0.5 * (a + b) - c.point(v));
   EXPECT_FALSE(allTetsPositive(s, p));
   const std::atomic<bool> cancel{true};
-  EXPECT_FALSE(allTetsPositive(s, c.points, &cancel));
+  EXPECT_FALSE(allTetsPositive(s, c.points(), &cancel));
 }
 
 TEST(MeshEnergy3, CancelledEvaluationReturnsPromptly) {
@@ -192,7 +192,7 @@ TEST(MeshEnergy3, CancelledEvaluationReturnsPromptly) {
   EnergyWorkspace3 ws;
   ws.cancel = &cancel;
   std::vector<V3> grad;
-  meshEnergyGradient3(s, c.points, ws, grad); // value meaningless; must not hang or crash
+  meshEnergyGradient3(s, c.points(), ws, grad); // value meaningless; must not hang or crash
   EXPECT_EQ(grad.size(), c.vertexCount());
   EXPECT_TRUE(ws.cancelled());
 }

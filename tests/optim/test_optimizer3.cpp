@@ -1,8 +1,7 @@
 // The 3D optimiser: energy never decreases (fast), the complex is valid and
 // Delaunay after every iteration on random, lattice and cube-shell input,
-// boundary vertices stay put, the flip repair reaches exactly the complex a
-// rebuild gives, results do not depend on the thread count, and quality
-// improves the way the issue asks.
+// fixed vertices stay put, the flip repair reaches exactly the complex
+// a rebuild gives, results do not depend on the thread count, and quality improves the way the issue asks.
 #include "core/base/errors.h"
 #include "core/points/scenes.h"
 #include "core/tet/delaunay3.h"
@@ -56,8 +55,12 @@ void expectValidDelaunay(const TetComplex& m, int iteration) {
 void runAndCheck(TetComplex mesh, Scheme scheme, int iterations, bool energyMonotone) {
   Optimizer3Options o;
   o.scheme = scheme;
-  const std::vector<glm::dvec3> start = mesh.points;
-  const std::vector<std::uint8_t> flags = mesh.vertexFlags;
+  const std::vector<glm::dvec3> start = mesh.points();
+  std::vector<bool> onHull, fixed;
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+    onHull.push_back(mesh.isOnHull(v));
+    fixed.push_back(mesh.isFixed(v));
+  }
   Optimizer3 opt(std::move(mesh), o);
   double previous = opt.energy();
   for (int k = 0; k < iterations && !opt.converged(); ++k) {
@@ -69,9 +72,10 @@ void runAndCheck(TetComplex mesh, Scheme scheme, int iterations, bool energyMono
     expectValidDelaunay(opt.mesh(), r.iteration);
   }
   for (VertexId v = 0; v < start.size(); ++v) {
-    EXPECT_EQ(opt.mesh().vertexFlags[v], flags[v]);
-    if (flags[v] & kVertexBoundary) {
-      EXPECT_EQ(opt.mesh().points[v], start[v]) << "boundary vertex " << v << " moved";
+    EXPECT_EQ(opt.mesh().isOnHull(v), onHull[v]);
+    EXPECT_EQ(opt.mesh().isFixed(v), fixed[v]);
+    if (fixed[v]) {
+      EXPECT_EQ(opt.mesh().point(v), start[v]) << "fixed vertex " << v << " moved";
     }
   }
 }
@@ -117,8 +121,8 @@ TEST(Optimizer3Thesis, VertexStepsAddUpToIterationsExactly) {
   for (std::size_t steps = 0; steps < interior + interior / 2; ++steps) {
     const VertexStep3 s = byVertex.stepVertex();
     ASSERT_NE(s.vertex, kNoVertex);
-    ASSERT_FALSE(byVertex.mesh().isBoundary(s.vertex));
-    EXPECT_EQ(byVertex.mesh().points[s.vertex], s.to);
+    ASSERT_FALSE(byVertex.mesh().isFixed(s.vertex));
+    EXPECT_EQ(byVertex.mesh().point(s.vertex), s.to);
     if (s.moved) {
       ++moved;
       EXPECT_NEAR(glm::length(s.to - s.from), o.step, 1e-12);
@@ -137,7 +141,7 @@ TEST(Optimizer3Thesis, VertexStepsAddUpToIterationsExactly) {
   byVertex.iterate(); // finishes the second iteration
   byVertex.iterate();
   EXPECT_EQ(byVertex.iterations(), 3);
-  EXPECT_EQ(byVertex.mesh().points, byIteration.mesh().points);
+  EXPECT_EQ(byVertex.mesh().points(), byIteration.mesh().points());
   EXPECT_EQ(byVertex.mesh().finiteTets(), byIteration.mesh().finiteTets());
   EXPECT_EQ(byVertex.energy(), byIteration.energy());
 }
@@ -157,7 +161,7 @@ TEST(Optimizer3Fast, FlipRepairEqualsRebuild) {
   const IterationRecord3 ra = a.iterate();
   const IterationRecord3 rb = b.iterate();
   EXPECT_GT(ra.flips, 0u) << "the first iteration of a random cube should flip";
-  EXPECT_EQ(a.mesh().points, b.mesh().points) << "same positions before the repair";
+  EXPECT_EQ(a.mesh().points(), b.mesh().points()) << "same positions before the repair";
   EXPECT_EQ(sortedTets(a.mesh()), sortedTets(b.mesh()));
   EXPECT_NEAR(ra.energy, rb.energy, 1e-12 * std::abs(ra.energy));
 }
@@ -172,7 +176,7 @@ TEST(Optimizer3Fast, ThreadCountDoesNotChangeTheResult) {
     const IterationRecord3 ra = a.iterate(), rb = b.iterate();
     EXPECT_EQ(ra.energy, rb.energy) << "iteration " << k + 1;
   }
-  EXPECT_EQ(a.mesh().points, b.mesh().points);
+  EXPECT_EQ(a.mesh().points(), b.mesh().points());
 }
 
 TEST(Optimizer3Fast, FewerBadTetsOnTheCube) {

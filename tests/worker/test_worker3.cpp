@@ -81,7 +81,7 @@ TEST(Worker3, FirstSnapshotIsIterationZeroOfTheScene) {
   ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest(); }));
   const SnapshotPtr3 s = w.latest();
   EXPECT_EQ(s->iteration, 0);
-  EXPECT_EQ(s->mesh->points, mesh.points);
+  EXPECT_EQ(s->mesh->points, mesh.points());
   EXPECT_EQ(s->mesh->tets.size(), mesh.finiteTetCount());
   EXPECT_TRUE(validSnapshot(*s));
   EXPECT_TRUE(s->quality.delaunay);
@@ -125,7 +125,7 @@ TEST(Worker3, StepNGivesExactlyNHeadlessIterations) {
   IterationRecord3 last;
   for (int k = 0; k < 3; ++k)
     last = reference.iterate();
-  EXPECT_EQ(s->mesh->points, reference.mesh().points) << "bit for bit the headless positions";
+  EXPECT_EQ(s->mesh->points, reference.mesh().points()) << "bit for bit the headless positions";
   EXPECT_EQ(s->mesh->tets, reference.mesh().toTetMesh().tets);
   EXPECT_DOUBLE_EQ(s->energy, reference.energy());
   EXPECT_EQ(s->last.flips, last.flips);
@@ -135,7 +135,7 @@ TEST(Worker3, StepNGivesExactlyNHeadlessIterations) {
   ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest()->iteration == 5; }));
   reference.iterate();
   reference.iterate();
-  EXPECT_EQ(w.latest()->mesh->points, reference.mesh().points);
+  EXPECT_EQ(w.latest()->mesh->points, reference.mesh().points());
 }
 
 TEST(Worker3, VertexStepsShowEachVertexAndAddUpToAnIteration) {
@@ -167,14 +167,14 @@ TEST(Worker3, VertexStepsShowEachVertexAndAddUpToAnIteration) {
   EXPECT_EQ(done->iteration, 1);
   EXPECT_EQ(done->verticesDone, 0u);
   ASSERT_EQ(w.history().size(), 1u);
-  EXPECT_EQ(done->mesh->points, headless.mesh().points);
+  EXPECT_EQ(done->mesh->points, headless.mesh().points());
   EXPECT_EQ(done->mesh->tets, headless.mesh().toTetMesh().tets);
   EXPECT_TRUE(validSnapshot(*done));
   // A whole iteration afterwards is the headless second one.
   w.step(1);
   ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest()->iteration == 2; }));
   headless.iterate();
-  EXPECT_EQ(w.latest()->mesh->points, headless.mesh().points);
+  EXPECT_EQ(w.latest()->mesh->points, headless.mesh().points());
   EXPECT_EQ(w.latest()->vertexStep.vertex, kNoVertex);
 }
 
@@ -270,7 +270,7 @@ TEST(Worker3, ResetDuringALongIterationGoesBackToIterationZeroAtOnce) {
   ASSERT_TRUE(waitFor([&] { return idle(w); }, 60s));
   EXPECT_EQ(w.latest()->iteration, 0);
   EXPECT_TRUE(w.history().empty());
-  EXPECT_EQ(w.latest()->mesh->points, bigMesh().points);
+  EXPECT_EQ(w.latest()->mesh->points, bigMesh().points());
 
   // And the run goes on from iteration 0 afterwards.
   w.step(1);
@@ -290,7 +290,7 @@ TEST(Worker3, LoadReplacesTheScene) {
   w.step(2);
   const TetComplex other = cubeMesh(450, 7);
   w.load(other);
-  ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest() && w.latest()->mesh->points == other.points; }));
+  ASSERT_TRUE(waitFor([&] { return idle(w) && w.latest() && w.latest()->mesh->points == other.points(); }));
   EXPECT_EQ(w.latest()->iteration, 0);
   EXPECT_EQ(w.status().iteration, 0);
   EXPECT_TRUE(w.history().empty());
@@ -341,7 +341,7 @@ TEST(Worker3, BadMeshesAreRefusedAtTheCall) {
   OptimizationWorker3 w;
   EXPECT_THROW(w.load(TetComplex{}), InputError);
   TetComplex m = cubeMesh(50, 1);
-  m.points[3].x = std::nan("");
+  m.setPoint(3, {std::nan(""), m.point(3).y, m.point(3).z});
   EXPECT_THROW(w.load(m), InputError);
   EXPECT_FALSE(w.status().hasScene);
 }

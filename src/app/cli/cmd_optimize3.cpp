@@ -37,7 +37,7 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   report.dim = 3;
   report.scene = s.description;
   for (VertexId v = 0; v < s.mesh.vertexCount(); ++v)
-    report.boundaryVertices += s.mesh.isBoundary(v) ? 1 : 0;
+    report.boundaryVertices += s.mesh.isOnHull(v) ? 1 : 0;
   report.vertices = s.mesh.vertexCount();
   picture(beforeMesh, 0, "before");
 

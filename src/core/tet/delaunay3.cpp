@@ -40,11 +40,11 @@ std::uint32_t nextRandom(std::uint32_t& state) {
 // has tets (it cannot on a Delaunay complex; it can on one that a caller has
 // left temporarily non-Delaunay).
 TetId locateByScan(const TetComplex& m, const dvec3& q) {
-  const auto& P = m.points;
+  const auto& P = m.points();
   for (TetId t = 0; t < m.tetSlots(); ++t) {
     if (!m.isLive(t) || m.isGhost(t))
       continue;
-    const auto& tv = m.tetVertex[t];
+    const auto& tv = m.tetVertices(t);
     bool inside = true;
     for (int i = 0; i < 4 && inside; ++i) {
       const auto& f = kFaceVertex[i];
@@ -56,7 +56,7 @@ TetId locateByScan(const TetComplex& m, const dvec3& q) {
   for (TetId t = 0; t < m.tetSlots(); ++t) {
     if (!m.isLive(t))
       continue;
-    const auto& tv = m.tetVertex[t];
+    const auto& tv = m.tetVertices(t);
     const int inf = infiniteSlot(tv);
     if (inf < 0)
       continue;
@@ -80,7 +80,7 @@ TetId anyLiveTet(const TetComplex& m) {
 // starting the face scan at a random face so that no direction is favoured.
 // On a (perturbed) Delaunay complex the walk visits each tet at most once.
 TetId walk(const TetComplex& m, const dvec3& q, TetId t, std::uint32_t& rng, std::size_t& steps) {
-  const auto& P = m.points;
+  const auto& P = m.points();
   if (t >= m.tetSlots() || !m.isLive(t))
     t = anyLiveTet(m);
   const std::size_t limit = m.tetSlots() + 16;
@@ -89,7 +89,7 @@ TetId walk(const TetComplex& m, const dvec3& q, TetId t, std::uint32_t& rng, std
     if (n > limit)
       return locateByScan(m, q);
     ++steps;
-    const auto& tv = m.tetVertex[t];
+    const auto& tv = m.tetVertices(t);
     const int inf = infiniteSlot(tv);
     if (inf >= 0) {
       // A ghost contains q when q is strictly beyond its hull face;
@@ -98,14 +98,14 @@ TetId walk(const TetComplex& m, const dvec3& q, TetId t, std::uint32_t& rng, std
       if (orient3d(P[tv[f[0]]], P[tv[f[1]]], P[tv[f[2]]], q) > 0)
         return t;
       prev = t;
-      t = m.tetNeighbor[t][inf];
+      t = m.tetNeighbors(t)[inf];
       continue;
     }
     const int first = static_cast<int>(nextRandom(rng) & 3u);
     TetId next = kNoTet;
     for (int k = 0; k < 4; ++k) {
       const int i = (first + k) & 3;
-      const TetId nb = m.tetNeighbor[t][i];
+      const TetId nb = m.tetNeighbors(t)[i];
       if (nb == prev)
         continue; // q is on our side of the face we came through
       const auto& f = kFaceVertex[i];
@@ -139,7 +139,6 @@ struct InsertScratch {
   std::vector<BoundaryFace> boundary;
   std::vector<TetId> created;
   std::vector<VertexId> oldHull; // finite vertices of removed ghosts
-  std::vector<TetId> star;
 
   // Open-addressing table keyed by an edge of the cavity boundary: the new
   // faces through v are matched by that edge. Entries are live when their
@@ -209,11 +208,11 @@ public:
   // Bowyer–Watson insertion of vertex v; returns a new tet incident to v, or
   // kNoTet when v coincides with an existing vertex.
   TetId insert(VertexId v, TetId hint, bool maintainHullFlags) {
-    const dvec3 q = m_.points[v];
+    const dvec3 q = m_.point(v);
     const TetId start = walk(m_, q, hint, s_.rng, stats_.walkSteps);
     if (!m_.isGhost(start))
-      for (VertexId w : m_.tetVertex[start])
-        if (m_.points[w] == q)
+      for (VertexId w : m_.tetVertices(start))
+        if (m_.point(w) == q)
           return kNoTet;
 
     // The cavity: tets in conflict with q, grown from the located tet (in
@@ -228,7 +227,7 @@ public:
     for (std::size_t k = 0; k < s_.cavity.size(); ++k) {
       const TetId t = s_.cavity[k];
       for (int i = 0; i < 4; ++i) {
-        const TetId n = m_.tetNeighbor[t][i];
+        const TetId n = m_.tetNeighbors(t)[i];
         if (s_.mark[n] == inCavity)
           continue;
         if (s_.mark[n] != outside) {
@@ -240,7 +239,7 @@ public:
           s_.mark[n] = outside;
         }
         InsertScratch::BoundaryFace b;
-        b.vertices = m_.tetVertex[t];
+        b.vertices = m_.tetVertices(t);
         b.vertices[i] = v;
         b.outside = n;
         b.face = static_cast<std::int8_t>(i);
@@ -257,7 +256,7 @@ public:
         if (!m_.isGhost(t))
           continue;
         hullChanged = true;
-        for (VertexId w : m_.tetVertex[t])
+        for (VertexId w : m_.tetVertices(t))
           if (w != kInfinite)
             s_.oldHull.push_back(w);
       }
@@ -275,7 +274,7 @@ public:
       m_.link(t, b.face, b.outside, b.outsideFace);
 #ifndef NDEBUG
       if (infiniteSlot(b.vertices) < 0) {
-        const auto& P = m_.points;
+        const auto& P = m_.points();
         assert(orient3d(P[b.vertices[0]], P[b.vertices[1]], P[b.vertices[2]], P[b.vertices[3]]) > 0);
       }
 #endif
@@ -308,8 +307,8 @@ public:
 
 private:
   bool inConflict(TetId t, const dvec3& q) {
-    const auto& P = m_.points;
-    const auto& tv = m_.tetVertex[t];
+    const auto& P = m_.points();
+    const auto& tv = m_.tetVertices(t);
     const int inf = infiniteSlot(tv);
     if (inf < 0) {
       bool tie = false;
@@ -328,18 +327,14 @@ private:
   }
 
   // Only the vertices of removed ghosts can have left the hull, and only v
-  // can have joined it.
+  // can have joined it. Without a removed ghost v is inside the hull, and
+  // its on-hull flag is clear already (a vertex outside the triangulation is
+  // never on the hull).
   void updateHullFlags(VertexId v, bool hullChanged) {
-    m_.vertexFlags[v] = static_cast<std::uint8_t>(m_.vertexFlags[v] & ~kVertexBoundary);
     if (!hullChanged)
       return;
-    m_.vertexFlags[v] |= kVertexBoundary;
-    for (VertexId w : s_.oldHull) {
-      m_.incidentTets(w, s_.star);
-      const bool onHull = std::any_of(s_.star.begin(), s_.star.end(), [&](TetId t) { return m_.isGhost(t); });
-      m_.vertexFlags[w] = static_cast<std::uint8_t>(onHull ? (m_.vertexFlags[w] | kVertexBoundary)
-                                                           : (m_.vertexFlags[w] & ~kVertexBoundary));
-    }
+    s_.oldHull.push_back(v);
+    m_.refreshHullFlags(s_.oldHull);
   }
 
   TetComplex& m_;
@@ -457,8 +452,7 @@ Delaunay3Result delaunay3(std::span<const glm::dvec3> input, Delaunay3Method met
   mesh = TetComplex::fromTets(std::move(ranked), std::span(&first, 1));
   // A Delaunay tetrahedralisation of uniform points has about 6.8 tets per
   // vertex; reserving that avoids the doubling growth of the tet arrays.
-  mesh.tetVertex.reserve(n * 7 + 64);
-  mesh.tetNeighbor.reserve(n * 7 + 64);
+  mesh.reserveTets(n * 7 + 64);
 
   InsertScratch scratch;
   scratch.cavity.reserve(64);
@@ -472,15 +466,7 @@ Delaunay3Result delaunay3(std::span<const glm::dvec3> input, Delaunay3Method met
       last = t;
   }
 
-  for (auto& tv : mesh.tetVertex)
-    for (VertexId& w : tv)
-      if (w != kInfinite && w != kNoVertex)
-        w = order[w];
-  std::vector<TetId> vertexTet(n);
-  for (std::size_t k = 0; k < n; ++k)
-    vertexTet[order[k]] = mesh.vertexTet[k];
-  mesh.vertexTet = std::move(vertexTet);
-  mesh.points = std::move(pts);
+  mesh.renumberVertices(order, std::move(pts));
   mesh.markHullVertices();
   return result;
 }

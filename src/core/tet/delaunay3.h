@@ -35,7 +35,7 @@ struct Delaunay3Result {
 enum class Delaunay3Method { Incremental, QuickHull };
 
 // The Delaunay tetrahedralisation of the points, closed by ghost tets, hull
-// vertices marked boundary. Exact predicates with the symbolic perturbation
+// vertices marked on the hull and fixed. Exact predicates with the symbolic perturbation
 // of predicates_sos.h: no flat tet ever, grids and cospherical sets included.
 // Throws InputError for fewer than 4 distinct points or all points coplanar.
 Delaunay3Result delaunay3(std::span<const glm::dvec3> points,
@@ -47,11 +47,13 @@ Delaunay3Result delaunay3(std::span<const glm::dvec3> points,
 // hull) that contains q, found by a visibility walk from `hint`.
 TetId locatePoint(const TetComplex& mesh, const glm::dvec3& q, TetId hint, std::size_t* steps = nullptr);
 
-// Inserts vertex v (already in mesh.points, vertexTet[v] == kNoTet) into the
+// Inserts vertex v (a point of the mesh, vertexTet(v) == kNoTet) into the
 // Delaunay complex by Bowyer–Watson: the cavity of tets in conflict with it
 // is replaced by its star. Returns a tet incident to v, or kNoTet (complex
-// unchanged) when the point coincides with an existing vertex. Keeps hull
-// flags current. `hint` is a starting tet for the walk.
+// unchanged) when the point coincides with an existing vertex. Keeps the
+// on-hull flags current; the fixed flags are the caller's (a vertex that
+// joins or leaves the hull keeps its own). `hint` is a starting tet for the
+// walk.
 TetId insertVertex(TetComplex& mesh, VertexId v, TetId hint);
 
 } // namespace vdt

@@ -71,8 +71,8 @@ bool collinear(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& q) {
 class QuickHull {
 public:
   QuickHull(TetComplex& mesh, Delaunay3Stats& stats, QuickHullCounters& counters)
-      : mesh_(mesh), stats_(stats), counters_(counters), pts_(mesh.points) {
-    const std::size_t slots = mesh.tetVertex.capacity();
+      : mesh_(mesh), stats_(stats), counters_(counters), pts_(mesh.points()) {
+    const std::size_t slots = mesh.tetCapacity();
     head_.reserve(slots);
     farthest_.reserve(slots);
     farHeight_.reserve(slots);
@@ -106,7 +106,7 @@ private:
   // its plane inside the circumcircle). Both perturbed: never a tie.
   bool sees(TetId t, VertexId q) {
     ++counters_.visibilityTests;
-    const auto& v = mesh_.tetVertex[t];
+    const auto& v = mesh_.tetVertices(t);
     const int k = mesh_.infiniteIndex(t);
     if (k < 0) {
       bool tie = false;
@@ -127,7 +127,7 @@ private:
 
   // --- Outside sets --------------------------------------------------------
   void computeHeightFunction(TetId t) {
-    const auto& v = mesh_.tetVertex[t];
+    const auto& v = mesh_.tetVertices(t);
     HeightFunction& h = height_[t];
     const int k = mesh_.infiniteIndex(t);
     if (k < 0) {
@@ -260,13 +260,13 @@ private:
     // Ghost faces 0..2 hold ∞ and an edge of the simplex: pair them up.
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 3; ++j) {
-        if (mesh_.tetNeighbor[ghost[i]][j] != kNoTet)
+        if (mesh_.tetNeighbors(ghost[i])[j] != kNoTet)
           continue;
-        const auto& gv = mesh_.tetVertex[ghost[i]];
+        const auto& gv = mesh_.tetVertices(ghost[i]);
         const VertexId x = gv[(j + 1) % 3], y = gv[(j + 2) % 3];
         for (int k = i + 1; k < 4; ++k)
           for (int l = 0; l < 3; ++l) {
-            const auto& hv = mesh_.tetVertex[ghost[k]];
+            const auto& hv = mesh_.tetVertices(ghost[k]);
             const VertexId u = hv[(l + 1) % 3], w = hv[(l + 2) % 3];
             if ((u == x && w == y) || (u == y && w == x))
               mesh_.link(ghost[i], j, ghost[k], l);
@@ -326,7 +326,7 @@ private:
       const TetId t = cavity_[k];
       const auto begin = static_cast<std::uint32_t>(horizon_.size());
       for (int i = 0; i < 4; ++i) {
-        const TetId n = mesh_.tetNeighbor[t][i];
+        const TetId n = mesh_.tetNeighbors(t)[i];
         if (mark_[n] != stamp_) {
           mark_[n] = stamp_;
           visible_[n] = sees(n, p) ? 1 : 0;
@@ -335,7 +335,7 @@ private:
         }
         // Horizon ridge: between a visible and a non-visible facet.
         if (!visible_[n])
-          horizon_.push_back({mesh_.tetVertex[t], n, i, mesh_.neighborIndex(n, t)});
+          horizon_.push_back({mesh_.tetVertices(t), n, i, mesh_.neighborIndex(n, t)});
       }
       ranges_.push_back({begin, static_cast<std::uint32_t>(horizon_.size())});
     }
@@ -405,7 +405,7 @@ private:
   // tet whose cone holds q, at a ghost, or after a few steps (only a guess).
   TetId walkStar(TetId t, VertexId p, VertexId q) {
     for (int step = 0; step < 32; ++step) {
-      const auto& v = mesh_.tetVertex[t];
+      const auto& v = mesh_.tetVertices(t);
       if (mesh_.isGhost(t))
         return t;
       const int ip = mesh_.indexOf(t, p);
@@ -421,7 +421,7 @@ private:
       }
       if (exit < 0)
         return t;
-      t = mesh_.tetNeighbor[t][exit];
+      t = mesh_.tetNeighbors(t)[exit];
     }
     return t;
   }
@@ -443,7 +443,7 @@ private:
     const std::size_t mask = want - 1;
     std::size_t unmatched = 0;
     for (TetId t : newTets_) {
-      const auto& v = mesh_.tetVertex[t];
+      const auto& v = mesh_.tetVertices(t);
       const int ip = mesh_.indexOf(t, p);
       for (int j = 0; j < 4; ++j) {
         if (j == ip)
@@ -583,15 +583,12 @@ TetComplex quickhullDelaunay3(std::span<const glm::dvec3> points, Delaunay3Stats
   // the vertices back their input ids. The perturbation ranks points by
   // coordinates, not ids, so the numbering cannot change the tets.
   const std::size_t m = original.size();
-  TetComplex mesh;
-  mesh.points.resize(m);
+  std::vector<glm::dvec3> distinct(m);
   for (std::size_t i = 0; i < m; ++i)
-    mesh.points[i] = points[original[i]];
-  mesh.vertexTet.assign(m, kNoTet);
-  mesh.vertexFlags.assign(m, 0);
+    distinct[i] = points[original[i]];
+  TetComplex mesh(std::move(distinct));
   // About 6.7 tets per point for random points, plus the ghosts.
-  mesh.tetVertex.reserve(m * 7 + 16);
-  mesh.tetNeighbor.reserve(m * 7 + 16);
+  mesh.reserveTets(m * 7 + 16);
   std::vector<VertexId> ids(m);
   std::iota(ids.begin(), ids.end(), VertexId{0});
 
@@ -600,16 +597,7 @@ TetComplex quickhullDelaunay3(std::span<const glm::dvec3> points, Delaunay3Stats
   st.walkSteps += ct.partitionTests;
 
   mesh.compact();
-  for (auto& tv : mesh.tetVertex)
-    for (VertexId& x : tv)
-      if (x != kInfinite)
-        x = original[x];
-  std::vector<TetId> vertexTet(points.size(), kNoTet);
-  for (std::size_t i = 0; i < m; ++i)
-    vertexTet[original[i]] = mesh.vertexTet[i];
-  mesh.points.assign(points.begin(), points.end());
-  mesh.vertexTet = std::move(vertexTet);
-  mesh.vertexFlags.assign(points.size(), 0);
+  mesh.renumberVertices(original, std::vector<glm::dvec3>(points.begin(), points.end()));
   mesh.markHullVertices();
   return mesh;
 }

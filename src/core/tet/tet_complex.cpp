@@ -12,15 +12,18 @@
 
 namespace vdt {
 
+TetComplex::TetComplex(std::vector<glm::dvec3> points)
+    : points_(std::move(points)), vertexTet_(points_.size(), kNoTet), vertexFlags_(points_.size(), 0) {}
+
 VertexId TetComplex::addPoint(const glm::dvec3& p) {
-  points.push_back(p);
-  vertexTet.push_back(kNoTet);
-  vertexFlags.push_back(0);
-  return static_cast<VertexId>(points.size() - 1);
+  points_.push_back(p);
+  vertexTet_.push_back(kNoTet);
+  vertexFlags_.push_back(0);
+  return static_cast<VertexId>(points_.size() - 1);
 }
 
 bool TetComplex::isGhost(TetId t) const {
-  const auto& v = tetVertex[t];
+  const auto& v = tetVertices_[t];
   return v[0] == kInfinite || v[1] == kInfinite || v[2] == kInfinite || v[3] == kInfinite;
 }
 
@@ -32,7 +35,7 @@ std::size_t TetComplex::finiteTetCount() const {
 }
 
 int TetComplex::indexOf(TetId t, VertexId v) const {
-  const auto& tv = tetVertex[t];
+  const auto& tv = tetVertices_[t];
   for (int i = 0; i < 4; ++i)
     if (tv[i] == v)
       return i;
@@ -40,7 +43,7 @@ int TetComplex::indexOf(TetId t, VertexId v) const {
 }
 
 int TetComplex::neighborIndex(TetId t, TetId n) const {
-  const auto& tn = tetNeighbor[t];
+  const auto& tn = tetNeighbors_[t];
   for (int i = 0; i < 4; ++i)
     if (tn[i] == n)
       return i;
@@ -48,8 +51,8 @@ int TetComplex::neighborIndex(TetId t, TetId n) const {
 }
 
 VertexId TetComplex::mirrorVertex(TetId t, int i) const {
-  const TetId n = tetNeighbor[t][i];
-  return tetVertex[n][mirrorIndex(t, i)];
+  const TetId n = tetNeighbors_[t][i];
+  return tetVertices_[n][mirrorIndex(t, i)];
 }
 
 TetId TetComplex::allocateTet(const std::array<VertexId, 4>& v, const std::array<TetId, 4>& n) {
@@ -57,22 +60,22 @@ TetId TetComplex::allocateTet(const std::array<VertexId, 4>& v, const std::array
   if (!freeSlots_.empty()) {
     t = freeSlots_.back();
     freeSlots_.pop_back();
-    tetVertex[t] = v;
-    tetNeighbor[t] = n;
+    tetVertices_[t] = v;
+    tetNeighbors_[t] = n;
   } else {
-    t = static_cast<TetId>(tetVertex.size());
-    tetVertex.push_back(v);
-    tetNeighbor.push_back(n);
+    t = static_cast<TetId>(tetVertices_.size());
+    tetVertices_.push_back(v);
+    tetNeighbors_.push_back(n);
   }
   for (VertexId x : v)
     if (x != kInfinite)
-      vertexTet[x] = t;
+      vertexTet_[x] = t;
   return t;
 }
 
 void TetComplex::freeTet(TetId t) {
-  tetVertex[t] = {kNoVertex, kNoVertex, kNoVertex, kNoVertex};
-  tetNeighbor[t] = {kNoTet, kNoTet, kNoTet, kNoTet};
+  tetVertices_[t] = {kNoVertex, kNoVertex, kNoVertex, kNoVertex};
+  tetNeighbors_[t] = {kNoTet, kNoTet, kNoTet, kNoTet};
   freeSlots_.push_back(t);
 }
 
@@ -95,21 +98,21 @@ void TetComplex::compact() {
     if (!isLive(t))
       continue;
     const TetId d = newId[t];
-    tetVertex[d] = tetVertex[t];
+    tetVertices_[d] = tetVertices_[t];
     for (int i = 0; i < 4; ++i)
-      tetNeighbor[d][i] = newId[tetNeighbor[t][i]];
+      tetNeighbors_[d][i] = newId[tetNeighbors_[t][i]];
   }
-  tetVertex.resize(next);
-  tetNeighbor.resize(next);
+  tetVertices_.resize(next);
+  tetNeighbors_.resize(next);
   freeSlots_.clear();
-  for (TetId& t : vertexTet)
+  for (TetId& t : vertexTet_)
     if (t != kNoTet)
       t = newId[t];
 }
 
 void TetComplex::incidentTets(VertexId v, std::vector<TetId>& out) const {
   out.clear();
-  const TetId start = vertexTet[v];
+  const TetId start = vertexTet_[v];
   if (start == kNoTet)
     return;
   out.push_back(start);
@@ -118,9 +121,9 @@ void TetComplex::incidentTets(VertexId v, std::vector<TetId>& out) const {
   for (std::size_t k = 0; k < out.size(); ++k) {
     const TetId t = out[k];
     for (int i = 0; i < 4; ++i) {
-      if (tetVertex[t][i] == v)
+      if (tetVertices_[t][i] == v)
         continue; // the face opposite v does not contain v
-      const TetId n = tetNeighbor[t][i];
+      const TetId n = tetNeighbors_[t][i];
       if (std::find(out.begin(), out.end(), n) == out.end())
         out.push_back(n);
     }
@@ -132,20 +135,74 @@ void TetComplex::adjacentVertices(VertexId v, std::vector<VertexId>& out) const 
   incidentTets(v, star);
   out.clear();
   for (TetId t : star)
-    for (VertexId w : tetVertex[t])
+    for (VertexId w : tetVertices_[t])
       if (w != v && std::find(out.begin(), out.end(), w) == out.end())
         out.push_back(w);
 }
 
-void TetComplex::markHullVertices() {
-  std::fill(vertexFlags.begin(), vertexFlags.end(), std::uint8_t{0});
+void TetComplex::markHullVertices(bool fixHull) {
+  const std::uint8_t cleared = fixHull ? 0 : kFixed; // the bits that stay
+  const std::uint8_t set = fixHull ? kOnHull | kFixed : kOnHull;
+  for (std::uint8_t& f : vertexFlags_)
+    f &= cleared;
   for (TetId t = 0; t < tetSlots(); ++t) {
     if (!isLive(t) || !isGhost(t))
       continue;
-    for (VertexId w : tetVertex[t])
+    for (VertexId w : tetVertices_[t])
       if (w != kInfinite)
-        vertexFlags[w] |= kVertexBoundary;
+        vertexFlags_[w] |= set;
   }
+}
+
+void TetComplex::refreshHullFlags(std::span<const VertexId> vertices) {
+  std::vector<TetId> star;
+  for (VertexId v : vertices) {
+    incidentTets(v, star);
+    const bool onHull = std::any_of(star.begin(), star.end(), [&](TetId t) { return isGhost(t); });
+    vertexFlags_[v] =
+        static_cast<std::uint8_t>(onHull ? (vertexFlags_[v] | kOnHull) : (vertexFlags_[v] & ~kOnHull));
+  }
+}
+
+void TetComplex::renumberVertices(std::span<const VertexId> newId, std::vector<glm::dvec3> points) {
+  if (newId.size() != vertexCount())
+    throw std::logic_error("renumberVertices: " + std::to_string(newId.size()) + " new ids for " +
+                           std::to_string(vertexCount()) + " vertices");
+  const std::size_t n = points.size();
+  std::vector<TetId> vertexTet(n, kNoTet);
+  std::vector<std::uint8_t> flags(n, 0);
+  std::vector<char> taken(n, 0);
+  for (std::size_t v = 0; v < newId.size(); ++v) {
+    const VertexId w = newId[v];
+    if (w >= n || taken[w] || !(points[w] == points_[v]))
+      throw std::logic_error("renumberVertices: vertex " + std::to_string(v) + " cannot become vertex " +
+                             std::to_string(w));
+    taken[w] = 1;
+    vertexTet[w] = vertexTet_[v];
+    flags[w] = vertexFlags_[v];
+  }
+  for (auto& tv : tetVertices_)
+    for (VertexId& w : tv)
+      if (w != kInfinite && w != kNoVertex)
+        w = newId[w];
+  points_ = std::move(points);
+  vertexTet_ = std::move(vertexTet);
+  vertexFlags_ = std::move(flags);
+}
+
+void TetComplex::adoptTets(TetComplex&& rebuilt) {
+  if (rebuilt.points_ != points_)
+    throw std::logic_error("adoptTets: the rebuilt complex is over other points");
+  rebuilt.points_ = std::move(points_); // equal; this complex's own bits
+  for (std::size_t v = 0; v < vertexFlags_.size(); ++v)
+    rebuilt.vertexFlags_[v] =
+        static_cast<std::uint8_t>((rebuilt.vertexFlags_[v] & ~kFixed) | (vertexFlags_[v] & kFixed));
+  *this = std::move(rebuilt);
+}
+
+void TetComplex::reserveTets(std::size_t slots) {
+  tetVertices_.reserve(slots);
+  tetNeighbors_.reserve(slots);
 }
 
 std::vector<std::array<VertexId, 4>> TetComplex::finiteTets() const {
@@ -153,7 +210,7 @@ std::vector<std::array<VertexId, 4>> TetComplex::finiteTets() const {
   out.reserve(tetSlots());
   for (TetId t = 0; t < tetSlots(); ++t)
     if (isFinite(t))
-      out.push_back(tetVertex[t]);
+      out.push_back(tetVertices_[t]);
   return out;
 }
 
@@ -173,7 +230,7 @@ TetNeighbours TetComplex::finiteNeighbours() const {
       continue;
     std::array<std::int32_t, 4> n{};
     for (std::size_t i = 0; i < 4; ++i) {
-      const TetId m = tetNeighbor[t][i];
+      const TetId m = tetNeighbors_[t][i];
       n[i] = m < tetSlots() ? index[m] : -1;
     }
     out.push_back(n);
@@ -183,11 +240,11 @@ TetNeighbours TetComplex::finiteNeighbours() const {
 
 TetMesh TetComplex::toTetMesh() const {
   TetMesh m;
-  m.points = points;
+  m.points = points_;
   m.tets = finiteTets();
-  m.boundary.resize(points.size());
-  for (std::size_t v = 0; v < points.size(); ++v)
-    m.boundary[v] = isBoundary(static_cast<VertexId>(v)) ? 1 : 0;
+  m.boundary.resize(points_.size());
+  for (std::size_t v = 0; v < points_.size(); ++v)
+    m.boundary[v] = isOnHull(static_cast<VertexId>(v)) ? 1 : 0;
   return m;
 }
 
@@ -201,8 +258,8 @@ double TetComplex::bytesPerTet() const {
   const std::size_t live = liveTetCount();
   if (live == 0)
     return 0.0;
-  const double bytes = static_cast<double>(tetVertex.capacity() * sizeof(tetVertex[0]) +
-                                           tetNeighbor.capacity() * sizeof(tetNeighbor[0]) +
+  const double bytes = static_cast<double>(tetVertices_.capacity() * sizeof(tetVertices_[0]) +
+                                           tetNeighbors_.capacity() * sizeof(tetNeighbors_[0]) +
                                            freeSlots_.capacity() * sizeof(TetId));
   return bytes / static_cast<double>(live);
 }
@@ -228,13 +285,9 @@ std::string faceName(const std::array<VertexId, 3>& k) {
 } // namespace
 
 TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std::array<VertexId, 4>> tets) {
-  TetComplex c;
-  c.points = std::move(pts);
-  const std::size_t nv = c.points.size();
-  c.vertexTet.assign(nv, kNoTet);
-  c.vertexFlags.assign(nv, 0);
-  c.tetVertex.reserve(tets.size() * 5 / 4 + 8);
-  c.tetNeighbor.reserve(tets.size() * 5 / 4 + 8);
+  TetComplex c(std::move(pts));
+  const std::size_t nv = c.vertexCount();
+  c.reserveTets(tets.size() * 5 / 4 + 8);
 
   for (std::size_t k = 0; k < tets.size(); ++k) {
     std::array<VertexId, 4> v = tets[k];
@@ -242,7 +295,8 @@ TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std
       if (x >= nv)
         throw InputError("tet " + std::to_string(k) + " refers to vertex " + std::to_string(x) + " of " +
                          std::to_string(nv));
-    const int o = predicates::orient3d(c.points[v[0]], c.points[v[1]], c.points[v[2]], c.points[v[3]]);
+    const auto& p = c.points_;
+    const int o = predicates::orient3d(p[v[0]], p[v[1]], p[v[2]], p[v[3]]);
     if (o == 0)
       throw InputError("tet " + std::to_string(k) + " is flat (its four vertices are coplanar)");
     if (o < 0)
@@ -256,7 +310,7 @@ TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std
   faces.reserve(finite * 4);
   for (TetId t = 0; t < finite; ++t)
     for (int i = 0; i < 4; ++i)
-      faces.push_back({sortedFace(c.tetVertex[t], i), t, i});
+      faces.push_back({sortedFace(c.tetVertices_[t], i), t, i});
   std::sort(faces.begin(), faces.end(),
             [](const FaceRecord& a, const FaceRecord& b) { return a.key < b.key; });
 
@@ -284,7 +338,7 @@ TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std
   std::vector<EdgeRecord> edges;
   edges.reserve(hull.size() * 3);
   for (const FaceRecord& f : hull) {
-    const auto& tv = c.tetVertex[f.tet];
+    const auto& tv = c.tetVertices_[f.tet];
     const VertexId f0 = tv[kFaceVertex[f.index][0]], f1 = tv[kFaceVertex[f.index][1]],
                    f2 = tv[kFaceVertex[f.index][2]];
     const TetId g = c.allocateTet({f1, f0, f2, kInfinite});
@@ -292,7 +346,7 @@ TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std
     // Face j of the ghost (j < 3) holds ∞ and the edge of the two finite
     // vertices other than local j.
     for (int j = 0; j < 3; ++j) {
-      std::array<VertexId, 2> key{c.tetVertex[g][(j + 1) % 3], c.tetVertex[g][(j + 2) % 3]};
+      std::array<VertexId, 2> key{c.tetVertices_[g][(j + 1) % 3], c.tetVertices_[g][(j + 2) % 3]};
       if (key[0] > key[1])
         std::swap(key[0], key[1]);
       edges.push_back({key, g, j});

@@ -16,10 +16,19 @@
 // Any even permutation of a tet's vertices (with its neighbours permuted the
 // same way) describes the same tet; code must not assume where kInfinite is.
 //
-// Slots. Tet ids index the arrays; a freed slot has tetVertex[t][0] ==
-// kNoVertex and is reused by allocateTet. Vertex ids index `points`; a vertex
+// Slots. Tet ids index the tet arrays; a freed slot has tetVertices(t)[0] ==
+// kNoVertex and is reused by allocateTet. Vertex ids index points(); a vertex
 // that is not in the triangulation (not inserted yet, removed, a duplicate)
-// has vertexTet[v] == kNoTet.
+// has vertexTet(v) == kNoTet.
+//
+// Vertex facts. "On the hull" (a vertex of a ghost tet) follows from the
+// tets: markHullVertices and insertion keep it current. "Fixed" (the
+// optimiser does not move the vertex) is the caller's choice; by default the
+// hull vertices are the fixed ones, but nothing here assumes so.
+//
+// The arrays are private: reading goes through the inline accessors below,
+// writing through the named operations, each of which keeps the arrays of
+// one size and vertexTet pointing at a tet containing its vertex.
 #include "core/tet/tet_mesh.h"
 
 #include <array>
@@ -43,46 +52,79 @@ inline constexpr VertexId kInfinite = 0xfffffffeu; // the symbolic vertex at inf
 // counter-clockwise in Shewchuk's convention.
 inline constexpr int kFaceVertex[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
 
-// Vertex bits in TetComplex::vertexFlags.
-inline constexpr std::uint8_t kVertexBoundary = 1; // on the convex hull: fixed by the optimiser
-
 class TetComplex {
 public:
-  // Vertices.
-  std::vector<glm::dvec3> points;
-  std::vector<TetId> vertexTet;          // one live tet (finite or ghost) containing the vertex
-  std::vector<std::uint8_t> vertexFlags; // kVertexBoundary, ...
-
-  // Tets.
-  std::vector<std::array<VertexId, 4>> tetVertex;
-  std::vector<std::array<TetId, 4>> tetNeighbor;
+  TetComplex() = default;
+  // A complex over the points with no tets yet: every vertex is outside the
+  // triangulation, none on the hull, none fixed.
+  explicit TetComplex(std::vector<glm::dvec3> points);
 
   // --- Vertices -----------------------------------------------------------
-  std::size_t vertexCount() const { return points.size(); }
-  // Appends a vertex that is not yet in the triangulation; returns its id.
+  std::size_t vertexCount() const { return points_.size(); }
+  const std::vector<glm::dvec3>& points() const { return points_; }
+  const glm::dvec3& point(VertexId v) const { return points_[v]; }
+  // One live tet (finite or ghost) containing v, or kNoTet.
+  TetId vertexTet(VertexId v) const { return vertexTet_[v]; }
+  bool isOnHull(VertexId v) const { return (vertexFlags_[v] & kOnHull) != 0; }
+  bool isFixed(VertexId v) const { return (vertexFlags_[v] & kFixed) != 0; }
+
+  // Appends a vertex that is not yet in the triangulation (not on the hull,
+  // not fixed); returns its id.
   VertexId addPoint(const glm::dvec3& p);
-  bool isBoundary(VertexId v) const { return (vertexFlags[v] & kVertexBoundary) != 0; }
-  // Recomputes kVertexBoundary from the ghost tets (hull vertices).
-  void markHullVertices();
+  // Moves vertex v. The tets stay as they are: keeping them positive and
+  // Delaunay is the caller's (flips, relocation, a rebuild).
+  void setPoint(VertexId v, const glm::dvec3& p) { points_[v] = p; }
+  void setFixed(VertexId v, bool fixed) {
+    vertexFlags_[v] =
+        static_cast<std::uint8_t>(fixed ? (vertexFlags_[v] | kFixed) : (vertexFlags_[v] & ~kFixed));
+  }
+  // Recomputes the on-hull flags from the ghost tets; with fixHull, the hull
+  // vertices become the fixed ones (and only they), else the fixed flags
+  // stay as they are.
+  void markHullVertices(bool fixHull = true);
+  // Recomputes the on-hull flag of each of these vertices from its star (for
+  // an insertion, which changes the hull only around the new vertex); the
+  // fixed flags stay.
+  void refreshHullFlags(std::span<const VertexId> vertices);
+  // Vertex v has left the triangulation (no live tet holds it any more):
+  // vertexTet(v) becomes kNoTet; its point and flags stay.
+  void detachVertex(VertexId v) { vertexTet_[v] = kNoTet; }
+  // Renames vertex v to newId[v] (one entry per vertex, distinct ids) in a
+  // complex over `points`, where points[newId[v]] must equal point(v); ids
+  // that no vertex takes are vertices outside the triangulation. Flags go
+  // with their vertex (none for the new ones). For constructions that build
+  // on the points in another order and give the vertices back their ids.
+  void renumberVertices(std::span<const VertexId> newId, std::vector<glm::dvec3> points);
+  // Takes the tets of `rebuilt`, a complex over the same points with the same
+  // vertex ids (a Delaunay rebuild), with its vertexTet and on-hull flags,
+  // and keeps this complex's fixed flags.
+  void adoptTets(TetComplex&& rebuilt);
 
   // --- Tets ---------------------------------------------------------------
-  std::size_t tetSlots() const { return tetVertex.size(); }
-  bool isLive(TetId t) const { return tetVertex[t][0] != kNoVertex; }
+  std::size_t tetSlots() const { return tetVertices_.size(); }
+  // The vertices of tet t (kNoVertex in a freed slot) and the neighbour
+  // across the face opposite each.
+  const std::array<VertexId, 4>& tetVertices(TetId t) const { return tetVertices_[t]; }
+  const std::array<TetId, 4>& tetNeighbors(TetId t) const { return tetNeighbors_[t]; }
+  bool isLive(TetId t) const { return tetVertices_[t][0] != kNoVertex; }
   bool isGhost(TetId t) const;
   bool isFinite(TetId t) const { return isLive(t) && !isGhost(t); }
-  std::size_t liveTetCount() const { return tetVertex.size() - freeSlots_.size(); }
+  std::size_t liveTetCount() const { return tetVertices_.size() - freeSlots_.size(); }
   std::size_t finiteTetCount() const; // O(slots)
   // Index (0..3) of vertex v in tet t, or -1.
   int indexOf(TetId t, VertexId v) const;
   // Index (0..3) of the face of t shared with neighbour n, or -1.
   int neighborIndex(TetId t, TetId n) const;
-  // Index, inside neighbour tetNeighbor[t][i], of the face it shares with t.
-  int mirrorIndex(TetId t, int i) const { return neighborIndex(tetNeighbor[t][i], t); }
-  // The vertex of neighbour tetNeighbor[t][i] that is not on their common face.
+  // Index, inside neighbour tetNeighbors(t)[i], of the face it shares with t.
+  int mirrorIndex(TetId t, int i) const { return neighborIndex(tetNeighbors_[t][i], t); }
+  // The vertex of neighbour tetNeighbors(t)[i] that is not on their common face.
   VertexId mirrorVertex(TetId t, int i) const;
   // Local index of kInfinite in t, or -1 for a finite tet.
   int infiniteIndex(TetId t) const { return indexOf(t, kInfinite); }
 
+  // Room for `slots` tets without reallocating, and how many there is.
+  void reserveTets(std::size_t slots);
+  std::size_t tetCapacity() const { return tetVertices_.capacity(); }
   // A new slot (reused from freed ones first) with the given vertices and
   // neighbours; updates vertexTet of its finite vertices.
   TetId allocateTet(const std::array<VertexId, 4>& v,
@@ -90,8 +132,8 @@ public:
   void freeTet(TetId t);
   // Makes a and b neighbours across face ia of a and face ib of b.
   void link(TetId a, int ia, TetId b, int ib) {
-    tetNeighbor[a][ia] = b;
-    tetNeighbor[b][ib] = a;
+    tetNeighbors_[a][ia] = b;
+    tetNeighbors_[b][ib] = a;
   }
   // Ids of live tets, in slot order.
   std::vector<TetId> liveTets() const;
@@ -101,7 +143,7 @@ public:
 
   // --- Stars ----------------------------------------------------------------
   // All live tets (ghosts included) containing vertex v, found by walking
-  // across faces through v from vertexTet[v]. `out` is cleared first.
+  // across faces through v from vertexTet(v). `out` is cleared first.
   void incidentTets(VertexId v, std::vector<TetId>& out) const;
   // The vertices adjacent to v by an edge (kInfinite included when v is on
   // the hull). `out` is cleared first.
@@ -109,12 +151,12 @@ public:
 
   // --- Building ---------------------------------------------------------------
   // A complex over `points` whose finite tets are `tets`: each tet is
-  // reoriented to be positive (an exactly flat tet throws InputError), faces
-  // are matched, and every face used once gets a ghost tet. Throws InputError
-  // when a face is shared by more than two tets or when the boundary faces do
-  // not form a closed manifold surface (each boundary edge in exactly two
-  // boundary faces). Vertices in no tet get vertexTet = kNoTet. Marks hull
-  // vertices as boundary.
+  // reoriented to be positive, faces are matched, and every face used once
+  // gets a ghost tet. Throws InputError when a tet refers to a vertex out of
+  // range or is exactly flat, when a face is shared by more than two tets,
+  // or when the boundary faces do not form a closed manifold surface (each
+  // boundary edge in exactly two boundary faces). Vertices in no tet get
+  // vertexTet = kNoTet. Marks the hull vertices, fixed.
   static TetComplex fromTets(std::vector<glm::dvec3> points, std::span<const std::array<VertexId, 4>> tets);
 
   // The finite tets as vertex quadruples (positively oriented), slot order.
@@ -122,7 +164,7 @@ public:
   // The face neighbours of finiteTets(), indexed like it: read off the
   // complex, so a mesh handed on needs no face matching. Ghosts are -1.
   TetNeighbours finiteNeighbours() const;
-  // Points, finite tets and boundary flags as a plain mesh (for files,
+  // Points, finite tets and on-hull flags as a plain mesh (for files,
   // quality measures and pictures).
   TetMesh toTetMesh() const;
 
@@ -136,7 +178,20 @@ public:
   double bytesPerTet() const;
 
 private:
+  // Bits of vertexFlags_.
+  static constexpr std::uint8_t kOnHull = 1;
+  static constexpr std::uint8_t kFixed = 2;
+
+  std::vector<glm::dvec3> points_;
+  std::vector<TetId> vertexTet_;
+  std::vector<std::uint8_t> vertexFlags_;
+  std::vector<std::array<VertexId, 4>> tetVertices_;
+  std::vector<std::array<TetId, 4>> tetNeighbors_;
   std::vector<TetId> freeSlots_;
+
+  // Tests that damage a complex on purpose, to see validate3 catch it, reach
+  // the arrays through this (tests/core/tet_test_util.h).
+  friend struct TetComplexDamage;
 };
 
 } // namespace vdt

@@ -22,7 +22,7 @@ FaceKey faceKey(const Tet& v, int i) {
 }
 
 int orient(const TetComplex& mesh, const Tet& v) {
-  const auto& p = mesh.points;
+  const auto& p = mesh.points();
   return predicates::orient3d(p[v[0]], p[v[1]], p[v[2]], p[v[3]]);
 }
 
@@ -50,11 +50,11 @@ void replaceTets(TetComplex& mesh, std::span<const TetId> old, std::span<const T
   int outerCount = 0;
   for (TetId o : old)
     for (int j = 0; j < 4; ++j) {
-      const TetId n = mesh.tetNeighbor[o][j];
+      const TetId n = mesh.tetNeighbors(o)[j];
       if (std::find(old.begin(), old.end(), n) != old.end())
         continue;
       assert(outerCount < kMaxOuterFaces);
-      outer[outerCount++] = {faceKey(mesh.tetVertex[o], j), n, mesh.neighborIndex(n, o)};
+      outer[outerCount++] = {faceKey(mesh.tetVertices(o), j), n, mesh.neighborIndex(n, o)};
     }
 
   for (TetId o : old)
@@ -68,7 +68,7 @@ void replaceTets(TetComplex& mesh, std::span<const TetId> old, std::span<const T
   }
   for (std::size_t k = 0; k < fresh.size(); ++k) {
     for (int j = 0; j < 4; ++j) {
-      if (mesh.tetNeighbor[id[k]][j] != kNoTet)
+      if (mesh.tetNeighbors(id[k])[j] != kNoTet)
         continue; // linked from the other side already
       bool linked = false;
       for (std::size_t m = k + 1; m < fresh.size() && !linked; ++m)
@@ -134,9 +134,9 @@ bool flip14(TetComplex& mesh, TetId t, VertexId v, std::vector<TetId>* created) 
   // Splitting a ghost would make v a hull vertex: not needed by the repair.
   if (t >= mesh.tetSlots() || !mesh.isFinite(t))
     return false;
-  if (v >= mesh.vertexCount() || mesh.vertexTet[v] != kNoTet)
+  if (v >= mesh.vertexCount() || mesh.vertexTet(v) != kNoTet)
     return false;
-  const Tet tv = mesh.tetVertex[t];
+  const Tet tv = mesh.tetVertices(t);
   std::array<Tet, 4> fresh;
   for (int i = 0; i < 4; ++i) {
     fresh[i] = tv;
@@ -154,10 +154,10 @@ bool flip23(TetComplex& mesh, TetId t, int i, std::vector<TetId>* created) {
   // hull vertices fixed the hull never needs flipping.
   if (t >= mesh.tetSlots() || i < 0 || i > 3 || !mesh.isFinite(t))
     return false;
-  const TetId n = mesh.tetNeighbor[t][i];
+  const TetId n = mesh.tetNeighbors(t)[i];
   if (!mesh.isFinite(n))
     return false;
-  const Tet tv = mesh.tetVertex[t];
+  const Tet tv = mesh.tetVertices(t);
   const VertexId e = mesh.mirrorVertex(t, i);
   // Each new tet is t with one vertex of the shared face replaced by e: all
   // three are positive iff segment (apex of t, e) crosses the face's interior.
@@ -183,7 +183,7 @@ bool flip32(TetComplex& mesh, TetId t, VertexId a, VertexId b, std::vector<TetId
   // Edges on the hull have ghosts in their ring: refused, see flip23.
   if (!allFinite(mesh, ring))
     return false;
-  const auto& p = mesh.points;
+  const auto& p = mesh.points();
   // Around an interior edge of a valid complex the line ab passes inside the
   // link triangle, so the flip is possible iff a and b are on opposite sides.
   const int sa = predicates::orient3d(p[link[0]], p[link[1]], p[link[2]], p[a]);
@@ -211,7 +211,7 @@ bool flip44(TetComplex& mesh, TetId t, VertexId a, VertexId b, VertexId c, std::
   if (ic == 4)
     return false;
   const VertexId p = link[ic], q = link[(ic + 2) % 4], r = link[(ic + 1) % 4], s = link[(ic + 3) % 4];
-  const auto& pt = mesh.points;
+  const auto& pt = mesh.points();
   if (predicates::orient3d(pt[a], pt[b], pt[p], pt[q]) != 0)
     return false;
   // p and q are on opposite sides of line ab (the ring turns by pi from p to
@@ -232,12 +232,12 @@ bool flip44(TetComplex& mesh, TetId t, VertexId a, VertexId b, VertexId c, std::
 }
 
 bool isLocallyDelaunay(const TetComplex& mesh, TetId t, int i) {
-  const TetId n = mesh.tetNeighbor[t][i];
-  const auto& tv = mesh.tetVertex[t];
-  const VertexId e = mesh.tetVertex[n][mesh.neighborIndex(n, t)];
+  const TetId n = mesh.tetNeighbors(t)[i];
+  const auto& tv = mesh.tetVertices(t);
+  const VertexId e = mesh.tetVertices(n)[mesh.neighborIndex(n, t)];
   if (e == kInfinite)
     return true; // infinity lies outside every finite circumsphere
-  const auto& p = mesh.points;
+  const auto& p = mesh.points();
   const int k = mesh.infiniteIndex(t);
   if (k < 0)
     return predicates::insphereSoS(p[tv[0]], p[tv[1]], p[tv[2]], p[tv[3]], p[e]) < 0;
@@ -261,19 +261,19 @@ struct FaceRef {
 // each face once (from the smaller tet id). The hot path reads the
 // neighbour's vertex row only: the apex is its vertex not in t.
 bool scanFaceIllegal(const TetComplex& mesh, TetId t, const Tet& tv, bool ghost, int i) {
-  const TetId n = mesh.tetNeighbor[t][i];
+  const TetId n = mesh.tetNeighbors(t)[i];
   if (n < t)
     return false;
   if (ghost)
     return !isLocallyDelaunay(mesh, t, i);
-  const Tet& nv = mesh.tetVertex[n];
+  const Tet& nv = mesh.tetVertices(n);
   VertexId e = kNoVertex;
   for (VertexId x : nv)
     if (x != tv[0] && x != tv[1] && x != tv[2] && x != tv[3])
       e = x;
   if (e == kInfinite)
     return false; // a hull face: infinity is outside every finite sphere
-  const auto& p = mesh.points;
+  const auto& p = mesh.points();
   return predicates::insphereSoS(p[tv[0]], p[tv[1]], p[tv[2]], p[tv[3]], p[e]) > 0;
 }
 
@@ -295,7 +295,7 @@ bool scanIllegalFaces(const TetComplex& mesh, std::vector<FaceRef>& out, const s
     }
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
       const TetId t = static_cast<TetId>(k);
-      const Tet& tv = mesh.tetVertex[t];
+      const Tet& tv = mesh.tetVertices(t);
       if (tv[0] == kNoVertex)
         continue; // a free slot
       const bool ghost = tv[0] == kInfinite || tv[1] == kInfinite || tv[2] == kInfinite || tv[3] == kInfinite;
@@ -326,10 +326,10 @@ enum class FlipKind { None, F23, F32, F44 };
 // beyond that edge, removable if the edge has degree 3 (3-2); one zero, it
 // meets the edge, removable if the edge has degree 4 (4-4).
 FlipKind flipIllegalFace(TetComplex& mesh, TetId t, int i, std::vector<TetId>& created) {
-  const TetId n = mesh.tetNeighbor[t][i];
+  const TetId n = mesh.tetNeighbors(t)[i];
   if (!mesh.isFinite(t) || !mesh.isFinite(n))
     return FlipKind::None;
-  const Tet tv = mesh.tetVertex[t];
+  const Tet tv = mesh.tetVertices(t);
   const VertexId e = mesh.mirrorVertex(t, i);
   int neg = 0, zero = 0, mNeg = -1, mZero = -1;
   for (int m = 0; m < 3; ++m) {
@@ -361,7 +361,7 @@ FlipKind flipIllegalFace(TetComplex& mesh, TetId t, int i, std::vector<TetId>& c
 
 // One name per face: the side with the smaller tet id.
 FaceRef canonical(const TetComplex& mesh, TetId t, int i) {
-  const TetId n = mesh.tetNeighbor[t][i];
+  const TetId n = mesh.tetNeighbors(t)[i];
   if (n < t)
     return {n, static_cast<std::uint32_t>(mesh.neighborIndex(n, t))};
   return {t, static_cast<std::uint32_t>(i)};
@@ -432,7 +432,7 @@ Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds,
       // its boundary faces have a new apex on one side.
       for (TetId c : created)
         for (std::uint32_t j = 0; j < 4; ++j)
-          if (std::find(created.begin(), created.end(), mesh.tetNeighbor[c][j]) == created.end())
+          if (std::find(created.begin(), created.end(), mesh.tetNeighbors(c)[j]) == created.end())
             queue.push_back({c, j});
     }
     if (deferred.empty()) {

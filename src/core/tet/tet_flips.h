@@ -17,7 +17,7 @@
 
 namespace vdt {
 
-// 1-4: splits tet t by vertex v (in mesh.points, not yet in the complex),
+// 1-4: splits tet t by vertex v (a point of the mesh, not yet in the complex),
 // which must lie strictly inside t.
 bool flip14(TetComplex& mesh, TetId t, VertexId v, std::vector<TetId>* created = nullptr);
 

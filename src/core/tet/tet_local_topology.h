@@ -27,9 +27,9 @@ inline FaceKey sortedFaceKey(VertexId a, VertexId b, VertexId c) {
 // starts.
 inline VertexId firstLinkVertex(const TetComplex& mesh, TetId t, VertexId a, VertexId b) {
   int ic = 0;
-  while (mesh.tetVertex[t][ic] == a || mesh.tetVertex[t][ic] == b)
+  while (mesh.tetVertices(t)[ic] == a || mesh.tetVertices(t)[ic] == b)
     ++ic;
-  return mesh.tetVertex[t][ic];
+  return mesh.tetVertices(t)[ic];
 }
 
 // One step around edge (a, b): from tet cur across its face opposite the
@@ -40,7 +40,7 @@ struct EdgeStep {
   VertexId front;
 };
 inline EdgeStep stepAroundEdge(const TetComplex& mesh, TetId cur, VertexId a, VertexId b, VertexId back) {
-  const auto& cv = mesh.tetVertex[cur];
+  const auto& cv = mesh.tetVertices(cur);
   int iback = 0;
   VertexId front = kNoVertex;
   for (int m = 0; m < 4; ++m) {
@@ -49,7 +49,7 @@ inline EdgeStep stepAroundEdge(const TetComplex& mesh, TetId cur, VertexId a, Ve
     else if (cv[m] != a && cv[m] != b)
       front = cv[m];
   }
-  return {mesh.tetNeighbor[cur][iback], front};
+  return {mesh.tetNeighbors(cur)[iback], front};
 }
 
 } // namespace vdt

@@ -13,8 +13,9 @@ namespace vdt {
 struct TetMesh {
   std::vector<glm::dvec3> points;
   std::vector<std::array<std::uint32_t, 4>> tets; // 0-based vertex ids
-  // Optional per-vertex flag (same size as points, or empty): 1 = fixed
-  // boundary vertex. Files that carry it (Medit references) fill it.
+  // Optional per-vertex flag (same size as points, or empty): 1 = a vertex
+  // on the boundary (TetComplex::toTetMesh: on the hull). Files that carry
+  // it (Medit references) fill it.
   std::vector<std::uint8_t> boundary;
 };
 

@@ -43,7 +43,7 @@ std::string vertexName(VertexId v) {
 }
 
 std::string tetName(const TetComplex& m, TetId t) {
-  const auto& v = m.tetVertex[t];
+  const auto& v = m.tetVertices(t);
   return "tet " + std::to_string(t) + " (" + vertexName(v[0]) + ", " + vertexName(v[1]) + ", " +
          vertexName(v[2]) + ", " + vertexName(v[3]) + ")";
 }
@@ -72,23 +72,15 @@ double signedVolume(const dvec3& a, const dvec3& b, const dvec3& c, const dvec3&
          6.0;
 }
 
-// Ids and sizes: anything wrong here would make the later checks read out of
-// bounds, so they run only when this passes.
+// Ids: anything wrong here would make the later checks read out of bounds,
+// so they run only when this passes. (The arrays' sizes agree by
+// construction: TetComplex keeps them private.)
 void checkIds(const TetComplex& m, Report& rep) {
-  const std::size_t nv = m.points.size(), slots = m.tetSlots();
-  if (m.vertexTet.size() != nv || m.vertexFlags.size() != nv)
-    rep.add("vertex arrays differ in size: " + std::to_string(nv) + " points, " +
-            std::to_string(m.vertexTet.size()) + " vertexTet, " + std::to_string(m.vertexFlags.size()) +
-            " vertexFlags");
-  if (m.tetNeighbor.size() != slots)
-    rep.add("tet arrays differ in size: " + std::to_string(slots) + " tetVertex, " +
-            std::to_string(m.tetNeighbor.size()) + " tetNeighbor");
-  if (rep.count() > 0)
-    return;
+  const std::size_t nv = m.vertexCount(), slots = m.tetSlots();
   for (TetId t = 0; t < slots; ++t) {
     if (!m.isLive(t))
       continue;
-    const auto& v = m.tetVertex[t];
+    const auto& v = m.tetVertices(t);
     int infinite = 0;
     for (int i = 0; i < 4; ++i) {
       if (v[i] == kInfinite)
@@ -98,7 +90,7 @@ void checkIds(const TetComplex& m, Report& rep) {
       for (int j = 0; j < i; ++j)
         if (v[i] == v[j])
           rep.add(tetName(m, t) + " repeats vertex " + vertexName(v[i]));
-      const TetId n = m.tetNeighbor[t][i];
+      const TetId n = m.tetNeighbors(t)[i];
       if (n >= slots || !m.isLive(n) || n == t)
         rep.add(tetName(m, t) + " has neighbour " + (n == kNoTet ? std::string("none") : std::to_string(n)) +
                 " across face " + std::to_string(i) + ", not a live tet");
@@ -118,9 +110,9 @@ void checkAdjacency(const TetComplex& m, Report& rep) {
   for (TetId t = 0; t < m.tetSlots(); ++t) {
     if (!m.isLive(t))
       continue;
-    const auto& tv = m.tetVertex[t];
+    const auto& tv = m.tetVertices(t);
     for (int i = 0; i < 4; ++i) {
-      const TetId n = m.tetNeighbor[t][i];
+      const TetId n = m.tetNeighbors(t)[i];
       faces.push_back({sorted(faceOf(tv, i)), t});
       const int j = m.neighborIndex(n, t);
       if (j < 0) {
@@ -128,7 +120,7 @@ void checkAdjacency(const TetComplex& m, Report& rep) {
                 ", which does not have it back");
         continue;
       }
-      const auto x = faceOf(tv, i), y = faceOf(m.tetVertex[n], j);
+      const auto x = faceOf(tv, i), y = faceOf(m.tetVertices(n), j);
       if (sorted(x) != sorted(y))
         rep.add(tetName(m, t) + " and its neighbour " + tetName(m, n) +
                 " do not share the three vertices of face " + std::to_string(i));
@@ -136,7 +128,7 @@ void checkAdjacency(const TetComplex& m, Report& rep) {
         rep.add(tetName(m, t) + " and its neighbour " + tetName(m, n) + " are inconsistently oriented");
     }
     const int inf = m.infiniteIndex(t);
-    if (inf >= 0 && m.isGhost(m.tetNeighbor[t][inf]))
+    if (inf >= 0 && m.isGhost(m.tetNeighbors(t)[inf]))
       rep.add("ghost " + tetName(m, t) + " has no finite tet across its hull face");
   }
   std::sort(faces.begin(), faces.end(), [](const FaceKey& a, const FaceKey& b) { return a.key < b.key; });
@@ -152,14 +144,14 @@ void checkAdjacency(const TetComplex& m, Report& rep) {
 }
 
 void checkVertices(const TetComplex& m, Report& rep, std::vector<char>& used, std::vector<char>& onHull) {
-  const std::size_t nv = m.points.size();
+  const std::size_t nv = m.points().size();
   used.assign(nv, 0);
   onHull.assign(nv, 0);
   for (TetId t = 0; t < m.tetSlots(); ++t) {
     if (!m.isLive(t))
       continue;
     const bool ghost = m.isGhost(t);
-    for (VertexId w : m.tetVertex[t]) {
+    for (VertexId w : m.tetVertices(t)) {
       if (w == kInfinite)
         continue;
       used[w] = 1;
@@ -168,7 +160,7 @@ void checkVertices(const TetComplex& m, Report& rep, std::vector<char>& used, st
     }
   }
   for (VertexId v = 0; v < nv; ++v) {
-    const TetId t = m.vertexTet[v];
+    const TetId t = m.vertexTet(v);
     if (t == kNoTet) {
       if (used[v])
         rep.add("vertex " + std::to_string(v) + " is in tets but has no vertexTet");
@@ -176,19 +168,19 @@ void checkVertices(const TetComplex& m, Report& rep, std::vector<char>& used, st
       rep.add("vertexTet of vertex " + std::to_string(v) + " is tet " + std::to_string(t) +
               ", not a live tet containing it");
     }
-    if (m.isBoundary(v) != (onHull[v] != 0))
+    if (m.isOnHull(v) != (onHull[v] != 0))
       rep.add("vertex " + std::to_string(v) +
-              (onHull[v] ? " is on the hull but not flagged boundary"
-                         : " is flagged boundary but not on the hull"));
+              (onHull[v] ? " is on the hull but not flagged on-hull"
+                         : " is flagged on-hull but not on the hull"));
   }
 }
 
 void checkOrientation(const TetComplex& m, Report& rep) {
-  const auto& P = m.points;
+  const auto& P = m.points();
   for (TetId t = 0; t < m.tetSlots(); ++t) {
     if (!m.isFinite(t))
       continue;
-    const auto& v = m.tetVertex[t];
+    const auto& v = m.tetVertices(t);
     const int o = orient3d(P[v[0]], P[v[1]], P[v[2]], P[v[3]]);
     if (o <= 0)
       rep.add(tetName(m, t) + (o == 0 ? " is flat" : " is inverted"));
@@ -200,20 +192,20 @@ void checkOrientation(const TetComplex& m, Report& rep) {
 // (convexity) and, when coplanar with it, must not be inside its
 // circumcircle (the hull faces of a plane are Delaunay in that plane).
 void checkHull(const TetComplex& m, const Validate3Options& opt, Report& rep) {
-  const auto& P = m.points;
+  const auto& P = m.points();
   for (TetId g = 0; g < m.tetSlots(); ++g) {
     if (!m.isLive(g))
       continue;
     const int inf = m.infiniteIndex(g);
     if (inf < 0)
       continue;
-    const auto f = faceOf(m.tetVertex[g], inf);
+    const auto f = faceOf(m.tetVertices(g), inf);
     const dvec3 &a = P[f[0]], &b = P[f[1]], &c = P[f[2]];
     const VertexId inner = m.mirrorVertex(g, inf);
     for (int j = 0; j < 4; ++j) {
       if (j == inf)
         continue;
-      const TetId h = m.tetNeighbor[g][j];
+      const TetId h = m.tetNeighbors(g)[j];
       const VertexId d = m.mirrorVertex(g, j);
       if (d == kInfinite)
         continue; // reported by checkAdjacency
@@ -228,13 +220,13 @@ void checkHull(const TetComplex& m, const Validate3Options& opt, Report& rep) {
 }
 
 void checkVolume(const TetComplex& m, Report& rep) {
-  const auto& P = m.points;
+  const auto& P = m.points();
   double tets = 0, tetsAbs = 0, hull = 0, hullAbs = 0;
   const dvec3* ref = nullptr;
   for (TetId t = 0; t < m.tetSlots(); ++t) {
     if (!m.isFinite(t))
       continue;
-    const auto& v = m.tetVertex[t];
+    const auto& v = m.tetVertices(t);
     const double vol = signedVolume(P[v[0]], P[v[1]], P[v[2]], P[v[3]]);
     tets += vol;
     tetsAbs += std::abs(vol);
@@ -251,7 +243,7 @@ void checkVolume(const TetComplex& m, Report& rep) {
     const int inf = m.infiniteIndex(g);
     if (inf < 0)
       continue;
-    const auto f = faceOf(m.tetVertex[g], inf);
+    const auto f = faceOf(m.tetVertices(g), inf);
     // The hull face is oriented outwards, so it is negative with an inner point.
     const double vol = -signedVolume(P[f[0]], P[f[1]], P[f[2]], *ref);
     hull += vol;
@@ -277,7 +269,7 @@ void checkEuler(const TetComplex& m, const std::vector<char>& used, Report& rep)
       continue;
     }
     ++tets;
-    const auto& v = m.tetVertex[t];
+    const auto& v = m.tetVertices(t);
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j)
         edges.push_back((std::uint64_t{std::min(v[i], v[j])} << 32) | std::max(v[i], v[j]));
@@ -294,13 +286,13 @@ void checkEuler(const TetComplex& m, const std::vector<char>& used, Report& rep)
 }
 
 void checkDelaunay(const TetComplex& m, Report& rep) {
-  const auto& P = m.points;
+  const auto& P = m.points();
   for (TetId t = 0; t < m.tetSlots(); ++t) {
     if (!m.isFinite(t))
       continue;
-    const auto& v = m.tetVertex[t];
+    const auto& v = m.tetVertices(t);
     for (int i = 0; i < 4; ++i) {
-      const TetId n = m.tetNeighbor[t][i];
+      const TetId n = m.tetNeighbors(t)[i];
       if (n < t || m.isGhost(n))
         continue; // each finite-finite face once
       const VertexId d = m.mirrorVertex(t, i);

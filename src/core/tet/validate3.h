@@ -23,7 +23,7 @@ struct Validate3Options {
 // finite tet is strictly positive (orient3d > 0); each face is in exactly two
 // tets; vertexTet points at a live tet containing the vertex; every ghost
 // has exactly one infinite vertex and a finite neighbour on its finite face;
-// the hull is convex; boundary flags equal the hull vertices; the finite tet
+// the hull is convex; on-hull flags equal the hull vertices; the finite tet
 // volumes sum to the hull volume (relative 1e-9, a floating sanity check);
 // Euler characteristic V − E + F − T = 1 of the finite complex; and, when
 // asked, every interior face is locally Delaunay under the perturbation.

@@ -67,7 +67,7 @@ bool edgeOnHull(const TetComplex& mesh, TetId t, VertexId a, VertexId b) {
 } // namespace
 
 bool removeVertex(TetComplex& mesh, VertexId v) {
-  if (v >= mesh.vertexCount() || mesh.vertexTet[v] == kNoTet)
+  if (v >= mesh.vertexCount() || mesh.vertexTet(v) == kNoTet)
     return false;
   thread_local RemovalScratch s;
   mesh.incidentTets(v, s.star);
@@ -78,11 +78,11 @@ bool removeVertex(TetComplex& mesh, VertexId v) {
   s.hole.clear();
   s.link.clear();
   for (TetId t : s.star) {
-    const auto& tv = mesh.tetVertex[t];
+    const auto& tv = mesh.tetVertices(t);
     const int k = mesh.indexOf(t, v);
     const auto& f = kFaceVertex[k];
     const std::array<VertexId, 3> o{tv[f[0]], tv[f[1]], tv[f[2]]};
-    const TetId out = mesh.tetNeighbor[t][k];
+    const TetId out = mesh.tetNeighbors(t)[k];
     s.hole.push_back({sortedFaceKey(o[0], o[1], o[2]), o, out, mesh.neighborIndex(out, t), false});
     for (VertexId w : o)
       if (std::find(s.link.begin(), s.link.end(), w) == s.link.end())
@@ -94,7 +94,7 @@ bool removeVertex(TetComplex& mesh, VertexId v) {
   // inside the hole (same perturbation, so the same ties).
   s.linkPoints.clear();
   for (VertexId w : s.link)
-    s.linkPoints.push_back(mesh.points[w]);
+    s.linkPoints.push_back(mesh.point(w));
   Delaunay3Result local;
   try {
     local = delaunay3(s.linkPoints);
@@ -103,13 +103,13 @@ bool removeVertex(TetComplex& mesh, VertexId v) {
   }
   if (local.mesh.vertexCount() != s.link.size())
     return false; // link points not distinct
-  const glm::dvec3& pv = mesh.points[v];
+  const glm::dvec3& pv = mesh.point(v);
   s.fillers.clear();
   for (TetId t = 0; t < local.mesh.tetSlots(); ++t) {
     if (!local.mesh.isFinite(t))
       continue;
-    const auto& lv = local.mesh.tetVertex[t];
-    const auto& lp = local.mesh.points;
+    const auto& lv = local.mesh.tetVertices(t);
+    const auto& lp = local.mesh.points();
     if (predicates::insphereSoS(lp[lv[0]], lp[lv[1]], lp[lv[2]], lp[lv[3]], pv) > 0)
       s.fillers.push_back({s.link[lv[0]], s.link[lv[1]], s.link[lv[2]], s.link[lv[3]]});
   }
@@ -138,7 +138,7 @@ bool removeVertex(TetComplex& mesh, VertexId v) {
       if (h == s.hole.end() || h->key != s.faces[k].key || h->filled)
         return false;
       const VertexId apex = s.fillers[s.faces[k].filler][s.faces[k].index];
-      const auto& p = mesh.points;
+      const auto& p = mesh.points();
       if (predicates::orient3d(p[h->oriented[0]], p[h->oriented[1]], p[h->oriented[2]], p[apex]) <= 0)
         return false;
       h->filled = true;
@@ -168,16 +168,16 @@ bool removeVertex(TetComplex& mesh, VertexId v) {
       k += 1;
     }
   }
-  mesh.vertexTet[v] = kNoTet;
+  mesh.detachVertex(v);
   return true;
 }
 
 bool relocateVertex(TetComplex& mesh, VertexId v, const glm::dvec3& to) {
-  if (v >= mesh.vertexCount() || mesh.vertexTet[v] == kNoTet)
+  if (v >= mesh.vertexCount() || mesh.vertexTet(v) == kNoTet)
     return false;
   if (!std::isfinite(to.x) || !std::isfinite(to.y) || !std::isfinite(to.z))
     return false;
-  if (to == mesh.points[v])
+  if (to == mesh.point(v))
     return true;
   thread_local std::vector<TetId> star;
   mesh.incidentTets(v, star);
@@ -189,11 +189,11 @@ bool relocateVertex(TetComplex& mesh, VertexId v, const glm::dvec3& to) {
   // the located tet containing `to` tells a duplicate (a vertex) and a point
   // on the hull (a hull face or edge), both refused: `to` must be strictly
   // inside so that v stays an interior vertex.
-  const TetId t = locatePoint(mesh, to, mesh.vertexTet[v]);
+  const TetId t = locatePoint(mesh, to, mesh.vertexTet(v));
   if (t == kNoTet || !mesh.isFinite(t))
     return false;
-  const auto tv = mesh.tetVertex[t];
-  const auto& p = mesh.points;
+  const auto tv = mesh.tetVertices(t);
+  const auto& p = mesh.points();
   std::array<VertexId, 4> support{};
   int supportSize = 0, zeroFace = -1;
   for (int i = 0; i < 4; ++i) {
@@ -209,24 +209,24 @@ bool relocateVertex(TetComplex& mesh, VertexId v, const glm::dvec3& to) {
   }
   if (supportSize == 1)
     return false; // `to` is another vertex (v itself was handled above)
-  if (supportSize == 3 && mesh.isGhost(mesh.tetNeighbor[t][zeroFace]))
+  if (supportSize == 3 && mesh.isGhost(mesh.tetNeighbors(t)[zeroFace]))
     return false;
   if (supportSize == 2 && edgeOnHull(mesh, t, support[0], support[1]))
     return false;
 
   // A vertex of t other than v survives the removal: its tet is the hint.
   const VertexId anchor = tv[0] != v ? tv[0] : tv[1];
-  const glm::dvec3 from = mesh.points[v];
+  const glm::dvec3 from = mesh.point(v);
   if (!removeVertex(mesh, v))
     return false;
-  mesh.points[v] = to;
-  if (insertVertex(mesh, v, mesh.vertexTet[anchor]) != kNoTet)
+  mesh.setPoint(v, to);
+  if (insertVertex(mesh, v, mesh.vertexTet(anchor)) != kNoTet)
     return true;
   // Unreachable after the checks above; restore anyway. The perturbed
   // Delaunay tetrahedralisation is unique, so re-inserting at the old place
   // gives back the same tets.
-  mesh.points[v] = from;
-  insertVertex(mesh, v, mesh.vertexTet[anchor]);
+  mesh.setPoint(v, from);
+  insertVertex(mesh, v, mesh.vertexTet(anchor));
   return false;
 }
 

@@ -8,15 +8,15 @@
 // with the tets of the Delaunay tetrahedralisation of v's link vertices whose
 // circumsphere contains v, so the result is exactly the Delaunay
 // tetrahedralisation without v, under the same perturbation. Hull vertices
-// are fixed by the optimiser and not removed.
+// are not removed: removing one would change the hull.
 #include "core/tet/tet_complex.h"
 
 #include <glm/vec3.hpp>
 
 namespace vdt {
 
-// Removes interior vertex v from a Delaunay complex; vertexTet[v] becomes
-// kNoTet (its point stays in `points`). Returns false (complex unchanged) for
+// Removes interior vertex v from a Delaunay complex; vertexTet(v) becomes
+// kNoTet (its point stays). Returns false (complex unchanged) for
 // a hull vertex, a vertex not in the complex, or when the fill does not
 // match the hole (checked before any change; happens only when the complex
 // was not Delaunay around v).

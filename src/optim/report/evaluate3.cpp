@@ -203,11 +203,11 @@ Quality3 evaluate3(const TetComplex& complex, TetResults3* perTet, const std::at
   for (TetId t = 0; t < complex.tetSlots(); ++t)
     if (complex.isFinite(t)) {
       index[t] = static_cast<std::uint32_t>(tets.size());
-      tets.push_back(complex.tetVertex[t]);
+      tets.push_back(complex.tetVertices(t));
     }
   std::vector<std::uint8_t> boundary(complex.vertexCount());
   for (std::size_t v = 0; v < boundary.size(); ++v)
-    boundary[v] = (complex.vertexFlags[v] & kVertexBoundary) ? 1 : 0;
+    boundary[v] = complex.isOnHull(static_cast<VertexId>(v)) ? 1 : 0;
 
   std::vector<FacePair> pairs;
   if (raised(cancel))
@@ -219,13 +219,13 @@ Quality3 evaluate3(const TetComplex& complex, TetResults3* perTet, const std::at
     if (index[t] == 0xffffffffu)
       continue;
     for (int i = 0; i < 4; ++i) {
-      const TetId n = complex.tetNeighbor[t][i];
+      const TetId n = complex.tetNeighbors(t)[i];
       if (n > t && complex.isFinite(n))
         pairs.push_back({index[t], index[n], static_cast<std::uint8_t>(i),
                          static_cast<std::uint8_t>(complex.mirrorIndex(t, i))});
     }
   }
-  const std::span<const glm::dvec3> p(complex.points);
+  const std::span<const glm::dvec3> p(complex.points());
   Quality3 q = summarise(p, tets, boundary, perTet, cancel);
   q.delaunay = q.delaunay && !raised(cancel) && allPairsDelaunay(p, tets, pairs, cancel);
   return q;

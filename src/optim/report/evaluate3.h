@@ -54,7 +54,7 @@ struct TetResults3 {
 };
 
 // The complex's finite tets, its adjacency for the Delaunay test and its
-// kVertexBoundary flags (no face matching). perTet, when given, receives the
+// on-hull flags (no face matching). perTet, when given, receives the
 // per-tet values, so a caller never computes them twice. Once *cancel is
 // raised (it may be null) the remaining work is skipped and the result
 // means nothing (the visualiser's worker abandons a snapshot so).

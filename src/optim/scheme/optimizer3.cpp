@@ -37,9 +37,9 @@ Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options)
   arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
                                 : std::make_unique<tbb::task_arena>();
   soup_ = TetSoup::fromComplex(mesh_);
-  pos_ = mesh_.points;
+  pos_ = mesh_.points();
   for (VertexId v = 0; v < mesh_.vertexCount(); ++v)
-    if (!mesh_.isBoundary(v) && mesh_.vertexTet[v] != kNoTet)
+    if (!mesh_.isFixed(v) && mesh_.vertexTet(v) != kNoTet)
       interior_.push_back(v);
   arena_->execute([&] { energy_ = meshEnergy3(soup_, pos_, ws_); });
 }
@@ -84,10 +84,7 @@ void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>&
 void Optimizer3::rebuild() {
   // Vertex ids survive: the points are distinct (no tet is flat), so the
   // v-th distinct point is vertex v. The fixed set is the caller's, kept.
-  std::vector<std::uint8_t> flags = mesh_.vertexFlags;
-  Delaunay3Result dt = delaunay3(mesh_.points);
-  mesh_ = std::move(dt.mesh);
-  mesh_.vertexFlags = std::move(flags);
+  mesh_.adoptTets(delaunay3(mesh_.points()).mesh);
 }
 
 void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec) {
@@ -130,7 +127,7 @@ IterationRecord3 Optimizer3::iterateFast() {
     std::vector<glm::dvec3>& positions() { return o.pos_; }
     bool repair(IterationRecord3& rec) {
       for (VertexId v : o.interior_)
-        o.mesh_.points[v] = o.pos_[v];
+        o.mesh_.setPoint(v, o.pos_[v]);
       o.repair({}, rec);
       if (o.cancelRequested())
         return false;
@@ -161,7 +158,7 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, VertexStep3
   std::vector<TetId>& star = thesisStar_;
   if (step) {
     step->vertex = v;
-    step->from = step->to = mesh_.points[v];
+    step->from = step->to = mesh_.point(v);
   }
   auto tick = Clock::now();
   mesh_.incidentTets(v, star);
@@ -169,8 +166,8 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, VertexStep3
   for (TetId t : star) {
     if (mesh_.isGhost(t))
       continue;
-    const auto& tv = mesh_.tetVertex[t];
-    const auto& P = mesh_.points;
+    const auto& tv = mesh_.tetVertices(t);
+    const auto& P = mesh_.points();
     const TetEnergyGradient eg = tetEnergyGradient(P[tv[0]], P[tv[1]], P[tv[2]], P[tv[3]]);
     g += eg.grad[static_cast<std::size_t>(mesh_.indexOf(t, v))];
   }
@@ -180,7 +177,7 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, VertexStep3
   const double len = glm::length(g);
   if (!(len > 0.0))
     return;
-  const glm::dvec3 old = mesh_.points[v];
+  const glm::dvec3 old = mesh_.point(v);
   const glm::dvec3 moved = old + (options_.step / len) * g;
   bool ok = true;
   for (TetId t : star) {
@@ -188,8 +185,8 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, VertexStep3
       continue; // an interior vertex has no ghost tet; kept for safety
     std::array<glm::dvec3, 4> q;
     for (int k = 0; k < 4; ++k) {
-      const VertexId w = mesh_.tetVertex[t][k];
-      q[k] = w == v ? moved : mesh_.points[w];
+      const VertexId w = mesh_.tetVertices(t)[k];
+      q[k] = w == v ? moved : mesh_.point(w);
     }
     if (predicates::orient3d(q[0], q[1], q[2], q[3]) <= 0) {
       ok = false;
@@ -202,7 +199,7 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, VertexStep3
     ++counts_.rejectedMoves;
     return;
   }
-  mesh_.points[v] = moved;
+  mesh_.setPoint(v, moved);
   rec.maxDisplacement = std::max(rec.maxDisplacement, options_.step);
   tick = Clock::now();
   const std::size_t flipsBefore = rec.flips, stuckBefore = rec.stuckRepairs;
@@ -221,7 +218,7 @@ IterationRecord3 Optimizer3::finishThesisIteration() {
   cursor_ = 0;
   const auto tick = Clock::now();
   soup_ = TetSoup::fromComplex(mesh_);
-  pos_ = mesh_.points;
+  pos_ = mesh_.points();
   const double e0 = energy_;
   energy_ = meshEnergy3(soup_, pos_, ws_);
   rec.secondsEnergy += since(tick);

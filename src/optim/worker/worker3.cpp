@@ -12,8 +12,8 @@ namespace vdt {
 namespace {
 
 void checkMesh(const TetComplex& mesh) {
-  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
-    const glm::dvec3& p = mesh.points[v];
+  for (std::size_t v = 0; v < mesh.points().size(); ++v) {
+    const glm::dvec3& p = mesh.points()[v];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       throw InputError("vertex " + std::to_string(v) + " has a coordinate that is not a finite number");
   }
@@ -62,10 +62,10 @@ Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy,
   Snapshot3 s;
   s.quality = std::move(e);
   for (VertexId v = 0; v < complex.vertexCount(); ++v) {
-    if (complex.vertexTet[v] == kNoTet)
+    if (complex.vertexTet(v) == kNoTet)
       continue;
     ++s.vertices;
-    s.boundaryVertices += complex.isBoundary(v) ? 1 : 0;
+    s.boundaryVertices += complex.isOnHull(v) ? 1 : 0;
   }
   s.mesh = std::move(mesh);
   s.neighbours = std::make_shared<const TetNeighbours>(complex.finiteNeighbours());
