@@ -291,10 +291,14 @@ TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std
 
   for (std::size_t k = 0; k < tets.size(); ++k) {
     std::array<VertexId, 4> v = tets[k];
-    for (VertexId x : v)
-      if (x >= nv)
-        throw InputError("tet " + std::to_string(k) + " refers to vertex " + std::to_string(x) + " of " +
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (v[i] >= nv)
+        throw InputError("tet " + std::to_string(k) + " refers to vertex " + std::to_string(v[i]) + " of " +
                          std::to_string(nv));
+      for (std::size_t j = 0; j < i; ++j)
+        if (v[i] == v[j])
+          throw InputError("tet " + std::to_string(k) + " repeats vertex " + std::to_string(v[i]));
+    }
     const auto& p = c.points_;
     const int o = predicates::orient3d(p[v[0]], p[v[1]], p[v[2]], p[v[3]]);
     if (o == 0)

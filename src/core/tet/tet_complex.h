@@ -153,10 +153,10 @@ public:
   // A complex over `points` whose finite tets are `tets`: each tet is
   // reoriented to be positive, faces are matched, and every face used once
   // gets a ghost tet. Throws InputError when a tet refers to a vertex out of
-  // range or is exactly flat, when a face is shared by more than two tets,
-  // or when the boundary faces do not form a closed manifold surface (each
-  // boundary edge in exactly two boundary faces). Vertices in no tet get
-  // vertexTet = kNoTet. Marks the hull vertices, fixed.
+  // range, repeats a vertex or is exactly flat, when a face is shared by more
+  // than two tets, or when the boundary faces do not form a closed manifold
+  // surface (each boundary edge in exactly two boundary faces). Vertices in
+  // no tet get vertexTet = kNoTet. Marks the hull vertices, fixed.
   static TetComplex fromTets(std::vector<glm::dvec3> points, std::span<const std::array<VertexId, 4>> tets);
 
   // The finite tets as vertex quadruples (positively oriented), slot order.
