@@ -1,5 +1,8 @@
-// TetComplex: fromTets builds a closed complex and refuses each kind of bad
-// input with a message naming it. And the plain-mesh views: finiteTets() and
+// TetComplex: fromTets refuses each kind of bad input with a message naming
+// it; the named operations (renumbering, moving a point, fixing vertices,
+// adopting rebuilt tets, insertion's hull flags) keep the complex valid and
+// change what they say and nothing else; "fixed" and "on the hull" are
+// separate facts. And the plain-mesh views: finiteTets() and
 // finiteNeighbours() agree, each neighbour shares exactly the face opposite
 // the vertex, and exactly the hull faces have none.
 #include "core/base/errors.h"
@@ -10,15 +13,20 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numeric>
+#include <random>
+#include <stdexcept>
 #include <string>
 
 namespace vdt {
 namespace {
 
 using glm::dvec3;
+using testing::ComplexState;
 using testing::grid;
 using testing::randomPoints;
 using testing::Tet;
+using testing::tetSet;
 
 // The message of the InputError fromTets throws, or "" when it accepts.
 std::string refusal(std::vector<dvec3> points, const std::vector<Tet>& tets) {
@@ -33,6 +41,13 @@ std::string refusal(std::vector<dvec3> points, const std::vector<Tet>& tets) {
 // The corner tet of the unit cube and points around it.
 std::vector<dvec3> cornerPoints() {
   return {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.3, 0.3, -1}, {0.2, 0.2, 2}};
+}
+
+VertexId firstVertex(const TetComplex& m, bool onHull) {
+  for (VertexId v = 0; v < m.vertexCount(); ++v)
+    if (m.vertexTet(v) != kNoTet && m.isOnHull(v) == onHull)
+      return v;
+  return kNoVertex;
 }
 
 TEST(TetComplexFromTets, BuildsAClosedComplexOverTheTets) {
@@ -88,6 +103,147 @@ TEST(TetComplexFromTets, RefusesABoundaryThatIsNotAClosedManifold) {
   p[5] = {0.5, 0, -1};
   EXPECT_EQ(refusal(p, {{0, 1, 2, 3}, {0, 1, 4, 5}}),
             "the mesh boundary is not a closed manifold surface at edge (0, 1)");
+}
+
+TEST(TetComplex, RenumberingMovesPointsTetsAndFlagsTogether) {
+  TetComplex original = delaunay3(randomPoints(300, 11)).mesh;
+  const VertexId inner = firstVertex(original, false), hull = firstVertex(original, true);
+  original.setFixed(inner, true); // flags must follow their vertex
+  original.setFixed(hull, false);
+  // A random permutation into a complex with three more vertex ids, which
+  // are then vertices outside the triangulation.
+  const std::size_t n = original.vertexCount(), extra = 3;
+  std::vector<VertexId> newId(n + extra);
+  std::iota(newId.begin(), newId.end(), VertexId{0});
+  std::shuffle(newId.begin(), newId.end(), std::mt19937_64(12));
+  newId.resize(n);
+  std::vector<dvec3> pts(n + extra);
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    pts[k] = {5.0 + double(k), 0, 0};
+  for (VertexId v = 0; v < n; ++v)
+    pts[newId[v]] = original.point(v);
+
+  TetComplex m = original;
+  m.renumberVertices(newId, pts);
+  EXPECT_TRUE(testing::passes(validate3(m)));
+  ASSERT_EQ(m.vertexCount(), n + extra);
+  EXPECT_EQ(m.points(), pts);
+  EXPECT_EQ(tetSet(m), tetSet(original, newId));
+  for (VertexId v = 0; v < n; ++v) {
+    const VertexId w = newId[v];
+    EXPECT_EQ(m.isOnHull(w), original.isOnHull(v)) << "vertex " << v;
+    EXPECT_EQ(m.isFixed(w), original.isFixed(v)) << "vertex " << v;
+    EXPECT_GE(m.indexOf(m.vertexTet(w), w), 0) << "vertex " << v;
+  }
+  EXPECT_TRUE(m.isFixed(newId[inner]) && !m.isOnHull(newId[inner]));
+  EXPECT_TRUE(!m.isFixed(newId[hull]) && m.isOnHull(newId[hull]));
+  std::size_t outside = 0;
+  for (VertexId w = 0; w < m.vertexCount(); ++w)
+    if (m.vertexTet(w) == kNoTet) {
+      ++outside;
+      EXPECT_FALSE(m.isOnHull(w) || m.isFixed(w)) << "vertex " << w;
+    }
+  EXPECT_EQ(outside, extra);
+}
+
+TEST(TetComplex, RenumberingRefusesIdsThatDoNotFitAndChangesNothing) {
+  TetComplex m = delaunay3(randomPoints(50, 13)).mesh;
+  const ComplexState before(m);
+  const std::size_t n = m.vertexCount();
+  std::vector<VertexId> same(n);
+  std::iota(same.begin(), same.end(), VertexId{0});
+  const std::vector<dvec3>& pts = m.points();
+
+  EXPECT_THROW(m.renumberVertices(std::span(same).first(n - 1), pts), std::logic_error) << "one id short";
+  std::vector<VertexId> twice = same;
+  twice[1] = twice[0];
+  EXPECT_THROW(m.renumberVertices(twice, pts), std::logic_error) << "two vertices onto one id";
+  std::vector<VertexId> beyond = same;
+  beyond[0] = static_cast<VertexId>(n);
+  EXPECT_THROW(m.renumberVertices(beyond, pts), std::logic_error) << "an id past the points";
+  std::vector<dvec3> moved = pts;
+  moved[3].x += 0.5;
+  EXPECT_THROW(m.renumberVertices(same, moved), std::logic_error) << "a point that is not the vertex's";
+  EXPECT_TRUE(ComplexState(m) == before);
+}
+
+TEST(TetComplex, FixedIsIndependentOfOnHull) {
+  TetComplex m = delaunay3(randomPoints(200, 14)).mesh;
+  for (VertexId v = 0; v < m.vertexCount(); ++v)
+    ASSERT_EQ(m.isFixed(v), m.isOnHull(v)) << "by default the hull vertices are the fixed ones";
+  const VertexId inner = firstVertex(m, false), hull = firstVertex(m, true);
+  m.setFixed(inner, true);
+  m.setFixed(hull, false);
+  auto expectChoice = [&] {
+    EXPECT_TRUE(m.isFixed(inner));
+    EXPECT_FALSE(m.isOnHull(inner));
+    EXPECT_FALSE(m.isFixed(hull));
+    EXPECT_TRUE(m.isOnHull(hull));
+  };
+  expectChoice();
+  EXPECT_TRUE(testing::passes(validate3(m))) << "the checker compares only the on-hull flags with the hull";
+  m.markHullVertices(false); // on-hull again from the tets, fixed as chosen
+  expectChoice();
+  m.markHullVertices(); // the default again
+  EXPECT_FALSE(m.isFixed(inner));
+  EXPECT_TRUE(m.isFixed(hull));
+}
+
+TEST(TetComplex, InsertionKeepsOnHullCurrentAndFixedAsItWas) {
+  TetComplex m = delaunay3(randomPoints(200, 15)).mesh;
+  const std::size_t n = m.vertexCount();
+  std::vector<bool> wasFixed;
+  for (VertexId v = 0; v < n; ++v)
+    wasFixed.push_back(m.isFixed(v));
+  // Far outside the cube's x = 1 face: it joins the hull and encloses the
+  // hull vertices it sees.
+  const VertexId far = m.addPoint({3, 0.5, 0.5});
+  ASSERT_NE(insertVertex(m, far, m.vertexTet(0)), kNoTet);
+  EXPECT_TRUE(testing::passes(validate3(m)));
+  EXPECT_TRUE(m.isOnHull(far));
+  EXPECT_FALSE(m.isFixed(far)) << "a new vertex is not fixed";
+  std::size_t enclosed = 0;
+  for (VertexId v = 0; v < n; ++v) {
+    EXPECT_EQ(m.isFixed(v), wasFixed[v]) << "vertex " << v;
+    enclosed += wasFixed[v] && !m.isOnHull(v) ? 1 : 0;
+  }
+  EXPECT_GT(enclosed, 0u) << "some old hull vertices are inside now, and still fixed";
+}
+
+TEST(TetComplex, SetPointMovesOneVertexAndNothingElse) {
+  TetComplex m = delaunay3(randomPoints(100, 16)).mesh;
+  const VertexId v = firstVertex(m, false);
+  const ComplexState before(m);
+  const dvec3 to = m.point(v) + dvec3(1e-3, -2e-3, 0);
+  m.setPoint(v, to);
+  EXPECT_EQ(m.point(v), to);
+  EXPECT_EQ(m.points()[v], to);
+  ComplexState after(m);
+  EXPECT_NE(after.points, before.points);
+  after.points[v] = before.points[v];
+  EXPECT_TRUE(after == before) << "tets, vertexTet and flags stay";
+}
+
+TEST(TetComplex, AdoptedTetsKeepTheFixedFlags) {
+  TetComplex m = delaunay3(randomPoints(200, 17)).mesh;
+  const VertexId inner = firstVertex(m, false), hull = firstVertex(m, true);
+  m.setFixed(inner, true);
+  m.setFixed(hull, false);
+  // Move interior vertices until the tets are no longer Delaunay.
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  for (VertexId v = 0; v < m.vertexCount() && m.isValid(); ++v)
+    if (!m.isOnHull(v))
+      m.setPoint(v, m.point(v) + dvec3(u(rng), u(rng), u(rng)));
+  ASSERT_FALSE(m.isValid());
+  const std::vector<dvec3> pts = m.points();
+  m.adoptTets(delaunay3(pts).mesh);
+  EXPECT_TRUE(testing::passes(validate3(m)));
+  EXPECT_EQ(m.points(), pts);
+  EXPECT_EQ(tetSet(m), tetSet(delaunay3(pts).mesh));
+  EXPECT_TRUE(m.isFixed(inner));
+  EXPECT_FALSE(m.isFixed(hull));
+  EXPECT_THROW(m.adoptTets(delaunay3(randomPoints(200, 19)).mesh), std::logic_error) << "other points";
 }
 
 Tet faceOpposite(const Tet& t, std::size_t i) {

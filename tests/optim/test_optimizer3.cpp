@@ -1,6 +1,6 @@
 // The 3D optimiser: energy never decreases (fast), the complex is valid and
 // Delaunay after every iteration on random, lattice and cube-shell input,
-// fixed vertices stay put, the flip repair reaches exactly the complex
+// fixed vertices (the hull's, or any the caller fixes) stay put, the flip repair reaches exactly the complex
 // a rebuild gives, results do not depend on the thread count, and quality improves the way the issue asks.
 #include "core/base/errors.h"
 #include "core/points/scenes.h"
@@ -144,6 +144,47 @@ TEST(Optimizer3Thesis, VertexStepsAddUpToIterationsExactly) {
   EXPECT_EQ(byVertex.mesh().points(), byIteration.mesh().points());
   EXPECT_EQ(byVertex.mesh().finiteTets(), byIteration.mesh().finiteTets());
   EXPECT_EQ(byVertex.energy(), byIteration.energy());
+}
+
+// Fixed is the caller's choice, not "on the hull": interior vertices fixed
+// by hand stay where they are through flips and rebuilds, stay fixed, and
+// the other interior vertices still move.
+TEST(Optimizer3, FixedInteriorVerticesStayPut) {
+  for (const Scheme scheme : {Scheme::Fast, Scheme::Thesis})
+    for (const bool rebuild : {false, true}) {
+      TetComplex mesh = sceneComplex("cube", 300, 3);
+      std::vector<VertexId> pinned;
+      std::size_t free = 0;
+      for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+        if (mesh.isOnHull(v))
+          continue;
+        if (v % 3 == 0) {
+          mesh.setFixed(v, true);
+          pinned.push_back(v);
+        } else {
+          ++free;
+        }
+      }
+      ASSERT_GE(pinned.size(), 20u);
+      const std::vector<glm::dvec3> start = mesh.points();
+      Optimizer3Options o;
+      o.scheme = scheme;
+      o.alwaysRebuild = rebuild;
+      Optimizer3 opt(std::move(mesh), o);
+      EXPECT_EQ(opt.interiorVertexCount(), free);
+      for (int k = 0; k < 2; ++k)
+        opt.iterate();
+      expectValidDelaunay(opt.mesh(), 2);
+      for (VertexId v : pinned) {
+        EXPECT_TRUE(opt.mesh().isFixed(v)) << "vertex " << v;
+        EXPECT_FALSE(opt.mesh().isOnHull(v)) << "vertex " << v;
+        EXPECT_EQ(opt.mesh().point(v), start[v]) << "fixed vertex " << v << " moved";
+      }
+      std::size_t moved = 0;
+      for (VertexId v = 0; v < start.size(); ++v)
+        moved += opt.mesh().isFixed(v) || opt.mesh().point(v) == start[v] ? 0 : 1;
+      EXPECT_GT(moved, free / 2) << "the free vertices move";
+    }
 }
 
 TEST(Optimizer3Fast, RefusesVertexSteps) {
