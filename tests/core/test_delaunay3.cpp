@@ -479,5 +479,22 @@ TEST(SpatialSort3, BrioOrderIsAReproduciblePermutation) {
   EXPECT_LT(sum / double(a.size() / 2), 0.15);
 }
 
+// How delaunay2 and delaunay3 pick their first simplex from the insertion
+// order: the first fitting entry from a position on moves there, the
+// skipped ones keep their order behind it, and nothing moves when none fits.
+TEST(SpatialSort, BringForwardMovesTheFirstFitAndKeepsTheRestInOrder) {
+  using Order = std::vector<std::uint32_t>;
+  Order order{7, 3, 8, 4, 9, 6, 5};
+  const auto odd = [](std::uint32_t i) { return i % 2 == 1; };
+  ASSERT_TRUE(bringForward(order, 2, odd));
+  EXPECT_EQ(order, (Order{7, 3, 9, 8, 4, 6, 5}));
+  ASSERT_TRUE(bringForward(order, 3, odd));
+  EXPECT_EQ(order, (Order{7, 3, 9, 5, 8, 4, 6}));
+  EXPECT_FALSE(bringForward(order, 4, odd));
+  EXPECT_EQ(order, (Order{7, 3, 9, 5, 8, 4, 6}));
+  ASSERT_TRUE(bringForward(order, 4, [](std::uint32_t i) { return i == 8; })); // already in place
+  EXPECT_EQ(order, (Order{7, 3, 9, 5, 8, 4, 6}));
+}
+
 } // namespace
 } // namespace vdt

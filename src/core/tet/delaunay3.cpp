@@ -422,21 +422,11 @@ Delaunay3Result delaunay3(std::span<const glm::dvec3> input, Delaunay3Method met
   // them, the first point not coplanar with those three. The points skipped
   // are inserted later like any other.
   const dvec3 &a = pts[order[0]], &b = pts[order[1]];
-  std::size_t third = 2;
-  while (third < order.size() && collinear(a, b, pts[order[third]]))
-    ++third;
-  if (third == order.size())
+  if (!bringForward(order, 2, [&](std::uint32_t i) { return !collinear(a, b, pts[i]); }))
     throw InputError("all " + std::to_string(pts.size()) + " distinct points are collinear");
-  std::rotate(order.begin() + 2, order.begin() + static_cast<std::ptrdiff_t>(third),
-              order.begin() + static_cast<std::ptrdiff_t>(third) + 1);
   const dvec3& c = pts[order[2]];
-  std::size_t fourth = 3;
-  while (fourth < order.size() && orient3d(a, b, c, pts[order[fourth]]) == 0)
-    ++fourth;
-  if (fourth == order.size())
+  if (!bringForward(order, 3, [&](std::uint32_t i) { return orient3d(a, b, c, pts[i]) != 0; }))
     throw InputError("all " + std::to_string(pts.size()) + " distinct points are coplanar");
-  std::rotate(order.begin() + 3, order.begin() + static_cast<std::ptrdiff_t>(fourth),
-              order.begin() + static_cast<std::ptrdiff_t>(fourth) + 1);
 
   // Build on the points renumbered in insertion order, so that vertices
   // close in space are close in memory (the Hilbert order's locality then

@@ -203,13 +203,9 @@ Delaunay2Result delaunay2(std::span<const glm::dvec2> input, std::uint64_t seed)
   std::vector<std::uint32_t> order = brioHilbertOrder2(pts, seed);
   // The first triangle: the first point, the next, and the first point not
   // collinear with them. The collinear ones skipped are inserted later.
-  std::size_t third = 2;
-  while (third < order.size() && orient2d(pts[order[0]], pts[order[1]], pts[order[third]]) == 0)
-    ++third;
-  if (third == order.size())
+  const glm::dvec2 &a = pts[order[0]], &b = pts[order[1]];
+  if (!bringForward(order, 2, [&](std::uint32_t i) { return orient2d(a, b, pts[i]) != 0; }))
     throw InputError("all " + std::to_string(pts.size()) + " distinct points are collinear");
-  std::rotate(order.begin() + 2, order.begin() + static_cast<std::ptrdiff_t>(third),
-              order.begin() + static_cast<std::ptrdiff_t>(third) + 1);
 
   Mesh2& mesh = result.mesh;
   mesh.reserve(pts.size() + 1, 3 * pts.size() + 3, 2 * pts.size() + 2);
