@@ -11,7 +11,7 @@ namespace vdt {
 // finite tet is strictly positive (orient3d > 0); each face is in exactly two
 // tets; vertexTet points at a live tet containing the vertex; every ghost
 // has exactly one infinite vertex and a finite neighbour on its finite face;
-// the hull is convex (requireConvexHull); boundary flags equal the hull
+// the hull is convex (requireConvexHull); on-hull flags equal the hull
 // vertices; the finite tet volumes sum to the volume the ghost faces enclose
 // (relative 1e-9, a floating sanity check); Euler characteristic
 // V − E + F − T = 1 of the finite complex; and, when requireDelaunay, every

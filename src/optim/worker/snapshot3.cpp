@@ -29,10 +29,10 @@ Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy,
   Snapshot3 s;
   s.quality = std::move(e);
   for (VertexId v = 0; v < complex.vertexCount(); ++v) {
-    if (complex.vertexTet[v] == kNoTet)
+    if (complex.vertexTet(v) == kNoTet)
       continue;
     ++s.vertices;
-    s.boundaryVertices += complex.isBoundary(v) ? 1 : 0;
+    s.boundaryVertices += complex.isOnHull(v) ? 1 : 0;
   }
   s.mesh = std::move(mesh);
   s.neighbours = std::make_shared<const TetNeighbours>(complex.finiteNeighbours());
