@@ -1,6 +1,7 @@
 #include "optim/energy/tet_soup.h"
 
 #include "core/base/errors.h"
+#include "optim/energy/corner_incidence.h"
 
 #include <string>
 
@@ -32,17 +33,7 @@ void TetSoup::updateConnectivity(const TetComplex& complex) {
 void TetSoup::buildIncidence(std::size_t vertexCount) {
   if (tets.size() > (std::size_t{1} << 30))
     throw InputError(std::to_string(tets.size()) + " tets: more than the 2^30 this build supports");
-  incStart.assign(vertexCount + 1, 0);
-  for (const auto& t : tets)
-    for (std::uint32_t v : t)
-      ++incStart[v + 1];
-  for (std::size_t v = 0; v < vertexCount; ++v)
-    incStart[v + 1] += incStart[v];
-  incCorner.resize(4 * tets.size());
-  std::vector<std::uint32_t> fill(incStart.begin(), incStart.end() - 1);
-  for (std::size_t t = 0; t < tets.size(); ++t)
-    for (std::uint32_t k = 0; k < 4; ++k)
-      incCorner[fill[tets[t][k]]++] = static_cast<std::uint32_t>(4 * t + k);
+  buildCornerIncidence<4>(vertexCount, tets, incStart, incCorner);
 }
 
 } // namespace vdt

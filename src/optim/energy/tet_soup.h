@@ -14,8 +14,9 @@ namespace vdt {
 
 struct TetSoup {
   std::vector<std::array<std::uint32_t, 4>> tets; // positively oriented when built from a complex
-  // Incidence: for vertex v, entries incStart[v]..incStart[v+1] of incCorner
-  // hold 4·t + k for each tet t whose corner k is v, in increasing order.
+  // Incidence (corner_incidence.h): for vertex v, entries
+  // incStart[v]..incStart[v+1] of incCorner hold 4·t + k for each tet t whose corner k is v, in increasing
+  // order.
   std::vector<std::uint32_t> incStart;
   std::vector<std::uint32_t> incCorner;
 

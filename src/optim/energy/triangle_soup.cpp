@@ -1,5 +1,7 @@
 #include "optim/energy/triangle_soup.h"
 
+#include "optim/energy/corner_incidence.h"
+
 namespace vdt {
 
 TriangleSoup TriangleSoup::fromMesh(const Mesh2& mesh) {
@@ -22,18 +24,7 @@ void TriangleSoup::updateConnectivity(const Mesh2& mesh) {
     for (int k = 0; k < 3; ++k, h = mesh.next_halfedge_handle(h))
       t[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(mesh.from_vertex_handle(h).idx());
   }
-  const std::size_t nv = pos.size();
-  incStart.assign(nv + 1, 0);
-  for (const auto& t : tris)
-    for (auto v : t)
-      ++incStart[v + 1];
-  for (std::size_t v = 0; v < nv; ++v)
-    incStart[v + 1] += incStart[v];
-  incCorner.resize(3 * tris.size());
-  std::vector<std::uint32_t> fill(incStart.begin(), incStart.end() - 1);
-  for (std::size_t t = 0; t < tris.size(); ++t)
-    for (std::uint32_t k = 0; k < 3; ++k)
-      incCorner[fill[tris[t][k]]++] = static_cast<std::uint32_t>(3 * t + k);
+  buildCornerIncidence<3>(pos.size(), tris, incStart, incCorner);
 }
 
 } // namespace vdt
