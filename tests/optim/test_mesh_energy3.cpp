@@ -41,7 +41,7 @@ struct GridGradient {
   EnergyWorkspace3 ws;
   GridGradient(int n, double jitter, std::uint64_t seed)
       : complex(kuhnGrid(n, jitter, seed)), soup(TetSoup::fromComplex(complex)) {
-    meshEnergyGradient3(soup, complex.points, ws, grad);
+    MeshEnergy3::energyGradient(soup, complex.points, ws, grad);
   }
 };
 
@@ -68,7 +68,7 @@ TEST(MeshEnergy3, EnergyIsTheSumOfTetEnergies) {
   const TetComplex c = kuhnGrid(4, 0.2, 2);
   const TetSoup s = TetSoup::fromComplex(c);
   EnergyWorkspace3 ws;
-  const double e = meshEnergy3(s, c.points, ws);
+  const double e = MeshEnergy3::energy(s, c.points, ws);
   double plain = 0.0;
   for (const Tet& t : s.tets)
     plain += tetEnergy(c.points[t[0]], c.points[t[1]], c.points[t[2]], c.points[t[3]]);
@@ -76,7 +76,7 @@ TEST(MeshEnergy3, EnergyIsTheSumOfTetEnergies) {
   EXPECT_GT(e, 0.0);
   EXPECT_LT(e, double(s.tets.size()) * kTetEnergyMax);
   std::vector<V3> grad;
-  EXPECT_EQ(meshEnergyGradient3(s, c.points, ws, grad), e); // line searches compare the two
+  EXPECT_EQ(MeshEnergy3::energyGradient(s, c.points, ws, grad), e); // line searches compare the two
 }
 
 TEST(MeshEnergy3, SpecTetsAsOneTetMeshes) {
@@ -84,11 +84,11 @@ TEST(MeshEnergy3, SpecTetsAsOneTetMeshes) {
   std::vector<V3> grad;
   const TetSoup one = TetSoup::fromTets(4, std::vector<Tet>{{0, 1, 2, 3}});
   const std::vector<V3> regular = {V3(1, 1, 1), V3(1, -1, -1), V3(-1, 1, -1), V3(-1, -1, 1)};
-  EXPECT_NEAR(meshEnergyGradient3(one, regular, ws, grad), 0.26889566016931, 1e-13);
+  EXPECT_NEAR(MeshEnergy3::energyGradient(one, regular, ws, grad), 0.26889566016931, 1e-13);
   for (const V3& g : grad)
     EXPECT_LT(glm::length(g), 1e-13);
   const std::vector<V3> p = {V3(0, 0, 0), V3(1, 0, 0), V3(0.2, 0.9, 0), V3(0.3, 0.3, 0.8)};
-  EXPECT_NEAR(meshEnergyGradient3(one, p, ws, grad), 0.25735863939329, 1e-13);
+  EXPECT_NEAR(MeshEnergy3::energyGradient(one, p, ws, grad), 0.25735863939329, 1e-13);
   EXPECT_NEAR(grad[0].x, -0.0575999081357, 1e-12);
   EXPECT_NEAR(grad[3].z, 0.0131913062354, 1e-12);
 }
@@ -103,9 +103,9 @@ TEST(MeshEnergy3, GradientMatchesFiniteDifferencesOfTheTotal) {
     for (int a = 0; a < 3; ++a) {
       const double x = p[v][a];
       p[v][a] = x + h;
-      const double ep = meshEnergy3(s, p, ws);
+      const double ep = MeshEnergy3::energy(s, p, ws);
       p[v][a] = x - h;
-      const double em = meshEnergy3(s, p, ws);
+      const double em = MeshEnergy3::energy(s, p, ws);
       p[v][a] = x;
       worst = std::max(worst, std::abs((ep - em) / (2 * h) - grad[v][a]));
     }
@@ -138,7 +138,7 @@ TEST(MeshEnergy3, VertexInNoTetHasZeroGradient) {
   const std::vector<V3> p = {V3(0, 0, 0), V3(1, 0, 0), V3(0.2, 0.9, 0), V3(0.3, 0.3, 0.8), V3(5, 5, 5)};
   EnergyWorkspace3 ws;
   std::vector<V3> grad(7, V3(1.0));
-  meshEnergyGradient3(s, p, ws, grad);
+  MeshEnergy3::energyGradient(s, p, ws, grad);
   ASSERT_EQ(grad.size(), 5u);
   EXPECT_EQ(grad[4], V3(0.0));
 }
@@ -149,8 +149,8 @@ TEST(MeshEnergy3, BitIdenticalForAnyThreadCount) {
   auto run = [&](int threads, std::vector<V3>& grad) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     EnergyWorkspace3 ws;
-    const double e = meshEnergyGradient3(s, c.points, ws, grad);
-    EXPECT_EQ(meshEnergy3(s, c.points, ws), e);
+    const double e = MeshEnergy3::energyGradient(s, c.points, ws, grad);
+    EXPECT_EQ(MeshEnergy3::energy(s, c.points, ws), e);
     return e;
   };
   std::vector<V3> g1, g2, g4;
@@ -164,7 +164,7 @@ TEST(MeshEnergy3, BitIdenticalForAnyThreadCount) {
 TEST(MeshEnergy3, OrientationCheckIsExact) {
   const TetComplex c = kuhnGrid(3, 0.0, 6); // integer coordinates: the midpoint below is exact
   const TetSoup s = TetSoup::fromComplex(c);
-  EXPECT_TRUE(allTetsPositive(s, c.points));
+  EXPECT_TRUE(MeshEnergy3::allPositive(s, c.points));
   // Move an interior vertex onto the plane of a face of its star: that tet
   // becomes exactly flat, which counts as not positive.
   std::vector<V3> p = c.points;
@@ -177,12 +177,12 @@ TEST(MeshEnergy3, OrientationCheckIsExact) {
   const V3 a = p[t[(k + 1) % 4]], b = p[t[(k + 2) % 4]];
   p[v] = 0.5 * (a + b);
   ASSERT_EQ(predicates::orient3d(p[t[0]], p[t[1]], p[t[2]], p[t[3]]), 0);
-  EXPECT_FALSE(allTetsPositive(s, p));
+  EXPECT_FALSE(MeshEnergy3::allPositive(s, p));
   // Through the face: inverted.
   p[v] = c.points[v] + 3.0 * (0.5 * (a + b) - c.points[v]);
-  EXPECT_FALSE(allTetsPositive(s, p));
+  EXPECT_FALSE(MeshEnergy3::allPositive(s, p));
   const std::atomic<bool> cancel{true};
-  EXPECT_FALSE(allTetsPositive(s, c.points, &cancel));
+  EXPECT_FALSE(MeshEnergy3::allPositive(s, c.points, &cancel));
 }
 
 TEST(MeshEnergy3, CancelledEvaluationReturnsPromptly) {
@@ -192,7 +192,7 @@ TEST(MeshEnergy3, CancelledEvaluationReturnsPromptly) {
   EnergyWorkspace3 ws;
   ws.cancel = &cancel;
   std::vector<V3> grad;
-  meshEnergyGradient3(s, c.points, ws, grad); // value meaningless; must not hang or crash
+  MeshEnergy3::energyGradient(s, c.points, ws, grad); // value meaningless; must not hang or crash
   EXPECT_EQ(grad.size(), c.vertexCount());
   EXPECT_TRUE(ws.cancelled());
 }

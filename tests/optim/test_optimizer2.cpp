@@ -94,7 +94,7 @@ TEST(FastScheme, StopsAtAStationaryPointNotAtASmallStep) {
   const TriangleSoup soup = TriangleSoup::fromMesh(opt.mesh());
   EnergyWorkspace2 ws;
   std::vector<glm::dvec2> grad;
-  meshEnergyGradient2(soup, soup.pos, ws, grad);
+  MeshEnergy2::energyGradient(soup, soup.pos, ws, grad);
   double worst = 0.0;
   for (auto v : opt.mesh().vertices()) {
     if (opt.mesh().is_boundary(v))

@@ -60,7 +60,7 @@ int runRender(const SceneOptions& scene, const std::string& file, const PictureO
   }
   const TriangleSoup soup = TriangleSoup::fromMesh(mesh);
   EnergyWorkspace2 ws;
-  const double energy = meshEnergy2(soup, soup.pos, ws);
+  const double energy = MeshEnergy2::energy(soup, soup.pos, ws);
   PictureOptions p = picture;
   if (p.title.empty())
     p.title = what;

@@ -1,51 +1,47 @@
 #pragma once
-// The mesh energy E = Σ E_tet and its gradient with respect to every vertex
-// (SPEC §1.3), evaluated in parallel over tets. Results do not depend on the
-// number of threads: per-tet values go to arrays, energies are summed in tet
-// order and corner gradients gathered per vertex in incidence order, so
-// stepping in a GUI and running headless give the same mesh.
+// The 3D mesh energy E = Σ E_tet and its gradient (SPEC §1.3): MeshEnergy
+// (mesh_energy.h) over the tets of a TetSoup, and the energy of one vertex's
+// star for the thesis scheme.
+#include "core/exact/predicates.h"
+#include "optim/energy/mesh_energy.h"
+#include "optim/energy/tet_energy.h"
 #include "optim/energy/tet_soup.h"
 
-#include <atomic>
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <span>
-#include <vector>
 
 namespace vdt {
 
-// Scratch space reused between evaluations (no allocation per iteration).
-struct EnergyWorkspace3 {
-  std::vector<double> tetEnergy;
-  std::vector<glm::dvec3> cornerGrad; // 4 per tet
-  // When set and raised, evaluations skip their remaining blocks and return
-  // a meaningless value at once: the caller checks the flag afterwards and
-  // abandons the iteration.
-  const std::atomic<bool>* cancel = nullptr;
-  bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
+struct TetKernel : SimplexKernel<TetSoup, glm::dvec3, 4> {
+  // A tet gradient costs about a microsecond: blocks of this many tets keep
+  // the scheduling overhead negligible and still balance well.
+  static constexpr std::size_t kElementGrain = 1024;
+  static constexpr std::size_t kVertexGrain = 4096;
+
+  static const std::vector<Element>& elements(const TetSoup& soup) { return soup.tets; }
+  static double energy(std::span<const Vec> p, const Element& t) {
+    return tetEnergy(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+  }
+  static TetEnergyGradient energyGradient(std::span<const Vec> p, const Element& t) {
+    return tetEnergyGradient(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+  }
+  // Exact orient3d: a flattened tet is not positive.
+  static bool positive(std::span<const Vec> p, const Element& t) {
+    return predicates::orient3d(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) > 0;
+  }
 };
 
-// Total energy at positions `pos` (indexed by vertex id; at least
-// soup.numVertices() entries).
-double meshEnergy3(const TetSoup& soup, std::span<const glm::dvec3> pos, EnergyWorkspace3& ws);
-
-// Total energy and its gradient (written to grad, sized to soup.numVertices();
-// a vertex in no tet gets 0).
-double meshEnergyGradient3(const TetSoup& soup, std::span<const glm::dvec3> pos, EnergyWorkspace3& ws,
-                           std::vector<glm::dvec3>& grad);
+using MeshEnergy3 = MeshEnergy<TetKernel>;
+using EnergyWorkspace3 = MeshEnergy3::Workspace;
 
 // The energy of the tets around vertex v and its gradient at v (the thesis
-// scheme moves one vertex at a time). Serial; same incidence order as above,
-// so the value equals meshEnergyGradient3's grad[v] bit for bit.
+// scheme moves one vertex at a time). Serial; same incidence order as
+// MeshEnergy3::energyGradient, so the value equals its grad[v] bit for bit.
 struct StarEnergy3 {
   double energy = 0.0;
   glm::dvec3 grad{0.0};
 };
 StarEnergy3 vertexStarEnergy3(const TetSoup& soup, std::span<const glm::dvec3> pos, std::uint32_t v);
-
-// True when every tet is strictly positively oriented at `pos` (exact
-// orient3d): the move inverted or flattened nothing. A raised cancel flag
-// makes it return false.
-bool allTetsPositive(const TetSoup& soup, std::span<const glm::dvec3> pos,
-                     const std::atomic<bool>* cancel = nullptr);
 
 } // namespace vdt

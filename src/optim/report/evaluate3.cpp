@@ -3,7 +3,7 @@
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/tet/quality3.h"
-#include "optim/energy/mesh_energy2.h" // compensatedSum
+#include "optim/energy/mesh_energy.h"
 #include "optim/energy/parallel_blocks.h"
 #include "optim/energy/tet_energy.h"
 

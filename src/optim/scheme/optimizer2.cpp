@@ -43,7 +43,7 @@ Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options) : mesh_(std::move(
   for (std::uint32_t v = 0; v < soup_.numVertices(); ++v)
     if (!soup_.fixed[v])
       interior_.push_back(v);
-  arena_->execute([&] { energy_ = meshEnergy2(soup_, soup_.pos, ws_); });
+  arena_->execute([&] { energy_ = MeshEnergy2::energy(soup_, soup_.pos, ws_); });
 }
 
 Optimizer2::~Optimizer2() = default;
@@ -87,10 +87,12 @@ IterationRecord2 Optimizer2::iterateFast() {
   struct Hooks {
     Optimizer2& o;
     double energyGradient(std::vector<glm::dvec2>& grad) {
-      return meshEnergyGradient2(o.soup_, o.soup_.pos, o.ws_, grad);
+      return MeshEnergy2::energyGradient(o.soup_, o.soup_.pos, o.ws_, grad);
     }
-    double energy(const std::vector<glm::dvec2>& q) { return meshEnergy2(o.soup_, q, o.ws_); }
-    bool positive(const std::vector<glm::dvec2>& q) { return allTrianglesPositive(o.soup_, q, o.cancel_); }
+    double energy(const std::vector<glm::dvec2>& q) { return MeshEnergy2::energy(o.soup_, q, o.ws_); }
+    bool positive(const std::vector<glm::dvec2>& q) {
+      return MeshEnergy2::allPositive(o.soup_, q, o.cancel_);
+    }
     void scales(std::vector<double>& h, std::vector<double>& reach) {
       std::vector<double> hv, rv;
       o.localScales(hv, rv);
@@ -195,7 +197,7 @@ IterationRecord2 Optimizer2::finishThesisIteration() {
   const auto tick = Clock::now();
   soup_ = TriangleSoup::fromMesh(mesh_);
   const double e0 = energy_;
-  energy_ = meshEnergy2(soup_, soup_.pos, ws_);
+  energy_ = MeshEnergy2::energy(soup_, soup_.pos, ws_);
   rec.secondsEnergy += since(tick);
   if (cancelRequested()) { // the energy is meaningless then
     rec.cancelled = true;

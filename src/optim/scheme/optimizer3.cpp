@@ -41,7 +41,7 @@ Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options)
   for (VertexId v = 0; v < mesh_.vertexCount(); ++v)
     if (!mesh_.isBoundary(v) && mesh_.vertexTet[v] != kNoTet)
       interior_.push_back(v);
-  arena_->execute([&] { energy_ = meshEnergy3(soup_, pos_, ws_); });
+  arena_->execute([&] { energy_ = MeshEnergy3::energy(soup_, pos_, ws_); });
 }
 
 Optimizer3::~Optimizer3() = default;
@@ -122,10 +122,12 @@ IterationRecord3 Optimizer3::iterateFast() {
   struct Hooks {
     Optimizer3& o;
     double energyGradient(std::vector<glm::dvec3>& grad) {
-      return meshEnergyGradient3(o.soup_, o.pos_, o.ws_, grad);
+      return MeshEnergy3::energyGradient(o.soup_, o.pos_, o.ws_, grad);
     }
-    double energy(const std::vector<glm::dvec3>& q) { return meshEnergy3(o.soup_, q, o.ws_); }
-    bool positive(const std::vector<glm::dvec3>& q) { return allTetsPositive(o.soup_, q, o.cancel_); }
+    double energy(const std::vector<glm::dvec3>& q) { return MeshEnergy3::energy(o.soup_, q, o.ws_); }
+    bool positive(const std::vector<glm::dvec3>& q) {
+      return MeshEnergy3::allPositive(o.soup_, q, o.cancel_);
+    }
     void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
     std::vector<glm::dvec3>& positions() { return o.pos_; }
     bool repair(IterationRecord3& rec) {
@@ -223,7 +225,7 @@ IterationRecord3 Optimizer3::finishThesisIteration() {
   soup_ = TetSoup::fromComplex(mesh_);
   pos_ = mesh_.points;
   const double e0 = energy_;
-  energy_ = meshEnergy3(soup_, pos_, ws_);
+  energy_ = MeshEnergy3::energy(soup_, pos_, ws_);
   rec.secondsEnergy += since(tick);
   rec.seconds += since(tick);
   if (cancelRequested()) { // the energy is meaningless then
