@@ -147,19 +147,21 @@ TYPED_TEST(MeshEnergyBothDimensions, BitIdenticalForAnyThreadCount) {
   using Vec = typename Kernel::Vec;
   const TypeParam m = TypeParam::large();
   ASSERT_GT(Kernel::elements(m.soup).size(), 2 * Kernel::kElementGrain);
-  auto run = [&](int threads, std::vector<Vec>& grad) {
+  double energy1 = 0.0;
+  std::vector<Vec> grad1;
+  for (int threads : {1, 2, 4}) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     typename MeshEnergy<Kernel>::Workspace ws;
+    std::vector<Vec> grad;
     const double e = MeshEnergy<Kernel>::energyGradient(m.soup, m.pos, ws, grad);
-    EXPECT_EQ(MeshEnergy<Kernel>::energy(m.soup, m.pos, ws), e);
-    return e;
-  };
-  std::vector<Vec> g1, g2, g4;
-  const double e1 = run(1, g1), e2 = run(2, g2), e4 = run(4, g4);
-  EXPECT_EQ(e1, e2);
-  EXPECT_EQ(e1, e4);
-  EXPECT_EQ(g1, g2);
-  EXPECT_EQ(g1, g4);
+    EXPECT_EQ(MeshEnergy<Kernel>::energy(m.soup, m.pos, ws), e) << threads << " threads";
+    if (threads == 1) {
+      energy1 = e;
+      grad1 = grad;
+    }
+    EXPECT_EQ(e, energy1) << threads << " threads";
+    EXPECT_EQ(grad, grad1) << threads << " threads";
+  }
 }
 
 TYPED_TEST(MeshEnergyBothDimensions, MirroredMeshIsNotPositive) {
