@@ -2,29 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <glm/common.hpp>
 
 namespace vdt::render {
 
-void Box2::add(const glm::dvec2& p) {
-  if (empty()) {
-    lo = hi = p;
-    return;
-  }
-  lo = glm::min(lo, p);
-  hi = glm::max(hi, p);
-}
-
-Box2 Box2::of(std::span<const glm::dvec2> points) {
-  Box2 box;
-  for (const auto& p : points)
-    box.add(p);
-  return box;
-}
-
 void View2::fit(const Box2& box, int width, int height, double marginPx) {
-  fit(box, PixelRect{0.0, 0.0, static_cast<double>(width), static_cast<double>(height)}, width, height,
-      marginPx);
+  fit(box, PixelRect::whole(width, height), width, height, marginPx);
 }
 
 void View2::fit(const Box2& box, const PixelRect& area, int width, int height, double marginPx) {

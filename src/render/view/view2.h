@@ -6,28 +6,11 @@
 // of the image, pixel (i, j) covering [i, i+1) x [j, j+1) (so its centre is
 // (i + 0.5, j + 0.5)); the same convention as GLFW cursor positions and as
 // Image rows. Mesh coordinates: y upwards.
+#include "render/view/box.h"
+
 #include <glm/vec2.hpp>
-#include <span>
 
 namespace vdt::render {
-
-// Axis-aligned box in mesh units; empty until a point is added.
-struct Box2 {
-  glm::dvec2 lo{1.0, 1.0};
-  glm::dvec2 hi{-1.0, -1.0};
-
-  bool empty() const { return lo.x > hi.x || lo.y > hi.y; }
-  void add(const glm::dvec2& p);
-  glm::dvec2 center() const { return (lo + hi) * 0.5; }
-  glm::dvec2 size() const { return empty() ? glm::dvec2(0.0) : hi - lo; }
-  static Box2 of(std::span<const glm::dvec2> points);
-};
-
-// A region of the picture in pixels (x, y of its top-left corner).
-struct PixelRect {
-  double x = 0, y = 0, width = 0, height = 0;
-  glm::dvec2 center() const { return {x + width * 0.5, y + height * 0.5}; }
-};
 
 struct View2 {
   glm::dvec2 center{0.0, 0.0}; // mesh point at the centre of the picture

@@ -21,29 +21,8 @@ double aspectOf(int width, int height) {
 
 } // namespace
 
-void Box3::add(const glm::dvec3& p) {
-  if (empty()) {
-    lo = hi = p;
-    return;
-  }
-  lo = glm::min(lo, p);
-  hi = glm::max(hi, p);
-}
-
-glm::dvec3 Box3::corner(int k) const {
-  return {(k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z};
-}
-
-Box3 Box3::of(std::span<const glm::dvec3> points) {
-  Box3 box;
-  for (const auto& p : points)
-    box.add(p);
-  return box;
-}
-
 void View3::fitTo(const Box3& box, int width, int height, double marginPx) {
-  fitTo(box, width, height, PixelRect{0.0, 0.0, static_cast<double>(width), static_cast<double>(height)},
-        marginPx);
+  fitTo(box, width, height, PixelRect::whole(width, height), marginPx);
 }
 
 void View3::fitTo(const Box3& box, int width, int height, const PixelRect& area, double marginPx) {

@@ -8,28 +8,13 @@
 // right on screen), yaw 90 along -y; pitch > 0 looks down from above.
 // Pixel coordinates are those of View2: x to the right, y downwards, (0, 0)
 // the top-left corner of the picture.
-#include "render/view/view2.h"
+#include "render/view/box.h"
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include <span>
-
 namespace vdt::render {
-
-// Axis-aligned box in mesh units; empty until a point is added.
-struct Box3 {
-  glm::dvec3 lo{1.0, 1.0, 1.0};
-  glm::dvec3 hi{-1.0, -1.0, -1.0};
-
-  bool empty() const { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
-  void add(const glm::dvec3& p);
-  glm::dvec3 center() const { return (lo + hi) * 0.5; }
-  glm::dvec3 size() const { return empty() ? glm::dvec3(0.0) : hi - lo; }
-  // Corner k: bit 0 chooses x from hi, bit 1 y, bit 2 z.
-  glm::dvec3 corner(int k) const;
-  static Box3 of(std::span<const glm::dvec3> points);
-};
 
 struct View3 {
   glm::dvec3 target{0.0};
