@@ -64,7 +64,8 @@ template <class Kernel> struct MeshEnergy {
   // True when every element is strictly positively oriented at `pos` (exact
   // predicates): the move inverted or flattened nothing. A raised cancel
   // flag makes it return false.
-  static bool allPositive(const Soup& soup, std::span<const Vec> pos, const std::atomic<bool>* cancel = nullptr);
+  static bool allPositive(const Soup& soup, std::span<const Vec> pos,
+                          const std::atomic<bool>* cancel = nullptr);
 };
 
 } // namespace vdt
