@@ -54,12 +54,4 @@ void appendColorBar(OverlayGeometry& ui, const LegendLayout& L, const UiMetrics&
   }
 }
 
-void drawOverlay(OverlayRenderer& overlay, const OverlayGeometry& ui, const ColorMapTexture& map, int width,
-                 int height, int unit) {
-  glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
-  glBindTexture(GL_TEXTURE_1D, map.id());
-  overlay.draw(ui, width, height, unit, kColorMapSize);
-  glBindTexture(GL_TEXTURE_1D, 0);
-}
-
 } // namespace vdt::render

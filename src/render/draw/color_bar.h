@@ -23,6 +23,8 @@
 namespace vdt::render {
 
 inline constexpr int kColorMapSize = 256;
+// The texture unit the colour map is bound to, for the mesh and the bar alike.
+inline constexpr int kColorMapUnit = 0;
 
 // Viridis as a 1D texture of kColorMapSize texels, linear, clamped.
 class ColorMapTexture {
@@ -59,6 +61,15 @@ template <class T> std::pair<T, T> drawableRange(T lo, T hi) {
   return {lo, hi};
 }
 
+// The range the colours use: the data's minimum and maximum when automatic
+// and there are data, else the fixed [lo, hi]; drawable either way.
+template <class T>
+std::pair<T, T> colorRange(bool automatic, T lo, T hi, const std::optional<std::pair<T, T>>& data) {
+  if (automatic && data)
+    return drawableRange(data->first, data->second);
+  return drawableRange(lo, hi);
+}
+
 // Whether some of the data lie outside the shown range (beyond rounding):
 // a marker past that end of the bar says so.
 struct RangeOverflow {
@@ -82,10 +93,5 @@ void addTickLabels(BarLabels& labels, const Ticks& ticks, const LegendLayout& la
 // frame with the gradient inside it, then a tick and a text per label.
 void appendColorBar(OverlayGeometry& ui, const LegendLayout& layout, const UiMetrics& m, double lo, double hi,
                     RangeOverflow overflow, const BarLabels& labels, const glm::vec4& ink);
-
-// Draws the UI geometry with the colour map bound to texture unit `unit`;
-// blending is the caller's.
-void drawOverlay(OverlayRenderer& overlay, const OverlayGeometry& ui, const ColorMapTexture& map, int width,
-                 int height, int unit);
 
 } // namespace vdt::render

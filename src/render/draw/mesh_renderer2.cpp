@@ -1,6 +1,7 @@
 #include "render/draw/mesh_renderer2.h"
 
 #include "render/draw/color_bar.h"
+#include "render/draw/picture_frame.h"
 #include "render/draw/screen_overlay.h"
 #include "render/draw/screen_text.h"
 #include "render/gl/gl_helpers.h"
@@ -20,8 +21,7 @@
 namespace vdt::render {
 namespace {
 
-// Texture units: the colour map, positions, values.
-constexpr int kMapUnit = 0;
+// Texture units besides the colour map's (kColorMapUnit, 0).
 constexpr int kPositionsUnit = 1;
 constexpr int kValuesUnit = 2;
 
@@ -89,8 +89,7 @@ struct MeshRenderer2::Impl {
   ShaderProgram fill{"mesh_fill.vert", "mesh_fill.frag"};
   ShaderProgram edges{"edges.vert", "edges.frag"};
   ShaderProgram dots{"points.vert", "points.frag"};
-  OverlayRenderer overlay;
-  OverlayGeometry ui;
+  ScreenLayer screen;
 
   // GPU data.
   ColorMapTexture colorMap;
@@ -132,7 +131,7 @@ struct MeshRenderer2::Impl {
     // Buffer textures need storage before they are attached on some drivers.
     for (GLuint vbo : {positionsVbo.id(), valuesVbo.id()}) {
       glBindBuffer(GL_TEXTURE_BUFFER, vbo);
-      glBufferData(GL_TEXTURE_BUFFER, 16, nullptr, GL_DYNAMIC_DRAW);
+      uploadDynamic<float>(GL_TEXTURE_BUFFER, {});
     }
     glBindTexture(GL_TEXTURE_BUFFER, positionsTex.id());
     glTexBuffer(GL_TEXTURE_BUFFER, GL_RG32F, positionsVbo.id());
@@ -174,11 +173,10 @@ struct MeshRenderer2::Impl {
       xy[2 * i + 1] = static_cast<float>(s.positions[i].y - origin.y);
     }
     glBindBuffer(GL_ARRAY_BUFFER, positionsVbo.id());
-    const auto bytes = static_cast<GLsizeiptr>(std::max<std::size_t>(xy.size() * sizeof(float), 16));
     if (s.positions.size() == vertexCount && uploaded)
       glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(xy.size() * sizeof(float)), xy.data());
     else
-      glBufferData(GL_ARRAY_BUFFER, bytes, xy.empty() ? nullptr : xy.data(), GL_DYNAMIC_DRAW);
+      uploadDynamic<float>(GL_ARRAY_BUFFER, xy);
     vertexCount = s.positions.size();
     ++counters.positions;
   }
@@ -198,9 +196,7 @@ struct MeshRenderer2::Impl {
   void uploadValues(int q) {
     const auto& v = values[static_cast<std::size_t>(q)];
     glBindBuffer(GL_TEXTURE_BUFFER, valuesVbo.id());
-    glBufferData(GL_TEXTURE_BUFFER,
-                 static_cast<GLsizeiptr>(std::max<std::size_t>(v.size() * sizeof(float), 16)),
-                 v.empty() ? nullptr : v.data(), GL_DYNAMIC_DRAW);
+    uploadDynamic<float>(GL_TEXTURE_BUFFER, v);
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
     valuesDirty = false;
     valuesQuantity = q;
@@ -209,14 +205,7 @@ struct MeshRenderer2::Impl {
 
   std::pair<float, float> displayRange(const Style2& style) const {
     const ValueRange& r = style.range();
-    float lo = r.lo, hi = r.hi;
-    if (r.automatic) {
-      if (const auto& data = ranges[static_cast<std::size_t>(style.quantity)]) {
-        lo = data->first;
-        hi = data->second;
-      }
-    }
-    return drawableRange(lo, hi);
+    return colorRange(r.automatic, r.lo, r.hi, ranges[static_cast<std::size_t>(style.quantity)]);
   }
 
   void setViewUniforms(const ShaderProgram& p, const View2& view, int width, int height) const {
@@ -242,13 +231,17 @@ struct MeshRenderer2::Impl {
   }
 
   void drawMesh(const View2& view, const Style2& style, int width, int height) {
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    // Coverage blends colour; alpha stays 1 over an opaque background.
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     const float s = std::max(style.uiScale, 0.25f);
     const auto [lo, hi] = displayRange(style);
     const int q = static_cast<int>(style.quantity);
     if (valuesDirty || valuesQuantity != q)
       uploadValues(q);
 
-    glActiveTexture(GL_TEXTURE0 + kMapUnit);
+    glActiveTexture(GL_TEXTURE0 + kColorMapUnit);
     glBindTexture(GL_TEXTURE_1D, colorMap.id());
     glActiveTexture(GL_TEXTURE0 + kPositionsUnit);
     glBindTexture(GL_TEXTURE_BUFFER, positionsTex.id());
@@ -260,7 +253,7 @@ struct MeshRenderer2::Impl {
       fill.use();
       setViewUniforms(fill, view, width, height);
       glUniform1i(fill.uniform("uValues"), kValuesUnit);
-      glUniform1i(fill.uniform("uColorMap"), kMapUnit);
+      glUniform1i(fill.uniform("uColorMap"), kColorMapUnit);
       glUniform1f(fill.uniform("uMapSize"), static_cast<float>(kColorMapSize));
       glUniform2f(fill.uniform("uRange"), lo, hi);
       setColorUniform(fill.uniform("uNanColor"), style.nanColor);
@@ -301,7 +294,7 @@ struct MeshRenderer2::Impl {
     glBindVertexArray(0);
   }
 
-  void buildLegend(const Style2& style, int width, int height) {
+  void buildLegend(OverlayGeometry& ui, const Style2& style, int width, int height) const {
     const UiMetrics m = uiMetrics2(style);
     const LegendLayout L = legendLayout2(style, width, height);
     const auto [lo, hi] = displayRange(style);
@@ -325,30 +318,11 @@ struct MeshRenderer2::Impl {
   void draw(const View2& view, const Style2& style, int width, int height) {
     if (width <= 0 || height <= 0)
       return;
-    glViewport(0, 0, width, height);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_SCISSOR_TEST);
-    glEnable(GL_BLEND);
-    // Coverage blends colour; alpha stays 1 over an opaque background.
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    if (style.clear)
-      clearPicture(style.background);
-    if (uploaded)
-      drawMesh(view, style, width, height);
-
-    ui.clear();
-    if (style.showLegend)
-      buildLegend(style, width, height);
-    if (style.showTitle) {
-      const UiMetrics m = uiMetrics2(style);
-      const std::string title =
-          !style.title.empty() ? style.title : defaultTitle2(iteration, energy, vertexCount, triangleCount);
-      if (uploaded || !style.title.empty())
-        appendText(ui, title, {m.margin, m.margin}, m.textScale, style.textColor);
-    }
-    drawOverlay(overlay, ui, colorMap, width, height, kMapUnit);
-    glUseProgram(0);
+    drawPicture(
+        style, uploaded, uiMetrics2(style), screen, colorMap, width, height,
+        [&] { drawMesh(view, style, width, height); },
+        [&](OverlayGeometry& ui) { buildLegend(ui, style, width, height); },
+        [&] { return defaultTitle2(iteration, energy, vertexCount, triangleCount); });
     checkGl("MeshRenderer2::draw");
   }
 };

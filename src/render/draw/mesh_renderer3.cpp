@@ -1,6 +1,7 @@
 #include "render/draw/mesh_renderer3.h"
 
 #include "render/draw/color_bar.h"
+#include "render/draw/picture_frame.h"
 #include "render/draw/screen_overlay.h"
 #include "render/draw/screen_text.h"
 #include "render/draw/tet_geometry_builder3.h"
@@ -25,8 +26,6 @@
 
 namespace vdt::render {
 namespace {
-
-constexpr int kMapUnit = 0;
 
 std::string defaultTitle3(std::size_t vertices, std::size_t tets, std::size_t shown) {
   char text[160];
@@ -100,8 +99,7 @@ View3 fitView3(const Box3& bounds, const Style3& style, int width, int height, d
 
 struct MeshRenderer3::Impl {
   ShaderProgram fill{"mesh3_fill.vert", "mesh3_fill.frag"};
-  OverlayRenderer overlay;
-  OverlayGeometry ui;
+  ScreenLayer screen;
   ColorMapTexture colorMap;
   GlVertexArray vao;
   GlBuffer vbo;
@@ -141,19 +139,12 @@ struct MeshRenderer3::Impl {
   }
 
   std::pair<double, double> displayRange(const Style3& style) const {
-    double lo = style.rangeLo, hi = style.rangeHi;
-    if (style.autoRange && range) {
-      lo = range->first;
-      hi = range->second;
-    }
-    return drawableRange(lo, hi);
+    return colorRange(style.autoRange, style.rangeLo, style.rangeHi, range);
   }
 
   void upload(const TetGeometry3& g) {
     glBindBuffer(GL_ARRAY_BUFFER, vbo.id());
-    glBufferData(GL_ARRAY_BUFFER,
-                 static_cast<GLsizeiptr>(std::max<std::size_t>(g.vertices.size() * sizeof(TetVertex3), 16)),
-                 g.vertices.empty() ? nullptr : g.vertices.data(), GL_DYNAMIC_DRAW);
+    uploadDynamic<TetVertex3>(GL_ARRAY_BUFFER, g.vertices);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     origin = g.origin;
     vertexCount = g.vertices.size();
@@ -206,7 +197,7 @@ struct MeshRenderer3::Impl {
     fill.use();
     glUniformMatrix4fv(fill.uniform("uModelView"), 1, GL_FALSE, glm::value_ptr(modelView));
     glUniformMatrix4fv(fill.uniform("uProjection"), 1, GL_FALSE, glm::value_ptr(projection));
-    glUniform1i(fill.uniform("uColorMap"), kMapUnit);
+    glUniform1i(fill.uniform("uColorMap"), kColorMapUnit);
     glUniform1f(fill.uniform("uMapSize"), static_cast<float>(kColorMapSize));
     glUniform2f(fill.uniform("uRange"), static_cast<float>(lo), static_cast<float>(hi));
     setColorUniform(fill.uniform("uNoValueColor"), style.noValueColor);
@@ -218,7 +209,7 @@ struct MeshRenderer3::Impl {
     setColorUniform(fill.uniform("uEdgeColor"), style.edgeColor);
     glUniform1f(fill.uniform("uEdgeWidth"), style.showEdges ? std::max(style.edgeWidth, 0.0f) * s : 0.0f);
     glUniform1f(fill.uniform("uEdgeFade"), std::max(style.edgeFadeLength, 0.0f) * s);
-    glActiveTexture(GL_TEXTURE0 + kMapUnit);
+    glActiveTexture(GL_TEXTURE0 + kColorMapUnit);
     glBindTexture(GL_TEXTURE_1D, colorMap.id());
     glBindVertexArray(vao.id());
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertexCount));
@@ -227,7 +218,7 @@ struct MeshRenderer3::Impl {
     glDisable(GL_CULL_FACE);
   }
 
-  void buildLegend(const Style3& style, int width, int height) {
+  void buildLegend(OverlayGeometry& ui, const Style3& style, int width, int height) const {
     const UiMetrics m = uiMetrics3(style);
     const LegendLayout L = legendLayout3(style, width, height);
     const auto [lo, hi] = displayRange(style);
@@ -251,28 +242,11 @@ struct MeshRenderer3::Impl {
   void draw(const View3& view, const Style3& style, int width, int height) {
     if (width <= 0 || height <= 0)
       return;
-    glViewport(0, 0, width, height);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_SCISSOR_TEST);
-    if (style.clear)
-      clearPicture(style.background);
-    if (hasMesh)
-      drawMesh(view, style, width, height);
-
-    ui.clear();
-    if (style.showLegend)
-      buildLegend(style, width, height);
-    if (style.showTitle && (hasMesh || !style.title.empty())) {
-      const UiMetrics m = uiMetrics3(style);
-      const std::string title = !style.title.empty()
-                                    ? style.title
-                                    : defaultTitle3(mesh->points.size(), mesh->tets.size(), shownTets);
-      appendText(ui, title, {m.margin, m.margin}, m.textScale, style.textColor);
-    }
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    drawOverlay(overlay, ui, colorMap, width, height, kMapUnit);
-    glUseProgram(0);
+    drawPicture(
+        style, hasMesh, uiMetrics3(style), screen, colorMap, width, height,
+        [&] { drawMesh(view, style, width, height); },
+        [&](OverlayGeometry& ui) { buildLegend(ui, style, width, height); },
+        [&] { return defaultTitle3(mesh->points.size(), mesh->tets.size(), shownTets); });
     checkGl("MeshRenderer3::draw");
   }
 };

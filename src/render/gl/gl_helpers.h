@@ -1,16 +1,26 @@
 #pragma once
-// Small GL calls the renderers repeat: a colour uniform, interleaved vertex
-// attributes, clearing the picture. Need a current context with GL loaded.
+// Small GL calls the renderers repeat: a colour uniform, a buffer upload,
+// interleaved vertex attributes, clearing the picture. Need a current context with GL loaded.
 #include <glad/gl.h>
 #include <glm/vec4.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <initializer_list>
+#include <span>
 
 namespace vdt::render {
 
 inline void setColorUniform(GLint location, const glm::vec4& c) {
   glUniform4f(location, c.r, c.g, c.b, c.a);
+}
+
+// Replaces the store of the buffer bound to `target` with `data`
+// (GL_DYNAMIC_DRAW). An empty one gets 16 undefined bytes instead: some
+// drivers reject a buffer texture over a buffer without storage.
+template <class T> void uploadDynamic(GLenum target, std::span<const T> data) {
+  glBufferData(target, static_cast<GLsizeiptr>(std::max<std::size_t>(data.size_bytes(), 16)),
+               data.empty() ? nullptr : data.data(), GL_DYNAMIC_DRAW);
 }
 
 // One attribute of interleaved vertices: `components` values of `type` at
