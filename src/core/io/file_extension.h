@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -24,7 +24,7 @@ inline std::string lowercaseExtension(const std::string& path) {
 // dot: ".off"), compared case-insensitively; none for another extension.
 template <class Format>
 std::optional<Format> formatByExtension(const std::string& path,
-                                        std::initializer_list<std::pair<std::string_view, Format>> table) {
+                                        std::span<const std::pair<std::string_view, Format>> table) {
   const std::string ext = lowercaseExtension(path);
   for (const auto& [e, format] : table)
     if (ext == e)

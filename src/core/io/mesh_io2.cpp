@@ -11,12 +11,13 @@
 #include "core/base/errors.h"
 #include "core/io/file_extension.h"
 #include "core/io/mesh_io2_detail.h"
+#include "core/io/mesh_write.h"
 #include "core/io/text_scan.h"
+#include "core/io/text_write.h"
 
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -41,9 +42,11 @@ using mesh_io2d_detail::RawMesh;
 
 enum class Format { Off, Obj, Ply };
 
+constexpr std::pair<std::string_view, Format> kFormats[] = {
+    {".off", Format::Off}, {".obj", Format::Obj}, {".ply", Format::Ply}};
+
 std::optional<Format> formatOf(const std::string& path) {
-  return formatByExtension<Format>(path,
-                                   {{".off", Format::Off}, {".obj", Format::Obj}, {".ply", Format::Ply}});
+  return formatByExtension<Format>(path, kFormats);
 }
 
 // OpenMesh reports a rejected face on omerr and has no way to hand the reason
@@ -121,20 +124,6 @@ Mesh2 buildMesh(const RawMesh& raw, const std::string& file) {
   return mesh;
 }
 
-void appendNumber(std::string& out, double v) {
-  char buffer[32];
-  // Shortest representation that reads back to the same double: exact like
-  // %.17g, but "0.1" instead of "0.10000000000000001".
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  out.append(buffer, result.ptr);
-}
-
-void appendInteger(std::string& out, long v) {
-  char buffer[24];
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  out.append(buffer, result.ptr);
-}
-
 } // namespace
 
 bool isMesh2Path(const std::string& path) {
@@ -158,9 +147,7 @@ Mesh2 readMesh2(const std::string& path) {
 }
 
 void writeMesh2(const std::string& path, const Mesh2& mesh) {
-  const std::optional<Format> format = formatOf(path);
-  if (!format)
-    throw InputError("cannot write " + path + ": unknown mesh file extension (accepted: .off, .obj, .ply)");
+  const Format format = writeFormatOf<Format>(path, "mesh", kFormats);
 
   // Deleted elements awaiting garbage_collection() are skipped and the rest
   // renumbered, so the file never refers to a vertex it does not contain.
@@ -174,39 +161,37 @@ void writeMesh2(const std::string& path, const Mesh2& mesh) {
 
   std::string out;
   out.reserve(static_cast<std::size_t>(nv) * 60 + static_cast<std::size_t>(nf) * 24 + 256);
-  const bool obj = *format == Format::Obj;
-  switch (*format) {
+  const bool obj = format == Format::Obj;
+  switch (format) {
   case Format::Off:
     out += "OFF\n";
-    appendInteger(out, nv);
+    text::appendInteger(out, nv);
     out += ' ';
-    appendInteger(out, nf);
+    text::appendInteger(out, nf);
     out += " 0\n";
     break;
   case Format::Obj:
     out += "# 2D triangle mesh written by vdt: ";
-    appendInteger(out, nv);
+    text::appendInteger(out, nv);
     out += " vertices, ";
-    appendInteger(out, nf);
+    text::appendInteger(out, nf);
     out += " triangles\n";
     break;
   case Format::Ply:
     out += "ply\nformat ascii 1.0\ncomment written by vdt\nelement vertex ";
-    appendInteger(out, nv);
+    text::appendInteger(out, nv);
     out += "\nproperty double x\nproperty double y\nproperty double z\nelement face ";
-    appendInteger(out, nf);
+    text::appendInteger(out, nf);
     out += "\nproperty list uchar int vertex_indices\nend_header\n";
     break;
   }
   for (auto v : mesh.vertices()) {
     const auto& p = mesh.point(v);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw InputError("cannot write " + path + ": vertex " + std::to_string(v.idx()) +
-                       " has a coordinate that is not a finite number");
+    requireFiniteVertex(path, static_cast<std::size_t>(v.idx()), p);
     if (obj)
       out += "v ";
     for (std::size_t k = 0; k < 3; ++k) {
-      appendNumber(out, p[k]);
+      text::appendNumber(out, p[k]);
       out += k < 2 ? ' ' : '\n';
     }
   }
@@ -214,7 +199,7 @@ void writeMesh2(const std::string& path, const Mesh2& mesh) {
     out += obj ? "f" : "3";
     for (auto v : mesh.fv_range(f)) {
       out += ' ';
-      appendInteger(out, index[static_cast<std::size_t>(v.idx())] + (obj ? 1 : 0));
+      text::appendInteger(out, index[static_cast<std::size_t>(v.idx())] + (obj ? 1 : 0));
     }
     out += '\n';
   }

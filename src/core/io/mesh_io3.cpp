@@ -5,28 +5,16 @@
 #include "core/exact/predicates.h"
 #include "core/io/file_extension.h"
 #include "core/io/mesh_io3_detail.h"
+#include "core/io/mesh_write.h"
 #include "core/tet/tet_complex.h" // kFaceVertex
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <optional>
 #include <utility>
 
 namespace vdt {
 namespace mesh_io3d_detail {
-
-void appendNumber(std::string& out, double v) {
-  char buffer[32];
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  out.append(buffer, result.ptr);
-}
-
-void appendInteger(std::string& out, long long v) {
-  char buffer[24];
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  out.append(buffer, result.ptr);
-}
 
 std::vector<std::array<std::uint32_t, 3>> boundaryFaces(const TetMesh& mesh) {
   // Face i of a tet is the one opposite vertex i; kFaceVertex's orders make
@@ -103,9 +91,11 @@ namespace {
 
 enum class Format { Medit, Tetgen, Vtk };
 
+constexpr std::pair<std::string_view, Format> kFormats[] = {
+    {".mesh", Format::Medit}, {".ele", Format::Tetgen}, {".vtk", Format::Vtk}};
+
 std::optional<Format> formatOf(const std::string& path) {
-  return formatByExtension<Format>(
-      path, {{".mesh", Format::Medit}, {".ele", Format::Tetgen}, {".vtk", Format::Vtk}});
+  return formatByExtension<Format>(path, kFormats);
 }
 
 // Everything a formatter relies on, checked before any file is created, so a
@@ -113,12 +103,8 @@ std::optional<Format> formatOf(const std::string& path) {
 void checkWritable(const std::string& path, const TetMesh& mesh, const TetFields* fields) {
   const std::string prefix = "cannot write " + path + ": ";
   const std::size_t nv = mesh.points.size();
-  for (std::size_t i = 0; i < nv; ++i) {
-    const auto& p = mesh.points[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw InputError(prefix + "vertex " + std::to_string(i) +
-                       " has a coordinate that is not a finite number");
-  }
+  for (std::size_t i = 0; i < nv; ++i)
+    requireFiniteVertex(path, i, mesh.points[i]);
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
     for (std::uint32_t v : mesh.tets[t])
       if (v >= nv)
@@ -168,12 +154,9 @@ TetMesh readMesh3(const std::string& path) {
 }
 
 void writeMesh3(const std::string& path, const TetMesh& mesh, const TetFields* fields) {
-  const std::optional<Format> format = formatOf(path);
-  if (!format)
-    throw InputError("cannot write " + path +
-                     ": unknown tetrahedral mesh file extension (accepted: .mesh, .ele, .vtk)");
+  const Format format = writeFormatOf<Format>(path, "tetrahedral mesh", kFormats);
   checkWritable(path, mesh, fields);
-  switch (*format) {
+  switch (format) {
   case Format::Medit:
     writeTextAtomically(path, mesh_io3d_detail::formatMedit(mesh));
     return;

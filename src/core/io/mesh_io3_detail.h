@@ -11,11 +11,6 @@
 
 namespace vdt::mesh_io3d_detail {
 
-// Shortest text that reads back to the same double ("0.1", not %.17g's
-// "0.10000000000000001").
-void appendNumber(std::string& out, double v);
-void appendInteger(std::string& out, long long v);
-
 // The faces used by exactly one tet, each oriented so that it appears
 // counter-clockwise from outside its tet (by the exact orient3d; a flat tet's
 // face keeps its order), in the order of their tets and, within a tet, of

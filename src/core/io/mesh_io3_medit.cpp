@@ -3,6 +3,7 @@
 #include "core/base/errors.h"
 #include "core/io/mesh_io3_detail.h"
 #include "core/io/text_scan.h"
+#include "core/io/text_write.h"
 
 #include <algorithm>
 #include <cctype>
@@ -276,33 +277,33 @@ std::string formatMedit(const TetMesh& mesh) {
   std::string out;
   out.reserve(mesh.points.size() * 64 + mesh.tets.size() * 40 + faces.size() * 32 + 256);
   out += "MeshVersionFormatted 2\n# tetrahedral mesh written by vdt\nDimension 3\n\nVertices\n";
-  appendInteger(out, static_cast<long long>(mesh.points.size()));
+  text::appendInteger(out, static_cast<long long>(mesh.points.size()));
   out += '\n';
   for (std::size_t i = 0; i < mesh.points.size(); ++i) {
     const auto& p = mesh.points[i];
     for (int k = 0; k < 3; ++k) {
-      appendNumber(out, p[k]);
+      text::appendNumber(out, p[k]);
       out += ' ';
     }
     out += !mesh.boundary.empty() && mesh.boundary[i] ? "1\n" : "0\n";
   }
   // Medit and Gmsh users expect the boundary surface beside the volume.
   out += "\nTriangles\n";
-  appendInteger(out, static_cast<long long>(faces.size()));
+  text::appendInteger(out, static_cast<long long>(faces.size()));
   out += '\n';
   for (const auto& f : faces) {
     for (std::uint32_t v : f) {
-      appendInteger(out, static_cast<long long>(v) + 1);
+      text::appendInteger(out, static_cast<long long>(v) + 1);
       out += ' ';
     }
     out += "1\n";
   }
   out += "\nTetrahedra\n";
-  appendInteger(out, static_cast<long long>(mesh.tets.size()));
+  text::appendInteger(out, static_cast<long long>(mesh.tets.size()));
   out += '\n';
   for (const auto& t : mesh.tets) {
     for (std::uint32_t v : t) {
-      appendInteger(out, static_cast<long long>(v) + 1);
+      text::appendInteger(out, static_cast<long long>(v) + 1);
       out += ' ';
     }
     out += "1\n";

@@ -4,6 +4,7 @@
 #include "core/base/errors.h"
 #include "core/io/mesh_io3_detail.h"
 #include "core/io/text_scan.h"
+#include "core/io/text_write.h"
 
 #include <algorithm>
 #include <cctype>
@@ -249,13 +250,13 @@ void writeTetgen(const std::string& path, const TetMesh& mesh) {
   std::string node;
   node.reserve(mesh.points.size() * 64 + 128);
   node += "# TetGen .node written by vdt: <#points> <dimension> <#attributes> <#boundary markers>\n";
-  appendInteger(node, static_cast<long long>(mesh.points.size()));
+  text::appendInteger(node, static_cast<long long>(mesh.points.size()));
   node += markers ? " 3 0 1\n" : " 3 0 0\n";
   for (std::size_t i = 0; i < mesh.points.size(); ++i) {
-    appendInteger(node, static_cast<long long>(i) + 1);
+    text::appendInteger(node, static_cast<long long>(i) + 1);
     for (int k = 0; k < 3; ++k) {
       node += ' ';
-      appendNumber(node, mesh.points[i][k]);
+      text::appendNumber(node, mesh.points[i][k]);
     }
     if (markers)
       node += mesh.boundary[i] ? " 1" : " 0";
@@ -265,13 +266,13 @@ void writeTetgen(const std::string& path, const TetMesh& mesh) {
   ele.reserve(mesh.tets.size() * 48 + 128);
   ele += "# TetGen .ele written by vdt (points in " + std::filesystem::path(nodePath).filename().string() +
          ", numbered from 1): <#tetrahedra> <nodes per tetrahedron> <#region attributes>\n";
-  appendInteger(ele, static_cast<long long>(mesh.tets.size()));
+  text::appendInteger(ele, static_cast<long long>(mesh.tets.size()));
   ele += " 4 0\n";
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-    appendInteger(ele, static_cast<long long>(t) + 1);
+    text::appendInteger(ele, static_cast<long long>(t) + 1);
     for (std::uint32_t v : mesh.tets[t]) {
       ele += ' ';
-      appendInteger(ele, static_cast<long long>(v) + 1);
+      text::appendInteger(ele, static_cast<long long>(v) + 1);
     }
     ele += '\n';
   }

@@ -3,6 +3,7 @@
 // with room for per-tet quality arrays.
 #include "core/exact/predicates.h"
 #include "core/io/mesh_io3_detail.h"
+#include "core/io/text_write.h"
 
 namespace vdt::mesh_io3d_detail {
 
@@ -13,18 +14,18 @@ std::string formatVtk(const TetMesh& mesh, const TetFields* fields) {
   std::string out;
   out.reserve(nv * 64 + nt * (40 + 24 * fieldCount) + 512);
   out += "# vtk DataFile Version 3.0\nvdt tetrahedral mesh\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ";
-  appendInteger(out, static_cast<long long>(nv));
+  text::appendInteger(out, static_cast<long long>(nv));
   out += " double\n";
   for (const auto& p : mesh.points) {
     for (int k = 0; k < 3; ++k) {
-      appendNumber(out, p[k]);
+      text::appendNumber(out, p[k]);
       out += k < 2 ? ' ' : '\n';
     }
   }
   out += "CELLS ";
-  appendInteger(out, static_cast<long long>(nt));
+  text::appendInteger(out, static_cast<long long>(nt));
   out += ' ';
-  appendInteger(out, static_cast<long long>(5 * nt));
+  text::appendInteger(out, static_cast<long long>(5 * nt));
   out += '\n';
   for (const auto& t : mesh.tets) {
     std::array<std::uint32_t, 4> v = t;
@@ -36,30 +37,30 @@ std::string formatVtk(const TetMesh& mesh, const TetFields* fields) {
     out += '4';
     for (std::uint32_t i : v) {
       out += ' ';
-      appendInteger(out, static_cast<long long>(i));
+      text::appendInteger(out, static_cast<long long>(i));
     }
     out += '\n';
   }
   out += "CELL_TYPES ";
-  appendInteger(out, static_cast<long long>(nt));
+  text::appendInteger(out, static_cast<long long>(nt));
   out += '\n';
   for (std::size_t t = 0; t < nt; ++t)
     out += "10\n"; // VTK_TETRA
   if (fieldCount > 0) {
     out += "CELL_DATA ";
-    appendInteger(out, static_cast<long long>(nt));
+    text::appendInteger(out, static_cast<long long>(nt));
     out += '\n';
     for (const auto& [name, values] : fields->cell) {
       out += "SCALARS " + name + " double 1\nLOOKUP_TABLE default\n";
       for (double v : values) {
-        appendNumber(out, v);
+        text::appendNumber(out, v);
         out += '\n';
       }
     }
   }
   if (!mesh.boundary.empty()) {
     out += "POINT_DATA ";
-    appendInteger(out, static_cast<long long>(nv));
+    text::appendInteger(out, static_cast<long long>(nv));
     out += "\nSCALARS boundary int 1\nLOOKUP_TABLE default\n";
     for (std::uint8_t b : mesh.boundary)
       out += b ? "1\n" : "0\n";
