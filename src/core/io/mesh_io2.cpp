@@ -23,7 +23,7 @@
 #include <vector>
 
 namespace vdt {
-namespace mesh_io2d_detail {
+namespace mesh_io2_detail {
 
 void addTriangle(RawMesh& raw, const std::vector<long>& face, const std::string& file, long line) {
   if (face.size() != 3)
@@ -34,11 +34,11 @@ void addTriangle(RawMesh& raw, const std::vector<long>& face, const std::string&
   raw.triangleLines.push_back(line);
 }
 
-} // namespace mesh_io2d_detail
+} // namespace mesh_io2_detail
 
 namespace {
 
-using mesh_io2d_detail::RawMesh;
+using mesh_io2_detail::RawMesh;
 
 enum class Format { Off, Obj, Ply };
 
@@ -137,11 +137,11 @@ Mesh2 readMesh2(const std::string& path) {
   const std::string data = text::readWholeFile(path);
   switch (*format) {
   case Format::Off:
-    return buildMesh(mesh_io2d_detail::parseOff(data, path), path);
+    return buildMesh(mesh_io2_detail::parseOff(data, path), path);
   case Format::Obj:
-    return buildMesh(mesh_io2d_detail::parseObj(data, path), path);
+    return buildMesh(mesh_io2_detail::parseObj(data, path), path);
   case Format::Ply:
-    return buildMesh(mesh_io2d_detail::parsePly(data, path), path);
+    return buildMesh(mesh_io2_detail::parsePly(data, path), path);
   }
   throw InputError(path + ": unknown mesh format");
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Private to the mesh_io2d*.cpp files: each format parser only tokenises its
+// Private to the mesh_io2*.cpp files: each format parser only tokenises its
 // file into a RawMesh, so that index checks, the half-edge build and their
 // messages are written once, in mesh_io2.cpp.
 #include <OpenMesh/Core/Geometry/VectorT.hh>
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace vdt::mesh_io2d_detail {
+namespace vdt::mesh_io2_detail {
 
 // Indices are 0-based but unchecked; lines are for messages (0 in binary data).
 struct RawMesh {
@@ -26,4 +26,4 @@ RawMesh parseOff(const std::string& data, const std::string& file);
 RawMesh parseObj(const std::string& data, const std::string& file);
 RawMesh parsePly(const std::string& data, const std::string& file);
 
-} // namespace vdt::mesh_io2d_detail
+} // namespace vdt::mesh_io2_detail

@@ -3,7 +3,7 @@
 
 #include <string_view>
 
-namespace vdt::mesh_io2d_detail {
+namespace vdt::mesh_io2_detail {
 
 // Wavefront OBJ: "v x y z [w | r g b]" and "f v[/vt][/vn] ..." with 1-based or
 // negative (relative) indices; everything else (vt, vn, g, usemtl, l, ...)
@@ -43,4 +43,4 @@ RawMesh parseObj(const std::string& data, const std::string& file) {
   return raw;
 }
 
-} // namespace vdt::mesh_io2d_detail
+} // namespace vdt::mesh_io2_detail

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <string_view>
 
-namespace vdt::mesh_io2d_detail {
+namespace vdt::mesh_io2_detail {
 
 // Geomview OFF: optional [ST][C][N]OFF keyword, "nv nf [ne]", one vertex per
 // line, "3 i j k [colour]" per face.
@@ -81,4 +81,4 @@ RawMesh parseOff(const std::string& data, const std::string& file) {
   return raw;
 }
 
-} // namespace vdt::mesh_io2d_detail
+} // namespace vdt::mesh_io2_detail

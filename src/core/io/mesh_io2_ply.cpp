@@ -9,7 +9,7 @@
 #include <string_view>
 #include <utility>
 
-namespace vdt::mesh_io2d_detail {
+namespace vdt::mesh_io2_detail {
 namespace {
 
 // PLY, ASCII or binary: any elements and properties; "vertex" needs x, y
@@ -289,4 +289,4 @@ RawMesh parsePly(const std::string& data, const std::string& file) {
   return PlyReader(data, file).read();
 }
 
-} // namespace vdt::mesh_io2d_detail
+} // namespace vdt::mesh_io2_detail

@@ -14,7 +14,7 @@
 #include <utility>
 
 namespace vdt {
-namespace mesh_io3d_detail {
+namespace mesh_io3_detail {
 
 std::vector<std::array<std::uint32_t, 3>> boundaryFaces(const TetMesh& mesh) {
   // Face i of a tet is the one opposite vertex i; kFaceVertex's orders make
@@ -85,7 +85,7 @@ std::vector<std::array<std::uint32_t, 3>> boundaryFaces(const TetMesh& mesh) {
   return faces;
 }
 
-} // namespace mesh_io3d_detail
+} // namespace mesh_io3_detail
 
 namespace {
 
@@ -144,9 +144,9 @@ TetMesh readMesh3(const std::string& path) {
     throw InputError(path + ": unknown tetrahedral mesh file extension (accepted: .mesh, .ele)");
   switch (*format) {
   case Format::Medit:
-    return mesh_io3d_detail::readMedit(path);
+    return mesh_io3_detail::readMedit(path);
   case Format::Tetgen:
-    return mesh_io3d_detail::readTetgen(path);
+    return mesh_io3_detail::readTetgen(path);
   case Format::Vtk:
     break;
   }
@@ -158,13 +158,13 @@ void writeMesh3(const std::string& path, const TetMesh& mesh, const TetFields* f
   checkWritable(path, mesh, fields);
   switch (format) {
   case Format::Medit:
-    writeTextAtomically(path, mesh_io3d_detail::formatMedit(mesh));
+    writeTextAtomically(path, mesh_io3_detail::formatMedit(mesh));
     return;
   case Format::Tetgen:
-    mesh_io3d_detail::writeTetgen(path, mesh);
+    mesh_io3_detail::writeTetgen(path, mesh);
     return;
   case Format::Vtk:
-    writeTextAtomically(path, mesh_io3d_detail::formatVtk(mesh, fields));
+    writeTextAtomically(path, mesh_io3_detail::formatVtk(mesh, fields));
     return;
   }
 }

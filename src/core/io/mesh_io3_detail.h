@@ -1,5 +1,5 @@
 #pragma once
-// Private to the mesh_io3d*.cpp files: one reader and one formatter per
+// Private to the mesh_io3*.cpp files: one reader and one formatter per
 // format; extension dispatch and the checks every writer needs live in
 // mesh_io3.cpp. Formatters get a mesh that has passed those checks.
 #include "core/io/mesh_io3.h"
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace vdt::mesh_io3d_detail {
+namespace vdt::mesh_io3_detail {
 
 // The faces used by exactly one tet, each oriented so that it appears
 // counter-clockwise from outside its tet (by the exact orient3d; a flat tet's
@@ -30,4 +30,4 @@ void writeTetgen(const std::string& path, const TetMesh& mesh);
 // following the .ele's ("a.ELE" -> "a.NODE").
 std::string siblingNodePath(const std::string& elePath);
 
-} // namespace vdt::mesh_io3d_detail
+} // namespace vdt::mesh_io3_detail

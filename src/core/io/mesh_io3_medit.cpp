@@ -10,7 +10,7 @@
 #include <optional>
 #include <string_view>
 
-namespace vdt::mesh_io3d_detail {
+namespace vdt::mesh_io3_detail {
 namespace {
 
 std::string lower(std::string_view s) {
@@ -312,4 +312,4 @@ std::string formatMedit(const TetMesh& mesh) {
   return out;
 }
 
-} // namespace vdt::mesh_io3d_detail
+} // namespace vdt::mesh_io3_detail

@@ -15,7 +15,7 @@
 #include <string_view>
 #include <system_error>
 
-namespace vdt::mesh_io3d_detail {
+namespace vdt::mesh_io3_detail {
 namespace {
 
 // Counts and indices are written without a sign, so "-0" is as wrong as "-1".
@@ -297,4 +297,4 @@ void writeTetgen(const std::string& path, const TetMesh& mesh) {
   }
 }
 
-} // namespace vdt::mesh_io3d_detail
+} // namespace vdt::mesh_io3_detail

@@ -5,7 +5,7 @@
 #include "core/io/mesh_io3_detail.h"
 #include "core/io/text_write.h"
 
-namespace vdt::mesh_io3d_detail {
+namespace vdt::mesh_io3_detail {
 
 std::string formatVtk(const TetMesh& mesh, const TetFields* fields) {
   const std::size_t nv = mesh.points.size();
@@ -68,4 +68,4 @@ std::string formatVtk(const TetMesh& mesh, const TetFields* fields) {
   return out;
 }
 
-} // namespace vdt::mesh_io3d_detail
+} // namespace vdt::mesh_io3_detail

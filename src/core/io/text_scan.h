@@ -1,5 +1,5 @@
 #pragma once
-// Pieces shared by the text readers (point_io, mesh_io2d), so that every input
+// Pieces shared by the text readers (point_io, mesh_io2, mesh_io3), so that every input
 // file fails with the same wording: "FILE:LINE: message" and quoted tokens.
 #include <optional>
 #include <string>
