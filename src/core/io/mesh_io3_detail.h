@@ -1,5 +1,5 @@
 #pragma once
-// Private to the mesh_io3d*.cpp files: one reader and one formatter per
+// Private to the mesh_io3*.cpp files: one reader and one formatter per
 // format; extension dispatch and the checks every writer needs live in
 // mesh_io3.cpp. Formatters get a mesh that has passed those checks.
 #include "core/io/mesh_io3.h"
@@ -9,12 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace vdt::mesh_io3d_detail {
-
-// Shortest text that reads back to the same double ("0.1", not %.17g's
-// "0.10000000000000001").
-void appendNumber(std::string& out, double v);
-void appendInteger(std::string& out, long long v);
+namespace vdt::mesh_io3_detail {
 
 // The faces used by exactly one tet, each oriented so that it appears
 // counter-clockwise from outside its tet (by the exact orient3d; a flat tet's
@@ -35,4 +30,4 @@ void writeTetgen(const std::string& path, const TetMesh& mesh);
 // following the .ele's ("a.ELE" -> "a.NODE").
 std::string siblingNodePath(const std::string& elePath);
 
-} // namespace vdt::mesh_io3d_detail
+} // namespace vdt::mesh_io3_detail

@@ -30,7 +30,7 @@ Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options)
   for (std::uint32_t v = 0; v < soup_.numVertices(); ++v)
     if (!soup_.fixed[v])
       interior_.push_back(v);
-  arena_->execute([&] { energy_ = meshEnergy2(soup_, soup_.pos, ws_); });
+  arena_->execute([&] { energy_ = MeshEnergy2::energy(soup_, soup_.pos, ws_); });
 }
 
 void Optimizer2::checkMesh(const Mesh2& mesh) {
@@ -76,10 +76,10 @@ void Optimizer2::writeBack() {
 struct Optimizer2::FastHooks {
   Optimizer2& o;
   double energyGradient(std::vector<glm::dvec2>& grad) {
-    return meshEnergyGradient2(o.soup_, o.soup_.pos, o.ws_, grad);
+    return MeshEnergy2::energyGradient(o.soup_, o.soup_.pos, o.ws_, grad);
   }
-  double energy(const std::vector<glm::dvec2>& q) { return meshEnergy2(o.soup_, q, o.ws_); }
-  bool positive(const std::vector<glm::dvec2>& q) { return allTrianglesPositive(o.soup_, q, o.cancel_); }
+  double energy(const std::vector<glm::dvec2>& q) { return MeshEnergy2::energy(o.soup_, q, o.ws_); }
+  bool positive(const std::vector<glm::dvec2>& q) { return MeshEnergy2::allPositive(o.soup_, q, o.cancel_); }
   void scales(std::vector<double>& h, std::vector<double>& reach) {
     std::vector<double> hv, rv;
     o.localScales(hv, rv);
@@ -174,7 +174,7 @@ void Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord2& rec, Step*
 
 double Optimizer2::sweepEnergy() {
   soup_ = TriangleSoup::fromMesh(mesh_);
-  return meshEnergy2(soup_, soup_.pos, ws_);
+  return MeshEnergy2::energy(soup_, soup_.pos, ws_);
 }
 
 template class OptimizerBase<Optimizer2, glm::dvec2, Optimizer2Options, IterationRecord2>;

@@ -35,7 +35,7 @@ Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options)
   for (VertexId v = 0; v < mesh_.vertexCount(); ++v)
     if (!mesh_.isFixed(v) && mesh_.vertexTet(v) != kNoTet)
       interior_.push_back(v);
-  arena_->execute([&] { energy_ = meshEnergy3(soup_, pos_, ws_); });
+  arena_->execute([&] { energy_ = MeshEnergy3::energy(soup_, pos_, ws_); });
 }
 
 void Optimizer3::checkMesh(const TetComplex& mesh) {
@@ -115,10 +115,10 @@ void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec) 
 struct Optimizer3::FastHooks {
   Optimizer3& o;
   double energyGradient(std::vector<glm::dvec3>& grad) {
-    return meshEnergyGradient3(o.soup_, o.pos_, o.ws_, grad);
+    return MeshEnergy3::energyGradient(o.soup_, o.pos_, o.ws_, grad);
   }
-  double energy(const std::vector<glm::dvec3>& q) { return meshEnergy3(o.soup_, q, o.ws_); }
-  bool positive(const std::vector<glm::dvec3>& q) { return allTetsPositive(o.soup_, q, o.cancel_); }
+  double energy(const std::vector<glm::dvec3>& q) { return MeshEnergy3::energy(o.soup_, q, o.ws_); }
+  bool positive(const std::vector<glm::dvec3>& q) { return MeshEnergy3::allPositive(o.soup_, q, o.cancel_); }
   void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
   std::vector<glm::dvec3>& positions() { return o.pos_; }
   bool repair(IterationRecord3& rec) {
@@ -206,7 +206,7 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, Step* step)
 double Optimizer3::sweepEnergy() {
   soup_ = TetSoup::fromComplex(mesh_);
   pos_ = mesh_.points();
-  return meshEnergy3(soup_, pos_, ws_);
+  return MeshEnergy3::energy(soup_, pos_, ws_);
 }
 
 template class OptimizerBase<Optimizer3, glm::dvec3, Optimizer3Options, IterationRecord3>;
