@@ -145,4 +145,18 @@ TEST_F(ViewerMouse, TwoScreenshotsInOneSecondKeepBoth) {
   EXPECT_EQ(pngs, 2) << r.out;
 }
 
+// A presenter's clicker sends taps of a few milliseconds, shorter than a
+// frame of a large mesh: each one is a step all the same. The taps come
+// while the window is busy drawing the steps before them (10^5 tets under
+// software rendering: a tenth of a second a frame), when both halves of a
+// tap arrive between two frames.
+TEST_F(ViewerMouse, ShortKeyTapsAreNotLost) {
+  std::string taps;
+  for (int k = 0; k < 8; ++k)
+    taps += "key --delay 1 n sleep 0.15 ";
+  const auto r = runWithPointer("gui --random 15000 --dim 3", taps + "sleep 4");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("at iteration 8,"), std::string::npos) << r.out;
+}
+
 } // namespace

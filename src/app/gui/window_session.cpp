@@ -67,8 +67,8 @@ int runInWindow(const ViewerOptions& options, const char* noDisplay,
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr; // the default layout every time, no file left behind
     ImGui::StyleColorsDark();
-    // The scroll callback is installed by the WindowSession and chains to
-    // the backend's; the others are the backend's own.
+    // The scroll and key callbacks are installed by the WindowSession and
+    // chain to the backend's; the others are the backend's own.
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     code = session(window); // GL objects and the worker go before the context
@@ -97,6 +97,11 @@ WindowSession::WindowSession(GLFWwindow* window, const ViewerOptions& options)
   glfwSetScrollCallback(window_, [](GLFWwindow* w, double dx, double dy) {
     ImGui_ImplGlfw_ScrollCallback(w, dx, dy); // the backend's own, chained
     static_cast<WindowSession*>(glfwGetWindowUserPointer(w))->scroll_ += dy;
+  });
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
+    ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods); // the backend's own, chained
+    if (action != GLFW_REPEAT)
+      static_cast<WindowSession*>(glfwGetWindowUserPointer(w))->keyTaps_.keyEvent(key, action == GLFW_PRESS);
   });
 }
 
@@ -145,6 +150,7 @@ void WindowSession::drawFrame() {
   update();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  keyTaps_.beginFrame(ImGui::GetIO());
   ImGui::NewFrame();
   buildUi();
   ImGui::Render();

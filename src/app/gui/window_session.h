@@ -10,6 +10,7 @@
 
 #include "render/gl/framebuffer.h"
 #include "render/view/view2.h"
+#include "ui/widgets/key_taps.h"
 
 #include <functional>
 #include <glm/vec4.hpp>
@@ -122,6 +123,7 @@ private:
   bool meshAlone_ = false; // a screenshot of the mesh view: its area starts at the target's origin
   std::string dropped_;
   double scroll_ = 0.0;
+  ui::KeyTaps keyTaps_; // key presses shorter than a frame
   std::optional<SceneOptions> nextScene_;
   int frames_ = 0;
   // Frames drawn since the window last had something to do; it waits for
