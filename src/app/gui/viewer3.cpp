@@ -1,5 +1,6 @@
 #include "app/gui/viewer3.h"
-#include "app/gui/worker_session.h"
+#include "app/gui/overlay_marks.h"
+#include "app/gui/viewer_shell.h"
 
 #include <imgui.h>
 
@@ -38,73 +39,53 @@ constexpr double kDefaultYawDeg = 30.0;
 constexpr double kDefaultPitchDeg = 20.0;
 constexpr double kOrbitDegPerPixel = 0.4;
 
-class Viewer3 : public WorkerSession<OptimizationWorker3> {
+// The 3D view: the orbit camera (left drag orbits, right or middle drag
+// pans, the wheel zooms), the cut-away tet mesh, a click picks a tet as drawn.
+class Viewer3 : public ViewerShell<Viewer3, OptimizationWorker3, ui::PanelState3, ui::UiCommands3> {
 public:
-  Viewer3(GLFWwindow* window, const ViewerOptions& options) : WorkerSession(window, options) {
-    panels_.optimiser.options = worker_.options();
+  Viewer3(GLFWwindow* window, const ViewerOptions& options) : ViewerShell(window, options, 3, "tet") {
     // At 10^5 tets a new state's triangles take tens of milliseconds: built
     // beside the UI thread, so orbiting stays smooth while the mesh changes.
     renderer_.buildInBackground(true);
   }
 
-  void loadInitialScene() {
-    SceneOptions scene = options_.scene;
-    if (scene.in.empty() && scene.random == 0)
-      scene.random = 1000;
-    if (scene.in.empty()) {
-      if (scene.domain.empty())
-        scene.domain = "cube";
-      panels_.scene.spec = {scene.domain, scene.random, scene.seed};
-    }
-    load(loadScene3(scene));
-    panels_.optimiser.perFrame = options_.perFrame;
-    if (options_.play)
-      applyOne(ui::Play{options_.perFrame});
-  }
-
 private:
-  void update() override {
-    fetchWorkerState();
-    // A new scene (or a rebuilt one with fewer tets) may not have the
-    // inspected index any more.
-    const int selected = panels_.view.selectedTet;
-    if (snapshot_ && selected >= 0 && std::size_t(selected) >= snapshot_->mesh->tets.size())
-      panels_.view.selectedTet = -1;
-    upload();
-  }
+  friend ViewerShell;
 
-  void buildUi() override {
+  static void defaultScene(SceneOptions& scene) {
+    if (scene.random == 0)
+      scene.random = 1000;
+    if (scene.domain.empty())
+      scene.domain = "cube";
+  }
+  static SceneMesh3 loadScene(const SceneOptions& scene) { return loadScene3(scene); }
+
+  void drawPanels() {
     ui::PanelInputs3 in{snapshot_, status_, history_, message_, messageIsError_, renderer_.visibleTets()};
-    commands_.clear();
     ui::drawPanels3(in, panels_, commands_);
-    handleMouse();
-    upload(); // the panels may have changed what is coloured by
+  }
+  void drawOverlays() {
     drawSelection();
     drawVertexStep();
   }
-
-  void applyCommands() override {
-    applyEach(commands_, [&](const auto& cmd) { applyOne(cmd); });
-  }
-
-  bool idle() const override { return WorkerSession::idle() && !dragging() && !renderer_.geometryPending(); }
-  void beforeScreenshot() override { renderer_.finishGeometry(style().geometry); }
-  // For a scripted run's last line: the camera and the inspected tet too.
-  std::string shownState() const override {
+  void loaded() {}
+  void writeMesh(const std::string& path) { writeMesh3(path, *snapshot_->mesh); }
+  int elementCount() const { return int(snapshot_->mesh->tets.size()); }
+  int& selected() { return panels_.view.selectedTet; }
+  glm::vec4 backgroundColour() const { return style().background; }
+  std::string viewState() const {
     char camera[64];
     std::snprintf(camera, sizeof camera, ", camera yaw %.1f pitch %.1f", view_.yawDeg, view_.pitchDeg);
-    std::string s = WorkerSession::shownState() + camera;
-    if (panels_.view.selectedTet >= 0)
-      s += ", tet " + std::to_string(panels_.view.selectedTet) + " inspected";
-    return s;
+    return camera;
   }
-  const ui::PanelRect& meshArea() const override { return panels_.layout.mesh; }
-  glm::vec4 background() const override { return style().background; }
+
+  bool idle() const override { return ViewerShell::idle() && !renderer_.geometryPending(); }
+  void beforeScreenshot() override { renderer_.finishGeometry(style().geometry); }
 
   // Hands the renderer what changed since the last frame: the snapshot's
   // mesh and neighbours (shared, not copied) when it changed, else the
   // values when another quantity is coloured by.
-  void upload() {
+  void uploadState() {
     if (!snapshot_)
       return;
     const ui::ColourBy3 colour = panels_.view.colourBy;
@@ -138,7 +119,8 @@ private:
     return s;
   }
 
-  void fit(double yawDeg, double pitchDeg) {
+  void fit() { fitAt(view_.yawDeg, view_.pitchDeg); }
+  void fitAt(double yawDeg, double pitchDeg) {
     const render::PixelRect r = meshRect(1.0);
     if (r.width < 16 || r.height < 16)
       return;
@@ -148,55 +130,30 @@ private:
 
   void drawMesh(double scale, int w, int h) override {
     if (needFit_ && scale == 1.0)
-      fit(view_.yawDeg, view_.pitchDeg);
+      fit();
     // The perspective depends only on the aspect ratio: the same view at
     // any scale; the text and lines grow with uiScale.
     renderer_.draw(view_, style(scale), w, h);
   }
 
-  bool dragging() const { return gesture_.active(); }
-
-  // Left drag orbits, right or middle drag pans, a left click picks a tet
-  // (ui/widgets/pointer_gesture.h tells them apart), the wheel zooms.
-  void handleMouse() {
-    const ImGuiIO& io = ImGui::GetIO();
-    const double wheel = takeScroll();
-    if (!snapshot_) {
-      gesture_.cancel();
-      return;
-    }
-    const glm::dvec2 at(double(io.MousePos.x), double(io.MousePos.y));
-    if (gesture_.active()) {
-      // A drag that began on the mesh goes on over the panels.
-      const int button = gesture_.button();
-      const ui::PointerGesture::Step step = gesture_.update(at, ImGui::IsMouseDown(button));
-      const double s = contentScale();
-      if (button == 0)
-        view_.orbit(-step.drag.x * kOrbitDegPerPixel, step.drag.y * kOrbitDegPerPixel);
-      else
-        view_.pan(step.drag * s, int(meshRect(1.0).height));
-      if (step.click && button == 0)
-        pick(io.MousePos);
-      return;
-    }
-    if (io.WantCaptureMouse || !cursorInMeshArea())
-      return;
-    if (wheel != 0.0)
-      view_.zoom(std::pow(1.15, wheel));
-    for (int b : {0, 1, 2})
-      if (ImGui::IsMouseClicked(b)) {
-        gesture_.press(b, at);
-        break;
-      }
+  bool dragButton(int) const { return true; }
+  void drag(int button, const glm::dvec2& moved) {
+    if (button == 0)
+      view_.orbit(-moved.x * kOrbitDegPerPixel, moved.y * kOrbitDegPerPixel);
+    else
+      view_.pan(moved * contentScale(), int(meshRect(1.0).height));
   }
+  void click(const glm::dvec2& at) { pick(at); }
+  void wheel(double turns, const glm::dvec2&) { view_.zoom(std::pow(1.15, turns)); }
 
   // The mesh view's pixel under a window position: where the renderer drew
   // it (the offscreen target is blitted at meshRect's corner).
-  glm::dvec2 toPixel(const ImVec2& at) const {
+  glm::dvec2 toPixel(const glm::dvec2& at) const {
     const render::PixelRect r = meshRect(1.0);
     const double s = contentScale();
-    return {double(at.x) * s - r.x, double(at.y) * s - r.y};
+    return {at.x * s - r.x, at.y * s - r.y};
   }
+
   // A mesh point in window coordinates, where the overlays are drawn;
   // inFront is false for a point behind the eye (the position is then
   // meaningless).
@@ -210,7 +167,7 @@ private:
 
   // The tet under a click, for the inspector: the one drawn there, with the
   // slice, filter and shrink as drawn; the background clears the selection.
-  void pick(const ImVec2& at) {
+  void pick(const glm::dvec2& at) {
     const render::PixelRect r = meshRect(1.0);
     if (r.width < 16 || r.height < 16)
       return;
@@ -220,10 +177,6 @@ private:
                                toPixel(at), int(r.width), int(r.height));
   }
 
-  // The inspected tet over the mesh view: its true (unshrunk) edges, its
-  // vertices numbered as in the inspector, and the energy gradient at each
-  // vertex as an arrow, scaled so the longest is 40% of the tet's longest
-  // edge. Drawn over everything, so a typed tet hidden by the slice shows too.
   // The thesis scheme's last vertex step: the edges of the vertex's star
   // after its flips, where it was (ring) and is (dot), and its number.
   void drawVertexStep() {
@@ -251,21 +204,15 @@ private:
       }
     bool frontFrom = false, frontTo = false;
     const ImVec2 from = toScreen(step.from, frontFrom), to = toScreen(step.to, frontTo);
-    if (frontFrom && frontTo) {
-      dl->AddCircle(from, 7.0f, IM_COL32(40, 40, 40, 255), 16, 2.0f);
-      dl->AddLine(from, to, IM_COL32(220, 20, 60, 255), 2.0f);
-      dl->AddCircleFilled(to, 5.0f, IM_COL32(220, 20, 60, 255));
-      char label[96];
-      std::snprintf(label, sizeof label, "vertex %u (%zu done)%s", step.vertex, snapshot_->verticesDone,
-                    step.moved ? "" : ", not moved");
-      // White on a dark shadow, as the inspector's numbers: readable on every colour.
-      const ImVec2 at(to.x + 9.0f, to.y - 9.0f);
-      dl->AddText(ImVec2(at.x + 1.0f, at.y + 1.0f), IM_COL32(0, 0, 0, 255), label);
-      dl->AddText(at, IM_COL32(255, 255, 255, 255), label);
-    }
+    if (frontFrom && frontTo)
+      drawVertexMove(dl, from, to, vertexMoveLabel(step.vertex, snapshot_->verticesDone, step.moved));
     dl->PopClipRect();
   }
 
+  // The inspected tet over the mesh view: its true (unshrunk) edges, its
+  // vertices numbered as in the inspector, and the energy gradient at each
+  // vertex as an arrow. Drawn over everything, so a typed tet hidden by the
+  // slice shows too.
   void drawSelection() {
     const int t = panels_.view.selectedTet;
     if (!snapshot_ || t < 0 || std::size_t(t) >= snapshot_->mesh->tets.size())
@@ -296,10 +243,7 @@ private:
     for (std::size_t i = 0; i < 4; ++i) {
       dl->AddCircleFilled(q[i], 4.5f, outline);
       dl->AddCircleFilled(q[i], 3.0f, edge);
-      const char label[2] = {char('0' + i), 0};
-      // White on a dark shadow: readable on every colour of the map.
-      dl->AddText(ImVec2(q[i].x + 7.0f, q[i].y - 15.0f), outline, label);
-      dl->AddText(ImVec2(q[i].x + 6.0f, q[i].y - 16.0f), IM_COL32(255, 255, 255, 255), label);
+      drawLabel(dl, ImVec2(q[i].x + 6.0f, q[i].y - 16.0f), std::string(1, char('0' + i)));
     }
     dl->PopClipRect();
   }
@@ -307,81 +251,26 @@ private:
   void drawGradientArrows(const std::array<glm::dvec3, 4>& p, const std::array<ImVec2, 4>& q,
                           ImDrawList* dl) {
     const TetEnergyGradient g = tetEnergyGradient(p[0], p[1], p[2], p[3]);
-    double longestEdge = 0.0, longestGrad = 0.0;
-    for (std::size_t i = 0; i < 4; ++i) {
-      for (std::size_t j = i + 1; j < 4; ++j)
-        longestEdge = std::max(longestEdge, glm::length(p[j] - p[i]));
-      longestGrad = std::max(longestGrad, glm::length(g.grad[i]));
-    }
-    if (!(longestGrad > 0.0))
+    const double scale = gradientArrowScale<glm::dvec3>(p, g.grad);
+    if (scale == 0.0)
       return;
-    const ImU32 colour = IM_COL32(220, 20, 60, 255);
     for (std::size_t i = 0; i < 4; ++i) {
       bool inFront = false;
-      const ImVec2 a = q[i], b = toScreen(p[i] + g.grad[i] * (0.4 * longestEdge / longestGrad), inFront);
-      if (!inFront)
-        continue;
-      dl->AddLine(a, b, colour, 2.5f);
-      const glm::dvec2 d(double(b.x - a.x), double(b.y - a.y));
-      const double len = glm::length(d);
-      if (len < 4.0)
-        continue; // along the line of sight: no direction to show
-      const glm::dvec2 u = d / len, n(-u.y, u.x);
-      auto at = [&](double back, double side) {
-        return ImVec2(float(double(b.x) - u.x * back + n.x * side),
-                      float(double(b.y) - u.y * back + n.y * side));
-      };
-      dl->AddTriangleFilled(b, at(10, 5), at(10, -5), colour);
+      const ImVec2 tip = toScreen(p[i] + g.grad[i] * scale, inFront);
+      if (inFront)
+        drawArrow(dl, q[i], tip);
     }
   }
 
-  using WorkerSession::applyOne;
+  using ViewerShell::applyOne;
   void applyOne(const ui::SetOptions3& o) { worker_.setOptions(o.options); }
-  void applyOne(const ui::StepVertex&) { worker_.stepVertex(); }
-  void applyOne(const ui::FitView&) { fit(view_.yawDeg, view_.pitchDeg); }
-  void applyOne(const ui::ResetView3&) { fit(kDefaultYawDeg, kDefaultPitchDeg); }
+  void applyOne(const ui::ResetView3&) { fitAt(kDefaultYawDeg, kDefaultPitchDeg); }
   void applyOne(const ui::Orbit3& o) { view_.orbit(o.yawDeg, o.pitchDeg); }
-  void applyOne(const ui::Regenerate& r) {
-    SceneOptions scene;
-    scene.random = r.spec.n;
-    scene.domain = r.spec.domain;
-    scene.seed = r.spec.seed;
-    if (sceneDimension(scene.domain) != 3)
-      return switchTo(scene); // the 2D view opens in this window
-    scene.dim = 3;
-    load(loadScene3(scene));
-  }
-  void applyOne(const ui::LoadFile& f) {
-    SceneOptions scene;
-    scene.in = f.path;
-    if (sceneDimension(scene) != 3)
-      return switchTo(scene);
-    load(loadScene3(scene));
-  }
-  void applyOne(const ui::Screenshot& s) { saveScreenshot(s); }
-  void applyOne(const ui::ExportMesh& e) {
-    if (!snapshot_)
-      return;
-    writeMesh3(e.path, *snapshot_->mesh);
-    saySaved("mesh of iteration " + std::to_string(snapshot_->iteration), e.path);
-  }
-
-  void load(SceneMesh3 scene) {
-    stopPacing();
-    worker_.load(std::move(scene.mesh));
-    needFit_ = true;
-    panels_.view.selectedTet = -1;
-    announceLoaded(scene.description, scene.duplicates);
-  }
 
   render::MeshRenderer3 renderer_;
   render::View3 view_;
-  bool needFit_ = true;
-  ui::PanelState3 panels_;
   SnapshotPtr3 uploaded_; // what the renderer holds
   ui::ColourBy3 uploadedColour_ = ui::ColourBy3::MinDihedral;
-  ui::UiCommands3 commands_;      // of the frame drawn last
-  ui::PointerGesture gesture_;    // the press on the mesh in progress, window coordinates
   SnapshotPtr3 starOf_;           // the snapshot whose vertex step star_ holds
   std::vector<std::size_t> star_; // tets around that step's vertex
 };

@@ -25,10 +25,10 @@ public:
 
 private:
   static constexpr int kKeys = 512;
-  std::array<bool, kKeys> down_{};   // as the last event left each key
-  std::array<int, kKeys> unseen_{};  // presses ImGui has yet to see
-  std::array<bool, kKeys> shown_{};  // what the last frame showed ImGui
-  std::vector<int> active_;          // keys whose io.KeysDown this class sets
+  std::array<bool, kKeys> down_{};  // as the last event left each key
+  std::array<int, kKeys> unseen_{}; // presses ImGui has yet to see
+  std::array<bool, kKeys> shown_{}; // what the last frame showed ImGui
+  std::vector<int> active_;         // keys whose io.KeysDown this class sets
 };
 
 } // namespace vdt::ui

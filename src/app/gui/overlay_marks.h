@@ -1,0 +1,37 @@
+#pragma once
+// Marks the views draw over the mesh with ImGui's draw lists, in window
+// coordinates: the same look in 2D and 3D.
+#include <algorithm>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <imgui.h>
+#include <span>
+#include <string>
+
+namespace vdt {
+
+inline constexpr ImU32 kMarkColour = IM_COL32(220, 20, 60, 255); // crimson: moves and gradients
+
+// A line from `from` to `to` with a head at `to` (no head when shorter than
+// the head: seen end-on, an arrow has no direction to show).
+void drawArrow(ImDrawList* dl, ImVec2 from, ImVec2 to, ImU32 colour = kMarkColour);
+// White text on a dark shadow: readable on every colour of the colour map.
+void drawLabel(ImDrawList* dl, ImVec2 at, const std::string& text);
+// A vertex step: where the vertex was (ring), where it went (dot), the move
+// between them and a label beside the dot.
+void drawVertexMove(ImDrawList* dl, ImVec2 from, ImVec2 to, const std::string& label);
+std::string vertexMoveLabel(unsigned vertex, std::size_t verticesDone, bool moved);
+
+// The factor that draws the energy gradients at a simplex's corners so that
+// the longest arrow is 40% of its longest edge; 0 when every gradient is zero.
+template <class Vec> double gradientArrowScale(std::span<const Vec> corners, std::span<const Vec> gradients) {
+  double longestEdge = 0.0, longestGrad = 0.0;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    for (std::size_t j = i + 1; j < corners.size(); ++j)
+      longestEdge = std::max(longestEdge, glm::length(corners[j] - corners[i]));
+    longestGrad = std::max(longestGrad, glm::length(gradients[i]));
+  }
+  return longestGrad > 0.0 ? 0.4 * longestEdge / longestGrad : 0.0;
+}
+
+} // namespace vdt
