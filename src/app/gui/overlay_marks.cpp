@@ -12,7 +12,8 @@ void drawArrow(ImDrawList* dl, ImVec2 from, ImVec2 to, ImU32 colour) {
     return;
   const glm::dvec2 u = d / len, n(-u.y, u.x);
   auto at = [&](double back, double side) {
-    return ImVec2(float(double(to.x) - u.x * back + n.x * side), float(double(to.y) - u.y * back + n.y * side));
+    return ImVec2(float(double(to.x) - u.x * back + n.x * side),
+                  float(double(to.y) - u.y * back + n.y * side));
   };
   dl->AddTriangleFilled(to, at(10, 5), at(10, -5), colour);
 }
@@ -31,7 +32,8 @@ void drawVertexMove(ImDrawList* dl, ImVec2 from, ImVec2 to, const std::string& l
 
 std::string vertexMoveLabel(unsigned vertex, std::size_t verticesDone, bool moved) {
   char label[96];
-  std::snprintf(label, sizeof label, "vertex %u (%zu done)%s", vertex, verticesDone, moved ? "" : ", not moved");
+  std::snprintf(label, sizeof label, "vertex %u (%zu done)%s", vertex, verticesDone,
+                moved ? "" : ", not moved");
   return label;
 }
 

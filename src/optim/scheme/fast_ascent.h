@@ -19,6 +19,12 @@
 
 namespace vdt {
 
+// How far one vertex may move in one step, as a fraction of its smallest
+// altitude (from the vertex, in its triangles or tets): if only it moved, no
+// simplex could flatten; the exact inversion check covers neighbours moving
+// towards each other (and, in 2D, the slack of obtuse angles).
+inline constexpr double kReachOfAltitude = 0.3;
+
 template <class Vec> struct AscentStep {
   bool accepted = false;
   bool cancelled = false;

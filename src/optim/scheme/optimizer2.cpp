@@ -15,17 +15,7 @@
 #include <string>
 
 namespace vdt {
-namespace {
-
-// Per-vertex cap, as a fraction of the smallest altitude among the vertex's
-// triangles: if every vertex keeps within it, no triangle can flatten (up to
-// obtuse-angle slack, which the exact inversion check covers).
-constexpr double kReach = 0.3;
-
-} // namespace
-
-Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options)
-    : OptimizerBase(options), mesh_(std::move(mesh)) {
+Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options) : OptimizerBase(std::move(mesh), options) {
   soup_ = TriangleSoup::fromMesh(mesh_);
   for (std::uint32_t v = 0; v < soup_.numVertices(); ++v)
     if (!soup_.fixed[v])
@@ -61,7 +51,7 @@ void Optimizer2::localScales(std::vector<double>& meanEdge, std::vector<double>&
       sum += k == 0 ? lab + lca : k == 1 ? lab + lbc : lbc + lca; // the two edges at v
     }
     meanEdge[v] = n > 0 ? sum / (2.0 * n) : 0.0;
-    reach[v] = kReach * minAltitude;
+    reach[v] = kReachOfAltitude * minAltitude;
   }
 }
 
@@ -177,6 +167,6 @@ double Optimizer2::sweepEnergy() {
   return MeshEnergy2::energy(soup_, soup_.pos, ws_);
 }
 
-template class OptimizerBase<Optimizer2, glm::dvec2, Optimizer2Options, IterationRecord2>;
+template class OptimizerBase<Optimizer2, Mesh2, glm::dvec2, Optimizer2Options, IterationRecord2>;
 
 } // namespace vdt

@@ -16,32 +16,17 @@ namespace vdt {
 
 using Optimizer2Options = OptimizerOptions;
 
-class Optimizer2 : public OptimizerBase<Optimizer2, glm::dvec2, Optimizer2Options, IterationRecord2> {
+class Optimizer2 : public OptimizerBase<Optimizer2, Mesh2, glm::dvec2, Optimizer2Options, IterationRecord2> {
 public:
-  using Mesh = Mesh2;
-
   Optimizer2(Mesh2 mesh, Optimizer2Options options);
   ~Optimizer2();
 
-  // A flag another thread may set to abandon the iteration in progress: the
-  // evaluations skip their remaining work and the iteration returns with
-  // record.cancelled at the next check (after each evaluation, between
-  // line-search trials, before the repair, between thesis vertices). The
-  // optimiser's state is then partial (moved but not yet repaired, say), so
-  // cancel only when that state will be discarded, as the worker does.
-  void setCancelFlag(const std::atomic<bool>* cancel) {
-    cancel_ = cancel;
-    ws_.cancel = cancel;
-  }
-
-  const Mesh2& mesh() const { return mesh_; }
-
-  // Throws InputError for a mesh with no triangles or with a coordinate that is not finite:
-  // the meshes no optimiser can start from.
+  // Throws InputError for a mesh with no triangles or with a coordinate that is not
+  // finite: the meshes no optimiser can start from.
   static void checkMesh(const Mesh2& mesh);
 
 private:
-  friend class OptimizerBase<Optimizer2, glm::dvec2, Optimizer2Options, IterationRecord2>;
+  friend OptimizerBase;
   struct FastHooks;
   FastHooks fastHooks();
   void moveVertexThesis(std::uint32_t vertex, IterationRecord2& rec, Step* step);
@@ -50,9 +35,7 @@ private:
   // Per interior vertex: mean incident edge length, and how far it may move.
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
 
-  Mesh2 mesh_;
   TriangleSoup soup_;
-  EnergyWorkspace2 ws_;
 };
 
 } // namespace vdt

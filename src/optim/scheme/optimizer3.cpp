@@ -19,17 +19,7 @@
 #include <utility>
 
 namespace vdt {
-namespace {
-
-// Per-vertex cap, as a fraction of the smallest altitude from the vertex in
-// its tets: if only it moved, no tet could flatten; the exact check covers
-// neighbours moving towards each other.
-constexpr double kReach = 0.3;
-
-} // namespace
-
-Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options)
-    : OptimizerBase(options), mesh_(std::move(mesh)) {
+Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options) : OptimizerBase(std::move(mesh), options) {
   soup_ = TetSoup::fromComplex(mesh_);
   pos_ = mesh_.points();
   for (VertexId v = 0; v < mesh_.vertexCount(); ++v)
@@ -74,7 +64,7 @@ void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>&
           minAltitude = std::min(minAltitude, sixV / twiceArea);
       }
       meanEdge[j] = n > 0 ? sum / (3.0 * n) : 0.0;
-      reach[j] = std::isfinite(minAltitude) ? kReach * minAltitude : 0.0;
+      reach[j] = std::isfinite(minAltitude) ? kReachOfAltitude * minAltitude : 0.0;
     }
   });
 }
@@ -209,6 +199,6 @@ double Optimizer3::sweepEnergy() {
   return MeshEnergy3::energy(soup_, pos_, ws_);
 }
 
-template class OptimizerBase<Optimizer3, glm::dvec3, Optimizer3Options, IterationRecord3>;
+template class OptimizerBase<Optimizer3, TetComplex, glm::dvec3, Optimizer3Options, IterationRecord3>;
 
 } // namespace vdt

@@ -33,29 +33,19 @@ struct RepairCounts3 {
   std::size_t rejectedMoves = 0;
 };
 
-class Optimizer3 : public OptimizerBase<Optimizer3, glm::dvec3, Optimizer3Options, IterationRecord3> {
+class Optimizer3
+    : public OptimizerBase<Optimizer3, TetComplex, glm::dvec3, Optimizer3Options, IterationRecord3> {
 public:
-  using Mesh = TetComplex;
-
   Optimizer3(TetComplex mesh, Optimizer3Options options);
   ~Optimizer3();
 
-  // As Optimizer2::setCancelFlag: abandon the iteration in progress, leaving
-  // a partial state that the caller must discard.
-  void setCancelFlag(const std::atomic<bool>* cancel) {
-    cancel_ = cancel;
-    ws_.cancel = cancel;
-  }
-
-  const TetComplex& mesh() const { return mesh_; }
-
-  // Throws InputError for a complex with no finite tet or with a coordinate that is not finite:
-  // the meshes no optimiser can start from.
+  // Throws InputError for a complex with no finite tet or with a coordinate that is
+  // not finite: the meshes no optimiser can start from.
   static void checkMesh(const TetComplex& mesh);
   const RepairCounts3& repairCounts() const { return counts_; }
 
 private:
-  friend class OptimizerBase<Optimizer3, glm::dvec3, Optimizer3Options, IterationRecord3>;
+  friend OptimizerBase;
   struct FastHooks;
   FastHooks fastHooks();
   // One thesis move of v and the repair around it, added to rec.
@@ -67,10 +57,8 @@ private:
   void rebuild();
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
 
-  TetComplex mesh_;
   TetSoup soup_;
   std::vector<glm::dvec3> pos_; // the complex's points, mirrored for the line search's trial copies
-  EnergyWorkspace3 ws_;
   RepairCounts3 counts_;
   std::vector<TetId> thesisStar_; // thesis: scratch for a vertex's star
 };

@@ -13,9 +13,11 @@
 //   void moveVertexThesis(std::uint32_t v, Record& rec, Step* step)
 //                               one thesis move of v and its repair, added to rec
 //   double sweepEnergy()        the energy after a sweep (arrays rebuilt from the mesh)
-// and fills interior_ and energy_ in its constructor. The loops are defined
+// and fills interior_ and energy_ in its constructor; the base holds the mesh
+// and the energy evaluations' workspace. The loops are defined
 // in optimizer_base_impl.h, instantiated by each optimiser's .cpp.
 #include "core/base/errors.h"
+#include "optim/energy/mesh_energy.h"
 #include "optim/scheme/fast_ascent.h"
 #include "optim/scheme/iteration_record.h"
 #include "optim/scheme/scheme.h"
@@ -32,13 +34,14 @@
 
 namespace vdt {
 
-template <class Derived, class Vec, class OptionsT, class RecordT> class OptimizerBase {
+template <class Derived, class MeshT, class Vec, class OptionsT, class RecordT> class OptimizerBase {
 public:
+  using Mesh = MeshT;
   using Options = OptionsT;
   using Record = RecordT;
   using Step = VertexStep<Vec, Record>;
 
-  explicit OptimizerBase(const Options& options) : options_(options) {
+  OptimizerBase(Mesh&& mesh, const Options& options) : options_(options), mesh_(std::move(mesh)) {
     if (options_.step <= 0.0)
       options_.step = defaultStep(options_.scheme);
     arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
@@ -66,6 +69,18 @@ public:
   // no ascent step exists any more.
   bool converged() const { return converged_; }
   const Options& options() const { return options_; }
+  const Mesh& mesh() const { return mesh_; }
+
+  // A flag another thread may set to abandon the iteration in progress: the
+  // evaluations skip their remaining work and the iteration returns with
+  // record.cancelled at the next check (after each evaluation, between
+  // line-search trials, before the repair, between thesis vertices). The
+  // optimiser's state is then partial (moved but not yet repaired, say), so
+  // cancel only when that state will be discarded, as the worker does.
+  void setCancelFlag(const std::atomic<bool>* cancel) {
+    cancel_ = cancel;
+    ws_.cancel = cancel;
+  }
 
 protected:
   using Clock = std::chrono::steady_clock;
@@ -73,7 +88,9 @@ protected:
   bool cancelRequested() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
 
   Options options_;
-  const std::atomic<bool>* cancel_ = nullptr; // see the optimisers' setCancelFlag
+  const std::atomic<bool>* cancel_ = nullptr; // see setCancelFlag
+  Mesh mesh_;
+  EnergyWorkspace<Vec> ws_;
   std::unique_ptr<tbb::task_arena> arena_;
   std::vector<std::uint32_t> interior_; // the vertices that move, in sweep order
   double energy_ = 0.0;

@@ -6,16 +6,16 @@
 
 namespace vdt {
 
-template <class Derived, class Vec, class Options, class Record>
-Record OptimizerBase<Derived, Vec, Options, Record>::iterate() {
+template <class Derived, class Mesh, class Vec, class Options, class Record>
+Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::iterate() {
   Record rec;
   arena_->execute([&] { rec = options_.scheme == Scheme::Fast ? iterateFast() : iterateThesis(); });
   return rec;
 }
 
-template <class Derived, class Vec, class Options, class Record>
-typename OptimizerBase<Derived, Vec, Options, Record>::Step
-OptimizerBase<Derived, Vec, Options, Record>::stepVertex() {
+template <class Derived, class Mesh, class Vec, class Options, class Record>
+typename OptimizerBase<Derived, Mesh, Vec, Options, Record>::Step
+OptimizerBase<Derived, Mesh, Vec, Options, Record>::stepVertex() {
   if (options_.scheme != Scheme::Thesis)
     throw InputError(
         "stepping one vertex needs the thesis scheme; the fast scheme moves all vertices at once");
@@ -33,8 +33,8 @@ OptimizerBase<Derived, Vec, Options, Record>::stepVertex() {
   return step;
 }
 
-template <class Derived, class Vec, class Options, class Record>
-Record OptimizerBase<Derived, Vec, Options, Record>::iterateFast() {
+template <class Derived, class Mesh, class Vec, class Options, class Record>
+Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::iterateFast() {
   const auto start = Clock::now();
   auto hooks = derived().fastHooks();
   Record rec = fastIteration<Vec, Record>(ascent_, hooks, interior_, options_.step, options_.tol, converged_);
@@ -47,8 +47,8 @@ Record OptimizerBase<Derived, Vec, Options, Record>::iterateFast() {
   return rec;
 }
 
-template <class Derived, class Vec, class Options, class Record>
-Record OptimizerBase<Derived, Vec, Options, Record>::iterateThesis() {
+template <class Derived, class Mesh, class Vec, class Options, class Record>
+Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::iterateThesis() {
   const auto start = Clock::now();
   for (; cursor_ < interior_.size(); ++cursor_) {
     if (cancelRequested()) {
@@ -62,8 +62,8 @@ Record OptimizerBase<Derived, Vec, Options, Record>::iterateThesis() {
   return finishSweep();
 }
 
-template <class Derived, class Vec, class Options, class Record>
-Record OptimizerBase<Derived, Vec, Options, Record>::finishSweep() {
+template <class Derived, class Mesh, class Vec, class Options, class Record>
+Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::finishSweep() {
   Record rec = std::exchange(pending_, Record{});
   cursor_ = 0;
   const auto tick = Clock::now();
