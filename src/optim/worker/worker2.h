@@ -17,6 +17,5 @@ Snapshot2 makeSnapshot(const Optimizer2& optimizer, int iteration, const Iterati
 HistoryRow historyRow(const IterationRecord2& record, const Optimizer2& optimizer, const Snapshot2* state);
 
 using OptimizationWorker2 = OptimizationWorker<Optimizer2, Snapshot2>;
-extern template class OptimizationWorker<Optimizer2, Snapshot2>;
 
 } // namespace vdt

@@ -17,6 +17,5 @@ Snapshot3 makeSnapshot(const Optimizer3& optimizer, int iteration, const Iterati
 HistoryRow historyRow(const IterationRecord3& record, const Optimizer3& optimizer, const Snapshot3* state);
 
 using OptimizationWorker3 = OptimizationWorker<Optimizer3, Snapshot3>;
-extern template class OptimizationWorker<Optimizer3, Snapshot3>;
 
 } // namespace vdt
