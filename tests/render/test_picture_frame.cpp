@@ -45,25 +45,31 @@ int titleInk(const Image& image, const FrameStyle& style, const UiMetrics& m) {
   return n;
 }
 
+// A renderer whose mesh is blue everywhere and whose legend is a black bar.
+struct StandIn {
+  ScreenLayer screen;
+  ColorMapTexture colorMap;
+  Calls& calls;
+
+  void drawMesh(int, const FrameStyle&, int, int) {
+    ++calls.mesh;
+    glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  void buildLegend(OverlayGeometry& ui, const FrameStyle&, int, int) const {
+    ++calls.legend;
+    ui.addRect(W - 20.0f, 20.0f, 10.0f, 100.0f, {0.0f, 0.0f, 0.0f, 1.0f});
+  }
+  std::string defaultTitle() const {
+    ++calls.defaultTitle;
+    return "DEFAULT TITLE";
+  }
+};
+
 Image frame(const FrameStyle& style, bool hasMesh, Calls& calls) {
   OffscreenContext context(W, H);
-  ScreenLayer screen;
-  ColorMapTexture map;
-  drawPicture(
-      style, hasMesh, kMetrics, screen, map, W, H,
-      [&] {
-        ++calls.mesh;
-        glClearColor(0.0f, 0.0f, 1.0f, 1.0f); // the stand-in mesh: blue everywhere
-        glClear(GL_COLOR_BUFFER_BIT);
-      },
-      [&](OverlayGeometry& ui) {
-        ++calls.legend;
-        ui.addRect(W - 20.0f, 20.0f, 10.0f, 100.0f, {0.0f, 0.0f, 0.0f, 1.0f});
-      },
-      [&] {
-        ++calls.defaultTitle;
-        return std::string("DEFAULT TITLE");
-      });
+  StandIn renderer{{}, {}, calls};
+  drawPicture(renderer, 0, style, hasMesh, kMetrics, W, H);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   return readPixels(W, H);
 }
@@ -103,6 +109,17 @@ TEST(PictureFrame, EachPartIsDrawnWhenTheStyleAndTheMeshCallForIt) {
   EXPECT_EQ(calls.defaultTitle, 0);
   EXPECT_EQ(titleInk(image, style, kMetrics), 0);
   EXPECT_EQ(rgb(image.pixel(W - 15, 70)), (std::array<int, 3>{0, 0, 255}));
+}
+
+TEST(PictureFrame, AnEmptyPictureDrawsNothing) {
+  OffscreenContext context(W, H);
+  Calls calls;
+  StandIn renderer{{}, {}, calls};
+  drawPicture(renderer, 0, FrameStyle{}, true, kMetrics, 0, H);
+  drawPicture(renderer, 0, FrameStyle{}, true, kMetrics, W, -1);
+  EXPECT_EQ(calls.mesh, 0);
+  EXPECT_EQ(calls.legend, 0);
+  EXPECT_EQ(calls.defaultTitle, 0);
 }
 
 TEST(ColorRange, DataWhenAutomaticElseTheFixedRange) {

@@ -315,14 +315,10 @@ struct MeshRenderer2::Impl {
     appendColorBar(ui, L, m, lo, hi, overflow, labels, style.textColor);
   }
 
+  std::string defaultTitle() const { return defaultTitle2(iteration, energy, vertexCount, triangleCount); }
+
   void draw(const View2& view, const Style2& style, int width, int height) {
-    if (width <= 0 || height <= 0)
-      return;
-    drawPicture(
-        style, uploaded, uiMetrics2(style), screen, colorMap, width, height,
-        [&] { drawMesh(view, style, width, height); },
-        [&](OverlayGeometry& ui) { buildLegend(ui, style, width, height); },
-        [&] { return defaultTitle2(iteration, energy, vertexCount, triangleCount); });
+    drawPicture(*this, view, style, uploaded, uiMetrics2(style), width, height);
     checkGl("MeshRenderer2::draw");
   }
 };

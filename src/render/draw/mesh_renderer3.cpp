@@ -239,14 +239,12 @@ struct MeshRenderer3::Impl {
     appendColorBar(ui, L, m, lo, hi, rangeOverflow(range, lo, hi), labels, style.textColor);
   }
 
+  std::string defaultTitle() const {
+    return defaultTitle3(mesh->points.size(), mesh->tets.size(), shownTets);
+  }
+
   void draw(const View3& view, const Style3& style, int width, int height) {
-    if (width <= 0 || height <= 0)
-      return;
-    drawPicture(
-        style, hasMesh, uiMetrics3(style), screen, colorMap, width, height,
-        [&] { drawMesh(view, style, width, height); },
-        [&](OverlayGeometry& ui) { buildLegend(ui, style, width, height); },
-        [&] { return defaultTitle3(mesh->points.size(), mesh->tets.size(), shownTets); });
+    drawPicture(*this, view, style, hasMesh, uiMetrics3(style), width, height);
     checkGl("MeshRenderer3::draw");
   }
 };

@@ -27,31 +27,37 @@ struct ScreenLayer {
 void drawScreenLayer(ScreenLayer& screen, const ColorMapTexture& map, const std::string& title,
                      const UiMetrics& m, const glm::vec4& textColor, int width, int height);
 
-// Draws a width x height picture (width, height > 0) into the current
-// framebuffer in the order both mesh renderers share: the background (when
-// style.clear), the mesh (drawMesh(), which sets the depth and blending
-// state it needs; when hasMesh), then over it the colour bar
-// (buildLegend(ui), when style.showLegend) and the title line at the
-// top-left margin (when style.showTitle: style.title, or defaultTitle() when
-// that is empty and there is a mesh). Leaves no program in use.
-template <class Style, class DrawMesh, class BuildLegend, class DefaultTitle>
-void drawPicture(const Style& style, bool hasMesh, const UiMetrics& m, ScreenLayer& screen,
-                 const ColorMapTexture& map, int width, int height, const DrawMesh& drawMesh,
-                 const BuildLegend& buildLegend, const DefaultTitle& defaultTitle) {
+// Draws a width x height picture into the current framebuffer (nothing when
+// a side is not positive) in the order both mesh renderers share: the
+// background (when style.clear), the mesh (when hasMesh; the renderer's
+// drawMesh sets the depth and blending state it needs), then over it the
+// colour bar (when style.showLegend) and the title line at the top-left
+// margin (when style.showTitle: style.title, or the renderer's default title
+// when that is empty and there is a mesh). Leaves no program in use. The
+// Renderer has
+//   ScreenLayer screen; ColorMapTexture colorMap;
+//   void drawMesh(const View&, const Style&, int width, int height);
+//   void buildLegend(OverlayGeometry& ui, const Style&, int width, int height) const;
+//   std::string defaultTitle() const;
+template <class Renderer, class View, class Style>
+void drawPicture(Renderer& r, const View& view, const Style& style, bool hasMesh, const UiMetrics& m,
+                 int width, int height) {
+  if (width <= 0 || height <= 0)
+    return;
   glViewport(0, 0, width, height);
   glDisable(GL_CULL_FACE);
   glDisable(GL_SCISSOR_TEST);
   if (style.clear)
     clearPicture(style.background);
   if (hasMesh)
-    drawMesh();
-  screen.ui.clear();
+    r.drawMesh(view, style, width, height);
+  r.screen.ui.clear();
   if (style.showLegend)
-    buildLegend(screen.ui);
+    r.buildLegend(r.screen.ui, style, width, height);
   std::string title;
   if (style.showTitle)
-    title = !style.title.empty() ? style.title : hasMesh ? defaultTitle() : std::string();
-  drawScreenLayer(screen, map, title, m, style.textColor, width, height);
+    title = !style.title.empty() ? style.title : hasMesh ? r.defaultTitle() : std::string();
+  drawScreenLayer(r.screen, r.colorMap, title, m, style.textColor, width, height);
 }
 
 } // namespace vdt::render
