@@ -1,4 +1,4 @@
-# Dear ImGui panels: read a Snapshot2 and the worker's status and history,
+# Dear ImGui panels: read a snapshot (2D or 3D) and the worker's status and history,
 # emit commands. No GL, no GLFW: the app owns the backend and the renderer.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

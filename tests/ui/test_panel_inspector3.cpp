@@ -10,6 +10,7 @@
 #include "headless_panels.h"
 #include "optim/energy/tet_energy.h"
 #include "optim/worker/worker3.h"
+#include "ui/panels/panels3.h"
 
 #include <gtest/gtest.h>
 #include <imgui.h>
@@ -134,9 +135,9 @@ TEST_F(InspectorPanel3, TypingAnIndexSelectsIt) {
 
 class InspectorInPanels3 : public HeadlessPanels {
 protected:
-  void drawFrame() override { drawPanels3(in_, state_, commands_); }
-  PanelInputs3 in_;
-  PanelState3 state_;
+  void drawFrame() override { drawPanels(in_, state_, commands_); }
+  PanelInputs<3> in_;
+  PanelState<3> state_;
   UiCommands3 commands_;
 };
 

@@ -37,11 +37,11 @@ protected:
     in_.status.initial.energy = energy0_;
     in_.status.energy = energy0_;
   }
-  void drawFrame() override { drawPanels2(in_, state_, commands_); }
+  void drawFrame() override { drawPanels(in_, state_, commands_); }
 
   double energy0_ = 0.0;
-  PanelInputs2 in_;
-  PanelState2 state_;
+  PanelInputs<2> in_;
+  PanelState<2> state_;
   UiCommands2 commands_;
 };
 
@@ -59,8 +59,8 @@ TEST_F(Panels2, RenderARealSnapshot) {
     EXPECT_GT(w->DrawList->VtxBuffer.Size, 0) << name;
   }
   EXPECT_TRUE(commands_.empty()) << "drawing alone asks for nothing";
-  EXPECT_EQ(state_.run.iterations().size(), 1u);
-  EXPECT_TRUE(state_.run.hasInitial());
+  EXPECT_EQ(state_.plots.run.iterations().size(), 1u);
+  EXPECT_TRUE(state_.plots.run.hasInitial());
   // The buttons the next tests click were laid out inside the window.
   EXPECT_FALSE(state_.optimiser.stepRect.empty());
   EXPECT_FALSE(state_.optimiser.playPauseRect.empty());
@@ -238,7 +238,7 @@ TEST_F(Panels2, RunHistoryFollowsIterationsAndResets) {
   Optimizer2 opt(std::move(mesh), {});
   frame();
   std::vector<HistoryRow> history;
-  std::vector<double> minAngles{state_.run.current().angleMinDeg};
+  std::vector<double> minAngles{state_.plots.run.current().angleMinDeg};
   for (int k = 0; k < 3; ++k) {
     const IterationRecord2 r = opt.iterate();
     history.push_back(historyRow(r));
@@ -249,12 +249,12 @@ TEST_F(Panels2, RunHistoryFollowsIterationsAndResets) {
     in_.history = history;
     frame();
     frame(); // the same snapshot again adds nothing
-    minAngles.push_back(state_.run.current().angleMinDeg);
+    minAngles.push_back(state_.plots.run.current().angleMinDeg);
   }
-  EXPECT_EQ(state_.run.iterations(), (std::vector<double>{0, 1, 2, 3}));
-  EXPECT_EQ(state_.run.minAngleDeg(), minAngles);
-  EXPECT_TRUE(state_.run.hasInitial());
-  EXPECT_GE(state_.run.minAngleDeg().back(), state_.run.minAngleDeg().front() - 1e-9)
+  EXPECT_EQ(state_.plots.run.iterations(), (std::vector<double>{0, 1, 2, 3}));
+  EXPECT_EQ(state_.plots.run.minAngleDeg(), minAngles);
+  EXPECT_TRUE(state_.plots.run.hasInitial());
+  EXPECT_GE(state_.plots.run.minAngleDeg().back(), state_.plots.run.minAngleDeg().front() - 1e-9)
       << "the fast scheme improves a random disk's worst angle in its first iterations";
 
   // Reset: the worker publishes a new iteration-0 snapshot.
@@ -262,8 +262,8 @@ TEST_F(Panels2, RunHistoryFollowsIterationsAndResets) {
   in_.history = {};
   in_.status.iteration = 0;
   frame();
-  EXPECT_EQ(state_.run.iterations(), (std::vector<double>{0}));
-  EXPECT_DOUBLE_EQ(state_.run.minAngleDeg()[0], minAngles[0]);
+  EXPECT_EQ(state_.plots.run.iterations(), (std::vector<double>{0}));
+  EXPECT_DOUBLE_EQ(state_.plots.run.minAngleDeg()[0], minAngles[0]);
 }
 
 TEST_F(Panels2, IterationZeroComesWithTheSnapshotWhenNoFrameShowedIt) {
@@ -275,7 +275,7 @@ TEST_F(Panels2, IterationZeroComesWithTheSnapshotWhenNoFrameShowedIt) {
     r = opt.iterate();
   auto later = std::make_shared<Snapshot2>(makeSnapshot2(opt.mesh(), r.iteration, r.energy, r.flippedEdges));
   later->initial = initial;
-  RunHistoryView run;
+  RunHistoryView2 run;
   run.observe(later); // the first snapshot this view sees is iteration 5
   ASSERT_TRUE(run.hasInitial());
   EXPECT_EQ(run.initial().anglesDeg, computeMetrics2(*initial).anglesDeg);
@@ -286,7 +286,7 @@ class OptionSliders : public Panels2, public ::testing::WithParamInterface<float
 protected:
   // Press on a slider at `where` (0 left .. 1 right), drag a little,
   // release; returns the options sent.
-  Optimizer2Options drag(ItemRect OptimiserPanelState2::*slider, float where) {
+  Optimizer2Options drag(ItemRect OptimiserPanelState<Optimizer2Options>::*slider, float where) {
     frame();
     frame();
     ImGuiIO& io = ImGui::GetIO();
@@ -310,7 +310,7 @@ protected:
 
 TEST_P(OptionSliders, ToleranceIsSentOnRelease) {
   state_.optimiser.options.threads = 3;
-  const Optimizer2Options o = drag(&OptimiserPanelState2::tolRect, GetParam());
+  const Optimizer2Options o = drag(&OptimiserPanelState<Optimizer2Options>::tolRect, GetParam());
   EXPECT_GE(o.tol, 1e-16);
   EXPECT_LE(o.tol, 1e-2);
   EXPECT_EQ(o.threads, 3) << "the whole options travel, not just the edited field";
@@ -323,7 +323,7 @@ TEST_P(OptionSliders, StepStaysInItsRangeOnALogScale) {
     commands_.clear();
     state_.optimiser.options.scheme = scheme;
     state_.optimiser.options.step = 0.0;
-    const Optimizer2Options o = drag(&OptimiserPanelState2::stepSliderRect, GetParam());
+    const Optimizer2Options o = drag(&OptimiserPanelState<Optimizer2Options>::stepSliderRect, GetParam());
     const double lo = scheme == Scheme::Thesis ? 1e-6 : 1e-3, hi = scheme == Scheme::Thesis ? 1e-1 : 1.0;
     EXPECT_GE(o.step, lo);
     EXPECT_LE(o.step, hi);

@@ -1,7 +1,6 @@
 // The 3D panels in a headless ImGui context (no GL backend): they draw with
-// a real snapshot, simulated clicks and key presses emit exactly the
-// commands they stand for or change the view settings they name, and the
-// plot series follow the worker's history.
+// a real snapshot, and simulated clicks and key presses emit exactly the
+// commands they stand for or change the view settings they name.
 #include "core/points/scenes.h"
 #include "core/tet/delaunay3.h"
 #include "core/tet/quality3.h"
@@ -12,8 +11,6 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 #include <imgui_internal.h>
-
-#include <numeric>
 
 namespace vdt::ui {
 namespace {
@@ -29,12 +26,12 @@ protected:
     in_.status.initial.energy = 123.0;
     in_.status.energy = 123.0;
     in_.status.initial.minAngleDeg = s->quality.dihedralMinDeg;
-    in_.shownTets = s->quality.simplices / 2;
+    in_.shownElements = s->quality.simplices / 2;
   }
-  void drawFrame() override { drawPanels3(in_, state_, commands_); }
+  void drawFrame() override { drawPanels(in_, state_, commands_); }
 
-  PanelInputs3 in_;
-  PanelState3 state_;
+  PanelInputs<3> in_;
+  PanelState<3> state_;
   UiCommands3 commands_;
 };
 
@@ -136,15 +133,15 @@ TEST_F(Panels3, StepSliderSendsOptionsOnRelease) {
 TEST_F(Panels3, KeysAsIn2DPlusWireframeSliceAndOrbit) {
   settle();
   const KeyMap3 k;
-  pressKey(k.common.playPause);
+  pressKey(k.playPause);
   in_.status.playing = true;
-  pressKey(k.common.playPause);
+  pressKey(k.playPause);
   in_.status.playing = false;
-  pressKey(k.common.stepAlt);
-  pressKey(k.common.step);
-  pressKey(k.common.reset);
-  pressKey(k.common.screenshot);
-  pressKey(k.common.fitView);
+  pressKey(k.stepAlt);
+  pressKey(k.step);
+  pressKey(k.reset);
+  pressKey(k.screenshot);
+  pressKey(k.fitView);
   ASSERT_EQ(commands_.list.size(), 7u);
   EXPECT_TRUE(std::holds_alternative<Play>(commands_.list[0]));
   EXPECT_TRUE(std::holds_alternative<Pause>(commands_.list[1]));
@@ -180,7 +177,7 @@ TEST_F(Panels3, KeysAsIn2DPlusWireframeSliceAndOrbit) {
 TEST_F(Panels3, StepVertexOnlyInTheThesisScheme) {
   settle();
   EXPECT_TRUE(state_.optimiser.stepVertexRect.empty()) << "the fast scheme has no vertex steps";
-  pressKey(state_.keys.common.stepVertex);
+  pressKey(state_.keys.stepVertex);
   EXPECT_EQ(commands_.count<StepVertex>(), 0u);
 
   state_.optimiser.options.scheme = Scheme::Thesis;
@@ -190,7 +187,7 @@ TEST_F(Panels3, StepVertexOnlyInTheThesisScheme) {
   click(state_.optimiser.stepVertexRect.centre());
   EXPECT_EQ(commands_.count<StepVertex>(), 1u);
   commands_.clear();
-  pressKey(state_.keys.common.stepVertex);
+  pressKey(state_.keys.stepVertex);
   EXPECT_EQ(commands_.count<StepVertex>(), 1u);
 }
 
@@ -226,58 +223,16 @@ TEST_F(Panels3, HoverOverTheHistogramShowsATooltip) {
   EXPECT_TRUE(tooltip->Active);
 }
 
-TEST(Panels3Pieces, MergeBinsKeepsTheCounts) {
-  std::vector<std::size_t> bins(180);
-  std::iota(bins.begin(), bins.end(), std::size_t(1));
-  const std::size_t total = std::accumulate(bins.begin(), bins.end(), std::size_t(0));
-  for (int f : {1, 2, 3, 5, 7, 10}) {
-    const auto merged = mergeBins(bins, f);
-    EXPECT_EQ(merged.size(), (180u + std::size_t(f) - 1) / std::size_t(f)) << f;
-    EXPECT_EQ(std::accumulate(merged.begin(), merged.end(), std::size_t(0)), total) << f;
-    EXPECT_EQ(merged[0], std::accumulate(bins.begin(), bins.begin() + f, std::size_t(0))) << f;
-  }
-}
-
-TEST(Panels3Pieces, SeriesStartAtIterationZero) {
-  WorkerStatus st;
-  std::vector<double> x, y;
-  energySeries3(st, {}, false, x, y);
-  EXPECT_TRUE(x.empty()) << "no scene, no curve";
-  st.hasScene = true;
-  st.initial.energy = 10.0;
-  st.initial.minAngleDeg = 1.5;
-  std::vector<HistoryRow> h(2);
-  h[0].iteration = 1;
-  h[0].energy = 12.0;
-  h[0].minAngleDeg = 3.0;
-  h[1].iteration = 2;
-  h[1].energy = 13.0;
-  h[1].minAngleDeg = 4.0;
-  energySeries3(st, h, false, x, y);
-  EXPECT_EQ(x, (std::vector<double>{0, 1, 2}));
-  EXPECT_EQ(y, (std::vector<double>{10, 12, 13}));
-  energySeries3(st, h, true, x, y);
-  EXPECT_EQ(y, (std::vector<double>{3, 1, 0}));
-  minDihedralSeries3(st, h, false, x, y);
-  EXPECT_EQ(x, (std::vector<double>{0, 1, 2}));
-  EXPECT_EQ(y, (std::vector<double>{1.5, 3, 4}));
-  st.initial.fracMinAngleLt10 = 0.25;
-  h[0].fracMinAngleLt10 = 0.125;
-  h[1].fracMinAngleLt10 = 0.0;
-  minDihedralSeries3(st, h, true, x, y);
-  EXPECT_EQ(y, (std::vector<double>{25, 12.5, 0})) << "in percent";
-}
-
 TEST(Panels3Pieces, ColourValuesPickTheNamedArray) {
   TetValues3 v;
   v.minDihedralDeg = {1.0};
   v.energyRatio = {2.0};
   v.radiusRatio = {3.0};
-  EXPECT_EQ(colourValues(v, ColourBy3::MinDihedral)[0], 1.0);
-  EXPECT_EQ(colourValues(v, ColourBy3::EnergyRatio)[0], 2.0);
-  EXPECT_EQ(colourValues(v, ColourBy3::RadiusRatio)[0], 3.0);
-  EXPECT_EQ(colourByMax(ColourBy3::MinDihedral), kRegularTetDihedralDeg);
-  EXPECT_EQ(colourByMax(ColourBy3::RadiusRatio), 1.0);
+  EXPECT_EQ(colourValues3(v, ColourBy3::MinDihedral)[0], 1.0);
+  EXPECT_EQ(colourValues3(v, ColourBy3::EnergyRatio)[0], 2.0);
+  EXPECT_EQ(colourValues3(v, ColourBy3::RadiusRatio)[0], 3.0);
+  EXPECT_EQ(colourByMax3(ColourBy3::MinDihedral), kRegularTetDihedralDeg);
+  EXPECT_EQ(colourByMax3(ColourBy3::RadiusRatio), 1.0);
 }
 
 } // namespace

@@ -1,19 +1,21 @@
 // The arithmetic under the panels: nice ticks, binning, cross ratios from a
 // snapshot's triangles (SPEC §1.2), the quality figures against the quality
-// report of optim/evaluate2, the inspector's numbers, the energy series.
+// report of optim/evaluate2, the inspector's numbers, the energy and
+// minimum-angle series, merged histogram bins.
 #include "core/points/scenes.h"
 #include "core/tri/delaunay2.h"
 #include "core/tri/quality2.h"
 #include "optim/energy/triangle_energy.h"
 #include "optim/report/evaluate2.h"
 #include "optim/worker/snapshot2.h"
-#include "ui/panels/panel_energy.h"
+#include "ui/panels/panel_plots.h"
 #include "ui/panels/snapshot_metrics2.h"
 #include "ui/widgets/plot_widget.h"
 
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <numeric>
 #include <random>
 
 namespace vdt::ui {
@@ -214,14 +216,56 @@ TEST(EnergySeries, DeficitToTheBestEnergy) {
   st.initial.energy = 10.0;
   const std::vector<HistoryRow> h{{1, 11.0, 0, 0, 0}, {2, 11.5, 0, 0, 0}, {3, 11.75, 0, 0, 0}};
   std::vector<double> x, y;
-  energySeries2(st, h, false, x, y);
+  energySeries(st, h, false, x, y);
   EXPECT_EQ(x, (std::vector<double>{0, 1, 2, 3}));
   EXPECT_EQ(y, (std::vector<double>{10.0, 11.0, 11.5, 11.75}));
-  energySeries2(st, h, true, x, y);
+  energySeries(st, h, true, x, y);
   EXPECT_EQ(y, (std::vector<double>{1.75, 0.75, 0.25, 0.0})) << "the 0 is left for the log plot to drop";
   st.hasScene = false;
-  energySeries2(st, h, false, x, y);
+  energySeries(st, h, false, x, y);
   EXPECT_TRUE(x.empty());
+}
+
+TEST(MergeBins, KeepTheCounts) {
+  std::vector<std::size_t> bins(180);
+  std::iota(bins.begin(), bins.end(), std::size_t(1));
+  const std::size_t total = std::accumulate(bins.begin(), bins.end(), std::size_t(0));
+  for (int f : {1, 2, 3, 5, 7, 10}) {
+    const auto merged = mergeBins(bins, f);
+    EXPECT_EQ(merged.size(), (180u + std::size_t(f) - 1) / std::size_t(f)) << f;
+    EXPECT_EQ(std::accumulate(merged.begin(), merged.end(), std::size_t(0)), total) << f;
+    EXPECT_EQ(merged[0], std::accumulate(bins.begin(), bins.begin() + f, std::size_t(0))) << f;
+  }
+}
+
+TEST(IterationSeries, StartAtIterationZero) {
+  WorkerStatus st;
+  std::vector<double> x, y;
+  energySeries(st, {}, false, x, y);
+  EXPECT_TRUE(x.empty()) << "no scene, no curve";
+  st.hasScene = true;
+  st.initial.energy = 10.0;
+  st.initial.minAngleDeg = 1.5;
+  std::vector<HistoryRow> h(2);
+  h[0].iteration = 1;
+  h[0].energy = 12.0;
+  h[0].minAngleDeg = 3.0;
+  h[1].iteration = 2;
+  h[1].energy = 13.0;
+  h[1].minAngleDeg = 4.0;
+  energySeries(st, h, false, x, y);
+  EXPECT_EQ(x, (std::vector<double>{0, 1, 2}));
+  EXPECT_EQ(y, (std::vector<double>{10, 12, 13}));
+  energySeries(st, h, true, x, y);
+  EXPECT_EQ(y, (std::vector<double>{3, 1, 0}));
+  minAngleSeries(st, h, false, x, y);
+  EXPECT_EQ(x, (std::vector<double>{0, 1, 2}));
+  EXPECT_EQ(y, (std::vector<double>{1.5, 3, 4}));
+  st.initial.fracMinAngleLt10 = 0.25;
+  h[0].fracMinAngleLt10 = 0.125;
+  h[1].fracMinAngleLt10 = 0.0;
+  minAngleSeries(st, h, true, x, y);
+  EXPECT_EQ(y, (std::vector<double>{25, 12.5, 0})) << "in percent";
 }
 
 } // namespace

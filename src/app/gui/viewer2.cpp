@@ -68,9 +68,9 @@ private:
   }
 
   void buildUi() override {
-    ui::PanelInputs2 in{snapshot_, status_, history_, message_, messageIsError_};
+    ui::PanelInputs<2> in{snapshot_, status_, history_, message_, messageIsError_};
     commands_.clear();
-    ui::drawPanels2(in, panels_, commands_);
+    ui::drawPanels(in, panels_, commands_);
     handleMouse();
     drawGradientArrows();
     drawVertexStep();
@@ -259,7 +259,7 @@ private:
   render::MeshRenderer2 renderer_;
   render::View2 view_;
   bool needFit_ = true;
-  ui::PanelState2 panels_;
+  ui::PanelState<2> panels_;
   ui::UiCommands2 commands_;   // of the frame drawn last
   ui::PointerGesture gesture_; // the press on the mesh in progress, window coordinates
 };

@@ -74,9 +74,9 @@ private:
   }
 
   void buildUi() override {
-    ui::PanelInputs3 in{snapshot_, status_, history_, message_, messageIsError_, renderer_.visibleTets()};
+    ui::PanelInputs<3> in{snapshot_, status_, history_, message_, messageIsError_, renderer_.visibleTets()};
     commands_.clear();
-    ui::drawPanels3(in, panels_, commands_);
+    ui::drawPanels(in, panels_, commands_);
     handleMouse();
     upload(); // the panels may have changed what is coloured by
     drawSelection();
@@ -108,7 +108,7 @@ private:
     if (!snapshot_)
       return;
     const ui::ColourBy3 colour = panels_.view.colourBy;
-    const std::vector<double>& values = ui::colourValues(*snapshot_->values, colour);
+    const std::vector<double>& values = ui::colourValues3(*snapshot_->values, colour);
     if (!uploaded_ || snapshot_->mesh != uploaded_->mesh)
       renderer_.setMesh(snapshot_->mesh, snapshot_->neighbours, values);
     else if (snapshot_->values != uploaded_->values || colour != uploadedColour_)
@@ -127,10 +127,10 @@ private:
     s.geometry.filter.enabled = v.filter;
     s.geometry.filter.threshold = double(v.threshold());
     s.geometry.filter.showBelow = true; // every quantity here is worse when smaller
-    s.quantityName = ui::colourByName(v.colourBy);
+    s.quantityName = ui::colourByName3(v.colourBy);
     s.autoRange = false;
     s.rangeLo = 0.0;
-    s.rangeHi = ui::colourByMax(v.colourBy);
+    s.rangeHi = ui::colourByMax3(v.colourBy);
     s.showEdges = v.wireframe;
     s.showLegend = v.showLegend;
     s.uiScale = static_cast<float>(contentScale() * scale);
@@ -214,7 +214,7 @@ private:
     const render::PixelRect r = meshRect(1.0);
     if (r.width < 16 || r.height < 16)
       return;
-    const std::vector<double>& values = ui::colourValues(*snapshot_->values, panels_.view.colourBy);
+    const std::vector<double>& values = ui::colourValues3(*snapshot_->values, panels_.view.colourBy);
     panels_.view.selectedTet =
         render::pickTetAtPixel(*snapshot_->mesh, values, style().geometry, renderer_.bounds(), view_,
                                toPixel(at), int(r.width), int(r.height));
@@ -377,7 +377,7 @@ private:
   render::MeshRenderer3 renderer_;
   render::View3 view_;
   bool needFit_ = true;
-  ui::PanelState3 panels_;
+  ui::PanelState<3> panels_;
   SnapshotPtr3 uploaded_; // what the renderer holds
   ui::ColourBy3 uploadedColour_ = ui::ColourBy3::MinDihedral;
   ui::UiCommands3 commands_;      // of the frame drawn last

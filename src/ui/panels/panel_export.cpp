@@ -19,32 +19,21 @@ ExportRequests drawExportControls(ExportPanelState& state, const char* meshToolt
   }
 
   const float buttonW = ImGui::CalcTextSize("Export history").x + 2.0f * ImGui::GetStyle().FramePadding.x;
-  const float fieldW = -buttonW - ImGui::GetStyle().ItemSpacing.x;
-  ImGui::SetNextItemWidth(fieldW);
-  ImGui::InputText("##meshpath", &state.meshPath);
-  if (meshTooltip)
-    itemTooltip(meshTooltip);
-  ImGui::SameLine();
-  ImGui::BeginDisabled(state.meshPath.empty());
-  r.mesh = ImGui::Button("Export mesh", ImVec2(buttonW, 0.0f));
-  ImGui::EndDisabled();
-
-  ImGui::SetNextItemWidth(fieldW);
-  ImGui::InputText("##historypath", &state.historyPath);
-  if (historyTooltip)
-    itemTooltip(historyTooltip);
-  ImGui::SameLine();
-  ImGui::BeginDisabled(state.historyPath.empty());
-  r.history = ImGui::Button("Export history", ImVec2(buttonW, 0.0f));
-  ImGui::EndDisabled();
+  // A path field and its button, which an empty path disables.
+  auto pathRow = [&](const char* id, std::string& path, const char* tooltip, const char* button) {
+    ImGui::SetNextItemWidth(-buttonW - ImGui::GetStyle().ItemSpacing.x);
+    ImGui::InputText(id, &path);
+    if (tooltip)
+      itemTooltip(tooltip);
+    ImGui::SameLine();
+    ImGui::BeginDisabled(path.empty());
+    const bool clicked = ImGui::Button(button, ImVec2(buttonW, 0.0f));
+    ImGui::EndDisabled();
+    return clicked;
+  };
+  r.mesh = pathRow("##meshpath", state.meshPath, meshTooltip, "Export mesh");
+  r.history = pathRow("##historypath", state.historyPath, historyTooltip, "Export history");
   return r;
-}
-
-void drawExportPanel(ExportPanelState& state, UiCommands2& out) {
-  const ExportRequests r =
-      drawExportControls(state, "The format follows the extension: .off .obj .ply",
-                         "iteration,energy,max_displacement,flips,seconds (as history.csv of vdt optimize)");
-  pushExportCommands(r, state, out);
 }
 
 } // namespace vdt::ui

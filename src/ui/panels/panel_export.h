@@ -1,6 +1,6 @@
 #pragma once
-// Screenshot, mesh and history export; the app writes the files. Shared with
-// the 3D panels, which name other mesh formats.
+// Screenshot, mesh and history export; the app writes the files. Each
+// dimension names its mesh formats.
 #include "ui/panels/ui_commands.h"
 #include "ui/widgets/panel_common.h"
 
@@ -16,16 +16,12 @@ struct ExportPanelState {
   ItemRect screenshotRect;
 };
 
-// Draws into the current window.
-void drawExportPanel(ExportPanelState& state, UiCommands2& out);
-
-// --- Shared pieces ------------------------------------------------------------
-
 struct ExportRequests {
   bool screenshot = false, mesh = false, history = false;
 };
 
-// The panel's widgets; the tooltips name the formats (null: none).
+// The panel's widgets, into the current window; the tooltips name the
+// formats (null: none).
 ExportRequests drawExportControls(ExportPanelState& state, const char* meshTooltip,
                                   const char* historyTooltip);
 

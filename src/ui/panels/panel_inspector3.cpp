@@ -3,6 +3,7 @@
 #include "core/tet/quality3.h"
 #include "core/tet/tet_numbering.h"
 #include "optim/energy/tet_energy.h"
+#include "ui/panels/panel_inspector.h"
 
 #include <glm/geometric.hpp>
 
@@ -16,6 +17,37 @@ namespace {
 
 double degrees(double radians) {
   return radians * (180.0 / std::numbers::pi);
+}
+
+constexpr InspectorLabels kLabels{"tet", "00000000", "Click a tet in the view, or type its index (-1: none).",
+                                  "none selected - click a tet"};
+
+void drawTet(const TetInspection& t) {
+  drawInspectorTable("##tetvertices", {"vertex", "x, y, z"}, 4, [&](std::size_t i) {
+    cellText(0, "%zu: %u%s", i, t.vertices[i], t.boundary[i] ? " hull" : "");
+    cellText(1, "%.5g, %.5g, %.5g", t.positions[i].x, t.positions[i].y, t.positions[i].z);
+  });
+  drawInspectorTable("##tetgradients", {"vertex", "dE/dp", "length"}, 4, [&](std::size_t i) {
+    const glm::dvec3& g = t.gradient[i];
+    cellText(0, "%zu", i);
+    cellText(1, "%.3g, %.3g, %.3g", g.x, g.y, g.z);
+    cellText(2, "%.3g", glm::length(g));
+  });
+  // The 10 angles of the ideal 4-simplex: the energy is 4π²/3 − (π/3)·Σ.
+  drawInspectorTable("##tetangles", {"edge", "dihedral (deg)", "face", "phi (deg)"}, 6, [&](std::size_t k) {
+    cellText(0, "%d%d", kEdgeVertex[k][0], kEdgeVertex[k][1]);
+    cellText(1, "%.4f", t.dihedralDeg[k]);
+    if (k < 4) {
+      cellText(2, "opp. %zu", k);
+      cellText(3, "%.4f", t.phiDeg[k]);
+    }
+  });
+  drawElementEnergy(
+      t.energy, t.energyRatio,
+      "The volume of the ideal hyperbolic 4-simplex over the tet; the ratio is to the regular tet's.");
+  ImGui::Text("min sine %.4f   vol-length %.4f   radius ratio %.4f", t.minSine, t.volumeLength,
+              t.radiusRatio);
+  itemTooltip("Regular tet: min sine 2*sqrt(2)/3 = 0.9428, volume-length 1, radius ratio 3r/R 1.");
 }
 
 } // namespace
@@ -53,83 +85,9 @@ TetInspection inspectTet(const Snapshot3& s, int tet) {
 }
 
 bool drawInspectorPanel3(const Snapshot3* s, ViewSettings3& view, ItemRect* fieldRect) {
-  const int count = s && s->mesh ? int(s->mesh->tets.size()) : 0;
-  ImGui::SetNextItemWidth(ImGui::CalcTextSize("00000000").x + 2.0f * ImGui::GetFrameHeight());
-  if (ImGui::InputInt("tet", &view.selectedTet))
-    view.selectedTet = std::clamp(view.selectedTet, -1, count - 1);
-  if (fieldRect)
-    *fieldRect = lastFrameRect("tet");
-  itemTooltip("Click a tet in the view, or type its index (-1: none).");
-  ImGui::SameLine();
-  ImGui::Checkbox("gradient arrows", &view.showGradients);
-
-  const TetInspection t = s ? inspectTet(*s, view.selectedTet) : TetInspection{};
-  if (!t.valid) {
-    ImGui::TextDisabled("none selected - click a tet");
-    return false;
-  }
-  const ImGuiTableFlags flags =
-      ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit;
-  // Two narrow tables rather than one wide one: the panel is a side column.
-  if (ImGui::BeginTable("##tetvertices", 2, flags)) {
-    ImGui::TableSetupColumn("vertex");
-    ImGui::TableSetupColumn("x, y, z");
-    ImGui::TableHeadersRow();
-    for (std::size_t i = 0; i < 4; ++i) {
-      ImGui::TableNextRow();
-      ImGui::TableSetColumnIndex(0);
-      ImGui::Text("%zu: %u%s", i, t.vertices[i], t.boundary[i] ? " hull" : "");
-      ImGui::TableSetColumnIndex(1);
-      ImGui::Text("%.5g, %.5g, %.5g", t.positions[i].x, t.positions[i].y, t.positions[i].z);
-    }
-    ImGui::EndTable();
-  }
-  if (ImGui::BeginTable("##tetgradients", 3, flags)) {
-    ImGui::TableSetupColumn("vertex");
-    ImGui::TableSetupColumn("dE/dp");
-    ImGui::TableSetupColumn("length");
-    ImGui::TableHeadersRow();
-    for (std::size_t i = 0; i < 4; ++i) {
-      ImGui::TableNextRow();
-      ImGui::TableSetColumnIndex(0);
-      ImGui::Text("%zu", i);
-      ImGui::TableSetColumnIndex(1);
-      const glm::dvec3& g = t.gradient[i];
-      ImGui::Text("%.3g, %.3g, %.3g", g.x, g.y, g.z);
-      ImGui::TableSetColumnIndex(2);
-      ImGui::Text("%.3g", glm::length(g));
-    }
-    ImGui::EndTable();
-  }
-  // The 10 angles of the ideal 4-simplex: the energy is 4π²/3 − (π/3)·Σ.
-  if (ImGui::BeginTable("##tetangles", 4, flags)) {
-    ImGui::TableSetupColumn("edge");
-    ImGui::TableSetupColumn("dihedral (deg)");
-    ImGui::TableSetupColumn("face");
-    ImGui::TableSetupColumn("phi (deg)");
-    ImGui::TableHeadersRow();
-    for (std::size_t k = 0; k < 6; ++k) {
-      ImGui::TableNextRow();
-      ImGui::TableSetColumnIndex(0);
-      ImGui::Text("%d%d", kEdgeVertex[k][0], kEdgeVertex[k][1]);
-      ImGui::TableSetColumnIndex(1);
-      ImGui::Text("%.4f", t.dihedralDeg[k]);
-      if (k < 4) {
-        ImGui::TableSetColumnIndex(2);
-        ImGui::Text("opp. %zu", k);
-        ImGui::TableSetColumnIndex(3);
-        ImGui::Text("%.4f", t.phiDeg[k]);
-      }
-    }
-    ImGui::EndTable();
-  }
-  ImGui::Text("energy %.10f   ratio %.6f", t.energy, t.energyRatio);
-  itemTooltip(
-      "The volume of the ideal hyperbolic 4-simplex over the tet; the ratio is to the regular tet's.");
-  ImGui::Text("min sine %.4f   vol-length %.4f   radius ratio %.4f", t.minSine, t.volumeLength,
-              t.radiusRatio);
-  itemTooltip("Regular tet: min sine 2*sqrt(2)/3 = 0.9428, volume-length 1, radius ratio 3r/R 1.");
-  return true;
+  return drawInspector(
+      kLabels, s && s->mesh ? int(s->mesh->tets.size()) : 0, view.selectedTet, view.showGradients, fieldRect,
+      [&](int tet) { return s ? inspectTet(*s, tet) : TetInspection{}; }, drawTet);
 }
 
 } // namespace vdt::ui

@@ -2,9 +2,10 @@
 // The selected tet of the 3D visualiser: its vertices, the 10 angles of the
 // ideal hyperbolic 4-simplex over it (6 dihedral, 4 φ_i), its energy and
 // energy ratio, the quality measures, and the energy gradient at each vertex
-// (the app draws those as arrows).
+// (the app draws those as arrows), in the inspector frame of
+// panel_inspector.h.
 #include "optim/worker/snapshot3.h"
-#include "ui/panels/panels3.h"
+#include "ui/panels/ui_commands3.h"
 #include "ui/widgets/panel_common.h"
 
 #include <array>

@@ -169,13 +169,4 @@ void drawWorkerProblems(bool hasScene, const std::string& error) {
   }
 }
 
-void drawOptimiserPanel2(const WorkerStatus& status, OptimiserPanelState2& state, UiCommands2& out) {
-  drawOptimiserControls<SetOptions2>(status, state, out,
-                                     "fast: all vertices at once, L-BFGS + line search.\n"
-                                     "thesis: Algorithm 2, vertex by vertex, normalised gradient step.");
-  ImGui::Text("iterations %d   %s", status.iteration, phaseName(status.phase));
-  ImGui::Text("converged: %s", status.converged ? "yes" : "no");
-  drawWorkerProblems(status.hasScene, status.error);
-}
-
 } // namespace vdt::ui

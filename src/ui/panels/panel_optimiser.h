@@ -1,7 +1,9 @@
 #pragma once
-// Play/Pause, Step, Reset, the optimiser's options and the worker's state.
-// The pieces other than drawOptimiserPanel2 are shared with the 3D panels.
-#include "optim/worker/worker2.h"
+// Play/Pause, Step, Reset, the optimiser's options and the worker's state,
+// for the options of either dimension (Optimizer2Options, Optimizer3Options:
+// their fields of the same name).
+#include "optim/scheme/scheme.h"
+#include "optim/worker/optimization_worker.h"
 #include "ui/panels/ui_commands.h"
 #include "ui/widgets/panel_common.h"
 
@@ -9,20 +11,15 @@
 
 namespace vdt::ui {
 
-struct OptimiserPanelState2 {
+template <class Options> struct OptimiserPanelState {
   // The UI's copy of the options: the app sets it once (to what it gave the
-  // worker); every change here is sent as SetOptions2.
-  Optimizer2Options options;
+  // worker); every change here is sent as SetOptions (sliders on release).
+  Options options;
   int stepCount = 1; // iterations per Step click or key press
   int perFrame = 0;  // iterations per frame while playing; 0: as fast as possible
   ItemRect playPauseRect, stepRect, resetRect, stepVertexRect, schemeRect, perFrameRect;
   ItemRect stepSliderRect, tolRect; // the sliders' frames, without their labels
 };
-
-// Draws into the current window.
-void drawOptimiserPanel2(const WorkerStatus& status, OptimiserPanelState2& state, UiCommands2& out);
-
-// --- Shared pieces ------------------------------------------------------------
 
 // Which of Play/Pause, Step and Reset the user asked for this frame, by
 // button or by key.
@@ -55,8 +52,7 @@ void pushRunCommands(const RunRequests& r, bool playing, int stepCount, int perF
     out.push(Reset{});
 }
 
-// The scheme, step ε and tolerance controls of Optimizer2Options and
-// Optimizer3Options (their fields of the same name). True when a change is
+// The scheme, step ε and tolerance controls of the options. True when a change is
 // to be sent: a scheme change at once, the sliders when released, not while
 // dragging (every change rebuilds the optimiser and empties its L-BFGS
 // memory).
@@ -76,12 +72,13 @@ bool drawStepVertexButton(bool thesis, ItemRect& rect);
 
 const char* phaseName(WorkerPhase p);
 
-// The controls the 2D and 3D optimiser panels share, in their order: run
-// buttons, Step vertex (thesis scheme), scheme options and threads. A change
-// of the options is sent as SetOptionsCommand{state.options}. The caller
-// draws its status lines after them.
-template <class SetOptionsCommand, class Status, class State, class Commands>
-void drawOptimiserControls(const Status& status, State& state, Commands& out, const char* schemeTooltip) {
+// The optimiser panel's controls, in their order: run buttons, Step vertex
+// (thesis scheme), scheme options and threads. A change of the options is
+// sent as SetOptions{state.options}. The caller draws its status lines after
+// them.
+template <class Options, class Commands>
+void drawOptimiserControls(const WorkerStatus& status, OptimiserPanelState<Options>& state, Commands& out,
+                           const char* schemeTooltip) {
   ImGui::BeginDisabled(!status.hasScene);
   // Drawn first: the buttons may change stepCount and perFrame this frame.
   const RunRequests run =
@@ -97,7 +94,7 @@ void drawOptimiserControls(const Status& status, State& state, Commands& out, co
                                 {&state.schemeRect, &state.stepSliderRect, &state.tolRect});
   send |= drawThreadsOption(o.threads);
   if (send)
-    out.push(SetOptionsCommand{o});
+    out.push(SetOptions<Options>{o});
 }
 
 // "no scene loaded" and the worker's last error, under the status line.

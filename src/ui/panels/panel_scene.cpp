@@ -3,15 +3,8 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
-#include <array>
 
 namespace vdt::ui {
-
-namespace {
-// The 2D domains of SPEC §2 (scenes.h).
-constexpr std::array<const char*, 3> kDomains{"disk", "disk-ring", "square"};
-constexpr std::array<const char*, 3> kColourBy{"energy ratio", "min angle", "radius ratio 2r/R"};
-} // namespace
 
 bool drawSceneSpec(SceneSpec& spec, const SceneChoices& choices, float labelW, ItemRect& regenerateRect,
                    ItemRect& otherDimensionRect) {
@@ -70,33 +63,6 @@ bool drawLoadRow(std::string& path, const char* hint, const char* tooltip, ItemR
   loadRect = lastItemRect();
   ImGui::EndDisabled();
   return load;
-}
-
-void drawScenePanel2(ScenePanelState2& state, ViewSettings2& view, UiCommands2& out) {
-  const float labelW = ImGui::CalcTextSize("colour by").x + ImGui::GetStyle().ItemInnerSpacing.x;
-  if (drawSceneSpec(state.spec, {kDomains, nullptr, 3, 100'000'000, "Number of random points.", 2, "cube"},
-                    labelW, state.regenerateRect, state.otherDimensionRect))
-    out.push(Regenerate{state.spec});
-  if (drawLoadRow(
-          state.path, "mesh or points file",
-          ".off .obj .ply meshes (re-triangulated), .xyz .txt .node points; or drop a file on the window.",
-          state.pathRect, state.loadRect))
-    out.push(LoadFile{state.path});
-
-  ImGui::Separator();
-  int colour = int(view.colourBy);
-  ImGui::SetNextItemWidth(-labelW);
-  if (ImGui::Combo("colour by", &colour, kColourBy.data(), int(kColourBy.size())))
-    view.colourBy = ColourBy2(colour);
-  ImGui::Checkbox("edges", &view.showEdges);
-  ImGui::SameLine();
-  ImGui::Checkbox("fixed vertices", &view.showFixed);
-  ImGui::Checkbox("flipped edges", &view.showFlipped);
-  itemTooltip("Highlight the edges flipped in the last iteration.");
-  ImGui::SameLine();
-  ImGui::Checkbox("legend", &view.showLegend);
-  if (ImGui::Button("Fit view (F)"))
-    out.push(FitView{});
 }
 
 } // namespace vdt::ui

@@ -1,6 +1,7 @@
 #pragma once
-// The scene (built-in point set or a file) and what the view shows. The
-// scene and file rows are shared with the 3D panels.
+// The scene: a built-in point set (the dimension, domain, N and seed) or a
+// file. Each dimension gives its choices (panels2.cpp, panels3.cpp).
+#include "core/points/scenes.h"
 #include "ui/panels/ui_commands.h"
 #include "ui/widgets/panel_common.h"
 
@@ -9,19 +10,14 @@
 
 namespace vdt::ui {
 
-struct ScenePanelState2 {
+struct ScenePanelState {
   SceneSpec spec;   // the app may set it to the scene it started with
   std::string path; // file to load
   ItemRect regenerateRect, pathRect, loadRect, otherDimensionRect;
 };
 
-// Draws into the current window.
-void drawScenePanel2(ScenePanelState2& state, ViewSettings2& view, UiCommands2& out);
-
-// --- Shared pieces ------------------------------------------------------------
-
 // What a built-in scene may be: its domains (the combo's entries) and the
-// point counts allowed.
+// point counts allowed; and what may be loaded.
 struct SceneChoices {
   std::span<const char* const> domains;
   const char* domainTooltip; // null: none
@@ -29,6 +25,8 @@ struct SceneChoices {
   const char* nTooltip;
   int dimension;                    // 2 or 3: the window's
   const char* otherDimensionDomain; // the domain a switch to the other dimension starts with
+  const char* loadHint;             // in the empty path field
+  const char* loadTooltip;          // the file formats
 };
 
 // The dimension (2D / 3D), domain, N and seed, then Regenerate, fields
@@ -43,5 +41,14 @@ bool drawSceneSpec(SceneSpec& spec, const SceneChoices& choices, float labelW, I
 // field, with a path.
 bool drawLoadRow(std::string& path, const char* hint, const char* tooltip, ItemRect& pathRect,
                  ItemRect& loadRect);
+
+// Both, into the current window, sending Regenerate or LoadFile.
+template <class Commands>
+void drawScenePanel(ScenePanelState& state, const SceneChoices& choices, float labelW, Commands& out) {
+  if (drawSceneSpec(state.spec, choices, labelW, state.regenerateRect, state.otherDimensionRect))
+    out.push(Regenerate{state.spec});
+  if (drawLoadRow(state.path, choices.loadHint, choices.loadTooltip, state.pathRect, state.loadRect))
+    out.push(LoadFile{state.path});
+}
 
 } // namespace vdt::ui

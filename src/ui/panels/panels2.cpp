@@ -2,83 +2,100 @@
 
 #include "ui/panels/panel_inspector2.h"
 #include "ui/panels/panel_statistics2.h"
+#include "ui/panels/panels_impl.h"
+
+#include <array>
 
 namespace vdt::ui {
 
-void handleShortcuts2(const PanelInputs2& in, PanelState2& state, UiCommands2& out) {
-  const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantCaptureKeyboard || io.KeyCtrl || io.KeyAlt || io.KeySuper)
-    return;
-  const KeyMap& k = state.keys;
-  if (in.status.hasScene) {
-    pushRunCommands(runKeysPressed(k), in.status.playing, state.optimiser.stepCount, state.optimiser.perFrame,
-                    out);
-    if (state.optimiser.options.scheme == Scheme::Thesis && keyPressed(k.stepVertex, true))
-      out.push(StepVertex{});
-  }
-  if (keyPressed(k.screenshot, false))
-    out.push(Screenshot{state.exporting.scale, state.exporting.withPanels});
-  if (keyPressed(k.fitView, false))
+namespace {
+
+// The 2D domains of SPEC §2 (scenes.h).
+constexpr std::array<const char*, 3> kDomains{"disk", "disk-ring", "square"};
+constexpr std::array<const char*, 3> kColourBy{"energy ratio", "min angle", "radius ratio 2r/R"};
+
+} // namespace
+
+void drawViewPanel2(ViewSettings2& view, ViewPanelState2& rects, float labelW, UiCommands2& out) {
+  int colour = int(view.colourBy);
+  ImGui::SetNextItemWidth(-labelW);
+  if (ImGui::Combo("colour by", &colour, kColourBy.data(), int(kColourBy.size())))
+    view.colourBy = ColourBy2(colour);
+  ImGui::Checkbox("edges", &view.showEdges);
+  ImGui::SameLine();
+  ImGui::Checkbox("fixed vertices", &view.showFixed);
+  ImGui::Checkbox("flipped edges", &view.showFlipped);
+  itemTooltip("Highlight the edges flipped in the last iteration.");
+  ImGui::SameLine();
+  ImGui::Checkbox("legend", &view.showLegend);
+  if (ImGui::Button("Fit view (F)"))
     out.push(FitView{});
+  rects.fitRect = lastItemRect();
 }
 
-void drawPanels2(const PanelInputs2& in, PanelState2& state, UiCommands2& out) {
-  state.run.observe(in.snapshot);
-  const Snapshot2* snap = in.snapshot.get();
+template <>
+const PanelTexts PanelParts<2>::texts{
+    "thesis: Algorithm 2, vertex by vertex, normalised gradient step.",
+    ImGuiTreeNodeFlags_DefaultOpen,
+    "vdt_mesh.off",
+    ".off .obj .ply",
+    "iteration,energy,max_displacement,flips,seconds (as history.csv of vdt optimize)",
+    "Ctrl+Q quit. Mouse: click inspects a triangle, drag pans, wheel zooms."};
 
-  const bool relayout = updateLayout(state.layout, state.layoutDisplaySize);
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse;
+template <>
+const SceneChoices PanelParts<2>::sceneChoices{
+    kDomains,
+    nullptr,
+    3,
+    100'000'000,
+    "Number of random points.",
+    2,
+    "cube",
+    "mesh or points file",
+    ".off .obj .ply meshes (re-triangulated), .xyz .txt .node points; or drop a file on the window."};
 
-  placeWindow(state.layout.controls, relayout);
-  if (ImGui::Begin("Controls", nullptr, flags)) {
-    if (ImGui::CollapsingHeader("Optimiser", ImGuiTreeNodeFlags_DefaultOpen))
-      drawOptimiserPanel2(in.status, state.optimiser, out);
-    if (ImGui::CollapsingHeader("Scene and view", ImGuiTreeNodeFlags_DefaultOpen))
-      drawScenePanel2(state.scene, state.view, out);
-    if (ImGui::CollapsingHeader("Export", ImGuiTreeNodeFlags_DefaultOpen))
-      drawExportPanel(state.exporting, out);
-    drawMessage(in.message, in.messageIsError);
-    drawKeysHint(
-        "Keys: Space play/pause, N or Right step, V vertex step (thesis), R reset, S screenshot, F fit view, "
-        "Ctrl+Q quit. "
-        "Mouse: click inspects a triangle, drag pans, wheel zooms.");
-  }
-  ImGui::End();
-
-  placeWindow(state.layout.details, relayout);
-  if (ImGui::Begin("Mesh", nullptr, flags)) {
-    if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen))
-      drawStatisticsPanel2(snap, state.run.current(), in.history);
-    if (ImGui::CollapsingHeader("Inspector", ImGuiTreeNodeFlags_DefaultOpen))
-      drawInspectorPanel2(snap, state.view);
-  }
-  ImGui::End();
-
-  placeWindow(state.layout.plots, relayout);
-  // The plots take the height there is; a scrollbar would only ever show
-  // the cells' bottom padding.
-  if (ImGui::Begin("Plots", nullptr,
-                   flags | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
-    if (ImGui::BeginTable("##plots", 3, ImGuiTableFlags_Resizable | ImGuiTableFlags_BordersInnerV)) {
-      ImGui::TableNextRow();
-      ImGui::TableSetColumnIndex(0);
-      ImGui::PushID("energy");
-      drawEnergyPanel2(in.status, in.history, state.run, snap, state.energy);
-      ImGui::PopID();
-      ImGui::TableSetColumnIndex(1);
-      ImGui::PushID("angles");
-      drawAngleHistogram(state.run, state.histograms);
-      ImGui::PopID();
-      ImGui::TableSetColumnIndex(2);
-      ImGui::PushID("rho");
-      drawCrossRatioHistogram(state.run, state.histograms);
-      ImGui::PopID();
-      ImGui::EndTable();
-    }
-  }
-  ImGui::End();
-
-  handleShortcuts2(in, state, out);
+template <> void PanelParts<2>::beginFrame(const PanelInputs<2>& in, PanelState<2>& state) {
+  state.plots.run.observe(in.snapshot);
 }
+
+template <> void PanelParts<2>::drawRunStatus(const WorkerStatus& status) {
+  ImGui::Text("iterations %d   %s", status.iteration, phaseName(status.phase));
+  ImGui::Text("converged: %s", status.converged ? "yes" : "no");
+}
+
+template <> void PanelParts<2>::drawSceneAndView(PanelState<2>& state, UiCommands2& out) {
+  if (!ImGui::CollapsingHeader("Scene and view", ImGuiTreeNodeFlags_DefaultOpen))
+    return;
+  const float labelW = ImGui::CalcTextSize("colour by").x + ImGui::GetStyle().ItemInnerSpacing.x;
+  drawScenePanel(state.scene, sceneChoices, labelW, out);
+  ImGui::Separator();
+  drawViewPanel2(state.view, state.viewRects, labelW, out);
+}
+
+template <> void PanelParts<2>::drawStatistics(const PanelInputs<2>& in, const PanelState<2>& state) {
+  drawStatisticsPanel2(in.snapshot.get(), state.plots.run.current(), in.history);
+}
+
+template <> bool PanelParts<2>::drawInspector(const Snapshot2* s, ViewSettings2& view, ItemRect* fieldRect) {
+  return drawInspectorPanel2(s, view, fieldRect);
+}
+
+template <> void PanelParts<2>::drawPlot(int column, const PanelInputs<2>& in, PanelState<2>& state) {
+  PlotsState2& p = state.plots;
+  if (column == 0)
+    drawEnergyPanel2(in.status, in.history, p.run, in.snapshot.get(), p.energy);
+  else if (column == 1)
+    drawAngleHistogram2(p.run, p.histograms);
+  else
+    drawCrossRatioHistogram2(p.run, p.histograms);
+}
+
+template <> bool PanelParts<2>::viewShortcuts(PanelState<2>&, UiCommands2&) {
+  return false; // the 2D view has no keys of its own
+}
+
+template PanelState<2>::PanelState();
+template void drawPanels<2>(const PanelInputs<2>&, PanelState<2>&, UiCommands2&);
+template void handleShortcuts<2>(const PanelInputs<2>&, PanelState<2>&, UiCommands2&);
 
 } // namespace vdt::ui

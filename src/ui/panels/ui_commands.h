@@ -1,9 +1,10 @@
 #pragma once
 // What the panels hand back to the app: the commands the user gave this
-// frame, in the order given, and the view settings the panels edit in place.
-// Plain data; the app applies commands to the worker and the renderer.
+// frame, in the order given, and the keys that give them. Plain data; the
+// app applies commands to the worker and the renderer. A dimension's own
+// commands and the view settings its panels edit in place are in
+// ui_commands2.h and ui_commands3.h.
 #include "core/points/scenes.h"
-#include "optim/scheme/optimizer2.h"
 
 #include <cstddef>
 #include <string>
@@ -29,9 +30,8 @@ struct Step {
 };
 struct StepVertex {}; // thesis scheme: the next vertex only
 struct Reset {};
-struct SetOptions2 {
-  Optimizer2Options options;
-};
+// The optimiser's options of the dimension (Optimizer2Options, Optimizer3Options).
+template <class Options> struct SetOptions { Options options; };
 struct Regenerate {
   SceneSpec spec;
 };
@@ -50,11 +50,14 @@ struct ExportHistory {
 };
 struct FitView {}; // frame the whole mesh again
 
-using UiCommand2 = std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions2, Regenerate,
-                                LoadFile, Screenshot, ExportMesh, ExportHistory, FitView>;
+// The commands of a dimension: those above, then its view's own.
+template <class Options, class... ViewCommands>
+using UiCommandOf =
+    std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions<Options>, Regenerate, LoadFile,
+                 Screenshot, ExportMesh, ExportHistory, FitView, ViewCommands...>;
 
-// The commands of one frame, for the 2D (UiCommand2) and the 3D (UiCommand3,
-// panels3.h) variants alike.
+// The commands of one frame, for the 2D (UiCommand2) and the 3D (UiCommand3)
+// variants alike.
 template <class Command> struct CommandList {
   std::vector<Command> list;
 
@@ -70,25 +73,6 @@ template <class Command> struct CommandList {
       k += std::holds_alternative<T>(c) ? 1 : 0;
     return k;
   }
-};
-
-using UiCommands2 = CommandList<UiCommand2>;
-
-// The order of render::Quantity2, so the app can convert with a static_cast
-// (ui may not include render).
-enum class ColourBy2 { EnergyRatio, MinAngle, RadiusRatio };
-
-// Read by the app every frame; the panels change it in place.
-struct ViewSettings2 {
-  ColourBy2 colourBy = ColourBy2::EnergyRatio;
-  bool showEdges = true;
-  bool showFixed = true;   // dots on the fixed (boundary) vertices
-  bool showFlipped = true; // highlight the edges flipped in the last iteration
-  bool showLegend = true;
-  bool showGradients = true; // arrows at the inspected triangle's vertices
-  // The inspected triangle: set by the app's picking or typed in the
-  // inspector; -1 for none.
-  int selectedTriangle = -1;
 };
 
 // Key codes as ImGui::IsKeyPressed takes them in 1.86: the backend's own

@@ -2,6 +2,7 @@
 // Small helpers shared by the panels.
 #include <imgui.h>
 
+#include <cstdio>
 #include <string>
 
 namespace vdt::ui {
@@ -41,6 +42,13 @@ inline void tableRow(const char* label, const char* value) {
   ImGui::TextUnformatted(label);
   ImGui::TableSetColumnIndex(1);
   ImGui::TextUnformatted(value);
+}
+
+// tableRow with the value formatted as printf formats `fmt`.
+template <class... Args> void tableRowf(const char* label, const char* fmt, Args... args) {
+  char value[96];
+  std::snprintf(value, sizeof value, fmt, args...);
+  tableRow(label, value);
 }
 
 inline const ImVec4 kErrorColour{1.0f, 0.35f, 0.30f, 1.0f};

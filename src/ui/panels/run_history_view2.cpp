@@ -1,8 +1,8 @@
-#include "ui/panels/run_history_view.h"
+#include "ui/panels/run_history_view2.h"
 
 namespace vdt::ui {
 
-void RunHistoryView::clear() {
+void RunHistoryView2::clear() {
   last_.reset();
   current_ = {};
   initial_ = {};
@@ -13,7 +13,7 @@ void RunHistoryView::clear() {
   ++version_;
 }
 
-bool RunHistoryView::observe(const SnapshotPtr2& snapshot) {
+bool RunHistoryView2::observe(const SnapshotPtr2& snapshot) {
   if (!snapshot || snapshot == last_)
     return false;
   const int it = snapshot->iteration;

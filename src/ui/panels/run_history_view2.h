@@ -1,6 +1,6 @@
 #pragma once
-// What the UI remembers of the run beyond the worker's history: the
-// quantities of each snapshot it saw and the iteration-0 distributions the
+// What the 2D panels remember of the run beyond the worker's history: the
+// quantities of each snapshot they saw and the iteration-0 distributions the
 // histograms overlay (from the snapshot's `initial` when no frame showed
 // iteration 0). The min-angle plot takes the worker's history, which has
 // every iteration.
@@ -12,7 +12,7 @@
 
 namespace vdt::ui {
 
-class RunHistoryView {
+class RunHistoryView2 {
 public:
   // Call once per frame with the newest snapshot (null is ignored). Records a
   // point when a snapshot of a later iteration appears; starts over when the

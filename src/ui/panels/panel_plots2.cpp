@@ -1,5 +1,6 @@
-#include "ui/panels/panel_histograms2.h"
+#include "ui/panels/panel_plots2.h"
 
+#include "ui/panels/panel_plots.h"
 #include "ui/widgets/panel_common.h"
 
 #include <algorithm>
@@ -8,7 +9,7 @@ namespace vdt::ui {
 
 namespace {
 
-void refresh(HistogramPanelState::Cache& cache, const RunHistoryView& run, float lo, float hi, float bin,
+void refresh(HistogramPanelState2::Cache& cache, const RunHistoryView2& run, float lo, float hi, float bin,
              const std::vector<double>& (*values)(const SnapshotMetrics2&)) {
   if (cache.version == run.version() && cache.bin == bin && cache.lo == lo && cache.hi == hi)
     return;
@@ -31,32 +32,53 @@ const std::vector<double>& rhos(const SnapshotMetrics2& m) {
   return m.crossRatios;
 }
 
+// A cache's counts over [lo, hi], with iteration 0's as the outline when shown.
+Histogram cachedHistogram(const HistogramPanelState2::Cache& cache, bool showInitial, const char* xLabel) {
+  return {.lo = double(cache.lo),
+          .hi = double(cache.hi),
+          .binWidth = double(cache.bin),
+          .counts = cache.counts,
+          .overlay = showInitial ? cache.initial : std::vector<std::size_t>{},
+          .xLabel = xLabel};
+}
+
 } // namespace
 
-void drawAngleHistogram(const RunHistoryView& run, HistogramPanelState& state) {
+void drawEnergyPanel2(const WorkerStatus& status, std::span<const HistoryRow> history,
+                      const RunHistoryView2& run, const Snapshot2* current, EnergyPanelState2& state) {
+  ImGui::Checkbox("log deficit", &state.logDeficit);
+  itemTooltip("Plot E_best - E_k on a log scale (E_best: the largest energy so far), "
+              "which shows the convergence rate.");
+  ImGui::SameLine();
+  ImGui::Checkbox("min angle", &state.showMinAngle);
+
+  const float h = plotHeight(state.showMinAngle ? 2 : 1);
+  drawEnergyPlot(status, history, state.logDeficit, current, h);
+  if (state.showMinAngle) {
+    // The marker at the snapshot shown, measured as the panels measure it.
+    PlotMarker marker;
+    if (current && !run.iterations().empty())
+      marker = {true, run.iterations().back(), run.minAngleDeg().back()};
+    drawMinAnglePlot("##minangle", status, history, false, "min angle (deg)", "min angle", marker, h);
+  }
+}
+
+void drawAngleHistogram2(const RunHistoryView2& run, HistogramPanelState2& state) {
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
   ImGui::SliderFloat("bin (deg)", &state.angleBinDeg, 0.5f, 10.0f, "%.1f");
   state.angleBinDeg = std::clamp(state.angleBinDeg, 0.1f, 90.0f);
   ImGui::SameLine();
-  ImGui::Checkbox("iteration 0", &state.showInitial);
-  itemTooltip("Outline: the distribution at iteration 0 of this run.");
+  drawInitialToggle(state.showInitial);
 
   refresh(state.angleCache, run, 0.0f, 180.0f, state.angleBinDeg, angles);
-  Histogram h;
-  h.lo = 0.0;
-  h.hi = 180.0;
-  h.binWidth = state.angleBinDeg;
-  h.counts = state.angleCache.counts;
-  if (state.showInitial)
-    h.overlay = state.angleCache.initial;
-  h.xLabel = "interior angle (deg)";
+  const Histogram h = cachedHistogram(state.angleCache, state.showInitial, "interior angle (deg)");
   const auto& m = run.current();
   ImGui::Text("[50, 70] deg: %.1f%%   min %.2f  max %.2f", 100.0 * m.fracAngles50to70, m.angleMinDeg,
               m.angleMaxDeg);
-  drawHistogram("##angles", h, ImVec2(-1.0f, std::max(ImGui::GetContentRegionAvail().y, 80.0f)));
+  drawHistogram("##angles", h, ImVec2(-1.0f, plotHeight(1)));
 }
 
-void drawCrossRatioHistogram(const RunHistoryView& run, HistogramPanelState& state) {
+void drawCrossRatioHistogram2(const RunHistoryView2& run, HistogramPanelState2& state) {
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
   ImGui::SliderFloat("bin", &state.rhoBin, 0.005f, 0.2f, "%.3f", ImGuiSliderFlags_Logarithmic);
   state.rhoBin = std::clamp(state.rhoBin, 0.001f, 1.0f);
@@ -66,21 +88,14 @@ void drawCrossRatioHistogram(const RunHistoryView& run, HistogramPanelState& sta
   state.rhoHi = std::max(state.rhoHi, state.rhoLo + 0.1f);
 
   refresh(state.rhoCache, run, state.rhoLo, state.rhoHi, state.rhoBin, rhos);
-  Histogram h;
-  h.lo = state.rhoLo;
-  h.hi = state.rhoHi;
-  h.binWidth = state.rhoBin;
-  h.counts = state.rhoCache.counts;
-  if (state.showInitial)
-    h.overlay = state.rhoCache.initial;
-  h.xLabel = "cross ratio rho of interior edges";
+  const Histogram h = cachedHistogram(state.rhoCache, state.showInitial, "cross ratio rho of interior edges");
   const auto& m = run.current();
   ImGui::Text("rho in [0.9, 1.1]: %.1f%% of %zu", 100.0 * m.fracCrossRatio09to11, m.crossRatios.size());
   if (state.rhoCache.outside > 0) {
     ImGui::SameLine();
     ImGui::TextDisabled("(%zu above %.1f)", state.rhoCache.outside, double(state.rhoHi));
   }
-  drawHistogram("##rho", h, ImVec2(-1.0f, std::max(ImGui::GetContentRegionAvail().y, 80.0f)));
+  drawHistogram("##rho", h, ImVec2(-1.0f, plotHeight(1)));
 }
 
 } // namespace vdt::ui

@@ -1,0 +1,27 @@
+#pragma once
+// The 3D plot columns: the energy, the minimum dihedral angle (or the share
+// of slivers) against iteration, and the dihedral angles of the current
+// snapshot with iteration 0 as an outline.
+#include "optim/worker/optimization_worker.h"
+#include "optim/worker/snapshot3.h"
+
+#include <span>
+
+namespace vdt::ui {
+
+struct PlotsState3 {
+  bool logDeficit = false;
+  bool sliverFraction = false; // plot the share of tets with min dihedral < 10° instead of the minimum
+  int binDeg = 1;              // dihedral histogram bin width: 1, 2, 3, 5 or 10 degrees
+  bool showInitial = true;
+};
+
+// Each draws into the current cell, filling its remaining height; `current`
+// (the snapshot shown) may be null.
+void drawEnergyPanel3(const WorkerStatus& status, std::span<const HistoryRow> history,
+                      const Snapshot3* current, PlotsState3& state);
+void drawMinDihedralPanel3(const WorkerStatus& status, std::span<const HistoryRow> history,
+                           const Snapshot3* current, PlotsState3& state);
+void drawDihedralHistogram3(const Snapshot3* current, PlotsState3& state);
+
+} // namespace vdt::ui

@@ -1,0 +1,101 @@
+#pragma once
+// The definitions of panels.h's templates, instantiated by panels2.cpp and
+// panels3.cpp for their dimension, after they define its PanelParts.
+#include "ui/panels/panels.h"
+#include "ui/widgets/panel_common.h"
+
+#include <string>
+
+namespace vdt::ui {
+
+// The words of both dimensions, which PanelParts<Dim>::texts completes.
+inline constexpr const char* kFastSchemeTooltip = "fast: all vertices at once, L-BFGS + line search.\n";
+inline constexpr const char* kMeshFormatsTooltip = "The format follows the extension: ";
+inline constexpr const char* kRunKeysHint =
+    "Keys: Space play/pause, N or Right step, V vertex step (thesis), R reset, S screenshot, F fit view, ";
+
+template <int Dim> PanelState<Dim>::PanelState() {
+  scene.spec.domain = PanelParts<Dim>::sceneChoices.domains.front();
+  exporting.meshPath = PanelParts<Dim>::texts.meshPath;
+}
+
+template <int Dim>
+void handleShortcuts(const PanelInputs<Dim>& in, PanelState<Dim>& state, UiCommands<Dim>& out) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureKeyboard || io.KeyCtrl || io.KeyAlt || io.KeySuper)
+    return;
+  if (PanelParts<Dim>::viewShortcuts(state, out))
+    return;
+  const KeyMap& k = state.keys;
+  if (in.status.hasScene) {
+    pushRunCommands(runKeysPressed(k), in.status.playing, state.optimiser.stepCount, state.optimiser.perFrame,
+                    out);
+    if (state.optimiser.options.scheme == Scheme::Thesis && keyPressed(k.stepVertex, true))
+      out.push(StepVertex{});
+  }
+  if (keyPressed(k.screenshot, false))
+    out.push(Screenshot{state.exporting.scale, state.exporting.withPanels});
+  if (keyPressed(k.fitView, false))
+    out.push(FitView{});
+}
+
+template <int Dim> void drawPanels(const PanelInputs<Dim>& in, PanelState<Dim>& state, UiCommands<Dim>& out) {
+  using Parts = PanelParts<Dim>;
+  Parts::beginFrame(in, state);
+  const bool relayout = updateLayout(state.layout, state.layoutDisplaySize);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse;
+
+  placeWindow(state.layout.controls, relayout);
+  if (ImGui::Begin("Controls", nullptr, flags)) {
+    if (ImGui::CollapsingHeader("Optimiser", ImGuiTreeNodeFlags_DefaultOpen)) {
+      const std::string schemeTooltip = std::string(kFastSchemeTooltip) + Parts::texts.thesisTooltip;
+      drawOptimiserControls(in.status, state.optimiser, out, schemeTooltip.c_str());
+      Parts::drawRunStatus(in.status);
+      drawWorkerProblems(in.status.hasScene, in.status.error);
+    }
+    Parts::drawSceneAndView(state, out);
+    if (ImGui::CollapsingHeader("Export", Parts::texts.exportHeader)) {
+      const std::string formats = std::string(kMeshFormatsTooltip) + Parts::texts.meshExtensions;
+      pushExportCommands(drawExportControls(state.exporting, formats.c_str(), Parts::texts.historyFormat),
+                         state.exporting, out);
+    }
+    drawMessage(in.message, in.messageIsError);
+    drawKeysHint((std::string(kRunKeysHint) + Parts::texts.viewKeys).c_str());
+  }
+  ImGui::End();
+
+  placeWindow(state.layout.details, relayout);
+  if (ImGui::Begin("Mesh", nullptr, flags)) {
+    if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen))
+      Parts::drawStatistics(in, state);
+    if (ImGui::CollapsingHeader("Inspector", ImGuiTreeNodeFlags_DefaultOpen))
+      Parts::drawInspector(in.snapshot.get(), state.view, &state.inspectorFieldRect);
+  }
+  ImGui::End();
+
+  placeWindow(state.layout.plots, relayout);
+  // The plots take the height there is; a scrollbar would only ever show
+  // the cells' bottom padding.
+  if (ImGui::Begin("Plots", nullptr,
+                   flags | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+    // One ImGui context serves both dimensions' sessions: each keeps its
+    // own column widths.
+    ImGui::PushID(Dim);
+    if (ImGui::BeginTable("##plots", 3, ImGuiTableFlags_Resizable | ImGuiTableFlags_BordersInnerV)) {
+      ImGui::TableNextRow();
+      for (int column = 0; column < 3; ++column) {
+        ImGui::TableSetColumnIndex(column);
+        ImGui::PushID(column);
+        Parts::drawPlot(column, in, state);
+        ImGui::PopID();
+      }
+      ImGui::EndTable();
+    }
+    ImGui::PopID();
+  }
+  ImGui::End();
+
+  handleShortcuts(in, state, out);
+}
+
+} // namespace vdt::ui
