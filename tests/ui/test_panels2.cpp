@@ -198,6 +198,30 @@ TEST_F(Panels2, KeysEmitTheSameCommands) {
   EXPECT_TRUE(std::holds_alternative<FitView>(commands_.list.back()));
 }
 
+TEST_F(Panels2, ShiftLeavesTheRunKeysAlone) {
+  settle();
+  // The 3D view turns Shift + arrows into orbit keys; the 2D one has none.
+  pressKey(KeyMap{}.step, true);
+  ASSERT_EQ(commands_.list.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<Step>(commands_.list[0]));
+}
+
+TEST_F(Panels2, ClickOnFitViewEmitsFitView) {
+  settle();
+  ASSERT_FALSE(state_.viewRects.fitRect.empty());
+  click(state_.viewRects.fitRect.centre());
+  ASSERT_EQ(commands_.list.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<FitView>(commands_.list[0]));
+}
+
+TEST_F(Panels2, TheDimensionsDefaults) {
+  const PanelState<2> fresh;
+  EXPECT_EQ(fresh.scene.spec.domain, "disk");
+  EXPECT_EQ(fresh.exporting.meshPath, "vdt_mesh.off");
+  settle();
+  EXPECT_FALSE(state_.exporting.screenshotRect.empty()) << "the 2D Export header starts open";
+}
+
 TEST_F(Panels2, KeyTableCanBeOverridden) {
   state_.keys.playPause = 300; // some other backend's code
   frame();

@@ -119,6 +119,29 @@ TEST_F(Panels3, ViewControlsChangeTheSettings) {
   EXPECT_TRUE(commands_.empty()) << "view settings are read by the app, not sent";
 }
 
+TEST_F(Panels3, TheDimensionsDefaults) {
+  const PanelState<3> fresh;
+  EXPECT_EQ(fresh.scene.spec.domain, "cube");
+  EXPECT_EQ(fresh.scene.spec.n, 1000u);
+  EXPECT_EQ(fresh.exporting.meshPath, "vdt_mesh.mesh");
+  settle();
+  EXPECT_TRUE(state_.exporting.screenshotRect.empty()) << "the 3D Export header starts closed";
+  EXPECT_FALSE(state_.scene.regenerateRect.empty());
+}
+
+TEST_F(Panels3, KeysGoToATextFieldBeingEdited) {
+  settle();
+  click(state_.scene.pathRect.centre());
+  ASSERT_TRUE(ImGui::GetIO().WantCaptureKeyboard);
+  const KeyMap3 k;
+  pressKey(k.playPause);
+  pressKey(k.left, true);
+  const bool wire = state_.view.wireframe;
+  pressKey(k.wireframe);
+  EXPECT_TRUE(commands_.empty());
+  EXPECT_EQ(state_.view.wireframe, wire);
+}
+
 TEST_F(Panels3, StepSliderSendsOptionsOnRelease) {
   settle();
   dragSlider(state_.optimiser.stepSliderRect, 0.5f);

@@ -9,6 +9,7 @@
 #include "optim/report/evaluate2.h"
 #include "optim/worker/snapshot2.h"
 #include "ui/panels/panel_plots.h"
+#include "ui/panels/panel_statistics.h"
 #include "ui/panels/snapshot_metrics2.h"
 #include "ui/widgets/plot_widget.h"
 
@@ -266,6 +267,17 @@ TEST(IterationSeries, StartAtIterationZero) {
   h[1].fracMinAngleLt10 = 0.0;
   minAngleSeries(st, h, true, x, y);
   EXPECT_EQ(y, (std::vector<double>{25, 12.5, 0})) << "in percent";
+}
+
+TEST(HistoryRowLookup, TheRowOfAnIterationOrNone) {
+  std::vector<HistoryRow> h(3);
+  for (int i = 0; i < 3; ++i)
+    h[std::size_t(i)].iteration = i + 1;
+  EXPECT_EQ(historyRow(h, 2), &h[1]);
+  EXPECT_EQ(historyRow(h, 0), nullptr) << "iteration 0 has no row";
+  EXPECT_EQ(historyRow(h, 4), nullptr) << "past the history";
+  h[1].iteration = 7; // a history that does not number from 1
+  EXPECT_EQ(historyRow(h, 2), nullptr);
 }
 
 } // namespace
