@@ -1,20 +1,16 @@
-// The 3D tet inspector: its numbers agree with the quality measures and the
-// snapshot's own per-tet values, and its gradient with a finite difference
-// of the tet energy; in a headless ImGui context it draws for a selected tet
-// and for none, and typing an index selects that tet.
+// The 3D tet inspector's numbers: they agree with the quality measures and
+// the snapshot's own per-tet values, and its gradient with a finite
+// difference of the tet energy. How the inspector draws is checked for both
+// dimensions in test_panel_inspector.cpp.
 #include "ui/panels/panel_inspector3.h"
 
 #include "core/points/scenes.h"
 #include "core/tet/delaunay3.h"
 #include "core/tet/quality3.h"
-#include "headless_panels.h"
 #include "optim/energy/tet_energy.h"
 #include "optim/worker/worker3.h"
-#include "ui/panels/panels3.h"
 
 #include <gtest/gtest.h>
-#include <imgui.h>
-#include <imgui_internal.h>
 
 #include <cmath>
 #include <numbers>
@@ -72,87 +68,6 @@ TEST(Inspector3, NumbersAgreeWithTheSnapshotAndTheQualityMeasures) {
     }
   }
   EXPECT_TRUE(sawHull) << "the sample reaches the hull";
-}
-
-class InspectorPanel3 : public HeadlessPanels {
-protected:
-  void SetUp() override {
-    HeadlessPanels::SetUp();
-    snapshot_ = cubeSnapshot();
-  }
-  void drawFrame() override {
-    ImGui::SetNextWindowPos(ImVec2(10.0f, 10.0f));
-    ImGui::SetNextWindowSize(ImVec2(420.0f, 600.0f));
-    ImGui::Begin("Inspector test");
-    shown_ = drawInspectorPanel3(snapshot_.get(), view_, &field_);
-    ImGui::End();
-  }
-  int vertexCount() { return ImGui::FindWindowByName("Inspector test")->DrawList->VtxBuffer.Size; }
-
-  SnapshotPtr3 snapshot_;
-  ViewSettings3 view_;
-  ItemRect field_;
-  bool shown_ = false;
-};
-
-TEST_F(InspectorPanel3, DrawsForNoneAndForASelectedTet) {
-  settle();
-  ASSERT_TRUE(ImGui::GetDrawData()->Valid);
-  EXPECT_FALSE(shown_);
-  const int empty = vertexCount();
-  view_.selectedTet = 7;
-  settle();
-  EXPECT_TRUE(shown_);
-  EXPECT_GT(vertexCount(), 3 * empty) << "the tables add far more than the 'none selected' line";
-  EXPECT_EQ(view_.selectedTet, 7);
-
-  // Without a snapshot (before the first scene) nothing is shown.
-  snapshot_.reset();
-  settle();
-  EXPECT_FALSE(shown_);
-}
-
-TEST_F(InspectorPanel3, TypingAnIndexSelectsIt) {
-  settle();
-  ASSERT_FALSE(field_.empty());
-  ImGuiIO& io = ImGui::GetIO();
-  click(field_.centre()); // the field selects its text on focus: typing replaces it
-  for (char c : std::string("42"))
-    io.AddInputCharacter(static_cast<unsigned>(c));
-  frame();
-  frame();
-  EXPECT_EQ(view_.selectedTet, 42);
-  EXPECT_TRUE(shown_);
-
-  // An index past the last tet is clamped to it.
-  click(field_.centre());
-  for (char c : std::string("999999"))
-    io.AddInputCharacter(static_cast<unsigned>(c));
-  frame();
-  frame();
-  EXPECT_EQ(view_.selectedTet, int(snapshot_->mesh->tets.size()) - 1);
-}
-
-class InspectorInPanels3 : public HeadlessPanels {
-protected:
-  void drawFrame() override { drawPanels(in_, state_, commands_); }
-  PanelInputs<3> in_;
-  PanelState<3> state_;
-  UiCommands3 commands_;
-};
-
-TEST_F(InspectorInPanels3, SitsInTheRightHandWindow) {
-  in_.snapshot = cubeSnapshot();
-  in_.status.hasScene = true;
-  state_.view.selectedTet = 3;
-  settle();
-  const ItemRect f = state_.inspectorFieldRect;
-  ASSERT_FALSE(f.empty());
-  const PanelRect details = state_.layout.details;
-  EXPECT_GE(f.min.x, details.min.x);
-  EXPECT_LE(f.max.x, details.max.x);
-  EXPECT_EQ(state_.view.selectedTet, 3);
-  EXPECT_TRUE(commands_.empty()) << "inspecting asks the app for nothing";
 }
 
 } // namespace

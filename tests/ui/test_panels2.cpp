@@ -1,12 +1,11 @@
-// The panels in a headless ImGui context (no GL backend): they draw with a
+// The 2D panels in a headless ImGui context (no GL backend): they draw with a
 // real snapshot, simulated clicks and key presses emit exactly the commands
-// they stand for, and the run history follows iterations and resets.
-#include "core/points/scenes.h"
-#include "core/tri/delaunay2.h"
+// they stand for, and the run history follows iterations and resets. What
+// both dimensions' panels do alike is in test_panels.cpp.
 #include "headless_panels.h"
-#include "optim/report/evaluate2.h"
 #include "optim/scheme/optimizer2.h"
 #include "optim/worker/snapshot2.h"
+#include "panel_scenes.h"
 #include "ui/panels/panels2.h"
 
 #include <gtest/gtest.h>
@@ -19,23 +18,12 @@
 namespace vdt::ui {
 namespace {
 
-Mesh2 diskMesh(std::size_t n, std::uint64_t seed) {
-  std::vector<glm::dvec2> pts;
-  for (const auto& p : makeScene({"disk", n, seed}))
-    pts.push_back({p.x, p.y});
-  return delaunay2(pts).mesh;
-}
-
 class Panels2 : public HeadlessPanels {
 protected:
   void SetUp() override {
     HeadlessPanels::SetUp();
-    const Mesh2 mesh = diskMesh(200, 1);
-    energy0_ = evaluate2(mesh).energy;
-    in_.snapshot = std::make_shared<const Snapshot2>(makeSnapshot2(mesh, 0, energy0_));
-    in_.status.hasScene = true;
-    in_.status.initial.energy = energy0_;
-    in_.status.energy = energy0_;
+    in_ = Disk2::inputs();
+    energy0_ = in_.status.initial.energy;
   }
   void drawFrame() override { drawPanels(in_, state_, commands_); }
 
@@ -45,38 +33,10 @@ protected:
   UiCommands2 commands_;
 };
 
-TEST_F(Panels2, RenderARealSnapshot) {
-  frame();
-  ImDrawData* d = frame();
-  ASSERT_NE(d, nullptr);
-  ASSERT_TRUE(d->Valid);
-  EXPECT_GE(d->CmdListsCount, 3) << "Controls, Mesh and Plots windows";
-  EXPECT_GT(d->TotalVtxCount, 1000);
-  for (const char* name : {"Controls", "Mesh", "Plots"}) {
-    ImGuiWindow* w = ImGui::FindWindowByName(name);
-    ASSERT_NE(w, nullptr) << name;
-    EXPECT_TRUE(w->Active) << name;
-    EXPECT_GT(w->DrawList->VtxBuffer.Size, 0) << name;
-  }
-  EXPECT_TRUE(commands_.empty()) << "drawing alone asks for nothing";
+TEST_F(Panels2, TheFirstFrameStartsTheRunHistory) {
+  settle();
   EXPECT_EQ(state_.plots.run.iterations().size(), 1u);
   EXPECT_TRUE(state_.plots.run.hasInitial());
-  // The buttons the next tests click were laid out inside the window.
-  EXPECT_FALSE(state_.optimiser.stepRect.empty());
-  EXPECT_FALSE(state_.optimiser.playPauseRect.empty());
-  // The default layout leaves the mesh a large free area at 1280x800.
-  const PanelRect m = state_.layout.mesh;
-  EXPECT_GT(m.max.x - m.min.x, 600.0f);
-  EXPECT_GT(m.max.y - m.min.y, 450.0f);
-}
-
-TEST_F(Panels2, NoSnapshotYet) {
-  in_.snapshot = nullptr;
-  in_.status = {};
-  frame();
-  ImDrawData* d = frame();
-  ASSERT_TRUE(d->Valid);
-  EXPECT_TRUE(commands_.empty());
 }
 
 TEST_F(Panels2, ClickOnStepEmitsOneStep) {
@@ -87,34 +47,6 @@ TEST_F(Panels2, ClickOnStepEmitsOneStep) {
   const auto* step = std::get_if<Step>(&commands_.list[0]);
   ASSERT_NE(step, nullptr);
   EXPECT_EQ(step->n, 1);
-}
-
-TEST_F(Panels2, StepVertexOnlyInTheThesisScheme) {
-  frame();
-  frame();
-  EXPECT_TRUE(state_.optimiser.stepVertexRect.empty()) << "the fast scheme has no vertex steps";
-  pressKey(state_.keys.stepVertex);
-  EXPECT_EQ(commands_.count<StepVertex>(), 0u);
-
-  state_.optimiser.options.scheme = Scheme::Thesis;
-  frame();
-  frame();
-  ASSERT_FALSE(state_.optimiser.stepVertexRect.empty());
-  commands_.clear();
-  click(state_.optimiser.stepVertexRect.centre());
-  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
-  commands_.clear();
-  pressKey(state_.keys.stepVertex);
-  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
-}
-
-TEST_F(Panels2, TheOtherDimensionRegeneratesInIt) {
-  settle();
-  ASSERT_FALSE(state_.scene.otherDimensionRect.empty());
-  commands_.clear();
-  click(state_.scene.otherDimensionRect.centre());
-  ASSERT_EQ(commands_.count<Regenerate>(), 1u);
-  EXPECT_EQ(std::get<Regenerate>(commands_.list.back()).spec.domain, "cube");
 }
 
 TEST_F(Panels2, PlayThenPause) {

@@ -1,11 +1,11 @@
 // The 3D panels in a headless ImGui context (no GL backend): they draw with
 // a real snapshot, and simulated clicks and key presses emit exactly the
-// commands they stand for or change the view settings they name.
-#include "core/points/scenes.h"
-#include "core/tet/delaunay3.h"
+// commands they stand for or change the view settings they name. What both
+// dimensions' panels do alike is in test_panels.cpp.
 #include "core/tet/quality3.h"
 #include "headless_panels.h"
 #include "optim/worker/worker3.h"
+#include "panel_scenes.h"
 #include "ui/panels/panels3.h"
 
 #include <gtest/gtest.h>
@@ -19,14 +19,7 @@ class Panels3 : public HeadlessPanels {
 protected:
   void SetUp() override {
     HeadlessPanels::SetUp();
-    const TetComplex mesh = delaunay3(makeScene({"cube", 300, 1})).mesh;
-    auto s = std::make_shared<Snapshot3>(makeSnapshot3(mesh, 0, 123.0));
-    in_.snapshot = s;
-    in_.status.hasScene = true;
-    in_.status.initial.energy = 123.0;
-    in_.status.energy = 123.0;
-    in_.status.initial.minAngleDeg = s->quality.dihedralMinDeg;
-    in_.shownElements = s->quality.simplices / 2;
+    in_ = Cube3::inputs();
   }
   void drawFrame() override { drawPanels(in_, state_, commands_); }
 
@@ -35,32 +28,10 @@ protected:
   UiCommands3 commands_;
 };
 
-TEST_F(Panels3, RenderARealSnapshot) {
-  frame();
-  ImDrawData* d = frame();
-  ASSERT_TRUE(d->Valid);
-  EXPECT_GE(d->CmdListsCount, 3);
-  for (const char* name : {"Controls", "Mesh", "Plots"}) {
-    ImGuiWindow* w = ImGui::FindWindowByName(name);
-    ASSERT_NE(w, nullptr) << name;
-    EXPECT_TRUE(w->Active) << name;
-    EXPECT_GT(w->DrawList->VtxBuffer.Size, 0) << name;
-  }
-  EXPECT_TRUE(commands_.empty()) << "drawing alone asks for nothing";
-  EXPECT_FALSE(state_.optimiser.stepRect.empty());
+TEST_F(Panels3, TheViewControlsAreLaidOut) {
+  settle();
   EXPECT_FALSE(state_.viewRects.sliceRect.empty());
   EXPECT_FALSE(state_.viewRects.thresholdSliderRect.empty());
-  const PanelRect m = state_.layout.mesh;
-  EXPECT_GT(m.max.x - m.min.x, 600.0f);
-  EXPECT_GT(m.max.y - m.min.y, 450.0f);
-}
-
-TEST_F(Panels3, NoSnapshotYet) {
-  in_.snapshot = nullptr;
-  in_.status = {};
-  frame();
-  ASSERT_TRUE(frame()->Valid);
-  EXPECT_TRUE(commands_.empty());
 }
 
 TEST_F(Panels3, ButtonsEmitTheirCommands) {
@@ -195,42 +166,6 @@ TEST_F(Panels3, KeysAsIn2DPlusWireframeSliceAndOrbit) {
   EXPECT_EQ(a.yawDeg, -b.yawDeg);
   EXPECT_NE(a.yawDeg, 0.0);
   EXPECT_NE(std::get<Orbit3>(commands_.list[2]).pitchDeg, 0.0);
-}
-
-TEST_F(Panels3, StepVertexOnlyInTheThesisScheme) {
-  settle();
-  EXPECT_TRUE(state_.optimiser.stepVertexRect.empty()) << "the fast scheme has no vertex steps";
-  pressKey(state_.keys.stepVertex);
-  EXPECT_EQ(commands_.count<StepVertex>(), 0u);
-
-  state_.optimiser.options.scheme = Scheme::Thesis;
-  settle();
-  ASSERT_FALSE(state_.optimiser.stepVertexRect.empty());
-  commands_.clear();
-  click(state_.optimiser.stepVertexRect.centre());
-  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
-  commands_.clear();
-  pressKey(state_.keys.stepVertex);
-  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
-}
-
-TEST_F(Panels3, TheOtherDimensionRegeneratesInIt) {
-  settle();
-  ASSERT_FALSE(state_.scene.otherDimensionRect.empty());
-  commands_.clear();
-  click(state_.scene.otherDimensionRect.centre());
-  ASSERT_EQ(commands_.count<Regenerate>(), 1u);
-  EXPECT_EQ(std::get<Regenerate>(commands_.list.back()).spec.domain, "disk-ring");
-}
-
-TEST_F(Panels3, NoOptimiserKeysWithoutAScene) {
-  in_.snapshot = nullptr;
-  in_.status = {};
-  settle();
-  pressKey(KeyMap{}.playPause);
-  pressKey(KeyMap{}.stepAlt);
-  pressKey(KeyMap{}.reset);
-  EXPECT_TRUE(commands_.empty());
 }
 
 TEST_F(Panels3, HoverOverTheHistogramShowsATooltip) {

@@ -8,6 +8,7 @@
 #include "optim/energy/triangle_energy.h"
 #include "optim/report/evaluate2.h"
 #include "optim/worker/snapshot2.h"
+#include "panel_scenes.h"
 #include "ui/panels/panel_plots.h"
 #include "ui/panels/panel_statistics.h"
 #include "ui/panels/snapshot_metrics2.h"
@@ -21,13 +22,6 @@
 
 namespace vdt::ui {
 namespace {
-
-Mesh2 diskMesh(std::size_t n, std::uint64_t seed) {
-  std::vector<glm::dvec2> pts;
-  for (const auto& p : makeScene({"disk", n, seed}))
-    pts.push_back({p.x, p.y});
-  return delaunay2(pts).mesh;
-}
 
 double mantissa(double step) {
   return step / std::pow(10.0, std::floor(std::log10(step) + 1e-9));
