@@ -28,8 +28,8 @@ protected:
   void drawFrame() override { drawPanels(in_, state_, commands_); }
 
   double energy0_ = 0.0;
-  PanelInputs<2> in_;
-  PanelState<2> state_;
+  PanelInputs2 in_;
+  PanelState2 state_;
   UiCommands2 commands_;
 };
 
@@ -147,7 +147,7 @@ TEST_F(Panels2, ClickOnFitViewEmitsFitView) {
 }
 
 TEST_F(Panels2, TheDimensionsDefaults) {
-  const PanelState<2> fresh;
+  const PanelState2 fresh;
   EXPECT_EQ(fresh.scene.spec.domain, "disk");
   EXPECT_EQ(fresh.exporting.meshPath, "vdt_mesh.off");
   settle();

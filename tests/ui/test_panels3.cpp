@@ -23,8 +23,8 @@ protected:
   }
   void drawFrame() override { drawPanels(in_, state_, commands_); }
 
-  PanelInputs<3> in_;
-  PanelState<3> state_;
+  PanelInputs3 in_;
+  PanelState3 state_;
   UiCommands3 commands_;
 };
 
@@ -91,7 +91,7 @@ TEST_F(Panels3, ViewControlsChangeTheSettings) {
 }
 
 TEST_F(Panels3, TheDimensionsDefaults) {
-  const PanelState<3> fresh;
+  const PanelState3 fresh;
   EXPECT_EQ(fresh.scene.spec.domain, "cube");
   EXPECT_EQ(fresh.scene.spec.n, 1000u);
   EXPECT_EQ(fresh.exporting.meshPath, "vdt_mesh.mesh");

@@ -68,7 +68,7 @@ private:
   }
 
   void buildUi() override {
-    ui::PanelInputs<2> in{snapshot_, status_, history_, message_, messageIsError_};
+    ui::PanelInputs2 in{snapshot_, status_, history_, message_, messageIsError_};
     commands_.clear();
     ui::drawPanels(in, panels_, commands_);
     handleMouse();
@@ -259,7 +259,7 @@ private:
   render::MeshRenderer2 renderer_;
   render::View2 view_;
   bool needFit_ = true;
-  ui::PanelState<2> panels_;
+  ui::PanelState2 panels_;
   ui::UiCommands2 commands_;   // of the frame drawn last
   ui::PointerGesture gesture_; // the press on the mesh in progress, window coordinates
 };

@@ -74,7 +74,7 @@ private:
   }
 
   void buildUi() override {
-    ui::PanelInputs<3> in{snapshot_, status_, history_, message_, messageIsError_, renderer_.visibleTets()};
+    ui::PanelInputs3 in{snapshot_, status_, history_, message_, messageIsError_, renderer_.visibleTets()};
     commands_.clear();
     ui::drawPanels(in, panels_, commands_);
     handleMouse();
@@ -377,7 +377,7 @@ private:
   render::MeshRenderer3 renderer_;
   render::View3 view_;
   bool needFit_ = true;
-  ui::PanelState<3> panels_;
+  ui::PanelState3 panels_;
   SnapshotPtr3 uploaded_; // what the renderer holds
   ui::ColourBy3 uploadedColour_ = ui::ColourBy3::MinDihedral;
   ui::UiCommands3 commands_;      // of the frame drawn last

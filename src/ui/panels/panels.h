@@ -8,11 +8,11 @@
 // panels3.cpp).
 //
 // Each frame, between ImGui::NewFrame() and ImGui::Render(), the app calls
-//   ui::PanelInputs<2> in{worker.latest(), worker.status(), history, message, isError};
+//   ui::PanelInputs2 in{worker.latest(), worker.status(), history, message, isError};
 //   ui::UiCommands2 commands;
-//   ui::drawPanels(in, panelState, commands); // panelState: a ui::PanelState<2>
-// (the 3D view the same with 3) and then applies commands.list in order and
-// reads panelState.view.
+//   ui::drawPanels(in, panelState, commands); // panelState: a ui::PanelState2
+// (the 3D view the same with PanelInputs3, UiCommands3 and PanelState3) and
+// then applies commands.list in order and reads panelState.view.
 #include "optim/scheme/run_history.h"
 #include "optim/worker/optimization_worker.h"
 #include "ui/panels/panel_export.h"

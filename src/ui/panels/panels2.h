@@ -21,6 +21,8 @@ struct ViewPanelState2 {
 template <>
 struct PanelTypes<2> : PanelTypesOf<Snapshot2, Optimizer2Options, UiCommand2, ViewSettings2, ViewPanelState2,
                                     KeyMap, PlotsState2> {};
+using PanelInputs2 = PanelInputs<2>;
+using PanelState2 = PanelState<2>;
 
 // The 2D view controls (colour, edges, fixed vertices, flipped edges,
 // legend, Fit view), fields `labelW` short of the window's width.

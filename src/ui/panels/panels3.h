@@ -23,6 +23,8 @@ struct ViewPanelState3 {
 template <>
 struct PanelTypes<3> : PanelTypesOf<Snapshot3, Optimizer3Options, UiCommand3, ViewSettings3, ViewPanelState3,
                                     KeyMap3, PlotsState3> {};
+using PanelInputs3 = PanelInputs<3>;
+using PanelState3 = PanelState<3>;
 
 // The 3D view controls, into the current window.
 void drawViewPanel3(ViewSettings3& view, ViewPanelState3& rects, UiCommands3& out);
