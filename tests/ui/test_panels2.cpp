@@ -1,12 +1,11 @@
-// The panels in a headless ImGui context (no GL backend): they draw with a
+// The 2D panels in a headless ImGui context (no GL backend): they draw with a
 // real snapshot, simulated clicks and key presses emit exactly the commands
-// they stand for, and the run history follows iterations and resets.
-#include "core/points/scenes.h"
-#include "core/tri/delaunay2.h"
+// they stand for, and the run history follows iterations and resets. What
+// both dimensions' panels do alike is in test_panels.cpp.
 #include "headless_panels.h"
-#include "optim/report/evaluate2.h"
 #include "optim/scheme/optimizer2.h"
 #include "optim/worker/snapshot2.h"
+#include "panel_scenes.h"
 #include "ui/panels/panels2.h"
 
 #include <gtest/gtest.h>
@@ -19,25 +18,14 @@
 namespace vdt::ui {
 namespace {
 
-Mesh2 diskMesh(std::size_t n, std::uint64_t seed) {
-  std::vector<glm::dvec2> pts;
-  for (const auto& p : makeScene({"disk", n, seed}))
-    pts.push_back({p.x, p.y});
-  return delaunay2(pts).mesh;
-}
-
 class Panels2 : public HeadlessPanels {
 protected:
   void SetUp() override {
     HeadlessPanels::SetUp();
-    const Mesh2 mesh = diskMesh(200, 1);
-    energy0_ = evaluate2(mesh).energy;
-    in_.snapshot = std::make_shared<const Snapshot2>(makeSnapshot2(mesh, 0, energy0_));
-    in_.status.hasScene = true;
-    in_.status.initial.energy = energy0_;
-    in_.status.energy = energy0_;
+    in_ = Disk2::inputs();
+    energy0_ = in_.status.initial.energy;
   }
-  void drawFrame() override { drawPanels2(in_, state_, commands_); }
+  void drawFrame() override { drawPanels(in_, state_, commands_); }
 
   double energy0_ = 0.0;
   PanelInputs2 in_;
@@ -45,38 +33,10 @@ protected:
   UiCommands2 commands_;
 };
 
-TEST_F(Panels2, RenderARealSnapshot) {
-  frame();
-  ImDrawData* d = frame();
-  ASSERT_NE(d, nullptr);
-  ASSERT_TRUE(d->Valid);
-  EXPECT_GE(d->CmdListsCount, 3) << "Controls, Mesh and Plots windows";
-  EXPECT_GT(d->TotalVtxCount, 1000);
-  for (const char* name : {"Controls", "Mesh", "Plots"}) {
-    ImGuiWindow* w = ImGui::FindWindowByName(name);
-    ASSERT_NE(w, nullptr) << name;
-    EXPECT_TRUE(w->Active) << name;
-    EXPECT_GT(w->DrawList->VtxBuffer.Size, 0) << name;
-  }
-  EXPECT_TRUE(commands_.empty()) << "drawing alone asks for nothing";
-  EXPECT_EQ(state_.run.iterations().size(), 1u);
-  EXPECT_TRUE(state_.run.hasInitial());
-  // The buttons the next tests click were laid out inside the window.
-  EXPECT_FALSE(state_.optimiser.stepRect.empty());
-  EXPECT_FALSE(state_.optimiser.playPauseRect.empty());
-  // The default layout leaves the mesh a large free area at 1280x800.
-  const PanelRect m = state_.layout.mesh;
-  EXPECT_GT(m.max.x - m.min.x, 600.0f);
-  EXPECT_GT(m.max.y - m.min.y, 450.0f);
-}
-
-TEST_F(Panels2, NoSnapshotYet) {
-  in_.snapshot = nullptr;
-  in_.status = {};
-  frame();
-  ImDrawData* d = frame();
-  ASSERT_TRUE(d->Valid);
-  EXPECT_TRUE(commands_.empty());
+TEST_F(Panels2, TheFirstFrameStartsTheRunHistory) {
+  settle();
+  EXPECT_EQ(state_.plots.run.iterations().size(), 1u);
+  EXPECT_TRUE(state_.plots.run.hasInitial());
 }
 
 TEST_F(Panels2, ClickOnStepEmitsOneStep) {
@@ -87,34 +47,6 @@ TEST_F(Panels2, ClickOnStepEmitsOneStep) {
   const auto* step = std::get_if<Step>(&commands_.list[0]);
   ASSERT_NE(step, nullptr);
   EXPECT_EQ(step->n, 1);
-}
-
-TEST_F(Panels2, StepVertexOnlyInTheThesisScheme) {
-  frame();
-  frame();
-  EXPECT_TRUE(state_.optimiser.stepVertexRect.empty()) << "the fast scheme has no vertex steps";
-  pressKey(state_.keys.stepVertex);
-  EXPECT_EQ(commands_.count<StepVertex>(), 0u);
-
-  state_.optimiser.options.scheme = Scheme::Thesis;
-  frame();
-  frame();
-  ASSERT_FALSE(state_.optimiser.stepVertexRect.empty());
-  commands_.clear();
-  click(state_.optimiser.stepVertexRect.centre());
-  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
-  commands_.clear();
-  pressKey(state_.keys.stepVertex);
-  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
-}
-
-TEST_F(Panels2, TheOtherDimensionRegeneratesInIt) {
-  settle();
-  ASSERT_FALSE(state_.scene.otherDimensionRect.empty());
-  commands_.clear();
-  click(state_.scene.otherDimensionRect.centre());
-  ASSERT_EQ(commands_.count<Regenerate>(), 1u);
-  EXPECT_EQ(std::get<Regenerate>(commands_.list.back()).spec.domain, "cube");
 }
 
 TEST_F(Panels2, PlayThenPause) {
@@ -198,6 +130,30 @@ TEST_F(Panels2, KeysEmitTheSameCommands) {
   EXPECT_TRUE(std::holds_alternative<FitView>(commands_.list.back()));
 }
 
+TEST_F(Panels2, ShiftLeavesTheRunKeysAlone) {
+  settle();
+  // The 3D view turns Shift + arrows into orbit keys; the 2D one has none.
+  pressKey(KeyMap{}.step, true);
+  ASSERT_EQ(commands_.list.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<Step>(commands_.list[0]));
+}
+
+TEST_F(Panels2, ClickOnFitViewEmitsFitView) {
+  settle();
+  ASSERT_FALSE(state_.viewRects.fitRect.empty());
+  click(state_.viewRects.fitRect.centre());
+  ASSERT_EQ(commands_.list.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<FitView>(commands_.list[0]));
+}
+
+TEST_F(Panels2, TheDimensionsDefaults) {
+  const PanelState2 fresh;
+  EXPECT_EQ(fresh.scene.spec.domain, "disk");
+  EXPECT_EQ(fresh.exporting.meshPath, "vdt_mesh.off");
+  settle();
+  EXPECT_FALSE(state_.exporting.screenshotRect.empty()) << "the 2D Export header starts open";
+}
+
 TEST_F(Panels2, KeyTableCanBeOverridden) {
   state_.keys.playPause = 300; // some other backend's code
   frame();
@@ -238,7 +194,7 @@ TEST_F(Panels2, RunHistoryFollowsIterationsAndResets) {
   Optimizer2 opt(std::move(mesh), {});
   frame();
   std::vector<HistoryRow> history;
-  std::vector<double> minAngles{state_.run.current().angleMinDeg};
+  std::vector<double> minAngles{state_.plots.run.current().angleMinDeg};
   for (int k = 0; k < 3; ++k) {
     const IterationRecord2 r = opt.iterate();
     history.push_back(historyRow(r));
@@ -249,12 +205,12 @@ TEST_F(Panels2, RunHistoryFollowsIterationsAndResets) {
     in_.history = history;
     frame();
     frame(); // the same snapshot again adds nothing
-    minAngles.push_back(state_.run.current().angleMinDeg);
+    minAngles.push_back(state_.plots.run.current().angleMinDeg);
   }
-  EXPECT_EQ(state_.run.iterations(), (std::vector<double>{0, 1, 2, 3}));
-  EXPECT_EQ(state_.run.minAngleDeg(), minAngles);
-  EXPECT_TRUE(state_.run.hasInitial());
-  EXPECT_GE(state_.run.minAngleDeg().back(), state_.run.minAngleDeg().front() - 1e-9)
+  EXPECT_EQ(state_.plots.run.iterations(), (std::vector<double>{0, 1, 2, 3}));
+  EXPECT_EQ(state_.plots.run.minAngleDeg(), minAngles);
+  EXPECT_TRUE(state_.plots.run.hasInitial());
+  EXPECT_GE(state_.plots.run.minAngleDeg().back(), state_.plots.run.minAngleDeg().front() - 1e-9)
       << "the fast scheme improves a random disk's worst angle in its first iterations";
 
   // Reset: the worker publishes a new iteration-0 snapshot.
@@ -262,8 +218,8 @@ TEST_F(Panels2, RunHistoryFollowsIterationsAndResets) {
   in_.history = {};
   in_.status.iteration = 0;
   frame();
-  EXPECT_EQ(state_.run.iterations(), (std::vector<double>{0}));
-  EXPECT_DOUBLE_EQ(state_.run.minAngleDeg()[0], minAngles[0]);
+  EXPECT_EQ(state_.plots.run.iterations(), (std::vector<double>{0}));
+  EXPECT_DOUBLE_EQ(state_.plots.run.minAngleDeg()[0], minAngles[0]);
 }
 
 TEST_F(Panels2, IterationZeroComesWithTheSnapshotWhenNoFrameShowedIt) {
@@ -275,7 +231,7 @@ TEST_F(Panels2, IterationZeroComesWithTheSnapshotWhenNoFrameShowedIt) {
     r = opt.iterate();
   auto later = std::make_shared<Snapshot2>(makeSnapshot2(opt.mesh(), r.iteration, r.energy, r.flippedEdges));
   later->initial = initial;
-  RunHistoryView run;
+  RunHistoryView2 run;
   run.observe(later); // the first snapshot this view sees is iteration 5
   ASSERT_TRUE(run.hasInitial());
   EXPECT_EQ(run.initial().anglesDeg, computeMetrics2(*initial).anglesDeg);
@@ -286,7 +242,7 @@ class OptionSliders : public Panels2, public ::testing::WithParamInterface<float
 protected:
   // Press on a slider at `where` (0 left .. 1 right), drag a little,
   // release; returns the options sent.
-  Optimizer2Options drag(ItemRect OptimiserPanelState2::*slider, float where) {
+  Optimizer2Options drag(ItemRect OptimiserPanelState<Optimizer2Options>::*slider, float where) {
     frame();
     frame();
     ImGuiIO& io = ImGui::GetIO();
@@ -310,7 +266,7 @@ protected:
 
 TEST_P(OptionSliders, ToleranceIsSentOnRelease) {
   state_.optimiser.options.threads = 3;
-  const Optimizer2Options o = drag(&OptimiserPanelState2::tolRect, GetParam());
+  const Optimizer2Options o = drag(&OptimiserPanelState<Optimizer2Options>::tolRect, GetParam());
   EXPECT_GE(o.tol, 1e-16);
   EXPECT_LE(o.tol, 1e-2);
   EXPECT_EQ(o.threads, 3) << "the whole options travel, not just the edited field";
@@ -323,7 +279,7 @@ TEST_P(OptionSliders, StepStaysInItsRangeOnALogScale) {
     commands_.clear();
     state_.optimiser.options.scheme = scheme;
     state_.optimiser.options.step = 0.0;
-    const Optimizer2Options o = drag(&OptimiserPanelState2::stepSliderRect, GetParam());
+    const Optimizer2Options o = drag(&OptimiserPanelState<Optimizer2Options>::stepSliderRect, GetParam());
     const double lo = scheme == Scheme::Thesis ? 1e-6 : 1e-3, hi = scheme == Scheme::Thesis ? 1e-1 : 1.0;
     EXPECT_GE(o.step, lo);
     EXPECT_LE(o.step, hi);

@@ -1,19 +1,16 @@
 // The 3D panels in a headless ImGui context (no GL backend): they draw with
-// a real snapshot, simulated clicks and key presses emit exactly the
-// commands they stand for or change the view settings they name, and the
-// plot series follow the worker's history.
-#include "core/points/scenes.h"
-#include "core/tet/delaunay3.h"
+// a real snapshot, and simulated clicks and key presses emit exactly the
+// commands they stand for or change the view settings they name. What both
+// dimensions' panels do alike is in test_panels.cpp.
 #include "core/tet/quality3.h"
 #include "headless_panels.h"
 #include "optim/worker/worker3.h"
+#include "panel_scenes.h"
 #include "ui/panels/panels3.h"
 
 #include <gtest/gtest.h>
 #include <imgui.h>
 #include <imgui_internal.h>
-
-#include <numeric>
 
 namespace vdt::ui {
 namespace {
@@ -22,48 +19,19 @@ class Panels3 : public HeadlessPanels {
 protected:
   void SetUp() override {
     HeadlessPanels::SetUp();
-    const TetComplex mesh = delaunay3(makeScene({"cube", 300, 1})).mesh;
-    auto s = std::make_shared<Snapshot3>(makeSnapshot3(mesh, 0, 123.0));
-    in_.snapshot = s;
-    in_.status.hasScene = true;
-    in_.status.initial.energy = 123.0;
-    in_.status.energy = 123.0;
-    in_.status.initial.minAngleDeg = s->quality.dihedralMinDeg;
-    in_.shownTets = s->quality.simplices / 2;
+    in_ = Cube3::inputs();
   }
-  void drawFrame() override { drawPanels3(in_, state_, commands_); }
+  void drawFrame() override { drawPanels(in_, state_, commands_); }
 
   PanelInputs3 in_;
   PanelState3 state_;
   UiCommands3 commands_;
 };
 
-TEST_F(Panels3, RenderARealSnapshot) {
-  frame();
-  ImDrawData* d = frame();
-  ASSERT_TRUE(d->Valid);
-  EXPECT_GE(d->CmdListsCount, 3);
-  for (const char* name : {"Controls", "Mesh", "Plots"}) {
-    ImGuiWindow* w = ImGui::FindWindowByName(name);
-    ASSERT_NE(w, nullptr) << name;
-    EXPECT_TRUE(w->Active) << name;
-    EXPECT_GT(w->DrawList->VtxBuffer.Size, 0) << name;
-  }
-  EXPECT_TRUE(commands_.empty()) << "drawing alone asks for nothing";
-  EXPECT_FALSE(state_.optimiser.stepRect.empty());
+TEST_F(Panels3, TheViewControlsAreLaidOut) {
+  settle();
   EXPECT_FALSE(state_.viewRects.sliceRect.empty());
   EXPECT_FALSE(state_.viewRects.thresholdSliderRect.empty());
-  const PanelRect m = state_.layout.mesh;
-  EXPECT_GT(m.max.x - m.min.x, 600.0f);
-  EXPECT_GT(m.max.y - m.min.y, 450.0f);
-}
-
-TEST_F(Panels3, NoSnapshotYet) {
-  in_.snapshot = nullptr;
-  in_.status = {};
-  frame();
-  ASSERT_TRUE(frame()->Valid);
-  EXPECT_TRUE(commands_.empty());
 }
 
 TEST_F(Panels3, ButtonsEmitTheirCommands) {
@@ -122,6 +90,29 @@ TEST_F(Panels3, ViewControlsChangeTheSettings) {
   EXPECT_TRUE(commands_.empty()) << "view settings are read by the app, not sent";
 }
 
+TEST_F(Panels3, TheDimensionsDefaults) {
+  const PanelState3 fresh;
+  EXPECT_EQ(fresh.scene.spec.domain, "cube");
+  EXPECT_EQ(fresh.scene.spec.n, 1000u);
+  EXPECT_EQ(fresh.exporting.meshPath, "vdt_mesh.mesh");
+  settle();
+  EXPECT_TRUE(state_.exporting.screenshotRect.empty()) << "the 3D Export header starts closed";
+  EXPECT_FALSE(state_.scene.regenerateRect.empty());
+}
+
+TEST_F(Panels3, KeysGoToATextFieldBeingEdited) {
+  settle();
+  click(state_.scene.pathRect.centre());
+  ASSERT_TRUE(ImGui::GetIO().WantCaptureKeyboard);
+  const KeyMap3 k;
+  pressKey(k.playPause);
+  pressKey(k.left, true);
+  const bool wire = state_.view.wireframe;
+  pressKey(k.wireframe);
+  EXPECT_TRUE(commands_.empty());
+  EXPECT_EQ(state_.view.wireframe, wire);
+}
+
 TEST_F(Panels3, StepSliderSendsOptionsOnRelease) {
   settle();
   dragSlider(state_.optimiser.stepSliderRect, 0.5f);
@@ -136,15 +127,15 @@ TEST_F(Panels3, StepSliderSendsOptionsOnRelease) {
 TEST_F(Panels3, KeysAsIn2DPlusWireframeSliceAndOrbit) {
   settle();
   const KeyMap3 k;
-  pressKey(k.common.playPause);
+  pressKey(k.playPause);
   in_.status.playing = true;
-  pressKey(k.common.playPause);
+  pressKey(k.playPause);
   in_.status.playing = false;
-  pressKey(k.common.stepAlt);
-  pressKey(k.common.step);
-  pressKey(k.common.reset);
-  pressKey(k.common.screenshot);
-  pressKey(k.common.fitView);
+  pressKey(k.stepAlt);
+  pressKey(k.step);
+  pressKey(k.reset);
+  pressKey(k.screenshot);
+  pressKey(k.fitView);
   ASSERT_EQ(commands_.list.size(), 7u);
   EXPECT_TRUE(std::holds_alternative<Play>(commands_.list[0]));
   EXPECT_TRUE(std::holds_alternative<Pause>(commands_.list[1]));
@@ -177,42 +168,6 @@ TEST_F(Panels3, KeysAsIn2DPlusWireframeSliceAndOrbit) {
   EXPECT_NE(std::get<Orbit3>(commands_.list[2]).pitchDeg, 0.0);
 }
 
-TEST_F(Panels3, StepVertexOnlyInTheThesisScheme) {
-  settle();
-  EXPECT_TRUE(state_.optimiser.stepVertexRect.empty()) << "the fast scheme has no vertex steps";
-  pressKey(state_.keys.common.stepVertex);
-  EXPECT_EQ(commands_.count<StepVertex>(), 0u);
-
-  state_.optimiser.options.scheme = Scheme::Thesis;
-  settle();
-  ASSERT_FALSE(state_.optimiser.stepVertexRect.empty());
-  commands_.clear();
-  click(state_.optimiser.stepVertexRect.centre());
-  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
-  commands_.clear();
-  pressKey(state_.keys.common.stepVertex);
-  EXPECT_EQ(commands_.count<StepVertex>(), 1u);
-}
-
-TEST_F(Panels3, TheOtherDimensionRegeneratesInIt) {
-  settle();
-  ASSERT_FALSE(state_.scene.otherDimensionRect.empty());
-  commands_.clear();
-  click(state_.scene.otherDimensionRect.centre());
-  ASSERT_EQ(commands_.count<Regenerate>(), 1u);
-  EXPECT_EQ(std::get<Regenerate>(commands_.list.back()).spec.domain, "disk-ring");
-}
-
-TEST_F(Panels3, NoOptimiserKeysWithoutAScene) {
-  in_.snapshot = nullptr;
-  in_.status = {};
-  settle();
-  pressKey(KeyMap{}.playPause);
-  pressKey(KeyMap{}.stepAlt);
-  pressKey(KeyMap{}.reset);
-  EXPECT_TRUE(commands_.empty());
-}
-
 TEST_F(Panels3, HoverOverTheHistogramShowsATooltip) {
   settle();
   const PanelRect p = state_.layout.plots;
@@ -226,58 +181,16 @@ TEST_F(Panels3, HoverOverTheHistogramShowsATooltip) {
   EXPECT_TRUE(tooltip->Active);
 }
 
-TEST(Panels3Pieces, MergeBinsKeepsTheCounts) {
-  std::vector<std::size_t> bins(180);
-  std::iota(bins.begin(), bins.end(), std::size_t(1));
-  const std::size_t total = std::accumulate(bins.begin(), bins.end(), std::size_t(0));
-  for (int f : {1, 2, 3, 5, 7, 10}) {
-    const auto merged = mergeBins(bins, f);
-    EXPECT_EQ(merged.size(), (180u + std::size_t(f) - 1) / std::size_t(f)) << f;
-    EXPECT_EQ(std::accumulate(merged.begin(), merged.end(), std::size_t(0)), total) << f;
-    EXPECT_EQ(merged[0], std::accumulate(bins.begin(), bins.begin() + f, std::size_t(0))) << f;
-  }
-}
-
-TEST(Panels3Pieces, SeriesStartAtIterationZero) {
-  WorkerStatus st;
-  std::vector<double> x, y;
-  energySeries3(st, {}, false, x, y);
-  EXPECT_TRUE(x.empty()) << "no scene, no curve";
-  st.hasScene = true;
-  st.initial.energy = 10.0;
-  st.initial.minAngleDeg = 1.5;
-  std::vector<HistoryRow> h(2);
-  h[0].iteration = 1;
-  h[0].energy = 12.0;
-  h[0].minAngleDeg = 3.0;
-  h[1].iteration = 2;
-  h[1].energy = 13.0;
-  h[1].minAngleDeg = 4.0;
-  energySeries3(st, h, false, x, y);
-  EXPECT_EQ(x, (std::vector<double>{0, 1, 2}));
-  EXPECT_EQ(y, (std::vector<double>{10, 12, 13}));
-  energySeries3(st, h, true, x, y);
-  EXPECT_EQ(y, (std::vector<double>{3, 1, 0}));
-  minDihedralSeries3(st, h, false, x, y);
-  EXPECT_EQ(x, (std::vector<double>{0, 1, 2}));
-  EXPECT_EQ(y, (std::vector<double>{1.5, 3, 4}));
-  st.initial.fracMinAngleLt10 = 0.25;
-  h[0].fracMinAngleLt10 = 0.125;
-  h[1].fracMinAngleLt10 = 0.0;
-  minDihedralSeries3(st, h, true, x, y);
-  EXPECT_EQ(y, (std::vector<double>{25, 12.5, 0})) << "in percent";
-}
-
 TEST(Panels3Pieces, ColourValuesPickTheNamedArray) {
   TetValues3 v;
   v.minDihedralDeg = {1.0};
   v.energyRatio = {2.0};
   v.radiusRatio = {3.0};
-  EXPECT_EQ(colourValues(v, ColourBy3::MinDihedral)[0], 1.0);
-  EXPECT_EQ(colourValues(v, ColourBy3::EnergyRatio)[0], 2.0);
-  EXPECT_EQ(colourValues(v, ColourBy3::RadiusRatio)[0], 3.0);
-  EXPECT_EQ(colourByMax(ColourBy3::MinDihedral), kRegularTetDihedralDeg);
-  EXPECT_EQ(colourByMax(ColourBy3::RadiusRatio), 1.0);
+  EXPECT_EQ(colourValues3(v, ColourBy3::MinDihedral)[0], 1.0);
+  EXPECT_EQ(colourValues3(v, ColourBy3::EnergyRatio)[0], 2.0);
+  EXPECT_EQ(colourValues3(v, ColourBy3::RadiusRatio)[0], 3.0);
+  EXPECT_EQ(colourByMax3(ColourBy3::MinDihedral), kRegularTetDihedralDeg);
+  EXPECT_EQ(colourByMax3(ColourBy3::RadiusRatio), 1.0);
 }
 
 } // namespace

@@ -62,7 +62,7 @@ private:
 
   void drawPanels() {
     ui::PanelInputs2 in{snapshot_, status_, history_, message_, messageIsError_};
-    ui::drawPanels2(in, panels_, commands_);
+    ui::drawPanels(in, panels_, commands_);
   }
   void drawOverlays() {
     drawGradientArrows();
