@@ -1,6 +1,6 @@
 // What a new 3D snapshot costs the visualiser (issue 4: 10^5 tets stay
 // interactive while the optimiser plays): for each iteration of the fast
-// scheme on the cube scene, the worker's snapshot (makeSnapshot3) and, on
+// scheme on the cube scene, the worker's snapshot (Snapshot3::of) and, on
 // the thread that draws, handing the snapshot to MeshRenderer3 and drawing a
 // frame through OSMesa (llvmpipe), against a frame with nothing new: with
 // the faces matched here or read off the snapshot, and the triangles built at
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
       if (k > 0)
         opt.iterate();
       auto t = Clock::now();
-      const vdt::Snapshot3 s = vdt::makeSnapshot3(opt.mesh(), k, 0.0);
+      const vdt::Snapshot3 s = vdt::Snapshot3::of(opt.mesh(), k, 0.0);
       double ms[kColumns] = {msSince(t)};
       t = Clock::now();
       here.setMesh(*s.mesh, s.values->minDihedralDeg); // copies the mesh, matches faces

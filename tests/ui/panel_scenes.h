@@ -30,7 +30,7 @@ struct Disk2 {
     const Mesh2 mesh = diskMesh(200, 1);
     const double energy = evaluate2(mesh).energy;
     PanelInputs<2> in;
-    in.snapshot = std::make_shared<const Snapshot2>(makeSnapshot2(mesh, 0, energy));
+    in.snapshot = std::make_shared<const Snapshot2>(Snapshot2::of(mesh, 0, energy));
     in.status.hasScene = true;
     in.status.initial.energy = energy;
     in.status.energy = energy;
@@ -45,7 +45,7 @@ struct Cube3 {
   static int elementCount(const Snapshot3& s) { return int(s.mesh->tets.size()); }
   static PanelInputs<3> inputs() {
     const auto s = std::make_shared<const Snapshot3>(
-        makeSnapshot3(delaunay3(makeScene({"cube", 300, 1})).mesh, 0, 123.0));
+        Snapshot3::of(delaunay3(makeScene({"cube", 300, 1})).mesh, 0, 123.0));
     PanelInputs<3> in;
     in.snapshot = s;
     in.status.hasScene = true;

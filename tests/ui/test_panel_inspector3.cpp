@@ -20,7 +20,7 @@ namespace {
 
 SnapshotPtr3 cubeSnapshot() {
   const TetComplex mesh = delaunay3(makeScene({"cube", 300, 1})).mesh;
-  return std::make_shared<Snapshot3>(makeSnapshot3(mesh, 0, 1.0));
+  return std::make_shared<Snapshot3>(Snapshot3::of(mesh, 0, 1.0));
 }
 
 TEST(Inspector3, NumbersAgreeWithTheSnapshotAndTheQualityMeasures) {

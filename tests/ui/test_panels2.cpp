@@ -198,8 +198,7 @@ TEST_F(Panels2, RunHistoryFollowsIterationsAndResets) {
   for (int k = 0; k < 3; ++k) {
     const IterationRecord2 r = opt.iterate();
     history.push_back(historyRow(r));
-    in_.snapshot =
-        std::make_shared<const Snapshot2>(makeSnapshot2(opt.mesh(), r.iteration, r.energy, r.flippedEdges));
+    in_.snapshot = std::make_shared<const Snapshot2>(Snapshot2::of(opt.mesh(), r.iteration, r.energy, r));
     in_.status.iteration = r.iteration;
     in_.status.energy = r.energy;
     in_.history = history;
@@ -214,7 +213,7 @@ TEST_F(Panels2, RunHistoryFollowsIterationsAndResets) {
       << "the fast scheme improves a random disk's worst angle in its first iterations";
 
   // Reset: the worker publishes a new iteration-0 snapshot.
-  in_.snapshot = std::make_shared<const Snapshot2>(makeSnapshot2(diskMesh(200, 1), 0, energy0_));
+  in_.snapshot = std::make_shared<const Snapshot2>(Snapshot2::of(diskMesh(200, 1), 0, energy0_));
   in_.history = {};
   in_.status.iteration = 0;
   frame();
@@ -224,12 +223,12 @@ TEST_F(Panels2, RunHistoryFollowsIterationsAndResets) {
 
 TEST_F(Panels2, IterationZeroComesWithTheSnapshotWhenNoFrameShowedIt) {
   Mesh2 mesh = diskMesh(200, 1);
-  const auto initial = std::make_shared<const Snapshot2>(makeSnapshot2(mesh, 0, energy0_));
+  const auto initial = std::make_shared<const Snapshot2>(Snapshot2::of(mesh, 0, energy0_));
   Optimizer2 opt(std::move(mesh), {});
   IterationRecord2 r;
   for (int k = 0; k < 5; ++k)
     r = opt.iterate();
-  auto later = std::make_shared<Snapshot2>(makeSnapshot2(opt.mesh(), r.iteration, r.energy, r.flippedEdges));
+  auto later = std::make_shared<Snapshot2>(Snapshot2::of(opt.mesh(), r.iteration, r.energy, r));
   later->initial = initial;
   RunHistoryView2 run;
   run.observe(later); // the first snapshot this view sees is iteration 5

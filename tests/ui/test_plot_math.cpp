@@ -160,7 +160,7 @@ TEST(CrossRatio, SpecTestVector) {
 
 TEST(CrossRatio, SnapshotAgreesWithTheMesh) {
   const Mesh2 mesh = diskMesh(300, 5);
-  const Snapshot2 s = makeSnapshot2(mesh, 0, 0.0);
+  const Snapshot2 s = Snapshot2::of(mesh, 0, 0.0);
   auto fromSnapshot = snapshotCrossRatios(s.positions, s.triangles);
   auto fromMesh = interiorCrossRatios(mesh);
   ASSERT_EQ(fromSnapshot.size(), fromMesh.size());
@@ -173,7 +173,7 @@ TEST(CrossRatio, SnapshotAgreesWithTheMesh) {
 TEST(SnapshotMetrics2, AgreeWithTheQualityReport) {
   const Mesh2 mesh = diskMesh(500, 2);
   const Quality2 q = evaluate2(mesh);
-  const Snapshot2 s = makeSnapshot2(mesh, 0, q.energy);
+  const Snapshot2 s = Snapshot2::of(mesh, 0, q.energy);
   const SnapshotMetrics2 m = computeMetrics2(s);
   EXPECT_EQ(m.anglesDeg.size(), 3 * s.triangles.size());
   EXPECT_NEAR(m.angleMinDeg, q.angleMinDeg, 1e-9);
@@ -187,7 +187,7 @@ TEST(SnapshotMetrics2, AgreeWithTheQualityReport) {
 
 TEST(Inspector2, TriangleNumbers) {
   const Mesh2 mesh = diskMesh(100, 4);
-  const Snapshot2 s = makeSnapshot2(mesh, 0, 0.0);
+  const Snapshot2 s = Snapshot2::of(mesh, 0, 0.0);
   for (int t : {0, int(s.triangles.size()) / 2, int(s.triangles.size()) - 1}) {
     const TriangleInspection r = inspectTriangle(s, t);
     ASSERT_TRUE(r.valid);

@@ -74,7 +74,7 @@ std::vector<glm::dvec2> positions(const Mesh2& m) {
 }
 
 std::vector<std::array<std::uint32_t, 3>> triangles(const Mesh2& m) {
-  return makeSnapshot2(m, 0, 0.0).triangles;
+  return Snapshot2::of(m, 0, 0.0).triangles;
 }
 
 template <class Predicate> bool waitUntil(Predicate done, std::chrono::duration<double> timeout = 120s) {

@@ -183,16 +183,17 @@ TEST(Worker3, VertexStepsShowEachVertexAndAddUpToAnIteration) {
 
 TEST(Worker3, ASnapshotStopsWhenCancelledAndIsWholeOtherwise) {
   const TetComplex mesh = cubeMesh(300, 9);
-  const Snapshot3 plain = makeSnapshot3(mesh, 4, 1.5);
+  const Snapshot3 plain = Snapshot3::of(mesh, 4, 1.5);
   std::atomic<bool> flag{false};
-  const Snapshot3 calm = makeSnapshot3(mesh, 4, 1.5, &flag); // a flag that is never raised changes nothing
+  const Snapshot3 calm =
+      Snapshot3::of(mesh, 4, 1.5, {}, &flag); // a flag that is never raised changes nothing
   ASSERT_TRUE(calm.mesh && calm.values && calm.neighbours);
   EXPECT_EQ(calm.mesh->tets, plain.mesh->tets);
   EXPECT_EQ(calm.values->minDihedralDeg, plain.values->minDihedralDeg);
   EXPECT_EQ(calm.quality.energy, plain.quality.energy);
   EXPECT_EQ(calm.quality.delaunay, plain.quality.delaunay);
   flag = true;
-  const Snapshot3 cut = makeSnapshot3(mesh, 4, 1.5, &flag);
+  const Snapshot3 cut = Snapshot3::of(mesh, 4, 1.5, {}, &flag);
   EXPECT_FALSE(cut.mesh); // nothing to publish by mistake
   EXPECT_FALSE(cut.values);
 }

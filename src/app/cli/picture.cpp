@@ -37,7 +37,7 @@ void writeMeshPicture2(const Mesh2& mesh, int iteration, double energy, const Pi
   style.title = options.title;
   // A picture of a larger size keeps lines and text in proportion.
   style.uiScale = static_cast<float>(std::max(1.0, std::min(options.width / 1280.0, options.height / 800.0)));
-  Snapshot2 snapshot = makeSnapshot2(mesh, iteration, energy);
+  Snapshot2 snapshot = Snapshot2::of(mesh, iteration, energy);
   snapshot.connectivityVersion = snapshot.positionsVersion = 1;
   render::writePicture2(snapshot, style, options.width, options.height, path);
 }

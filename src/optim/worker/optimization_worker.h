@@ -9,16 +9,11 @@
 // flag.
 //
 // A dimension (worker2.h, worker3.h) gives its Optimizer (with its Mesh,
-// Options, Record and Step types and a static checkMesh), its Snapshot
-// (whose mesh state compares itself: samePositions, sameConnectivity) and
-// two functions, overloaded on its types:
-//   Snapshot makeSnapshot(const Optimizer&, int iteration, const Record& shown,
-//                         const std::atomic<bool>* cancel)
-//                                 the optimiser's state (shown: the record whose flips
-//                                 it shows), cut short when *cancel is raised
-//   HistoryRow historyRow(const Record&, const Optimizer&, const Snapshot* state)
-//                                 the row of the iteration that left the optimiser as it
-//                                 is (state: its snapshot, when one was built)
+// Options, Record and Step types and a static checkMesh) and its Snapshot,
+// which builds itself from the optimiser's mesh (Snapshot::of), measures the
+// history row of the iteration that left the mesh as it is
+// (Snapshot::historyRow) and compares its mesh state with another's
+// (samePositions, sameConnectivity).
 // The worker is defined in optimization_worker_impl.h and instantiated by
 // worker2.cpp and worker3.cpp.
 #include "optim/scheme/run_history.h"

@@ -325,10 +325,10 @@ void OptimizationWorker<Optimizer, Snapshot>::restart(std::unique_ptr<Mesh> scen
   if (!initialSnapshot_) {
     if (superseded(generation))
       return;
-    auto first = std::make_shared<Snapshot>(makeSnapshot(*optimizer_, 0, Record{}, nullptr));
+    auto first = std::make_shared<Snapshot>(Snapshot::of(optimizer_->mesh(), 0, optimizer_->energy()));
     Record zero;
     zero.energy = optimizer_->energy();
-    initialRow_ = historyRow(zero, *optimizer_, first.get());
+    initialRow_ = Snapshot::historyRow(zero, optimizer_->mesh(), first.get());
     initialSnapshot_ = std::move(first);
     publishInitial(generation);
   }
@@ -383,7 +383,7 @@ void OptimizationWorker<Optimizer, Snapshot>::iterateOnce(std::uint64_t generati
     if (!snapshot)
       return;
   }
-  const HistoryRow row = historyRow(record, *optimizer_, snapshot.get());
+  const HistoryRow row = Snapshot::historyRow(record, optimizer_->mesh(), snapshot.get());
   SnapshotPtr released;
   {
     std::lock_guard lock(mutex_);
@@ -427,7 +427,7 @@ void OptimizationWorker<Optimizer, Snapshot>::stepVertexOnce(std::uint64_t gener
   if (!snapshot)
     return;
   if (step.iterationDone) {
-    const HistoryRow row = historyRow(step.iteration, *optimizer_, snapshot.get());
+    const HistoryRow row = Snapshot::historyRow(step.iteration, optimizer_->mesh(), snapshot.get());
     const bool converged = optimizer_->converged();
     std::lock_guard lock(mutex_);
     if (generation_ != generation)
@@ -454,7 +454,8 @@ void OptimizationWorker<Optimizer, Snapshot>::publishCurrent(std::uint64_t gener
 template <class Optimizer, class Snapshot>
 std::shared_ptr<Snapshot> OptimizationWorker<Optimizer, Snapshot>::build(const Record& shown,
                                                                          const Step* step) {
-  auto s = std::make_shared<Snapshot>(makeSnapshot(*optimizer_, done_, shown, &cancel_));
+  auto s = std::make_shared<Snapshot>(
+      Snapshot::of(optimizer_->mesh(), done_, optimizer_->energy(), shown, &cancel_));
   if (cancel_)
     return nullptr;
   s->last = lastRecord_;

@@ -4,14 +4,15 @@
 #include "optim/energy/triangle_energy.h"
 
 #include <algorithm>
+#include <array>
 #include <numbers>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 namespace vdt {
 
-Snapshot2 makeSnapshot2(const Mesh2& mesh, int iteration, double energy,
-                        const std::vector<int>& flippedEdges) {
+Snapshot2 Snapshot2::of(const Mesh2& mesh, int iteration, double energy, const IterationRecord2& shown,
+                        const std::atomic<bool>*) {
   Snapshot2 s;
   s.iteration = iteration;
   s.energy = energy;
@@ -43,7 +44,7 @@ Snapshot2 makeSnapshot2(const Mesh2& mesh, int iteration, double energy,
       s.radiusRatio[i] = static_cast<float>(radiusRatio2(a, b, c));
     }
   });
-  for (int e : flippedEdges) {
+  for (int e : shown.flippedEdges) {
     if (e < 0 || static_cast<std::size_t>(e) >= mesh.n_edges())
       continue;
     const auto h = mesh.halfedge_handle(Mesh2::EdgeHandle(e), 0);
@@ -51,6 +52,27 @@ Snapshot2 makeSnapshot2(const Mesh2& mesh, int iteration, double energy,
                               static_cast<std::uint32_t>(mesh.to_vertex_handle(h).idx())});
   }
   return s;
+}
+
+HistoryRow Snapshot2::historyRow(const IterationRecord2& record, const Mesh2& mesh, const Snapshot2*) {
+  HistoryRow row = vdt::historyRow(record);
+  double least = 180.0;
+  std::size_t below10 = 0;
+  for (auto f : mesh.faces()) {
+    std::array<glm::dvec2, 3> p;
+    std::size_t i = 0;
+    for (auto v : mesh.fv_range(f))
+      if (i < 3)
+        p[i++] = pos2(mesh, v);
+    const auto a = angles2(p[0], p[1], p[2]);
+    const double smallest = std::min({a[0], a[1], a[2]}) * (180.0 / std::numbers::pi);
+    least = std::min(least, smallest);
+    below10 += smallest < 10.0 ? 1 : 0;
+  }
+  const std::size_t n = mesh.n_faces();
+  row.minAngleDeg = n > 0 ? least : 0.0;
+  row.fracMinAngleLt10 = n > 0 ? double(below10) / double(n) : 0.0;
+  return row;
 }
 
 } // namespace vdt

@@ -4,7 +4,7 @@
 
 namespace vdt {
 
-Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy,
+Snapshot3 Snapshot3::of(const TetComplex& complex, int iteration, double energy, const IterationRecord3&,
                         const std::atomic<bool>* cancel) {
   if (cancel && cancel->load(std::memory_order_relaxed))
     return {};
@@ -40,6 +40,15 @@ Snapshot3 makeSnapshot3(const TetComplex& complex, int iteration, double energy,
   s.iteration = iteration;
   s.energy = energy;
   return s;
+}
+
+HistoryRow Snapshot3::historyRow(const IterationRecord3& record, const TetComplex& mesh,
+                                 const Snapshot3* state) {
+  HistoryRow row = vdt::historyRow(record, record.stuckRepairs);
+  const Quality3 q = state ? state->quality : evaluate3(mesh);
+  row.minAngleDeg = q.dihedralMinDeg;
+  row.fracMinAngleLt10 = q.fracMinDihedralLt10;
+  return row;
 }
 
 } // namespace vdt

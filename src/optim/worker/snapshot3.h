@@ -6,6 +6,7 @@
 #include "core/tet/tet_complex.h"
 #include "optim/report/evaluate3.h"
 #include "optim/scheme/iteration_record.h"
+#include "optim/scheme/run_history.h"
 #include "optim/worker/snapshot.h"
 
 #include <atomic>
@@ -15,18 +16,24 @@
 namespace vdt {
 
 struct Snapshot3 : SnapshotOf<Snapshot3, MeshState3, IterationRecord3, VertexStep3> {
+  // The complex as it is (mesh, neighbours, per-tet values, quality report);
+  // the run's fields other than iteration and energy are left for the
+  // worker (`shown` is kept for the same arguments as Snapshot2::of: no
+  // flips are drawn in 3D). A raised *cancel (may be null) cuts the work
+  // short: the snapshot is then incomplete and must be dropped.
+  static Snapshot3 of(const TetComplex& mesh, int iteration, double energy,
+                      const IterationRecord3& shown = {}, const std::atomic<bool>* cancel = nullptr);
+  // The history row of the iteration that left `mesh` as it is: the min
+  // dihedral angle and the share of tets below 10° from the state's quality
+  // report (evaluated here when no snapshot was built).
+  static HistoryRow historyRow(const IterationRecord3& record, const TetComplex& mesh,
+                               const Snapshot3* state);
+
   Quality3 quality;         // the state's quality report (evaluate3)
   std::size_t vertices = 0; // in the triangulation (duplicates merged away are not)
   std::size_t boundaryVertices = 0;
 };
 
 using SnapshotPtr3 = std::shared_ptr<const Snapshot3>;
-
-// The snapshot of a complex as it is (mesh, neighbours, per-tet values,
-// quality report); the run's fields other than iteration and energy are left
-// for the worker. A raised *cancel (may be null) cuts the work short: the
-// snapshot is then incomplete and must be dropped.
-Snapshot3 makeSnapshot3(const TetComplex& mesh, int iteration, double energy,
-                        const std::atomic<bool>* cancel = nullptr);
 
 } // namespace vdt
