@@ -131,11 +131,10 @@ bool isMesh2Path(const std::string& path) {
 }
 
 Mesh2 readMesh2(const std::string& path) {
-  const std::optional<Format> format = formatOf(path);
-  if (!format)
-    throw InputError(path + ": unknown mesh file extension (accepted for 2D meshes: .off, .obj, .ply)");
+  const Format format = readFormatOf<Format>(
+      path, "unknown mesh file extension (accepted for 2D meshes: .off, .obj, .ply)", kFormats);
   const std::string data = text::readWholeFile(path);
-  switch (*format) {
+  switch (format) {
   case Format::Off:
     return buildMesh(mesh_io2_detail::parseOff(data, path), path);
   case Format::Obj:

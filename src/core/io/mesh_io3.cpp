@@ -139,10 +139,9 @@ bool isMesh3Path(const std::string& path) {
 }
 
 TetMesh readMesh3(const std::string& path) {
-  const std::optional<Format> format = formatOf(path);
-  if (!format)
-    throw InputError(path + ": unknown tetrahedral mesh file extension (accepted: .mesh, .ele)");
-  switch (*format) {
+  const Format format =
+      readFormatOf<Format>(path, "unknown tetrahedral mesh file extension (accepted: .mesh, .ele)", kFormats);
+  switch (format) {
   case Format::Medit:
     return mesh_io3_detail::readMedit(path);
   case Format::Tetgen:

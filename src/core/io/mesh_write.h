@@ -1,6 +1,6 @@
 #pragma once
-// What the 2D and 3D mesh writers (writeMesh2, writeMesh3) check before they
-// create a file, worded once: the format the extension names, and finite
+// What the 2D and 3D mesh readers and writers check before they touch a
+// file, worded once: the format the extension names, and (writers) finite
 // coordinates. A writer checks everything first, so a bad mesh never costs
 // an existing file (atomic_file.h does the writing).
 #include "core/base/errors.h"
@@ -15,6 +15,17 @@
 #include <utility>
 
 namespace vdt {
+
+// The format `table` pairs with the path's extension; otherwise InputError
+// "PATH: " followed by `unknown` (the reader's own words: which extensions
+// it reads).
+template <class Format>
+Format readFormatOf(const std::string& path, std::string_view unknown,
+                    std::span<const std::pair<std::string_view, Format>> table) {
+  if (const std::optional<Format> format = formatByExtension<Format>(path, table))
+    return *format;
+  throw InputError(path + ": " + std::string(unknown));
+}
 
 // The format `table` pairs with the path's extension; otherwise InputError
 // "cannot write PATH: unknown KIND file extension (accepted: .a, .b)".

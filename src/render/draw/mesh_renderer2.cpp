@@ -16,9 +16,13 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace vdt::render {
+
+// It owns GL objects (or a thread): never copied.
+static_assert(!std::is_copy_constructible_v<MeshRenderer2> && !std::is_copy_assignable_v<MeshRenderer2>);
 namespace {
 
 // Texture units besides the colour map's (kColorMapUnit, 0).

@@ -42,8 +42,6 @@ class MeshRenderer2 {
 public:
   MeshRenderer2();
   ~MeshRenderer2();
-  MeshRenderer2(const MeshRenderer2&) = delete;
-  MeshRenderer2& operator=(const MeshRenderer2&) = delete;
 
   // Takes the state's data, uploading what changed since the last update:
   // connectivity when connectivityVersion (or the triangle or vertex count)

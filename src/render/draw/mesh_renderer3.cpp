@@ -22,9 +22,13 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace vdt::render {
+
+// It owns GL objects (or a thread): never copied.
+static_assert(!std::is_copy_constructible_v<MeshRenderer3> && !std::is_copy_assignable_v<MeshRenderer3>);
 namespace {
 
 std::string defaultTitle3(std::size_t vertices, std::size_t tets, std::size_t shown) {

@@ -86,8 +86,6 @@ class MeshRenderer3 {
 public:
   MeshRenderer3();
   ~MeshRenderer3();
-  MeshRenderer3(const MeshRenderer3&) = delete;
-  MeshRenderer3& operator=(const MeshRenderer3&) = delete;
 
   // Takes a copy of the mesh and its per-tet values (NaN or missing: no
   // value, drawn in noValueColor). Throws std::invalid_argument for a tet

@@ -1,8 +1,13 @@
 #include "render/draw/tet_geometry_builder3.h"
 
+#include <type_traits>
 #include <utility>
 
 namespace vdt::render {
+
+// It owns GL objects (or a thread): never copied.
+static_assert(!std::is_copy_constructible_v<TetGeometryBuilder3> &&
+              !std::is_copy_assignable_v<TetGeometryBuilder3>);
 
 TetGeometryBuilder3::TetGeometryBuilder3() : thread_([this] { run(); }) {}
 

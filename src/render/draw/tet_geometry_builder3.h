@@ -34,8 +34,6 @@ public:
   TetGeometryBuilder3();
   // Waits for a build under way (it cannot be interrupted) and joins.
   ~TetGeometryBuilder3();
-  TetGeometryBuilder3(const TetGeometryBuilder3&) = delete;
-  TetGeometryBuilder3& operator=(const TetGeometryBuilder3&) = delete;
 
   // Queues a build of these inputs, replacing one that has not started.
   void request(TetGeometryInput input);
