@@ -78,7 +78,7 @@ View3 fitted(const Box3& box, double yaw = 30.0, double pitch = 20.0) {
   View3 v;
   v.yawDeg = yaw;
   v.pitchDeg = pitch;
-  v.fitTo(box, W, H, 10.0);
+  v.fit(box, W, H, 10.0);
   return v;
 }
 

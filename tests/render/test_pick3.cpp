@@ -93,7 +93,7 @@ View3 fitted(const TetMesh& m, double yaw, double pitch) {
   View3 v;
   v.yawDeg = yaw;
   v.pitchDeg = pitch;
-  v.fitTo(Box3::of(m.points), kW, kH, 20.0);
+  v.fit(Box3::of(m.points), kW, kH, 20.0);
   return v;
 }
 

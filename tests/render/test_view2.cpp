@@ -52,7 +52,7 @@ TEST(View2, FitIntoAreaCentresTheBoxInTheArea) {
   View2 v;
   const Box2 b = box({0, 0}, {2, 2});
   const PixelRect area{100, 50, 400, 300};
-  v.fit(b, area, 800, 600, 10.0);
+  v.fit(b, 800, 600, area, 10.0);
   EXPECT_DOUBLE_EQ(v.pixelsPerUnit, 140.0); // (300 - 20) / 2
   const glm::dvec2 c = v.meshToPixel(b.center(), 800, 600);
   EXPECT_NEAR(c.x, 300.0, 1e-9);

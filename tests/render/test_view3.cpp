@@ -53,7 +53,7 @@ TEST(View3, FitToPutsAllCornersInsideThePicture) {
         v.yawDeg = a[0];
         v.pitchDeg = a[1];
         const double margin = 12.0;
-        v.fitTo(b, s[0], s[1], margin);
+        v.fit(b, s[0], s[1], margin);
         const PixelRect whole{0, 0, static_cast<double>(s[0]), static_cast<double>(s[1])};
         const Fit f = corners(v, b, s[0], s[1], whole, margin);
         SCOPED_TRACE(testing::Message() << "yaw " << a[0] << " pitch " << a[1] << " " << s[0] << "x" << s[1]);
@@ -70,7 +70,7 @@ TEST(View3, FitToAPartOfThePicture) {
   const int w = 800, h = 500;
   const PixelRect area{0, 40, 600, 460}; // left of a legend, below a title
   View3 v;
-  v.fitTo(b, w, h, area, 20.0);
+  v.fit(b, w, h, area, 20.0);
   const Fit f = corners(v, b, w, h, area, 20.0);
   EXPECT_LE(f.worstOutside, 1e-6);
   EXPECT_LT(f.tightest, 5.0);
@@ -86,7 +86,7 @@ TEST(View3, FitToAPartOfThePicture) {
 
 TEST(View3, OrbitKeepsTheDistanceAndClampsThePitch) {
   View3 v;
-  v.fitTo(box({0, 0, 0}, {1, 1, 1}), 400, 300);
+  v.fit(box({0, 0, 0}, {1, 1, 1}), 400, 300);
   const double d = v.distance;
   const glm::dvec3 target = v.target;
   for (int i = 0; i < 20; ++i) {
@@ -165,7 +165,7 @@ TEST(View3, FrameIsOrthonormalAndFollowsTheConventions) {
 
 TEST(View3, PanMovesTheSceneWithTheDrag) {
   View3 v;
-  v.fitTo(box({0, 0, 0}, {1, 1, 1}), 400, 300);
+  v.fit(box({0, 0, 0}, {1, 1, 1}), 400, 300);
   const glm::dvec3 p = v.target; // at the target's depth
   const glm::dvec3 before = v.project(p, 400, 300);
   const double d = v.distance;
@@ -179,7 +179,7 @@ TEST(View3, PanMovesTheSceneWithTheDrag) {
 TEST(View3, DepthRangeHoldsTheScene) {
   View3 v;
   const Box3 b = box({0, 0, 0}, {3, 1, 2});
-  v.fitTo(b, 640, 480);
+  v.fit(b, 640, 480);
   const glm::dvec2 range = v.depthRange();
   EXPECT_GT(range.x, 0.0);
   for (int k = 0; k < 8; ++k) {
@@ -195,11 +195,11 @@ TEST(View3, DepthRangeHoldsTheScene) {
 
 TEST(View3, EmptyOrPointBoxesGiveAUsableView) {
   View3 v;
-  v.fitTo(Box3{}, 400, 300);
+  v.fit(Box3{}, 400, 300);
   EXPECT_GT(v.distance, 0.0);
   Box3 point;
   point.add({2, 3, 4});
-  v.fitTo(point, 400, 300);
+  v.fit(point, 400, 300);
   EXPECT_GT(v.distance, 0.0);
   EXPECT_TRUE(std::isfinite(v.distance));
   const glm::dvec3 c = v.project({2, 3, 4}, 400, 300);

@@ -97,7 +97,7 @@ View3 fitView3(const Box3& bounds, const Style3& style, int width, int height, d
   View3 view;
   view.yawDeg = yawDeg;
   view.pitchDeg = std::clamp(pitchDeg, -View3::kMaxPitch, View3::kMaxPitch);
-  view.fitTo(bounds, width, height, meshArea3(style, width, height), uiMetrics3(style).margin);
+  view.fit(bounds, width, height, meshArea3(style, width, height), uiMetrics3(style).margin);
   return view;
 }
 

@@ -88,7 +88,7 @@ View2 fitView2(const Box2& bounds, const Style2& style, int width, int height) {
   const PixelRect area = meshArea2(style, width, height);
   const double margin = uiMetrics2(style).margin;
   View2 view;
-  view.fit(bounds, area, width, height, margin);
+  view.fit(bounds, width, height, area, margin);
   if (bounds.empty())
     return view;
   // When the height decides the scale, the mesh would sit in the middle of

@@ -6,10 +6,10 @@
 namespace vdt::render {
 
 void View2::fit(const Box2& box, int width, int height, double marginPx) {
-  fit(box, PixelRect::whole(width, height), width, height, marginPx);
+  fit(box, width, height, PixelRect::whole(width, height), marginPx);
 }
 
-void View2::fit(const Box2& box, const PixelRect& area, int width, int height, double marginPx) {
+void View2::fit(const Box2& box, int width, int height, const PixelRect& area, double marginPx) {
   if (box.empty()) {
     *this = View2{};
     return;

@@ -20,7 +20,7 @@ struct View2 {
   // every side (the tighter direction decides the scale).
   void fit(const Box2& box, int width, int height, double marginPx);
   // Frames the box in a part of the picture (e.g. left of the colour bar).
-  void fit(const Box2& box, const PixelRect& area, int width, int height, double marginPx);
+  void fit(const Box2& box, int width, int height, const PixelRect& area, double marginPx);
 
   glm::dvec2 meshToPixel(const glm::dvec2& p, int width, int height) const;
   glm::dvec2 pixelToMesh(const glm::dvec2& pixel, int width, int height) const;

@@ -21,11 +21,11 @@ double aspectOf(int width, int height) {
 
 } // namespace
 
-void View3::fitTo(const Box3& box, int width, int height, double marginPx) {
-  fitTo(box, width, height, PixelRect::whole(width, height), marginPx);
+void View3::fit(const Box3& box, int width, int height, double marginPx) {
+  fit(box, width, height, PixelRect::whole(width, height), marginPx);
 }
 
-void View3::fitTo(const Box3& box, int width, int height, const PixelRect& area, double marginPx) {
+void View3::fit(const Box3& box, int width, int height, const PixelRect& area, double marginPx) {
   const double w = std::max(width, 1), h = std::max(height, 1);
   lensShift = {2.0 * area.center().x / w - 1.0, 1.0 - 2.0 * area.center().y / h};
   if (box.empty()) {

@@ -34,10 +34,10 @@ struct View3 {
   // Orbits around the box centre at the current angles and sets the
   // distance so that all 8 corners lie in the picture, marginPx from its
   // edges (exact for the perspective, not a bounding-sphere estimate).
-  void fitTo(const Box3& box, int width, int height, double marginPx = 0.0);
+  void fit(const Box3& box, int width, int height, double marginPx = 0.0);
   // The same, framing the box inside a part of the picture (e.g. left of the
   // colour bar): lensShift puts the target at the area's centre.
-  void fitTo(const Box3& box, int width, int height, const PixelRect& area, double marginPx);
+  void fit(const Box3& box, int width, int height, const PixelRect& area, double marginPx);
 
   // Turns the camera around the target by the angles (degrees); the pitch
   // stops short of the poles. The distance to the target is unchanged.
