@@ -1,6 +1,7 @@
 // Key taps shorter than a frame: a press released before the next frame
 // still reads as one press, for exactly one frame; several taps between two
 // frames are as many presses, one frame apart; held keys read as held.
+#include "headless_panels.h"
 #include "ui/widgets/key_taps.h"
 
 #include <gtest/gtest.h>
@@ -12,19 +13,9 @@ namespace {
 constexpr int kKeyN = 78; // GLFW_KEY_N
 constexpr int kKeyR = 82; // GLFW_KEY_R
 
-class KeyTapsTest : public ::testing::Test {
+class KeyTapsTest : public HeadlessPanels {
 protected:
-  void SetUp() override {
-    context_ = ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(640.0f, 480.0f);
-    io.DeltaTime = 1.0f / 60.0f;
-    io.IniFilename = nullptr;
-    unsigned char* pixels = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-  }
-  void TearDown() override { ImGui::DestroyContext(context_); }
+  void drawFrame() override {}
 
   // What the window does with a key event: ImGui's backend sets KeysDown,
   // then the latch hears of it.
@@ -41,7 +32,6 @@ protected:
     return pressed;
   }
 
-  ImGuiContext* context_ = nullptr;
   KeyTaps taps_;
 };
 
