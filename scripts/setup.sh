@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libcgal-dev libgmp-dev libmpfr-dev
   libosmesa6-dev python3-glad libstb-dev libimgui-dev libglfw3-dev xvfb xauth
   qhull-bin tetgen # reference tools: tests and benchmarks compare against them
+  gmsh python3-gmsh python3-meshio # Gmsh and meshio open the files vdt writes; Gmsh makes test domains
   xdotool          # real mouse clicks and drags in the window tests
   clang-format     # the test command checks every file against .clang-format
 )

@@ -182,7 +182,9 @@ TEST(Evaluate3, InvertedAndFlatTetsAreCountedNotRejected) {
   EXPECT_EQ(q.inverted, 1u);
   EXPECT_LT(q.volumeLengthMin, 0.0);
   EXPECT_NEAR(q.volumeLengthMin, -evaluate3(kuhnGrid(2)).volumeLengthMin, 1e-15);
-  EXPECT_TRUE(q.delaunay); // the circumsphere does not depend on orientation
+  // Its faces pass the insphere test (the circumsphere does not depend on
+  // orientation), but a mesh with an inverted tet is no triangulation.
+  EXPECT_FALSE(q.delaunay);
   // The centre vertex moved onto the bottom face: its tets with three
   // vertices there become exactly flat, some others inverted.
   TetMesh flat = kuhnGrid(2);

@@ -6,6 +6,7 @@
 #include "core/io/file_extension.h"
 #include "core/io/mesh_io3_detail.h"
 #include "core/io/mesh_write.h"
+#include "core/io/tet_orientation.h"
 #include "core/tet/tet_numbering.h"
 
 #include <algorithm>
@@ -141,15 +142,19 @@ bool isMesh3Path(const std::string& path) {
 TetMesh readMesh3(const std::string& path) {
   const Format format =
       readFormatOf<Format>(path, "unknown tetrahedral mesh file extension (accepted: .mesh, .ele)", kFormats);
+  mesh_io3_detail::TetFile file;
   switch (format) {
   case Format::Medit:
-    return mesh_io3_detail::readMedit(path);
-  case Format::Tetgen:
-    return mesh_io3_detail::readTetgen(path);
-  case Format::Vtk:
+    file = mesh_io3_detail::readMedit(path);
     break;
+  case Format::Tetgen:
+    file = mesh_io3_detail::readTetgen(path);
+    break;
+  case Format::Vtk:
+    throw InputError(path + ": .vtk files are written, not read; give a .mesh or .ele file");
   }
-  throw InputError(path + ": .vtk files are written, not read; give a .mesh or .ele file");
+  orientFromFile(file.mesh, [&](std::size_t t) { return path + ":" + std::to_string(file.tetLine[t]); });
+  return std::move(file.mesh);
 }
 
 void writeMesh3(const std::string& path, const TetMesh& mesh, const TetFields* fields) {

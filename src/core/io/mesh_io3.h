@@ -31,15 +31,19 @@ bool isMesh3Path(const std::string& path);
 //         base name. Indices start at 0 or 1 as the .node file's first point
 //         does; attributes, boundary markers and a region attribute are read
 //         and dropped. 4-node tets only.
-// Vertices keep their file order and tets their vertex order; unused vertices
-// are kept. `boundary` is left empty: the program recomputes the fixed
-// vertices from the hull rather than trusting references, whose meaning
-// differs between writers.
+// Vertices keep their file order. Tets are turned into vdt's orientation
+// (tet_orientation.h): a file may hold them with positive volume (as Gmsh,
+// TetGen and meshio write them) or all negative, and each tet's last two
+// vertices are swapped where needed; a file whose tets disagree is an
+// InputError naming the first one that does. Unused vertices are kept.
+// `boundary` is left empty: the program recomputes the fixed vertices from
+// the hull rather than trusting references, whose meaning differs between
+// writers.
 // Throws InputError "FILE:LINE: ..." for a malformed line (wrong number of
 // fields, a field that is not a number, NaN or infinity, an index out of
 // range, a tet that repeats a vertex, a count that disagrees with the body, a
 // file that ends early), and for a 2D file, a file without tetrahedra, a
-// binary or .vtk file.
+// binary or .vtk file, and for tets of both orientations.
 TetMesh readMesh3(const std::string& path);
 
 // Writes atomically (atomic_file.h) as ASCII; the format follows the extension:
@@ -53,9 +57,9 @@ TetMesh readMesh3(const std::string& path);
 //         rename fail, the error says that the .node file was already replaced.
 //  .vtk   legacy ASCII VTK 3.0 UNSTRUCTURED_GRID (cell type 10), CELL_DATA
 //         from `fields`, POINT_DATA "boundary" when mesh.boundary is filled.
-//         Cells are written with VTK's orientation (positive volume: p3 on the
-//         side that (p1-p0)x(p2-p0) points to), by swapping p1 and p2 where
-//         needed; .mesh and .ele keep the mesh's vertex order.
+// Every format writes tets with the field's positive volume,
+// det[b-a, c-a, d-a] >= 0 (tet_orientation.h's fileOrder), so a file read and
+// written again keeps its vertex order.
 // Throws InputError, before any file is touched, for an unknown extension, a
 // non-finite coordinate, a tet index out of range, a boundary array or field
 // of the wrong size, a bad field name or a non-finite field value; and for a

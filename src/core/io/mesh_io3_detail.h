@@ -17,9 +17,16 @@ namespace vdt::mesh_io3_detail {
 // the opposite vertex.
 std::vector<std::array<std::uint32_t, 3>> boundaryFaces(const TetMesh& mesh);
 
-TetMesh readMedit(const std::string& path);
+// A mesh as a reader found it, its tets still in the file's orientation,
+// with where each tet is for messages about it.
+struct TetFile {
+  TetMesh mesh;
+  std::vector<long> tetLine; // the line of each tet in the file
+};
+
+TetFile readMedit(const std::string& path);
 // Reads path (.ele) and its sibling .node.
-TetMesh readTetgen(const std::string& path);
+TetFile readTetgen(const std::string& path);
 
 std::string formatMedit(const TetMesh& mesh);
 std::string formatVtk(const TetMesh& mesh, const TetFields* fields);

@@ -2,6 +2,7 @@
 // write): keyword-introduced sections, one record a line.
 #include "core/base/errors.h"
 #include "core/io/mesh_io3_detail.h"
+#include "core/io/tet_orientation.h"
 #include "core/io/text_scan.h"
 #include "core/io/text_write.h"
 
@@ -69,7 +70,7 @@ class MeditReader {
 public:
   MeditReader(const std::string& path, std::string_view data) : path_(path), lines_(data) {}
 
-  TetMesh read() {
+  TetFile read() {
     std::string_view line;
     bool haveVersion = false, haveVertices = false, haveTets = false;
     while (lines_.next(line)) {
@@ -128,7 +129,7 @@ public:
     if (!haveVertices)
       fail(0, "no Vertices section");
     checkTets();
-    return std::move(mesh_);
+    return {std::move(mesh_), std::move(tetLines_)};
   }
 
 private:
@@ -265,7 +266,7 @@ private:
 
 } // namespace
 
-TetMesh readMedit(const std::string& path) {
+TetFile readMedit(const std::string& path) {
   const std::string data = text::readWholeFile(path);
   if (data.find('\0') != std::string::npos) // never in ASCII text
     text::fail(path, 0, "binary data; only ASCII .mesh is read (binary Medit files are .meshb)");
@@ -302,7 +303,7 @@ std::string formatMedit(const TetMesh& mesh) {
   text::appendInteger(out, static_cast<long long>(mesh.tets.size()));
   out += '\n';
   for (const auto& t : mesh.tets) {
-    for (std::uint32_t v : t) {
+    for (std::uint32_t v : fileOrder(mesh.points, t)) {
       text::appendInteger(out, static_cast<long long>(v) + 1);
       out += ' ';
     }

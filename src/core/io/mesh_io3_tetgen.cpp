@@ -3,6 +3,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/errors.h"
 #include "core/io/mesh_io3_detail.h"
+#include "core/io/tet_orientation.h"
 #include "core/io/text_scan.h"
 #include "core/io/text_write.h"
 
@@ -129,7 +130,7 @@ NodeFile readNode(const std::string& path) {
 }
 
 std::vector<std::array<std::uint32_t, 4>> parseEle(const std::string& path, const std::string& data,
-                                                   const NodeFile& node) {
+                                                   const NodeFile& node, std::vector<long>& tetLines) {
   text::LineCursor lines(text::withoutByteOrderMark(data));
   std::string_view line;
   if (!lines.next(line))
@@ -189,6 +190,7 @@ std::vector<std::array<std::uint32_t, 4>> parseEle(const std::string& path, cons
     if (regions)
       text::parseFiniteDouble(f[5], path, lineNo);
     tets.push_back(tet);
+    tetLines.push_back(lineNo);
   }
   if (static_cast<long>(tets.size()) < count)
     text::fail(path, headerLine,
@@ -228,7 +230,7 @@ std::string siblingNodePath(const std::string& elePath) {
   return p.string();
 }
 
-TetMesh readTetgen(const std::string& path) {
+TetFile readTetgen(const std::string& path) {
   // The .ele first: a missing or unreadable file the user named is reported
   // as such, not through its sibling.
   const std::string eleData = text::readWholeFile(path);
@@ -238,10 +240,10 @@ TetMesh readTetgen(const std::string& path) {
     throw InputError(path + ": the points of a TetGen .ele file are read from " + nodePath +
                      ", which does not exist");
   NodeFile node = readNode(nodePath);
-  TetMesh mesh;
-  mesh.tets = parseEle(path, eleData, node);
-  mesh.points = std::move(node.points);
-  return mesh;
+  TetFile file;
+  file.mesh.tets = parseEle(path, eleData, node, file.tetLine);
+  file.mesh.points = std::move(node.points);
+  return file;
 }
 
 void writeTetgen(const std::string& path, const TetMesh& mesh) {
@@ -270,7 +272,7 @@ void writeTetgen(const std::string& path, const TetMesh& mesh) {
   ele += " 4 0\n";
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
     text::appendInteger(ele, static_cast<long long>(t) + 1);
-    for (std::uint32_t v : mesh.tets[t]) {
+    for (std::uint32_t v : fileOrder(mesh.points, mesh.tets[t])) {
       ele += ' ';
       text::appendInteger(ele, static_cast<long long>(v) + 1);
     }

@@ -1,8 +1,8 @@
 // Legacy ASCII VTK (version 3.0 of the "VTK File Formats" document): the one
 // format ParaView, VisIt and meshio all read without plugins, and the one
 // with room for per-tet quality arrays.
-#include "core/exact/predicates.h"
 #include "core/io/mesh_io3_detail.h"
+#include "core/io/tet_orientation.h"
 #include "core/io/text_write.h"
 
 namespace vdt::mesh_io3_detail {
@@ -28,12 +28,9 @@ std::string formatVtk(const TetMesh& mesh, const TetFields* fields) {
   text::appendInteger(out, static_cast<long long>(5 * nt));
   out += '\n';
   for (const auto& t : mesh.tets) {
-    std::array<std::uint32_t, 4> v = t;
-    // VTK's tetra has p3 on the side (p1-p0)x(p2-p0) points to, which is
-    // orient3d < 0 in Shewchuk's sign (the tet complex's positive); filters
-    // such as Mesh Quality report negative volumes otherwise.
-    if (predicates::orient3d(mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]]) > 0)
-      std::swap(v[1], v[2]);
+    // VTK's tetra has p3 on the side (p1-p0)x(p2-p0) points to: positive
+    // volume; filters such as Mesh Quality report negative volumes otherwise.
+    const std::array<std::uint32_t, 4> v = fileOrder(mesh.points, t);
     out += '4';
     for (std::uint32_t i : v) {
       out += ' ';

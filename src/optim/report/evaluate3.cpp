@@ -100,12 +100,10 @@ Quality3 summarise(std::span<const glm::dvec3> p, std::span<const Tet> tets,
   q.volumeLengthMin = 1.0;
   q.radiusRatioMin = 1.0;
   std::size_t lt10 = 0, lt20 = 0, gt160 = 0;
-  bool flat = false;
   for (std::size_t t = 0; t < m; ++t) {
     const TetQuality& x = tq[t];
     if (orient[t] <= 0)
       ++q.inverted;
-    flat = flat || orient[t] == 0;
     for (double d : x.dihedralDeg)
       if (d >= 0.0) // skips NaN from non-finite coordinates
         ++q.dihedralHistogram[std::min<std::size_t>(static_cast<std::size_t>(d), 179)];
@@ -129,7 +127,10 @@ Quality3 summarise(std::span<const glm::dvec3> p, std::span<const Tet> tets,
   } else {
     q.dihedralMinDeg = q.minSineMin = q.volumeLengthMin = q.radiusRatioMin = 0.0;
   }
-  q.delaunay = !flat; // the face test below may still clear it
+  // An inverted or flat tet makes the mesh invalid, whatever its faces say
+  // (its circumsphere test would be about a different tet); the face test
+  // below may still clear it.
+  q.delaunay = q.inverted == 0;
   if (perTet) {
     perTet->quality = std::move(tq);
     perTet->energy = std::move(energy);

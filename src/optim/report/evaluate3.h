@@ -22,9 +22,9 @@ struct Quality3 {
   double energyRatio = 0.0; // energy / (simplices · E_reg)
   // Every interior face locally Delaunay (exact insphere): neither tet's
   // apex lies strictly inside the other tet's circumsphere (cospherical is
-  // Delaunay). False when a tet is exactly flat (it has no circumsphere) or a
-  // face is shared by more than two tets. The circumsphere is the geometric
-  // one, so a mesh whose tets are all negatively oriented can be Delaunay.
+  // Delaunay). False when a tet is inverted or exactly flat (orient3d <= 0:
+  // the mesh is not a valid triangulation then) or a face is shared by more
+  // than two tets.
   bool delaunay = false;
   std::size_t inverted = 0;                          // tets with orient3d <= 0
   double dihedralMinDeg = 0.0, dihedralMaxDeg = 0.0; // over all six angles of all tets
