@@ -11,8 +11,8 @@
 #include <random>
 #include <string>
 
-using vdt_test::RunResult;
 using vdt_test::runCommand;
+using vdt_test::RunResult;
 using vdt_test::runVdt;
 
 namespace {
@@ -31,14 +31,15 @@ protected:
 
   // meshio's and Gmsh's view of a file (tests/tools/field_volumes.py).
   nlohmann::json fieldVolumes(const std::string& file) const {
-    const RunResult r = runCommand("/usr/bin/python3 " + kTools + "field_volumes.py " + file + " 2>/dev/null");
+    const RunResult r =
+        runCommand("/usr/bin/python3 " + kTools + "field_volumes.py " + file + " 2>/dev/null");
     EXPECT_EQ(r.code, 0) << r.out;
     return r.code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
   }
 
   void gmshDomain(const std::string& shape, const std::string& out, const std::string& options = "") const {
-    const RunResult r =
-        runCommand("/usr/bin/python3 " + kTools + "gmsh_domain.py " + shape + " " + path(out) + " " + options);
+    const RunResult r = runCommand("/usr/bin/python3 " + kTools + "gmsh_domain.py " + shape + " " +
+                                   path(out) + " " + options);
     ASSERT_EQ(r.code, 0) << r.out;
   }
 };
@@ -102,7 +103,8 @@ TEST_F(FieldFiles, AMeshOfMixedOrientationsIsExit2NamingTheTet) {
   // Tet 1 has positive volume, tet 2 (on line 13) negative.
   const RunResult r = runVdt("eval " + path("m.mesh"));
   EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find(path("m.mesh") + ":13: tetrahedron 2 has negative volume"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(path("m.mesh") + ":13: tetrahedron 2 has negative volume"), std::string::npos)
+      << r.out;
 }
 
 } // namespace

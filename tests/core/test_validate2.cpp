@@ -202,11 +202,12 @@ TEST(Validate2, AFlatTriangleIsCaught) {
   EXPECT_EQ(v.notPositive, 1u);
 }
 
-TEST(Validate2, AHoleIsCaught) {
+TEST(Validate2, AHoleIsCaughtOnAConvexHullAndKeptInADomain) {
   const Mesh2 m = withTriangleRemoved(8, 0);
   EXPECT_TRUE(catches(validate2(m), "expected one boundary loop, found 2"));
-  // A hole is no convex-hull question: it fails without the hull too.
-  EXPECT_FALSE(validate2(m, {.requireConvexHull = false}).ok);
+  // Without the hull it is a domain with one hole, and valid as such.
+  const Validation domain = validate2(m, {.requireConvexHull = false});
+  EXPECT_TRUE(domain.ok) << domain.firstProblem();
 }
 
 TEST(Validate2, ABoundaryOffTheConvexHullIsCaught) {
@@ -230,7 +231,7 @@ TEST(Validate2, AVertexDeletedButNotCollectedFailsEuler) {
   const VH extra = m.add_vertex({0.0, 0.0, 0.0});
   m.status(extra).set_deleted(true);
   const Validation v = validate2(m);
-  EXPECT_TRUE(catches(v, "Euler characteristic 2, a disk has 1"));
+  EXPECT_TRUE(catches(v, "Euler characteristic 2, a disk with 0 holes has 1"));
   EXPECT_EQ(v.problems.size(), 1u) << allProblems(v);
 }
 

@@ -236,14 +236,19 @@ TEST(Validate3, MovedVertexBreakingDelaunayIsCaught) {
   EXPECT_GE(nonDelaunay, 1); // the experiment did produce non-Delaunay cases
 }
 
-TEST(Validate3, DisconnectedComplexFailsEuler) {
+TEST(Validate3, DisconnectedComplexFailsEulerAsAHullButIsTwoBallsAsADomain) {
   const std::vector<dvec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
                              {5, 0, 0}, {6, 0, 0}, {5, 1, 0}, {5, 0, 1}};
   const std::vector<Tet> tets{{0, 1, 2, 3}, {4, 5, 6, 7}};
-  const TetComplex m = TetComplex::fromTets(p, tets);
-  const Validation r = validate3(m, {.requireDelaunay = false, .requireConvexHull = false});
+  TetComplex m = TetComplex::fromTets(p, tets);
+  const Validation r = validate3(m, {.requireDelaunay = false, .requireConvexHull = true});
   EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(mentions(r, "Euler")) << allProblems(r);
+  EXPECT_TRUE(mentions(r, "Euler characteristic V - E + F - T = 8 - 12 + 8 - 2 = 2, not 1"))
+      << allProblems(r);
+  // A domain of two components: V - E + F - T = 2, half its boundary's 4.
+  m.setDomain(true);
+  const Validation d = validate3(m, {.requireDelaunay = true, .requireConvexHull = false});
+  EXPECT_TRUE(d.ok) << allProblems(d);
 }
 
 TEST(Validate3, ManyProblemsAreListedBriefly) {

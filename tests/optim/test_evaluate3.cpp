@@ -45,6 +45,7 @@ void expectSameReport(const Quality3& a, const Quality3& b) {
   EXPECT_EQ(a.dihedralHistogram, b.dihedralHistogram);
   EXPECT_EQ(a.radiusRatioMin, b.radiusRatioMin);
   EXPECT_EQ(a.interiorSlivers, b.interiorSlivers);
+  EXPECT_EQ(a.notDelaunayFaces, b.notDelaunayFaces);
 }
 
 // Two tets on the face abc, apexes d above and e below it.

@@ -7,7 +7,9 @@ SHAPE: 3D  sphere, torus, box-cavity (a box with a spherical cavity),
            cylinder-cavity, l-bracket, two-regions (two boxes sharing a face,
            one physical volume each)
        2D  plate-holes (a plate with two round holes), notched-square, l-shape
-OUT's extension picks the format (.msh, .mesh, .vtk, ...). The raw mesh
+OUT's extension picks the format (.msh, .mesh, .vtk, ...); a 2D mesh can
+also be written as .off (by this script: Gmsh has no OFF writer), with
+every coordinate in full precision. The raw mesh
 (Mesh.Optimize=0) unless --optimize. Physical groups: every volume (3D) or
 surface (2D) and every boundary entity gets one, so .msh files carry them.
 """
@@ -65,6 +67,19 @@ def build(shape):
     return dim
 
 
+def write_off(path):
+    tags, coords, _ = gmsh.model.mesh.getNodes()
+    index = {int(t): i for i, t in enumerate(tags)}
+    _, _, nodes = gmsh.model.mesh.getElements(2)
+    tris = [index[int(t)] for block in nodes for t in block]
+    with open(path, "w") as f:
+        f.write("OFF\n%d %d 0\n" % (len(tags), len(tris) // 3))
+        for i in range(len(tags)):
+            f.write("%r %r 0\n" % (float(coords[3 * i]), float(coords[3 * i + 1])))
+        for i in range(0, len(tris), 3):
+            f.write("3 %d %d %d\n" % tuple(tris[i : i + 3]))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("shape")
@@ -84,7 +99,10 @@ def main():
     gmsh.model.add(a.shape)
     dim = build(a.shape)
     gmsh.model.mesh.generate(dim)
-    gmsh.write(a.out)
+    if a.out.lower().endswith(".off"):
+        write_off(a.out)
+    else:
+        gmsh.write(a.out)
     gmsh.finalize()
 
 

@@ -6,6 +6,7 @@
 #include "core/base/errors.h"
 #include "core/io/mesh_io2.h"
 #include "core/tri/validate2.h"
+#include "optim/report/boundary_shape.h"
 #include "optim/scheme/optimizer2.h"
 
 #include <filesystem>
@@ -51,6 +52,7 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
                  });
   };
   const Quality2 before = evaluate2(s.mesh);
+  const BoundaryShape boundaryBefore = boundaryShape(s.mesh);
   RunReport report;
   report.dim = 2;
   report.scene = s.description;
@@ -60,10 +62,14 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
 
   Optimizer2 optimizer(std::move(s.mesh), o);
   picture(optimizer.mesh(), 0, optimizer.energy(), "before");
+  // A domain's boundary need not be convex: the check asks for the boundary
+  // to be closed, the area filled and the mesh constrained Delaunay.
+  const ValidateOptions check{.requireDelaunay = true, .requireConvexHull = !s.domain};
   const IterationsRun run = runIterations(
-      optimizer, opts, [](const Mesh2& mesh) { return validate2(mesh).firstProblem(); },
+      optimizer, opts, [&](const Mesh2& mesh) { return validate2(mesh, check).firstProblem(); },
       [](const IterationRecord2&) { return ""; });
   const Quality2 after = evaluate2(optimizer.mesh());
+  const BoundaryShape boundaryAfter = boundaryShape(optimizer.mesh());
 
   writeMesh2((dir / ("after" + ext)).string(), optimizer.mesh());
   picture(optimizer.mesh(), optimizer.iterations(), optimizer.energy(), "after");
@@ -72,7 +78,10 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   report.seconds = run.seconds;
   report.energyBefore = before.energy;
   report.energyAfter = after.energy;
-  writeRunFiles(dir, run.history, runStats(report, opts, toJson(before), toJson(after)));
+  nlohmann::json stats = runStats(report, opts, toJson(before), toJson(after));
+  stats["boundary"] = toJson(boundaryBefore, boundaryAfter, "area");
+  stats["domain"] = s.domain;
+  writeRunFiles(dir, run.history, stats);
   printOptimized(report) << ", min angle " << before.angleMinDeg << "° -> " << after.angleMinDeg
                          << "°; wrote " << outDir << "\n";
   return 0;

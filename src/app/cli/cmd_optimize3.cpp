@@ -6,6 +6,7 @@
 #include "app/cli/report_json.h"
 #include "core/io/mesh_io3.h"
 #include "core/tet/validate3.h"
+#include "optim/report/boundary_shape.h"
 #include "optim/report/evaluate3.h"
 #include "optim/scheme/optimizer3.h"
 
@@ -21,7 +22,10 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   const std::filesystem::path dir = prepareOutputDirectory(outDir);
 
   SceneMesh3 s = loadScene3(scene);
-  if (!opts.quiet)
+  if (!opts.quiet && s.domain)
+    std::fprintf(stderr, "%s: %zu tets, taken as they are (%.3f s)\n", s.description.c_str(),
+                 s.mesh.finiteTetCount(), s.seconds);
+  else if (!opts.quiet)
     std::fprintf(stderr, "Delaunay (%s) of %s: %zu tets in %.3f s\n", scene.delaunay.c_str(),
                  s.description.c_str(), s.mesh.finiteTetCount(), s.seconds);
   const TetMesh beforeMesh = s.mesh.toTetMesh();
@@ -41,16 +45,28 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   report.vertices = s.mesh.vertexCount();
   picture(beforeMesh, 0, "before");
 
+  const BoundaryShape boundaryBefore = boundaryShape(beforeMesh);
   Optimizer3 optimizer(std::move(s.mesh), o);
   std::size_t stuckFaces = 0;
+  // A domain's boundary is a constraint, not a convex hull, and its interior
+  // faces may stay illegal where flips get stuck (counted in stats.json's
+  // repair.stuck_faces and after.not_delaunay_faces): the check asks for a
+  // valid complex that fills its boundary.
+  const ValidateOptions check{.requireDelaunay = !s.domain, .requireConvexHull = !s.domain};
+  std::string note;
   const IterationsRun run = runIterations(
-      optimizer, opts, [](const TetComplex& mesh) { return validate3(mesh).firstProblem(); },
+      optimizer, opts, [&](const TetComplex& mesh) { return validate3(mesh, check).firstProblem(); },
       [&](const IterationRecord3& r) {
         stuckFaces += r.stuckFaces;
-        return r.stuckRepairs > 0 ? "  (flips stuck: rebuilt)" : "";
+        if (r.stuckRepairs == 0)
+          return "";
+        note = s.domain ? "  (flips stuck: " + std::to_string(r.stuckFaces) + " faces left not Delaunay)"
+                        : "  (flips stuck: rebuilt)";
+        return note.c_str();
       });
   const Quality3 after = evaluate3(optimizer.mesh());
   const TetMesh afterMesh = optimizer.mesh().toTetMesh();
+  const BoundaryShape boundaryAfter = boundaryShape(afterMesh);
 
   writeMesh3((dir / ("after" + ext)).string(), afterMesh);
   picture(afterMesh, optimizer.iterations(), "after");
@@ -66,6 +82,8 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
                      {"stuck_faces", stuckFaces},         {"flips_2_3", rc.flips23},
                      {"flips_3_2", rc.flips32},           {"flips_4_4", rc.flips44},
                      {"rejected_moves", rc.rejectedMoves}};
+  stats["boundary"] = toJson(boundaryBefore, boundaryAfter, "volume");
+  stats["domain"] = s.domain;
   writeRunFiles(dir, run.history, stats);
   printOptimized(report) << ", min dihedral " << before.dihedralMinDeg << "° -> " << after.dihedralMinDeg
                          << "°, tets with min dihedral < 10°: " << before.fracMinDihedralLt10 * 100.0

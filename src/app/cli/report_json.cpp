@@ -39,9 +39,20 @@ nlohmann::json toJson(const Quality3& q) {
       {"volume_length_min", q.volumeLengthMin},
       {"radius_ratio_min", q.radiusRatioMin},
       {"interior_slivers", q.interiorSlivers},
+      {"not_delaunay_faces", q.notDelaunayFaces},
       {"dihedral_histogram", q.dihedralHistogram},
   });
   return j;
+}
+
+nlohmann::json toJson(const BoundaryShape& before, const BoundaryShape& after, const std::string& measure) {
+  return {
+      {"facets", before.facets.size()},
+      {"kept", before.facets == after.facets},
+      {measure + "_before", before.measure},
+      {measure + "_after", after.measure},
+      {measure + "_relative_change", measureChange(before, after)},
+  };
 }
 
 } // namespace vdt

@@ -5,6 +5,7 @@
 #include "core/io/mesh_io3.h"
 #include "core/io/point_io.h"
 #include "core/points/scenes.h"
+#include "core/tri/input_mesh2.h"
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -23,6 +24,10 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& opts) {
   cmd.add_option("--domain", opts.domain, "disk, disk-ring, square (2D); cube, cube-shell (3D)")
       ->check(CLI::IsMember({"disk", "disk-ring", "square", "cube", "cube-shell"}));
   cmd.add_option("--seed", opts.seed, "Random seed of the scene")->capture_default_str();
+  cmd.add_flag(
+      "--retriangulate", opts.retriangulate,
+      "A mesh file: triangulate its points (Delaunay, convex hull) instead of improving the mesh as it "
+      "is, with its boundary, holes and cavities");
   cmd.add_option("--delaunay", opts.delaunay,
                  "3D construction: incremental (Bowyer-Watson) | quickhull (the thesis' lifted hull)")
       ->capture_default_str()
@@ -76,6 +81,18 @@ template <class Scene, class Build> void triangulateInto(Scene& out, Build&& bui
   out.duplicates = dt.stats.duplicates;
 }
 
+// Flips inside one region would cross the interfaces between regions,
+// which are not constraints yet: refused rather than silently merged.
+void requireOneRegion(const TetMesh& mesh, const std::string& file) {
+  for (std::size_t t = 1; t < mesh.region.size(); ++t)
+    if (mesh.region[t] != mesh.region[0])
+      throw InputError(file + ": the mesh has several regions (tet " + std::to_string(t + 1) +
+                       " is in region " + std::to_string(mesh.region[t]) + ", tet 1 in region " +
+                       std::to_string(mesh.region[0]) +
+                       "); vdt keeps the outer boundary and cavities but not yet the interfaces between "
+                       "regions. Give a mesh of one region, or --retriangulate");
+}
+
 } // namespace
 
 SceneMesh2 loadScene2(const SceneOptions& opts) {
@@ -85,6 +102,16 @@ SceneMesh2 loadScene2(const SceneOptions& opts) {
   if (!opts.in.empty()) {
     if (isMesh3Path(opts.in))
       wrongDimension(opts.in, 3);
+    if (isMesh2Path(opts.in) && !opts.retriangulate) {
+      out.mesh = readMesh2(opts.in);
+      out.inputPoints = out.mesh.n_vertices();
+      if (const std::size_t unused = prepareInputMesh2(out.mesh, opts.in))
+        std::cerr << "warning: " << opts.in << ": dropped " << unused << " vertex"
+                  << (unused == 1 ? "" : "es") << " used by no triangle\n";
+      out.description = opts.in;
+      out.domain = true;
+      return out;
+    }
     if (isMesh2Path(opts.in)) {
       const Mesh2 m = readMesh2(opts.in);
       for (auto v : m.vertices())
@@ -119,6 +146,22 @@ SceneMesh3 loadScene3(const SceneOptions& opts) {
   if (!opts.in.empty()) {
     if (isMesh2Path(opts.in))
       wrongDimension(opts.in, 2);
+    if (isMesh3Path(opts.in) && !opts.retriangulate) {
+      const auto start = std::chrono::steady_clock::now();
+      const TetMesh file = readMesh3(opts.in);
+      requireOneRegion(file, opts.in);
+      try {
+        out.mesh = TetComplex::fromTets(file.points, file.tets);
+      } catch (const InputError& e) {
+        throw InputError(opts.in + ": " + e.what() + " (vertices and tets counted from 0 in file order)");
+      }
+      out.mesh.setDomain(true);
+      out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      out.inputPoints = file.points.size();
+      out.description = opts.in;
+      out.domain = true;
+      return out;
+    }
     if (isMesh3Path(opts.in)) {
       pts = readMesh3(opts.in).points;
     } else {

@@ -20,6 +20,9 @@ struct SceneOptions {
   std::string domain; // empty: disk (2D) or cube (3D)
   std::uint64_t seed = 1;
   std::string delaunay = "incremental"; // 3D construction: incremental | quickhull
+  // A mesh file: triangulate its points (Delaunay, convex hull) instead of
+  // taking the mesh as it is.
+  bool retriangulate = false;
 };
 
 // Adds the SCENE options to a subcommand.
@@ -30,14 +33,20 @@ struct SceneMesh2 {
   std::string description; // e.g. "disk-ring, 1000 points, seed 1" or the file name
   std::size_t inputPoints = 0;
   std::size_t duplicates = 0;
+  // The file's own mesh, taken as it is: its boundary (outer boundary and
+  // holes) is the domain's and need not be convex, and the mesh need not be
+  // Delaunay until the first iteration's flips.
+  bool domain = false;
 };
 
 // The scene's dimension: --dim, else the domain's, else the file's (a 3D
 // mesh file, or a point file with a nonzero z). Reads a point file to decide.
 int sceneDimension(const SceneOptions& opts);
 
-// Builds the 2D Delaunay mesh of the scene. Warns on stderr about merged
-// duplicates. Throws InputError for bad input or a 3D scene.
+// The 2D mesh of the scene: a mesh file as it is (prepareInputMesh2; with
+// --retriangulate, the Delaunay mesh of its points), else the Delaunay mesh
+// of the points. Warns on stderr about merged duplicates and dropped unused
+// vertices. Throws InputError for bad input or a 3D scene.
 SceneMesh2 loadScene2(const SceneOptions& opts);
 
 struct SceneMesh3 {
@@ -46,11 +55,19 @@ struct SceneMesh3 {
   std::size_t inputPoints = 0;
   std::size_t duplicates = 0;
   double seconds = 0.0; // construction time
+  // The file's own mesh, taken as it is (mesh.isDomain()): its boundary
+  // surface (outer surface and cavities) is kept and need not be convex.
+  bool domain = false;
 };
 
-// Builds the 3D Delaunay tetrahedralisation of the scene (a mesh file's
-// vertices are re-triangulated: the optimiser needs a Delaunay complex of a
-// convex hull). Throws InputError for bad input or a 2D scene.
+// The 3D mesh of the scene: a mesh file as it is (its tets become the
+// complex, a domain whose boundary vertices are fixed; with
+// --retriangulate, the Delaunay tetrahedralisation of its points), else the
+// Delaunay tetrahedralisation of the points. Throws InputError for bad input
+// (a mesh whose boundary is not a closed manifold surface, a face shared by
+// three tets, a flat tet: the message names the file and the face or tet),
+// for a mesh of several regions (their interfaces are not kept yet) and for
+// a 2D scene.
 SceneMesh3 loadScene3(const SceneOptions& opts);
 
 } // namespace vdt

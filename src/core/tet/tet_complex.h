@@ -73,6 +73,15 @@ public:
     vertexFlags_[v] =
         static_cast<std::uint8_t>(fixed ? (vertexFlags_[v] | kFixed) : (vertexFlags_[v] & ~kFixed));
   }
+  // A domain's complex (a mesh read from a file and taken as it is): its
+  // boundary, the faces of the ghost tets, is the domain's surface and need
+  // not be convex. It is a constraint rather than a convex hull: its faces
+  // are never tested for Delaunay (isLocallyDelaunay says they are), so
+  // Lawson repair never counts them as stuck. Flips never touch ghost tets
+  // in either case, so the boundary is kept.
+  bool isDomain() const { return domain_; }
+  void setDomain(bool domain) { domain_ = domain; }
+
   // Recomputes the on-hull flags from the ghost tets; with fixHull, the hull
   // vertices become the fixed ones (and only they), else the fixed flags
   // stay as they are.
@@ -183,6 +192,7 @@ private:
   std::vector<std::array<VertexId, 4>> tetVertices_;
   std::vector<std::array<TetId, 4>> tetNeighbors_;
   std::vector<TetId> freeSlots_;
+  bool domain_ = false;
 
   // Tests that damage a complex on purpose, to see validate3 catch it, reach
   // the arrays through this (tests/core/tet_test_util.h).

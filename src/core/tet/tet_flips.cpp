@@ -241,6 +241,8 @@ bool isLocallyDelaunay(const TetComplex& mesh, TetId t, int i) {
   const int k = mesh.infiniteIndex(t);
   if (k < 0)
     return predicates::insphereSoS(p[tv[0]], p[tv[1]], p[tv[2]], p[tv[3]], p[e]) < 0;
+  if (mesh.isDomain())
+    return true; // a domain's boundary is a constraint, not a hull to keep Delaunay
   if (k == i)
     return true; // the inner apex is below its own hull face
   const auto& f = kFaceVertex[k];

@@ -65,7 +65,8 @@ Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds = {
                            const std::atomic<bool>* cancel = nullptr);
 
 // True when the face i of tet t is locally Delaunay (insphereSoS < 0 for the
-// neighbour's apex; ghost faces by ghostConflictSoS).
+// neighbour's apex; ghost faces by ghostConflictSoS, or always for a domain's
+// complex, whose boundary is a constraint: TetComplex::isDomain).
 bool isLocallyDelaunay(const TetComplex& mesh, TetId t, int i);
 
 } // namespace vdt

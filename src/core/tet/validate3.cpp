@@ -194,7 +194,8 @@ void checkHull(const TetComplex& m, const ValidateOptions& opt, Report& rep) {
       if (opt.requireConvexHull && orient3d(a, b, c, P[d]) > 0)
         rep.add("hull not convex: vertex " + std::to_string(d) + " of ghost " + tetName(m, h) +
                 " is beyond the hull face of ghost " + tetName(m, g));
-      else if (opt.requireDelaunay && predicates::ghostConflictSoS(a, b, c, P[inner], P[d]) > 0)
+      else if (opt.requireDelaunay && !m.isDomain() &&
+               predicates::ghostConflictSoS(a, b, c, P[inner], P[d]) > 0)
         rep.add("hull face of ghost " + tetName(m, g) + " is not Delaunay in its plane: vertex " +
                 std::to_string(d) + " is inside its circumcircle");
     }
@@ -239,8 +240,13 @@ void checkVolume(const TetComplex& m, Report& rep) {
   }
 }
 
-void checkEuler(const TetComplex& m, const std::vector<char>& used, Report& rep) {
+// V - E + F - T of the finite complex must be that of its solid: 1 for a
+// convex hull (a ball); for a domain, half the boundary surface's V - E + F
+// (a compact 3-manifold's χ is half its boundary's), e.g. 0 for a solid
+// torus, 2 for a ball with a cavity.
+void checkEuler(const TetComplex& m, const std::vector<char>& used, const ValidateOptions& opt, Report& rep) {
   std::size_t tets = 0, ghosts = 0;
+  std::vector<VertexId> boundary;
   std::vector<std::uint64_t> edges;
   edges.reserve(m.liveTetCount() * 6);
   for (TetId t = 0; t < m.tetSlots(); ++t) {
@@ -248,6 +254,9 @@ void checkEuler(const TetComplex& m, const std::vector<char>& used, Report& rep)
       continue;
     if (m.isGhost(t)) {
       ++ghosts;
+      for (VertexId v : m.tetVertices(t))
+        if (v != kInfinite)
+          boundary.push_back(v);
       continue;
     }
     ++tets;
@@ -261,10 +270,16 @@ void checkEuler(const TetComplex& m, const std::vector<char>& used, Report& rep)
   const auto vtx = static_cast<long long>(std::count(used.begin(), used.end(), char{1}));
   const auto f = static_cast<long long>((4 * tets + ghosts) / 2);
   const long long chi = vtx - e + f - static_cast<long long>(tets);
-  if (chi != 1)
+  std::sort(boundary.begin(), boundary.end());
+  const auto vb = static_cast<long long>(std::unique(boundary.begin(), boundary.end()) - boundary.begin());
+  // Each boundary face is a ghost; each boundary edge lies in two of them.
+  const long long surfaceChi = vb - 3 * static_cast<long long>(ghosts) / 2 + static_cast<long long>(ghosts);
+  const long long expected = opt.requireConvexHull ? 1 : surfaceChi / 2;
+  if (chi != expected)
     rep.add("Euler characteristic V - E + F - T = " + std::to_string(vtx) + " - " + std::to_string(e) +
             " + " + std::to_string(f) + " - " + std::to_string(tets) + " = " + std::to_string(chi) +
-            ", not 1");
+            ", not " + std::to_string(expected) +
+            (opt.requireConvexHull ? "" : " (half the boundary surface's)"));
 }
 
 void checkDelaunay(const TetComplex& m, Report& rep) {
@@ -300,7 +315,7 @@ Validation validate3(const TetComplex& mesh, const ValidateOptions& options) {
     checkOrientation(mesh, rep);
     checkHull(mesh, options, rep);
     checkVolume(mesh, rep);
-    checkEuler(mesh, used, rep);
+    checkEuler(mesh, used, options, rep);
     if (options.requireDelaunay)
       checkDelaunay(mesh, rep);
   }

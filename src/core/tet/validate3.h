@@ -14,10 +14,14 @@ namespace vdt {
 // the hull is convex (requireConvexHull); on-hull flags equal the hull
 // vertices; the finite tet volumes sum to the volume the ghost faces enclose
 // (relative 1e-9, a floating sanity check); Euler characteristic
-// V − E + F − T = 1 of the finite complex; and, when requireDelaunay, every
+// V − E + F − T of the finite complex 1 (requireConvexHull) or half the
+// boundary surface's V − E + F (a domain: 0 for a solid torus, 2 with a
+// cavity); and, when requireDelaunay, every
 // interior face is locally Delaunay under the perturbation (insphereSoS < 0,
 // counted in notDelaunay) and so is each hull face among its coplanar
-// neighbours. Flat or inverted finite tets are counted in notPositive.
+// neighbours (not for a domain's complex, TetComplex::isDomain, whose
+// boundary is a constraint). Flat or inverted finite tets are counted in
+// notPositive.
 Validation validate3(const TetComplex& mesh, const ValidateOptions& options = {});
 
 } // namespace vdt

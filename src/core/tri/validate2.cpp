@@ -137,8 +137,10 @@ Validation validate2(const Mesh2& mesh, const ValidateOptions& options) {
       onBoundary[static_cast<std::size_t>(mesh.from_vertex_handle(k).idx())] = 1;
     }
   }
-  if (loops != 1)
-    rep.add("expected one boundary loop, found " + std::to_string(loops));
+  // A convex hull is one loop; a domain has one more per hole.
+  if (options.requireConvexHull ? loops != 1 : loops < 1)
+    rep.add("expected " + std::string(options.requireConvexHull ? "one boundary loop" : "a boundary loop") +
+            ", found " + std::to_string(loops));
   if (options.requireConvexHull) {
     const std::vector<int> hull = hullPointsWithCollinear(pts);
     std::vector<char> onHull(pts.size(), 0);
@@ -150,8 +152,11 @@ Validation validate2(const Mesh2& mesh, const ValidateOptions& options) {
 
   const long euler = static_cast<long>(mesh.n_vertices()) - static_cast<long>(mesh.n_edges()) +
                      static_cast<long>(mesh.n_faces());
-  if (euler != 1)
-    rep.add("Euler characteristic " + std::to_string(euler) + ", a disk has 1");
+  // A disk with h holes (h + 1 boundary loops) has V - E + F = 1 - h.
+  const long diskEuler = 2 - static_cast<long>(std::max<std::size_t>(loops, 1));
+  if (euler != diskEuler)
+    rep.add("Euler characteristic " + std::to_string(euler) + ", a disk with " + std::to_string(loops - 1) +
+            " holes has " + std::to_string(diskEuler));
 
   const double expected = options.requireConvexHull ? convexHullArea(pts) : enclosedArea(mesh, pts);
   if (!(std::abs(area - expected) <= 1e-9 * std::abs(expected))) {
@@ -164,7 +169,7 @@ Validation validate2(const Mesh2& mesh, const ValidateOptions& options) {
 
   if (options.requireDelaunay) {
     for (auto e : mesh.edges()) {
-      if (mesh.is_boundary(e))
+      if (mesh.is_boundary(e) || mesh.status(e).feature()) // constraints are not flipped
         continue;
       const auto h = mesh.halfedge_handle(e, 0);
       const auto& a = pts[static_cast<std::size_t>(mesh.from_vertex_handle(h).idx())];

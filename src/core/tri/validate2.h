@@ -8,14 +8,16 @@ namespace vdt {
 
 // Checks: at least one triangle; half-edge consistency (opposite/next/prev/
 // face links, triangles); no isolated vertex; every triangle positively
-// oriented (exact orient2d, counted in notPositive); one boundary loop; when
-// requireConvexHull, its vertices are exactly the points on the convex hull
-// of all vertices (collinear hull points included); Euler characteristic of a
-// disk; the triangle areas sum to the hull area, or without
+// oriented (exact orient2d, counted in notPositive); when requireConvexHull,
+// one boundary loop whose vertices are exactly the points on the convex hull
+// of all vertices (collinear hull points included), else (a domain: an outer
+// boundary and holes) one loop or more; the Euler characteristic of a disk
+// with that many holes; the triangle areas sum to the hull area, or without
 // requireConvexHull to the area the boundary encloses (relative 1e-9, the
 // only rounding tolerance, since areas are sums of products); and, when
-// requireDelaunay, every interior edge locally Delaunay (exact incircle <= 0,
-// counted in notDelaunay).
+// requireDelaunay, every interior edge that is not a constraint (an OpenMesh
+// feature edge) locally Delaunay (exact incircle <= 0, counted in
+// notDelaunay): the mesh is then constrained Delaunay.
 Validation validate2(const Mesh2& mesh, const ValidateOptions& options = {});
 
 } // namespace vdt

@@ -61,17 +61,20 @@ bool locallyDelaunay(std::span<const glm::dvec3> p, std::span<const Tet> tets, c
   return oB != 0 && notInSphere(p, B, oB, apexA);
 }
 
-bool allPairsDelaunay(std::span<const glm::dvec3> p, std::span<const Tet> tets,
-                      const std::vector<FacePair>& pairs, const std::atomic<bool>* cancel = nullptr) {
-  std::atomic<bool> ok{true};
+// The interior faces that fail the local Delaunay test (a domain's mesh may
+// keep some: a constrained Delaunay tetrahedralisation need not exist).
+std::size_t countNotDelaunay(std::span<const glm::dvec3> p, std::span<const Tet> tets,
+                             const std::vector<FacePair>& pairs, const std::atomic<bool>* cancel = nullptr) {
+  std::atomic<std::size_t> count{0};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pairs.size(), kGrain), [&](const auto& r) {
     if (raised(cancel))
       return;
-    for (std::size_t k = r.begin(); k != r.end() && ok.load(std::memory_order_relaxed); ++k)
-      if (!locallyDelaunay(p, tets, pairs[k]))
-        ok.store(false, std::memory_order_relaxed);
+    std::size_t local = 0;
+    for (std::size_t k = r.begin(); k != r.end(); ++k)
+      local += locallyDelaunay(p, tets, pairs[k]) ? 0 : 1;
+    count.fetch_add(local, std::memory_order_relaxed);
   });
-  return ok.load();
+  return count.load();
 }
 
 // Everything but the Delaunay test. `boundary[v]` nonzero for boundary vertices.
@@ -190,7 +193,8 @@ Quality3 evaluate3(const TetMesh& mesh) {
   }
 
   Quality3 q = summarise(p, mesh.tets, boundary);
-  q.delaunay = q.delaunay && manifold && allPairsDelaunay(p, mesh.tets, pairs);
+  q.notDelaunayFaces = countNotDelaunay(p, mesh.tets, pairs);
+  q.delaunay = q.delaunay && manifold && q.notDelaunayFaces == 0;
   return q;
 }
 
@@ -228,7 +232,8 @@ Quality3 evaluate3(const TetComplex& complex, TetResults3* perTet, const std::at
   }
   const std::span<const glm::dvec3> p(complex.points());
   Quality3 q = summarise(p, tets, boundary, perTet, cancel);
-  q.delaunay = q.delaunay && !raised(cancel) && allPairsDelaunay(p, tets, pairs, cancel);
+  q.notDelaunayFaces = countNotDelaunay(p, tets, pairs, cancel);
+  q.delaunay = q.delaunay && !raised(cancel) && q.notDelaunayFaces == 0;
   return q;
 }
 

@@ -26,6 +26,9 @@ struct Quality3 {
   // the mesh is not a valid triangulation then) or a face is shared by more
   // than two tets.
   bool delaunay = false;
+  // Interior faces (between two tets) that fail the local Delaunay test: a
+  // domain's mesh may keep some where flips got stuck, counted, not hidden.
+  std::size_t notDelaunayFaces = 0;
   std::size_t inverted = 0;                          // tets with orient3d <= 0
   double dihedralMinDeg = 0.0, dihedralMaxDeg = 0.0; // over all six angles of all tets
   double fracMinDihedralLt10 = 0.0;                  // tets whose smallest dihedral angle is below 10°

@@ -76,7 +76,10 @@ void Optimizer3::rebuild() {
 }
 
 void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec) {
-  if (options_.alwaysRebuild) {
+  // A rebuild is the Delaunay tetrahedralisation of the points, which
+  // knows nothing of a domain's boundary: never for a domain.
+  const bool mayRebuild = !mesh_.isDomain();
+  if (options_.alwaysRebuild && mayRebuild) {
     ++counts_.rebuilds;
     rebuild();
     return;
@@ -94,10 +97,16 @@ void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec) 
   if (r.delaunay) {
     ++counts_.flipRepairs;
   } else {
+    // Stuck. A constrained Delaunay tetrahedralisation need not exist
+    // without Steiner points, so on a domain the faces left illegal are
+    // counted and kept (the complex is valid: every flip kept its tets
+    // positive); elsewhere the rebuild restores Delaunay.
     ++rec.stuckRepairs;
     rec.stuckFaces += r.stuckFaces;
-    ++counts_.rebuilds;
-    rebuild();
+    if (mayRebuild) {
+      ++counts_.rebuilds;
+      rebuild();
+    }
   }
 }
 
@@ -117,7 +126,8 @@ struct Optimizer3::FastHooks {
     o.repair({}, rec);
     if (o.cancelRequested())
       return false;
-    const bool changed = rec.flips > 0 || rec.stuckRepairs > 0 || o.options_.alwaysRebuild;
+    const bool changed =
+        rec.flips > 0 || (!o.mesh_.isDomain() && (rec.stuckRepairs > 0 || o.options_.alwaysRebuild));
     if (changed)
       o.soup_.updateConnectivity(o.mesh_);
     return changed;

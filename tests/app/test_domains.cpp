@@ -1,0 +1,155 @@
+// Meshes of real domains, made by Gmsh (tests/tools/gmsh_domain.py), go
+// through `vdt optimize` as they are: the boundary (outer boundary, holes,
+// cavities) is kept facet for facet with identical coordinates, the area or
+// volume is unchanged, no simplex inverts, the energy does not drop, and the
+// mesh is (constrained) Delaunay after the run, or its illegal faces are
+// counted. --retriangulate gives back the convex hull of the points.
+#include "cli_test_util.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+using vdt_test::RunResult;
+using vdt_test::runCommand;
+using vdt_test::runVdt;
+
+namespace {
+
+const std::string kTools = std::string(VDT_TEST_DATA) + "/../tools/";
+
+class Domains : public vdt_test::ScratchDirTest {
+protected:
+  Domains() : ScratchDirTest("vdt_domains_") {}
+
+  std::string gmshDomain(const std::string& shape, const std::string& ext, double size) const {
+    const std::string out = path(shape + ext);
+    const RunResult r = runCommand("/usr/bin/python3 " + kTools + "gmsh_domain.py " + shape + " " + out +
+                                   " --size " + std::to_string(size));
+    EXPECT_EQ(r.code, 0) << r.out;
+    return out;
+  }
+
+  // `vdt optimize --check` into DIR; stats.json.
+  nlohmann::json optimize(const std::string& in, const std::string& dirName, const std::string& options) const {
+    const RunResult r = runVdt("optimize --in " + in + " --out " + path(dirName) +
+                               " --check --quiet --no-pictures " + options);
+    EXPECT_EQ(r.code, 0) << r.out;
+    if (r.code != 0)
+      return nlohmann::json::object();
+    return nlohmann::json::parse(read(path(dirName + "/stats.json")));
+  }
+
+  // meshio's and Gmsh's view of a tet file (tests/tools/field_volumes.py).
+  nlohmann::json fieldVolumes(const std::string& file) const {
+    const RunResult r = runCommand("/usr/bin/python3 " + kTools + "field_volumes.py " + file + " 2>/dev/null");
+    EXPECT_EQ(r.code, 0) << r.out;
+    return r.code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
+  }
+};
+
+// What every run on a domain must keep, whatever the dimension.
+void expectDomainKept(const nlohmann::json& s, const std::string& measure, const std::string& what) {
+  ASSERT_TRUE(s.contains("boundary")) << what;
+  EXPECT_TRUE(s["domain"].get<bool>()) << what;
+  EXPECT_TRUE(s["boundary"]["kept"].get<bool>()) << what << ": a boundary facet moved or vanished";
+  EXPECT_GT(s["boundary"]["facets"].get<int>(), 0) << what;
+  EXPECT_LE(s["boundary"][measure + "_relative_change"].get<double>(), 1e-12) << what;
+  EXPECT_EQ(s["after"]["inverted"], 0) << what;
+  EXPECT_GE(s["after"]["energy"].get<double>(), s["before"]["energy"].get<double>()) << what;
+  EXPECT_GT(s["iterations"].get<int>(), 0) << what;
+}
+
+TEST_F(Domains, PlanarDomainsKeepTheirBoundaryAndHolesAndEndConstrainedDelaunay) {
+  for (const char* shape : {"plate-holes", "notched-square", "l-shape"}) {
+    const std::string in = gmshDomain(shape, ".off", 0.15);
+    for (const char* scheme : {"fast", "thesis"}) {
+      const std::string what = std::string(shape) + ", " + scheme;
+      const nlohmann::json s =
+          optimize(in, std::string(shape) + "_" + scheme, std::string("--scheme ") + scheme + " --iters 20");
+      expectDomainKept(s, "area", what);
+      EXPECT_EQ(s["after"]["simplices"], s["before"]["simplices"]) << what << ": 2D flips keep the count";
+      // Every interior edge that is not a boundary edge passes the exact
+      // incircle test: the constrained Delaunay mesh of the domain.
+      EXPECT_TRUE(s["after"]["delaunay"].get<bool>()) << what;
+      EXPECT_NE(read(path(std::string(shape) + "_" + scheme + "/after.off")),
+                read(path(std::string(shape) + "_" + scheme + "/before.off")))
+          << what << ": no interior vertex moved";
+    }
+  }
+}
+
+TEST_F(Domains, ThePlanarMeshIsTheFilesUntilTheFirstIteration) {
+  const std::string in = gmshDomain("notched-square", ".off", 0.15);
+  const nlohmann::json s = optimize(in, "zero", "--iters 0");
+  EXPECT_EQ(s["iterations"], 0);
+  const RunResult e = runVdt("eval " + in + " 2>/dev/null");
+  ASSERT_EQ(e.code, 0) << e.out;
+  const nlohmann::json q = nlohmann::json::parse(e.out);
+  EXPECT_EQ(s["before"]["energy"], q["energy"]);
+  EXPECT_EQ(s["before"]["simplices"], q["simplices"]);
+}
+
+TEST_F(Domains, RetriangulateFillsTheNotchWithTheConvexHull) {
+  const std::string in = gmshDomain("notched-square", ".off", 0.15);
+  const nlohmann::json kept = optimize(in, "kept", "--iters 2");
+  const nlohmann::json hull = optimize(in, "hull", "--iters 2 --retriangulate");
+  EXPECT_FALSE(hull["domain"].get<bool>());
+  // The notch is 0.1 x 0.5 of the unit square.
+  EXPECT_NEAR(kept["boundary"]["area_before"].get<double>(), 0.95, 1e-12);
+  EXPECT_NEAR(hull["boundary"]["area_before"].get<double>(), 1.0, 1e-12);
+}
+
+TEST_F(Domains, TriangulateGivesTheConstrainedDelaunayMeshOfAPlanarDomain) {
+  const std::string in = gmshDomain("plate-holes", ".off", 0.2);
+  const RunResult r = runVdt("triangulate --in " + in + " --out " + path("cdt.off"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json a = nlohmann::json::parse(runVdt("eval " + in + " 2>/dev/null").out);
+  const nlohmann::json b = nlohmann::json::parse(runVdt("eval " + path("cdt.off") + " 2>/dev/null").out);
+  EXPECT_TRUE(b["delaunay"].get<bool>());
+  EXPECT_EQ(b["inverted"], 0);
+  EXPECT_EQ(b["simplices"], a["simplices"]);
+  EXPECT_GE(b["energy"].get<double>(), a["energy"].get<double>()) << "each flip raises the energy";
+}
+
+TEST_F(Domains, SolidsKeepTheirSurfaceAndCavitiesAndOpenInGmshAndMeshio) {
+  for (const char* shape : {"torus", "box-cavity", "cylinder-cavity", "l-bracket"}) {
+    const std::string in = gmshDomain(shape, ".mesh", 0.3);
+    const nlohmann::json s = optimize(in, shape, "--iters 15");
+    expectDomainKept(s, "volume", shape);
+    EXPECT_EQ(s["repair"]["rebuilds"], 0) << shape << ": a rebuild would fill the holes";
+    // Faces left illegal are counted, and only then is the mesh not Delaunay.
+    EXPECT_EQ(s["after"]["delaunay"].get<bool>(), s["after"]["not_delaunay_faces"].get<int>() == 0) << shape;
+    const nlohmann::json v = fieldVolumes(path(std::string(shape) + "/after.mesh"));
+    EXPECT_EQ(v["meshio"]["tets"], s["after"]["simplices"]) << shape;
+    EXPECT_EQ(v["meshio"]["negative"], 0) << shape;
+    EXPECT_EQ(v["gmsh"]["negative"], 0) << shape;
+  }
+}
+
+TEST_F(Domains, TheThesisSchemeKeepsASolidTorus) {
+  const std::string in = gmshDomain("torus", ".mesh", 0.35);
+  const nlohmann::json s = optimize(in, "thesis", "--scheme thesis --iters 3");
+  expectDomainKept(s, "volume", "torus, thesis");
+  EXPECT_EQ(s["repair"]["rebuilds"], 0);
+}
+
+TEST_F(Domains, RetriangulateFillsTheTorusHole) {
+  const std::string in = gmshDomain("torus", ".mesh", 0.35);
+  const nlohmann::json kept = optimize(in, "kept", "--iters 1");
+  const nlohmann::json hull = optimize(in, "hull", "--iters 1 --retriangulate");
+  EXPECT_FALSE(hull["domain"].get<bool>());
+  EXPECT_GT(hull["boundary"]["volume_before"].get<double>(), 1.1 * kept["boundary"]["volume_before"].get<double>());
+}
+
+TEST_F(Domains, ASurfaceThatIsNotClosedIsExit2NamingTheFile) {
+  // Two tets that share only the edge 1-2: the boundary is not a manifold there.
+  write("bowtie.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n6\n0 0 0 0\n1 0 0 0\n0 1 0 0\n"
+                       "0 0 1 0\n1 1 -1 0\n1 1 1 0\nTetrahedra\n2\n1 2 3 4 0\n2 3 6 5 0\n");
+  const RunResult r = runVdt("optimize --in " + path("bowtie.mesh") + " --out " + path("o") + " --quiet");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(path("bowtie.mesh") + ": "), std::string::npos) << r.out;
+}
+
+} // namespace
