@@ -11,8 +11,8 @@
 
 #include <string>
 
-using vdt_test::RunResult;
 using vdt_test::runCommand;
+using vdt_test::RunResult;
 using vdt_test::runVdt;
 
 namespace {
@@ -32,7 +32,8 @@ protected:
   }
 
   // `vdt optimize --check` into DIR; stats.json.
-  nlohmann::json optimize(const std::string& in, const std::string& dirName, const std::string& options) const {
+  nlohmann::json optimize(const std::string& in, const std::string& dirName,
+                          const std::string& options) const {
     const RunResult r = runVdt("optimize --in " + in + " --out " + path(dirName) +
                                " --check --quiet --no-pictures " + options);
     EXPECT_EQ(r.code, 0) << r.out;
@@ -43,7 +44,8 @@ protected:
 
   // meshio's and Gmsh's view of a tet file (tests/tools/field_volumes.py).
   nlohmann::json fieldVolumes(const std::string& file) const {
-    const RunResult r = runCommand("/usr/bin/python3 " + kTools + "field_volumes.py " + file + " 2>/dev/null");
+    const RunResult r =
+        runCommand("/usr/bin/python3 " + kTools + "field_volumes.py " + file + " 2>/dev/null");
     EXPECT_EQ(r.code, 0) << r.out;
     return r.code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
   }
@@ -140,7 +142,8 @@ TEST_F(Domains, RetriangulateFillsTheTorusHole) {
   const nlohmann::json kept = optimize(in, "kept", "--iters 1");
   const nlohmann::json hull = optimize(in, "hull", "--iters 1 --retriangulate");
   EXPECT_FALSE(hull["domain"].get<bool>());
-  EXPECT_GT(hull["boundary"]["volume_before"].get<double>(), 1.1 * kept["boundary"]["volume_before"].get<double>());
+  EXPECT_GT(hull["boundary"]["volume_before"].get<double>(),
+            1.1 * kept["boundary"]["volume_before"].get<double>());
 }
 
 TEST_F(Domains, ASurfaceThatIsNotClosedIsExit2NamingTheFile) {

@@ -13,11 +13,11 @@ std::size_t prepareInputMesh2(Mesh2& mesh, const std::string& file) {
       v[k++] = u;
     const int o = predicates::orient2d(pos2(mesh, v[0]), pos2(mesh, v[1]), pos2(mesh, v[2]));
     if (o <= 0)
-      throw InputError(file + ": triangle " + std::to_string(f.idx()) + " (vertices " +
-                       std::to_string(v[0].idx()) + ", " + std::to_string(v[1].idx()) + ", " +
-                       std::to_string(v[2].idx()) + ") " +
-                       (o == 0 ? "has zero area" : "is clockwise while the mesh's triangles are counter-clockwise") +
-                       "; vdt improves meshes whose triangles all have positive area");
+      throw InputError(
+          file + ": triangle " + std::to_string(f.idx()) + " (vertices " + std::to_string(v[0].idx()) + ", " +
+          std::to_string(v[1].idx()) + ", " + std::to_string(v[2].idx()) + ") " +
+          (o == 0 ? "has zero area" : "is clockwise while the mesh's triangles are counter-clockwise") +
+          "; vdt improves meshes whose triangles all have positive area");
   }
   std::size_t unused = 0;
   for (auto v : mesh.vertices())

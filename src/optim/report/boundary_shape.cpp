@@ -82,8 +82,9 @@ BoundaryShape boundaryShape(const TetMesh& mesh) {
     // vdt's orientation: det[a-d, b-d, c-d] > 0.
     const glm::dvec3 a = mesh.points[t[0]] - mesh.points[t[3]], b = mesh.points[t[1]] - mesh.points[t[3]],
                      c = mesh.points[t[2]] - mesh.points[t[3]];
-    volume.add((a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x)) /
-               6.0);
+    volume.add(
+        (a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x)) /
+        6.0);
   }
   s.measure = volume.value();
   return s;
