@@ -162,6 +162,8 @@ protected:
     self().selected() = -1;
     self().loaded();
     needFit_ = true;
+    panels_.scene.current = scene.description;
+    panels_.scene.domain = scene.domain;
     this->announceLoaded(scene.description, scene.duplicates);
   }
 

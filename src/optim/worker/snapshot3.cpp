@@ -28,6 +28,7 @@ Snapshot3 Snapshot3::of(const TetComplex& complex, int iteration, double energy,
 
   Snapshot3 s;
   s.quality = std::move(e);
+  s.domain = complex.isDomain();
   for (VertexId v = 0; v < complex.vertexCount(); ++v) {
     if (complex.vertexTet(v) == kNoTet)
       continue;
@@ -44,7 +45,8 @@ Snapshot3 Snapshot3::of(const TetComplex& complex, int iteration, double energy,
 
 HistoryRow Snapshot3::historyRow(const IterationRecord3& record, const TetComplex& mesh,
                                  const Snapshot3* state) {
-  HistoryRow row = vdt::historyRow(record, record.stuckRepairs);
+  // A domain's stuck repairs keep their illegal faces: no rebuild.
+  HistoryRow row = vdt::historyRow(record, mesh.isDomain() ? 0 : record.stuckRepairs);
   const Quality3 q = state ? state->quality : evaluate3(mesh);
   row.minAngleDeg = q.dihedralMinDeg;
   row.fracMinAngleLt10 = q.fracMinDihedralLt10;

@@ -32,6 +32,9 @@ struct Snapshot3 : SnapshotOf<Snapshot3, MeshState3, IterationRecord3, VertexSte
   Quality3 quality;         // the state's quality report (evaluate3)
   std::size_t vertices = 0; // in the triangulation (duplicates merged away are not)
   std::size_t boundaryVertices = 0;
+  // A file's mesh taken as it is (TetComplex::isDomain): stuck flips leave
+  // faces not Delaunay instead of a rebuild.
+  bool domain = false;
 };
 
 using SnapshotPtr3 = std::shared_ptr<const Snapshot3>;

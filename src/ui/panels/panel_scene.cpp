@@ -50,6 +50,16 @@ bool drawSceneSpec(SceneSpec& spec, const SceneChoices& choices, float labelW, I
   return regenerate || switched;
 }
 
+void drawCurrentScene(const ScenePanelState& state) {
+  if (state.current.empty())
+    return;
+  ImGui::TextWrapped("showing %s%s", state.current.c_str(), state.domain ? " (its boundary kept)" : "");
+  if (state.domain)
+    itemTooltip("The file's own mesh, improved as it is: its boundary, holes and cavities stay, and the "
+                "boundary vertices are fixed. Load it with --retriangulate on the command line for the "
+                "Delaunay mesh of its points instead.");
+}
+
 bool drawLoadRow(std::string& path, const char* hint, const char* tooltip, ItemRect& pathRect,
                  ItemRect& loadRect) {
   const float loadW = ImGui::CalcTextSize("Load").x + 2.0f * ImGui::GetStyle().FramePadding.x;

@@ -13,6 +13,11 @@ namespace vdt::ui {
 struct ScenePanelState {
   SceneSpec spec;   // the app may set it to the scene it started with
   std::string path; // file to load
+  // What is shown now, set by the app at each load: the file's name or the
+  // built-in scene's description, and whether it is a file's mesh taken as
+  // it is (its boundary kept).
+  std::string current;
+  bool domain = false;
   ItemRect regenerateRect, pathRect, loadRect, otherDimensionRect;
 };
 
@@ -43,8 +48,12 @@ bool drawLoadRow(std::string& path, const char* hint, const char* tooltip, ItemR
                  ItemRect& loadRect);
 
 // Both, into the current window, sending Regenerate or LoadFile.
+// "showing: ..." for state.current, above the scene's controls.
+void drawCurrentScene(const ScenePanelState& state);
+
 template <class Commands>
 void drawScenePanel(ScenePanelState& state, const SceneChoices& choices, float labelW, Commands& out) {
+  drawCurrentScene(state);
   if (drawSceneSpec(state.spec, choices, labelW, state.regenerateRect, state.otherDimensionRect))
     out.push(Regenerate{state.spec});
   if (drawLoadRow(state.path, choices.loadHint, choices.loadTooltip, state.pathRect, state.loadRect))

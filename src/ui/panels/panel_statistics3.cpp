@@ -11,7 +11,12 @@ void drawRepairRows(const Snapshot3& s) {
     const IterationRecord3& l = s.last;
     tableRowf("flips last iteration", "%zu", l.flips);
     tableRowf("  2-3 / 3-2 / 4-4", "%zu / %zu / %zu", l.flips23, l.flips32, l.flips44);
-    tableRowf("repair path", "%s", l.stuckRepairs > 0 ? "flips stuck: rebuilt" : "flips");
+    if (l.stuckRepairs == 0)
+      tableRowf("repair path", "%s", "flips");
+    else if (s.domain) // a rebuild would fill the domain's holes
+      tableRowf("repair path", "flips stuck: %zu faces kept", l.stuckFaces);
+    else
+      tableRowf("repair path", "%s", "flips stuck: rebuilt");
     if (l.stuckRepairs > 0)
       tableRowf("  stuck repairs", "%zu", l.stuckRepairs);
     tableRowf("max move", "%.3g", l.maxDisplacement);
@@ -23,7 +28,9 @@ void drawRepairRows(const Snapshot3& s) {
     const VertexStep3& v = s.vertexStep;
     tableRowf("vertex step", "vertex %u (%zu done)", v.vertex, s.verticesDone);
     tableRowf("  move", "%s",
-              v.moved ? (v.repair.stuckRepairs > 0 ? "moved, flips stuck: rebuilt" : "moved")
+              v.moved ? (v.repair.stuckRepairs > 0
+                             ? (s.domain ? "moved, flips stuck" : "moved, flips stuck: rebuilt")
+                             : "moved")
                       : "skipped (would invert a tet)");
     tableRowf("  flips", "%zu", v.repair.flips);
   }
@@ -31,7 +38,7 @@ void drawRepairRows(const Snapshot3& s) {
 
 void drawQualityRows(const Snapshot3& s, std::size_t shownTets) {
   const Quality3& q = s.quality;
-  tableRowf("vertices", "%zu (%zu hull)", s.vertices, s.boundaryVertices);
+  tableRowf("vertices", "%zu (%zu %s)", s.vertices, s.boundaryVertices, s.domain ? "boundary" : "hull");
   tableRowf("tets", "%zu", q.simplices);
   tableRowf("tets shown", "%zu", shownTets);
   drawEnergyRows(s.energy, q.energyRatio, "dihedral", q.dihedralMinDeg, q.dihedralMaxDeg);
@@ -39,6 +46,10 @@ void drawQualityRows(const Snapshot3& s, std::size_t shownTets) {
   tableRowf("min dihedral < 20 deg", "%.2f%% of tets", 100.0 * q.fracMinDihedralLt20);
   tableRowf("interior slivers", "%zu", q.interiorSlivers);
   tableRowf("Delaunay", "%s", q.delaunay ? "yes" : "NO");
+  // Where flips got stuck in a domain the faces stay, counted (a constrained
+  // Delaunay tetrahedralisation need not exist without extra vertices).
+  if (s.domain || q.notDelaunayFaces > 0)
+    tableRowf("faces not Delaunay", "%zu", q.notDelaunayFaces);
   if (q.inverted > 0)
     tableRowf("inverted tets", "%zu", q.inverted);
 }
@@ -55,7 +66,7 @@ void drawStatisticsPanel3(const Snapshot3* s, bool hasScene, std::size_t shownTe
                         std::size_t rebuilt = 0;
                         for (const HistoryRow& r : history)
                           rebuilt += r.rebuilds > 0 ? 1 : 0;
-                        if (!history.empty())
+                        if (!history.empty() && !snap.domain)
                           tableRowf("iterations rebuilt", "%zu of %zu", rebuilt, history.size());
                       });
 }

@@ -120,8 +120,8 @@ const SceneChoices PanelParts<3>::sceneChoices{
     3,
     "disk-ring",
     "3D points or mesh file",
-    ".mesh .node .ele .vtk meshes (re-triangulated) or xyz points; or drop a file "
-    "on the window."};
+    ".mesh (Medit) or .ele (TetGen) meshes, improved as they are with their boundary and cavities, or "
+    ".xyz .txt .node points; or drop a file on the window."};
 
 template <> void PanelParts<3>::beginFrame(const PanelInputs<3>&, PanelState<3>&) {}
 
