@@ -48,16 +48,17 @@ bool drawLoadRow(std::string& path, const char* hint, const char* tooltip, ItemR
                  ItemRect& loadRect);
 
 // Both, into the current window, sending Regenerate or LoadFile.
-// "showing: ..." for state.current, above the scene's controls.
+// "showing ..." for state.current, below the scene's controls (which keep
+// their place whatever the name's length).
 void drawCurrentScene(const ScenePanelState& state);
 
 template <class Commands>
 void drawScenePanel(ScenePanelState& state, const SceneChoices& choices, float labelW, Commands& out) {
-  drawCurrentScene(state);
   if (drawSceneSpec(state.spec, choices, labelW, state.regenerateRect, state.otherDimensionRect))
     out.push(Regenerate{state.spec});
   if (drawLoadRow(state.path, choices.loadHint, choices.loadTooltip, state.pathRect, state.loadRect))
     out.push(LoadFile{state.path});
+  drawCurrentScene(state);
 }
 
 } // namespace vdt::ui
