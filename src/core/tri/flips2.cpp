@@ -1,6 +1,7 @@
 #include "core/tri/flips2.h"
 
 #include "core/exact/predicates.h"
+#include "core/tri/constraints2.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -11,7 +12,7 @@ using predicates::incircle;
 using predicates::orient2d;
 
 bool isIllegalEdge(const Mesh2& mesh, Mesh2::EdgeHandle e) {
-  if (mesh.is_boundary(e))
+  if (mesh.is_boundary(e) || isConstrained(mesh, e))
     return false;
   const EdgeQuad q = edgeQuad(mesh, e);
   return incircle(q.a, q.b, q.c, q.d) > 0;

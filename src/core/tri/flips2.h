@@ -1,7 +1,9 @@
 #pragma once
 // Edge flips on a finite 2D triangulation (no vertex at infinity): the local
 // Delaunay test and Lawson's flip algorithm that restores the Delaunay
-// property after vertices moved. Boundary edges are never flipped.
+// property after vertices moved. Boundary edges and constrained edges
+// (constraints2.h: the segments of a PSLG) are never flipped, so the repair
+// restores the constrained Delaunay property of a CDT (cdt2.h).
 #include "core/tri/mesh2.h"
 
 #include <atomic>
@@ -10,8 +12,11 @@
 
 namespace vdt {
 
-// True when edge e is interior and the vertex across it lies strictly inside
-// the circumcircle of one of its triangles (exact incircle).
+// True when edge e is interior, not constrained, and the vertex across it
+// lies strictly inside the circumcircle of one of its triangles (exact
+// incircle). A constrained edge is never illegal: in a constrained Delaunay
+// triangulation a segment may cut circles, as long as it hides the vertices
+// inside them, and flipping it would lose the segment.
 bool isIllegalEdge(const Mesh2& mesh, Mesh2::EdgeHandle e);
 
 // True when the two triangles of interior edge e form a strictly convex
@@ -32,8 +37,10 @@ struct Repair2Stats {
 // Lawson's algorithm seeded with `seeds`: flip illegal edges until none is
 // left, testing the four edges around each flip again. In 2D this always
 // terminates at a Delaunay triangulation of the same vertex set and hull,
-// from any valid triangulation. Each flip also raises the hyperbolic energy
-// (the Delaunay pair maximises it), so repair never lowers it.
+// from any valid triangulation; with constrained edges, at a constrained
+// Delaunay triangulation of the same vertices, constraints and domain. Each
+// flip also raises the hyperbolic energy (the Delaunay pair maximises it), so
+// repair never lowers it.
 Repair2Stats lawsonRepair2(Mesh2& mesh, std::span<const Mesh2::EdgeHandle> seeds);
 
 // The illegal edges of the mesh, found in parallel (read-only). A raised

@@ -1,5 +1,6 @@
 #include "optim/energy/triangle_soup.h"
 
+#include "core/tri/constraints2.h"
 #include "optim/energy/corner_incidence.h"
 
 namespace vdt {
@@ -10,7 +11,7 @@ TriangleSoup TriangleSoup::fromMesh(const Mesh2& mesh) {
   s.fixed.resize(mesh.n_vertices());
   for (auto v : mesh.vertices()) {
     s.pos[static_cast<std::size_t>(v.idx())] = pos2(mesh, v);
-    s.fixed[static_cast<std::size_t>(v.idx())] = mesh.is_boundary(v) ? 1 : 0;
+    s.fixed[static_cast<std::size_t>(v.idx())] = isFixedVertex(mesh, v) ? 1 : 0;
   }
   s.updateConnectivity(mesh);
   return s;

@@ -14,7 +14,7 @@ namespace vdt {
 struct TriangleSoup {
   std::vector<glm::dvec2> pos;
   std::vector<std::array<std::uint32_t, 3>> tris; // counter-clockwise
-  std::vector<char> fixed;                        // 1 for boundary vertices
+  std::vector<char> fixed;                        // 1 for isFixedVertex (constraints2.h)
   // Incidence (corner_incidence.h): for vertex v, entries
   // incStart[v]..incStart[v+1] of incCorner hold 3·t + k for each triangle t
   // whose corner k is v, in increasing order.

@@ -1,5 +1,6 @@
 #include "optim/worker/snapshot2.h"
 
+#include "core/tri/constraints2.h"
 #include "core/tri/quality2.h"
 #include "optim/energy/triangle_energy.h"
 
@@ -20,7 +21,7 @@ Snapshot2 Snapshot2::of(const Mesh2& mesh, int iteration, double energy, const I
   s.fixed.resize(mesh.n_vertices());
   for (auto v : mesh.vertices()) {
     s.positions[static_cast<std::size_t>(v.idx())] = pos2(mesh, v);
-    s.fixed[static_cast<std::size_t>(v.idx())] = mesh.is_boundary(v) ? 1 : 0;
+    s.fixed[static_cast<std::size_t>(v.idx())] = isFixedVertex(mesh, v) ? 1 : 0;
   }
   s.triangles.resize(mesh.n_faces());
   for (auto f : mesh.faces()) {
