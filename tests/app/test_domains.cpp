@@ -9,7 +9,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <cstdint>
+#include <iomanip>
+#include <sstream>
 #include <string>
+#include <utility>
 
 using vdt_test::runCommand;
 using vdt_test::RunResult;
@@ -113,6 +118,50 @@ TEST_F(Domains, TriangulateGivesTheConstrainedDelaunayMeshOfAPlanarDomain) {
   EXPECT_EQ(b["inverted"], 0);
   EXPECT_EQ(b["simplices"], a["simplices"]);
   EXPECT_GE(b["energy"].get<double>(), a["energy"].get<double>()) << "each flip raises the energy";
+}
+
+// A square with an octagonal hole and random points inside, as a PSLG.
+std::string plateWithHolePoly() {
+  std::string points, segments;
+  int n = 0;
+  auto point = [&](double x, double y) { // every digit, so the area below is exact
+    std::ostringstream line;
+    line << std::setprecision(17) << ++n << " " << x << " " << y << "\n";
+    points += line.str();
+  };
+  for (auto [x, y] : {std::pair{0.0, 0.0}, {4.0, 0.0}, {4.0, 4.0}, {0.0, 4.0}})
+    point(x, y);
+  for (int k = 0; k < 8; ++k)
+    point(2.0 + std::cos(k * M_PI / 4.0), 2.0 + std::sin(k * M_PI / 4.0));
+  for (int k = 0; k < 4; ++k)
+    segments +=
+        std::to_string(k + 1) + " " + std::to_string(k + 1) + " " + std::to_string((k + 1) % 4 + 1) + "\n";
+  for (int k = 0; k < 8; ++k)
+    segments +=
+        std::to_string(k + 5) + " " + std::to_string(k + 5) + " " + std::to_string((k + 1) % 8 + 5) + "\n";
+  std::uint32_t state = 12345;
+  auto uniform = [&] {
+    state = state * 1664525u + 1013904223u;
+    return (state >> 8) / double(1u << 24);
+  };
+  for (int added = 0; added < 300;) {
+    const double x = 0.05 + 3.9 * uniform(), y = 0.05 + 3.9 * uniform();
+    if (std::hypot(x - 2.0, y - 2.0) > 1.1) { // outside the hole, off its edges
+      point(x, y);
+      ++added;
+    }
+  }
+  return std::to_string(n) + " 2 0 0\n" + points + "12 0\n" + segments + "1\n1 2 2\n";
+}
+
+TEST_F(Domains, APolyGraphWithAHoleIsMeshedAndImprovedInsideItsSegments) {
+  write("plate.poly", plateWithHolePoly());
+  const nlohmann::json s = optimize(path("plate.poly"), "poly", "--iters 30");
+  expectDomainKept(s, "area", "plate.poly");
+  EXPECT_TRUE(s["after"]["delaunay"].get<bool>());
+  // The square less the regular octagon of circumradius 1 (area 2√2).
+  EXPECT_NEAR(s["boundary"]["area_before"].get<double>(), 16.0 - 2.0 * std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(s["boundary"]["facets"], 12);
 }
 
 TEST_F(Domains, SolidsKeepTheirSurfaceAndCavitiesAndOpenInGmshAndMeshio) {

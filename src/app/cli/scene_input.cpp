@@ -4,7 +4,9 @@
 #include "core/io/mesh_io2.h"
 #include "core/io/mesh_io3.h"
 #include "core/io/point_io.h"
+#include "core/io/poly_io.h"
 #include "core/points/scenes.h"
+#include "core/tri/cdt2.h"
 #include "core/tri/input_mesh2.h"
 
 #include <CLI/CLI.hpp>
@@ -14,8 +16,9 @@
 namespace vdt {
 
 void addSceneOptions(CLI::App& cmd, SceneOptions& opts) {
-  auto* in = cmd.add_option("--in", opts.in,
-                            "Point file (.xyz .txt .node), 2D mesh (.off .obj .ply) or 3D mesh (.mesh .ele)");
+  auto* in = cmd.add_option(
+      "--in", opts.in,
+      "Point file (.xyz .txt .node), 2D mesh (.off .obj .ply), planar graph (.poly) or 3D mesh (.mesh .ele)");
   auto* random =
       cmd.add_option("--random", opts.random, "Generate N random points instead of reading a file");
   in->excludes(random);
@@ -39,7 +42,7 @@ int sceneDimension(const SceneOptions& opts) {
     return opts.dim;
   if (opts.in.empty())
     return opts.domain.empty() ? 2 : sceneDimension(opts.domain);
-  if (isMesh2Path(opts.in))
+  if (isMesh2Path(opts.in) || isPolyPath(opts.in))
     return 2;
   if (isMesh3Path(opts.in))
     return 3;
@@ -102,6 +105,18 @@ SceneMesh2 loadScene2(const SceneOptions& opts) {
   if (!opts.in.empty()) {
     if (isMesh3Path(opts.in))
       wrongDimension(opts.in, 3);
+    if (isPolyPath(opts.in)) { // a planar straight-line graph: its constrained Delaunay mesh
+      Cdt2Result cdt = constrainedDelaunay2(readPoly(opts.in));
+      if (cdt.stats.duplicatePoints > 0)
+        std::cerr << "warning: " << opts.in << ": merged " << cdt.stats.duplicatePoints << " duplicate point"
+                  << (cdt.stats.duplicatePoints == 1 ? "" : "s") << "\n";
+      out.mesh = std::move(cdt.mesh);
+      out.inputPoints = cdt.stats.inputPoints;
+      out.duplicates = cdt.stats.duplicatePoints;
+      out.description = opts.in;
+      out.domain = true;
+      return out;
+    }
     if (isMesh2Path(opts.in) && !opts.retriangulate) {
       out.mesh = readMesh2(opts.in);
       out.inputPoints = out.mesh.n_vertices();
@@ -144,7 +159,7 @@ SceneMesh3 loadScene3(const SceneOptions& opts) {
   std::vector<glm::dvec3> pts;
   SceneMesh3 out;
   if (!opts.in.empty()) {
-    if (isMesh2Path(opts.in))
+    if (isMesh2Path(opts.in) || isPolyPath(opts.in))
       wrongDimension(opts.in, 2);
     if (isMesh3Path(opts.in) && !opts.retriangulate) {
       const auto start = std::chrono::steady_clock::now();

@@ -52,7 +52,8 @@ const SceneChoices PanelParts<2>::sceneChoices{
     2,
     "cube",
     "mesh or points file",
-    ".off .obj .ply meshes, improved as they are with their boundary and holes, or .xyz .txt .node points; "
+    ".off .obj .ply meshes, improved as they are with their boundary and holes, .poly planar graphs (their "
+    "constrained Delaunay mesh), or .xyz .txt .node points; "
     "or drop a file on the window."};
 
 template <> void PanelParts<2>::beginFrame(const PanelInputs<2>& in, PanelState<2>& state) {
