@@ -90,10 +90,10 @@ std::vector<std::array<std::uint32_t, 3>> boundaryFaces(const TetMesh& mesh) {
 
 namespace {
 
-enum class Format { Medit, Tetgen, Vtk };
+enum class Format { Medit, Tetgen, Vtk, Gmsh };
 
 constexpr std::pair<std::string_view, Format> kFormats[] = {
-    {".mesh", Format::Medit}, {".ele", Format::Tetgen}, {".vtk", Format::Vtk}};
+    {".mesh", Format::Medit}, {".ele", Format::Tetgen}, {".vtk", Format::Vtk}, {".msh", Format::Gmsh}};
 
 std::optional<Format> formatOf(const std::string& path) {
   return formatByExtension<Format>(path, kFormats);
@@ -140,8 +140,8 @@ bool isMesh3Path(const std::string& path) {
 }
 
 TetMesh readMesh3(const std::string& path) {
-  const Format format =
-      readFormatOf<Format>(path, "unknown tetrahedral mesh file extension (accepted: .mesh, .ele)", kFormats);
+  const Format format = readFormatOf<Format>(
+      path, "unknown tetrahedral mesh file extension (accepted: .mesh, .ele, .msh)", kFormats);
   mesh_io3_detail::TetFile file;
   switch (format) {
   case Format::Medit:
@@ -151,13 +151,19 @@ TetMesh readMesh3(const std::string& path) {
     file = mesh_io3_detail::readTetgen(path);
     break;
   case Format::Vtk:
-    throw InputError(path + ": .vtk files are written, not read; give a .mesh or .ele file");
+    throw InputError(path + ": .vtk files are written, not read; give a .mesh, .ele or .msh file");
+  case Format::Gmsh:
+    file = mesh_io3_detail::readGmsh(path);
+    break;
   }
-  orientFromFile(file.mesh, [&](std::size_t t) { return path + ":" + std::to_string(file.tetLine[t]); });
+  if (file.where)
+    orientFromFile(file.mesh, file.where);
+  else
+    orientFromFile(file.mesh, [&](std::size_t t) { return path + ":" + std::to_string(file.tetLine[t]); });
   return std::move(file.mesh);
 }
 
-void writeMesh3(const std::string& path, const TetMesh& mesh, const TetFields* fields) {
+void writeMesh3(const std::string& path, const TetMesh& mesh, const TetFields* fields, MshOptions msh) {
   const Format format = writeFormatOf<Format>(path, "tetrahedral mesh", kFormats);
   checkWritable(path, mesh, fields);
   switch (format) {
@@ -169,6 +175,9 @@ void writeMesh3(const std::string& path, const TetMesh& mesh, const TetFields* f
     return;
   case Format::Vtk:
     writeTextAtomically(path, mesh_io3_detail::formatVtk(mesh, fields));
+    return;
+  case Format::Gmsh:
+    mesh_io3_detail::writeGmsh(path, mesh, msh);
     return;
   }
 }

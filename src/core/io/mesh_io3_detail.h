@@ -3,6 +3,7 @@
 // format; extension dispatch and the checks every writer needs live in
 // mesh_io3.cpp. Formatters get a mesh that has passed those checks.
 #include "core/io/mesh_io3.h"
+#include "core/io/tet_orientation.h"
 
 #include <array>
 #include <cstdint>
@@ -22,16 +23,25 @@ std::vector<std::array<std::uint32_t, 3>> boundaryFaces(const TetMesh& mesh);
 struct TetFile {
   TetMesh mesh;
   std::vector<long> tetLine; // the line of each tet in the file
+  // Where tet t is, when the reader says it otherwise than by tetLine (a
+  // binary .msh file names element tags).
+  TetLocator where;
 };
 
 TetFile readMedit(const std::string& path);
 // Reads path (.ele) and its sibling .node.
 TetFile readTetgen(const std::string& path);
+// Gmsh .msh (gmsh_msh.h): region from the physical volumes, faces and
+// faceTag from the triangles and their physical surfaces, names of
+// dimensions 2 and 3.
+TetFile readGmsh(const std::string& path);
 
 std::string formatMedit(const TetMesh& mesh);
 std::string formatVtk(const TetMesh& mesh, const TetFields* fields);
 // Writes both files, path being the .ele one.
 void writeTetgen(const std::string& path, const TetMesh& mesh);
+// Checks the region, faces and names as well, then writes atomically.
+void writeGmsh(const std::string& path, const TetMesh& mesh, MshOptions options);
 
 // The .node file beside an .ele file: same base name, the extension's case
 // following the .ele's ("a.ELE" -> "a.NODE").

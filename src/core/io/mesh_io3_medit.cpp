@@ -129,7 +129,7 @@ public:
     if (!haveVertices)
       fail(0, "no Vertices section");
     checkTets();
-    return {std::move(mesh_), std::move(tetLines_)};
+    return {std::move(mesh_), std::move(tetLines_), {}};
   }
 
 private:
