@@ -1,4 +1,5 @@
 #include "core/base/errors.h"
+#include "core/exact/predicates.h"
 #include "core/io/mesh_io2.h"
 
 #include "temp_dir_test.h"
@@ -49,7 +50,8 @@ std::uint64_t bits(double v) {
 }
 
 // Coordinates whose shortest exact form needs up to 17 digits, a subnormal
-// and a negative zero.
+// and a negative zero; counter-clockwise triangles, as every reader returns
+// them.
 Mesh2 sampleMesh() {
   Mesh2 m;
   auto a = m.add_vertex({0.1, 1.0 / 3.0, 0});
@@ -58,10 +60,10 @@ Mesh2 sampleMesh() {
   auto d = m.add_vertex({-1.0 / 7.0, 1e-7, 0});
   auto e = m.add_vertex({4.9406564584124654e-324, -0.0, 0});
   auto f = m.add_vertex({1e300, -2.5e-310, 0});
-  m.add_face(a, b, c);
-  m.add_face(a, c, d);
-  m.add_face(d, c, e);
-  m.add_face(e, c, f);
+  m.add_face(a, c, b);
+  m.add_face(a, d, c);
+  m.add_face(d, e, c);
+  m.add_face(e, f, c);
   return m;
 }
 
@@ -203,7 +205,7 @@ TEST_F(MeshIo2, ReadsBinaryPly) {
   auto a = small.add_vertex({0.5, 0.25, 0});
   auto b = small.add_vertex({1.5, 0.25, 0});
   auto c = small.add_vertex({0.5, -2, 0});
-  small.add_face(a, b, c);
+  small.add_face(a, c, b);
   expectSameMesh(small, vdt::readMesh2(write("f.ply", binaryPly(true, false, small))));
   std::string cut = binaryPly(false, true, mesh);
   cut.resize(cut.size() - 5);
@@ -321,3 +323,38 @@ TEST_F(MeshIo2, FailedWriteLeavesTheExistingFileIntact) {
 }
 
 } // namespace
+
+namespace {
+
+int orientationOf(const Mesh2& m, Mesh2::FaceHandle f) {
+  std::vector<glm::dvec2> p;
+  for (auto v : m.fv_range(f))
+    p.push_back(vdt::pos2(m, v));
+  return vdt::predicates::orient2d(p[0], p[1], p[2]);
+}
+
+} // namespace
+
+TEST_F(MeshIo2, ClockwiseFilesReadCounterClockwiseWithTheirVertexOrder) {
+  // The unit square as two clockwise triangles after a degenerate one on
+  // its edge, which does not decide but is reversed with the others (it
+  // shares their edges).
+  const std::string cw = "OFF\n5 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n3 0 1 4\n3 0 2 1\n3 0 3 2\n";
+  const Mesh2 m = vdt::readMesh2(write("cw.off", cw));
+  ASSERT_EQ(m.n_faces(), 3u);
+  EXPECT_EQ(orientationOf(m, Mesh2::FaceHandle(0)), 0);
+  EXPECT_EQ(orientationOf(m, Mesh2::FaceHandle(1)), 1);
+  EXPECT_EQ(orientationOf(m, Mesh2::FaceHandle(2)), 1);
+  EXPECT_EQ(faceSet(m), (std::set<Triple>{{0, 4, 1}, {0, 1, 2}, {0, 2, 3}}));
+  // A counter-clockwise file is kept as it is.
+  const Mesh2 ccw =
+      vdt::readMesh2(write("ccw.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n"));
+  EXPECT_EQ(faceSet(ccw), (std::set<Triple>{{0, 1, 2}, {0, 2, 3}}));
+}
+
+TEST_F(MeshIo2, MixedOrientationsAreRefusedNamingBothTriangles) {
+  // Two triangles that share no edge, so only the orientation test sees it.
+  const std::string mixed = "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n3 0 1 2\n3 3 5 4\n";
+  expectError(errorOf("mixed.off", mixed), "mixed.off:10: triangle 1 is clockwise",
+              "first triangle, 0 at " + (dir_ / "mixed.off").string() + ":9, is counter-clockwise");
+}

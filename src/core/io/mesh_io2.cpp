@@ -9,6 +9,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/errors.h"
+#include "core/exact/predicates.h"
 #include "core/io/file_extension.h"
 #include "core/io/mesh_io2_detail.h"
 #include "core/io/mesh_write.h"
@@ -40,10 +41,10 @@ namespace {
 
 using mesh_io2_detail::RawMesh;
 
-enum class Format { Off, Obj, Ply };
+enum class Format { Off, Obj, Ply, Gmsh };
 
 constexpr std::pair<std::string_view, Format> kFormats[] = {
-    {".off", Format::Off}, {".obj", Format::Obj}, {".ply", Format::Ply}};
+    {".off", Format::Off}, {".obj", Format::Obj}, {".ply", Format::Ply}, {".msh", Format::Gmsh}};
 
 std::optional<Format> formatOf(const std::string& path) {
   return formatByExtension<Format>(path, kFormats);
@@ -80,6 +81,39 @@ private:
   bool err_, log_, out_;
 };
 
+// Whether the file's triangles are clockwise, decided by its first triangle
+// that is not degenerate (exact orient2d); every other one that is not
+// degenerate must agree. Degenerate ones do not count (they are reversed
+// with the others, whose edges they share).
+bool clockwise(const RawMesh& raw, const std::string& file) {
+  auto at = [&](long v) {
+    const auto& p = raw.points[static_cast<std::size_t>(v)];
+    return glm::dvec2(p[0], p[1]);
+  };
+  auto where = [&](std::size_t t) {
+    const long line = raw.triangleLines[t];
+    return line > 0 ? file + ":" + std::to_string(line) : file;
+  };
+  auto turn = [](int s) { return s > 0 ? "counter-clockwise" : "clockwise"; };
+  int sign = 0;
+  std::size_t first = 0;
+  for (std::size_t t = 0; t < raw.triangles.size(); ++t) {
+    const auto& tri = raw.triangles[t];
+    const int s = predicates::orient2d(at(tri[0]), at(tri[1]), at(tri[2]));
+    if (s == 0)
+      continue;
+    if (sign == 0) {
+      sign = s;
+      first = t;
+    } else if (s != sign) {
+      throw InputError(where(t) + ": triangle " + std::to_string(t) + " is " + turn(s) +
+                       " but the file's first triangle, " + std::to_string(first) + " at " + where(first) +
+                       ", is " + turn(sign) + "; a mesh's triangles must all have one orientation");
+    }
+  }
+  return sign < 0;
+}
+
 Mesh2 buildMesh(const RawMesh& raw, const std::string& file) {
   const long nv = static_cast<long>(raw.points.size());
   for (long i = 0; i < nv; ++i) {
@@ -101,7 +135,8 @@ Mesh2 buildMesh(const RawMesh& raw, const std::string& file) {
   for (const auto& p : raw.points)
     handles.push_back(mesh.add_vertex(p));
 
-  QuietOpenMesh quiet;
+  // Indices and repeats first, so that the orientation test below only sees
+  // real triangles.
   for (std::size_t t = 0; t < raw.triangles.size(); ++t) {
     const auto& tri = raw.triangles[t];
     const long line = raw.triangleLines[t];
@@ -113,11 +148,19 @@ Mesh2 buildMesh(const RawMesh& raw, const std::string& file) {
                        std::to_string(nv - 1) + " (counted from 0)");
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
       text::fail(file, line, which + " uses the same vertex twice");
+  }
+  const bool reverse = clockwise(raw, file);
+
+  QuietOpenMesh quiet;
+  for (std::size_t t = 0; t < raw.triangles.size(); ++t) {
+    auto tri = raw.triangles[t];
+    if (reverse)
+      std::swap(tri[1], tri[2]);
     auto h = [&](long v) { return handles[static_cast<std::size_t>(v)]; };
     if (!mesh.add_face(h(tri[0]), h(tri[1]), h(tri[2])).is_valid())
-      text::fail(file, line,
-                 which + " (" + std::to_string(tri[0]) + ", " + std::to_string(tri[1]) + ", " +
-                     std::to_string(tri[2]) +
+      text::fail(file, raw.triangleLines[t],
+                 "triangle " + std::to_string(t) + " (" + std::to_string(raw.triangles[t][0]) + ", " +
+                     std::to_string(raw.triangles[t][1]) + ", " + std::to_string(raw.triangles[t][2]) +
                      ") makes the mesh non-manifold: an edge would get a third triangle, or the triangle's "
                      "orientation disagrees with its neighbours'");
   }
@@ -132,7 +175,9 @@ bool isMesh2Path(const std::string& path) {
 
 Mesh2 readMesh2(const std::string& path) {
   const Format format = readFormatOf<Format>(
-      path, "unknown mesh file extension (accepted for 2D meshes: .off, .obj, .ply)", kFormats);
+      path, "unknown mesh file extension (accepted for 2D meshes: .off, .obj, .ply, .msh)", kFormats);
+  if (format == Format::Gmsh)
+    return buildMesh(mesh_io2_detail::parseMsh(path), path);
   const std::string data = text::readWholeFile(path);
   switch (format) {
   case Format::Off:
@@ -141,11 +186,13 @@ Mesh2 readMesh2(const std::string& path) {
     return buildMesh(mesh_io2_detail::parseObj(data, path), path);
   case Format::Ply:
     return buildMesh(mesh_io2_detail::parsePly(data, path), path);
+  case Format::Gmsh:
+    break;
   }
   throw InputError(path + ": unknown mesh format");
 }
 
-void writeMesh2(const std::string& path, const Mesh2& mesh) {
+void writeMesh2(const std::string& path, const Mesh2& mesh, MshOptions msh) {
   const Format format = writeFormatOf<Format>(path, "mesh", kFormats);
 
   // Deleted elements awaiting garbage_collection() are skipped and the rest
@@ -157,6 +204,12 @@ void writeMesh2(const std::string& path, const Mesh2& mesh) {
   long nf = 0;
   for ([[maybe_unused]] auto f : mesh.faces())
     ++nf;
+  if (format == Format::Gmsh) {
+    for (auto v : mesh.vertices())
+      requireFiniteVertex(path, static_cast<std::size_t>(v.idx()), mesh.point(v));
+    writeTextAtomically(path, mesh_io2_detail::formatMsh(mesh, index, msh));
+    return;
+  }
 
   std::string out;
   out.reserve(static_cast<std::size_t>(nv) * 60 + static_cast<std::size_t>(nf) * 24 + 256);
@@ -175,6 +228,8 @@ void writeMesh2(const std::string& path, const Mesh2& mesh) {
     out += " vertices, ";
     text::appendInteger(out, nf);
     out += " triangles\n";
+    break;
+  case Format::Gmsh:
     break;
   case Format::Ply:
     out += "ply\nformat ascii 1.0\ncomment written by vdt\nelement vertex ";
