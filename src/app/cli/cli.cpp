@@ -48,7 +48,7 @@ int runCli(int argc, char** argv) {
 
   auto* tri = app.add_subcommand("triangulate", "Delaunay mesh of the scene's points");
   addSceneOptions(*tri, scene);
-  tri->add_option("--out", out, "Output mesh: .off .obj .ply (2D); .mesh .ele (+.node) .vtk (3D)")
+  tri->add_option("--out", out, "Output mesh: .off .obj .ply .msh (2D); .mesh .ele (+.node) .msh .vtk (3D)")
       ->required();
 
   auto* optimize =
@@ -89,14 +89,14 @@ int runCli(int argc, char** argv) {
                      "Validate the mesh exactly after every iteration (slow; for debugging)");
 
   auto* eval = app.add_subcommand("eval", "Energy and quality of a mesh as it is, JSON on stdout");
-  eval->add_option("FILE", file, "Mesh (.off .obj .ply; .mesh .ele) or point file")->required();
+  eval->add_option("FILE", file, "Mesh (.off .obj .ply; .mesh .ele; .msh) or point file")->required();
 
   auto* render =
       app.add_subcommand("render", "Offscreen picture of a mesh, point file or scene (no display needed)");
   std::string size = "1280x800";
   PictureOptions picture;
   render->add_option("FILE", file,
-                     "Mesh (.off .obj .ply; .mesh .ele: drawn as it is) or point file (triangulated)");
+                     "Mesh (.off .obj .ply; .mesh .ele; .msh: drawn as it is) or point file (triangulated)");
   addSceneOptions(*render, scene);
   render->add_option("--out", out, "Output picture (.png)")->required();
   render->add_option("--size", size, "Picture size WIDTHxHEIGHT")->capture_default_str();

@@ -11,7 +11,7 @@ namespace vdt {
 
 int runEval(const std::string& file) {
   // A mesh is evaluated as it is; a point file is triangulated first.
-  if (isMesh3Path(file)) {
+  if (isMesh3File(file)) {
     std::cout << toJson(evaluate3(readMesh3(file))).dump(2) << "\n";
     return 0;
   }

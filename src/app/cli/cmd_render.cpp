@@ -29,7 +29,7 @@ int runRender(const SceneOptions& scene, const std::string& file, const PictureO
     throw InputError("--out " + out + ": expected a .png file");
   if (!file.empty() && (!scene.in.empty() || scene.random != 0))
     throw InputError("give a FILE or a SCENE (--in/--random), not both");
-  if (!file.empty() && isMesh3Path(file))
+  if (!file.empty() && isMesh3File(file))
     return renderTetFile(file, picture, out);
   {
     SceneOptions s = scene;

@@ -34,10 +34,10 @@ int sceneDimension(const SceneOptions& opts) {
     return opts.dim;
   if (opts.in.empty())
     return opts.domain.empty() ? 2 : sceneDimension(opts.domain);
+  if (isMesh3File(opts.in)) // before isMesh2Path: .msh is either
+    return 3;
   if (isMesh2Path(opts.in))
     return 2;
-  if (isMesh3Path(opts.in))
-    return 3;
   return readPoints(opts.in).dim;
 }
 
@@ -83,7 +83,7 @@ SceneMesh2 loadScene2(const SceneOptions& opts) {
   std::vector<glm::dvec2> pts;
   SceneMesh2 out;
   if (!opts.in.empty()) {
-    if (isMesh3Path(opts.in))
+    if (isMesh3File(opts.in))
       wrongDimension(opts.in, 3);
     if (isMesh2Path(opts.in)) {
       const Mesh2 m = readMesh2(opts.in);
@@ -117,7 +117,7 @@ SceneMesh3 loadScene3(const SceneOptions& opts) {
   std::vector<glm::dvec3> pts;
   SceneMesh3 out;
   if (!opts.in.empty()) {
-    if (isMesh2Path(opts.in))
+    if (isMesh2Path(opts.in) && !isMesh3File(opts.in))
       wrongDimension(opts.in, 2);
     if (isMesh3Path(opts.in)) {
       pts = readMesh3(opts.in).points;

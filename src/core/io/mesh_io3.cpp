@@ -4,6 +4,7 @@
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/io/file_extension.h"
+#include "core/io/gmsh_msh.h"
 #include "core/io/mesh_io3_detail.h"
 #include "core/io/mesh_write.h"
 #include "core/io/tet_orientation.h"
@@ -137,6 +138,18 @@ void checkWritable(const std::string& path, const TetMesh& mesh, const TetFields
 
 bool isMesh3Path(const std::string& path) {
   return formatOf(path).has_value();
+}
+
+bool isMesh3File(const std::string& path) {
+  const std::optional<Format> format = formatOf(path);
+  if (format != Format::Gmsh)
+    return format.has_value();
+  try {
+    const gmsh::MshFile file = gmsh::readMsh(path);
+    return file.tets.size() > 0 || file.triangles.size() == 0;
+  } catch (const InputError&) {
+    return true;
+  }
 }
 
 TetMesh readMesh3(const std::string& path) {

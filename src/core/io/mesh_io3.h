@@ -23,6 +23,12 @@ struct TetFields {
 // .vtk, any case). .vtk is write only. .msh is 2D as well (isMesh2Path).
 bool isMesh3Path(const std::string& path);
 
+// For callers that pick 2D or 3D by the file: isMesh3Path, except a .msh
+// file that holds triangles and no tetrahedra (a 2D Gmsh mesh), which is
+// read to find out. A .msh file that cannot be read counts as 3D, so that
+// readMesh3 reports what is wrong with it.
+bool isMesh3File(const std::string& path);
+
 // Reads a tetrahedral mesh; the format follows the extension, case-insensitively.
 //  .mesh  ASCII Medit (MeshVersionFormatted 1-4, Dimension 3): Vertices and
 //         Tetrahedra (1-based); other sections (Triangles, Edges, Corners,
