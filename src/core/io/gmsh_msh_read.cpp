@@ -122,6 +122,7 @@ public:
     }
     section_.clear();
     where_.clear();
+    tokenLine_ = 0; // file-wide problems name no line
     if (!haveNodes)
       fail("no $Nodes section");
     if (!haveElements)
@@ -398,6 +399,7 @@ private:
     const std::uint64_t n = size("the number of nodes");
     size("the smallest node tag");
     size("the largest node tag");
+    const long headerLine = tokenLine_;
     file_.nodes.reserve(plausible(n, binary_ ? 32 : 8));
     std::uint64_t total = 0;
     std::vector<std::uint64_t> tags;
@@ -432,6 +434,7 @@ private:
       }
     }
     where_.clear();
+    tokenLine_ = headerLine;
     if (total != n)
       fail("the blocks hold " + std::to_string(total) + " nodes but the section announces " + std::to_string(n));
   }
@@ -526,6 +529,7 @@ private:
     const std::uint64_t n = size("the number of elements");
     size("the smallest element tag");
     size("the largest element tag");
+    const long headerLine = tokenLine_;
     std::uint64_t total = 0;
     for (std::uint64_t b = 0; b < blocks; ++b) {
       const long long dim = integer("an entity dimension");
@@ -545,6 +549,7 @@ private:
       }
     }
     where_.clear();
+    tokenLine_ = headerLine;
     if (total != n)
       fail("the blocks hold " + std::to_string(total) + " elements but the section announces " +
            std::to_string(n));
