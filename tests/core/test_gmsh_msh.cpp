@@ -28,7 +28,8 @@ const MshOptions kFlavours[] = {{MshOptions::Version::V41, false},
                                 {MshOptions::Version::V22, true}};
 
 std::string nameOf(MshOptions o) {
-  return std::string(o.version == MshOptions::Version::V41 ? "4.1" : "2.2") + (o.binary ? " binary" : " ASCII");
+  return std::string(o.version == MshOptions::Version::V41 ? "4.1" : "2.2") +
+         (o.binary ? " binary" : " ASCII");
 }
 
 // Two Kuhn cubes side by side, one region each, with awkward coordinates
@@ -162,9 +163,11 @@ TEST_F(GmshMsh, MalformedAsciiFilesNameFileAndLine) {
   const std::string head = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
   const std::string nodes = "$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n$EndNodes\n";
   expectHas(errorOf("v.msh", "$MeshFormat\n3.0 0 8\n$EndMeshFormat\n"), at("v.msh", 2) + "MSH version '3.0'");
-  expectHas(errorOf("v4.msh", "$MeshFormat\n4 0 8\n$EndMeshFormat\n"), at("v4.msh", 2) + "MSH 4.0 is not read");
+  expectHas(errorOf("v4.msh", "$MeshFormat\n4 0 8\n$EndMeshFormat\n"),
+            at("v4.msh", 2) + "MSH 4.0 is not read");
   expectHas(errorOf("o2.msh", head + nodes + "$Elements\n1\n1 11 2 0 1 1 2 3 4 1 2 3 4 1 2\n$EndElements\n"),
-            at("o2.msh", 13) + "element type 11 (second-order tetrahedron (10 nodes)): only linear triangles");
+            at("o2.msh", 13) +
+                "element type 11 (second-order tetrahedron (10 nodes)): only linear triangles");
   expectHas(errorOf("hex.msh", head + nodes + "$Elements\n1\n1 5 2 0 1 1 2 3 4 1 2 3 4\n$EndElements\n"),
             at("hex.msh", 13) + "element type 5 (hexahedron)");
   expectHas(errorOf("undef.msh", head + nodes + "$Elements\n1\n1 4 2 0 1 1 2 3 8\n$EndElements\n"),
@@ -176,15 +179,16 @@ TEST_F(GmshMsh, MalformedAsciiFilesNameFileAndLine) {
   expectHas(errorOf("nan.msh", head + "$Nodes\n1\n1 0 nan 0\n$EndNodes\n"),
             at("nan.msh", 6) + "node 1 has a coordinate that is not a finite number");
   expectHas(errorOf("early.msh", head + "$Nodes\n2\n1 0 0 0\n"), at("early.msh", 7) + "the file ends early");
-  expectHas(errorOf("twice.msh", head + "$Nodes\n2\n1 0 0 0\n1 1 0 0\n$EndNodes\n$Elements\n0\n$EndElements\n"),
-            "twice.msh: node tag 1 is defined twice");
+  expectHas(
+      errorOf("twice.msh", head + "$Nodes\n2\n1 0 0 0\n1 1 0 0\n$EndNodes\n$Elements\n0\n$EndElements\n"),
+      "twice.msh: node tag 1 is defined twice");
   expectHas(errorOf("noel.msh", head + nodes), "noel.msh: no $Elements section");
   expectHas(errorOf("tri.msh", head + nodes + "$Elements\n1\n1 2 2 0 1 1 2 3\n$EndElements\n"),
             "tri.msh: a 2D mesh (triangles, no tetrahedra)");
   expectHas(errorOf("tet2d.msh", head + nodes + "$Elements\n1\n1 4 2 0 1 1 2 3 4\n$EndElements\n", true),
             "tet2d.msh: a tetrahedral mesh (1 tetrahedra)");
-  expectHas(errorOf("blocks.msh", std::string(kAscii41).replace(std::string(kAscii41).find("2 4 10 40"), 9,
-                                                                "2 5 10 40")),
+  expectHas(errorOf("blocks.msh",
+                    std::string(kAscii41).replace(std::string(kAscii41).find("2 4 10 40"), 9, "2 5 10 40")),
             at("blocks.msh", 14) + "the blocks hold 4 nodes but the section announces 5");
   expectHas(errorOf("junk.msh", "hello\n"), at("junk.msh", 1) + "not a Gmsh .msh file");
 }
@@ -216,7 +220,8 @@ TEST_F(GmshMsh, MalformedBinaryFilesNameFileAndSection) {
   const std::size_t header = v22.find('\n', v22.find("$Elements\n") + 10) + 1;
   const std::int32_t huge = 1 << 30;
   v22.replace(header + 4, 4, std::string(reinterpret_cast<const char*>(&huge), 4));
-  expectHas(errorOf("count.msh", v22), "count.msh: $Elements, a block of element type 2 (triangle): a block of");
+  expectHas(errorOf("count.msh", v22),
+            "count.msh: $Elements, a block of element type 2 (triangle): a block of");
 }
 
 // A file cut anywhere before its last end keyword is complete is refused;

@@ -170,8 +170,8 @@ private:
     if (t.empty())
       fail(std::string("the file ends early: expected ") + what + " in " + section_);
     if (t[0] == '$')
-      fail(std::string("expected ") + what + ", found " + text::quote(t) + ": the section holds less than its " +
-           "counts announce");
+      fail(std::string("expected ") + what + ", found " + text::quote(t) +
+           ": the section holds less than its " + "counts announce");
     return t;
   }
 
@@ -325,8 +325,8 @@ private:
         rest.remove_suffix(1);
       if (rest.size() < 2 || rest.front() != '"' || rest.back() != '"')
         fail("expected a quoted physical name, found " + text::quote(rest));
-      file_.names.push_back(
-          {static_cast<int>(dim), static_cast<std::int32_t>(tag), std::string(rest.substr(1, rest.size() - 2))});
+      file_.names.push_back({static_cast<int>(dim), static_cast<std::int32_t>(tag),
+                             std::string(rest.substr(1, rest.size() - 2))});
     }
   }
 
@@ -436,7 +436,8 @@ private:
     where_.clear();
     tokenLine_ = headerLine;
     if (total != n)
-      fail("the blocks hold " + std::to_string(total) + " nodes but the section announces " + std::to_string(n));
+      fail("the blocks hold " + std::to_string(total) + " nodes but the section announces " +
+           std::to_string(n));
   }
 
   // One element; `tag`, `type`, `physical` and `entity` are known, its
@@ -461,7 +462,8 @@ private:
     }
   }
 
-  template <std::size_t N> static void add(Simplices<N>& s, std::int32_t physical, std::int32_t entity, long long where) {
+  template <std::size_t N>
+  static void add(Simplices<N>& s, std::int32_t physical, std::int32_t entity, long long where) {
     s.physical.push_back(physical);
     s.entity.push_back(entity);
     s.where.push_back(where);
@@ -545,7 +547,8 @@ private:
       for (std::uint64_t i = 0; i < count; ++i) {
         const std::uint64_t tag = size("an element tag");
         where_ = "element " + std::to_string(tag);
-        readElement(static_cast<long long>(tag), type, physical, static_cast<std::int32_t>(entity), tokenLine_);
+        readElement(static_cast<long long>(tag), type, physical, static_cast<std::int32_t>(entity),
+                    tokenLine_);
       }
     }
     where_.clear();
@@ -565,8 +568,8 @@ private:
       for (std::size_t k = 0; k < width; ++k) {
         const std::optional<std::uint32_t> id = indexOf(raw[e][k]);
         if (!id)
-          failAt(out.where[e], "the element uses node " + std::to_string(raw[e][k]) +
-                                   ", which $Nodes does not define");
+          failAt(out.where[e],
+                 "the element uses node " + std::to_string(raw[e][k]) + ", which $Nodes does not define");
         ids[k] = *id;
       }
       for (std::size_t a = 0; a < width; ++a)
@@ -580,7 +583,8 @@ private:
   std::optional<std::uint32_t> indexOf(Tag tag) const {
     if (!dense_.empty())
       return tag < dense_.size() && dense_[tag] != kNone ? std::optional(dense_[tag]) : std::nullopt;
-    const auto it = std::lower_bound(nodeTags_.begin(), nodeTags_.end(), std::pair<Tag, std::uint32_t>{tag, 0});
+    const auto it =
+        std::lower_bound(nodeTags_.begin(), nodeTags_.end(), std::pair<Tag, std::uint32_t>{tag, 0});
     return it != nodeTags_.end() && it->first == tag ? std::optional(it->second) : std::nullopt;
   }
 
@@ -588,7 +592,8 @@ private:
     std::sort(nodeTags_.begin(), nodeTags_.end());
     for (std::size_t i = 1; i < nodeTags_.size(); ++i)
       if (nodeTags_[i].first == nodeTags_[i - 1].first)
-        throw InputError(path_ + ": node tag " + std::to_string(nodeTags_[i].first) + " is defined twice in $Nodes");
+        throw InputError(path_ + ": node tag " + std::to_string(nodeTags_[i].first) +
+                         " is defined twice in $Nodes");
     // Gmsh numbers nodes 1..n: a table then beats a search.
     if (!nodeTags_.empty() && nodeTags_.back().first <= 2 * nodeTags_.size() + 1024) {
       dense_.assign(nodeTags_.back().first + 1, kNone);

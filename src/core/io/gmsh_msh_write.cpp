@@ -75,7 +75,7 @@ private:
 
 struct Entity {
   int dim = 3;
-  int tag = 1;            // elementary tag, 1.. per dimension
+  int tag = 1;               // elementary tag, 1.. per dimension
   std::int32_t physical = 0; // 0: no physical group
   glm::dvec3 lo{0.0}, hi{0.0};
   bool empty = true;

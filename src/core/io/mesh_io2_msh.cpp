@@ -43,8 +43,10 @@ std::string formatMsh(const Mesh2& mesh, const std::vector<long>& index, MshOpti
   lines.type = 1;
   for (auto h : mesh.halfedges())
     if (mesh.is_boundary(h)) {
-      lines.nodes.push_back(static_cast<std::uint32_t>(index[static_cast<std::size_t>(mesh.to_vertex_handle(h).idx())]));
-      lines.nodes.push_back(static_cast<std::uint32_t>(index[static_cast<std::size_t>(mesh.from_vertex_handle(h).idx())]));
+      lines.nodes.push_back(
+          static_cast<std::uint32_t>(index[static_cast<std::size_t>(mesh.to_vertex_handle(h).idx())]));
+      lines.nodes.push_back(
+          static_cast<std::uint32_t>(index[static_cast<std::size_t>(mesh.from_vertex_handle(h).idx())]));
     }
   lines.physical.assign(lines.nodes.size() / 2, 0);
   gmsh::MshElementsOut& tris = out.elements[1];

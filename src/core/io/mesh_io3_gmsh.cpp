@@ -14,15 +14,17 @@ namespace vdt::mesh_io3_detail {
 TetFile readGmsh(const std::string& path) {
   auto file = std::make_shared<gmsh::MshFile>(gmsh::readMsh(path));
   if (file->tets.size() == 0)
-    throw InputError(path + (file->triangles.size() > 0
-                                 ? ": a 2D mesh (triangles, no tetrahedra); tetrahedral meshes need tetrahedra"
-                                 : ": the mesh has no tetrahedra"));
+    throw InputError(path +
+                     (file->triangles.size() > 0
+                          ? ": a 2D mesh (triangles, no tetrahedra); tetrahedral meshes need tetrahedra"
+                          : ": the mesh has no tetrahedra"));
   TetFile out;
   TetMesh& m = out.mesh;
   m.points = std::move(file->nodes);
   m.tets = std::move(file->tets.nodes);
   // No physical volume at all: the file has no regions, not one region 0.
-  if (std::any_of(file->tets.physical.begin(), file->tets.physical.end(), [](std::int32_t p) { return p != 0; }))
+  if (std::any_of(file->tets.physical.begin(), file->tets.physical.end(),
+                  [](std::int32_t p) { return p != 0; }))
     m.region = std::move(file->tets.physical);
   m.faces = std::move(file->triangles.nodes);
   m.faceTag = std::move(file->triangles.physical);
