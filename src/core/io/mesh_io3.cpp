@@ -4,6 +4,7 @@
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/io/file_extension.h"
+#include "core/io/gmsh_msh.h"
 #include "core/io/mesh_io3_detail.h"
 #include "core/io/mesh_write.h"
 #include "core/io/tet_orientation.h"
@@ -90,10 +91,10 @@ std::vector<std::array<std::uint32_t, 3>> boundaryFaces(const TetMesh& mesh) {
 
 namespace {
 
-enum class Format { Medit, Tetgen, Vtk };
+enum class Format { Medit, Tetgen, Vtk, Gmsh };
 
 constexpr std::pair<std::string_view, Format> kFormats[] = {
-    {".mesh", Format::Medit}, {".ele", Format::Tetgen}, {".vtk", Format::Vtk}};
+    {".mesh", Format::Medit}, {".ele", Format::Tetgen}, {".vtk", Format::Vtk}, {".msh", Format::Gmsh}};
 
 std::optional<Format> formatOf(const std::string& path) {
   return formatByExtension<Format>(path, kFormats);
@@ -139,9 +140,21 @@ bool isMesh3Path(const std::string& path) {
   return formatOf(path).has_value();
 }
 
+bool isMesh3File(const std::string& path) {
+  const std::optional<Format> format = formatOf(path);
+  if (format != Format::Gmsh)
+    return format.has_value();
+  try {
+    const gmsh::MshFile file = gmsh::readMsh(path);
+    return file.tets.size() > 0 || file.triangles.size() == 0;
+  } catch (const InputError&) {
+    return true;
+  }
+}
+
 TetMesh readMesh3(const std::string& path) {
-  const Format format =
-      readFormatOf<Format>(path, "unknown tetrahedral mesh file extension (accepted: .mesh, .ele)", kFormats);
+  const Format format = readFormatOf<Format>(
+      path, "unknown tetrahedral mesh file extension (accepted: .mesh, .ele, .msh)", kFormats);
   mesh_io3_detail::TetFile file;
   switch (format) {
   case Format::Medit:
@@ -151,13 +164,19 @@ TetMesh readMesh3(const std::string& path) {
     file = mesh_io3_detail::readTetgen(path);
     break;
   case Format::Vtk:
-    throw InputError(path + ": .vtk files are written, not read; give a .mesh or .ele file");
+    throw InputError(path + ": .vtk files are written, not read; give a .mesh, .ele or .msh file");
+  case Format::Gmsh:
+    file = mesh_io3_detail::readGmsh(path);
+    break;
   }
-  orientFromFile(file.mesh, [&](std::size_t t) { return path + ":" + std::to_string(file.tetLine[t]); });
+  if (file.where)
+    orientFromFile(file.mesh, file.where);
+  else
+    orientFromFile(file.mesh, [&](std::size_t t) { return path + ":" + std::to_string(file.tetLine[t]); });
   return std::move(file.mesh);
 }
 
-void writeMesh3(const std::string& path, const TetMesh& mesh, const TetFields* fields) {
+void writeMesh3(const std::string& path, const TetMesh& mesh, const TetFields* fields, MshOptions msh) {
   const Format format = writeFormatOf<Format>(path, "tetrahedral mesh", kFormats);
   checkWritable(path, mesh, fields);
   switch (format) {
@@ -169,6 +188,9 @@ void writeMesh3(const std::string& path, const TetMesh& mesh, const TetFields* f
     return;
   case Format::Vtk:
     writeTextAtomically(path, mesh_io3_detail::formatVtk(mesh, fields));
+    return;
+  case Format::Gmsh:
+    mesh_io3_detail::writeGmsh(path, mesh, msh);
     return;
   }
 }
