@@ -195,6 +195,46 @@ TEST_F(Domains, RetriangulateFillsTheTorusHole) {
             1.1 * kept["boundary"]["volume_before"].get<double>());
 }
 
+TEST_F(Domains, AGmshSolidKeepsItsPhysicalGroupsInEveryMshFlavour) {
+  const std::string in = gmshDomain("box-cavity", ".msh", 0.3);
+  const auto groups = [&](const std::string& file) {
+    const RunResult r = runCommand("/usr/bin/python3 " + kTools + "msh_groups.py " + file + " 2>/dev/null");
+    EXPECT_EQ(r.code, 0) << r.out;
+    return r.code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
+  };
+  const nlohmann::json given = groups(in);
+  ASSERT_EQ(given["gmsh"]["2:100"].get<int>(), given["meshio"]["2:100"].get<int>());
+  for (const char* flavour : {"--msh-version 4.1", "--msh-version 2.2 --msh-binary"}) {
+    const std::string out = std::string("o") + std::to_string(std::string(flavour).size());
+    const nlohmann::json s = optimize(in, out, std::string("--iters 5 --format msh ") + flavour);
+    expectDomainKept(s, "volume", flavour);
+    const nlohmann::json written = groups(path(out + "/after.msh"));
+    for (const char* reader : {"gmsh", "meshio"}) {
+      // The boundary surface, kept triangle for triangle, keeps its group;
+      // every tet is in the one volume group, whose tets flips changed.
+      EXPECT_EQ(written[reader]["2:100"], given[reader]["2:100"]) << flavour << ", " << reader;
+      EXPECT_EQ(written[reader]["3:1"], s["after"]["simplices"]) << flavour << ", " << reader;
+    }
+    EXPECT_EQ(written["names"], given["names"]) << flavour;
+    EXPECT_EQ(read(path(out + "/after.msh")).substr(0, 15),
+              std::string(flavour).find("2.2") != std::string::npos ? "$MeshFormat\n2.2" : "$MeshFormat\n4.1")
+        << flavour;
+  }
+}
+
+TEST_F(Domains, AMeshOfSeveralRegionsIsRefusedUntilInterfacesAreKept) {
+  const std::string in = gmshDomain("two-regions", ".msh", 0.4);
+  const RunResult r = runVdt("optimize --in " + in + " --out " + path("o") + " --quiet --no-pictures");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("several regions"), std::string::npos) << r.out;
+  // --retriangulate is the way round it, and says so.
+  EXPECT_NE(r.out.find("--retriangulate"), std::string::npos) << r.out;
+  EXPECT_EQ(runVdt("optimize --in " + in + " --out " + path("h") +
+                   " --quiet --no-pictures --iters 2 --retriangulate")
+                .code,
+            0);
+}
+
 TEST_F(Domains, ASurfaceThatIsNotClosedIsExit2NamingTheFile) {
   // Two tets that share only the edge 1-2: the boundary is not a manifold there.
   write("bowtie.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n6\n0 0 0 0\n1 0 0 0\n0 1 0 0\n"

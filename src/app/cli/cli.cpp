@@ -11,6 +11,27 @@
 #include <vector>
 
 namespace vdt {
+namespace {
+
+// --msh-version and --msh-binary: how a .msh output is written (Gmsh's own
+// -format msh41|msh22 and -bin).
+struct MshArgs {
+  std::string version = "4.1";
+  bool binary = false;
+  MshOptions options() const {
+    return {version == "2.2" ? MshOptions::Version::V22 : MshOptions::Version::V41, binary};
+  }
+};
+
+void addMshOptions(CLI::App& cmd, MshArgs& msh) {
+  cmd.add_option("--msh-version", msh.version, "Gmsh .msh output: 4.1 (Gmsh's default) or 2.2")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"4.1", "2.2"}));
+  cmd.add_flag("--msh-binary", msh.binary,
+               "Gmsh .msh output in binary (native little-endian, as Gmsh writes it)");
+}
+
+} // namespace
 
 int runCli(int argc, char** argv) {
   CLI::App app{"vdt: Delaunay meshes optimised by the hyperbolic-volume energy"};
@@ -19,6 +40,7 @@ int runCli(int argc, char** argv) {
   SceneOptions scene;
   std::string out, file;
   OptimizeOptions opt;
+  MshArgs msh;
 
   auto* gui = app.add_subcommand("gui", "The visualiser (the default): a live window over the optimiser");
   addSceneOptions(*gui, scene);
@@ -50,6 +72,7 @@ int runCli(int argc, char** argv) {
   addSceneOptions(*tri, scene);
   tri->add_option("--out", out, "Output mesh: .off .obj .ply .msh (2D); .mesh .ele (+.node) .msh .vtk (3D)")
       ->required();
+  addMshOptions(*tri, msh);
 
   auto* optimize =
       app.add_subcommand("optimize", "Run the optimiser headless and write results to a directory");
@@ -79,10 +102,12 @@ int runCli(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"fixed", "slide"}));
   optimize
-      ->add_option("--format", opt.format,
-                   "Mesh format of before.* and after.*: off | obj | ply (2D, default off); mesh | ele | vtk "
-                   "(3D, default mesh)")
-      ->check(CLI::IsMember({"off", "obj", "ply", "mesh", "ele", "vtk"}));
+      ->add_option(
+          "--format", opt.format,
+          "Mesh format of before.* and after.*: off | obj | ply | msh (2D, default off); mesh | ele | "
+          "vtk | msh (3D, default mesh)")
+      ->check(CLI::IsMember({"off", "obj", "ply", "mesh", "ele", "vtk", "msh"}));
+  addMshOptions(*optimize, msh);
   optimize->add_flag("--quiet", opt.quiet, "No progress lines on stderr");
   optimize->add_flag("!--no-pictures", opt.pictures, "Skip before.png and after.png");
   optimize->add_flag("--check", opt.check,
@@ -124,9 +149,11 @@ int runCli(int argc, char** argv) {
 
   try {
     if (*tri)
-      return runTriangulate(scene, out);
-    if (*optimize)
+      return runTriangulate(scene, out, msh.options());
+    if (*optimize) {
+      opt.msh = msh.options();
       return runOptimize2(scene, opt, out);
+    }
     if (*eval)
       return runEval(file);
     if (*render) {

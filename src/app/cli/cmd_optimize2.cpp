@@ -37,14 +37,14 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   if (sceneDimension(scene) == 3)
     return runOptimize3(scene, opts, outDir);
   const auto o = optimizerOptions<Optimizer2Options>(opts);
-  const std::string ext = meshExtension(opts.format, "a 2D mesh", {"off", "obj", "ply"});
+  const std::string ext = meshExtension(opts.format, "a 2D mesh", {"off", "obj", "ply", "msh"});
   const std::filesystem::path dir = prepareOutputDirectory(outDir);
 
   SceneMesh2 s = loadScene2(scene);
   if (scene.delaunay != "incremental")
     std::cerr << "note: --delaunay " << scene.delaunay
               << " applies to 3D; 2D meshes are built incrementally\n";
-  writeMesh2((dir / ("before" + ext)).string(), s.mesh);
+  writeMesh2((dir / ("before" + ext)).string(), s.mesh, opts.msh);
   auto picture = [&](const Mesh2& mesh, int iteration, double energy, const char* name) {
     writePicture(opts, dir, s.description, name, iteration, {},
                  [&](const PictureOptions& p, const std::string& path) {
@@ -71,7 +71,7 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   const Quality2 after = evaluate2(optimizer.mesh());
   const BoundaryShape boundaryAfter = boundaryShape(optimizer.mesh());
 
-  writeMesh2((dir / ("after" + ext)).string(), optimizer.mesh());
+  writeMesh2((dir / ("after" + ext)).string(), optimizer.mesh(), opts.msh);
   picture(optimizer.mesh(), optimizer.iterations(), optimizer.energy(), "after");
   report.iterations = optimizer.iterations();
   report.converged = optimizer.converged();

@@ -5,6 +5,7 @@
 #include "app/cli/picture.h"
 #include "app/cli/report_json.h"
 #include "core/io/mesh_io3.h"
+#include "core/tet/tet_groups.h"
 #include "core/tet/validate3.h"
 #include "optim/report/boundary_shape.h"
 #include "optim/report/evaluate3.h"
@@ -18,7 +19,7 @@ namespace vdt {
 
 int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir) {
   const auto o = optimizerOptions<Optimizer3Options>(opts);
-  const std::string ext = meshExtension(opts.format, "a 3D mesh", {"mesh", "ele", "vtk"});
+  const std::string ext = meshExtension(opts.format, "a 3D mesh", {"mesh", "ele", "vtk", "msh"});
   const std::filesystem::path dir = prepareOutputDirectory(outDir);
 
   SceneMesh3 s = loadScene3(scene);
@@ -28,8 +29,9 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   else if (!opts.quiet)
     std::fprintf(stderr, "Delaunay (%s) of %s: %zu tets in %.3f s\n", scene.delaunay.c_str(),
                  s.description.c_str(), s.mesh.finiteTetCount(), s.seconds);
-  const TetMesh beforeMesh = s.mesh.toTetMesh();
-  writeMesh3((dir / ("before" + ext)).string(), beforeMesh);
+  TetMesh beforeMesh = s.mesh.toTetMesh();
+  carryGroups(s.groups, beforeMesh);
+  writeMesh3((dir / ("before" + ext)).string(), beforeMesh, nullptr, opts.msh);
   auto picture = [&](const TetMesh& mesh, int iteration, const char* name) {
     PictureOptions p;
     p.colorBy = "min-dihedral";
@@ -65,10 +67,13 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
         return note.c_str();
       });
   const Quality3 after = evaluate3(optimizer.mesh());
-  const TetMesh afterMesh = optimizer.mesh().toTetMesh();
+  TetMesh afterMesh = optimizer.mesh().toTetMesh();
+  if (const std::size_t dropped = carryGroups(s.groups, afterMesh))
+    std::cerr << "warning: " << dropped << " tagged triangles of " << s.description
+              << " are no longer faces of the mesh and are not written\n";
   const BoundaryShape boundaryAfter = boundaryShape(afterMesh);
 
-  writeMesh3((dir / ("after" + ext)).string(), afterMesh);
+  writeMesh3((dir / ("after" + ext)).string(), afterMesh, nullptr, opts.msh);
   picture(afterMesh, optimizer.iterations(), "after");
   report.iterations = optimizer.iterations();
   report.converged = optimizer.converged();

@@ -3,6 +3,7 @@
 // InputError for bad input (the CLI maps it to exit 2).
 #include "app/cli/picture.h"
 #include "app/cli/scene_input.h"
+#include "core/io/msh_options.h"
 
 #include <filesystem>
 #include <string>
@@ -21,11 +22,12 @@ struct OptimizeOptions {
   bool quiet = false;
   bool check = false;   // validate the mesh (exactly) after every iteration
   bool pictures = true; // before.png and after.png
+  MshOptions msh;       // how before.msh and after.msh are written
 };
 
 int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir);
 
-int runTriangulate(const SceneOptions& scene, const std::string& out);
+int runTriangulate(const SceneOptions& scene, const std::string& out, const MshOptions& msh);
 int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir);
 int runEval(const std::string& file);
 int runRender(const SceneOptions& scene, const std::string& file, const PictureOptions& picture,

@@ -175,6 +175,10 @@ SceneMesh3 loadScene3(const SceneOptions& opts) {
       out.inputPoints = file.points.size();
       out.description = opts.in;
       out.domain = true;
+      out.groups.region = file.region;
+      out.groups.faces = file.faces;
+      out.groups.faceTag = file.faceTag;
+      out.groups.names = file.names;
       return out;
     }
     if (isMesh3Path(opts.in)) {

@@ -58,6 +58,9 @@ struct SceneMesh3 {
   // The file's own mesh, taken as it is (mesh.isDomain()): its boundary
   // surface (outer surface and cavities) is kept and need not be convex.
   bool domain = false;
+  // The file's physical groups (region, tagged triangles, names; points and
+  // tets left empty), for the meshes written from it (tet_groups.h).
+  TetMesh groups;
 };
 
 // The 3D mesh of the scene: a mesh file as it is (its tets become the
