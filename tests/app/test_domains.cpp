@@ -222,17 +222,24 @@ TEST_F(Domains, AGmshSolidKeepsItsPhysicalGroupsInEveryMshFlavour) {
   }
 }
 
-TEST_F(Domains, AMeshOfSeveralRegionsIsRefusedUntilInterfacesAreKept) {
-  const std::string in = gmshDomain("two-regions", ".msh", 0.4);
-  const RunResult r = runVdt("optimize --in " + in + " --out " + path("o") + " --quiet --no-pictures");
-  EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find("several regions"), std::string::npos) << r.out;
-  // --retriangulate is the way round it, and says so.
-  EXPECT_NE(r.out.find("--retriangulate"), std::string::npos) << r.out;
-  EXPECT_EQ(runVdt("optimize --in " + in + " --out " + path("h") +
-                   " --quiet --no-pictures --iters 2 --retriangulate")
-                .code,
-            0);
+TEST_F(Domains, RegionsKeepTheirInterfaceAndTheirVolumes) {
+  // Two unit boxes sharing a face, one physical volume each (1 and 2).
+  const std::string in = gmshDomain("two-regions", ".msh", 0.25);
+  const nlohmann::json s = optimize(in, "o", "--iters 10 --format msh");
+  // The facets kept include the interface triangles, not only the boundary.
+  expectDomainKept(s, "volume", "two-regions");
+  ASSERT_EQ(s["boundary"]["regions"].size(), 2u);
+  for (const auto& r : s["boundary"]["regions"]) {
+    EXPECT_NEAR(r["volume_before"].get<double>(), 1.0, 1e-12) << r;
+    EXPECT_LE(r["volume_relative_change"].get<double>(), 1e-12) << r;
+  }
+  const RunResult g = runCommand("/usr/bin/python3 " + kTools + "msh_groups.py " + path("o/after.msh"));
+  ASSERT_EQ(g.code, 0) << g.out;
+  const nlohmann::json groups = nlohmann::json::parse(g.out);
+  for (const char* reader : {"gmsh", "meshio"})
+    EXPECT_EQ(groups[reader]["3:1"].get<int>() + groups[reader]["3:2"].get<int>(), s["after"]["simplices"])
+        << reader;
+  EXPECT_EQ(groups["names"]["3:2"], "region2");
 }
 
 TEST_F(Domains, ASurfaceThatIsNotClosedIsExit2NamingTheFile) {

@@ -1,5 +1,7 @@
 #include "app/cli/report_json.h"
 
+#include <cmath>
+
 namespace vdt {
 namespace {
 
@@ -46,13 +48,26 @@ nlohmann::json toJson(const Quality3& q) {
 }
 
 nlohmann::json toJson(const BoundaryShape& before, const BoundaryShape& after, const std::string& measure) {
-  return {
+  nlohmann::json j{
       {"facets", before.facets.size()},
-      {"kept", before.facets == after.facets},
+      {"kept", before.facets == after.facets && before.regions.size() == after.regions.size()},
       {measure + "_before", before.measure},
       {measure + "_after", after.measure},
       {measure + "_relative_change", measureChange(before, after)},
   };
+  if (!before.regions.empty()) {
+    nlohmann::json regions = nlohmann::json::array();
+    for (std::size_t i = 0; i < before.regions.size(); ++i) {
+      const double b = before.regions[i].second;
+      const double a = i < after.regions.size() ? after.regions[i].second : 0.0;
+      regions.push_back({{"tag", before.regions[i].first},
+                         {measure + "_before", b},
+                         {measure + "_after", a},
+                         {measure + "_relative_change", b != 0.0 ? std::abs(a - b) / std::abs(b) : 0.0}});
+    }
+    j["regions"] = std::move(regions);
+  }
+  return j;
 }
 
 } // namespace vdt

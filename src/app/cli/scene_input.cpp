@@ -84,18 +84,6 @@ template <class Scene, class Build> void triangulateInto(Scene& out, Build&& bui
   out.duplicates = dt.stats.duplicates;
 }
 
-// Flips inside one region would cross the interfaces between regions,
-// which are not constraints yet: refused rather than silently merged.
-void requireOneRegion(const TetMesh& mesh, const std::string& file) {
-  for (std::size_t t = 1; t < mesh.region.size(); ++t)
-    if (mesh.region[t] != mesh.region[0])
-      throw InputError(file + ": the mesh has several regions (tet " + std::to_string(t + 1) +
-                       " is in region " + std::to_string(mesh.region[t]) + ", tet 1 in region " +
-                       std::to_string(mesh.region[0]) +
-                       "); vdt keeps the outer boundary and cavities but not yet the interfaces between "
-                       "regions. Give a mesh of one region, or --retriangulate");
-}
-
 } // namespace
 
 SceneMesh2 loadScene2(const SceneOptions& opts) {
@@ -164,9 +152,8 @@ SceneMesh3 loadScene3(const SceneOptions& opts) {
     if (isMesh3Path(opts.in) && !opts.retriangulate) {
       const auto start = std::chrono::steady_clock::now();
       const TetMesh file = readMesh3(opts.in);
-      requireOneRegion(file, opts.in);
       try {
-        out.mesh = TetComplex::fromTets(file.points, file.tets);
+        out.mesh = TetComplex::fromTets(file.points, file.tets, file.region);
       } catch (const InputError& e) {
         throw InputError(opts.in + ": " + e.what() + " (vertices and tets counted from 0 in file order)");
       }

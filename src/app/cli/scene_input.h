@@ -68,9 +68,9 @@ struct SceneMesh3 {
 // --retriangulate, the Delaunay tetrahedralisation of its points), else the
 // Delaunay tetrahedralisation of the points. Throws InputError for bad input
 // (a mesh whose boundary is not a closed manifold surface, a face shared by
-// three tets, a flat tet: the message names the file and the face or tet),
-// for a mesh of several regions (their interfaces are not kept yet) and for
-// a 2D scene.
+// three tets, a flat tet: the message names the file and the face or tet)
+// and for a 2D scene. A mesh of several regions keeps the interfaces
+// between them like its boundary (TetComplex::hasRegions).
 SceneMesh3 loadScene3(const SceneOptions& opts);
 
 } // namespace vdt

@@ -62,10 +62,14 @@ TetId TetComplex::allocateTet(const std::array<VertexId, 4>& v, const std::array
     freeSlots_.pop_back();
     tetVertices_[t] = v;
     tetNeighbors_[t] = n;
+    if (!tetRegion_.empty())
+      tetRegion_[t] = 0;
   } else {
     t = static_cast<TetId>(tetVertices_.size());
     tetVertices_.push_back(v);
     tetNeighbors_.push_back(n);
+    if (!tetRegion_.empty())
+      tetRegion_.push_back(0);
   }
   for (VertexId x : v)
     if (x != kInfinite)
@@ -99,11 +103,15 @@ void TetComplex::compact() {
       continue;
     const TetId d = newId[t];
     tetVertices_[d] = tetVertices_[t];
+    if (!tetRegion_.empty())
+      tetRegion_[d] = tetRegion_[t];
     for (int i = 0; i < 4; ++i)
       tetNeighbors_[d][i] = newId[tetNeighbors_[t][i]];
   }
   tetVertices_.resize(next);
   tetNeighbors_.resize(next);
+  if (!tetRegion_.empty())
+    tetRegion_.resize(next);
   freeSlots_.clear();
   for (TetId& t : vertexTet_)
     if (t != kNoTet)
@@ -242,6 +250,10 @@ TetMesh TetComplex::toTetMesh() const {
   TetMesh m;
   m.points = points_;
   m.tets = finiteTets();
+  if (hasRegions())
+    for (TetId t = 0; t < tetSlots(); ++t)
+      if (isFinite(t))
+        m.region.push_back(tetRegion_[t]);
   m.boundary.resize(points_.size());
   for (std::size_t v = 0; v < points_.size(); ++v)
     m.boundary[v] = isOnHull(static_cast<VertexId>(v)) ? 1 : 0;
@@ -284,8 +296,14 @@ std::string faceName(const std::array<VertexId, 3>& k) {
 
 } // namespace
 
-TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std::array<VertexId, 4>> tets) {
+TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std::array<VertexId, 4>> tets,
+                                std::span<const std::int32_t> regions) {
+  if (!regions.empty() && regions.size() != tets.size())
+    throw InputError("the regions are for " + std::to_string(regions.size()) + " tets but there are " +
+                     std::to_string(tets.size()));
   TetComplex c(std::move(pts));
+  if (!regions.empty())
+    c.tetRegion_.reserve(tets.size() * 5 / 4 + 8);
   const std::size_t nv = c.vertexCount();
   c.reserveTets(tets.size() * 5 / 4 + 8);
 
@@ -305,7 +323,11 @@ TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std
       throw InputError("tet " + std::to_string(k) + " is flat (its four vertices are coplanar)");
     if (o < 0)
       std::swap(v[0], v[1]);
-    c.allocateTet(v);
+    const TetId t = c.allocateTet(v);
+    if (!regions.empty()) {
+      c.tetRegion_.resize(c.tetSlots(), 0);
+      c.tetRegion_[t] = regions[k];
+    }
   }
   const std::size_t finite = c.tetSlots();
 
@@ -366,6 +388,12 @@ TetComplex TetComplex::fromTets(std::vector<glm::dvec3> pts, std::span<const std
     c.link(edges[k].ghost, edges[k].index, edges[k + 1].ghost, edges[k + 1].index);
   }
   c.markHullVertices();
+  // The interfaces between regions are kept in place like the boundary.
+  for (TetId t = 0; t < finite && c.hasRegions(); ++t)
+    for (int i = 0; i < 4; ++i)
+      if (c.isFinite(c.tetNeighbors_[t][i]) && c.isInterface(t, i))
+        for (int j : kFaceVertex[i])
+          c.setFixed(c.tetVertices_[t][static_cast<std::size_t>(j)], true);
   return c;
 }
 

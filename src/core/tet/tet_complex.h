@@ -82,6 +82,20 @@ public:
   bool isDomain() const { return domain_; }
   void setDomain(bool domain) { domain_ = domain; }
 
+  // A domain's regions (Gmsh physical volumes, Medit references, TetGen
+  // region attributes): one tag per tet slot, or none at all (hasRegions
+  // false, region 0 everywhere). A face between tets of two regions is an
+  // interface, a constraint like the boundary: flips never remove it (they
+  // refuse rings of more than one region, and new tets take the region of
+  // the tets they replace) and it is never tested for Delaunay.
+  bool hasRegions() const { return !tetRegion_.empty(); }
+  std::int32_t region(TetId t) const { return tetRegion_.empty() ? 0 : tetRegion_[t]; }
+  void setRegion(TetId t, std::int32_t region) { tetRegion_[t] = region; } // needs hasRegions()
+  // Face i of t lies between two regions (both sides finite).
+  bool isInterface(TetId t, int i) const {
+    return hasRegions() && tetRegion_[t] != tetRegion_[tetNeighbors_[t][i]];
+  }
+
   // Recomputes the on-hull flags from the ghost tets; with fixHull, the hull
   // vertices become the fixed ones (and only they), else the fixed flags
   // stay as they are.
@@ -160,16 +174,19 @@ public:
   // range, repeats a vertex or is exactly flat, when a face is shared by more
   // than two tets, or when the boundary faces do not form a closed manifold
   // surface (each boundary edge in exactly two boundary faces). Vertices in
-  // no tet get vertexTet = kNoTet. Marks the hull vertices, fixed.
-  static TetComplex fromTets(std::vector<glm::dvec3> points, std::span<const std::array<VertexId, 4>> tets);
+  // no tet get vertexTet = kNoTet. Marks the hull vertices, fixed, and (with
+  // regions) fixes the vertices of the interfaces between regions too.
+  // `regions`, when not empty, has one tag per tet (see hasRegions).
+  static TetComplex fromTets(std::vector<glm::dvec3> points, std::span<const std::array<VertexId, 4>> tets,
+                             std::span<const std::int32_t> regions = {});
 
   // The finite tets as vertex quadruples (positively oriented), slot order.
   std::vector<std::array<VertexId, 4>> finiteTets() const;
   // The face neighbours of finiteTets(), indexed like it: read off the
   // complex, so a mesh handed on needs no face matching. Ghosts are -1.
   TetNeighbours finiteNeighbours() const;
-  // Points, finite tets and on-hull flags as a plain mesh (for files,
-  // quality measures and pictures).
+  // Points, finite tets, on-hull flags and (hasRegions) the tets' regions as
+  // a plain mesh (for files, quality measures and pictures).
   TetMesh toTetMesh() const;
 
   // The full invariant check of validate3.h (adjacency, exact orientation,
@@ -192,6 +209,7 @@ private:
   std::vector<std::array<VertexId, 4>> tetVertices_;
   std::vector<std::array<TetId, 4>> tetNeighbors_;
   std::vector<TetId> freeSlots_;
+  std::vector<std::int32_t> tetRegion_; // per slot, or empty
   bool domain_ = false;
 
   // Tests that damage a complex on purpose, to see validate3 catch it, reach

@@ -57,12 +57,17 @@ void replaceTets(TetComplex& mesh, std::span<const TetId> old, std::span<const T
       outer[outerCount++] = {faceKey(mesh.tetVertices(o), j), n, mesh.neighborIndex(n, o)};
     }
 
+  // Flips stay inside one region (the callers refuse others): the new tets
+  // take its tag.
+  const std::int32_t region = mesh.region(old[0]);
   for (TetId o : old)
     mesh.freeTet(o);
   std::array<TetId, kMaxFlipTets> id{};
   std::array<std::array<FaceKey, 4>, kMaxFlipTets> keys{};
   for (std::size_t k = 0; k < fresh.size(); ++k) {
     id[k] = mesh.allocateTet(fresh[k]);
+    if (mesh.hasRegions())
+      mesh.setRegion(id[k], region);
     for (int j = 0; j < 4; ++j)
       keys[k][j] = faceKey(fresh[k], j);
   }
@@ -123,6 +128,13 @@ bool allFinite(const TetComplex& mesh, std::span<const TetId> tets) {
   return true;
 }
 
+bool oneRegion(const TetComplex& mesh, std::span<const TetId> tets) {
+  for (TetId t : tets)
+    if (mesh.region(t) != mesh.region(tets[0]))
+      return false;
+  return true;
+}
+
 // (p, q, r, x) ordered to be positive, given s = orient3d(p, q, r, x) != 0.
 Tet positiveTet(VertexId p, VertexId q, VertexId r, VertexId x, int s) {
   return s > 0 ? Tet{p, q, r, x} : Tet{q, p, r, x};
@@ -155,7 +167,7 @@ bool flip23(TetComplex& mesh, TetId t, int i, std::vector<TetId>* created) {
   if (t >= mesh.tetSlots() || i < 0 || i > 3 || !mesh.isFinite(t))
     return false;
   const TetId n = mesh.tetNeighbors(t)[i];
-  if (!mesh.isFinite(n))
+  if (!mesh.isFinite(n) || mesh.isInterface(t, i)) // an interface between regions stays
     return false;
   const Tet tv = mesh.tetVertices(t);
   const VertexId e = mesh.mirrorVertex(t, i);
@@ -180,8 +192,9 @@ bool flip32(TetComplex& mesh, TetId t, VertexId a, VertexId b, std::vector<TetId
   std::array<VertexId, 3> link;
   if (edgeRing(mesh, t, a, b, 3, ring.data(), link.data()) != 3)
     return false;
-  // Edges on the hull have ghosts in their ring: refused, see flip23.
-  if (!allFinite(mesh, ring))
+  // Edges on the hull have ghosts in their ring: refused, see flip23; so are
+  // edges on an interface between regions.
+  if (!allFinite(mesh, ring) || !oneRegion(mesh, ring))
     return false;
   const auto& p = mesh.points();
   // Around an interior edge of a valid complex the line ab passes inside the
@@ -203,7 +216,7 @@ bool flip44(TetComplex& mesh, TetId t, VertexId a, VertexId b, VertexId c, std::
   std::array<VertexId, 4> link;
   if (edgeRing(mesh, t, a, b, 4, ring.data(), link.data()) != 4)
     return false;
-  if (!allFinite(mesh, ring))
+  if (!allFinite(mesh, ring) || !oneRegion(mesh, ring))
     return false;
   int ic = 0;
   while (ic < 4 && link[ic] != c)
@@ -240,7 +253,8 @@ bool isLocallyDelaunay(const TetComplex& mesh, TetId t, int i) {
   const auto& p = mesh.points();
   const int k = mesh.infiniteIndex(t);
   if (k < 0)
-    return predicates::insphereSoS(p[tv[0]], p[tv[1]], p[tv[2]], p[tv[3]], p[e]) < 0;
+    return mesh.isInterface(t, i) ||
+           predicates::insphereSoS(p[tv[0]], p[tv[1]], p[tv[2]], p[tv[3]], p[e]) < 0;
   if (mesh.isDomain())
     return true; // a domain's boundary is a constraint, not a hull to keep Delaunay
   if (k == i)

@@ -10,15 +10,15 @@ namespace vdt {
 
 std::size_t carryGroups(const TetMesh& file, TetMesh& mesh) {
   mesh.names = file.names;
-  mesh.region.clear();
-  if (!file.region.empty())
+  if (mesh.region.size() != mesh.tets.size() && !file.region.empty())
     mesh.region.assign(mesh.tets.size(), file.region.front());
   using Face = std::array<std::uint32_t, 3>;
   std::vector<Face> faces;
   faces.reserve(4 * mesh.tets.size());
   for (const auto& t : mesh.tets)
     for (const auto& f : kFaceVertex) {
-      Face k{t[static_cast<std::size_t>(f[0])], t[static_cast<std::size_t>(f[1])], t[static_cast<std::size_t>(f[2])]};
+      Face k{t[static_cast<std::size_t>(f[0])], t[static_cast<std::size_t>(f[1])],
+             t[static_cast<std::size_t>(f[2])]};
       std::sort(k.begin(), k.end());
       faces.push_back(k);
     }

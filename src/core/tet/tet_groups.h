@@ -9,9 +9,10 @@
 
 namespace vdt {
 
-// Copies `file`'s names, gives every tet of `mesh` the file's region tag (a
-// mesh of one region: the optimiser keeps no interfaces yet, and refuses
-// files of several), and keeps those of the file's tagged triangles that are
+// Copies `file`'s names, gives every tet of `mesh` the file's first region
+// tag when `mesh` has no regions of its own (TetComplex::toTetMesh gives
+// them for a complex with regions), and keeps those of the file's tagged
+// triangles that are
 // faces of `mesh` (vertex ids are the file's, so a boundary kept in place
 // keeps all its triangles). Returns the tagged triangles dropped because
 // `mesh` no longer has them (an interior surface that flips removed).

@@ -290,8 +290,8 @@ void checkDelaunay(const TetComplex& m, Report& rep) {
     const auto& v = m.tetVertices(t);
     for (int i = 0; i < 4; ++i) {
       const TetId n = m.tetNeighbors(t)[i];
-      if (n < t || m.isGhost(n))
-        continue; // each finite-finite face once
+      if (n < t || m.isGhost(n) || m.isInterface(t, i))
+        continue; // each finite-finite face once; interfaces are constraints
       const VertexId d = m.mirrorVertex(t, i);
       if (predicates::insphereSoS(P[v[0]], P[v[1]], P[v[2]], P[v[3]], P[d]) > 0)
         rep.addNotDelaunay("face " + std::to_string(i) + " of " + tetName(m, t) +

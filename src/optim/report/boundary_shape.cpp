@@ -63,30 +63,46 @@ BoundaryShape boundaryShape(const Mesh2& mesh) {
 
 BoundaryShape boundaryShape(const TetMesh& mesh) {
   BoundaryShape s;
-  std::map<std::array<std::uint32_t, 3>, int> uses;
-  for (const auto& t : mesh.tets)
+  const bool regions = !mesh.region.empty() && mesh.region.size() == mesh.tets.size();
+  struct Use {
+    int count = 0;
+    std::int32_t region = 0;
+    bool interface = false;
+  };
+  std::map<std::array<std::uint32_t, 3>, Use> uses;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
     for (int skip = 0; skip < 4; ++skip) {
       std::array<std::uint32_t, 3> f{};
       for (int i = 0, k = 0; i < 4; ++i)
         if (i != skip)
-          f[static_cast<std::size_t>(k++)] = t[static_cast<std::size_t>(i)];
+          f[static_cast<std::size_t>(k++)] = mesh.tets[t][static_cast<std::size_t>(i)];
       std::sort(f.begin(), f.end());
-      ++uses[f];
+      Use& u = uses[f];
+      const std::int32_t r = regions ? mesh.region[t] : 0;
+      u.interface = u.interface || (u.count > 0 && u.region != r);
+      u.region = r;
+      ++u.count;
     }
-  for (const auto& [f, n] : uses)
-    if (n == 1)
+  for (const auto& [f, u] : uses)
+    if (u.count == 1 || u.interface)
       s.facets.push_back(entry<glm::dvec3, 3>({mesh.points[f[0]], mesh.points[f[1]], mesh.points[f[2]]}, 3));
   std::sort(s.facets.begin(), s.facets.end());
   CompensatedSum volume;
-  for (const auto& t : mesh.tets) {
+  std::map<std::int32_t, CompensatedSum> byRegion;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    const auto& v = mesh.tets[t];
     // vdt's orientation: det[a-d, b-d, c-d] > 0.
-    const glm::dvec3 a = mesh.points[t[0]] - mesh.points[t[3]], b = mesh.points[t[1]] - mesh.points[t[3]],
-                     c = mesh.points[t[2]] - mesh.points[t[3]];
-    volume.add(
-        (a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x)) /
-        6.0);
+    const glm::dvec3 a = mesh.points[v[0]] - mesh.points[v[3]], b = mesh.points[v[1]] - mesh.points[v[3]],
+                     c = mesh.points[v[2]] - mesh.points[v[3]];
+    const double vol =
+        (a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x)) / 6.0;
+    volume.add(vol);
+    if (regions)
+      byRegion[mesh.region[t]].add(vol);
   }
   s.measure = volume.value();
+  for (const auto& [tag, sum] : byRegion)
+    s.regions.emplace_back(tag, sum.value());
   return s;
 }
 

@@ -8,6 +8,8 @@
 #include "core/tri/mesh2.h"
 
 #include <cstddef>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace vdt {
@@ -18,10 +20,13 @@ struct BoundaryShape {
   // (the simplices' positive orientation already fixes it).
   std::vector<std::vector<double>> facets;
   double measure = 0.0; // Σ simplex areas (2D) or volumes (3D)
+  // (tag, Σ volumes) per region, by tag, for a mesh with regions (3D).
+  std::vector<std::pair<std::int32_t, double>> regions;
 };
 
 BoundaryShape boundaryShape(const Mesh2& mesh);
-// The faces of exactly one tet; tets in vdt's orientation (orient3d > 0).
+// The faces of exactly one tet, and with regions the interfaces (faces
+// between tets of two regions); tets in vdt's orientation (orient3d > 0).
 BoundaryShape boundaryShape(const TetMesh& mesh);
 
 // |after - before| / before of the measures (0 when both are 0).

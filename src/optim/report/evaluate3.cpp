@@ -182,7 +182,10 @@ Quality3 evaluate3(const TetMesh& mesh) {
     std::size_t e = k + 1;
     while (e < faces.size() && faces[e].key == faces[k].key)
       ++e;
-    if (e - k == 2)
+    // A face between two regions is an interface, a constraint: not tested.
+    const bool interface = e - k == 2 && mesh.region.size() == mesh.tets.size() &&
+                           mesh.region[faces[k].tet] != mesh.region[faces[k + 1].tet];
+    if (e - k == 2 && !interface)
       pairs.push_back({faces[k].tet, faces[k + 1].tet, faces[k].index, faces[k + 1].index});
     else if (e - k > 2)
       manifold = false;
@@ -225,7 +228,7 @@ Quality3 evaluate3(const TetComplex& complex, TetResults3* perTet, const std::at
       continue;
     for (int i = 0; i < 4; ++i) {
       const TetId n = complex.tetNeighbors(t)[i];
-      if (n > t && complex.isFinite(n))
+      if (n > t && complex.isFinite(n) && !complex.isInterface(t, i)) // interfaces are constraints
         pairs.push_back({index[t], index[n], static_cast<std::uint8_t>(i),
                          static_cast<std::uint8_t>(complex.mirrorIndex(t, i))});
     }
