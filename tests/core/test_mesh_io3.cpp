@@ -354,11 +354,38 @@ TEST_F(MeshIo3, TetgenHonoursFirstIndexAttributesMarkersAndRegions) {
   ASSERT_EQ(z.points.size(), 5u);
   EXPECT_EQ(z.points[4], glm::dvec3(1, 1, 1));
   EXPECT_EQ(z.tets, (std::vector<std::array<std::uint32_t, 4>>{{0, 1, 3, 2}, {1, 2, 4, 3}}));
+  // Region attributes -1 and 2.5 are not all whole numbers: numbered in
+  // order of first appearance.
+  EXPECT_EQ(z.region, (std::vector<std::int32_t>{1, 2}));
 
   // The same from 1, with a short .node header (TetGen's defaults).
   write("o.node", "5\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n5 1 1 1\n");
   write("o.ele", "2 4\n1 1 2 3 4\n2 2 3 4 5\n");
   EXPECT_EQ(vdt::readMesh3(path("o.ele")).tets, z.tets);
+}
+
+TEST_F(MeshIo3, RegionsAndTaggedTrianglesRoundTripInMeditAndTetgen) {
+  TetMesh m = kuhnCube();
+  m.region = {1, 1, 1, 2, 2, 2};
+  m.faces = {{0, 1, 3}, {4, 5, 7}};
+  m.faceTag = {7, 8};
+  vdt::writeMesh3(path("r.mesh"), m);
+  const TetMesh medit = vdt::readMesh3(path("r.mesh"));
+  EXPECT_EQ(medit.tets, m.tets);
+  EXPECT_EQ(medit.region, m.region);
+  EXPECT_EQ(medit.faces, m.faces);
+  EXPECT_EQ(medit.faceTag, m.faceTag);
+  vdt::writeMesh3(path("r.ele"), m);
+  const TetMesh tetgen = vdt::readMesh3(path("r.ele"));
+  EXPECT_EQ(tetgen.tets, m.tets);
+  EXPECT_EQ(tetgen.region, m.region);
+  // Without tagged faces the .mesh lists the boundary with reference 1.
+  m.faces.clear();
+  m.faceTag.clear();
+  vdt::writeMesh3(path("b.mesh"), m);
+  const TetMesh plain = vdt::readMesh3(path("b.mesh"));
+  EXPECT_EQ(plain.faces.size(), 12u);
+  EXPECT_EQ(plain.faceTag, std::vector<std::int32_t>(12, 1));
 }
 
 // ---------------------------------------------------------------- orientation

@@ -73,7 +73,8 @@ std::map<std::int32_t, double> regionVolumes(const TetComplex& m) {
       const auto& x = m.tetVertices(t);
       const glm::dvec3 a = p[x[0]] - p[x[3]], b = p[x[1]] - p[x[3]], c = p[x[2]] - p[x[3]];
       v[m.region(t)] +=
-          (a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x)) / 6.0;
+          (a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x)) /
+          6.0;
     }
   return v;
 }

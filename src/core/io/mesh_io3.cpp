@@ -112,6 +112,17 @@ void checkWritable(const std::string& path, const TetMesh& mesh, const TetFields
       if (v >= nv)
         throw InputError(prefix + "tet " + std::to_string(t) + " refers to vertex " + std::to_string(v) +
                          " but the mesh has " + std::to_string(nv) + " vertices");
+  if (!mesh.region.empty() && mesh.region.size() != mesh.tets.size())
+    throw InputError(prefix + "the region tags are for " + std::to_string(mesh.region.size()) +
+                     " tets but the mesh has " + std::to_string(mesh.tets.size()));
+  if (mesh.faceTag.size() != mesh.faces.size())
+    throw InputError(prefix + "there are " + std::to_string(mesh.faceTag.size()) + " face tags for " +
+                     std::to_string(mesh.faces.size()) + " faces");
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    for (std::uint32_t v : mesh.faces[f])
+      if (v >= nv)
+        throw InputError(prefix + "face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
+                         " but the mesh has " + std::to_string(nv) + " vertices");
   if (!mesh.boundary.empty() && mesh.boundary.size() != nv)
     throw InputError(prefix + "the boundary flags are for " + std::to_string(mesh.boundary.size()) +
                      " vertices but the mesh has " + std::to_string(nv));

@@ -30,14 +30,18 @@ bool isMesh3Path(const std::string& path);
 bool isMesh3File(const std::string& path);
 
 // Reads a tetrahedral mesh; the format follows the extension, case-insensitively.
-//  .mesh  ASCII Medit (MeshVersionFormatted 1-4, Dimension 3): Vertices and
-//         Tetrahedra (1-based); other sections (Triangles, Edges, Corners,
-//         Ridges, Normals, ...) are skipped; keywords case-insensitive, a
-//         keyword's number on its line or the next; '#' comments; End optional.
+//  .mesh  ASCII Medit (MeshVersionFormatted 1-4, Dimension 3): Vertices,
+//         Tetrahedra (1-based; each reference becomes the tet's region) and
+//         Triangles (faces/faceTag, the reference as the tag); other sections
+//         (Edges, Corners, Ridges, Normals, ...) are skipped; keywords
+//         case-insensitive, a keyword's number on its line or the next; '#'
+//         comments; End optional.
 //  .ele   TetGen: the tets, and the points from the .node file of the same
 //         base name. Indices start at 0 or 1 as the .node file's first point
-//         does; attributes, boundary markers and a region attribute are read
-//         and dropped. 4-node tets only.
+//         does; attributes and boundary markers are read and dropped, a
+//         region attribute becomes the tet's region (whole numbers as they
+//         are, other values numbered 1, 2, ... in order of first
+//         appearance). 4-node tets only.
 //  .msh   Gmsh 4.1 or 2.2, ASCII or binary (gmsh_msh.h): points are all the
 //         nodes in $Nodes order, tets the type-4 elements; region holds each
 //         tet's physical volume (0 for none; left empty when no tet has
@@ -63,11 +67,13 @@ TetMesh readMesh3(const std::string& path);
 
 // Writes atomically (atomic_file.h) as ASCII; the format follows the extension:
 //  .mesh  MeshVersionFormatted 2: Vertices (reference 1 for a boundary vertex
-//         when mesh.boundary is filled, else 0), the boundary Triangles (faces
-//         of exactly one tet, oriented outwards where the tet is not flat,
-//         reference 1), Tetrahedra (reference 1).
+//         when mesh.boundary is filled, else 0), Triangles (mesh.faces with
+//         their tags when given, else the boundary faces, those of exactly
+//         one tet, oriented outwards where the tet is not flat, reference 1),
+//         Tetrahedra (reference: the region, else 1).
 //  .ele   base.node (1-based, a boundary-marker column when mesh.boundary is
-//         filled) and base.ele (4 nodes per tet, no region attribute). Both
+//         filled) and base.ele (4 nodes per tet, the region as the region
+//         attribute when there are regions). Both
 //         are complete on disk before either is renamed; should the second
 //         rename fail, the error says that the .node file was already replaced.
 //  .vtk   legacy ASCII VTK 3.0 UNSTRUCTURED_GRID (cell type 10), CELL_DATA

@@ -36,20 +36,7 @@ TetFile readGmsh(const std::string& path) {
 }
 
 void writeGmsh(const std::string& path, const TetMesh& mesh, MshOptions options) {
-  const std::string prefix = "cannot write " + path + ": ";
-  const std::size_t nv = mesh.points.size();
-  if (!mesh.region.empty() && mesh.region.size() != mesh.tets.size())
-    throw InputError(prefix + "the region tags are for " + std::to_string(mesh.region.size()) +
-                     " tets but the mesh has " + std::to_string(mesh.tets.size()));
-  if (mesh.faceTag.size() != mesh.faces.size())
-    throw InputError(prefix + "there are " + std::to_string(mesh.faceTag.size()) + " face tags for " +
-                     std::to_string(mesh.faces.size()) + " faces");
-  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
-    for (std::uint32_t v : mesh.faces[f])
-      if (v >= nv)
-        throw InputError(prefix + "face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
-                         " but the mesh has " + std::to_string(nv) + " vertices");
-
+  // checkWritable (mesh_io3.cpp) has checked the regions and tagged faces.
   gmsh::MshOut out;
   out.elements.reserve(2); // tris and tets stay valid
   out.nodes = mesh.points;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <limits>
 #include <optional>
 #include <string_view>
 
@@ -72,7 +73,7 @@ public:
 
   TetFile read() {
     std::string_view line;
-    bool haveVersion = false, haveVertices = false, haveTets = false;
+    bool haveVersion = false, haveVertices = false, haveTets = false, haveTriangles = false;
     while (lines_.next(line)) {
       std::vector<std::string_view> tokens = text::splitBlanks(line);
       const long keywordLine = lines_.number();
@@ -111,6 +112,11 @@ public:
           fail(keywordLine, "the Vertices section comes before Dimension");
         readVertices(count(value, valueLine), keywordLine);
         haveVertices = true;
+      } else if (keyword == "triangles") {
+        if (haveTriangles)
+          fail(keywordLine, "a second Triangles section");
+        readTriangles(count(value, valueLine), keywordLine);
+        haveTriangles = true;
       } else if (keyword == "tetrahedra") {
         if (haveTets)
           fail(keywordLine, "a second Tetrahedra section");
@@ -218,9 +224,33 @@ private:
       std::array<long, 4> tet{};
       for (std::size_t k = 0; k < 4; ++k)
         tet[k] = text::parseInteger(tokens[k], path_, line);
-      text::parseInteger(tokens[4], path_, line);
+      mesh_.region.push_back(reference(tokens[4], line));
       rawTets_.push_back(tet);
       tetLines_.push_back(line);
+    }
+  }
+
+  // A Medit reference: the tet's region, the triangle's surface tag.
+  std::int32_t reference(std::string_view token, long line) const {
+    const long r = text::parseInteger(token, path_, line);
+    if (r < std::numeric_limits<std::int32_t>::min() || r > std::numeric_limits<std::int32_t>::max())
+      fail(line, "the reference " + text::quote(token) + " is out of the range of a 32-bit integer");
+    return static_cast<std::int32_t>(r);
+  }
+
+  // The triangles and their references: the boundary and interface surfaces
+  // as the writer tagged them, written back with the mesh.
+  void readTriangles(std::size_t n, long headerLine) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::vector<std::string_view> tokens = record("Triangles", n, i, headerLine);
+      expectWidth(tokens, 4, "'v1 v2 v3 reference'");
+      const long line = lines_.number();
+      std::array<long, 3> tri{};
+      for (std::size_t k = 0; k < 3; ++k)
+        tri[k] = text::parseInteger(tokens[k], path_, line);
+      mesh_.faceTag.push_back(reference(tokens[3], line));
+      rawTriangles_.push_back(tri);
+      triangleLines_.push_back(line);
     }
   }
 
@@ -253,6 +283,20 @@ private:
             fail(tetLines_[t], "the tetrahedron uses vertex " + std::to_string(raw[a]) + " twice");
       mesh_.tets.push_back(tet);
     }
+    for (std::size_t f = 0; f < rawTriangles_.size(); ++f) {
+      std::array<std::uint32_t, 3> tri{};
+      for (std::size_t k = 0; k < 3; ++k) {
+        const long v = rawTriangles_[f][k];
+        if (v < 1 || v > nv)
+          fail(triangleLines_[f], "vertex index " + std::to_string(v) +
+                                      " is out of range: the vertices are 1.." + std::to_string(nv) +
+                                      " (counted from 1)");
+        tri[k] = static_cast<std::uint32_t>(v - 1);
+      }
+      if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+        fail(triangleLines_[f], "the triangle uses a vertex twice");
+      mesh_.faces.push_back(tri);
+    }
   }
 
   const std::string& path_;
@@ -260,6 +304,8 @@ private:
   TetMesh mesh_;
   std::vector<std::array<long, 4>> rawTets_;
   std::vector<long> tetLines_;
+  std::vector<std::array<long, 3>> rawTriangles_;
+  std::vector<long> triangleLines_;
   long dimensionLine_ = 0;
   long tetsLine_ = 0;
 };
@@ -288,26 +334,32 @@ std::string formatMedit(const TetMesh& mesh) {
     }
     out += !mesh.boundary.empty() && mesh.boundary[i] ? "1\n" : "0\n";
   }
-  // Medit and Gmsh users expect the boundary surface beside the volume.
+  // Medit and Gmsh users expect the boundary surface beside the volume: the
+  // file's own tagged triangles when the mesh carries them, else the
+  // boundary faces with reference 1.
+  const bool tagged = !mesh.faces.empty();
   out += "\nTriangles\n";
-  text::appendInteger(out, static_cast<long long>(faces.size()));
+  text::appendInteger(out, static_cast<long long>(tagged ? mesh.faces.size() : faces.size()));
   out += '\n';
-  for (const auto& f : faces) {
-    for (std::uint32_t v : f) {
+  for (std::size_t i = 0; i < (tagged ? mesh.faces.size() : faces.size()); ++i) {
+    for (std::uint32_t v : tagged ? mesh.faces[i] : faces[i]) {
       text::appendInteger(out, static_cast<long long>(v) + 1);
       out += ' ';
     }
-    out += "1\n";
+    text::appendInteger(out, tagged && i < mesh.faceTag.size() ? mesh.faceTag[i] : 1);
+    out += '\n';
   }
   out += "\nTetrahedra\n";
   text::appendInteger(out, static_cast<long long>(mesh.tets.size()));
   out += '\n';
-  for (const auto& t : mesh.tets) {
-    for (std::uint32_t v : fileOrder(mesh.points, t)) {
+  const bool regions = mesh.region.size() == mesh.tets.size();
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    for (std::uint32_t v : fileOrder(mesh.points, mesh.tets[t])) {
       text::appendInteger(out, static_cast<long long>(v) + 1);
       out += ' ';
     }
-    out += "1\n";
+    text::appendInteger(out, regions ? mesh.region[t] : 1); // the region as the tet's reference
+    out += '\n';
   }
   out += "\nEnd\n";
   return out;

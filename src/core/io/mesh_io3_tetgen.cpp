@@ -10,8 +10,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <system_error>
@@ -129,8 +132,35 @@ NodeFile readNode(const std::string& path) {
   return node;
 }
 
+// vdt's regions are whole-number tags, as TetGen's -A numbers them and
+// Gmsh's physical volumes are. Region attributes that are all whole numbers
+// are those tags; otherwise (a .poly's regional attributes may be any
+// number) each distinct value gets the tag 1, 2, ... in order of first
+// appearance.
+std::vector<std::int32_t> regionTags(const std::vector<double>& attributes) {
+  const bool whole = std::all_of(attributes.begin(), attributes.end(), [](double a) {
+    return a == std::floor(a) && a >= std::numeric_limits<std::int32_t>::min() &&
+           a <= std::numeric_limits<std::int32_t>::max();
+  });
+  std::vector<std::int32_t> tags;
+  tags.reserve(attributes.size());
+  std::vector<double> seen;
+  for (double a : attributes) {
+    if (whole) {
+      tags.push_back(static_cast<std::int32_t>(a));
+      continue;
+    }
+    auto it = std::find(seen.begin(), seen.end(), a);
+    if (it == seen.end())
+      it = seen.insert(seen.end(), a);
+    tags.push_back(static_cast<std::int32_t>(it - seen.begin()) + 1);
+  }
+  return tags;
+}
+
 std::vector<std::array<std::uint32_t, 4>> parseEle(const std::string& path, const std::string& data,
-                                                   const NodeFile& node, std::vector<long>& tetLines) {
+                                                   const NodeFile& node, std::vector<long>& tetLines,
+                                                   std::vector<std::int32_t>& region) {
   text::LineCursor lines(text::withoutByteOrderMark(data));
   std::string_view line;
   if (!lines.next(line))
@@ -162,6 +192,7 @@ std::vector<std::array<std::uint32_t, 4>> parseEle(const std::string& path, cons
   const long last = first + static_cast<long>(node.points.size()) - 1;
   std::vector<std::array<std::uint32_t, 4>> tets;
   tets.reserve(std::min(static_cast<std::size_t>(count), lineCountBound(data)));
+  std::vector<double> attributes;
   Numbering numbering(path, "tetrahedron");
   while (static_cast<long>(tets.size()) < count && lines.next(line)) {
     const long lineNo = lines.number();
@@ -188,7 +219,7 @@ std::vector<std::array<std::uint32_t, 4>> parseEle(const std::string& path, cons
                      "the tetrahedron uses vertex " + std::to_string(static_cast<long>(tet[a]) + first) +
                          " twice");
     if (regions)
-      text::parseFiniteDouble(f[5], path, lineNo);
+      attributes.push_back(text::parseFiniteDouble(f[5], path, lineNo));
     tets.push_back(tet);
     tetLines.push_back(lineNo);
   }
@@ -199,6 +230,7 @@ std::vector<std::array<std::uint32_t, 4>> parseEle(const std::string& path, cons
   if (lines.next(line))
     text::fail(path, lines.number(),
                "unexpected line after the " + std::to_string(count) + " tetrahedra the header announces");
+  region = regionTags(attributes);
   return tets;
 }
 
@@ -241,7 +273,7 @@ TetFile readTetgen(const std::string& path) {
                      ", which does not exist");
   NodeFile node = readNode(nodePath);
   TetFile file;
-  file.mesh.tets = parseEle(path, eleData, node, file.tetLine);
+  file.mesh.tets = parseEle(path, eleData, node, file.tetLine, file.mesh.region);
   file.mesh.points = std::move(node.points);
   return file;
 }
@@ -268,13 +300,18 @@ void writeTetgen(const std::string& path, const TetMesh& mesh) {
   ele.reserve(mesh.tets.size() * 48 + 128);
   ele += "# TetGen .ele written by vdt (points in " + std::filesystem::path(nodePath).filename().string() +
          ", numbered from 1): <#tetrahedra> <nodes per tetrahedron> <#region attributes>\n";
+  const bool regions = mesh.region.size() == mesh.tets.size() && !mesh.tets.empty();
   text::appendInteger(ele, static_cast<long long>(mesh.tets.size()));
-  ele += " 4 0\n";
+  ele += regions ? " 4 1\n" : " 4 0\n";
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
     text::appendInteger(ele, static_cast<long long>(t) + 1);
     for (std::uint32_t v : fileOrder(mesh.points, mesh.tets[t])) {
       ele += ' ';
       text::appendInteger(ele, static_cast<long long>(v) + 1);
+    }
+    if (regions) {
+      ele += ' ';
+      text::appendInteger(ele, mesh.region[t]);
     }
     ele += '\n';
   }
