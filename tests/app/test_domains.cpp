@@ -87,6 +87,17 @@ TEST_F(Domains, PlanarDomainsKeepTheirBoundaryAndHolesAndEndConstrainedDelaunay)
   }
 }
 
+TEST_F(Domains, PlanarRegionsKeepTheEdgesBetweenThem) {
+  // Two unit squares sharing the edge x = 1, one physical surface each: the
+  // edges along x = 1 are constraints, counted among the facets kept.
+  const std::string in = gmshDomain("two-squares", ".msh", 0.1);
+  const nlohmann::json s = optimize(in, "o", "--iters 20");
+  expectDomainKept(s, "area", "two-squares");
+  EXPECT_TRUE(s["after"]["delaunay"].get<bool>());
+  const int outer = 4 * 10 + 2 * 10; // 10 edges a unit side, 6 sides
+  EXPECT_EQ(s["boundary"]["facets"].get<int>(), outer + 10) << "the 10 interface edges";
+}
+
 TEST_F(Domains, ThePlanarMeshIsTheFilesUntilTheFirstIteration) {
   const std::string in = gmshDomain("notched-square", ".off", 0.15);
   const nlohmann::json s = optimize(in, "zero", "--iters 0");

@@ -6,7 +6,9 @@ usage: gmsh_domain.py SHAPE OUT [--size H] [--optimize] [--msh 2.2|4.1] [--binar
 SHAPE: 3D  sphere, torus, box-cavity (a box with a spherical cavity),
            cylinder-cavity, l-bracket, two-regions (two boxes sharing a face,
            one physical volume each)
-       2D  plate-holes (a plate with two round holes), notched-square, l-shape
+       2D  plate-holes (a plate with two round holes), notched-square, l-shape,
+           two-squares (two unit squares sharing an edge, one physical
+           surface each)
 OUT's extension picks the format (.msh, .mesh, .vtk, ...); a 2D mesh can
 also be written as .off (by this script: Gmsh has no OFF writer), with
 every coordinate in full precision. The raw mesh
@@ -50,6 +52,10 @@ def build(shape):
         sq = occ.addRectangle(0, 0, 0, 1, 1)
         notch = occ.addRectangle(0.45, 0.5, 0, 0.1, 0.5)
         occ.cut([(2, sq)], [(2, notch)])
+    elif shape == "two-squares":
+        a = occ.addRectangle(0, 0, 0, 1, 1)
+        b = occ.addRectangle(1, 0, 0, 1, 1)
+        occ.fragment([(2, a)], [(2, b)])
     elif shape == "l-shape":
         a = occ.addRectangle(0, 0, 0, 2, 1)
         b = occ.addRectangle(0, 0, 0, 1, 2)

@@ -15,6 +15,7 @@
 #include "core/io/mesh_write.h"
 #include "core/io/text_scan.h"
 #include "core/io/text_write.h"
+#include "core/tri/constraints2.h"
 
 #include <OpenMesh/Core/System/omstream.hh>
 
@@ -164,6 +165,18 @@ Mesh2 buildMesh(const RawMesh& raw, const std::string& file) {
                      ") makes the mesh non-manifold: an edge would get a third triangle, or the triangle's "
                      "orientation disagrees with its neighbours'");
   }
+  // The interfaces between regions are constraints (constraints2.h): faces
+  // were added in triangle order, so face k is triangle k.
+  if (raw.triangleRegion.size() == raw.triangles.size())
+    for (auto e : mesh.edges()) {
+      if (mesh.is_boundary(e))
+        continue;
+      const auto f0 = mesh.face_handle(mesh.halfedge_handle(e, 0)),
+                 f1 = mesh.face_handle(mesh.halfedge_handle(e, 1));
+      if (raw.triangleRegion[static_cast<std::size_t>(f0.idx())] !=
+          raw.triangleRegion[static_cast<std::size_t>(f1.idx())])
+        setConstrained(mesh, e);
+    }
   return mesh;
 }
 

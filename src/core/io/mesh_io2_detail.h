@@ -8,6 +8,7 @@
 #include <OpenMesh/Core/Geometry/VectorT.hh>
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct RawMesh {
   std::vector<long> pointLines;
   std::vector<std::array<long, 3>> triangles;
   std::vector<long> triangleLines;
+  // Each triangle's region (a Gmsh physical surface), or empty: the edges
+  // between two regions become constraints, kept like the boundary.
+  std::vector<std::int32_t> triangleRegion;
 };
 
 // Throws for a face that is not a triangle; in one place so that every format

@@ -1,6 +1,7 @@
 // Gmsh .msh as a 2D mesh: gmsh_msh.h parses and formats, this file maps
 // the triangles to a RawMesh and a Mesh2 to triangles and boundary lines.
-// Mesh2 has no per-face tags, so physical groups are not kept in 2D.
+// Mesh2 has no per-face tags, so physical groups are not written back in
+// 2D; the edges between two physical surfaces are kept as constraints.
 #include "core/base/errors.h"
 #include "core/io/gmsh_msh.h"
 #include "core/io/mesh_io2_detail.h"
@@ -24,6 +25,7 @@ RawMesh parseMsh(const std::string& path) {
     raw.triangles.push_back({tri[0], tri[1], tri[2]});
     raw.triangleLines.push_back(file.binary ? 0 : static_cast<long>(file.triangles.where[t]));
   }
+  raw.triangleRegion = file.triangles.physical;
   return raw;
 }
 

@@ -1,5 +1,7 @@
 #include "optim/report/boundary_shape.h"
 
+#include "core/tri/constraints2.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -43,7 +45,7 @@ private:
 BoundaryShape boundaryShape(const Mesh2& mesh) {
   BoundaryShape s;
   for (auto e : mesh.edges())
-    if (mesh.is_boundary(e)) {
+    if (mesh.is_boundary(e) || isConstrained(mesh, e)) {
       const auto h = mesh.halfedge_handle(e, 0);
       s.facets.push_back(entry<glm::dvec2, 2>(
           {pos2(mesh, mesh.from_vertex_handle(h)), pos2(mesh, mesh.to_vertex_handle(h))}, 2));

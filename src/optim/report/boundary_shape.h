@@ -1,6 +1,7 @@
 #pragma once
 // What a run on a domain must keep: the boundary facets (edges in 2D,
-// triangles in 3D: the outer boundary, holes and cavities), each by its
+// triangles in 3D: the outer boundary, holes and cavities, and the
+// constraints inside: 2D constrained edges, 3D interfaces), each by its
 // vertices' coordinates, and the area or volume the mesh covers. Two shapes
 // compare equal only when every facet is there with bit-identical
 // coordinates; `vdt optimize` reports the comparison in stats.json.

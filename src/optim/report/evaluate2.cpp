@@ -59,9 +59,11 @@ Quality2 evaluate2(const Mesh2& mesh) {
   }
   q.angleHistogram = histogramDegrees(degrees, 1.0);
 
-  q.delaunay = true;
+  // A flat or inverted triangle makes the mesh no triangulation, whatever
+  // the incircle tests say; constrained edges are not tested (flips2.h).
+  q.delaunay = q.inverted == 0;
   for (auto e : mesh.edges())
-    if (isIllegalEdge(mesh, e)) {
+    if (q.delaunay && isIllegalEdge(mesh, e)) {
       q.delaunay = false;
       break;
     }

@@ -11,7 +11,8 @@ struct Quality2 {
   std::size_t simplices = 0;
   double energy = 0.0;
   double energyRatio = 0.0; // energy / (simplices · 3Λ(π/3))
-  bool delaunay = false;    // every interior edge locally Delaunay (exact)
+  bool delaunay =
+      false; // every interior unconstrained edge locally Delaunay (exact), no triangle flat or inverted
   std::size_t inverted = 0; // triangles with orient2d <= 0
   double angleMinDeg = 0.0, angleMaxDeg = 0.0;
   double fracMinAngleLt30 = 0.0;     // triangles whose smallest angle is below 30°
