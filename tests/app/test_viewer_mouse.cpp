@@ -160,3 +160,32 @@ TEST_F(ViewerMouse, ShortKeyTapsAreNotLost) {
 }
 
 } // namespace
+
+namespace {
+
+// The energy the close message states ("..., energy E, ...").
+double energyAtExit(const std::string& out) {
+  const std::regex energy("closed after [0-9]+ frames at [^\\n]*energy ([-0-9.e+]+)");
+  std::smatch m;
+  return std::regex_search(out, m, energy) ? std::stod(m[1]) : -1.0;
+}
+
+} // namespace
+
+// Each vertex step (V, thesis scheme) shows its effect: the energy the window
+// shows changes at once, and the close message says how far it got.
+TEST_F(ViewerMouse, VertexStepsUpdateTheEnergyShown) {
+  const std::string scene = "gui --random 200 --scheme thesis --step 0.01";
+  const auto still = runWithPointer(scene, "sleep 0.5");
+  ASSERT_EQ(still.code, 0) << still.out;
+  std::string taps;
+  for (int k = 0; k < 5; ++k)
+    taps += "key --delay 40 v sleep 0.3 ";
+  const auto r = runWithPointer(scene, taps + "sleep 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("at iteration 0, 5 vertex steps into iteration 1, energy "), std::string::npos)
+      << r.out;
+  const double e0 = energyAtExit(still.out), e5 = energyAtExit(r.out);
+  ASSERT_GT(e0, 0.0) << still.out;
+  EXPECT_NE(e5, e0) << r.out;
+}

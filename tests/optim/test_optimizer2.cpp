@@ -153,9 +153,16 @@ TEST(ThesisScheme, VertexStepsAddUpToIterationsExactly) {
   // One and a half iterations by vertex, then whole iterations: the mix must
   // visit vertices in the same order.
   for (; steps < interior + interior / 2; ++steps) {
+    const double before = byVertex.energy();
     const VertexStep2 s = byVertex.stepVertex();
     ASSERT_NE(s.vertex, VertexStep2::kNone);
     moved += s.moved ? 1 : 0;
+    // Each step shows its effect: the energy is the mesh's now, not the
+    // sweep's start.
+    EXPECT_EQ(s.energy, byVertex.energy());
+    EXPECT_EQ(s.energyChange, s.energy - before);
+    const double fresh = evaluate2(byVertex.mesh()).energy;
+    EXPECT_NEAR(s.energy, fresh, 1e-12 * std::abs(fresh)) << "step " << steps;
     if (s.moved) {
       EXPECT_NEAR(glm::length(s.to - s.from), o.step, 1e-12);
     }

@@ -119,9 +119,15 @@ TEST(Optimizer3Thesis, VertexStepsAddUpToIterationsExactly) {
   std::size_t moved = 0, flips = 0;
   int completed = 0;
   for (std::size_t steps = 0; steps < interior + interior / 2; ++steps) {
+    const double before = byVertex.energy();
     const VertexStep3 s = byVertex.stepVertex();
     ASSERT_NE(s.vertex, VertexStep3::kNone);
     ASSERT_FALSE(byVertex.mesh().isFixed(s.vertex));
+    // Each step shows its effect: the energy is the complex's now.
+    EXPECT_EQ(s.energy, byVertex.energy());
+    EXPECT_EQ(s.energyChange, s.energy - before);
+    const double fresh = evaluate3(byVertex.mesh()).energy;
+    EXPECT_NEAR(s.energy, fresh, 1e-12 * std::abs(fresh)) << "step " << steps;
     EXPECT_EQ(byVertex.mesh().point(s.vertex), s.to);
     if (s.moved) {
       ++moved;

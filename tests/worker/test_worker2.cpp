@@ -162,17 +162,23 @@ TEST(Worker2, VertexStepsShowEachMoveAndAddUpToAnIteration) {
 
   OptimizationWorker2 worker(mesh, o);
   ASSERT_TRUE(waitIdleAt(worker, 0));
+  std::size_t energyChanges = 0;
   for (std::size_t k = 0; k < interior; ++k) {
     worker.stepVertex();
     ASSERT_TRUE(waitUntil([&] { return worker.status().idle; }));
     const SnapshotPtr2 s = worker.latest();
     ASSERT_TRUE(s);
     EXPECT_NE(s->vertexStep.vertex, VertexStep2::kNone);
+    // The energy shown is the mesh's after this step (it was the sweep's
+    // start until the sweep ended).
+    EXPECT_EQ(s->energy, s->vertexStep.energy);
+    energyChanges += s->vertexStep.energyChange != 0.0 ? 1 : 0;
     if (k + 1 < interior) {
       EXPECT_EQ(s->iteration, 0);
       EXPECT_EQ(s->verticesDone, k + 1);
     }
   }
+  EXPECT_GT(energyChanges, interior / 2);
   const SnapshotPtr2 done = worker.latest();
   EXPECT_EQ(done->iteration, 1);
   EXPECT_EQ(worker.history().size(), 1u);

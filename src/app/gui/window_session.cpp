@@ -251,7 +251,10 @@ void WindowSession::saveScreenshot(const ui::Screenshot& s) {
 void WindowSession::announceLoaded(const std::string& description, std::size_t duplicates) {
   const std::string title = "vdt - " + description;
   glfwSetWindowTitle(window_, title.c_str());
-  say("loaded " + description + (duplicates ? " (" + std::to_string(duplicates) + " duplicates merged)" : ""),
+  say("loaded " + description +
+          (duplicates ? " (" + std::to_string(duplicates) + (duplicates == 1 ? " duplicate" : " duplicates") +
+                            " merged)"
+                      : ""),
       false);
 }
 

@@ -61,8 +61,18 @@ protected:
   bool idle() const override {
     return perFrame_ == 0 && worker_.status().idle && worker_.latest() == snapshot_;
   }
+  // What a script needs to check a window run: the iteration shown, the
+  // vertex steps taken into the next one, and the energy shown.
   std::string shownState() const override {
-    return snapshot_ ? "iteration " + std::to_string(snapshot_->iteration) : std::string("no scene");
+    if (!snapshot_)
+      return "no scene";
+    char energy[64];
+    std::snprintf(energy, sizeof energy, "%.9g", snapshot_->energy);
+    std::string s = "iteration " + std::to_string(snapshot_->iteration);
+    if (snapshot_->verticesDone > 0)
+      s += ", " + std::to_string(snapshot_->verticesDone) + " vertex steps into iteration " +
+           std::to_string(snapshot_->iteration + 1);
+    return s + ", energy " + energy;
   }
   bool hasMesh() const override { return snapshot_ != nullptr; }
 

@@ -41,8 +41,11 @@ template <class Vec, class Record> struct VertexStep {
   Vec from{0.0}, to{0.0};       // its position before and after
   bool moved = false;           // false: zero gradient, or the move would invert a simplex
   Record repair;                // what the repair after this move did (flips, edges, rebuilds)
-  bool iterationDone = false;   // this vertex was the last of an iteration
-  Record iteration;             // that iteration's record, when iterationDone
+  // The mesh's energy after this step (move and flips) and the change it
+  // made: a step shows its effect at once, not only at the sweep's end.
+  double energy = 0.0, energyChange = 0.0;
+  bool iterationDone = false; // this vertex was the last of an iteration
+  Record iteration;           // that iteration's record, when iterationDone
 };
 
 using VertexStep2 = VertexStep<glm::dvec2, IterationRecord2>;

@@ -106,9 +106,10 @@ private:
   // convergence test on its relative change.
   Record finishSweep();
 
-  FastAscent<Vec> ascent_; // fast scheme: L-BFGS memory and convergence count
-  std::size_t cursor_ = 0; // thesis: next interior vertex of the current sweep
-  Record pending_;         // thesis: the current sweep's record so far
+  FastAscent<Vec> ascent_;  // fast scheme: L-BFGS memory and convergence count
+  std::size_t cursor_ = 0;  // thesis: next interior vertex of the current sweep
+  double sweepStart_ = 0.0; // thesis: the energy when the current sweep began (convergence test)
+  Record pending_;          // thesis: the current sweep's record so far
 };
 
 } // namespace vdt

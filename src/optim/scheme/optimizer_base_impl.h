@@ -22,13 +22,23 @@ OptimizerBase<Derived, Mesh, Vec, Options, Record>::stepVertex() {
   Step step;
   arena_->execute([&] {
     const auto start = Clock::now();
+    if (cursor_ == 0)
+      sweepStart_ = energy_;
+    const double before = energy_;
     if (cursor_ < interior_.size())
       derived().moveVertexThesis(interior_[cursor_++], pending_, &step);
     pending_.seconds += since(start);
     if (cursor_ >= interior_.size()) {
       step.iterationDone = true;
       step.iteration = finishSweep();
+    } else if (step.moved) {
+      // The whole energy again (O(n), a few ms at 10^5 elements): exact
+      // where a local sum would miss the triangles the flips reached. Only
+      // single steps pay it; a sweep run at once evaluates once at its end.
+      energy_ = derived().sweepEnergy();
     }
+    step.energy = energy_;
+    step.energyChange = energy_ - before;
   });
   return step;
 }
@@ -50,6 +60,8 @@ Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::iterateFast() {
 template <class Derived, class Mesh, class Vec, class Options, class Record>
 Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::iterateThesis() {
   const auto start = Clock::now();
+  if (cursor_ == 0)
+    sweepStart_ = energy_;
   for (; cursor_ < interior_.size(); ++cursor_) {
     if (cancelRequested()) {
       Record rec = std::exchange(pending_, Record{});
@@ -67,7 +79,7 @@ Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::finishSweep() {
   Record rec = std::exchange(pending_, Record{});
   cursor_ = 0;
   const auto tick = Clock::now();
-  const double e0 = energy_;
+  const double e0 = sweepStart_; // vertex steps may have updated energy_ on the way
   energy_ = derived().sweepEnergy();
   rec.secondsEnergy += since(tick);
   rec.seconds += since(tick);

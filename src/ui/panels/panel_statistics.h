@@ -19,6 +19,23 @@ const HistoryRow* historyRow(std::span<const HistoryRow> history, int iteration)
 void drawEnergyRows(double energy, double energyRatio, const char* angle, double minAngleDeg,
                     double maxAngleDeg);
 
+// The vertex step shown (thesis scheme, V), when there is one: the vertex,
+// what became of its move (`moved`: the text for a move made; `element`
+// names what a skipped move would have inverted), its flips and the energy
+// after it with the change it made.
+template <class Step>
+void drawVertexStepRows(const Step& v, std::size_t done, const char* moved, const char* element) {
+  if (v.vertex == Step::kNone)
+    return;
+  tableRowf("vertex step", "vertex %u (%zu done)", v.vertex, done);
+  if (v.moved)
+    tableRowf("  move", "%s", moved);
+  else
+    tableRowf("  move", "skipped (zero gradient, or it would invert a %s)", element);
+  tableRowf("  flips", "%zu", v.repair.flips);
+  tableRowf("  energy change", "%+.6g (now %.9g)", v.energyChange, v.energy);
+}
+
 // Draws into the current window: `absent`, greyed, while there is no
 // snapshot; else table `id` with the iteration, then rows(*s), which adds
 // its rows with tableRowf.

@@ -22,6 +22,7 @@ void drawStatisticsPanel2(const Snapshot2* s, const SnapshotMetrics2& m,
     tableRowf("angles in [50, 70] deg", "%.2f%%", 100.0 * m.fracAngles50to70);
     tableRowf("min angle < 30 deg", "%.2f%% of triangles", 100.0 * m.fracMinAngleLt30);
     tableRowf("rho in [0.9, 1.1]", "%.2f%% of edges", 100.0 * m.fracCrossRatio09to11);
+    drawVertexStepRows(snap.vertexStep, snap.verticesDone, "moved", "triangle");
   });
 }
 

@@ -24,16 +24,12 @@ void drawRepairRows(const Snapshot3& s) {
   } else {
     tableRowf("flips last iteration", "%s", "-");
   }
-  if (s.vertexStep.vertex != VertexStep3::kNone) {
-    const VertexStep3& v = s.vertexStep;
-    tableRowf("vertex step", "vertex %u (%zu done)", v.vertex, s.verticesDone);
-    tableRowf("  move", "%s",
-              v.moved ? (v.repair.stuckRepairs > 0
-                             ? (s.domain ? "moved, flips stuck" : "moved, flips stuck: rebuilt")
-                             : "moved")
-                      : "skipped (would invert a tet)");
-    tableRowf("  flips", "%zu", v.repair.flips);
-  }
+  const VertexStep3& v = s.vertexStep;
+  drawVertexStepRows(v, s.verticesDone,
+                     v.repair.stuckRepairs == 0 ? "moved"
+                     : s.domain                 ? "moved, flips stuck"
+                                                : "moved, flips stuck: rebuilt",
+                     "tet");
 }
 
 void drawQualityRows(const Snapshot3& s, std::size_t shownTets) {
