@@ -179,6 +179,38 @@ TEST(ThesisScheme, VertexStepsAddUpToIterationsExactly) {
   EXPECT_EQ(byVertex.energy(), byIteration.energy());
 }
 
+// With a fixed ε the thesis scheme oscillates around a maximum; its stall
+// rule stops it (it ran 6490 iterations before). The ε schedule halves ε
+// on each sweep without a new best and stops on the floor or the tolerance.
+TEST(ThesisScheme, StopsByItsStallRuleOrItsStepSchedule) {
+  Optimizer2Options o;
+  o.scheme = Scheme::Thesis;
+  o.step = 0.01;
+  Optimizer2 fixed(sceneMesh("disk", 200, 1), o);
+  double best = fixed.energy();
+  int sinceBest = 0;
+  while (!fixed.converged() && fixed.iterations() < 2000) {
+    const double e = fixed.iterate().energy;
+    sinceBest = e > best ? 0 : sinceBest + 1;
+    best = std::max(best, e);
+  }
+  ASSERT_TRUE(fixed.converged());
+  EXPECT_EQ(fixed.stopReason(), StopReason::Stalled);
+  EXPECT_EQ(sinceBest, kThesisStallSweeps);
+  EXPECT_EQ(fixed.thesisStep(), o.step);
+
+  o.stepSchedule = true;
+  Optimizer2 scheduled(sceneMesh("disk", 200, 1), o);
+  const double start = scheduled.energy();
+  while (!scheduled.converged() && scheduled.iterations() < 2000)
+    scheduled.iterate();
+  ASSERT_TRUE(scheduled.converged());
+  EXPECT_TRUE(scheduled.stopReason() == StopReason::StepFloor ||
+              scheduled.stopReason() == StopReason::Tolerance);
+  EXPECT_LT(scheduled.thesisStep(), o.step);
+  EXPECT_GT(scheduled.energy(), start);
+}
+
 TEST(FastScheme, RefusesVertexSteps) {
   Optimizer2 opt(sceneMesh("disk", 50, 1), {});
   EXPECT_ANY_THROW(opt.stepVertex());

@@ -66,6 +66,8 @@ int runCli(int argc, char** argv) {
                   "Thesis: step ε in mesh units (default 1e-3). Fast: first trial step as a fraction of the "
                   "local edge length (default 0.1)")
       ->check(CLI::PositiveNumber);
+  gui->add_flag("--step-schedule", viewer.stepSchedule,
+                "Thesis scheme: halve eps after a sweep without a new highest energy; stop at 1/1024 of it");
   gui->add_option("--size", windowSize, "Window size WIDTHxHEIGHT")->capture_default_str();
 
   auto* tri = app.add_subcommand("triangulate", "Delaunay mesh of the scene's points");
@@ -89,6 +91,9 @@ int runCli(int argc, char** argv) {
                    "Thesis: step ε in mesh units (default 1e-3). Fast: first trial step as a fraction of the "
                    "local edge length (default 0.1)")
       ->check(CLI::PositiveNumber);
+  optimize->add_flag(
+      "--step-schedule", opt.stepSchedule,
+      "Thesis scheme: halve eps after a sweep without a new highest energy; stop at 1/1024 of it");
   optimize->add_option("--iters", opt.iters, "Maximum number of iterations")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

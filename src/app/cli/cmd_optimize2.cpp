@@ -75,6 +75,8 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   picture(optimizer.mesh(), optimizer.iterations(), optimizer.energy(), "after");
   report.iterations = optimizer.iterations();
   report.converged = optimizer.converged();
+  report.stopReason = optimizer.converged() ? stopReasonText(optimizer.stopReason()) : "the iteration limit";
+  report.finalStep = optimizer.thesisStep();
   report.seconds = run.seconds;
   report.energyBefore = before.energy;
   report.energyAfter = after.energy;

@@ -77,6 +77,8 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   picture(afterMesh, optimizer.iterations(), "after");
   report.iterations = optimizer.iterations();
   report.converged = optimizer.converged();
+  report.stopReason = optimizer.converged() ? stopReasonText(optimizer.stopReason()) : "the iteration limit";
+  report.finalStep = optimizer.thesisStep();
   report.seconds = run.seconds;
   report.energyBefore = before.energy;
   report.energyAfter = after.energy;

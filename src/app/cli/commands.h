@@ -13,7 +13,8 @@ namespace vdt {
 struct OptimizeOptions {
   std::string energy = "hyperbolic";
   std::string scheme = "fast";
-  double step = 0.0; // 0: the scheme's default
+  double step = 0.0;         // 0: the scheme's default
+  bool stepSchedule = false; // thesis: halve ε when the energy stalls
   int iters = 1000;
   double tol = 1e-10;
   int threads = 0;

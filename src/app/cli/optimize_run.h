@@ -24,6 +24,7 @@ template <class Options> Options optimizerOptions(const OptimizeOptions& opts) {
   Options o;
   o.scheme = parseScheme(opts.scheme);
   o.step = opts.step;
+  o.stepSchedule = opts.stepSchedule;
   o.tol = opts.tol;
   o.threads = opts.threads;
   return o;
@@ -101,6 +102,8 @@ struct RunReport {
   std::size_t boundaryVertices = 0;
   int iterations = 0;
   bool converged = false;
+  std::string stopReason; // why it stopped: scheme.h's stopReasonText, or the iteration limit
+  double finalStep = 0.0; // thesis: ε at the end (the schedule may have shrunk it)
   double seconds = 0.0;
   double energyBefore = 0.0, energyAfter = 0.0;
 };

@@ -23,6 +23,7 @@ struct ViewerOptions {
   int perFrame = 0;            // with play: at most this many iterations per frame (0: no limit)
   std::string scheme = "fast"; // the optimiser's scheme at start: fast | thesis
   double step = 0.0;           // its step (0: the scheme's default)
+  bool stepSchedule = false;   // thesis: halve ε when the energy stalls (scheme.h)
   int width = 1280;
   int height = 800;
 };

@@ -23,6 +23,7 @@ protected:
     auto o = worker_.options();
     o.scheme = parseScheme(options.scheme);
     o.step = options.step;
+    o.stepSchedule = options.stepSchedule;
     worker_.setOptions(o);
   }
 

@@ -21,6 +21,7 @@ struct IterationRecord {
   double secondsRepair = 0.0;    // flips, fallback, array rebuild
   int lineSearchTrials = 0;      // fast scheme
   std::size_t rejectedMoves = 0; // thesis scheme: moves skipped because they would invert a simplex
+  double step = 0.0;             // thesis scheme: the step ε of this sweep
   bool cancelled = false;        // abandoned through the optimiser's cancel flag
 };
 

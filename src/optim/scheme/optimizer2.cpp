@@ -125,7 +125,7 @@ void Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord2& rec, Step*
   }
   if (!(len > 0.0))
     return;
-  const glm::dvec2 moved = old + (options_.step / len) * g;
+  const glm::dvec2 moved = old + (thesisStep_ / len) * g;
   // The thesis moves unconditionally; a move that would invert a triangle
   // is skipped here so the mesh stays valid (counted in rejectedMoves).
   bool ok = true;
@@ -143,7 +143,7 @@ void Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord2& rec, Step*
     return;
   }
   mesh_.set_point(v, {moved.x, moved.y, 0.0});
-  rec.maxDisplacement = std::max(rec.maxDisplacement, options_.step);
+  rec.maxDisplacement = std::max(rec.maxDisplacement, thesisStep_);
 
   tick = Clock::now();
   std::vector<Mesh2::EdgeHandle> seeds;

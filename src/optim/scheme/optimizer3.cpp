@@ -168,7 +168,7 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, Step* step)
   if (!(len > 0.0))
     return;
   const glm::dvec3 old = mesh_.point(v);
-  const glm::dvec3 moved = old + (options_.step / len) * g;
+  const glm::dvec3 moved = old + (thesisStep_ / len) * g;
   bool ok = true;
   for (TetId t : star) {
     if (mesh_.isGhost(t))
@@ -190,7 +190,7 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, Step* step)
     return;
   }
   mesh_.setPoint(v, moved);
-  rec.maxDisplacement = std::max(rec.maxDisplacement, options_.step);
+  rec.maxDisplacement = std::max(rec.maxDisplacement, thesisStep_);
   tick = Clock::now();
   const std::size_t flipsBefore = rec.flips, stuckBefore = rec.stuckRepairs;
   repair(star, rec);

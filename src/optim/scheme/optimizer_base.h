@@ -44,6 +44,7 @@ public:
   OptimizerBase(Mesh&& mesh, const Options& options) : options_(options), mesh_(std::move(mesh)) {
     if (options_.step <= 0.0)
       options_.step = defaultStep(options_.scheme);
+    thesisStep_ = options_.step;
     arena_ = options_.threads > 0 ? std::make_unique<tbb::task_arena>(options_.threads)
                                   : std::make_unique<tbb::task_arena>();
   }
@@ -68,6 +69,11 @@ public:
   // The last iteration changed the energy by less than tol (relative), or
   // no ascent step exists any more.
   bool converged() const { return converged_; }
+  // Why the run stopped (StopReason::None while it has not).
+  StopReason stopReason() const { return stopReason_; }
+  // Thesis: the step ε of the next sweep (options().step unless the ε
+  // schedule shrank it).
+  double thesisStep() const { return thesisStep_; }
   const Options& options() const { return options_; }
   const Mesh& mesh() const { return mesh_; }
 
@@ -96,6 +102,8 @@ protected:
   double energy_ = 0.0;
   int iteration_ = 0;
   bool converged_ = false;
+  StopReason stopReason_ = StopReason::None;
+  double thesisStep_ = 0.0; // thesis: ε of the current sweep
 
 private:
   Derived& derived() { return static_cast<Derived&>(*this); }
@@ -106,10 +114,12 @@ private:
   // convergence test on its relative change.
   Record finishSweep();
 
-  FastAscent<Vec> ascent_;  // fast scheme: L-BFGS memory and convergence count
-  std::size_t cursor_ = 0;  // thesis: next interior vertex of the current sweep
-  double sweepStart_ = 0.0; // thesis: the energy when the current sweep began (convergence test)
-  Record pending_;          // thesis: the current sweep's record so far
+  FastAscent<Vec> ascent_;   // fast scheme: L-BFGS memory and convergence count
+  std::size_t cursor_ = 0;   // thesis: next interior vertex of the current sweep
+  double sweepStart_ = 0.0;  // thesis: the energy when the current sweep began (convergence test)
+  Record pending_;           // thesis: the current sweep's record so far
+  double bestEnergy_ = -1.0; // thesis: the highest energy after a sweep so far (stall rule)
+  int stalledSweeps_ = 0;    // thesis: sweeps in a row without a new highest energy
 };
 
 } // namespace vdt

@@ -54,6 +54,8 @@ Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::iterateFast() {
   energy_ = rec.energy;
   rec.iteration = iteration_;
   rec.seconds = since(start);
+  if (converged_) // an iteration that moved nothing found no ascent step
+    stopReason_ = rec.maxDisplacement > 0.0 ? StopReason::Tolerance : StopReason::NoAscent;
   return rec;
 }
 
@@ -88,8 +90,24 @@ Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::finishSweep() {
     return rec;
   }
   ++iteration_;
+  rec.step = thesisStep_;
   const double rel = std::abs(energy_ - e0) / std::max(std::abs(e0), 1e-300);
-  converged_ = rel < options_.tol;
+  // The stopping rule of scheme.h: tolerance, stall, or the ε schedule's floor.
+  if (energy_ > bestEnergy_) {
+    bestEnergy_ = energy_;
+    stalledSweeps_ = 0;
+  } else {
+    ++stalledSweeps_;
+    if (options_.stepSchedule)
+      thesisStep_ *= 0.5;
+  }
+  if (rel < options_.tol)
+    stopReason_ = StopReason::Tolerance;
+  else if (options_.stepSchedule && thesisStep_ < kThesisStepFloor * options_.step)
+    stopReason_ = StopReason::StepFloor;
+  else if (!options_.stepSchedule && stalledSweeps_ >= kThesisStallSweeps)
+    stopReason_ = StopReason::Stalled;
+  converged_ = stopReason_ != StopReason::None;
   rec.iteration = iteration_;
   rec.energy = energy_;
   return rec;

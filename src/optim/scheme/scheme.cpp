@@ -27,4 +27,20 @@ void checkOptions(const OptimizerOptions& o) {
     throw InputError("optimiser threads must be >= 0, got " + std::to_string(o.threads));
 }
 
+const char* stopReasonText(StopReason reason) {
+  switch (reason) {
+  case StopReason::None:
+    return "running";
+  case StopReason::Tolerance:
+    return "the energy changed by less than the tolerance";
+  case StopReason::Stalled:
+    return "no new highest energy for 10 sweeps (fixed step: it oscillates around a maximum)";
+  case StopReason::StepFloor:
+    return "the step shrank below 1/1024 of its start";
+  case StopReason::NoAscent:
+    return "no ascent step is left";
+  }
+  return "";
+}
+
 } // namespace vdt

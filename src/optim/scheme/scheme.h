@@ -23,8 +23,26 @@ struct OptimizerOptions {
   double step = 0.0;
   double tol = 1e-10; // stop when the relative energy change falls below it
   int threads = 0;    // 0: all hardware threads
+  // Thesis: halve ε after every sweep that does not reach a new highest
+  // energy, and stop once ε is kThesisStepFloor of its start. Off, ε stays
+  // fixed (the thesis' method) and the sweep stops by its stall rule.
+  bool stepSchedule = false;
   bool operator==(const OptimizerOptions&) const = default;
 };
+
+// The thesis scheme's stopping rule. With a fixed ε the energy does not
+// settle: once every vertex is within ε of its best position the sweeps go
+// back and forth around a maximum, so a tolerance on the change alone never
+// stops them. A thesis run therefore stops when a sweep changes the energy
+// by less than tol (relative), when kThesisStallSweeps sweeps in a row
+// bring no new highest energy, or, with the ε schedule, when ε has shrunk
+// below kThesisStepFloor times its start.
+inline constexpr int kThesisStallSweeps = 10;
+inline constexpr double kThesisStepFloor = 1.0 / 1024.0;
+
+// Why an optimiser stopped, for the statistics and stats.json.
+enum class StopReason { None, Tolerance, Stalled, StepFloor, NoAscent };
+const char* stopReasonText(StopReason reason);
 
 // Throws InputError naming the first option that no optimiser can use: a
 // step or tolerance that is not finite, a negative tolerance or thread count.

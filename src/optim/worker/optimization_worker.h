@@ -49,10 +49,11 @@ struct WorkerStatus {
   // worker's current state and history() ends at it.
   bool idle = true;
   bool converged = false;
-  int iteration = 0;   // iterations done since the scene's iteration 0 (= history length)
-  double energy = 0.0; // after iteration `iteration`
-  HistoryRow initial;  // the scene's iteration 0: its energy and quality (the plots' first point)
-  std::string error;   // the last error raised inside the worker; cleared by reset() and load()
+  std::string stopReason; // why it converged (scheme.h's stopReasonText), empty while it has not
+  int iteration = 0;      // iterations done since the scene's iteration 0 (= history length)
+  double energy = 0.0;    // after iteration `iteration`
+  HistoryRow initial;     // the scene's iteration 0: its energy and quality (the plots' first point)
+  std::string error;      // the last error raised inside the worker; cleared by reset() and load()
 };
 
 // stepsLeft + n, saturating at INT_MAX: step(n) calls add up.
@@ -173,6 +174,7 @@ private:
   bool unpublished_ = false; // an iteration is done whose state latest() does not show yet
   WorkerPhase phase_ = WorkerPhase::Idle;
   bool converged_ = false;
+  const char* stopReason_ = ""; // with converged_
   int iteration_ = 0;
   double energy_ = 0.0;
   HistoryRow initial_;

@@ -175,6 +175,7 @@ WorkerStatus OptimizationWorker<Optimizer, Snapshot>::status() const {
   s.idle = !pending_.any() && phase_ == WorkerPhase::Idle && !unpublished_ &&
            !(ready_ && (playing_ || stepsLeft_ > 0 || vertexStepsLeft_ > 0));
   s.converged = converged_;
+  s.stopReason = stopReason_;
   s.iteration = iteration_;
   s.energy = energy_;
   s.initial = initial_;
@@ -284,6 +285,7 @@ void OptimizationWorker<Optimizer, Snapshot>::apply(Pending pending, std::uint64
     optimizer_ = makeOptimizer(optimizer_->mesh());
     std::lock_guard lock(mutex_);
     converged_ = false;
+    stopReason_ = "";
   }
 }
 
@@ -365,6 +367,7 @@ void OptimizationWorker<Optimizer, Snapshot>::iterateOnce(std::uint64_t generati
   ++done_;
   lastRecord_ = record;
   const bool converged = optimizer_->converged();
+  const char* stopReason = converged ? stopReasonText(optimizer_->stopReason()) : "";
   bool publishNow = false;
   {
     std::lock_guard lock(mutex_);
@@ -393,6 +396,7 @@ void OptimizationWorker<Optimizer, Snapshot>::iterateOnce(std::uint64_t generati
     iteration_ = done_;
     energy_ = record.energy;
     converged_ = converged;
+    stopReason_ = stopReason;
     if (converged)
       playing_ = false;
     unpublished_ = !snapshot;
@@ -429,6 +433,7 @@ void OptimizationWorker<Optimizer, Snapshot>::stepVertexOnce(std::uint64_t gener
   if (step.iterationDone) {
     const HistoryRow row = Snapshot::historyRow(step.iteration, optimizer_->mesh(), snapshot.get());
     const bool converged = optimizer_->converged();
+    const char* stopReason = converged ? stopReasonText(optimizer_->stopReason()) : "";
     std::lock_guard lock(mutex_);
     if (generation_ != generation)
       return;
@@ -436,6 +441,7 @@ void OptimizationWorker<Optimizer, Snapshot>::stepVertexOnce(std::uint64_t gener
     iteration_ = done_;
     energy_ = step.iteration.energy;
     converged_ = converged;
+    stopReason_ = stopReason;
   }
   publish(std::move(snapshot), generation);
 }
@@ -523,6 +529,7 @@ void OptimizationWorker<Optimizer, Snapshot>::restartStatusLocked() {
   iteration_ = 0;
   energy_ = initial_.energy;
   converged_ = false;
+  stopReason_ = "";
   unpublished_ = false;
 }
 

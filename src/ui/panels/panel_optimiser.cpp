@@ -87,8 +87,8 @@ RunRequests runKeysPressed(const KeyMap& k) {
   return r;
 }
 
-bool drawSchemeOptions(Scheme& scheme, double& step, double& tol, const char* schemeTooltip,
-                       const SchemeOptionRects& rects) {
+bool drawSchemeOptions(Scheme& scheme, double& step, double& tol, bool& stepSchedule,
+                       const char* schemeTooltip, const SchemeOptionRects& rects) {
   bool send = false;
   const float labelW = optionLabelWidth();
   // One energy is built; the combo says which, and what is not there yet.
@@ -126,6 +126,13 @@ bool drawSchemeOptions(Scheme& scheme, double& step, double& tol, const char* sc
   *rects.stepSlider = lastFrameRect("step eps");
   itemTooltip(thesis ? "Step eps in mesh units (Ctrl+click to type)."
                      : "First trial step as a fraction of the local edge length (Ctrl+click to type).");
+  if (thesis) {
+    send |= ImGui::Checkbox("halve eps when the energy stalls", &stepSchedule);
+    itemTooltip(
+        "The eps schedule: after a sweep that brings no new highest energy, eps is halved, and the run "
+        "stops once eps is 1/1024 of its start.\nOff (the thesis' method), eps stays fixed and the run "
+        "stops after 10 sweeps without a new highest energy.");
+  }
 
   int decade = int(std::lround(std::log10(tol > 0.0 ? tol : 1e-10)));
   ImGui::SetNextItemWidth(-labelW);

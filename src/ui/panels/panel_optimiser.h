@@ -61,8 +61,9 @@ struct SchemeOptionRects {
   ItemRect* stepSlider;
   ItemRect* tol;
 };
-bool drawSchemeOptions(Scheme& scheme, double& step, double& tol, const char* schemeTooltip,
-                       const SchemeOptionRects& rects);
+// With the thesis scheme also the ε schedule's checkbox (stepSchedule).
+bool drawSchemeOptions(Scheme& scheme, double& step, double& tol, bool& stepSchedule,
+                       const char* schemeTooltip, const SchemeOptionRects& rects);
 
 // The threads slider (0: all cores). True when a change is to be sent.
 bool drawThreadsOption(int& threads);
@@ -90,7 +91,7 @@ void drawOptimiserControls(const WorkerStatus& status, OptimiserPanelState<Optio
   ImGui::EndDisabled();
 
   auto& o = state.options;
-  bool send = drawSchemeOptions(o.scheme, o.step, o.tol, schemeTooltip,
+  bool send = drawSchemeOptions(o.scheme, o.step, o.tol, o.stepSchedule, schemeTooltip,
                                 {&state.schemeRect, &state.stepSliderRect, &state.tolRect});
   send |= drawThreadsOption(o.threads);
   if (send)

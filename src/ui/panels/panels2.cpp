@@ -63,6 +63,8 @@ template <> void PanelParts<2>::beginFrame(const PanelInputs<2>& in, PanelState<
 template <> void PanelParts<2>::drawRunStatus(const WorkerStatus& status) {
   ImGui::Text("iterations %d   %s", status.iteration, phaseName(status.phase));
   ImGui::Text("converged: %s", status.converged ? "yes" : "no");
+  if (status.converged)
+    itemTooltip(("Stopped: " + status.stopReason + ".").c_str());
 }
 
 template <> void PanelParts<2>::drawSceneAndView(PanelState<2>& state, UiCommands2& out) {

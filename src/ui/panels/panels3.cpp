@@ -128,6 +128,8 @@ template <> void PanelParts<3>::beginFrame(const PanelInputs<3>&, PanelState<3>&
 template <> void PanelParts<3>::drawRunStatus(const WorkerStatus& status) {
   ImGui::Text("iterations %d   %s%s", status.iteration, phaseName(status.phase),
               status.converged ? "   converged" : "");
+  if (status.converged)
+    itemTooltip(("Stopped: " + status.stopReason + ".").c_str());
 }
 
 template <> void PanelParts<3>::drawSceneAndView(PanelState<3>& state, UiCommands3& out) {
