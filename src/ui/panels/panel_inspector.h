@@ -52,6 +52,15 @@ void drawInspectorTable(const char* id, std::initializer_list<const char*> heade
   for (const char* header : headers)
     ImGui::TableSetupColumn(header);
   ImGui::TableHeadersRow();
+  // A header in the measure glossary explains its column when hovered.
+  int column = 0;
+  for (const char* header : headers) {
+    const char* tip = measureTip(header);
+    if (tip && (ImGui::TableGetColumnFlags(column) & ImGuiTableColumnFlags_IsHovered) &&
+        ImGui::IsWindowHovered())
+      showTooltip(tip);
+    ++column;
+  }
   for (std::size_t i = 0; i < rows; ++i) {
     ImGui::TableNextRow();
     row(i);

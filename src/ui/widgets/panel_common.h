@@ -1,5 +1,6 @@
 #pragma once
 // Small helpers shared by the panels.
+#include "ui/widgets/measure_glossary.h"
 #include <imgui.h>
 
 #include <cstdio>
@@ -29,19 +30,35 @@ inline ItemRect lastFrameRect(const char* label) {
   return r;
 }
 
+// A tooltip now, wrapped at 35 characters' width so that a sentence reads
+// as a paragraph.
+inline void showTooltip(const char* text) {
+  ImGui::BeginTooltip();
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 35.0f);
+  ImGui::TextUnformatted(text);
+  ImGui::PopTextWrapPos();
+  ImGui::EndTooltip();
+}
+
 // A hover explanation for the widget just drawn.
 inline void itemTooltip(const char* text) {
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("%s", text);
+    showTooltip(text);
 }
 
 // One "label | value" row of a two-column table; the caller formats value.
+// A label with an entry in the measure glossary says what it is when hovered.
 inline void tableRow(const char* label, const char* value) {
   ImGui::TableNextRow();
   ImGui::TableSetColumnIndex(0);
   ImGui::TextUnformatted(label);
+  const char* tip = measureTip(label);
+  if (tip)
+    itemTooltip(tip);
   ImGui::TableSetColumnIndex(1);
   ImGui::TextUnformatted(value);
+  if (tip)
+    itemTooltip(tip);
 }
 
 // tableRow with the value formatted as printf formats `fmt`.
