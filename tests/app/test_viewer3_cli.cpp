@@ -151,3 +151,28 @@ TEST_F(Viewer3Cli, PacedPlayShowsAtMostOneIterationPerFrame) {
   EXPECT_GE(k2, 1) << twoD.out;
   EXPECT_LE(k2, 50) << "2D too: two per frame at most; " << twoD.out;
 }
+
+// --until-iteration K shows exactly iteration K, every time: two runs stop
+// at the same iteration and save the same picture of the mesh, byte for
+// byte (the panels show wall times, so the mesh view alone is compared);
+// where --play --frames N stopped at 19 one run and 18 the next.
+TEST_F(Viewer3Cli, UntilIterationCapturesExactlyThatIterationEveryTime) {
+  for (const char* scene : {"--random 2000", "--random 3000 --dim 3"}) {
+    std::string pictures[2];
+    for (int run = 0; run < 2; ++run) {
+      const std::string shot = path(run == 0 ? "k0.png" : "k1.png");
+      const ViewerRun r =
+          runUnderXvfb(std::string("gui ") + scene + " --until-iteration 5 --no-panels --screenshot " + shot);
+      ASSERT_EQ(r.code, 0) << r.out;
+      EXPECT_NE(r.out.find("stopped at iteration 5,"), std::string::npos) << r.out;
+      pictures[run] = read(shot);
+    }
+    ASSERT_FALSE(pictures[0].empty()) << scene;
+    EXPECT_EQ(pictures[0], pictures[1]) << scene;
+  }
+  // A run that converges first stops there and says so.
+  const ViewerRun c = runUnderXvfb("gui --random 50 --until-iteration 100000");
+  ASSERT_EQ(c.code, 0) << c.out;
+  EXPECT_NE(c.out.find("stopped at iteration "), std::string::npos) << c.out;
+  EXPECT_EQ(c.out.find("stopped at iteration 100000"), std::string::npos) << c.out;
+}

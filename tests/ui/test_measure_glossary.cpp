@@ -51,11 +51,26 @@ TEST_F(MeasureGlossary, AGlossaryRowExplainsItselfAndAPlainRowDoesNot) {
 
 TEST(MeasureGlossaryTable, EveryStatisticMeasureHasOneSentence) {
   // The measures of both statistics panels and the inspectors' columns.
-  for (const char* label : {"energy", "energy ratio", "min angle", "max angle", "min dihedral", "max dihedral",
-                            "angles in [50, 70] deg", "min angle < 30 deg", "rho in [0.9, 1.1]",
-                            "min dihedral < 10 deg", "min dihedral < 20 deg", "interior slivers", "Delaunay",
-                            "faces not Delaunay", "  2-3 / 3-2 / 4-4", "dihedral (deg)", "phi (deg)", "dE/dp",
-                            "Lambda(angle)", "  energy change"}) {
+  for (const char* label : {"energy",
+                            "energy ratio",
+                            "min angle",
+                            "max angle",
+                            "min dihedral",
+                            "max dihedral",
+                            "angles in [50, 70] deg",
+                            "min angle < 30 deg",
+                            "rho in [0.9, 1.1]",
+                            "min dihedral < 10 deg",
+                            "min dihedral < 20 deg",
+                            "interior slivers",
+                            "Delaunay",
+                            "faces not Delaunay",
+                            "  2-3 / 3-2 / 4-4",
+                            "dihedral (deg)",
+                            "phi (deg)",
+                            "dE/dp",
+                            "Lambda(angle)",
+                            "  energy change"}) {
     const char* tip = measureTip(label);
     ASSERT_NE(tip, nullptr) << label;
     EXPECT_GT(std::string(tip).size(), 20u) << label;

@@ -48,6 +48,10 @@ int runCli(int argc, char** argv) {
   std::string windowSize = "1280x800";
   gui->add_option("--frames", viewer.frames, "Run this many frames, then exit (for scripts)")
       ->check(CLI::PositiveNumber);
+  gui->add_option("--until-iteration", viewer.untilIteration,
+                  "Run exactly K iterations, show iteration K, save --screenshot if given, exit (the same "
+                  "picture every time)")
+      ->check(CLI::NonNegativeNumber);
   gui->add_option("--screenshot", viewer.screenshot,
                   "With --frames: save the window as this PNG before exiting");
   gui->add_option("--screenshot-scale", viewer.screenshotScale, "Screenshot size in window sizes: 1, 2 or 4")
@@ -166,8 +170,8 @@ int runCli(int argc, char** argv) {
       return runRender(scene, file, picture, out);
     }
     // `vdt` alone, or `vdt gui`: the visualiser.
-    if (!viewer.screenshot.empty() && viewer.frames == 0)
-      throw InputError("--screenshot needs --frames N (the frame to save)");
+    if (!viewer.screenshot.empty() && viewer.frames == 0 && viewer.untilIteration < 0)
+      throw InputError("--screenshot needs --frames N or --until-iteration K (what to save)");
     parseSize(windowSize, viewer.width, viewer.height);
     viewer.scene = scene;
     return runViewer(viewer);

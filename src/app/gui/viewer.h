@@ -14,8 +14,12 @@ struct GLFWwindow;
 namespace vdt {
 
 struct ViewerOptions {
-  SceneOptions scene;      // empty: disk-ring, 1000 points, seed 1
-  int frames = 0;          // > 0: run this many frames, then exit (scripts, tests)
+  SceneOptions scene; // empty: disk-ring, 1000 points, seed 1
+  int frames = 0;     // > 0: run this many frames, then exit (scripts, tests)
+  // >= 0: run exactly this many iterations, show iteration K (or the one the
+  // run converged at before it), save the screenshot, exit: the same picture
+  // every time, where --play --frames N depends on the machine's speed.
+  int untilIteration = -1;
   std::string screenshot;  // with frames: save the window here first
   int screenshotScale = 1; // 1, 2 or 4 times the window
   bool screenshotPanels = true;

@@ -54,7 +54,9 @@ public:
     }
     load(Derived::loadScene(scene));
     panels_.optimiser.perFrame = this->options_.perFrame;
-    if (this->options_.play)
+    if (this->options_.untilIteration > 0)
+      this->worker_.step(this->options_.untilIteration);
+    else if (this->options_.play)
       applyOne(ui::Play{this->options_.perFrame});
   }
 

@@ -109,6 +109,14 @@ int WindowSession::run() {
   int& frame = frames_;
   for (; !glfwWindowShouldClose(window_) && !nextScene_; ++frame) {
     drawFrame();
+    if (options_.untilIteration >= 0 && showsFinishedIteration(options_.untilIteration)) {
+      beforeScreenshot();
+      drawFrame(); // with the state the panels show, geometry included
+      if (!options_.screenshot.empty())
+        saveScreenshot(options_.screenshotScale, options_.screenshotPanels, options_.screenshot);
+      say("stopped at " + shownState(), false);
+      return 0;
+    }
     if (options_.frames > 0 && frame + 1 >= options_.frames) {
       if (!options_.screenshot.empty())
         saveScreenshot(options_.screenshotScale, options_.screenshotPanels, options_.screenshot);
@@ -131,7 +139,7 @@ int WindowSession::run() {
     } else if (quietFrames_ < kSettleFrames) {
       ++quietFrames_;
       glfwPollEvents();
-    } else if (options_.frames > 0) {
+    } else if (options_.frames > 0 || options_.untilIteration >= 0) {
       glfwWaitEventsTimeout(0.1);
     } else {
       glfwWaitEvents();

@@ -56,6 +56,10 @@ protected:
   virtual void applyCommands() = 0;
   // True when nothing moves without input: the loop then waits for events.
   virtual bool idle() const = 0;
+  // The optimiser has done all it was asked to and the frame shows its
+  // latest state: iteration `iteration`, or an earlier one it converged at
+  // (the steps still owed are then dropped).
+  virtual bool showsFinishedIteration(int iteration) = 0;
   virtual bool hasMesh() const = 0;
   // Where the panels left the mesh view, in window coordinates.
   virtual const ui::PanelRect& meshArea() const = 0;

@@ -62,6 +62,13 @@ protected:
   bool idle() const override {
     return perFrame_ == 0 && worker_.status().idle && worker_.latest() == snapshot_;
   }
+  bool showsFinishedIteration(int iteration) override {
+    const WorkerStatus s = worker_.status();
+    if (s.converged && s.stepsLeft > 0)
+      worker_.pause(); // the steps left would change nothing
+    return idle() && snapshot_ && s.stepsLeft == 0 &&
+           (snapshot_->iteration == iteration || (s.converged && snapshot_->iteration == s.iteration));
+  }
   // What a script needs to check a window run: the iteration shown, the
   // vertex steps taken into the next one, and the energy shown.
   std::string shownState() const override {
