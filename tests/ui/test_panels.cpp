@@ -99,5 +99,43 @@ TYPED_TEST(PanelSet, TheOtherDimensionRegeneratesInIt) {
   EXPECT_EQ(std::get<Regenerate>(this->commands_.list.back()).spec.domain, TypeParam::kOtherDimensionDomain);
 }
 
+// Lecture mode: Tab hides the three windows and gives the mesh the whole
+// display (and fits the view to it); Tab again brings them back.
+TYPED_TEST(PanelSet, TabHidesThePanelsAndTheMeshTakesTheWindow) {
+  this->settle();
+  this->commands_.clear();
+  this->pressKey(this->state_.keys.hidePanels);
+  EXPECT_TRUE(this->state_.panelsHidden);
+  EXPECT_EQ(this->commands_.template count<FitView>(), 1u);
+  this->settle();
+  const PanelRect m = this->state_.layout.mesh;
+  EXPECT_EQ(m.min.x, 0.0f);
+  EXPECT_EQ(m.min.y, 0.0f);
+  EXPECT_EQ(m.max.x, 1280.0f);
+  EXPECT_EQ(m.max.y, 800.0f);
+  for (const char* name : {"Controls", "Mesh", "Plots"}) {
+    ImGuiWindow* w = ImGui::FindWindowByName(name);
+    EXPECT_TRUE(w == nullptr || !w->Active) << name << " is still drawn";
+  }
+  // The run keys still work with the panels away.
+  this->commands_.clear();
+  this->pressKey(KeyMap{}.stepAlt);
+  EXPECT_EQ(this->commands_.template count<Step>(), 1u);
+  this->pressKey(this->state_.keys.hidePanels);
+  this->settle();
+  EXPECT_FALSE(this->state_.panelsHidden);
+  EXPECT_GT(this->state_.layout.mesh.min.x, 0.0f);
+  ASSERT_NE(ImGui::FindWindowByName("Controls"), nullptr);
+  EXPECT_TRUE(ImGui::FindWindowByName("Controls")->Active);
+}
+
+TEST(PanelLayout, ALargerUiScaleWidensThePanelsWithinLimits) {
+  const PanelLayout one = defaultLayout(ImVec2(1920, 1080), 1.0f);
+  const PanelLayout big = defaultLayout(ImVec2(1920, 1080), 2.0f);
+  EXPECT_GT(big.controls.max.x, one.controls.max.x);
+  EXPECT_LE(big.controls.max.x, 0.4f * 1920.0f);
+  EXPECT_GT(big.mesh.max.x - big.mesh.min.x, 0.0f) << "the mesh keeps an area";
+}
+
 } // namespace
 } // namespace vdt::ui

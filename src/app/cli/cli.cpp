@@ -48,6 +48,10 @@ int runCli(int argc, char** argv) {
   std::string windowSize = "1280x800";
   gui->add_option("--frames", viewer.frames, "Run this many frames, then exit (for scripts)")
       ->check(CLI::PositiveNumber);
+  gui->add_option("--ui-scale", viewer.uiScale,
+                  "Lecture mode: panels, text and overlays this many times larger (Tab hides the panels)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 4.0));
   gui->add_option("--until-iteration", viewer.untilIteration,
                   "Run exactly K iterations, show iteration K, save --screenshot if given, exit (the same "
                   "picture every time)")

@@ -20,6 +20,9 @@ struct ViewerOptions {
   // run converged at before it), save the screenshot, exit: the same picture
   // every time, where --play --frames N depends on the machine's speed.
   int untilIteration = -1;
+  // Lecture mode: the panels' font, sizes and widths and the picture's
+  // title, colour bar and lines this many times larger (0.5 to 4).
+  double uiScale = 1.0;
   std::string screenshot;  // with frames: save the window here first
   int screenshotScale = 1; // 1, 2 or 4 times the window
   bool screenshotPanels = true;

@@ -92,7 +92,7 @@ private:
     s.showFlipped = v.showFlipped;
     s.showLegend = v.showLegend;
     s.highlightTriangle = v.selectedTriangle;
-    s.uiScale = static_cast<float>(contentScale() * scale);
+    s.uiScale = static_cast<float>(contentScale() * scale * options_.uiScale);
     s.title = frameTitle();
     return s;
   }

@@ -114,7 +114,7 @@ private:
     s.rangeHi = ui::colourByMax3(v.colourBy);
     s.showEdges = v.wireframe;
     s.showLegend = v.showLegend;
-    s.uiScale = static_cast<float>(contentScale() * scale);
+    s.uiScale = static_cast<float>(contentScale() * scale * options_.uiScale);
     s.title = frameTitle();
     return s;
   }

@@ -67,6 +67,14 @@ int runInWindow(const ViewerOptions& options, const char* noDisplay,
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr; // the default layout every time, no file left behind
     ImGui::StyleColorsDark();
+    if (options.uiScale != 1.0) {
+      // Lecture mode: ImGui's font rasterised at the larger size (sharp, not
+      // a scaled bitmap) and every padding and spacing scaled with it.
+      ImFontConfig font;
+      font.SizePixels = static_cast<float>(13.0 * options.uiScale);
+      ImGui::GetIO().Fonts->AddFontDefault(&font);
+      ImGui::GetStyle().ScaleAllSizes(static_cast<float>(options.uiScale));
+    }
     // The scroll and key callbacks are installed by the WindowSession and
     // chain to the backend's; the others are the backend's own.
     ImGui_ImplGlfw_InitForOpenGL(window, true);

@@ -76,10 +76,12 @@ LegendLayout legendLayout3(const Style3& style, int width, int height) {
   LegendLayout L{};
   L.column = {w - columnWidth, 0.0, columnWidth, h};
   const float ends = z.markerHeight + m.gap; // room for an out-of-range marker at each end
-  const float available = std::max(h - 2.0f * m.margin - 2.0f * ends, 10.0f);
+  // Below the title line, as in 2D (picture_layout.cpp).
+  const float top = style.showTitle ? m.margin + m.textHeight + m.gap : m.margin;
+  const float available = std::max(h - top - m.margin - 2.0f * ends, 10.0f);
   const float barHeight = std::round(std::min(0.6f * h, available));
   const float barX = std::round(w - m.margin - inner);
-  const float barY = std::round((h - barHeight) * 0.5f);
+  const float barY = std::round(std::max((h - barHeight) * 0.5f, top + ends));
   placeLegendBar(L, z, m, barX, barY, barHeight);
   // The top-left corner of the box the upright name fills (textHeight wide,
   // nameWidth high), centred on the bar.

@@ -62,9 +62,12 @@ LegendLayout legendLayout2(const Style2& style, int width, int height) {
   // of the height, at least what leaves room for the label and markers.
   const float above = m.textHeight + 2.0f * m.gap + z.markerHeight; // name + top marker
   const float below = z.markerHeight + m.gap;
-  const float available = std::max(h - 2.0f * m.margin - above - below, 10.0f);
+  // Below the title line: a narrow view (large UI scale) must not draw the
+  // legend's name over the title.
+  const float top = style.showTitle ? m.margin + m.textHeight + m.gap : m.margin;
+  const float available = std::max(h - top - m.margin - above - below, 10.0f);
   const float barHeight = std::round(std::min(0.6f * h, available));
-  const float stackTop = std::round((h - (above + barHeight + below)) * 0.5f);
+  const float stackTop = std::round(std::max((h - (above + barHeight + below)) * 0.5f, top));
   // The name and the bar start at the column's left edge (inside its margin).
   const float barX = std::round(w - m.margin - std::max(ticksAndLabels, z.nameWidth));
   placeLegendBar(L, z, m, barX, stackTop + above, barHeight);

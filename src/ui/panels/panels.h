@@ -76,7 +76,10 @@ template <int Dim> struct PanelState {
   // Output: the layout of the last frame (the panels move back to it when
   // the window's size changes).
   PanelLayout layout;
-  ImVec2 layoutDisplaySize{0.0f, 0.0f};
+  LayoutKey layoutMadeFor;
+  // Lecture mode: Tab hides the panels and the mesh takes the window (the
+  // shortcuts still work).
+  bool panelsHidden = false;
 };
 
 // PanelState's constructor, drawPanels and handleShortcuts are defined in

@@ -12,7 +12,8 @@ namespace vdt::ui {
 inline constexpr const char* kFastSchemeTooltip = "fast: all vertices at once, L-BFGS + line search.\n";
 inline constexpr const char* kMeshFormatsTooltip = "The format follows the extension: ";
 inline constexpr const char* kRunKeysHint =
-    "Keys: Space play/pause, N or Right step, V vertex step (thesis), R reset, S screenshot, F fit view, ";
+    "Keys: Space play/pause, N or Right step, V vertex step (thesis), R reset, S screenshot, F fit view, "
+    "Tab panels on/off, ";
 
 template <int Dim> PanelState<Dim>::PanelState() {
   scene.spec.domain = PanelParts<Dim>::sceneChoices.domains.front();
@@ -37,12 +38,24 @@ void handleShortcuts(const PanelInputs<Dim>& in, PanelState<Dim>& state, UiComma
     out.push(Screenshot{state.exporting.scale, state.exporting.withPanels});
   if (keyPressed(k.fitView, false))
     out.push(FitView{});
+  if (keyPressed(k.hidePanels, false)) {
+    state.panelsHidden = !state.panelsHidden;
+    // The mesh area changes now, so that the fit below frames the new one.
+    updateLayout(state.layout, state.layoutMadeFor, ImGui::GetFontSize() / 13.0f, state.panelsHidden);
+    out.push(FitView{});
+  }
 }
 
 template <int Dim> void drawPanels(const PanelInputs<Dim>& in, PanelState<Dim>& state, UiCommands<Dim>& out) {
   using Parts = PanelParts<Dim>;
   Parts::beginFrame(in, state);
-  const bool relayout = updateLayout(state.layout, state.layoutDisplaySize);
+  // The panels widen with the font (--ui-scale rasterises it larger).
+  const float uiScale = ImGui::GetFontSize() / 13.0f;
+  const bool relayout = updateLayout(state.layout, state.layoutMadeFor, uiScale, state.panelsHidden);
+  if (state.panelsHidden) {
+    handleShortcuts(in, state, out);
+    return;
+  }
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoCollapse;
 
   placeWindow(state.layout.controls, relayout);

@@ -78,13 +78,14 @@ template <class Command> struct CommandList {
 // Key codes as ImGui::IsKeyPressed takes them in 1.86: the backend's own
 // codes. The defaults are GLFW's; -1 turns a shortcut off.
 struct KeyMap {
-  int playPause = 32;  // Space
-  int step = 262;      // Right arrow
-  int stepAlt = 78;    // N
-  int reset = 82;      // R
-  int stepVertex = 86; // V (thesis scheme)
-  int screenshot = 83; // S
-  int fitView = 70;    // F
+  int playPause = 32;   // Space
+  int step = 262;       // Right arrow
+  int stepAlt = 78;     // N
+  int reset = 82;       // R
+  int stepVertex = 86;  // V (thesis scheme)
+  int screenshot = 83;  // S
+  int fitView = 70;     // F
+  int hidePanels = 258; // Tab: the mesh takes the whole window
 };
 
 } // namespace vdt::ui

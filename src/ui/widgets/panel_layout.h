@@ -15,11 +15,21 @@ struct PanelRect {
 struct PanelLayout {
   PanelRect controls, details, plots, mesh;
 };
-PanelLayout defaultLayout(ImVec2 display);
+// `uiScale` widens the panels with the font (lecture mode); with `hidden`
+// the panels are away and the mesh has the whole window.
+PanelLayout defaultLayout(ImVec2 display, float uiScale = 1.0f, bool hidden = false);
 
-// Recomputes `layout` when ImGui's display size differs from `displaySize`
-// (the size it was made for); true then, and the windows move back to it.
-bool updateLayout(PanelLayout& layout, ImVec2& displaySize);
+// What a layout was made for; a change of any of it makes a new one.
+struct LayoutKey {
+  ImVec2 display{0.0f, 0.0f};
+  float uiScale = 1.0f;
+  bool hidden = false;
+};
+
+// Recomputes `layout` when ImGui's display size, the UI scale or the
+// panels' visibility differ from `made` (what it was made for); true then,
+// and the windows move back to it.
+bool updateLayout(PanelLayout& layout, LayoutKey& made, float uiScale, bool hidden);
 
 // The next window at r: always when `force`, else only on first use (the
 // user may move it).
