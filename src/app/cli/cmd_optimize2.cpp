@@ -16,9 +16,6 @@ namespace vdt {
 namespace {
 
 void checkOptions(const OptimizeOptions& o) {
-  if (o.energy != "hyperbolic")
-    throw NotImplementedError("--energy " + o.energy +
-                              " is not available yet; only hyperbolic is implemented");
   if (o.boundary != "fixed")
     throw NotImplementedError("--boundary " + o.boundary +
                               " is not available yet; boundary vertices stay fixed");

@@ -22,6 +22,7 @@ namespace vdt {
 // The optimiser options that the command line gives as they are.
 template <class Options> Options optimizerOptions(const OptimizeOptions& opts) {
   Options o;
+  o.energy = parseEnergy(opts.energy);
   o.scheme = parseScheme(opts.scheme);
   o.step = opts.step;
   o.stepSchedule = opts.stepSchedule;

@@ -13,6 +13,8 @@
 #include <glm/geometric.hpp>
 #include <limits>
 #include <string>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace vdt {
 Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options) : OptimizerBase(std::move(mesh), options) {
@@ -160,6 +162,14 @@ void Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord2& rec, Step*
     step->repair.flips = flips.flips;
     step->repair.flippedEdges = std::move(flips.flippedEdges);
   }
+}
+
+void Optimizer2::relaxationTargets(Relaxation relaxation, std::vector<glm::dvec2>& target) const {
+  target.resize(interior_.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, interior_.size(), 1024), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i)
+      target[i] = relaxationTarget2(relaxation, soup_, soup_.pos, interior_[i]);
+  });
 }
 
 double Optimizer2::sweepEnergy() {

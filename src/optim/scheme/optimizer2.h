@@ -31,6 +31,8 @@ private:
   FastHooks fastHooks();
   void moveVertexThesis(std::uint32_t vertex, IterationRecord2& rec, Step* step);
   double sweepEnergy();
+  void relaxationTargets(Relaxation relaxation, std::vector<glm::dvec2>& target) const;
+  void dampedMove(const std::vector<glm::dvec2>& target) { dampedMove2(soup_, soup_.pos, interior_, target); }
   void writeBack();
   // Per interior vertex: mean incident edge length, and how far it may move.
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;

@@ -203,6 +203,14 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, Step* step)
   }
 }
 
+void Optimizer3::relaxationTargets(Relaxation relaxation, std::vector<glm::dvec3>& target) const {
+  target.resize(interior_.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, interior_.size(), 1024), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i)
+      target[i] = relaxationTarget3(relaxation, soup_, pos_, interior_[i]);
+  });
+}
+
 double Optimizer3::sweepEnergy() {
   soup_ = TetSoup::fromComplex(mesh_);
   pos_ = mesh_.points();

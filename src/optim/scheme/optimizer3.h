@@ -51,6 +51,8 @@ private:
   // One thesis move of v and the repair around it, added to rec.
   void moveVertexThesis(VertexId v, IterationRecord3& rec, Step* step);
   double sweepEnergy();
+  void relaxationTargets(Relaxation relaxation, std::vector<glm::dvec3>& target) const;
+  void dampedMove(const std::vector<glm::dvec3>& target) { dampedMove3(soup_, pos_, interior_, target); }
   // Restores the Delaunay property after moves (flips, else rebuild) and
   // refreshes the soup. `seeds`: tets to start from (empty: all).
   void repair(const std::vector<TetId>& seeds, IterationRecord3& rec);

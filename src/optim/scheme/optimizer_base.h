@@ -13,11 +13,16 @@
 //   void moveVertexThesis(std::uint32_t v, Record& rec, Step* step)
 //                               one thesis move of v and its repair, added to rec
 //   double sweepEnergy()        the energy after a sweep (arrays rebuilt from the mesh)
+//   void relaxationTargets(Relaxation r, std::vector<Vec>& target)
+//                               ODT or CVT positions of interior_, in its order
+//   void dampedMove(const std::vector<Vec>& target)
+//                               the positions moved towards them (relaxation.h)
 // and fills interior_ and energy_ in its constructor; the base holds the mesh
 // and the energy evaluations' workspace. The loops are defined
 // in optimizer_base_impl.h, instantiated by each optimiser's .cpp.
 #include "core/base/errors.h"
 #include "optim/energy/mesh_energy.h"
+#include "optim/energy/relaxation.h"
 #include "optim/scheme/fast_ascent.h"
 #include "optim/scheme/iteration_record.h"
 #include "optim/scheme/scheme.h"
@@ -110,16 +115,22 @@ private:
 
   Record iterateFast();
   Record iterateThesis();
+  // --energy odt|cvt: every interior vertex towards its relaxation target
+  // at once, each as far as keeps its simplices positive (dampedMove),
+  // then the Delaunay repair. The energy reported
+  // is still the hyperbolic one, the yardstick the runs are compared by.
+  Record iterateRelaxation();
   // The end of a thesis iteration: the energy of the moved mesh and the
   // convergence test on its relative change.
   Record finishSweep();
 
-  FastAscent<Vec> ascent_;   // fast scheme: L-BFGS memory and convergence count
-  std::size_t cursor_ = 0;   // thesis: next interior vertex of the current sweep
-  double sweepStart_ = 0.0;  // thesis: the energy when the current sweep began (convergence test)
-  Record pending_;           // thesis: the current sweep's record so far
-  double bestEnergy_ = -1.0; // thesis: the highest energy after a sweep so far (stall rule)
-  int stalledSweeps_ = 0;    // thesis: sweeps in a row without a new highest energy
+  FastAscent<Vec> ascent_;       // fast scheme: L-BFGS memory and convergence count
+  std::size_t cursor_ = 0;       // thesis: next interior vertex of the current sweep
+  double sweepStart_ = 0.0;      // thesis: the energy when the current sweep began (convergence test)
+  Record pending_;               // thesis: the current sweep's record so far
+  double bestEnergy_ = -1.0;     // thesis: the highest energy after a sweep so far (stall rule)
+  int smallRelaxationMoves_ = 0; // odt/cvt: iterations in a row with a tiny move
+  int stalledSweeps_ = 0;        // thesis: sweeps in a row without a new highest energy
 };
 
 } // namespace vdt

@@ -4,12 +4,70 @@
 // hooks are complete.
 #include "optim/scheme/optimizer_base.h"
 
+#include <glm/geometric.hpp>
+
 namespace vdt {
 
 template <class Derived, class Mesh, class Vec, class Options, class Record>
 Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::iterate() {
   Record rec;
-  arena_->execute([&] { rec = options_.scheme == Scheme::Fast ? iterateFast() : iterateThesis(); });
+  arena_->execute([&] {
+    rec = options_.energy != Energy::Hyperbolic ? iterateRelaxation()
+          : options_.scheme == Scheme::Fast     ? iterateFast()
+                                                : iterateThesis();
+  });
+  return rec;
+}
+
+template <class Derived, class Mesh, class Vec, class Options, class Record>
+Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::iterateRelaxation() {
+  const auto start = Clock::now();
+  Record rec;
+  auto hooks = derived().fastHooks();
+  std::vector<Vec>& pos = hooks.positions();
+  std::vector<Vec> target;
+  auto tick = Clock::now();
+  derived().relaxationTargets(options_.energy == Energy::Odt ? Relaxation::Odt : Relaxation::Cvt, target);
+  std::vector<double> h, reach;
+  hooks.scales(h, reach);
+  rec.secondsEnergy += since(tick);
+  tick = Clock::now();
+  // Each vertex as far towards its target as keeps its simplices positive.
+  const std::vector<Vec> before = pos;
+  derived().dampedMove(target);
+  double largest = 0.0; // of the moves relative to the local edge length
+  for (std::size_t i = 0; i < interior_.size(); ++i) {
+    const double d = glm::length(pos[interior_[i]] - before[interior_[i]]);
+    rec.maxDisplacement = std::max(rec.maxDisplacement, d);
+    if (h[i] > 0.0)
+      largest = std::max(largest, d / h[i]);
+  }
+  const bool accepted = rec.maxDisplacement > 0.0;
+  rec.secondsMove += since(tick);
+  tick = Clock::now();
+  if (accepted)
+    hooks.repair(rec);
+  rec.secondsRepair += since(tick);
+  if (cancelRequested()) {
+    rec.cancelled = true;
+    return rec;
+  }
+  const double e0 = energy_;
+  energy_ = hooks.energy(pos);
+  ++iteration_;
+  rec.iteration = iteration_;
+  rec.energy = energy_;
+  rec.seconds = since(start);
+  // A fixed-point iteration: stop when the vertices have settled (every
+  // move below 1e-9 of its local edge length twice in a row), or when no
+  // move keeps the simplices positive.
+  const double rel = std::abs(energy_ - e0) / std::max(std::abs(e0), 1e-300);
+  smallRelaxationMoves_ = largest < 1e-9 || rel < options_.tol ? smallRelaxationMoves_ + 1 : 0;
+  if (!accepted)
+    stopReason_ = StopReason::NoAscent;
+  else if (smallRelaxationMoves_ >= 2)
+    stopReason_ = StopReason::Tolerance;
+  converged_ = stopReason_ != StopReason::None;
   return rec;
 }
 

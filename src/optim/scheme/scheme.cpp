@@ -43,4 +43,26 @@ const char* stopReasonText(StopReason reason) {
   return "";
 }
 
+Energy parseEnergy(const std::string& name) {
+  if (name == "hyperbolic")
+    return Energy::Hyperbolic;
+  if (name == "odt")
+    return Energy::Odt;
+  if (name == "cvt")
+    return Energy::Cvt;
+  throw InputError("unknown energy '" + name + "' (expected hyperbolic, odt or cvt)");
+}
+
+const char* energyName(Energy energy) {
+  switch (energy) {
+  case Energy::Hyperbolic:
+    return "hyperbolic";
+  case Energy::Odt:
+    return "odt";
+  case Energy::Cvt:
+    return "cvt";
+  }
+  return "";
+}
+
 } // namespace vdt

@@ -12,12 +12,21 @@ enum class Scheme {
 
 Scheme parseScheme(const std::string& name); // "fast" | "thesis"; throws InputError
 
+// What the optimiser improves: the hyperbolic volume (by gradient ascent,
+// either scheme), or one of the classical relaxations it is compared with
+// (relaxation.h), which move every interior vertex towards its ODT or CVT
+// position at once, then flip.
+enum class Energy { Hyperbolic, Odt, Cvt };
+Energy parseEnergy(const std::string& name); // "hyperbolic" | "odt" | "cvt"; throws InputError
+const char* energyName(Energy energy);
+
 // The scheme's step when OptimizerOptions::step is 0: ε = 1e-3 mesh units
 // for the thesis scheme, a first trial step of 0.1 local edge lengths for fast.
 double defaultStep(Scheme scheme);
 
 struct OptimizerOptions {
-  Scheme scheme = Scheme::Fast;
+  Energy energy = Energy::Hyperbolic;
+  Scheme scheme = Scheme::Fast; // the hyperbolic energy's scheme
   // Thesis: the step ε in the mesh's units. Fast: the first trial step as a
   // fraction of each vertex's mean edge length. <= 0 picks defaultStep.
   double step = 0.0;

@@ -87,18 +87,26 @@ RunRequests runKeysPressed(const KeyMap& k) {
   return r;
 }
 
-bool drawSchemeOptions(Scheme& scheme, double& step, double& tol, bool& stepSchedule,
+bool drawSchemeOptions(Energy& energy, Scheme& scheme, double& step, double& tol, bool& stepSchedule,
                        const char* schemeTooltip, const SchemeOptionRects& rects) {
   bool send = false;
   const float labelW = optionLabelWidth();
-  // One energy is built; the combo says which, and what is not there yet.
-  int energy = 0;
-  const char* energies[] = {"hyperbolic volume"};
+  int which = static_cast<int>(energy);
+  const char* energies[] = {"hyperbolic volume", "ODT", "CVT (Lloyd)"};
   ImGui::SetNextItemWidth(-labelW);
-  ImGui::Combo("energy", &energy, energies, 1);
-  itemTooltip("Each simplex's energy is the volume of the ideal hyperbolic simplex over it\n"
-              "(Lobachevsky terms for triangles, the ideal 4-simplex volume for tets).\n"
-              "ODT and CVT are not built yet: `vdt optimize --energy odt|cvt` refuses them.");
+  if (ImGui::Combo("energy", &which, energies, 3)) {
+    energy = static_cast<Energy>(which);
+    send = true;
+  }
+  itemTooltip(
+      "hyperbolic volume: each simplex's energy is the volume of the ideal hyperbolic simplex over it "
+      "(Lobachevsky terms for triangles, the ideal 4-simplex volume for tets), raised by gradient "
+      "ascent.\nODT: each vertex moves to the area- (volume-) weighted mean of its simplices' "
+      "circumcentres (Chen and Xu).\nCVT: each vertex moves to the centroid of its Voronoi cell "
+      "(Lloyd).\nAll three keep the mesh Delaunay by flips; the energy shown is the hyperbolic one, "
+      "the yardstick they are compared by.");
+  if (energy != Energy::Hyperbolic)
+    ImGui::BeginDisabled(); // the scheme and its step are the hyperbolic energy's
   int index = scheme == Scheme::Thesis ? 1 : 0;
   const char* schemes[] = {"fast", "thesis"};
   ImGui::SetNextItemWidth(-labelW);
@@ -133,6 +141,9 @@ bool drawSchemeOptions(Scheme& scheme, double& step, double& tol, bool& stepSche
         "stops once eps is 1/1024 of its start.\nOff (the thesis' method), eps stays fixed and the run "
         "stops after 10 sweeps without a new highest energy.");
   }
+
+  if (energy != Energy::Hyperbolic)
+    ImGui::EndDisabled();
 
   int decade = int(std::lround(std::log10(tol > 0.0 ? tol : 1e-10)));
   ImGui::SetNextItemWidth(-labelW);

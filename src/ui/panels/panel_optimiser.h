@@ -61,8 +61,9 @@ struct SchemeOptionRects {
   ItemRect* stepSlider;
   ItemRect* tol;
 };
-// With the thesis scheme also the ε schedule's checkbox (stepSchedule).
-bool drawSchemeOptions(Scheme& scheme, double& step, double& tol, bool& stepSchedule,
+// The energy, then (hyperbolic) the scheme and its step, with the thesis
+// scheme the ε schedule's checkbox (stepSchedule), and the tolerance.
+bool drawSchemeOptions(Energy& energy, Scheme& scheme, double& step, double& tol, bool& stepSchedule,
                        const char* schemeTooltip, const SchemeOptionRects& rects);
 
 // The threads slider (0: all cores). True when a change is to be sent.
@@ -91,7 +92,7 @@ void drawOptimiserControls(const WorkerStatus& status, OptimiserPanelState<Optio
   ImGui::EndDisabled();
 
   auto& o = state.options;
-  bool send = drawSchemeOptions(o.scheme, o.step, o.tol, o.stepSchedule, schemeTooltip,
+  bool send = drawSchemeOptions(o.energy, o.scheme, o.step, o.tol, o.stepSchedule, schemeTooltip,
                                 {&state.schemeRect, &state.stepSliderRect, &state.tolRect});
   send |= drawThreadsOption(o.threads);
   if (send)

@@ -1,0 +1,183 @@
+#include "optim/energy/relaxation.h"
+
+#include "core/exact/predicates.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+
+namespace vdt {
+namespace {
+
+double cross2(const glm::dvec2& a, const glm::dvec2& b) {
+  return a.x * b.y - a.y * b.x;
+}
+
+// Signed area of (a, b, c), positive counter-clockwise.
+double area(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  return 0.5 * cross2(b - a, c - a);
+}
+
+// Signed volume in vdt's orientation: positive when orient3d(a, b, c, d) > 0,
+// i.e. det[a-d, b-d, c-d] / 6.
+double volume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+  return glm::dot(a - d, glm::cross(b - d, c - d)) / 6.0;
+}
+
+double sign(double x) {
+  return x > 0.0 ? 1.0 : x < 0.0 ? -1.0 : 0.0;
+}
+
+// Σ w·x / Σ w, or `fallback` when the weights sum to nothing.
+template <class Vec> struct WeightedMean {
+  Vec sum{0.0};
+  double weight = 0.0;
+  void add(double w, const Vec& x) {
+    sum += w * x;
+    weight += w;
+  }
+  Vec value(const Vec& fallback) const { return weight > 0.0 ? sum / weight : fallback; }
+};
+
+} // namespace
+
+glm::dvec2 circumcentre(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  const glm::dvec2 ba = b - a, ca = c - a;
+  const double d = 2.0 * cross2(ba, ca);
+  const double b2 = glm::dot(ba, ba), c2 = glm::dot(ca, ca);
+  return a + glm::dvec2(ca.y * b2 - ba.y * c2, ba.x * c2 - ca.x * b2) / d;
+}
+
+glm::dvec3 circumcentre(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 ba = b - a, ca = c - a, n = glm::cross(ba, ca);
+  return a + (glm::dot(ba, ba) * glm::cross(ca, n) + glm::dot(ca, ca) * glm::cross(n, ba)) / (2.0 * glm::dot(n, n));
+}
+
+glm::dvec3 circumcentre(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+  const glm::dvec3 ba = b - a, ca = c - a, da = d - a;
+  const double det = glm::dot(ba, glm::cross(ca, da));
+  return a + (glm::dot(ba, ba) * glm::cross(ca, da) + glm::dot(ca, ca) * glm::cross(da, ba) +
+              glm::dot(da, da) * glm::cross(ba, ca)) /
+                 (2.0 * det);
+}
+
+glm::dvec2 relaxationTarget2(Relaxation relaxation, const TriangleSoup& soup, std::span<const glm::dvec2> pos,
+                             std::uint32_t v) {
+  WeightedMean<glm::dvec2> mean;
+  const glm::dvec2 p = pos[v];
+  for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i) {
+    const auto& t = soup.tris[soup.incCorner[i] / 3];
+    const std::uint32_t k = soup.incCorner[i] % 3;
+    // The triangle from v, counter-clockwise: (v, a, b).
+    const glm::dvec2 a = pos[t[(k + 1) % 3]], b = pos[t[(k + 2) % 3]];
+    const glm::dvec2 c = circumcentre(p, a, b);
+    if (relaxation == Relaxation::Odt) {
+      mean.add(area(p, a, b), c);
+      continue;
+    }
+    // The Voronoi cell's two chambers in this triangle: (v, mid(va), c) and
+    // (v, c, mid(vb)), each signed as the chain it stands for.
+    const std::array<std::array<glm::dvec2, 2>, 2> chains{{{a, b}, {b, a}}};
+    for (const auto& [x, y] : chains) {
+      const glm::dvec2 m = 0.5 * (p + x);
+      const double w = area(p, m, c) * sign(area(p, x, y));
+      mean.add(w, (p + m + c) / 3.0);
+    }
+  }
+  return mean.value(p);
+}
+
+glm::dvec3 relaxationTarget3(Relaxation relaxation, const TetSoup& soup, std::span<const glm::dvec3> pos,
+                             std::uint32_t v) {
+  WeightedMean<glm::dvec3> mean;
+  const glm::dvec3 p = pos[v];
+  for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i) {
+    const auto& t = soup.tets[soup.incCorner[i] / 4];
+    const std::uint32_t k = soup.incCorner[i] % 4;
+    std::array<glm::dvec3, 3> o; // the other three vertices
+    for (std::uint32_t j = 0, n = 0; j < 4; ++j)
+      if (j != k)
+        o[n++] = pos[t[j]];
+    const glm::dvec3 q[4] = {pos[t[0]], pos[t[1]], pos[t[2]], pos[t[3]]};
+    const glm::dvec3 c = circumcentre(q[0], q[1], q[2], q[3]);
+    if (relaxation == Relaxation::Odt) {
+      mean.add(volume(q[0], q[1], q[2], q[3]), c);
+      continue;
+    }
+    // The six chambers v ⊂ edge (v, x) ⊂ face (v, x, y) ⊂ tet, each the tet
+    // (v, mid(vx), circumcentre(vxy), c) signed as (v, x, y, z).
+    for (int xi = 0; xi < 3; ++xi)
+      for (int yi = 0; yi < 3; ++yi) {
+        if (yi == xi)
+          continue;
+        const glm::dvec3 &x = o[xi], &y = o[yi], &z = o[3 - xi - yi];
+        const glm::dvec3 m = 0.5 * (p + x), f = circumcentre(p, x, y);
+        const double w = volume(p, m, f, c) * sign(volume(p, x, y, z));
+        mean.add(w, 0.25 * (p + m + f + c));
+      }
+  }
+  return mean.value(p);
+}
+
+namespace {
+
+// The damped move of dampedMove2/3 over simplices of N vertices; positive(s,
+// q) says whether simplex s is positive at positions q.
+template <std::size_t N, class Vec, class Simplices, class Positive>
+double dampedMove(const Simplices& simplices, std::vector<Vec>& pos, std::span<const std::uint32_t> interior,
+                  std::span<const Vec> target, Positive&& positive) {
+  const std::size_t n = pos.size();
+  std::vector<double> fraction(n, 0.0);
+  for (std::uint32_t v : interior)
+    fraction[v] = 1.0;
+  std::vector<Vec> trial = pos;
+  std::vector<std::size_t> slot(n, 0);
+  for (std::size_t i = 0; i < interior.size(); ++i)
+    slot[interior[i]] = i;
+  std::vector<char> halve(n, 0);
+  // Ends: after 20 halvings a vertex still in a bad simplex stops moving,
+  // and with every fraction 0 the mesh is the valid one it was.
+  for (int round = 0;; ++round) {
+    for (std::uint32_t v : interior)
+      trial[v] = pos[v] + fraction[v] * (target[slot[v]] - pos[v]);
+    bool all = true;
+    std::fill(halve.begin(), halve.end(), 0);
+    for (const auto& s : simplices) {
+      if (positive(s, trial))
+        continue;
+      all = false;
+      for (std::size_t k = 0; k < N; ++k)
+        halve[s[k]] = 1;
+    }
+    if (all)
+      break;
+    for (std::uint32_t v : interior)
+      if (halve[v])
+        fraction[v] = round >= 20 ? 0.0 : 0.5 * fraction[v];
+  }
+  double largest = 0.0;
+  for (std::uint32_t v : interior) {
+    largest = std::max(largest, glm::length(trial[v] - pos[v]));
+    pos[v] = trial[v];
+  }
+  return largest;
+}
+
+} // namespace
+
+double dampedMove2(const TriangleSoup& soup, std::vector<glm::dvec2>& pos, std::span<const std::uint32_t> interior,
+                   std::span<const glm::dvec2> target) {
+  return dampedMove<3>(soup.tris, pos, interior, target, [](const auto& t, const std::vector<glm::dvec2>& q) {
+    return predicates::orient2d(q[t[0]], q[t[1]], q[t[2]]) > 0;
+  });
+}
+
+double dampedMove3(const TetSoup& soup, std::vector<glm::dvec3>& pos, std::span<const std::uint32_t> interior,
+                   std::span<const glm::dvec3> target) {
+  return dampedMove<4>(soup.tets, pos, interior, target, [](const auto& t, const std::vector<glm::dvec3>& q) {
+    return predicates::orient3d(q[t[0]], q[t[1]], q[t[2]], q[t[3]]) > 0;
+  });
+}
+
+} // namespace vdt

@@ -1,0 +1,52 @@
+#pragma once
+// The two classical mesh relaxations the thesis' Chapter 2 compares with the
+// hyperbolic energy, as the position each moves an interior vertex to:
+//  - ODT (optimal Delaunay triangulation; Chen & Xu 2004, Alliez et al.
+//    2005): the average of the circumcentres of the vertex's incident
+//    simplices, weighted by their areas (volumes): the minimiser of the ODT
+//    energy for fixed connectivity;
+//  - CVT (centroidal Voronoi tessellation; Du, Faber & Gunzburger 1999): the
+//    centroid of the vertex's Voronoi cell (Lloyd's step).
+// The Voronoi cell is summed from its chambers: in each incident simplex,
+// for each chain vertex ⊂ edge (⊂ face) ⊂ simplex, the simplex spanned by
+// the vertex, the edge's midpoint, (the face's circumcentre,) and the
+// simplex's circumcentre, signed by the chain's orientation, so that an
+// obtuse simplex whose circumcentre lies outside it still adds up to the
+// cell of a Delaunay mesh. The cell is not clipped to the domain (a vertex
+// next to the boundary may see its cell reach past it; the optimiser's step
+// control keeps every simplex positive). Plain floating point: these are
+// targets, not decisions.
+#include "optim/energy/tet_soup.h"
+#include "optim/energy/triangle_soup.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <span>
+#include <vector>
+
+namespace vdt {
+
+enum class Relaxation { Odt, Cvt };
+
+// Where `relaxation` moves interior vertex v of the soup, from positions `pos`.
+glm::dvec2 relaxationTarget2(Relaxation relaxation, const TriangleSoup& soup, std::span<const glm::dvec2> pos,
+                             std::uint32_t v);
+glm::dvec3 relaxationTarget3(Relaxation relaxation, const TetSoup& soup, std::span<const glm::dvec3> pos,
+                             std::uint32_t v);
+
+// Moves each vertex interior[i] from pos towards target[i] by a fraction of
+// its own, 1 at first: every simplex the move leaves flat or inverted (exact
+// orient2d/orient3d) halves the fractions of its moving vertices, until no
+// simplex is (after 20 halvings such a vertex stays). One vertex near
+// the boundary cannot so hold back the whole mesh. Returns the largest move.
+double dampedMove2(const TriangleSoup& soup, std::vector<glm::dvec2>& pos, std::span<const std::uint32_t> interior,
+                   std::span<const glm::dvec2> target);
+double dampedMove3(const TetSoup& soup, std::vector<glm::dvec3>& pos, std::span<const std::uint32_t> interior,
+                   std::span<const glm::dvec3> target);
+
+// Circumcentres, in floating point (for the targets above and their tests).
+glm::dvec2 circumcentre(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c);
+glm::dvec3 circumcentre(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c); // of a triangle in space
+glm::dvec3 circumcentre(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
+
+} // namespace vdt
