@@ -227,11 +227,13 @@ TEST(Optimizer3Fast, ThreadCountDoesNotChangeTheResult) {
 }
 
 TEST(Optimizer3Fast, FewerBadTetsOnTheCube) {
-  // The target, on a small cube: the fraction of tets with a min
-  // dihedral angle below 10° falls by at least 70 %.
+  // The target for the pure ascent, on a small cube: the fraction of
+  // tets with a min dihedral angle below 10° falls by at least 70 %.
   TetComplex mesh = sceneComplex("cube", 1000, 1);
   const Quality3 before = evaluate3(mesh);
-  Optimizer3 opt(std::move(mesh), {});
+  Optimizer3Options pure;
+  pure.keepWorst = false;
+  Optimizer3 opt(std::move(mesh), pure);
   for (int k = 0; k < 200 && !opt.converged(); ++k)
     opt.iterate();
   const Quality3 after = evaluate3(opt.mesh());

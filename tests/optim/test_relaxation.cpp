@@ -108,7 +108,8 @@ TEST(Relaxation, CvtTargetIsTheVoronoiCellsCentroidAlsoWithObtuseTriangles) {
   for (const auto& t : s.tris) {
     const glm::dvec2 o = circumcentre(s.pos[t[0]], s.pos[t[1]], s.pos[t[2]]);
     obtuse = obtuse || predicates::orient2d(s.pos[t[1]], s.pos[t[2]], o) < 0 ||
-             predicates::orient2d(s.pos[t[0]], s.pos[t[1]], o) < 0 || predicates::orient2d(s.pos[t[2]], s.pos[t[0]], o) < 0;
+             predicates::orient2d(s.pos[t[0]], s.pos[t[1]], o) < 0 ||
+             predicates::orient2d(s.pos[t[2]], s.pos[t[0]], o) < 0;
   }
   ASSERT_TRUE(obtuse);
   const glm::dvec2 got = relaxationTarget2(Relaxation::Cvt, s, s.pos, 0);

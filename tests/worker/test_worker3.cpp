@@ -210,7 +210,7 @@ TEST(Worker3, VertexStepsNeedTheThesisScheme) {
 TEST(Worker3, EveryPublishedSnapshotIsValid) {
   OptimizationWorker3 w(cubeMesh(600, 4, "cube-shell"));
   w.step(6);
-  int seen = -1, checked = 0;
+  int seen = -1, checked = 0, bumps = 0;
   std::uint64_t lastPositions = 0;
   ASSERT_TRUE(waitFor(
       [&] {
@@ -218,8 +218,11 @@ TEST(Worker3, EveryPublishedSnapshotIsValid) {
         if (s && s->iteration != seen) {
           EXPECT_GT(s->iteration, seen) << "iterations only go forward without a reset";
           EXPECT_TRUE(validSnapshot(*s));
+          // Moved vertices bump the version; an iteration the never-worse
+          // rule undid moved none.
           if (s->iteration > 0) {
-            EXPECT_GT(s->positionsVersion, lastPositions) << "moved vertices bump the version";
+            EXPECT_GE(s->positionsVersion, lastPositions);
+            bumps += s->positionsVersion > lastPositions ? 1 : 0;
           }
           lastPositions = s->positionsVersion;
           seen = s->iteration;
@@ -229,6 +232,7 @@ TEST(Worker3, EveryPublishedSnapshotIsValid) {
       },
       60s));
   EXPECT_GE(checked, 2);
+  EXPECT_GT(bumps, 0) << "moved vertices bump the version";
   EXPECT_GT(w.latest()->energy, w.status().initial.energy) << "the optimiser raises the energy";
 }
 

@@ -99,6 +99,9 @@ int runCli(int argc, char** argv) {
                    "Thesis: step ε in mesh units (default 1e-3). Fast: first trial step as a fraction of the "
                    "local edge length (default 0.1)")
       ->check(CLI::PositiveNumber);
+  optimize->add_flag("--allow-worse", opt.allowWorse,
+                     "Fast scheme: the pure ascent, which may leave the worst element worse than the input's "
+                     "(by default no iteration does)");
   optimize->add_flag(
       "--step-schedule", opt.stepSchedule,
       "Thesis scheme: halve eps after a sweep without a new highest energy; stop at 1/1024 of it");

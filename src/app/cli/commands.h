@@ -15,6 +15,7 @@ struct OptimizeOptions {
   std::string scheme = "fast";
   double step = 0.0;         // 0: the scheme's default
   bool stepSchedule = false; // thesis: halve ε when the energy stalls
+  bool allowWorse = false;   // fast: drop the never-worse rule (the pure method)
   int iters = 1000;
   double tol = 1e-10;
   int threads = 0;

@@ -41,6 +41,7 @@ nlohmann::json runStats(const RunReport& run, const OptimizeOptions& opts, nlohm
       {"stop_reason", run.stopReason},
       {"scheme", opts.scheme},
       {"step_schedule", opts.stepSchedule},
+      {"keep_worst", !opts.allowWorse},
       {"final_step", run.finalStep},
       {"energy", opts.energy},
       {"scene", run.scene},

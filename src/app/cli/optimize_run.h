@@ -26,6 +26,7 @@ template <class Options> Options optimizerOptions(const OptimizeOptions& opts) {
   o.scheme = parseScheme(opts.scheme);
   o.step = opts.step;
   o.stepSchedule = opts.stepSchedule;
+  o.keepWorst = !opts.allowWorse;
   o.tol = opts.tol;
   o.threads = opts.threads;
   return o;

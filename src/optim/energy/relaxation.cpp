@@ -51,7 +51,8 @@ glm::dvec2 circumcentre(const glm::dvec2& a, const glm::dvec2& b, const glm::dve
 
 glm::dvec3 circumcentre(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   const glm::dvec3 ba = b - a, ca = c - a, n = glm::cross(ba, ca);
-  return a + (glm::dot(ba, ba) * glm::cross(ca, n) + glm::dot(ca, ca) * glm::cross(n, ba)) / (2.0 * glm::dot(n, n));
+  return a + (glm::dot(ba, ba) * glm::cross(ca, n) + glm::dot(ca, ca) * glm::cross(n, ba)) /
+                 (2.0 * glm::dot(n, n));
 }
 
 glm::dvec3 circumcentre(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
@@ -166,8 +167,8 @@ double dampedMove(const Simplices& simplices, std::vector<Vec>& pos, std::span<c
 
 } // namespace
 
-double dampedMove2(const TriangleSoup& soup, std::vector<glm::dvec2>& pos, std::span<const std::uint32_t> interior,
-                   std::span<const glm::dvec2> target) {
+double dampedMove2(const TriangleSoup& soup, std::vector<glm::dvec2>& pos,
+                   std::span<const std::uint32_t> interior, std::span<const glm::dvec2> target) {
   return dampedMove<3>(soup.tris, pos, interior, target, [](const auto& t, const std::vector<glm::dvec2>& q) {
     return predicates::orient2d(q[t[0]], q[t[1]], q[t[2]]) > 0;
   });

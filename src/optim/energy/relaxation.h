@@ -39,14 +39,15 @@ glm::dvec3 relaxationTarget3(Relaxation relaxation, const TetSoup& soup, std::sp
 // orient2d/orient3d) halves the fractions of its moving vertices, until no
 // simplex is (after 20 halvings such a vertex stays). One vertex near
 // the boundary cannot so hold back the whole mesh. Returns the largest move.
-double dampedMove2(const TriangleSoup& soup, std::vector<glm::dvec2>& pos, std::span<const std::uint32_t> interior,
-                   std::span<const glm::dvec2> target);
+double dampedMove2(const TriangleSoup& soup, std::vector<glm::dvec2>& pos,
+                   std::span<const std::uint32_t> interior, std::span<const glm::dvec2> target);
 double dampedMove3(const TetSoup& soup, std::vector<glm::dvec3>& pos, std::span<const std::uint32_t> interior,
                    std::span<const glm::dvec3> target);
 
 // Circumcentres, in floating point (for the targets above and their tests).
 glm::dvec2 circumcentre(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c);
-glm::dvec3 circumcentre(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c); // of a triangle in space
+glm::dvec3 circumcentre(const glm::dvec3& a, const glm::dvec3& b,
+                        const glm::dvec3& c); // of a triangle in space
 glm::dvec3 circumcentre(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
 
 } // namespace vdt

@@ -45,16 +45,25 @@ public:
   // the displacement cap; pos: all positions now; trial: scratch of pos's
   // size, left holding the accepted positions when accepted. firstStep: the
   // plain gradient step's largest move, as a fraction of h. positive(trial),
-  // energy(trial) and cancelled() are the caller's.
-  template <class Positive, class Energy, class Cancelled>
+  // energy(trial) and cancelled() are the caller's; belowFloor(trial, out)
+  // lists in `out` the vertices of elements the trial leaves worse than the
+  // never-worse floor (quality_floor.h): those vertices are held where they
+  // are for this move and the trial is made again at the same length, so
+  // one bad element holds back its own vertices, not the whole mesh.
+  template <class Positive, class BelowFloor, class Energy, class Cancelled>
   AscentStep<Vec> move(double e0, std::span<const std::uint32_t> interior, const std::vector<Vec>& g,
                        const std::vector<double>& h, const std::vector<double>& reach,
                        const std::vector<Vec>& pos, std::vector<Vec>& trial, double firstStep,
-                       Positive&& positive, Energy&& energy, Cancelled&& cancelled) {
+                       Positive&& positive, BelowFloor&& belowFloor, Energy&& energy, Cancelled&& cancelled) {
     using Clock = std::chrono::steady_clock;
     AscentStep<Vec> out;
     out.energy = e0;
     const std::size_t m = interior.size();
+    std::vector<std::int64_t> slot(pos.size(), -1); // interior index of each vertex
+    for (std::size_t i = 0; i < m; ++i)
+      slot[interior[i]] = static_cast<std::int64_t>(i);
+    std::vector<char> held(m, 0);
+    std::vector<std::uint32_t> bad;
     // f = −E is minimised, as in the textbook L-BFGS.
     std::vector<Vec> gf(m);
     for (std::size_t i = 0; i < m; ++i)
@@ -104,7 +113,7 @@ public:
         ++out.trials;
         double stepSlope = 0.0;
         for (std::size_t i = 0; i < m; ++i) {
-          Vec si = alpha * p[i];
+          Vec si = held[i] ? Vec(0.0) : alpha * p[i];
           const double len = glm::length(si);
           if (len > reach[i])
             si *= reach[i] / len;
@@ -114,6 +123,21 @@ public:
         }
         if (!positive(trial))
           continue;
+        bad.clear();
+        belowFloor(trial, bad);
+        bool newlyHeld = false;
+        for (std::uint32_t v : bad)
+          if (slot[v] >= 0 && !held[static_cast<std::size_t>(slot[v])]) {
+            held[static_cast<std::size_t>(slot[v])] = 1;
+            newlyHeld = true;
+          }
+        if (newlyHeld) { // again at this length without them (ends: m vertices at most)
+          alpha *= 2.0;
+          --t;
+          continue;
+        }
+        // Every vertex listed is held or fixed now: their elements are as
+        // they were, at or above the floor.
         const auto te = Clock::now();
         const double e = energy(trial);
         out.energySeconds += std::chrono::duration<double>(Clock::now() - te).count();
@@ -164,6 +188,8 @@ private:
 //   double energyGradient(std::vector<Vec>& grad)  E and ∇E (all vertices) now
 //   double energy(const std::vector<Vec>& pos)     E at trial positions
 //   bool positive(const std::vector<Vec>& pos)     no simplex inverted (exact)
+//   void belowFloor(const std::vector<Vec>& pos, std::vector<std::uint32_t>& out)
+//                                                  vertices of elements below the never-worse floor
 //   void scales(std::vector<double>& h, std::vector<double>& reach)  per interior vertex
 //   std::vector<Vec>& positions()                  all vertices' positions now
 //   bool repair(Record& rec)                       after positions() took the step: write it back,
@@ -198,6 +224,7 @@ Record fastIteration(FastAscent<Vec>& ascent, Mesh& mesh, std::span<const std::u
   const AscentStep<Vec> step = ascent.move(
       e0, interior, g, h, reach, mesh.positions(), trial, firstStep,
       [&](const std::vector<Vec>& q) { return mesh.positive(q); },
+      [&](const std::vector<Vec>& q, std::vector<std::uint32_t>& out) { mesh.belowFloor(q, out); },
       [&](const std::vector<Vec>& q) { return mesh.energy(q); }, [&] { return mesh.cancelled(); });
   rec.lineSearchTrials = step.trials;
   rec.secondsMove = since(tick) - step.energySeconds;

@@ -22,7 +22,10 @@ Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options) : OptimizerBase(st
   for (std::uint32_t v = 0; v < soup_.numVertices(); ++v)
     if (!soup_.fixed[v])
       interior_.push_back(v);
-  arena_->execute([&] { energy_ = MeshEnergy2::energy(soup_, soup_.pos, ws_); });
+  arena_->execute([&] {
+    energy_ = MeshEnergy2::energy(soup_, soup_.pos, ws_);
+    floor_ = QualityFloor2::of(soup_, soup_.pos);
+  });
 }
 
 void Optimizer2::checkMesh(const Mesh2& mesh) {
@@ -72,6 +75,12 @@ struct Optimizer2::FastHooks {
   }
   double energy(const std::vector<glm::dvec2>& q) { return MeshEnergy2::energy(o.soup_, q, o.ws_); }
   bool positive(const std::vector<glm::dvec2>& q) { return MeshEnergy2::allPositive(o.soup_, q, o.cancel_); }
+  // The never-worse rule: every angle at or above the input's smallest (the
+  // flips after a step cannot lower it: quality_floor.h).
+  void belowFloor(const std::vector<glm::dvec2>& q, std::vector<std::uint32_t>& out) {
+    if (o.options_.keepWorst)
+      o.floor_.violators(o.soup_, q, out);
+  }
   void scales(std::vector<double>& h, std::vector<double>& reach) {
     std::vector<double> hv, rv;
     o.localScales(hv, rv);

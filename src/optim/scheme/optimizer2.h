@@ -8,6 +8,7 @@
 #include "optim/energy/mesh_energy2.h"
 #include "optim/energy/triangle_soup.h"
 #include "optim/scheme/optimizer_base.h"
+#include "optim/scheme/quality_floor.h"
 
 #include <atomic>
 #include <vector>
@@ -38,6 +39,7 @@ private:
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
 
   TriangleSoup soup_;
+  QualityFloor2 floor_; // the input's worst element (options().keepWorst)
 };
 
 } // namespace vdt

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <optional>
 #include <string>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -25,7 +26,10 @@ Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options) : OptimizerBa
   for (VertexId v = 0; v < mesh_.vertexCount(); ++v)
     if (!mesh_.isFixed(v) && mesh_.vertexTet(v) != kNoTet)
       interior_.push_back(v);
-  arena_->execute([&] { energy_ = MeshEnergy3::energy(soup_, pos_, ws_); });
+  arena_->execute([&] {
+    energy_ = MeshEnergy3::energy(soup_, pos_, ws_);
+    floor_ = QualityFloor3::of(soup_, pos_);
+  });
 }
 
 void Optimizer3::checkMesh(const TetComplex& mesh) {
@@ -117,7 +121,16 @@ struct Optimizer3::FastHooks {
     return MeshEnergy3::energyGradient(o.soup_, o.pos_, o.ws_, grad);
   }
   double energy(const std::vector<glm::dvec3>& q) { return MeshEnergy3::energy(o.soup_, q, o.ws_); }
+  bool keepWorst() const { return o.options_.keepWorst && o.options_.energy == Energy::Hyperbolic; }
   bool positive(const std::vector<glm::dvec3>& q) { return MeshEnergy3::allPositive(o.soup_, q, o.cancel_); }
+  // The never-worse rule for the moves: every dihedral angle within the
+  // input's extremes (quality_floor.h). The flips after them are not held
+  // to it yet (a 3D flip can make a sliver).
+  void belowFloor(const std::vector<glm::dvec3>& q, std::vector<std::uint32_t>& out) {
+    if (!keepWorst())
+      return;
+    o.floor_.violators(o.soup_, q, out);
+  }
   void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
   std::vector<glm::dvec3>& positions() { return o.pos_; }
   bool repair(IterationRecord3& rec) {

@@ -10,10 +10,12 @@
 #include "optim/energy/mesh_energy3.h"
 #include "optim/energy/tet_soup.h"
 #include "optim/scheme/optimizer_base.h"
+#include "optim/scheme/quality_floor.h"
 
 #include <atomic>
 #include <memory>
 #include <tbb/task_arena.h>
+#include <utility>
 #include <vector>
 
 namespace vdt {
@@ -60,6 +62,7 @@ private:
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
 
   TetSoup soup_;
+  QualityFloor3 floor_;         // the input's worst element (options().keepWorst)
   std::vector<glm::dvec3> pos_; // the complex's points, mirrored for the line search's trial copies
   RepairCounts3 counts_;
   std::vector<TetId> thesisStar_; // thesis: scratch for a vertex's star

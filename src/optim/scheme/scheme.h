@@ -36,6 +36,10 @@ struct OptimizerOptions {
   // energy, and stop once ε is kThesisStepFloor of its start. Off, ε stays
   // fixed (the thesis' method) and the sweep stops by its stall rule.
   bool stepSchedule = false;
+  // Fast scheme: the never-worse rule of quality_floor.h (no iteration leaves
+  // the worst element worse than the input's). Off, the ascent is the pure
+  // method, which may buy energy with one flat element.
+  bool keepWorst = true;
   bool operator==(const OptimizerOptions&) const = default;
 };
 

@@ -1,0 +1,152 @@
+#include "optim/scheme/quality_floor.h"
+
+#include "core/tet/tet_numbering.h"
+
+#include <glm/geometric.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <functional>
+
+namespace vdt {
+namespace {
+
+constexpr std::size_t kGrain = 4096;
+
+// The cosines of a triangle's three angles (the largest is its smallest angle's).
+double largestAngleCosine(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  auto cosAt = [](const glm::dvec2& p, const glm::dvec2& q, const glm::dvec2& r) {
+    const glm::dvec2 u = q - p, v = r - p;
+    return glm::dot(u, v) / std::sqrt(glm::dot(u, u) * glm::dot(v, v));
+  };
+  return std::max({cosAt(a, b, c), cosAt(b, c, a), cosAt(c, a, b)});
+}
+
+// The cosines of a tet's dihedral angles, smallest and largest. The angle at
+// edge k lies between the faces kEdgeFace[k], whose outward normals n make
+// cos θ = -n_i·n_j / (|n_i| |n_j|).
+std::array<double, 2> dihedralCosineRange(const std::array<glm::dvec3, 4>& p) {
+  std::array<glm::dvec3, 4> n;
+  for (int i = 0; i < 4; ++i) {
+    const auto& f = kFaceVertex[i];
+    n[static_cast<std::size_t>(i)] = glm::cross(p[static_cast<std::size_t>(f[1])] - p[static_cast<std::size_t>(f[0])],
+                                                p[static_cast<std::size_t>(f[2])] - p[static_cast<std::size_t>(f[0])]);
+  }
+  double lo = 1.0, hi = -1.0;
+  for (const auto& e : kEdgeFace) {
+    const glm::dvec3 &u = n[static_cast<std::size_t>(e[0])], &v = n[static_cast<std::size_t>(e[1])];
+    const double c = -glm::dot(u, v) / std::sqrt(glm::dot(u, u) * glm::dot(v, v));
+    lo = std::min(lo, c);
+    hi = std::max(hi, c);
+  }
+  return {lo, hi};
+}
+
+std::array<glm::dvec3, 4> corners(const std::array<std::uint32_t, 4>& t, std::span<const glm::dvec3> pos) {
+  return {pos[t[0]], pos[t[1]], pos[t[2]], pos[t[3]]};
+}
+
+// Reduces f(element) over [0, n) with `combine`, in parallel.
+template <class T, class F, class Combine> T reduce(std::size_t n, T init, F&& f, Combine&& combine) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, kGrain), init,
+      [&](const tbb::blocked_range<std::size_t>& r, T acc) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i)
+          acc = combine(acc, f(i));
+        return acc;
+      },
+      combine);
+}
+
+// Appends the vertices of the elements failing ok(e), in element order; in
+// parallel (a line search asks once per trial).
+template <std::size_t N, class Elements, class Ok>
+void collectViolators(const Elements& elements, Ok&& ok, std::vector<std::uint32_t>& out) {
+  using List = std::vector<std::uint32_t>;
+  const List found = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, elements.size(), kGrain), List{},
+      [&](const tbb::blocked_range<std::size_t>& r, List acc) {
+        for (std::size_t e = r.begin(); e != r.end(); ++e)
+          if (!ok(e))
+            acc.insert(acc.end(), elements[e].begin(), elements[e].end());
+        return acc;
+      },
+      [](List a, const List& b) {
+        a.insert(a.end(), b.begin(), b.end());
+        return a;
+      });
+  out.insert(out.end(), found.begin(), found.end());
+}
+
+} // namespace
+
+QualityFloor2 QualityFloor2::of(const TriangleSoup& soup, std::span<const glm::dvec2> pos) {
+  QualityFloor2 floor;
+  floor.cosMinAngle = reduce(
+      soup.tris.size(), -1.0,
+      [&](std::size_t t) {
+        const auto& v = soup.tris[t];
+        return largestAngleCosine(pos[v[0]], pos[v[1]], pos[v[2]]);
+      },
+      [](double a, double b) { return std::max(a, b); });
+  return floor;
+}
+
+bool QualityFloor2::holds(const TriangleSoup& soup, std::span<const glm::dvec2> pos) const {
+  return reduce(
+      soup.tris.size(), true,
+      [&](std::size_t t) {
+        const auto& v = soup.tris[t];
+        return largestAngleCosine(pos[v[0]], pos[v[1]], pos[v[2]]) <= cosMinAngle;
+      },
+      [](bool a, bool b) { return a && b; });
+}
+
+QualityFloor3 QualityFloor3::of(const TetSoup& soup, std::span<const glm::dvec3> pos) {
+  const auto range = reduce(
+      soup.tets.size(), std::array<double, 2>{1.0, -1.0},
+      [&](std::size_t t) { return dihedralCosineRange(corners(soup.tets[t], pos)); },
+      [](const std::array<double, 2>& a, const std::array<double, 2>& b) {
+        return std::array<double, 2>{std::min(a[0], b[0]), std::max(a[1], b[1])};
+      });
+  // The largest cosine belongs to the smallest angle.
+  return {range[1], range[0]};
+}
+
+bool QualityFloor3::holds(const TetSoup& soup, std::span<const glm::dvec3> pos) const {
+  return reduce(
+      soup.tets.size(), true,
+      [&](std::size_t t) {
+        const auto c = dihedralCosineRange(corners(soup.tets[t], pos));
+        return c[1] <= cosMinDihedral && c[0] >= cosMaxDihedral;
+      },
+      [](bool a, bool b) { return a && b; });
+}
+
+void QualityFloor2::violators(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
+                              std::vector<std::uint32_t>& out) const {
+  collectViolators<3>(
+      soup.tris,
+      [&](std::size_t t) {
+        const auto& v = soup.tris[t];
+        return largestAngleCosine(pos[v[0]], pos[v[1]], pos[v[2]]) <= cosMinAngle;
+      },
+      out);
+}
+
+void QualityFloor3::violators(const TetSoup& soup, std::span<const glm::dvec3> pos,
+                              std::vector<std::uint32_t>& out) const {
+  collectViolators<4>(
+      soup.tets,
+      [&](std::size_t t) {
+        const auto c = dihedralCosineRange(corners(soup.tets[t], pos));
+        return c[1] <= cosMinDihedral && c[0] >= cosMaxDihedral;
+      },
+      out);
+}
+
+} // namespace vdt

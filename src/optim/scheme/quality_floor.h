@@ -1,0 +1,45 @@
+#pragma once
+// The fast scheme's never-worse rule: no iteration may leave the worst
+// element worse than the input's. In 2D the worst element is the smallest
+// angle; in 3D the smallest and the largest dihedral angle. The floor is
+// read off the mesh the optimiser starts from. Cosines are compared, not
+// angles (no acos in the line search): an angle θ is at least the floor φ
+// when cos θ <= cos φ.
+//
+// In the line search an element a trial step would leave below the floor
+// holds its vertices where they are (fast_ascent.h). That is the whole rule
+// in 2D: a Lawson flip never lowers the smaller of the two triangles'
+// minimum angles (the Delaunay diagonal of four points maximises it), so the
+// flips after a step keep it. In 3D a flip can make a sliver the moves never
+// did: there the rule covers the moves only, not yet the flips.
+#include "optim/energy/tet_soup.h"
+#include "optim/energy/triangle_soup.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace vdt {
+
+struct QualityFloor2 {
+  double cosMinAngle = 1.0; // the input's smallest angle, as its cosine
+  static QualityFloor2 of(const TriangleSoup& soup, std::span<const glm::dvec2> pos);
+  // Every triangle's angles at or above the floor at positions pos.
+  bool holds(const TriangleSoup& soup, std::span<const glm::dvec2> pos) const;
+  // Appends the vertices of the triangles below it (in triangle order).
+  void violators(const TriangleSoup& soup, std::span<const glm::dvec2> pos, std::vector<std::uint32_t>& out) const;
+};
+
+struct QualityFloor3 {
+  double cosMinDihedral = 1.0;  // the input's smallest dihedral angle, as its cosine
+  double cosMaxDihedral = -1.0; // and its largest
+  static QualityFloor3 of(const TetSoup& soup, std::span<const glm::dvec3> pos);
+  // Every tet's dihedral angles within [min, max] at positions pos.
+  bool holds(const TetSoup& soup, std::span<const glm::dvec3> pos) const;
+  // Appends the vertices of the tets outside it (in tet order).
+  void violators(const TetSoup& soup, std::span<const glm::dvec3> pos, std::vector<std::uint32_t>& out) const;
+};
+
+} // namespace vdt
