@@ -5,7 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v clang-format > /dev/null || { echo "check_format: clang-format is not installed" >&2; exit 1; }
-mapfile -t files < <(git ls-files '*.h' '*.cpp')
+# Tracked and new (untracked, not ignored) files alike: a file added in this
+# change is checked before its first commit.
+mapfile -t files < <(git ls-files --cached --others --exclude-standard '*.h' '*.cpp')
 if [[ "${1:-}" == --fix ]]; then
   clang-format --style=file -i "${files[@]}"
   exit 0

@@ -450,3 +450,50 @@ TEST(Worker2, AnIdleWorkerSleeps) {
 
 } // namespace
 } // namespace vdt
+
+namespace vdt {
+namespace {
+
+// A vertex dragged by hand (the window's Shift+drag): it goes where it was
+// dragged when its triangles allow, the flips around it are published with
+// the step, the energy shown is the new mesh's, and the mesh stays valid
+// and Delaunay; a drag past its neighbours stops short of them.
+TEST(Worker2, ADraggedVertexMovesFlipsAndUpdatesTheEnergy) {
+  const Mesh2 mesh = sceneMesh("disk", 300, 2);
+  OptimizationWorker2 worker(mesh);
+  ASSERT_TRUE(waitIdleAt(worker, 0));
+  std::uint32_t v = 0;
+  while (mesh.is_boundary(Mesh2::VertexHandle(static_cast<int>(v))))
+    ++v;
+  const glm::dvec2 from = pos2(mesh, Mesh2::VertexHandle(static_cast<int>(v)));
+  const double e0 = worker.latest()->energy;
+  // A small drag: all the way.
+  worker.dragVertex(v, from + glm::dvec2(0.004, -0.003));
+  ASSERT_TRUE(waitUntil([&] { return worker.status().idle && worker.latest()->vertexStep.vertex == v; }));
+  SnapshotPtr2 s = worker.latest();
+  EXPECT_TRUE(s->vertexStep.moved);
+  EXPECT_EQ(s->positions[v], from + glm::dvec2(0.004, -0.003));
+  EXPECT_NE(s->energy, e0);
+  EXPECT_EQ(s->energy, s->vertexStep.energy);
+  EXPECT_EQ(s->iteration, 0) << "a drag is no iteration";
+  // A long drag, across the disk: stopped short, never inverted.
+  worker.dragVertex(v, -from * 3.0);
+  ASSERT_TRUE(
+      waitUntil([&] { return worker.status().idle && worker.latest()->positions[v] != s->positions[v]; }));
+  s = worker.latest();
+  EXPECT_TRUE(s->vertexStep.moved);
+  EXPECT_NE(s->positions[v], -from * 3.0);
+  EXPECT_GT(s->vertexStep.repair.flips, 0u) << "a long drag flips edges on its way";
+  Mesh2 shown; // the published state as a mesh, to check it
+  std::vector<Mesh2::VertexHandle> h;
+  for (const glm::dvec2& p : s->positions)
+    h.push_back(shown.add_vertex({p.x, p.y, 0.0}));
+  for (const auto& t : s->triangles)
+    shown.add_face(h[t[0]], h[t[1]], h[t[2]]);
+  const Quality2 q = evaluate2(shown);
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_TRUE(q.delaunay);
+}
+
+} // namespace
+} // namespace vdt

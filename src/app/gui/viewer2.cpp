@@ -47,6 +47,8 @@ public:
   Viewer2(GLFWwindow* window, const ViewerOptions& options) : ViewerShell(window, options, 2, "triangle") {}
 
 private:
+  int dragged_ = -1;         // the vertex under a Shift+drag, or -1
+  glm::dvec2 lastDrag_{0.0}; // where it was last sent
   friend ViewerShell;
 
   static void defaultScene(SceneOptions& scene) {
@@ -113,6 +115,37 @@ private:
     return (at - glm::dvec2(area.min.x, area.min.y)) * contentScale();
   }
   bool dragButton(int button) const { return button == 0; }
+  // Shift + left press within 8 pixels of an interior vertex takes it: while
+  // the button is down the worker moves it to the pointer (re-Delaunayed as
+  // it goes, its flips lit, the energy updated); release lets go, and the
+  // optimiser goes on from there when played.
+  bool dragsVertex(const glm::dvec2& at) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const render::PixelRect r = meshRect(1.0);
+    const glm::dvec2 p = view_.pixelToMesh(cursorPixel(at), int(r.width), int(r.height));
+    if (dragged_ >= 0) {
+      if (!ImGui::IsMouseDown(0)) {
+        dragged_ = -1;
+        return true;
+      }
+      if (p != lastDrag_)
+        worker_.dragVertex(static_cast<std::uint32_t>(dragged_), p);
+      lastDrag_ = p;
+      return true;
+    }
+    if (!io.KeyShift || !ImGui::IsMouseClicked(0) || io.WantCaptureMouse || !cursorInMeshArea())
+      return false;
+    const Snapshot2& s = *snapshot_;
+    const double reach = 8.0 * contentScale() / view_.pixelsPerUnit;
+    double best = reach;
+    for (std::size_t v = 0; v < s.positions.size(); ++v)
+      if (!s.fixed[v] && glm::length(s.positions[v] - p) < best) {
+        best = glm::length(s.positions[v] - p);
+        dragged_ = static_cast<int>(v);
+      }
+    lastDrag_ = p;
+    return dragged_ >= 0;
+  }
   void drag(int, const glm::dvec2& moved) { view_.panPixels(moved * contentScale()); }
   void click(const glm::dvec2& at) {
     const render::PixelRect r = meshRect(1.0);

@@ -136,6 +136,7 @@ private:
     renderer_.draw(view_, style(scale), w, h);
   }
 
+  bool dragsVertex(const glm::dvec2&) { return false; } // dragging a vertex is 2D only for now
   bool dragButton(int) const { return true; }
   void drag(int button, const glm::dvec2& moved) {
     if (button == 0)

@@ -12,6 +12,7 @@
 // WindowSession's drawMesh:
 //   static void defaultScene(SceneOptions&)    the scene when none is given
 //   static auto loadScene(const SceneOptions&) the dimension's SceneMesh
+//   bool dragsVertex(glm::dvec2 at)            a vertex drag under way or begun here
 //   void drawPanels()                          the panels of this frame (into panels_, commands_)
 //   void drawOverlays()                        marks over the mesh (selection, arrows, vertex step)
 //   void uploadState()                         hands the renderer this frame's snapshot
@@ -109,6 +110,8 @@ protected:
       return;
     }
     const glm::dvec2 at(double(io.MousePos.x), double(io.MousePos.y));
+    if (self().dragsVertex(at)) // Shift+drag on a vertex (2D)
+      return;
     if (gesture_.active()) {
       const int button = gesture_.button();
       const ui::PointerGesture::Step step = gesture_.update(at, ImGui::IsMouseDown(button));

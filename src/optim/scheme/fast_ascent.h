@@ -166,6 +166,14 @@ public:
     return out;
   }
 
+  // Forgets the curvature history and the convergence count: the positions
+  // changed by other means (a vertex dragged by hand).
+  void reset() {
+    memory_.clear();
+    haveLastStep_ = false;
+    smallChanges_ = 0;
+  }
+
   // Convergence after an iteration from e0 to e1: no ascent step, or two
   // relative changes below tol in a row (one can come from a short
   // line-search step).

@@ -137,6 +137,20 @@ void Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord2& rec, Step*
   if (!(len > 0.0))
     return;
   const glm::dvec2 moved = old + (thesisStep_ / len) * g;
+  rec.secondsMove += since(tick);
+  Step scratch;
+  if (!moveVertexTo(vi, moved, rec, step ? *step : scratch)) {
+    ++rec.rejectedMoves;
+    return;
+  }
+  rec.maxDisplacement = std::max(rec.maxDisplacement, thesisStep_);
+}
+
+bool Optimizer2::moveVertexTo(std::uint32_t vi, const glm::dvec2& moved, IterationRecord2& rec, Step& step) {
+  const Mesh2::VertexHandle v(static_cast<int>(vi));
+  auto tick = Clock::now();
+  step.vertex = vi;
+  step.from = step.to = pos2(mesh_, v);
   // The thesis moves unconditionally; a move that would invert a triangle
   // is skipped here so the mesh stays valid (counted in rejectedMoves).
   bool ok = true;
@@ -149,12 +163,9 @@ void Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord2& rec, Step*
       ok = false;
   }
   rec.secondsMove += since(tick);
-  if (!ok) {
-    ++rec.rejectedMoves;
-    return;
-  }
+  if (!ok)
+    return false;
   mesh_.set_point(v, {moved.x, moved.y, 0.0});
-  rec.maxDisplacement = std::max(rec.maxDisplacement, thesisStep_);
 
   tick = Clock::now();
   std::vector<Mesh2::EdgeHandle> seeds;
@@ -165,12 +176,19 @@ void Optimizer2::moveVertexThesis(std::uint32_t vi, IterationRecord2& rec, Step*
   rec.flips += flips.flips;
   rec.flippedEdges.insert(rec.flippedEdges.end(), flips.flippedEdges.begin(), flips.flippedEdges.end());
   rec.secondsRepair += since(tick);
-  if (step) {
-    step->to = moved;
-    step->moved = true;
-    step->repair.flips = flips.flips;
-    step->repair.flippedEdges = std::move(flips.flippedEdges);
-  }
+  step.to = moved;
+  step.moved = true;
+  step.repair.flips = flips.flips;
+  step.repair.flippedEdges = std::move(flips.flippedEdges);
+  return true;
+}
+
+bool Optimizer2::isInterior(std::uint32_t v) const {
+  return v < soup_.numVertices() && !soup_.fixed[v];
+}
+
+glm::dvec2 Optimizer2::vertexPosition(std::uint32_t v) const {
+  return pos2(mesh_, Mesh2::VertexHandle(static_cast<int>(v)));
 }
 
 void Optimizer2::relaxationTargets(Relaxation relaxation, std::vector<glm::dvec2>& target) const {

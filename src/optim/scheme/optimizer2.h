@@ -31,6 +31,10 @@ private:
   struct FastHooks;
   FastHooks fastHooks();
   void moveVertexThesis(std::uint32_t vertex, IterationRecord2& rec, Step* step);
+  // Vertex v to `to` if its triangles stay positive, then the flips around it.
+  bool moveVertexTo(std::uint32_t v, const glm::dvec2& to, IterationRecord2& rec, Step& step);
+  bool isInterior(std::uint32_t v) const;
+  glm::dvec2 vertexPosition(std::uint32_t v) const;
   double sweepEnergy();
   void relaxationTargets(Relaxation relaxation, std::vector<glm::dvec2>& target) const;
   void dampedMove(const std::vector<glm::dvec2>& target) { dampedMove2(soup_, soup_.pos, interior_, target); }

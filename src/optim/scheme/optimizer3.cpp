@@ -182,6 +182,22 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, Step* step)
     return;
   const glm::dvec3 old = mesh_.point(v);
   const glm::dvec3 moved = old + (thesisStep_ / len) * g;
+  rec.secondsMove += since(tick);
+  Step scratch;
+  if (!moveVertexTo(v, moved, rec, step ? *step : scratch)) {
+    ++rec.rejectedMoves;
+    ++counts_.rejectedMoves;
+    return;
+  }
+  rec.maxDisplacement = std::max(rec.maxDisplacement, thesisStep_);
+}
+
+bool Optimizer3::moveVertexTo(VertexId v, const glm::dvec3& moved, IterationRecord3& rec, Step& step) {
+  std::vector<TetId>& star = thesisStar_;
+  auto tick = Clock::now();
+  mesh_.incidentTets(v, star);
+  step.vertex = v;
+  step.from = step.to = mesh_.point(v);
   bool ok = true;
   for (TetId t : star) {
     if (mesh_.isGhost(t))
@@ -197,23 +213,26 @@ void Optimizer3::moveVertexThesis(VertexId v, IterationRecord3& rec, Step* step)
     }
   }
   rec.secondsMove += since(tick);
-  if (!ok) {
-    ++rec.rejectedMoves;
-    ++counts_.rejectedMoves;
-    return;
-  }
+  if (!ok)
+    return false;
   mesh_.setPoint(v, moved);
-  rec.maxDisplacement = std::max(rec.maxDisplacement, thesisStep_);
   tick = Clock::now();
   const std::size_t flipsBefore = rec.flips, stuckBefore = rec.stuckRepairs;
   repair(star, rec);
   rec.secondsRepair += since(tick);
-  if (step) {
-    step->to = moved;
-    step->moved = true;
-    step->repair.flips = rec.flips - flipsBefore;
-    step->repair.stuckRepairs = rec.stuckRepairs - stuckBefore;
-  }
+  step.to = moved;
+  step.moved = true;
+  step.repair.flips = rec.flips - flipsBefore;
+  step.repair.stuckRepairs = rec.stuckRepairs - stuckBefore;
+  return true;
+}
+
+bool Optimizer3::isInterior(std::uint32_t v) const {
+  return v < mesh_.vertexCount() && !mesh_.isFixed(v) && mesh_.vertexTet(v) != kNoTet;
+}
+
+glm::dvec3 Optimizer3::vertexPosition(std::uint32_t v) const {
+  return mesh_.point(v);
 }
 
 void Optimizer3::relaxationTargets(Relaxation relaxation, std::vector<glm::dvec3>& target) const {

@@ -52,6 +52,10 @@ private:
   FastHooks fastHooks();
   // One thesis move of v and the repair around it, added to rec.
   void moveVertexThesis(VertexId v, IterationRecord3& rec, Step* step);
+  // Vertex v to `to` if its tets stay positive, then the flips around it.
+  bool moveVertexTo(VertexId v, const glm::dvec3& to, IterationRecord3& rec, Step& step);
+  bool isInterior(std::uint32_t v) const;
+  glm::dvec3 vertexPosition(std::uint32_t v) const;
   double sweepEnergy();
   void relaxationTargets(Relaxation relaxation, std::vector<glm::dvec3>& target) const;
   void dampedMove(const std::vector<glm::dvec3>& target) { dampedMove3(soup_, pos_, interior_, target); }

@@ -13,6 +13,9 @@
 //   void moveVertexThesis(std::uint32_t v, Record& rec, Step* step)
 //                               one thesis move of v and its repair, added to rec
 //   double sweepEnergy()        the energy after a sweep (arrays rebuilt from the mesh)
+//   bool isInterior(std::uint32_t v)  v moves (not fixed, in the mesh)
+//   void moveVertexTo(std::uint32_t v, const Vec& to, Record& rec, Step& step)
+//                               v to `to` if its simplices stay positive, and the repair
 //   void relaxationTargets(Relaxation r, std::vector<Vec>& target)
 //                               ODT or CVT positions of interior_, in its order
 //   void dampedMove(const std::vector<Vec>& target)
@@ -64,6 +67,14 @@ public:
   // vertex and repairs around it. Finishing the last vertex completes an
   // iteration.
   Step stepVertex();
+
+  // Moves interior vertex v towards `to` by hand (the window's vertex drag):
+  // as far as keeps its simplices positive (the whole way, or half, a
+  // quarter, ...), then the Delaunay repair around it and the energy again.
+  // The step says where it went, its flips and the energy change; moved is
+  // false for a fixed vertex or one that cannot move at all. Either scheme;
+  // the run goes on from the new positions.
+  Step dragVertex(std::uint32_t v, const Vec& to);
 
   // Interior vertices already visited in the current thesis iteration.
   std::size_t verticesDoneThisIteration() const { return cursor_; }

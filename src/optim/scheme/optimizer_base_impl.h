@@ -102,6 +102,35 @@ OptimizerBase<Derived, Mesh, Vec, Options, Record>::stepVertex() {
 }
 
 template <class Derived, class Mesh, class Vec, class Options, class Record>
+typename OptimizerBase<Derived, Mesh, Vec, Options, Record>::Step
+OptimizerBase<Derived, Mesh, Vec, Options, Record>::dragVertex(std::uint32_t v, const Vec& to) {
+  Step step;
+  arena_->execute([&] {
+    if (!derived().isInterior(v))
+      return;
+    const double before = energy_;
+    Record rec;
+    // The whole way, else half of it, and so on: a drag past a neighbour
+    // stops short of it rather than not at all.
+    for (int k = 0; k < 20 && !step.moved; ++k) {
+      const Vec from = derived().vertexPosition(v);
+      derived().moveVertexTo(v, from + std::ldexp(1.0, -k) * (to - from), rec, step);
+    }
+    if (!step.moved)
+      return;
+    energy_ = derived().sweepEnergy();
+    step.energy = energy_;
+    step.energyChange = energy_ - before;
+    ascent_.reset(); // the curvature history is of other positions
+    converged_ = false;
+    stopReason_ = StopReason::None;
+  });
+  if (!step.moved)
+    step.energy = energy_;
+  return step;
+}
+
+template <class Derived, class Mesh, class Vec, class Options, class Record>
 Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::iterateFast() {
   const auto start = Clock::now();
   auto hooks = derived().fastHooks();

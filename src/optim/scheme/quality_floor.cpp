@@ -33,8 +33,9 @@ std::array<double, 2> dihedralCosineRange(const std::array<glm::dvec3, 4>& p) {
   std::array<glm::dvec3, 4> n;
   for (int i = 0; i < 4; ++i) {
     const auto& f = kFaceVertex[i];
-    n[static_cast<std::size_t>(i)] = glm::cross(p[static_cast<std::size_t>(f[1])] - p[static_cast<std::size_t>(f[0])],
-                                                p[static_cast<std::size_t>(f[2])] - p[static_cast<std::size_t>(f[0])]);
+    n[static_cast<std::size_t>(i)] =
+        glm::cross(p[static_cast<std::size_t>(f[1])] - p[static_cast<std::size_t>(f[0])],
+                   p[static_cast<std::size_t>(f[2])] - p[static_cast<std::size_t>(f[0])]);
   }
   double lo = 1.0, hi = -1.0;
   for (const auto& e : kEdgeFace) {

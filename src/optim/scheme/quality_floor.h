@@ -15,9 +15,9 @@
 #include "optim/energy/tet_soup.h"
 #include "optim/energy/triangle_soup.h"
 
+#include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
-#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -29,7 +29,8 @@ struct QualityFloor2 {
   // Every triangle's angles at or above the floor at positions pos.
   bool holds(const TriangleSoup& soup, std::span<const glm::dvec2> pos) const;
   // Appends the vertices of the triangles below it (in triangle order).
-  void violators(const TriangleSoup& soup, std::span<const glm::dvec2> pos, std::vector<std::uint32_t>& out) const;
+  void violators(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
+                 std::vector<std::uint32_t>& out) const;
 };
 
 struct QualityFloor3 {

@@ -67,6 +67,7 @@ public:
   using Options = typename Optimizer::Options;
   using Record = typename Optimizer::Record;
   using Step = typename Optimizer::Step;
+  using Vec = decltype(Step{}.from);
   using SnapshotPtr = std::shared_ptr<const Snapshot>;
 
   // A worker with no scene: latest() stays null until load().
@@ -93,6 +94,12 @@ public:
   // iteration completes the iteration. Under the fast scheme it is refused
   // in status().error.
   void stepVertex();
+  // Interior vertex v towards `to` by hand (a drag in the window): moved as
+  // far as keeps its simplices positive, flips around it, published with
+  // the step (Snapshot::vertexStep: where it went, its flips, the energy
+  // change). Stops play. A drag faster than the worker folds into one move
+  // to the newest position.
+  void dragVertex(std::uint32_t v, const Vec& to);
   // Back to iteration 0 of the current scene, paused. Once the worker has
   // built the scene's iteration-0 snapshot, reset() publishes it before it
   // returns (from a copy the worker prepared); the iteration in flight is
@@ -143,6 +150,7 @@ private:
   void publishInitial(std::uint64_t generation);
   void iterateOnce(std::uint64_t generation);
   void stepVertexOnce(std::uint64_t generation);
+  void dragVertexOnce(std::uint32_t v, const Vec& to, std::uint64_t generation);
   void publishCurrent(std::uint64_t generation);
   // The optimiser's state as iteration done_: `shown` gives the flips it
   // shows, `step` the vertex step that made it (may be null). Null when
@@ -171,6 +179,7 @@ private:
   bool playing_ = false;
   int stepsLeft_ = 0;
   int vertexStepsLeft_ = 0;
+  std::optional<std::pair<std::uint32_t, Vec>> drag_; // the newest drag not yet done
   bool unpublished_ = false; // an iteration is done whose state latest() does not show yet
   WorkerPhase phase_ = WorkerPhase::Idle;
   bool converged_ = false;

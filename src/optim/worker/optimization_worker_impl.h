@@ -76,6 +76,18 @@ template <class Optimizer, class Snapshot> void OptimizationWorker<Optimizer, Sn
   wake_.notify_one();
 }
 
+template <class Optimizer, class Snapshot>
+void OptimizationWorker<Optimizer, Snapshot>::dragVertex(std::uint32_t v, const Vec& to) {
+  {
+    std::lock_guard lock(mutex_);
+    playing_ = false;
+    stepsLeft_ = 0;
+    vertexStepsLeft_ = 0;
+    drag_ = std::make_pair(v, to);
+  }
+  wake_.notify_one();
+}
+
 template <class Optimizer, class Snapshot> void OptimizationWorker<Optimizer, Snapshot>::stepVertex() {
   {
     std::lock_guard lock(mutex_);
@@ -96,6 +108,7 @@ template <class Optimizer, class Snapshot> void OptimizationWorker<Optimizer, Sn
     playing_ = false;
     stepsLeft_ = 0;
     vertexStepsLeft_ = 0;
+    drag_.reset();
     error_.clear();
     cancel_ = true;
     pending_.reset = true;
@@ -133,6 +146,7 @@ void OptimizationWorker<Optimizer, Snapshot>::load(std::unique_ptr<Mesh> mesh) {
     playing_ = false;
     stepsLeft_ = 0;
     vertexStepsLeft_ = 0;
+    drag_.reset();
     error_.clear();
     old = std::exchange(pending_.scene, std::move(mesh));
     pending_.shown = false;
@@ -173,7 +187,7 @@ WorkerStatus OptimizationWorker<Optimizer, Snapshot>::status() const {
   s.stepsLeft = stepsLeft_;
   s.phase = phase_;
   s.idle = !pending_.any() && phase_ == WorkerPhase::Idle && !unpublished_ &&
-           !(ready_ && (playing_ || stepsLeft_ > 0 || vertexStepsLeft_ > 0));
+           !(ready_ && (playing_ || stepsLeft_ > 0 || vertexStepsLeft_ > 0 || drag_));
   s.converged = converged_;
   s.stopReason = stopReason_;
   s.iteration = iteration_;
@@ -199,18 +213,19 @@ OptimizationWorker<Optimizer, Snapshot>::options() const {
 // ---- the worker thread ----
 
 template <class Optimizer, class Snapshot> void OptimizationWorker<Optimizer, Snapshot>::run() {
-  enum class Work { Commands, Iterate, StepVertex, Publish };
+  enum class Work { Commands, Iterate, StepVertex, DragVertex, Publish };
   std::unique_lock lock(mutex_);
   for (;;) {
     wake_.wait(lock, [&] {
       return stop_ || pending_.any() || unpublished_ ||
-             (ready_ && (playing_ || stepsLeft_ > 0 || vertexStepsLeft_ > 0));
+             (ready_ && (playing_ || stepsLeft_ > 0 || vertexStepsLeft_ > 0 || drag_));
     });
     if (stop_)
       return;
     const std::uint64_t generation = generation_;
     Work work = Work::Publish;
     Pending taken;
+    std::pair<std::uint32_t, Vec> dragged{};
     if (pending_.any()) {
       work = Work::Commands;
       taken = std::exchange(pending_, Pending{});
@@ -218,6 +233,10 @@ template <class Optimizer, class Snapshot> void OptimizationWorker<Optimizer, Sn
       // stop), so the state it abandons is about to be replaced.
       cancel_ = false;
       phase_ = WorkerPhase::Preparing;
+    } else if (ready_ && drag_) {
+      work = Work::DragVertex;
+      dragged = *std::exchange(drag_, std::nullopt);
+      phase_ = WorkerPhase::Iterating;
     } else if (ready_ && vertexStepsLeft_ > 0) {
       work = Work::StepVertex;
       --vertexStepsLeft_;
@@ -241,6 +260,9 @@ template <class Optimizer, class Snapshot> void OptimizationWorker<Optimizer, Sn
         break;
       case Work::StepVertex:
         stepVertexOnce(generation);
+        break;
+      case Work::DragVertex:
+        dragVertexOnce(dragged.first, dragged.second, generation);
         break;
       case Work::Publish:
         publishCurrent(generation);
@@ -444,6 +466,25 @@ void OptimizationWorker<Optimizer, Snapshot>::stepVertexOnce(std::uint64_t gener
     stopReason_ = stopReason;
   }
   publish(std::move(snapshot), generation);
+}
+
+template <class Optimizer, class Snapshot>
+void OptimizationWorker<Optimizer, Snapshot>::dragVertexOnce(std::uint32_t v, const Vec& to,
+                                                             std::uint64_t generation) {
+  pristine_ = false;
+  const Step step = optimizer_->dragVertex(v, to);
+  if (!step.moved || superseded(generation))
+    return;
+  {
+    std::lock_guard lock(mutex_);
+    phase_ = WorkerPhase::Publishing;
+    energy_ = step.energy;
+    converged_ = false;
+    stopReason_ = "";
+  }
+  std::shared_ptr<Snapshot> snapshot = build(step.repair, &step);
+  if (snapshot)
+    publish(std::move(snapshot), generation);
 }
 
 template <class Optimizer, class Snapshot>
