@@ -189,3 +189,24 @@ TEST_F(ViewerMouse, VertexStepsUpdateTheEnergyShown) {
   ASSERT_GT(e0, 0.0) << still.out;
   EXPECT_NE(e5, e0) << r.out;
 }
+
+// Shift + drag takes the vertex under the pointer (2D): the energy shown
+// changes while the view stays where it was; a plain drag would have panned.
+TEST_F(ViewerMouse, AShiftDragMovesAVertexNotTheView) {
+  const std::string scene = "gui --random 5000";
+  const auto still = runWithPointer(scene, "sleep 0.5");
+  ASSERT_EQ(still.code, 0) << still.out;
+  const auto r =
+      runWithPointer(scene, "mousemove 640 260 sleep 0.3 keydown shift sleep 0.2 mousedown 1 sleep 0.3 "
+                            "mousemove 660 270 sleep 0.3 mousemove 690 280 sleep 0.3 mouseup 1 "
+                            "sleep 0.2 keyup shift sleep 0.5");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::regex centre("view centre \\(([-0-9.e+]+), ([-0-9.e+]+)\\)");
+  std::smatch a, b;
+  ASSERT_TRUE(std::regex_search(still.out, a, centre)) << still.out;
+  ASSERT_TRUE(std::regex_search(r.out, b, centre)) << r.out;
+  EXPECT_EQ(a[1], b[1]) << "the view did not pan";
+  EXPECT_EQ(a[2], b[2]);
+  EXPECT_NE(energyAtExit(r.out), energyAtExit(still.out)) << r.out;
+  EXPECT_NE(r.out.find("at iteration 0,"), std::string::npos) << "a drag is no iteration: " << r.out;
+}
