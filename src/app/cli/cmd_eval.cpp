@@ -3,6 +3,7 @@
 #include "app/cli/report_json.h"
 #include "core/io/mesh_io2.h"
 #include "core/io/mesh_io3.h"
+#include "core/io/poly_io.h"
 #include "optim/report/evaluate3.h"
 
 #include <iostream>
@@ -21,7 +22,11 @@ int runEval(const std::string& file) {
   } else {
     SceneOptions scene;
     scene.in = file;
-    std::cerr << "note: " << file << " holds points; evaluating their Delaunay triangulation\n";
+    if (isPolyPath(file))
+      std::cerr << "note: " << file
+                << " is a planar graph; evaluating its constrained Delaunay triangulation\n";
+    else
+      std::cerr << "note: " << file << " holds points; evaluating their Delaunay triangulation\n";
     if (sceneDimension(scene) == 3) {
       std::cout << toJson(evaluate3(loadScene3(scene).mesh)).dump(2) << "\n";
       return 0;

@@ -24,12 +24,11 @@ int runTriangulate(const SceneOptions& scene, const std::string& out, const MshO
     carryGroups(s.groups, mesh);
     writeMesh3(out, mesh, nullptr, msh);
     std::cout << "wrote " << out << ": " << s.mesh.vertexCount() << " vertices, " << s.mesh.finiteTetCount()
-              << " tets (" << s.description << "; " << scene.delaunay << " construction, " << s.seconds
-              << " s"
-              << (s.domain ? ", the file's mesh flipped towards Delaunay: " + std::to_string(stuck) +
-                                 " faces left not Delaunay"
-                           : std::string())
-              << ")\n";
+              << " tets (" << s.description << "; ";
+    if (s.domain) // the file's own tets, flipped as far as flips reach
+      std::cout << "the file's mesh flipped towards Delaunay, " << stuck << " faces left not Delaunay)\n";
+    else
+      std::cout << scene.delaunay << " construction, " << s.seconds << " s)\n";
     return 0;
   }
   if (!isMesh2Path(out))
