@@ -345,6 +345,9 @@ void drawLinePlot(const char* id, const LinePlot& plot, ImVec2 size) {
   const bool empty = !(x0 <= x1);
   if (!empty && plot.hasMarker)
     include(plot.markerX, plot.markerY);
+  if (!empty)
+    for (const auto& p : plot.points)
+      include(p[0], p[1]);
 
   // Tick density follows the widget's size, known only after layout; the
   // label width needed for layout depends on the ticks. Estimate the size
@@ -419,6 +422,9 @@ void drawLinePlot(const char* id, const LinePlot& plot, ImVec2 size) {
     dl->AddCircleFilled(p, 4.0f, kMarkerColour);
     dl->AddCircle(p, 6.5f, kMarkerColour, 0, 1.5f);
   }
+  for (const auto& q : plot.points)
+    if (plottable(q[0], q[1], logY))
+      dl->AddCircleFilled(ImVec2(mx(q[0]), my(q[1])), 4.0f, kMarkerColour);
   drawAxes(dl, f);
   if (plot.series.size() > 1)
     drawLegend(dl, f, legend);

@@ -5,6 +5,7 @@
 // binning arithmetic is exposed for tests.
 #include <imgui.h>
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <string>
@@ -55,6 +56,9 @@ struct LinePlot {
   bool wholeX = false;
   bool hasMarker = false; // mark (markerX, markerY), the current point
   double markerX = 0.0, markerY = 0.0;
+  // More marked points (x, y), drawn as the marker's dot: a triangle's angles
+  // on the Lobachevsky curve, say.
+  std::vector<std::array<double, 2>> points;
   // Printed in the middle of the plot when no series has a point to draw.
   std::string emptyText = "no data yet";
 };
