@@ -9,6 +9,7 @@
 #include "core/exact/predicates.h"
 #include "core/io/mesh_io2.h"
 #include "core/points/scenes.h"
+#include "optim/energy/relaxation.h"
 #include "optim/energy/triangle_energy.h"
 #include "optim/worker/worker2.h"
 #include "render/draw/mesh_renderer2.h"
@@ -67,6 +68,7 @@ private:
     ui::drawPanels(in, panels_, commands_);
   }
   void drawOverlays() {
+    drawCircumcircle();
     drawGradientArrows();
     drawVertexStep();
   }
@@ -178,6 +180,25 @@ private:
       }
     }
     panels_.view.selectedTriangle = -1;
+  }
+
+  // The inspected triangle's circumcircle, with the vertices strictly inside
+  // it (exact incircle) marked: none while the mesh is Delaunay.
+  void drawCircumcircle() {
+    const int t = panels_.view.selectedTriangle;
+    if (!snapshot_ || !panels_.view.showCircumcircle || t < 0 ||
+        std::size_t(t) >= snapshot_->triangles.size())
+      return;
+    const auto& tri = snapshot_->triangles[std::size_t(t)];
+    const glm::dvec2 a = snapshot_->positions[tri[0]], b = snapshot_->positions[tri[1]],
+                     c = snapshot_->positions[tri[2]];
+    const glm::dvec2 o = circumcentre(a, b, c);
+    const float radius = float(glm::length(a - o) * view_.pixelsPerUnit / contentScale());
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    dl->AddCircle(toScreen(o), radius, IM_COL32(230, 60, 140, 255), 96, 2.0f);
+    for (const glm::dvec2& p : snapshot_->positions)
+      if (predicates::incircle(a, b, c, p) > 0)
+        dl->AddCircleFilled(toScreen(p), 5.0f, IM_COL32(230, 40, 40, 255));
   }
 
   // The energy gradient at the inspected triangle's vertices.

@@ -28,6 +28,9 @@ void drawViewPanel2(ViewSettings2& view, ViewPanelState2& rects, float labelW, U
   itemTooltip("Highlight the edges flipped in the last iteration.");
   ImGui::SameLine();
   ImGui::Checkbox("legend", &view.showLegend);
+  ImGui::Checkbox("circumcircle of the inspected triangle", &view.showCircumcircle);
+  itemTooltip("The empty-circle property: in a Delaunay mesh no vertex lies inside a triangle's circumcircle "
+              "(one that does is marked).");
   if (ImGui::Button("Fit view (F)"))
     out.push(FitView{});
   rects.fitRect = lastItemRect();

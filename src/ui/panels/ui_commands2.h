@@ -22,6 +22,9 @@ struct ViewSettings2 {
   bool showFlipped = true; // highlight the edges flipped in the last iteration
   bool showLegend = true;
   bool showGradients = true; // arrows at the inspected triangle's vertices
+  // The inspected triangle's circumcircle, and any vertex strictly inside it
+  // (none in a Delaunay mesh: the empty-circle property made visible).
+  bool showCircumcircle = true;
   // The inspected triangle: set by the app's picking or typed in the
   // inspector; -1 for none.
   int selectedTriangle = -1;
