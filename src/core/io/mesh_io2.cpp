@@ -11,6 +11,7 @@
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/io/file_extension.h"
+#include "core/io/file_orientation.h"
 #include "core/io/mesh_io2_detail.h"
 #include "core/io/mesh_write.h"
 #include "core/io/text_scan.h"
@@ -95,23 +96,14 @@ bool clockwise(const RawMesh& raw, const std::string& file) {
     const long line = raw.triangleLines[t];
     return line > 0 ? file + ":" + std::to_string(line) : file;
   };
-  auto turn = [](int s) { return s > 0 ? "counter-clockwise" : "clockwise"; };
-  int sign = 0;
-  std::size_t first = 0;
-  for (std::size_t t = 0; t < raw.triangles.size(); ++t) {
-    const auto& tri = raw.triangles[t];
-    const int s = predicates::orient2d(at(tri[0]), at(tri[1]), at(tri[2]));
-    if (s == 0)
-      continue;
-    if (sign == 0) {
-      sign = s;
-      first = t;
-    } else if (s != sign) {
-      throw InputError(where(t) + ": triangle " + std::to_string(t) + " is " + turn(s) +
-                       " but the file's first triangle, " + std::to_string(first) + " at " + where(first) +
-                       ", is " + turn(sign) + "; a mesh's triangles must all have one orientation");
-    }
-  }
+  const int sign = fileOrientation(
+      raw.triangles.size(),
+      [&](std::size_t t) {
+        const auto& tri = raw.triangles[t];
+        return predicates::orient2d(at(tri[0]), at(tri[1]), at(tri[2]));
+      },
+      where, "triangle", "triangles", 0,
+      [](int s) { return std::string("is ") + (s > 0 ? "counter-clockwise" : "clockwise"); });
   return sign < 0;
 }
 

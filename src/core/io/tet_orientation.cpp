@@ -2,6 +2,7 @@
 
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
+#include "core/io/file_orientation.h"
 
 #include <utility>
 
@@ -27,22 +28,9 @@ std::array<std::uint32_t, 4> fileOrder(std::span<const glm::dvec3> points, std::
 
 void orientFromFile(TetMesh& mesh, const TetLocator& where) {
   const std::span<const glm::dvec3> p(mesh.points);
-  std::size_t first = mesh.tets.size();
-  int sign = 0;
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-    const int s = orientation(p, mesh.tets[t]);
-    if (s == 0)
-      continue;
-    if (sign == 0) {
-      sign = s;
-      first = t;
-    } else if (s != sign) {
-      throw InputError(where(t) + ": tetrahedron " + std::to_string(t + 1) + " has " + volumeSign(s) +
-                       " but the file's first tetrahedron, " + std::to_string(first + 1) + " at " +
-                       where(first) + ", has " + volumeSign(sign) +
-                       "; a mesh's tetrahedra must all have one orientation");
-    }
-  }
+  const int sign = fileOrientation(
+      mesh.tets.size(), [&](std::size_t t) { return orientation(p, mesh.tets[t]); }, where, "tetrahedron",
+      "tetrahedra", 1, [](int s) { return std::string("has ") + volumeSign(s); });
   if (sign < 0)
     for (auto& tet : mesh.tets)
       std::swap(tet[2], tet[3]);
