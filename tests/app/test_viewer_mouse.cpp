@@ -210,3 +210,19 @@ TEST_F(ViewerMouse, AShiftDragMovesAVertexNotTheView) {
   EXPECT_NE(energyAtExit(r.out), energyAtExit(still.out)) << r.out;
   EXPECT_NE(r.out.find("at iteration 0,"), std::string::npos) << "a drag is no iteration: " << r.out;
 }
+
+// The same in 3D: the vertex follows the pointer in the plane facing the
+// screen, the energy changes, the camera does not orbit.
+TEST_F(ViewerMouse, In3DAShiftDragMovesAVertexNotTheCamera) {
+  const std::string scene = "gui --random 20000 --dim 3";
+  const auto still = runWithPointer(scene, "sleep 0.5");
+  ASSERT_EQ(still.code, 0) << still.out;
+  const auto r =
+      runWithPointer(scene, "mousemove 640 260 sleep 0.3 keydown shift sleep 0.2 mousedown 1 sleep 0.4 "
+                            "mousemove 650 265 sleep 0.4 mousemove 660 270 sleep 0.4 mouseup 1 "
+                            "sleep 0.2 keyup shift sleep 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("camera yaw 30.0 pitch 20.0"), std::string::npos)
+      << "the camera did not orbit: " << r.out;
+  EXPECT_NE(energyAtExit(r.out), energyAtExit(still.out)) << r.out;
+}

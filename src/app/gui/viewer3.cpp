@@ -50,6 +50,10 @@ public:
   }
 
 private:
+  int dragged_ = -1;          // the vertex under a Shift+drag, or -1
+  glm::dvec3 dragFrom_{0.0};  // where it was when taken
+  glm::dvec3 lastDrag_{0.0};  // where it was last sent
+  glm::dvec2 dragPress_{0.0}; // the press, window coordinates
   friend ViewerShell;
 
   static void defaultScene(SceneOptions& scene) {
@@ -136,7 +140,53 @@ private:
     renderer_.draw(view_, style(scale), w, h);
   }
 
-  bool dragsVertex(const glm::dvec2&) { return false; } // dragging a vertex is 2D only for now
+  // Shift + left press within 8 pixels of an interior vertex takes it, as in
+  // 2D: it follows the pointer in the plane through it facing the screen,
+  // the worker moving it as far as its tets stay positive and flipping
+  // around it; release lets go.
+  bool dragsVertex(const glm::dvec2& at) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const render::PixelRect r = meshRect(1.0);
+    const int w = int(r.width), h = int(r.height);
+    if (dragged_ >= 0) {
+      if (!ImGui::IsMouseDown(0)) {
+        dragged_ = -1;
+        return true;
+      }
+      // Mesh units per pixel at the vertex's depth, measured along the
+      // screen's x axis; screen y grows downwards.
+      const glm::dvec3 p0 = dragFrom_;
+      const double eps = 1e-3 * glm::length(renderer_.bounds().size());
+      const glm::dvec3 a = view_.project(p0, w, h), b = view_.project(p0 + eps * view_.right(), w, h);
+      const double perPixel = eps / std::max(glm::length(glm::dvec2(b - a)), 1e-12);
+      const glm::dvec2 moved = (toPixel(at) - toPixel(dragPress_)) * perPixel;
+      const glm::dvec3 to = p0 + moved.x * view_.right() - moved.y * view_.up();
+      if (to != lastDrag_)
+        worker_.dragVertex(static_cast<std::uint32_t>(dragged_), to);
+      lastDrag_ = to;
+      return true;
+    }
+    if (!io.KeyShift || !ImGui::IsMouseClicked(0) || io.WantCaptureMouse || !cursorInMeshArea() ||
+        !snapshot_ || !snapshot_->mesh)
+      return false;
+    const TetMesh& m = *snapshot_->mesh;
+    const glm::dvec2 px = toPixel(at);
+    double best = 8.0 * contentScale();
+    for (std::size_t v = 0; v < m.points.size(); ++v) {
+      if (v < m.boundary.size() && m.boundary[v])
+        continue;
+      const glm::dvec3 q = view_.project(m.points[v], w, h);
+      if (q.z > 0.0 && glm::length(glm::dvec2(q) - px) < best) {
+        best = glm::length(glm::dvec2(q) - px);
+        dragged_ = static_cast<int>(v);
+      }
+    }
+    if (dragged_ < 0)
+      return false;
+    dragFrom_ = lastDrag_ = m.points[static_cast<std::size_t>(dragged_)];
+    dragPress_ = at;
+    return true;
+  }
   bool dragButton(int) const { return true; }
   void drag(int button, const glm::dvec2& moved) {
     if (button == 0)
