@@ -151,12 +151,16 @@ TEST_F(ViewerMouse, TwoScreenshotsInOneSecondKeepBoth) {
 // software rendering: a tenth of a second a frame), when both halves of a
 // tap arrive between two frames.
 TEST_F(ViewerMouse, ShortKeyTapsAreNotLost) {
+  // 20 taps of 20 ms, as a presenter's clicker sends them, at 10^4
+  // elements and more in both dimensions: 20 iterations, none lost.
   std::string taps;
-  for (int k = 0; k < 8; ++k)
-    taps += "key --delay 1 n sleep 0.15 ";
-  const auto r = runWithPointer("gui --random 15000 --dim 3", taps + "sleep 4");
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("at iteration 8,"), std::string::npos) << r.out;
+  for (int k = 0; k < 20; ++k)
+    taps += "key --delay 20 n sleep 0.12 ";
+  for (const char* scene : {"gui --random 15000 --dim 3", "gui --random 10000"}) {
+    const auto r = runWithPointer(scene, taps + "sleep 4");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("at iteration 20,"), std::string::npos) << scene << ":\n" << r.out;
+  }
 }
 
 } // namespace
