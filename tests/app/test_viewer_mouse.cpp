@@ -6,6 +6,7 @@
 #include "cli_test_util.h"
 
 #include <gtest/gtest.h>
+#include <stb/stb_image.h> // the implementation is test_cli2.cpp's
 
 #include <cstdlib>
 #include <filesystem>
@@ -229,4 +230,40 @@ TEST_F(ViewerMouse, In3DAShiftDragMovesAVertexNotTheCamera) {
   EXPECT_NE(r.out.find("camera yaw 30.0 pitch 20.0"), std::string::npos)
       << "the camera did not orbit: " << r.out;
   EXPECT_NE(energyAtExit(r.out), energyAtExit(still.out)) << r.out;
+}
+
+namespace {
+
+// Pixels of the overlays' crimson (overlay_marks.h) in a PNG; the renderer
+// never draws it.
+int crimsonPixels(const std::string& path) {
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load(path.c_str(), &w, &h, &n, 3);
+  if (!px)
+    return -1;
+  int count = 0;
+  for (int i = 0; i < w * h; ++i) {
+    const unsigned char* p = px + 3 * i;
+    count += std::abs(p[0] - 220) < 25 && p[1] < 60 && std::abs(p[2] - 60) < 30 ? 1 : 0;
+  }
+  stbi_image_free(px);
+  return count;
+}
+
+} // namespace
+
+// A screenshot of the mesh alone keeps the overlays: the inspected
+// triangle's gradient arrows are in it.
+TEST_F(ViewerMouse, AScreenshotWithoutPanelsKeepsTheOverlays) {
+  // The window saves at frame 40 and ends by itself, before the Ctrl+Q that
+  // follows the actions (idle, it draws a frame every 0.1 s at least).
+  const std::string args = "gui --random 300 --frames 40 --no-panels --screenshot ";
+  const auto plain = runWithPointer(args + path("plain.png"), "sleep 8");
+  ASSERT_EQ(plain.code, 0) << plain.out;
+  const auto inspected =
+      runWithPointer(args + path("inspected.png"), "mousemove 640 260 sleep 0.3 click 1 sleep 8");
+  ASSERT_EQ(inspected.code, 0) << inspected.out;
+  ASSERT_NE(inspected.out.find("inspected"), std::string::npos) << inspected.out;
+  EXPECT_EQ(crimsonPixels(path("plain.png")), 0);
+  EXPECT_GT(crimsonPixels(path("inspected.png")), 20);
 }

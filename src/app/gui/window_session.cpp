@@ -236,6 +236,7 @@ void WindowSession::saveScreenshot(int scale, bool withPanels, const std::string
     drawMeshInto(target.id(), scale, target.height());
     meshAlone_ = false;
     target.bind();
+    drawOverlaysInto(scale);
     image = render::readPixels(target.width(), target.height());
   } else {
     const int w = fbw * scale, h = fbh * scale;
@@ -258,6 +259,28 @@ void WindowSession::saveScreenshot(int scale, bool withPanels, const std::string
   say("screenshot saved to " + absolute(path) + " (" + std::to_string(image.width) + "x" +
           std::to_string(image.height) + ")",
       false);
+}
+
+// The overlays (vertex moves, gradient arrows, the circumcircle) are on
+// ImGui's background draw list of the frame just drawn: drawn alone over the
+// mesh area, they go into a picture of the mesh without its panels too.
+void WindowSession::drawOverlaysInto(int scale) {
+  ImDrawList* overlay = ImGui::GetBackgroundDrawList();
+  const ImDrawData* frame = ImGui::GetDrawData();
+  if (!frame || overlay->VtxBuffer.Size == 0)
+    return;
+  const ui::PanelRect& area = meshArea();
+  ImDrawData d;
+  d.Valid = true;
+  d.CmdLists = &overlay;
+  d.CmdListsCount = 1;
+  d.TotalVtxCount = overlay->VtxBuffer.Size;
+  d.TotalIdxCount = overlay->IdxBuffer.Size;
+  d.DisplayPos = area.min;
+  d.DisplaySize = ImVec2(area.max.x - area.min.x, area.max.y - area.min.y);
+  d.FramebufferScale =
+      ImVec2(frame->FramebufferScale.x * float(scale), frame->FramebufferScale.y * float(scale));
+  ImGui_ImplOpenGL3_RenderDrawData(&d);
 }
 
 void WindowSession::saveScreenshot(const ui::Screenshot& s) {

@@ -96,6 +96,9 @@ protected:
   // A PNG of this frame: the mesh view alone, or the whole window with its
   // panels, at `scale` times the window's size (rendered offscreen).
   void saveScreenshot(int scale, bool withPanels, const std::string& path);
+  // The frame's overlays alone over the bound target of the mesh area, at
+  // `scale` times the window (a screenshot without panels).
+  void drawOverlaysInto(int scale);
   // The same under a timestamped name in the working directory.
   void saveScreenshot(const ui::Screenshot& s);
 
