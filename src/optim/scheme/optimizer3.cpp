@@ -13,7 +13,6 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
-#include <optional>
 #include <string>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

@@ -65,7 +65,7 @@ template <class T, class F, class Combine> T reduce(std::size_t n, T init, F&& f
 
 // Appends the vertices of the elements failing ok(e), in element order; in
 // parallel (a line search asks once per trial).
-template <std::size_t N, class Elements, class Ok>
+template <class Elements, class Ok>
 void collectViolators(const Elements& elements, Ok&& ok, std::vector<std::uint32_t>& out) {
   using List = std::vector<std::uint32_t>;
   const List found = tbb::parallel_reduce(
@@ -97,16 +97,6 @@ QualityFloor2 QualityFloor2::of(const TriangleSoup& soup, std::span<const glm::d
   return floor;
 }
 
-bool QualityFloor2::holds(const TriangleSoup& soup, std::span<const glm::dvec2> pos) const {
-  return reduce(
-      soup.tris.size(), true,
-      [&](std::size_t t) {
-        const auto& v = soup.tris[t];
-        return largestAngleCosine(pos[v[0]], pos[v[1]], pos[v[2]]) <= cosMinAngle;
-      },
-      [](bool a, bool b) { return a && b; });
-}
-
 QualityFloor3 QualityFloor3::of(const TetSoup& soup, std::span<const glm::dvec3> pos) {
   const auto range = reduce(
       soup.tets.size(), std::array<double, 2>{1.0, -1.0},
@@ -118,19 +108,9 @@ QualityFloor3 QualityFloor3::of(const TetSoup& soup, std::span<const glm::dvec3>
   return {range[1], range[0]};
 }
 
-bool QualityFloor3::holds(const TetSoup& soup, std::span<const glm::dvec3> pos) const {
-  return reduce(
-      soup.tets.size(), true,
-      [&](std::size_t t) {
-        const auto c = dihedralCosineRange(corners(soup.tets[t], pos));
-        return c[1] <= cosMinDihedral && c[0] >= cosMaxDihedral;
-      },
-      [](bool a, bool b) { return a && b; });
-}
-
 void QualityFloor2::violators(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
                               std::vector<std::uint32_t>& out) const {
-  collectViolators<3>(
+  collectViolators(
       soup.tris,
       [&](std::size_t t) {
         const auto& v = soup.tris[t];
@@ -141,7 +121,7 @@ void QualityFloor2::violators(const TriangleSoup& soup, std::span<const glm::dve
 
 void QualityFloor3::violators(const TetSoup& soup, std::span<const glm::dvec3> pos,
                               std::vector<std::uint32_t>& out) const {
-  collectViolators<4>(
+  collectViolators(
       soup.tets,
       [&](std::size_t t) {
         const auto c = dihedralCosineRange(corners(soup.tets[t], pos));

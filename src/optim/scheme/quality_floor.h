@@ -26,9 +26,8 @@ namespace vdt {
 struct QualityFloor2 {
   double cosMinAngle = 1.0; // the input's smallest angle, as its cosine
   static QualityFloor2 of(const TriangleSoup& soup, std::span<const glm::dvec2> pos);
-  // Every triangle's angles at or above the floor at positions pos.
-  bool holds(const TriangleSoup& soup, std::span<const glm::dvec2> pos) const;
-  // Appends the vertices of the triangles below it (in triangle order).
+  // Appends the vertices of the triangles with an angle below it at
+  // positions pos (in triangle order).
   void violators(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
                  std::vector<std::uint32_t>& out) const;
 };
@@ -37,9 +36,8 @@ struct QualityFloor3 {
   double cosMinDihedral = 1.0;  // the input's smallest dihedral angle, as its cosine
   double cosMaxDihedral = -1.0; // and its largest
   static QualityFloor3 of(const TetSoup& soup, std::span<const glm::dvec3> pos);
-  // Every tet's dihedral angles within [min, max] at positions pos.
-  bool holds(const TetSoup& soup, std::span<const glm::dvec3> pos) const;
-  // Appends the vertices of the tets outside it (in tet order).
+  // Appends the vertices of the tets with a dihedral angle outside
+  // [min, max] at positions pos (in tet order).
   void violators(const TetSoup& soup, std::span<const glm::dvec3> pos, std::vector<std::uint32_t>& out) const;
 };
 
