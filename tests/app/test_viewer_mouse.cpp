@@ -105,8 +105,8 @@ TEST_F(ViewerMouse, In2DAClickInspectsATriangleAndADragPans) {
 // Where the panels put the dimension's radio buttons in a 1280x800 window
 // (the ui tests check that they send the command): "3D" in the 2D window,
 // "2D" in the 3D window.
-constexpr const char* kClick3DRadio = "mousemove 63 277 sleep 0.5 click 1 sleep 2";
-constexpr const char* kClick2DRadio = "mousemove 18 260 sleep 0.5 click 1 sleep 2";
+constexpr const char* kClick3DRadio = "mousemove 63 340 sleep 0.5 click 1 sleep 2";
+constexpr const char* kClick2DRadio = "mousemove 18 323 sleep 0.5 click 1 sleep 2";
 
 TEST_F(ViewerMouse, TheDimensionChoiceSwitchesTheViewInTheSameWindow) {
   const auto r = runWithPointer("gui --random 300 --domain disk-ring",
@@ -266,4 +266,32 @@ TEST_F(ViewerMouse, AScreenshotWithoutPanelsKeepsTheOverlays) {
   ASSERT_NE(inspected.out.find("inspected"), std::string::npos) << inspected.out;
   EXPECT_EQ(crimsonPixels(path("plain.png")), 0);
   EXPECT_GT(crimsonPixels(path("inspected.png")), 20);
+}
+
+// The timeline from the keyboard: Left goes back a state, Right forward,
+// Home to iteration 0, End to the newest; N from a past state branches the
+// run from it.
+TEST_F(ViewerMouse, TheTimelineKeysShowPastStatesAndStepBranches) {
+  const std::string scene = "gui --random 300";
+  std::string steps;
+  for (int k = 0; k < 5; ++k)
+    steps += "key --delay 40 n sleep 0.3 ";
+  const auto back =
+      runWithPointer(scene, steps + "key --delay 40 Left sleep 0.3 key --delay 40 Left sleep 0.5");
+  ASSERT_EQ(back.code, 0) << back.out;
+  EXPECT_NE(back.out.find("frames at iteration 3, energy "), std::string::npos) << back.out;
+  EXPECT_NE(back.out.find("(a past state: the run is at iteration 5)"), std::string::npos) << back.out;
+
+  const auto around =
+      runWithPointer(scene, steps + "key --delay 40 Home sleep 0.3 key --delay 40 Right sleep 0.3 "
+                                    "key --delay 40 End sleep 0.3 key --delay 40 Left sleep 0.5");
+  ASSERT_EQ(around.code, 0) << around.out;
+  EXPECT_NE(around.out.find("frames at iteration 4, energy "), std::string::npos) << around.out;
+
+  const auto branch = runWithPointer(
+      scene,
+      steps + "key --delay 40 Left sleep 0.3 key --delay 40 Left sleep 0.3 key --delay 40 n sleep 0.5");
+  ASSERT_EQ(branch.code, 0) << branch.out;
+  EXPECT_NE(branch.out.find("frames at iteration 4, energy "), std::string::npos) << branch.out;
+  EXPECT_EQ(branch.out.find("a past state"), std::string::npos) << branch.out;
 }

@@ -7,6 +7,7 @@
 #include "core/tet/validate3.h"
 #include "optim/scheme/optimizer3.h"
 #include "optim/worker/worker3.h"
+#include "worker_wait.h"
 
 #include <gtest/gtest.h>
 
@@ -36,17 +37,6 @@ Optimizer3Options oneThread() {
   Optimizer3Options o;
   o.threads = 1;
   return o;
-}
-
-// Polls (the UI's way) until the predicate holds or the time is up.
-template <class F> bool waitFor(F done, std::chrono::milliseconds limit = 20s) {
-  const auto end = Clock::now() + limit;
-  while (!done()) {
-    if (Clock::now() > end)
-      return false;
-    std::this_thread::sleep_for(1ms);
-  }
-  return true;
 }
 
 bool idle(const OptimizationWorker3& w) {

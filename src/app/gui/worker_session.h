@@ -34,6 +34,10 @@ protected:
     snapshot_ = worker_.latest();
     status_ = worker_.status();
     history_ = worker_.history();
+    if (status_.timelineVersion != timelineVersion_) {
+      timeline_ = worker_.timeline();
+      timelineVersion_ = status_.timelineVersion;
+    }
     if (perFrame_ > 0) {
       if (status_.converged || !status_.hasScene || !status_.error.empty()) {
         perFrame_ = 0;
@@ -80,7 +84,11 @@ protected:
     if (snapshot_->verticesDone > 0)
       s += ", " + std::to_string(snapshot_->verticesDone) + " vertex steps into iteration " +
            std::to_string(snapshot_->iteration + 1);
-    return s + ", energy " + energy;
+    s += ", energy ";
+    s += energy;
+    if (status_.viewingPast)
+      s += " (a past state: the run is at iteration " + std::to_string(status_.iteration) + ")";
+    return s;
   }
   bool hasMesh() const override { return snapshot_ != nullptr; }
 
@@ -110,6 +118,11 @@ protected:
     perFrame_ = 0;
     worker_.reset();
   }
+  void applyOne(const ui::ShowFrame& f) {
+    perFrame_ = 0;
+    worker_.showFrame(f.id);
+  }
+  void applyOne(const ui::ResumeHere&) { worker_.resumeHere(); }
   // The columns of `vdt optimize`'s history.csv, from this frame's history.
   void applyOne(const ui::ExportHistory& e) {
     writeTextAtomically(e.path, historyCsv(status_.initial, history_));
@@ -123,6 +136,8 @@ protected:
   std::decay_t<decltype(std::declval<const Worker&>().latest())> snapshot_;
   std::decay_t<decltype(std::declval<const Worker&>().status())> status_;
   std::decay_t<decltype(std::declval<const Worker&>().history())> history_;
+  TimelineInfo timeline_; // refreshed when the worker's timeline changes
+  std::uint64_t timelineVersion_ = ~std::uint64_t(0);
 };
 
 // One view's session in the open window, for viewer.h's runViewer, which

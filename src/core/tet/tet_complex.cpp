@@ -276,6 +276,53 @@ double TetComplex::bytesPerTet() const {
   return bytes / static_cast<double>(live);
 }
 
+std::vector<std::uint32_t> TetComplex::connectivityArrays() const {
+  std::vector<std::uint32_t> a;
+  a.reserve(5 + 2 * points_.size() + 8 * tetVertices_.size() + freeSlots_.size() + tetRegion_.size());
+  a.push_back(static_cast<std::uint32_t>(points_.size()));
+  a.push_back(static_cast<std::uint32_t>(tetVertices_.size()));
+  a.push_back(static_cast<std::uint32_t>(freeSlots_.size()));
+  a.push_back(static_cast<std::uint32_t>(tetRegion_.size()));
+  a.push_back(domain_ ? 1u : 0u);
+  a.insert(a.end(), vertexTet_.begin(), vertexTet_.end());
+  a.insert(a.end(), vertexFlags_.begin(), vertexFlags_.end());
+  for (const auto& t : tetVertices_)
+    a.insert(a.end(), t.begin(), t.end());
+  for (const auto& t : tetNeighbors_)
+    a.insert(a.end(), t.begin(), t.end());
+  a.insert(a.end(), freeSlots_.begin(), freeSlots_.end());
+  for (std::int32_t r : tetRegion_)
+    a.push_back(static_cast<std::uint32_t>(r));
+  return a;
+}
+
+void TetComplex::setConnectivityArrays(const std::vector<std::uint32_t>& a) {
+  if (a.size() < 5 || a[0] != points_.size() ||
+      a.size() != 5 + 2 * std::size_t(a[0]) + 8 * std::size_t(a[1]) + a[2] + a[3])
+    throw std::invalid_argument("setConnectivityArrays: the arrays are of another complex");
+  const std::size_t nv = a[0], nt = a[1], nf = a[2], nr = a[3];
+  domain_ = a[4] != 0;
+  auto at = a.begin() + 5;
+  vertexTet_.assign(at, at + std::ptrdiff_t(nv));
+  at += std::ptrdiff_t(nv);
+  vertexFlags_.resize(nv);
+  for (std::size_t v = 0; v < nv; ++v)
+    vertexFlags_[v] = static_cast<std::uint8_t>(*at++);
+  tetVertices_.resize(nt);
+  for (auto& t : tetVertices_)
+    for (auto& x : t)
+      x = *at++;
+  tetNeighbors_.resize(nt);
+  for (auto& t : tetNeighbors_)
+    for (auto& x : t)
+      x = *at++;
+  freeSlots_.assign(at, at + std::ptrdiff_t(nf));
+  at += std::ptrdiff_t(nf);
+  tetRegion_.resize(nr);
+  for (auto& r : tetRegion_)
+    r = static_cast<std::int32_t>(*at++);
+}
+
 namespace {
 
 struct FaceRecord {

@@ -197,6 +197,14 @@ public:
   // Bytes held per live tet by the tet arrays (capacity included), for the
   // memory figure the issue asks for.
   double bytesPerTet() const;
+  // Everything but the points as one flat array of words (counts, vertex
+  // stars and flags, tet vertices, neighbours, free slots and regions), for
+  // keeping many states of one run compactly (core/tet/mesh3_state.h);
+  // setConnectivityArrays takes it back on a complex of the same points.
+  std::vector<std::uint32_t> connectivityArrays() const;
+  // Throws std::invalid_argument for arrays of another vertex count or
+  // malformed ones.
+  void setConnectivityArrays(const std::vector<std::uint32_t>& arrays);
 
 private:
   // Bits of vertexFlags_.

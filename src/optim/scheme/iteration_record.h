@@ -35,6 +35,14 @@ struct IterationRecord3 : IterationRecord {
   std::size_t stuckFaces = 0;   // illegal faces no flip could remove, over those repairs
 };
 
+// Bytes a record holds beyond its own size (for the timeline's budget).
+inline std::size_t recordBytes(const IterationRecord2& r) {
+  return r.flippedEdges.capacity() * sizeof(int);
+}
+inline std::size_t recordBytes(const IterationRecord3&) {
+  return 0;
+}
+
 // One vertex of the thesis scheme, for stepping through an iteration.
 template <class Vec, class Record> struct VertexStep {
   static constexpr std::uint32_t kNone = 0xffffffffu;

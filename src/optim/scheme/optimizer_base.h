@@ -93,6 +93,44 @@ public:
   const Options& options() const { return options_; }
   const Mesh& mesh() const { return mesh_; }
 
+  // The scheme's own state beside the mesh: the iteration count, the
+  // convergence and stall counters, and the thesis sweep (its position, its
+  // start energy, its record so far and ε). The window's timeline keeps it
+  // with each past state, so that an optimiser built from that state's mesh
+  // and given it goes on as the run did from there (a thesis sweep resumes
+  // at the vertex it had reached). Not kept: the fast scheme's L-BFGS memory
+  // and step history, which start empty, as after an options change.
+  struct SchemeState {
+    int iteration = 0;
+    bool converged = false;
+    StopReason stopReason = StopReason::None;
+    double thesisStep = 0.0;
+    std::size_t cursor = 0;
+    double sweepStart = 0.0;
+    Record pending;
+    double bestEnergy = -1.0;
+    int smallRelaxationMoves = 0;
+    int stalledSweeps = 0;
+  };
+  SchemeState schemeState() const {
+    return {iteration_,  converged_, stopReason_, thesisStep_,           cursor_,
+            sweepStart_, pending_,   bestEnergy_, smallRelaxationMoves_, stalledSweeps_};
+  }
+  // Takes up a state schemeState() gave, on an optimiser built from the
+  // mesh of that moment with the same options (its energy is then the same).
+  void restoreSchemeState(const SchemeState& s) {
+    iteration_ = s.iteration;
+    converged_ = s.converged;
+    stopReason_ = s.stopReason;
+    thesisStep_ = s.thesisStep;
+    cursor_ = std::min(s.cursor, interior_.size());
+    sweepStart_ = s.sweepStart;
+    pending_ = s.pending;
+    bestEnergy_ = s.bestEnergy;
+    smallRelaxationMoves_ = s.smallRelaxationMoves;
+    stalledSweeps_ = s.stalledSweeps;
+  }
+
   // A flag another thread may set to abandon the iteration in progress: the
   // evaluations skip their remaining work and the iteration returns with
   // record.cancelled at the next check (after each evaluation, between

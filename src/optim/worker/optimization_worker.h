@@ -18,6 +18,7 @@
 // worker2.cpp and worker3.cpp.
 #include "optim/scheme/run_history.h"
 #include "optim/worker/snapshot_slot.h"
+#include "optim/worker/timeline.h"
 
 #include <atomic>
 #include <chrono>
@@ -54,6 +55,11 @@ struct WorkerStatus {
   double energy = 0.0;    // after iteration `iteration`
   HistoryRow initial;     // the scene's iteration 0: its energy and quality (the plots' first point)
   std::string error;      // the last error raised inside the worker; cleared by reset() and load()
+  // latest() shows a past state of the timeline (showFrame), not the newest:
+  // play, step, a vertex step or a drag branch the run from it.
+  bool viewingPast = false;
+  std::uint64_t shownFrame = 0;      // the timeline frame latest() shows
+  std::uint64_t timelineVersion = 0; // bumped whenever timeline() changes
 };
 
 // stepsLeft + n, saturating at INT_MAX: step(n) calls add up.
@@ -69,6 +75,8 @@ public:
   using Step = typename Optimizer::Step;
   using Vec = decltype(Step{}.from);
   using SnapshotPtr = std::shared_ptr<const Snapshot>;
+  using SchemeState = typename Optimizer::SchemeState;
+  using Line = Timeline<Mesh, Vec, Record, Step, SchemeState, Options>;
 
   // A worker with no scene: latest() stays null until load().
   explicit OptimizationWorker(Options options = {});
@@ -120,6 +128,20 @@ public:
   // values (checkOptions) are reported in status().error and the options in
   // force stay.
   void setOptions(const Options& options);
+  // The timeline (timeline.h): every state since the scene's iteration 0.
+  // showFrame publishes the state of frame `id` (or the nearest earlier one
+  // kept) and pauses; the newest frame is the run's own state again. While
+  // a past frame is shown, play(), step(), stepVertex() and dragVertex()
+  // branch from it: the frames after it and their history are dropped, and
+  // the optimiser goes on from that state (with the options now in force;
+  // with the same options as then, the scheme's own state too, so a thesis
+  // run repeats itself exactly). resumeHere() branches without iterating.
+  void showFrame(std::uint64_t id);
+  void resumeHere();
+  // The timeline's memory budget in bytes (thins at once if passed).
+  void setTimelineBudget(std::size_t bytes);
+  TimelineInfo timeline() const;
+
   // Publish at most once per interval while playing or stepping; the state
   // where the worker stops is always published. 0 (the default): after every
   // iteration. Skipped iterations still appear in history() and the snapshot
@@ -140,7 +162,10 @@ private:
     bool reset = false;
     bool shown = false; // reset() already published the iteration-0 snapshot
     std::optional<Options> options;
-    bool any() const { return scene || reset || options; }
+    std::optional<std::uint64_t> show; // a timeline frame to show
+    bool resume = false;               // branch from the frame shown
+    std::optional<std::size_t> budget; // the timeline's new budget
+    bool any() const { return scene || reset || options || show || resume || budget; }
   };
   using Clock = std::chrono::steady_clock;
 
@@ -156,6 +181,15 @@ private:
   // shows, `step` the vertex step that made it (may be null). Null when
   // cancelled.
   std::shared_ptr<Snapshot> build(const Record& shown, const Step* step);
+  // The same for a state of the timeline.
+  std::shared_ptr<Snapshot> build(const Mesh& mesh, int iteration, double energy, const Record& shown,
+                                  const Step* step, const Record& last, std::size_t verticesDone);
+  // The optimiser's state becomes the timeline's newest frame.
+  void recordFrame(const Record& shown, const Step* step, bool drag);
+  void showFrameOnce(std::uint64_t id, std::uint64_t generation);
+  // The frame shown becomes the run's state: see showFrame.
+  void branch(std::uint64_t generation);
+  void timelineChangedLocked();
   // Makes `snapshot` the latest unless superseded, versions bumped for what
   // differs from the state the worker published before it.
   void publish(std::shared_ptr<Snapshot> snapshot, std::uint64_t generation);
@@ -189,6 +223,10 @@ private:
   HistoryRow initial_;
   std::string error_;
   std::vector<HistoryRow> history_;
+  bool viewingPast_ = false;
+  std::uint64_t shownFrame_ = 0;
+  TimelineInfo timelineInfo_;
+  std::uint64_t timelineVersion_ = 0;
   Options requestedOptions_;
   Clock::duration publishInterval_{0};
   // A copy of the scene's iteration-0 snapshot, made by the worker, so that
@@ -214,6 +252,8 @@ private:
   int done_ = 0;              // iterations since iteration 0
   Record lastRecord_;         // the last whole iteration's, for the snapshots of vertex steps
   SnapshotPtr lastPublished_; // what the versions of the next snapshot compare against
+  Line timeline_;
+  std::optional<std::uint64_t> viewed_; // the past frame shown, if one is
   Clock::time_point lastPublish_{};
 
   std::thread thread_; // last: starts after every member above exists

@@ -49,7 +49,7 @@ template <class Optimizer, class Snapshot> OptimizationWorker<Optimizer, Snapsho
 template <class Optimizer, class Snapshot> void OptimizationWorker<Optimizer, Snapshot>::play() {
   {
     std::lock_guard lock(mutex_);
-    if (converged_)
+    if (converged_ && !viewingPast_)
       return;
     playing_ = true;
     stepsLeft_ = 0;
@@ -167,6 +167,45 @@ void OptimizationWorker<Optimizer, Snapshot>::setOptions(const Options& options)
 }
 
 template <class Optimizer, class Snapshot>
+void OptimizationWorker<Optimizer, Snapshot>::showFrame(std::uint64_t id) {
+  {
+    std::lock_guard lock(mutex_);
+    if (!hasScene_)
+      return;
+    playing_ = false;
+    stepsLeft_ = 0;
+    vertexStepsLeft_ = 0;
+    drag_.reset();
+    pending_.show = id;
+    pending_.resume = false;
+  }
+  wake_.notify_one();
+}
+
+template <class Optimizer, class Snapshot> void OptimizationWorker<Optimizer, Snapshot>::resumeHere() {
+  {
+    std::lock_guard lock(mutex_);
+    pending_.resume = true;
+  }
+  wake_.notify_one();
+}
+
+template <class Optimizer, class Snapshot>
+void OptimizationWorker<Optimizer, Snapshot>::setTimelineBudget(std::size_t bytes) {
+  {
+    std::lock_guard lock(mutex_);
+    pending_.budget = bytes;
+  }
+  wake_.notify_one();
+}
+
+template <class Optimizer, class Snapshot>
+TimelineInfo OptimizationWorker<Optimizer, Snapshot>::timeline() const {
+  std::lock_guard lock(mutex_);
+  return timelineInfo_;
+}
+
+template <class Optimizer, class Snapshot>
 void OptimizationWorker<Optimizer, Snapshot>::setPublishInterval(std::chrono::duration<double> interval) {
   std::lock_guard lock(mutex_);
   publishInterval_ = std::max(Clock::duration{0}, std::chrono::duration_cast<Clock::duration>(interval));
@@ -194,6 +233,9 @@ WorkerStatus OptimizationWorker<Optimizer, Snapshot>::status() const {
   s.energy = energy_;
   s.initial = initial_;
   s.error = error_;
+  s.viewingPast = viewingPast_;
+  s.shownFrame = shownFrame_;
+  s.timelineVersion = timelineVersion_;
   return s;
 }
 
@@ -298,6 +340,11 @@ void OptimizationWorker<Optimizer, Snapshot>::apply(Pending pending, std::uint64
       error_ = e.what();
     }
   }
+  if (pending.budget) {
+    timeline_.setBudget(*pending.budget, viewed_);
+    std::lock_guard lock(mutex_);
+    timelineChangedLocked();
+  }
   if (pending.scene || pending.reset) {
     const bool shown = pending.shown && !pending.scene;
     restart(std::move(pending.scene), shown, generation);
@@ -309,6 +356,10 @@ void OptimizationWorker<Optimizer, Snapshot>::apply(Pending pending, std::uint64
     converged_ = false;
     stopReason_ = "";
   }
+  if (pending.show && optimizer_)
+    showFrameOnce(*pending.show, generation);
+  if (pending.resume && viewed_ && optimizer_)
+    branch(generation);
 }
 
 template <class Optimizer, class Snapshot>
@@ -337,6 +388,8 @@ void OptimizationWorker<Optimizer, Snapshot>::restart(std::unique_ptr<Mesh> scen
   done_ = 0;
   lastRecord_ = {};
   lastPublish_ = Clock::now();
+  timeline_.clear();
+  viewed_.reset();
   // Show iteration 0 before the slow rebuild whenever its snapshot is known.
   if (initialSnapshot_ && !shown)
     publishInitial(generation);
@@ -360,6 +413,7 @@ void OptimizationWorker<Optimizer, Snapshot>::restart(std::unique_ptr<Mesh> scen
   // The copy reset() will publish, made here so that reset() copies nothing
   // (a 2D snapshot holds its arrays by value).
   auto spare = std::make_shared<Snapshot>(*initialSnapshot_);
+  recordFrame(Record{}, nullptr, false); // iteration 0
   std::lock_guard lock(mutex_);
   if (generation_ != generation)
     return;
@@ -382,12 +436,15 @@ void OptimizationWorker<Optimizer, Snapshot>::publishInitial(std::uint64_t gener
 
 template <class Optimizer, class Snapshot>
 void OptimizationWorker<Optimizer, Snapshot>::iterateOnce(std::uint64_t generation) {
+  if (viewed_)
+    branch(generation);
   pristine_ = false; // even a cancelled iteration leaves its mark (the L-BFGS memory)
   const Record record = optimizer_->iterate();
   if (record.cancelled || superseded(generation))
     return; // a reset, load or the stop is pending, and it discards this state
   ++done_;
   lastRecord_ = record;
+  recordFrame(record, nullptr, false);
   const bool converged = optimizer_->converged();
   const char* stopReason = converged ? stopReasonText(optimizer_->stopReason()) : "";
   bool publishNow = false;
@@ -437,6 +494,8 @@ void OptimizationWorker<Optimizer, Snapshot>::stepVertexOnce(std::uint64_t gener
     vertexStepsLeft_ = 0;
     return;
   }
+  if (viewed_)
+    branch(generation);
   pristine_ = false;
   const Step step = optimizer_->stepVertex();
   if (step.iteration.cancelled || superseded(generation))
@@ -445,6 +504,7 @@ void OptimizationWorker<Optimizer, Snapshot>::stepVertexOnce(std::uint64_t gener
     ++done_;
     lastRecord_ = step.iteration;
   }
+  recordFrame(step.repair, &step, false);
   {
     std::lock_guard lock(mutex_);
     phase_ = WorkerPhase::Publishing;
@@ -471,10 +531,13 @@ void OptimizationWorker<Optimizer, Snapshot>::stepVertexOnce(std::uint64_t gener
 template <class Optimizer, class Snapshot>
 void OptimizationWorker<Optimizer, Snapshot>::dragVertexOnce(std::uint32_t v, const Vec& to,
                                                              std::uint64_t generation) {
+  if (viewed_)
+    branch(generation);
   pristine_ = false;
   const Step step = optimizer_->dragVertex(v, to);
   if (!step.moved || superseded(generation))
     return;
+  recordFrame(step.repair, &step, true);
   {
     std::lock_guard lock(mutex_);
     phase_ = WorkerPhase::Publishing;
@@ -501,18 +564,109 @@ void OptimizationWorker<Optimizer, Snapshot>::publishCurrent(std::uint64_t gener
 template <class Optimizer, class Snapshot>
 std::shared_ptr<Snapshot> OptimizationWorker<Optimizer, Snapshot>::build(const Record& shown,
                                                                          const Step* step) {
-  auto s = std::make_shared<Snapshot>(
-      Snapshot::of(optimizer_->mesh(), done_, optimizer_->energy(), shown, &cancel_));
+  return build(optimizer_->mesh(), done_, optimizer_->energy(), shown, step, lastRecord_,
+               optimizer_->verticesDoneThisIteration());
+}
+
+template <class Optimizer, class Snapshot>
+std::shared_ptr<Snapshot> OptimizationWorker<Optimizer, Snapshot>::build(const Mesh& mesh, int iteration,
+                                                                         double energy, const Record& shown,
+                                                                         const Step* step, const Record& last,
+                                                                         std::size_t verticesDone) {
+  auto s = std::make_shared<Snapshot>(Snapshot::of(mesh, iteration, energy, shown, &cancel_));
   if (cancel_)
     return nullptr;
-  s->last = lastRecord_;
-  if (step) {
+  s->last = last;
+  if (step && step->vertex != Step::kNone) {
     s->vertexStep = *step;
     s->vertexStep.iteration = {}; // the record is `last`
   }
-  s->verticesDone = optimizer_->verticesDoneThisIteration();
+  s->verticesDone = verticesDone;
   s->initial = initialSnapshot_;
   return s;
+}
+
+template <class Optimizer, class Snapshot>
+void OptimizationWorker<Optimizer, Snapshot>::recordFrame(const Record& shown, const Step* step, bool drag) {
+  typename Line::Frame frame;
+  frame.mark.iteration = done_;
+  frame.mark.verticesDone = optimizer_->verticesDoneThisIteration();
+  frame.mark.drag = drag;
+  frame.mark.energy = optimizer_->energy();
+  frame.last = lastRecord_;
+  frame.shown = shown;
+  if (step) {
+    frame.step = *step;
+    frame.step.iteration = {};
+  }
+  frame.scheme = optimizer_->schemeState();
+  frame.options = options_;
+  const std::uint64_t id = timeline_.record(optimizer_->mesh(), std::move(frame), viewed_);
+  std::lock_guard lock(mutex_);
+  if (!viewed_)
+    shownFrame_ = id;
+  timelineChangedLocked();
+}
+
+template <class Optimizer, class Snapshot>
+void OptimizationWorker<Optimizer, Snapshot>::timelineChangedLocked() {
+  timelineInfo_ = timeline_.info();
+  ++timelineVersion_;
+}
+
+template <class Optimizer, class Snapshot>
+void OptimizationWorker<Optimizer, Snapshot>::showFrameOnce(std::uint64_t id, std::uint64_t generation) {
+  const auto* frame = timeline_.find(id);
+  if (!frame)
+    return;
+  const bool newest = frame == &timeline_.back();
+  std::shared_ptr<Snapshot> snapshot;
+  if (newest) {
+    snapshot = build(lastRecord_, nullptr); // the run's own state
+  } else {
+    const auto mesh = timeline_.restore(*frame);
+    snapshot = build(*mesh, frame->mark.iteration, frame->mark.energy, frame->shown, &frame->step,
+                     frame->last, frame->mark.verticesDone);
+  }
+  if (!snapshot)
+    return;
+  viewed_ = newest ? std::nullopt : std::optional<std::uint64_t>(frame->mark.id);
+  {
+    std::lock_guard lock(mutex_);
+    if (generation_ != generation)
+      return;
+    viewingPast_ = !newest;
+    shownFrame_ = frame->mark.id;
+    ++timelineVersion_;
+  }
+  publish(std::move(snapshot), generation);
+}
+
+template <class Optimizer, class Snapshot>
+void OptimizationWorker<Optimizer, Snapshot>::branch(std::uint64_t generation) {
+  const auto* frame = timeline_.find(*viewed_);
+  viewed_.reset();
+  if (!frame)
+    return;
+  const auto mesh = timeline_.restore(*frame);
+  optimizer_ = makeOptimizer(*mesh);
+  if (frame->options == options_)
+    optimizer_->restoreSchemeState(frame->scheme);
+  done_ = frame->mark.iteration;
+  lastRecord_ = frame->last;
+  pristine_ = false;
+  timeline_.truncateAfter(frame->mark.id);
+  std::lock_guard lock(mutex_);
+  if (generation_ != generation)
+    return;
+  if (history_.size() > static_cast<std::size_t>(done_))
+    history_.resize(static_cast<std::size_t>(done_));
+  iteration_ = done_;
+  energy_ = optimizer_->energy();
+  converged_ = optimizer_->converged();
+  stopReason_ = converged_ ? stopReasonText(optimizer_->stopReason()) : "";
+  viewingPast_ = false;
+  timelineChangedLocked();
 }
 
 template <class Optimizer, class Snapshot>
@@ -567,6 +721,7 @@ std::unique_ptr<Optimizer> OptimizationWorker<Optimizer, Snapshot>::makeOptimize
 template <class Optimizer, class Snapshot>
 void OptimizationWorker<Optimizer, Snapshot>::restartStatusLocked() {
   history_.clear();
+  viewingPast_ = false;
   iteration_ = 0;
   energy_ = initial_.energy;
   converged_ = false;

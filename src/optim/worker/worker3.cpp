@@ -1,5 +1,7 @@
 #include "optim/worker/worker3.h"
 
+#include "core/tet/mesh3_state.h"
+
 #include "optim/worker/optimization_worker_impl.h"
 
 namespace vdt {

@@ -52,6 +52,8 @@ RunRequests drawRunButtons(bool playing, bool converged, int& stepCount, int& pe
   playPauseRect = lastItemRect();
   if (converged && !playing)
     itemTooltip("Converged: Play does nothing until Reset or new options; Step still iterates.");
+  else if (!playing)
+    itemTooltip("Iterate until paused or converged; from a past state of the timeline, go on from it.");
 
   ImGui::SameLine();
   r.step = ImGui::Button("Step (N)");

@@ -84,8 +84,8 @@ void drawOptimiserControls(const WorkerStatus& status, OptimiserPanelState<Optio
   ImGui::BeginDisabled(!status.hasScene);
   // Drawn first: the buttons may change stepCount and perFrame this frame.
   const RunRequests run =
-      drawRunButtons(status.playing, status.converged, state.stepCount, state.perFrame, state.playPauseRect,
-                     state.stepRect, state.resetRect, state.perFrameRect);
+      drawRunButtons(status.playing, status.converged && !status.viewingPast, state.stepCount, state.perFrame,
+                     state.playPauseRect, state.stepRect, state.resetRect, state.perFrameRect);
   pushRunCommands(run, status.playing, state.stepCount, state.perFrame, out);
   if (drawStepVertexButton(state.options.scheme == Scheme::Thesis, state.stepVertexRect))
     out.push(StepVertex{});

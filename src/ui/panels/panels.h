@@ -58,6 +58,8 @@ template <int Dim> struct PanelInputs {
   // The elements the view shows after its cuts (3D: the tets left by slice
   // and filter, from the renderer); the 2D view shows them all and leaves it 0.
   std::size_t shownElements = 0;
+  // The worker's timeline (null: none drawn).
+  const TimelineInfo* timeline = nullptr;
 };
 
 template <int Dim> struct PanelState {

@@ -1,6 +1,7 @@
 #pragma once
 // The definitions of panels.h's templates, instantiated by panels2.cpp and
 // panels3.cpp for their dimension, after they define its PanelParts.
+#include "ui/panels/panel_timeline.h"
 #include "ui/panels/panels.h"
 #include "ui/widgets/panel_common.h"
 
@@ -12,8 +13,8 @@ namespace vdt::ui {
 inline constexpr const char* kFastSchemeTooltip = "fast: all vertices at once, L-BFGS + line search.\n";
 inline constexpr const char* kMeshFormatsTooltip = "The format follows the extension: ";
 inline constexpr const char* kRunKeysHint =
-    "Keys: Space play/pause, N or Right step, V vertex step (thesis), R reset, S screenshot, F fit view, "
-    "Tab panels on/off, ";
+    "Keys: Space play/pause, N or Right step, V vertex step (thesis), R reset, Left/Home/End timeline, "
+    "S screenshot, F fit view, Tab panels on/off, ";
 
 template <int Dim> PanelState<Dim>::PanelState() {
   scene.spec.domain = PanelParts<Dim>::sceneChoices.domains.front();
@@ -29,8 +30,13 @@ void handleShortcuts(const PanelInputs<Dim>& in, PanelState<Dim>& state, UiComma
     return;
   const KeyMap& k = state.keys;
   if (in.status.hasScene) {
-    pushRunCommands(runKeysPressed(k), in.status.playing, state.optimiser.stepCount, state.optimiser.perFrame,
-                    out);
+    const long frame = in.timeline ? timelineKeyTarget(*in.timeline, in.status, k) : -1;
+    if (frame >= 0 && static_cast<std::size_t>(frame) != shownFrameIndex(*in.timeline, in.status))
+      out.push(ShowFrame{in.timeline->frames[static_cast<std::size_t>(frame)].id});
+    RunRequests run = runKeysPressed(k);
+    if (in.status.viewingPast && keyPressed(k.step, true))
+      run.step = keyPressed(k.stepAlt, true); // Right moves along the timeline, N still steps
+    pushRunCommands(run, in.status.playing, state.optimiser.stepCount, state.optimiser.perFrame, out);
     if (state.optimiser.options.scheme == Scheme::Thesis && keyPressed(k.stepVertex, true))
       out.push(StepVertex{});
   }
@@ -63,6 +69,8 @@ template <int Dim> void drawPanels(const PanelInputs<Dim>& in, PanelState<Dim>& 
     if (ImGui::CollapsingHeader("Optimiser", ImGuiTreeNodeFlags_DefaultOpen)) {
       const std::string schemeTooltip = std::string(kFastSchemeTooltip) + Parts::texts.thesisTooltip;
       drawOptimiserControls(in.status, state.optimiser, out, schemeTooltip.c_str());
+      if (in.timeline)
+        drawTimeline(*in.timeline, in.status, out);
       Parts::drawRunStatus(in.status);
       drawWorkerProblems(in.status.hasScene, in.status.error);
     }

@@ -7,6 +7,7 @@
 #include "core/points/scenes.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <variant>
@@ -49,12 +50,17 @@ struct ExportHistory {
   std::string path;
 };
 struct FitView {}; // frame the whole mesh again
+// The timeline: show the state of frame `id`; go on from the one shown.
+struct ShowFrame {
+  std::uint64_t id = 0;
+};
+struct ResumeHere {};
 
 // The commands of a dimension: those above, then its view's own.
 template <class Options, class... ViewCommands>
 using UiCommandOf =
     std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions<Options>, Regenerate, LoadFile,
-                 Screenshot, ExportMesh, ExportHistory, FitView, ViewCommands...>;
+                 Screenshot, ExportMesh, ExportHistory, FitView, ShowFrame, ResumeHere, ViewCommands...>;
 
 // The commands of one frame, for the 2D (UiCommand2) and the 3D (UiCommand3)
 // variants alike.
@@ -86,6 +92,11 @@ struct KeyMap {
   int screenshot = 83;  // S
   int fitView = 70;     // F
   int hidePanels = 258; // Tab: the mesh takes the whole window
+  // The timeline: Left one state back, Home the first, End the newest
+  // (Right steps, or goes one state forward while looking back).
+  int frameBack = 263;  // Left arrow
+  int frameFirst = 268; // Home
+  int frameLast = 269;  // End
 };
 
 } // namespace vdt::ui
