@@ -216,7 +216,7 @@ TEST(Validate2, ABoundaryOffTheConvexHullIsCaught) {
   const Mesh2 m = withTriangleRemoved(9, 1);
   const Validation v = validate2(m);
   EXPECT_TRUE(catches(v, "boundary vertices differ from the convex hull's points"));
-  EXPECT_TRUE(catches(v, "hull area is"));
+  EXPECT_TRUE(catches(v, "boundary is not convex at"));
   // Without the convex hull the dented mesh is a valid triangulation of
   // what its boundary encloses.
   const Validation relaxed = validate2(m, {.requireConvexHull = false});
@@ -249,7 +249,7 @@ TEST(Validate2, TrianglesCoveringTheHullTwiceAreCaught) {
   for (std::size_t k = 0; k < 7; ++k)
     ASSERT_TRUE(m.add_face(centre, rim[2 * k % 7], rim[(2 * k + 2) % 7]).is_valid());
   const Validation v = validate2(m, {.requireDelaunay = false});
-  EXPECT_TRUE(catches(v, "triangle areas sum to"));
+  EXPECT_TRUE(catches(v, "boundary loop winds 2 times round the hull, not once"));
   EXPECT_EQ(v.problems.size(), 1u) << allProblems(v);
 }
 

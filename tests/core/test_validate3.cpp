@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -249,6 +251,31 @@ TEST(Validate3, DisconnectedComplexFailsEulerAsAHullButIsTwoBallsAsADomain) {
   m.setDomain(true);
   const Validation d = validate3(m, {.requireDelaunay = true, .requireConvexHull = false});
   EXPECT_TRUE(d.ok) << allProblems(d);
+}
+
+TEST(Validate3, TetsCoveringTheHullTwiceAreCaught) {
+  // The 2D heptagram fan (each triangle spanning two sides of a regular
+  // heptagon) coned to a top and a bottom apex: 14 positive tets, every face
+  // in two tets, each hull edge convex, Euler characteristic 1, and the
+  // signed volumes sum to what the hull faces enclose; but the hull surface
+  // winds twice round the axis.
+  std::vector<dvec3> p{{0, 0, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int k = 0; k < 7; ++k) {
+    const double t = 2.0 * std::numbers::pi * k / 7.0;
+    p.push_back({std::cos(t), std::sin(t), 0});
+  }
+  std::vector<Tet> tets;
+  for (VertexId k = 0; k < 7; ++k)
+    for (VertexId apex : {1u, 2u}) {
+      Tet t{0, 3 + 2 * k % 7, 3 + (2 * k + 2) % 7, apex};
+      if (pred::orient3d(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) < 0)
+        std::swap(t[1], t[2]);
+      tets.push_back(t);
+    }
+  const TetComplex m = TetComplex::fromTets(p, tets);
+  const Validation r = validate3(m, {.requireDelaunay = false});
+  EXPECT_TRUE(mentions(r, "times, not once (the hull surface winds round it 2 times)")) << allProblems(r);
+  EXPECT_EQ(r.problems.size(), 1u) << allProblems(r);
 }
 
 TEST(Validate3, ManyProblemsAreListedBriefly) {

@@ -12,10 +12,10 @@ struct ValidateOptions {
   // the hull faces that lie in one plane, within that plane.
   bool requireDelaunay = true;
   // The boundary is the convex hull: in 2D its vertices are exactly the hull's
-  // points and the triangles fill the hull's area; in 3D every hull edge is
-  // convex. Off, the boundary need only be closed, and the simplices must fill
-  // the area or volume it encloses, counted with its winding number (so a
-  // boundary that overlaps itself is not caught).
+  // points and its loop is convex, turning once; in 3D every hull edge is
+  // convex. Off, the boundary need only be closed: the simplices then fill
+  // what it encloses counted with its winding number, which in 3D must be 1
+  // at one point (a boundary that overlaps itself elsewhere is not caught).
   bool requireConvexHull = true;
 };
 

@@ -4,8 +4,6 @@
 #include "core/exact/predicates_sos.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <utility>
 
 namespace vdt {
@@ -46,12 +44,6 @@ bool oppositeOrientation(const std::array<VertexId, 3>& x, const std::array<Vert
     if (x[p] == y[0])
       return y[1] == x[(p + 2) % 3] && y[2] == x[(p + 1) % 3];
   return false;
-}
-
-double signedVolume(const dvec3& a, const dvec3& b, const dvec3& c, const dvec3& d) {
-  const dvec3 u = a - d, v = b - d, w = c - d;
-  return (u.x * (v.y * w.z - v.z * w.y) - u.y * (v.x * w.z - v.z * w.x) + u.z * (v.x * w.y - v.y * w.x)) /
-         6.0;
 }
 
 // Ids: anything wrong here would make the later checks read out of bounds,
@@ -202,42 +194,51 @@ void checkHull(const TetComplex& m, const ValidateOptions& opt, Report& rep) {
   }
 }
 
-void checkVolume(const TetComplex& m, Report& rep) {
+// The finite tets must cover the space once. The face pairing checked above
+// already makes the number of tets containing a point, d(x), change only
+// across hull faces (crossing an interior face leaves one positive tet and
+// enters the other), so d equals the winding number of the hull surface. A
+// sum of volumes cannot see a surface that winds twice: the signed tet
+// volumes sum to the signed volume the hull faces enclose identically, by
+// that same pairing, so the floating comparison this replaces could only
+// ever report rounding (a false alarm on nearly flat tets, issue 13) and
+// never caught a double cover. Instead d is counted exactly at one point x,
+// the first finite tet's vertex a pushed into that tet along its edges:
+// x = a + e(b - a) + e^2(c - a) + e^3(d - a) for an infinitesimal e > 0.
+// orient3d is affine in its last point, so the side of x of a plane is the
+// side of the first of a, b, c, d that is off it; as a, b, c, d span space,
+// x lies on no face plane and the count is exact, with orient3d alone.
+void checkCoverage(const TetComplex& m, Report& rep) {
   const auto& P = m.points();
-  double tets = 0, tetsAbs = 0, hull = 0, hullAbs = 0;
-  const dvec3* ref = nullptr;
+  TetId first = kNoTet;
+  for (TetId t = 0; t < m.tetSlots() && first == kNoTet; ++t)
+    if (m.isFinite(t))
+      first = t;
+  if (first == kNoTet) {
+    rep.add("the complex has no finite tets");
+    return;
+  }
+  const auto& x = m.tetVertices(first);
+  auto side = [&](const dvec3& p, const dvec3& q, const dvec3& r) {
+    for (VertexId w : x)
+      if (const int o = orient3d(p, q, r, P[w]); o != 0)
+        return o;
+    return 0; // only when the first tet is flat, reported by checkOrientation
+  };
+  std::size_t cover = 0;
   for (TetId t = 0; t < m.tetSlots(); ++t) {
     if (!m.isFinite(t))
       continue;
     const auto& v = m.tetVertices(t);
-    const double vol = signedVolume(P[v[0]], P[v[1]], P[v[2]], P[v[3]]);
-    tets += vol;
-    tetsAbs += std::abs(vol);
-    if (!ref)
-      ref = &P[v[0]];
+    // Inside when x is on the tet's side of each face, i.e. where the
+    // opposite vertex is: orient3d(face with x in place of vertex i) > 0.
+    const dvec3 &a = P[v[0]], &b = P[v[1]], &c = P[v[2]], &d = P[v[3]];
+    if (side(b, d, c) > 0 && side(a, c, d) > 0 && side(a, d, b) > 0 && side(a, b, c) > 0)
+      ++cover;
   }
-  if (!ref) {
-    rep.add("the complex has no finite tets");
-    return;
-  }
-  for (TetId g = 0; g < m.tetSlots(); ++g) {
-    if (!m.isLive(g))
-      continue;
-    const int inf = m.infiniteIndex(g);
-    if (inf < 0)
-      continue;
-    const auto f = faceOf(m.tetVertices(g), inf);
-    // The hull face is oriented outwards, so it is negative with an inner point.
-    const double vol = -signedVolume(P[f[0]], P[f[1]], P[f[2]], *ref);
-    hull += vol;
-    hullAbs += std::abs(vol);
-  }
-  const double scale = std::max({std::abs(hull), hullAbs, tetsAbs});
-  if (!(std::abs(tets - hull) <= 1e-9 * scale)) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "finite tet volumes sum to %.17g but the hull encloses %.17g", tets, hull);
-    rep.add(buf);
-  }
+  if (cover != 1)
+    rep.add("the finite tets cover a point inside " + tetName(m, first) + " " + std::to_string(cover) +
+            " times, not once (the hull surface winds round it " + std::to_string(cover) + " times)");
 }
 
 // V - E + F - T of the finite complex must be that of its solid: 1 for a
@@ -314,7 +315,7 @@ Validation validate3(const TetComplex& mesh, const ValidateOptions& options) {
     checkVertices(mesh, rep, used, onHull);
     checkOrientation(mesh, rep);
     checkHull(mesh, options, rep);
-    checkVolume(mesh, rep);
+    checkCoverage(mesh, rep);
     checkEuler(mesh, used, options, rep);
     if (options.requireDelaunay)
       checkDelaunay(mesh, rep);

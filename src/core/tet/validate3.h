@@ -12,8 +12,10 @@ namespace vdt {
 // tets; vertexTet points at a live tet containing the vertex; every ghost
 // has exactly one infinite vertex and a finite neighbour on its finite face;
 // the hull is convex (requireConvexHull); on-hull flags equal the hull
-// vertices; the finite tet volumes sum to the volume the ghost faces enclose
-// (relative 1e-9, a floating sanity check); Euler characteristic
+// vertices; the finite tets cover one point (inside the first finite tet)
+// exactly once, counted with orient3d, so the hull surface does not wind
+// twice (no floating volume sum: it cannot see that, see checkCoverage);
+// Euler characteristic
 // V − E + F − T of the finite complex 1 (requireConvexHull) or half the
 // boundary surface's V − E + F (a domain: 0 for a solid torus, 2 with a
 // cavity); and, when requireDelaunay, every

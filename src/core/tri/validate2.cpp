@@ -3,9 +3,7 @@
 #include "core/exact/predicates.h"
 
 #include <algorithm>
-#include <cmath>
 #include <numeric>
-#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -39,47 +37,48 @@ std::vector<int> hullPointsWithCollinear(const std::vector<glm::dvec2>& pts) {
   return hull;
 }
 
-// The convex hull's area by the shoelace formula over the hull vertices in
-// angular order (strict hull corners suffice; collinear points add no area).
-double convexHullArea(const std::vector<glm::dvec2>& pts) {
-  double hullArea = 0.0;
-  std::vector<int> idx(pts.size());
-  std::iota(idx.begin(), idx.end(), 0);
-  std::sort(idx.begin(), idx.end(), [&](int a, int b) {
-    return pts[a].x < pts[b].x || (pts[a].x == pts[b].x && pts[a].y < pts[b].y);
-  });
-  std::vector<int> h;
-  for (int pass = 0; pass < 2; ++pass) {
-    const std::size_t base = h.size();
-    for (std::size_t k = 0; k < idx.size(); ++k) {
-      const int i = pass == 0 ? idx[k] : idx[idx.size() - 1 - k];
-      while (h.size() >= base + 2 && orient2d(pts[h[h.size() - 2]], pts[h.back()], pts[i]) <= 0)
-        h.pop_back();
-      h.push_back(i);
-    }
-    h.pop_back();
-  }
-  for (std::size_t k = 0; k < h.size(); ++k) {
-    const auto& a = pts[h[k]];
-    const auto& b = pts[h[(k + 1) % h.size()]];
-    hullArea += 0.5 * (a.x * b.y - a.y * b.x);
-  }
-  return hullArea;
-}
-
-// The area inside the boundary loops (holes taken out) by the shoelace
-// formula: the boundary halfedges run clockwise, each opposite a
-// counter-clockwise triangle's.
-double enclosedArea(const Mesh2& mesh, const std::vector<glm::dvec2>& pts) {
-  double area = 0.0;
+// The boundary loop must be the hull's boundary: locally convex (no right
+// turn; a straight vertex strictly between its neighbours) and turning once.
+// The boundary halfedges run clockwise, so the direction of travel turns
+// clockwise by less than pi at each vertex, and the loop turns as many times
+// as the direction passes from the upper half-turn [0, pi) to the lower,
+// counted exactly with comparisons of coordinates. With its vertices the
+// hull's points (checked by the caller) the loop is then the hull's
+// boundary, and the positive triangles, paired along interior edges, cover
+// the hull exactly once: no area sum needed (the floating one this replaces
+// false-alarmed on nearly collinear points, issue 13).
+void checkHullLoop(const Mesh2& mesh, const std::vector<glm::dvec2>& pts, ValidationReport& rep) {
+  std::vector<glm::dvec2> loop;
   for (auto h : mesh.halfedges()) {
     if (!mesh.is_boundary(h))
       continue;
-    const auto& a = pts[static_cast<std::size_t>(mesh.from_vertex_handle(h).idx())];
-    const auto& b = pts[static_cast<std::size_t>(mesh.to_vertex_handle(h).idx())];
-    area -= 0.5 * (a.x * b.y - a.y * b.x);
+    // Bounded by the halfedge count, should the links be broken (reported).
+    for (auto k = h; (loop.empty() || k != h) && loop.size() <= mesh.n_halfedges();
+         k = mesh.next_halfedge_handle(k))
+      loop.push_back(pts[static_cast<std::size_t>(mesh.from_vertex_handle(k).idx())]);
+    break;
   }
-  return area;
+  const std::size_t n = loop.size();
+  if (n < 3)
+    return; // no loop: reported by the caller
+  auto upper = [](const glm::dvec2& from, const glm::dvec2& to) {
+    return to.y > from.y || (to.y == from.y && to.x > from.x);
+  };
+  std::size_t turns = 0, bad = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec2 &p = loop[i], &q = loop[(i + 1) % n], &r = loop[(i + 2) % n];
+    const int o = orient2d(p, q, r);
+    const bool between = (p.x < q.x && q.x < r.x) || (p.x > q.x && q.x > r.x) ||
+                         (p.x == q.x && q.x == r.x && ((p.y < q.y && q.y < r.y) || (p.y > q.y && q.y > r.y)));
+    if (o > 0 || (o == 0 && !between)) {
+      if (bad++ == 0)
+        rep.add("boundary is not convex at (" + std::to_string(q.x) + ", " + std::to_string(q.y) + ")");
+    }
+    if (upper(p, q) && !upper(q, r))
+      ++turns;
+  }
+  if (bad == 0 && turns != 1)
+    rep.add("boundary loop winds " + std::to_string(turns) + " times round the hull, not once");
 }
 
 } // namespace
@@ -113,7 +112,6 @@ Validation validate2(const Mesh2& mesh, const ValidateOptions& options) {
   for (auto v : mesh.vertices())
     pts[static_cast<std::size_t>(v.idx())] = pos2(mesh, v);
 
-  double area = 0.0;
   for (auto f : mesh.faces()) {
     auto fv = mesh.cfv_iter(f);
     const glm::dvec2 a = pts[static_cast<std::size_t>((fv++)->idx())];
@@ -121,7 +119,6 @@ Validation validate2(const Mesh2& mesh, const ValidateOptions& options) {
     const glm::dvec2 c = pts[static_cast<std::size_t>(fv->idx())];
     if (orient2d(a, b, c) <= 0)
       rep.addNotPositive("triangle " + std::to_string(f.idx()) + " is not positively oriented");
-    area += 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
   }
 
   // One boundary loop, holding exactly the hull points when the hull is required.
@@ -158,14 +155,11 @@ Validation validate2(const Mesh2& mesh, const ValidateOptions& options) {
     rep.add("Euler characteristic " + std::to_string(euler) + ", a disk with " + std::to_string(loops - 1) +
             " holes has " + std::to_string(diskEuler));
 
-  const double expected = options.requireConvexHull ? convexHullArea(pts) : enclosedArea(mesh, pts);
-  if (!(std::abs(area - expected) <= 1e-9 * std::abs(expected))) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "triangle areas sum to " << area
-      << (options.requireConvexHull ? ", hull area is " : ", the boundary encloses ") << expected;
-    rep.add(s.str());
-  }
+  // Without the hull, the area the boundary encloses is the triangles' area
+  // by the halfedge pairing alone, so there is nothing to compare (see
+  // ValidateOptions::requireConvexHull).
+  if (options.requireConvexHull && loops == 1)
+    checkHullLoop(mesh, pts, rep);
 
   if (options.requireDelaunay) {
     for (auto e : mesh.edges()) {

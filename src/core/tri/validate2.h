@@ -1,6 +1,6 @@
 #pragma once
 // Structural and geometric validity of a finite 2D Delaunay triangulation,
-// for tests and debug runs. Everything but the area sum is decided exactly.
+// for tests and debug runs. Everything is decided exactly.
 #include "core/base/validation.h"
 #include "core/tri/mesh2.h"
 
@@ -12,9 +12,9 @@ namespace vdt {
 // one boundary loop whose vertices are exactly the points on the convex hull
 // of all vertices (collinear hull points included), else (a domain: an outer
 // boundary and holes) one loop or more; the Euler characteristic of a disk
-// with that many holes; the triangle areas sum to the hull area, or without
-// requireConvexHull to the area the boundary encloses (relative 1e-9, the
-// only rounding tolerance, since areas are sums of products); and, when
+// with that many holes; with requireConvexHull, that loop convex and turning
+// once (so the positive triangles cover the hull exactly once, decided
+// without an area sum); and, when
 // requireDelaunay, every interior edge that is not a constraint (an OpenMesh
 // feature edge) locally Delaunay (exact incircle <= 0, counted in
 // notDelaunay): the mesh is then constrained Delaunay.
