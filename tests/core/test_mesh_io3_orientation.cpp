@@ -100,17 +100,15 @@ TEST_F(MeshIo3, MixedOrientationsAreRefusedNamingTheFirstTetThatDisagrees) {
                 "tetrahedron 4 has negative volume (det[b-a, c-a, d-a] < 0) but the file's first "
                 "tetrahedron, 1 at " +
                     path("mixed.mesh") + ":15, has positive volume");
-  // A flat tet decides nothing: the first tet with a sign does.
+  // A flat tet decides nothing: the first tet with a sign does, so the
+  // orientation passes (tet 2 decides, and every other agrees) and the flat
+  // tet is then refused for itself (tet_file_checks.h), on its own line.
   TetMesh withFlat = m;
   withFlat.points.emplace_back(0.5, 0.5, 0.0);
   withFlat.tets.insert(withFlat.tets.begin(), {0, 1, 2, 8}); // on the plane z = 0
   std::vector<bool> flatFirst(7, true);
-  const TetMesh read = [&] {
-    write("flat.mesh", meditOf(withFlat, flatFirst));
-    return vdt::readMesh3(path("flat.mesh"));
-  }();
-  EXPECT_EQ(read.tets.size(), 7u);
-  EXPECT_EQ(std::vector(read.tets.begin() + 1, read.tets.end()), m.tets);
+  // Lines 5-13: the nine vertices, 14-15: "Tetrahedra" and its count.
+  expectErrorAt({{"flat.mesh", meditOf(withFlat, flatFirst)}}, "flat.mesh", 16, "tetrahedron 1 is flat");
   // In a TetGen file too, with its own line numbers.
   std::string node = "8 3 0 0\n", ele = "6 4 0\n";
   for (std::size_t i = 0; i < 8; ++i)

@@ -236,6 +236,21 @@ TEST(TetQuality, ExactlyFlatTetGivesLimits) {
   }
 }
 
+TEST(TetQuality, CollinearAndCoincidentTetsCountAsFlatNotAsPerfect) {
+  // Issue 13: four collinear vertices have zero face normals, and every angle
+  // came out atan2(0, -0) = 180 degrees, so the tet was in no "min dihedral
+  // below 10 degrees" count. Coincident ones gave 0 and 0.
+  for (const auto& d :
+       {std::array<V3, 4>{V3(0, 0, 0), V3(1, 0, 0), V3(2, 0, 0), V3(3, 0, 0)},
+        std::array<V3, 4>{V3(0), V3(0), V3(0), V3(1, 2, 3)}, std::array<V3, 4>{V3(1), V3(1), V3(1), V3(1)}}) {
+    const TetQuality z = quality(d);
+    EXPECT_EQ(z.minDihedralDeg, 0.0);
+    EXPECT_EQ(z.maxDihedralDeg, 180.0);
+    EXPECT_EQ(*std::min_element(z.dihedralDeg.begin(), z.dihedralDeg.end()), 0.0);
+    EXPECT_EQ(*std::max_element(z.dihedralDeg.begin(), z.dihedralDeg.end()), 180.0);
+  }
+}
+
 TEST(TetQuality, InvertedTetIsTheMirrorImageWithNegativeVolume) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);

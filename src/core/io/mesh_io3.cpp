@@ -7,6 +7,7 @@
 #include "core/io/gmsh_msh.h"
 #include "core/io/mesh_io3_detail.h"
 #include "core/io/mesh_write.h"
+#include "core/io/tet_file_checks.h"
 #include "core/io/tet_orientation.h"
 #include "core/tet/tet_numbering.h"
 
@@ -180,10 +181,11 @@ TetMesh readMesh3(const std::string& path) {
     file = mesh_io3_detail::readGmsh(path);
     break;
   }
-  if (file.where)
-    orientFromFile(file.mesh, file.where);
-  else
-    orientFromFile(file.mesh, [&](std::size_t t) { return path + ":" + std::to_string(file.tetLine[t]); });
+  const TetLocator where =
+      file.where ? file.where
+                 : TetLocator([&](std::size_t t) { return path + ":" + std::to_string(file.tetLine[t]); });
+  orientFromFile(file.mesh, where);
+  checkTetComplex(file.mesh, where);
   return std::move(file.mesh);
 }
 

@@ -37,6 +37,20 @@ double powerOfTwoScale(double m) {
   return std::ldexp(1.0, -std::ilogb(m));
 }
 
+// An exactly flat tet counts as the worst shape, 0 and 180 degrees, in the
+// extremes and in the histogram: on four coplanar points the formula gives
+// each angle exactly 0 or 180 already, but on collinear or coincident ones
+// the face normals vanish and atan2(0, -0) makes every angle 180, which would
+// leave the tet out of every "min dihedral below" statistic (issue 13).
+TetQuality& flatShape(TetQuality& q) {
+  const auto& d = q.dihedralDeg;
+  if (std::find(d.begin(), d.end(), 0.0) == d.end() || std::find(d.begin(), d.end(), 180.0) == d.end())
+    q.dihedralDeg = {0.0, 0.0, 0.0, 180.0, 180.0, 180.0};
+  q.minDihedralDeg = 0.0;
+  q.maxDihedralDeg = 180.0;
+  return q;
+}
+
 } // namespace
 
 TetQuality tetQuality(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
@@ -49,8 +63,10 @@ TetQuality tetQuality(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dve
     e[k] = *p[kEdgeVertex[k][1]] - *p[kEdgeVertex[k][0]];
     m = std::max({m, std::abs(e[k].x), std::abs(e[k].y), std::abs(e[k].z)});
   }
-  if (!(m > 0.0) || !std::isfinite(m))
-    return q; // coincident points (or non-finite input): no shape
+  if (!std::isfinite(m))
+    return q; // non-finite input: no shape
+  if (!(m > 0.0))
+    return flatShape(q); // four coincident points
   const double s = powerOfTwoScale(m);
   double l2[6];
   for (int k = 0; k < 6; ++k) {
@@ -115,6 +131,8 @@ TetQuality tetQuality(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dve
     const double h2 = S * S + C * C;
     minSine2 = std::min(minSine2, h2 > 0.0 ? S * S / h2 : 0.0);
   }
+  if (o == 0)
+    flatShape(q);
   q.minSine = std::sqrt(minSine2);
   const double lrms = std::sqrt(sumSq / 6.0);
   q.volumeLength = std::numbers::sqrt2 * D / (lrms * lrms * lrms);

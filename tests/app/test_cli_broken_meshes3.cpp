@@ -1,0 +1,49 @@
+// Issue 13, item 7: a 3D mesh file whose tets do not form a complex is bad
+// input, exit 2 naming the file, the line and the tet, in every format that
+// is read (Medit .mesh, TetGen .ele/.node, Gmsh .msh; .vtk is only written).
+// The 2D readers refuse the equivalents (a repeated or third triangle on an
+// edge, a triangle of zero area).
+#include "cli_test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+using vdt_test::RunResult;
+using vdt_test::runVdt;
+
+namespace {
+
+const std::string kCorpus = std::string(VDT_TEST_DATA) + "/corpus/";
+
+void expectRefused(const std::string& file, int line, const std::string& what) {
+  for (const char* command : {"eval ", "render --size 64x64 --out /dev/null/x.png "}) {
+    const RunResult r = runVdt(command + kCorpus + file);
+    EXPECT_EQ(r.code, 2) << command << file << ": " << r.out;
+    EXPECT_NE(r.out.find(kCorpus + file + ":" + std::to_string(line) + ": " + what), std::string::npos)
+        << command << file << ": " << r.out;
+  }
+}
+
+TEST(CliBrokenMeshes3, ADuplicatedTetIsRefused) {
+  expectRefused("mesh/duplicate_tet.mesh", 18, "tetrahedron 3 repeats tetrahedron 1 at ");
+  expectRefused("ele/duplicate_tet.ele", 4, "tetrahedron 3 repeats tetrahedron 1 at ");
+  expectRefused("msh/duplicate_tet.msh", 20, "tetrahedron 3 repeats tetrahedron 2 at ");
+}
+
+TEST(CliBrokenMeshes3, AThirdTetOnAFaceIsRefused) {
+  expectRefused("mesh/third_tet_on_a_face.mesh", 18, "tetrahedron 3 is a third tetrahedron on the face of");
+  expectRefused("msh/third_tet_on_a_face.msh", 20, "tetrahedron 3 is a third tetrahedron on the face of");
+}
+
+TEST(CliBrokenMeshes3, OverlappingTetsAreRefused) {
+  expectRefused("mesh/overlapping_tets.mesh", 17, "tetrahedron 2 overlaps tetrahedron 1 at ");
+}
+
+TEST(CliBrokenMeshes3, AFlatTetIsRefused) {
+  expectRefused("mesh/flat_tet_collinear.mesh", 18, "tetrahedron 3 is flat");
+  expectRefused("mesh/flat_tet_coplanar.mesh", 18, "tetrahedron 3 is flat");
+  expectRefused("ele/flat_tet_collinear.ele", 4, "tetrahedron 3 is flat");
+}
+
+} // namespace
