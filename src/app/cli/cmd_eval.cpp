@@ -12,13 +12,18 @@ namespace vdt {
 
 int runEval(const std::string& file) {
   // A mesh is evaluated as it is; a point file is triangulated first.
+  // The measures are scale-invariant: a mesh is evaluated at a scale where
+  // they can be computed (normaliseScale), as a scene is loaded.
   if (isMesh3File(file)) {
-    std::cout << toJson(evaluate3(readMesh3(file))).dump(2) << "\n";
+    TetMesh mesh = readMesh3(file);
+    normaliseScale(std::span(mesh.points), file);
+    std::cout << toJson(evaluate3(mesh)).dump(2) << "\n";
     return 0;
   }
   Mesh2 mesh;
   if (isMesh2Path(file)) {
     mesh = readMesh2(file);
+    normaliseScale(mesh, file);
   } else {
     SceneOptions scene;
     scene.in = file;

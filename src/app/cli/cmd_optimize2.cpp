@@ -9,6 +9,7 @@
 #include "optim/report/boundary_shape.h"
 #include "optim/scheme/optimizer2.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -33,7 +34,6 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   checkOptions(opts);
   if (sceneDimension(scene) == 3)
     return runOptimize3(scene, opts, outDir);
-  const auto o = optimizerOptions<Optimizer2Options>(opts);
   const std::string ext = meshExtension(opts.format, "a 2D mesh", {"off", "obj", "ply", "msh"});
   const std::filesystem::path dir = prepareOutputDirectory(outDir);
 
@@ -41,7 +41,10 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   if (scene.delaunay != "incremental")
     std::cerr << "note: --delaunay " << scene.delaunay
               << " applies to 3D; 2D meshes are built incrementally\n";
-  writeMesh2((dir / ("before" + ext)).string(), s.mesh, opts.msh);
+  const int k = s.scaleExponent;
+  const auto o = inMeshUnits(optimizerOptions<Optimizer2Options>(opts), opts, k);
+  Mesh2 inUnits;
+  writeMesh2((dir / ("before" + ext)).string(), inInputUnits(s.mesh, k, inUnits), opts.msh);
   auto picture = [&](const Mesh2& mesh, int iteration, double energy, const char* name) {
     writePicture(opts, dir, s.description, name, iteration, {},
                  [&](const PictureOptions& p, const std::string& path) {
@@ -64,21 +67,23 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   const ValidateOptions check{.requireDelaunay = true, .requireConvexHull = !s.domain};
   const IterationsRun run = runIterations(
       optimizer, opts, [&](const Mesh2& mesh) { return validate2(mesh, check).firstProblem(); },
-      [](const IterationRecord2&) { return ""; });
+      [](const IterationRecord2&) { return ""; }, k);
   const Quality2 after = evaluate2(optimizer.mesh());
   const BoundaryShape boundaryAfter = boundaryShape(optimizer.mesh());
 
-  writeMesh2((dir / ("after" + ext)).string(), optimizer.mesh(), opts.msh);
+  writeMesh2((dir / ("after" + ext)).string(), inInputUnits(optimizer.mesh(), k, inUnits), opts.msh);
   picture(optimizer.mesh(), optimizer.iterations(), optimizer.energy(), "after");
   report.iterations = optimizer.iterations();
   report.converged = optimizer.converged();
   report.stopReason = optimizer.converged() ? stopReasonText(optimizer.stopReason()) : "the iteration limit";
-  report.finalStep = optimizer.thesisStep();
+  report.finalStep = std::ldexp(optimizer.thesisStep(), -k);
   report.seconds = run.seconds;
   report.energyBefore = before.energy;
   report.energyAfter = after.energy;
   nlohmann::json stats = runStats(report, opts, toJson(before), toJson(after));
   stats["boundary"] = toJson(boundaryBefore, boundaryAfter, "area");
+  measureInInputUnits(stats["boundary"], "area_before", 2, k);
+  measureInInputUnits(stats["boundary"], "area_after", 2, k);
   stats["domain"] = s.domain;
   writeRunFiles(dir, run.history, stats);
   printOptimized(report) << ", min angle " << before.angleMinDeg << "° -> " << after.angleMinDeg

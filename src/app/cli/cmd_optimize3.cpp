@@ -11,14 +11,27 @@
 #include "optim/report/evaluate3.h"
 #include "optim/scheme/optimizer3.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 namespace vdt {
+namespace {
+
+// The mesh of a scene scaled by 2^k, written in the input's coordinates
+// (the copy scaled, the mesh kept for the pictures and measures).
+void writeInInputUnits(const std::string& path, const TetMesh& mesh, int k, const MshOptions& msh) {
+  if (k == 0)
+    return writeMesh3(path, mesh, nullptr, msh);
+  TetMesh copy = mesh;
+  toInputUnits(copy, k);
+  writeMesh3(path, copy, nullptr, msh);
+}
+
+} // namespace
 
 int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir) {
-  const auto o = optimizerOptions<Optimizer3Options>(opts);
   const std::string ext = meshExtension(opts.format, "a 3D mesh", {"mesh", "ele", "vtk", "msh"});
   const std::filesystem::path dir = prepareOutputDirectory(outDir);
 
@@ -29,9 +42,11 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   else if (!opts.quiet)
     std::fprintf(stderr, "Delaunay (%s) of %s: %zu tets in %.3f s\n", scene.delaunay.c_str(),
                  s.description.c_str(), s.mesh.finiteTetCount(), s.seconds);
+  const int k = s.scaleExponent;
+  const auto o = inMeshUnits(optimizerOptions<Optimizer3Options>(opts), opts, k);
   TetMesh beforeMesh = s.mesh.toTetMesh();
   carryGroups(s.groups, beforeMesh);
-  writeMesh3((dir / ("before" + ext)).string(), beforeMesh, nullptr, opts.msh);
+  writeInInputUnits((dir / ("before" + ext)).string(), beforeMesh, k, opts.msh);
   auto picture = [&](const TetMesh& mesh, int iteration, const char* name) {
     PictureOptions p;
     p.colorBy = "min-dihedral";
@@ -65,7 +80,8 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
         note = s.domain ? "  (flips stuck: " + std::to_string(r.stuckFaces) + " faces left not Delaunay)"
                         : "  (flips stuck: rebuilt)";
         return note.c_str();
-      });
+      },
+      k);
   const Quality3 after = evaluate3(optimizer.mesh());
   TetMesh afterMesh = optimizer.mesh().toTetMesh();
   if (const std::size_t dropped = carryGroups(s.groups, afterMesh))
@@ -73,12 +89,12 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
               << " are no longer faces of the mesh and are not written\n";
   const BoundaryShape boundaryAfter = boundaryShape(afterMesh);
 
-  writeMesh3((dir / ("after" + ext)).string(), afterMesh, nullptr, opts.msh);
+  writeInInputUnits((dir / ("after" + ext)).string(), afterMesh, k, opts.msh);
   picture(afterMesh, optimizer.iterations(), "after");
   report.iterations = optimizer.iterations();
   report.converged = optimizer.converged();
   report.stopReason = optimizer.converged() ? stopReasonText(optimizer.stopReason()) : "the iteration limit";
-  report.finalStep = optimizer.thesisStep();
+  report.finalStep = std::ldexp(optimizer.thesisStep(), -k);
   report.seconds = run.seconds;
   report.energyBefore = before.energy;
   report.energyAfter = after.energy;
@@ -90,6 +106,8 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
                      {"flips_3_2", rc.flips32},           {"flips_4_4", rc.flips44},
                      {"rejected_moves", rc.rejectedMoves}};
   stats["boundary"] = toJson(boundaryBefore, boundaryAfter, "volume");
+  measureInInputUnits(stats["boundary"], "volume_before", 3, k);
+  measureInInputUnits(stats["boundary"], "volume_after", 3, k);
   stats["domain"] = s.domain;
   writeRunFiles(dir, run.history, stats);
   printOptimized(report) << ", min dihedral " << before.dihedralMinDeg << "° -> " << after.dihedralMinDeg

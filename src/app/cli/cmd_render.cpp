@@ -16,7 +16,9 @@ int renderTetFile(const std::string& file, const PictureOptions& picture, const 
   PictureOptions p = picture;
   if (p.title.empty())
     p.title = file;
-  writeMeshPicture3(readMesh3(file), p, out); // drawn as it is
+  TetMesh mesh = readMesh3(file); // drawn as it is, at a scale it can be drawn at
+  normaliseScale(std::span(mesh.points), file);
+  writeMeshPicture3(mesh, p, out);
   std::cout << "wrote " << out << " (" << p.width << "x" << p.height << ", " << file << ")\n";
   return 0;
 }
@@ -48,7 +50,8 @@ int runRender(const SceneOptions& scene, const std::string& file, const PictureO
   Mesh2 mesh;
   std::string what;
   if (!file.empty() && isMesh2Path(file)) {
-    mesh = readMesh2(file); // drawn as it is
+    mesh = readMesh2(file); // drawn as it is, at a scale it can be drawn at
+    normaliseScale(mesh, file);
     what = file;
   } else {
     SceneOptions s = scene;

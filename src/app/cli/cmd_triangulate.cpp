@@ -22,6 +22,7 @@ int runTriangulate(const SceneOptions& scene, const std::string& out, const MshO
       stuck = lawsonRepair3(s.mesh).stuckFaces;
     TetMesh mesh = s.mesh.toTetMesh();
     carryGroups(s.groups, mesh);
+    toInputUnits(mesh, s.scaleExponent);
     writeMesh3(out, mesh, nullptr, msh);
     std::cout << "wrote " << out << ": " << s.mesh.vertexCount() << " vertices, " << s.mesh.finiteTetCount()
               << " tets (" << s.description << "; ";
@@ -36,7 +37,8 @@ int runTriangulate(const SceneOptions& scene, const std::string& out, const MshO
   SceneMesh2 s = loadScene2(scene);
   if (s.domain) // the constrained Delaunay mesh of the file's boundary and vertices
     lawsonRepairAll2(s.mesh);
-  writeMesh2(out, s.mesh, msh);
+  Mesh2 inUnits;
+  writeMesh2(out, inInputUnits(s.mesh, s.scaleExponent, inUnits), msh);
   std::cout << "wrote " << out << ": " << s.mesh.n_vertices() << " vertices, " << s.mesh.n_faces()
             << " triangles (" << s.description << ")\n";
   return 0;

@@ -9,6 +9,7 @@
 #include "optim/scheme/scheme.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <initializer_list>
@@ -65,10 +66,11 @@ struct IterationsRun {
 // validation of --check (problem(mesh): what is wrong, empty when valid)
 // and, unless --quiet, progress on stderr at most once a second and for the
 // last. onIteration(record) sees each record and returns a note for its
-// progress line.
+// progress line. The mesh is the input scaled by 2^scaleExponent
+// (normaliseScale): displacements are reported in the input's units.
 template <class Optimizer, class Problem, class OnIteration>
 IterationsRun runIterations(Optimizer& optimizer, const OptimizeOptions& opts, Problem&& problem,
-                            OnIteration&& onIteration) {
+                            OnIteration&& onIteration, int scaleExponent = 0) {
   IterationsRun run;
   HistoryRow initial;
   initial.energy = optimizer.energy();
@@ -76,7 +78,8 @@ IterationsRun runIterations(Optimizer& optimizer, const OptimizeOptions& opts, P
   const auto start = std::chrono::steady_clock::now();
   auto lastReport = start;
   for (int k = 0; k < opts.iters && !optimizer.converged(); ++k) {
-    const auto r = optimizer.iterate();
+    auto r = optimizer.iterate();
+    r.maxDisplacement = std::ldexp(r.maxDisplacement, -scaleExponent);
     const char* note = onIteration(r);
     if (opts.check) {
       const std::string what = problem(optimizer.mesh());
@@ -94,6 +97,22 @@ IterationsRun runIterations(Optimizer& optimizer, const OptimizeOptions& opts, P
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
+}
+
+// The thesis step of the command line, in the units of a mesh that is the
+// input scaled by 2^k (the fast scheme's step is relative, and the default
+// is the scheme's own).
+template <class Options> Options inMeshUnits(Options o, const OptimizeOptions& opts, int k) {
+  if (opts.step > 0.0)
+    o.step = std::ldexp(opts.step, k);
+  return o;
+}
+
+// A boundary measure (area, volume) of the scaled mesh in the input's units,
+// stored in stats (json) under the key.
+inline void measureInInputUnits(nlohmann::json& j, const std::string& key, int dim, int k) {
+  if (k != 0)
+    j[key] = std::ldexp(j[key].get<double>(), -dim * k);
 }
 
 // What stats.json and the summary line say in either dimension.

@@ -5,12 +5,14 @@
 #include "core/io/mesh_io3.h"
 #include "core/io/point_io.h"
 #include "core/io/poly_io.h"
+#include "core/points/exact_scale.h"
 #include "core/points/scenes.h"
 #include "core/tri/cdt2.h"
 #include "core/tri/input_mesh2.h"
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 
 namespace vdt {
@@ -84,7 +86,55 @@ template <class Scene, class Build> void triangulateInto(Scene& out, Build&& bui
   out.duplicates = dt.stats.duplicates;
 }
 
+template <class Vec> int normaliseSpan(std::span<Vec> points, const std::string& what) {
+  const int k = safeScaleExponent<Vec>(points);
+  if (!scaleExactly(points, k))
+    throw InputError(what +
+                     ": the coordinates span too many orders of magnitude to be scaled into vdt's "
+                     "working range by one power of two without rounding (the largest is about 2^" +
+                     std::to_string(kSafeScale - 1 - k) +
+                     " and some nonzero ones would fall below 2^-1022); vdt handles any set whose "
+                     "nonzero coordinates lie within a factor of about 2^1100 of each other");
+  return k;
+}
+
 } // namespace
+
+int normaliseScale(std::span<glm::dvec2> points, const std::string& what) {
+  return normaliseSpan(points, what);
+}
+
+int normaliseScale(std::span<glm::dvec3> points, const std::string& what) {
+  return normaliseSpan(points, what);
+}
+
+int normaliseScale(Mesh2& mesh, const std::string& what) {
+  std::vector<glm::dvec2> pts;
+  pts.reserve(mesh.n_vertices());
+  for (auto v : mesh.vertices())
+    pts.push_back(pos2(mesh, v));
+  const int k = normaliseScale(std::span(pts), what);
+  if (k != 0)
+    for (auto v : mesh.vertices())
+      mesh.set_point(
+          v, {pts[static_cast<std::size_t>(v.idx())].x, pts[static_cast<std::size_t>(v.idx())].y, 0.0});
+  return k;
+}
+
+const Mesh2& inInputUnits(const Mesh2& mesh, int k, Mesh2& storage) {
+  if (k == 0)
+    return mesh;
+  storage = mesh;
+  for (auto v : storage.vertices()) {
+    const auto p = storage.point(v);
+    storage.set_point(v, {std::ldexp(p[0], -k), std::ldexp(p[1], -k), p[2]});
+  }
+  return storage;
+}
+
+void toInputUnits(TetMesh& mesh, int k) {
+  scaleBy(std::span(mesh.points), -k);
+}
 
 SceneMesh2 loadScene2(const SceneOptions& opts) {
   requireScene(opts);
@@ -94,7 +144,10 @@ SceneMesh2 loadScene2(const SceneOptions& opts) {
     if (isMesh3File(opts.in))
       wrongDimension(opts.in, 3);
     if (isPolyPath(opts.in)) { // a planar straight-line graph: its constrained Delaunay mesh
-      Cdt2Result cdt = constrainedDelaunay2(readPoly(opts.in));
+      Pslg pslg = readPoly(opts.in);
+      out.scaleExponent = normaliseScale(std::span(pslg.points), opts.in);
+      scaleBy(std::span(pslg.holes), out.scaleExponent); // seeds of the holes: need not be exact
+      Cdt2Result cdt = constrainedDelaunay2(std::move(pslg));
       if (cdt.stats.duplicatePoints > 0)
         std::cerr << "warning: " << opts.in << ": merged " << cdt.stats.duplicatePoints << " duplicate point"
                   << (cdt.stats.duplicatePoints == 1 ? "" : "s") << "\n";
@@ -107,6 +160,7 @@ SceneMesh2 loadScene2(const SceneOptions& opts) {
     }
     if (isMesh2Path(opts.in) && !opts.retriangulate) {
       out.mesh = readMesh2(opts.in);
+      out.scaleExponent = normaliseScale(out.mesh, opts.in);
       out.inputPoints = out.mesh.n_vertices();
       if (const std::size_t unused = prepareInputMesh2(out.mesh, opts.in))
         std::cerr << "warning: " << opts.in << ": dropped " << unused << " vertex"
@@ -138,6 +192,7 @@ SceneMesh2 loadScene2(const SceneOptions& opts) {
       pts.emplace_back(p.x, p.y);
     out.description = describe(spec);
   }
+  out.scaleExponent = normaliseScale(std::span(pts), out.description);
   triangulateInto(out, [&] { return delaunay2(pts); });
   return out;
 }
@@ -151,7 +206,8 @@ SceneMesh3 loadScene3(const SceneOptions& opts) {
       wrongDimension(opts.in, 2);
     if (isMesh3Path(opts.in) && !opts.retriangulate) {
       const auto start = std::chrono::steady_clock::now();
-      const TetMesh file = readMesh3(opts.in);
+      TetMesh file = readMesh3(opts.in);
+      out.scaleExponent = normaliseScale(std::span(file.points), opts.in);
       try {
         out.mesh = TetComplex::fromTets(file.points, file.tets, file.region);
       } catch (const InputError& e) {
@@ -181,6 +237,7 @@ SceneMesh3 loadScene3(const SceneOptions& opts) {
     pts = makeScene(spec);
     out.description = describe(spec);
   }
+  out.scaleExponent = normaliseScale(std::span(pts), out.description);
   const Delaunay3Method method =
       opts.delaunay == "quickhull" ? Delaunay3Method::QuickHull : Delaunay3Method::Incremental;
   triangulateInto(out, [&] {

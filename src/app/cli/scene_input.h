@@ -5,6 +5,7 @@
 #include "core/tri/delaunay2.h"
 
 #include <cstdint>
+#include <span>
 #include <string>
 
 namespace CLI {
@@ -37,6 +38,9 @@ struct SceneMesh2 {
   // holes) is the domain's and need not be convex, and the mesh need not be
   // Delaunay until the first iteration's flips.
   bool domain = false;
+  // The mesh's positions are the input's times 2^scaleExponent (see
+  // normaliseScale); what is written for the user is scaled back.
+  int scaleExponent = 0;
 };
 
 // The scene's dimension: --dim, else the domain's, else the file's (a 3D
@@ -61,6 +65,8 @@ struct SceneMesh3 {
   // The file's physical groups (region, tagged triangles, names; points and
   // tets left empty), for the meshes written from it (tet_groups.h).
   TetMesh groups;
+  // As SceneMesh2::scaleExponent.
+  int scaleExponent = 0;
 };
 
 // The 3D mesh of the scene: a mesh file as it is (its tets become the
@@ -72,5 +78,26 @@ struct SceneMesh3 {
 // and for a 2D scene. A mesh of several regions keeps the interfaces
 // between them like its boundary (TetComplex::hasRegions).
 SceneMesh3 loadScene3(const SceneOptions& opts);
+
+// Extreme but finite coordinates (issue 13): a scene whose largest
+// coordinate magnitude is outside [2^-100, 2^100] (exact_scale.h) is scaled
+// by a power of two into that range as it is loaded, and scaled back where
+// coordinates leave the program (mesh files, displacements, the thesis
+// step). This is the narrowest place that covers every command and the
+// window: every scene passes through loadScene2/3 (and eval and render of a
+// mesh file through these functions), before any construction or energy;
+// the energies, angles and pictures are scale-invariant, and exact
+// predicates keep their signs, so nothing else needs to know. Files keep the
+// user's coordinates bit for bit for every vertex that did not move.
+// Returns the exponent; throws InputError "WHAT: ..." when no power of two
+// scales every coordinate exactly (they span more than about 2^1100).
+int normaliseScale(std::span<glm::dvec2> points, const std::string& what);
+int normaliseScale(std::span<glm::dvec3> points, const std::string& what);
+int normaliseScale(Mesh2& mesh, const std::string& what);
+// `mesh` in the input's coordinates: itself when k is 0, else a copy in
+// `storage`, scaled by 2^-k.
+const Mesh2& inInputUnits(const Mesh2& mesh, int k, Mesh2& storage);
+// Scales `mesh`'s points by 2^-k, back to the input's coordinates.
+void toInputUnits(TetMesh& mesh, int k);
 
 } // namespace vdt
