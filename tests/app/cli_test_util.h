@@ -40,6 +40,12 @@ inline RunResult runVdt(const std::string& args, const std::string& prefix = "")
   return runCommand(prefix + std::string(VDT_EXECUTABLE) + " " + args);
 }
 
+// A file of the regression corpus, tests/data/corpus/FORMAT/NAME (issue 13:
+// each input named for the case it caught).
+inline std::string corpusFile(const std::string& formatAndName) {
+  return std::string(VDT_TEST_DATA) + "/corpus/" + formatAndName;
+}
+
 // A fresh directory per test, named after the suite prefix, the test and
 // the process (two test runs on one machine must not share it).
 class ScratchDirTest : public ::testing::Test {

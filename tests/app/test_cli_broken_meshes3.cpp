@@ -14,13 +14,12 @@ using vdt_test::runVdt;
 
 namespace {
 
-const std::string kCorpus = std::string(VDT_TEST_DATA) + "/corpus/";
-
-void expectRefused(const std::string& file, int line, const std::string& what) {
+void expectRefused(const std::string& name, int line, const std::string& what) {
+  const std::string file = vdt_test::corpusFile(name);
   for (const char* command : {"eval ", "render --size 64x64 --out /dev/null/x.png "}) {
-    const RunResult r = runVdt(command + kCorpus + file);
+    const RunResult r = runVdt(command + file);
     EXPECT_EQ(r.code, 2) << command << file << ": " << r.out;
-    EXPECT_NE(r.out.find(kCorpus + file + ":" + std::to_string(line) + ": " + what), std::string::npos)
+    EXPECT_NE(r.out.find(file + ":" + std::to_string(line) + ": " + what), std::string::npos)
         << command << file << ": " << r.out;
   }
 }

@@ -12,14 +12,12 @@ using vdt_test::runVdt;
 
 namespace {
 
-const std::string kCorpus = std::string(VDT_TEST_DATA) + "/corpus/";
-
 class CliExactChecks : public vdt_test::ScratchDirTest {
 protected:
   CliExactChecks() : ScratchDirTest("vdt_exact_checks_") {}
   void expectChecked(const std::string& file) const {
-    const RunResult r =
-        runVdt("optimize --in " + kCorpus + file + " --check --iters 5 --quiet --out " + path("o"));
+    const RunResult r = runVdt("optimize --in " + vdt_test::corpusFile(file) +
+                               " --check --iters 5 --quiet --out " + path("o"));
     EXPECT_EQ(r.code, 0) << r.out;
     EXPECT_EQ(r.out.find("invalid"), std::string::npos) << r.out;
   }

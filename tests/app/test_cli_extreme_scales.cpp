@@ -26,11 +26,10 @@ using vdt_test::runVdt;
 
 namespace {
 
-const std::string kCorpus = std::string(VDT_TEST_DATA) + "/corpus/xyz/";
 const char* kScales[] = {"max", "1e300", "1e-300", "denormal"};
 
 std::string corpus(int dim, const std::string& scale) {
-  return kCorpus + "scaled" + std::to_string(dim) + "_" + scale + ".xyz";
+  return vdt_test::corpusFile("xyz/scaled" + std::to_string(dim) + "_" + scale + ".xyz");
 }
 
 // Every number of a point file, in order (comment lines skipped).
@@ -184,7 +183,7 @@ TEST_F(CliExtremeScales, RenderDrawsTheMesh) {
 }
 
 TEST_F(CliExtremeScales, ASpanNoPowerOfTwoFitsIsRefusedNamingTheFile) {
-  const std::string in = kCorpus + "scale_span_too_wide2.xyz";
+  const std::string in = vdt_test::corpusFile("xyz/scale_span_too_wide2.xyz");
   for (const std::string& command : {"eval " + in, "optimize --in " + in + " --out " + path("o")}) {
     const RunResult r = runVdt(command);
     EXPECT_EQ(r.code, 2) << r.out;
