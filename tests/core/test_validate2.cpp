@@ -251,6 +251,10 @@ TEST(Validate2, TrianglesCoveringTheHullTwiceAreCaught) {
   const Validation v = validate2(m, {.requireDelaunay = false});
   EXPECT_TRUE(catches(v, "boundary loop winds 2 times round the hull, not once"));
   EXPECT_EQ(v.problems.size(), 1u) << allProblems(v);
+  // As a domain, too: its one boundary loop overlaps itself.
+  const Validation d = validate2(m, {.requireDelaunay = false, .requireConvexHull = false});
+  EXPECT_TRUE(catches(d, "2 times, not once (the boundary winds round it 2 times)")) << allProblems(d);
+  EXPECT_EQ(d.problems.size(), 1u) << allProblems(d);
 }
 
 TEST(Validate2, ANonDelaunayEdgeIsCaughtAndAFlipRepairsIt) {

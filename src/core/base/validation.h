@@ -14,8 +14,8 @@ struct ValidateOptions {
   // The boundary is the convex hull: in 2D its vertices are exactly the hull's
   // points and its loop is convex, turning once; in 3D every hull edge is
   // convex. Off, the boundary need only be closed: the simplices then fill
-  // what it encloses counted with its winding number, which in 3D must be 1
-  // at one point (a boundary that overlaps itself elsewhere is not caught).
+  // what it encloses counted with its winding number, which must be 1 at one
+  // point (a boundary that overlaps itself elsewhere is not caught).
   bool requireConvexHull = true;
 };
 

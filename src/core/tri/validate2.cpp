@@ -3,6 +3,7 @@
 #include "core/exact/predicates.h"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -81,6 +82,39 @@ void checkHullLoop(const Mesh2& mesh, const std::vector<glm::dvec2>& pts, Valida
     rep.add("boundary loop winds " + std::to_string(turns) + " times round the hull, not once");
 }
 
+// The triangles must cover one point once, counted exactly: x, the first
+// triangle's vertex a pushed into it, x = a + e(b - a) + e^2(c - a) for an
+// infinitesimal e > 0. orient2d is affine in its last point, so x's side of
+// a line is that of the first of a, b, c off it (see validate3's
+// checkCoverage for why a sum of areas cannot tell this).
+void checkCoverage(const Mesh2& mesh, const std::vector<glm::dvec2>& pts, ValidationReport& rep) {
+  auto corners = [&](Mesh2::FaceHandle f) {
+    std::array<glm::dvec2, 3> c;
+    int k = 0;
+    for (auto v : mesh.fv_range(f))
+      c[static_cast<std::size_t>(k++)] = pts[static_cast<std::size_t>(v.idx())];
+    return c;
+  };
+  const auto first = *mesh.faces().begin();
+  const auto x = corners(first);
+  auto side = [&](const glm::dvec2& p, const glm::dvec2& q) {
+    for (const auto& w : x)
+      if (const int o = orient2d(p, q, w); o != 0)
+        return o;
+    return 0;
+  };
+  std::size_t cover = 0;
+  for (auto f : mesh.faces()) {
+    const auto [a, b, c] = corners(f);
+    if (side(a, b) > 0 && side(b, c) > 0 && side(c, a) > 0)
+      ++cover;
+  }
+  if (cover != 1)
+    rep.add("the triangles cover a point inside triangle " + std::to_string(first.idx()) + " " +
+            std::to_string(cover) + " times, not once (the boundary winds round it " + std::to_string(cover) +
+            " times)");
+}
+
 } // namespace
 
 Validation validate2(const Mesh2& mesh, const ValidateOptions& options) {
@@ -156,10 +190,13 @@ Validation validate2(const Mesh2& mesh, const ValidateOptions& options) {
             " holes has " + std::to_string(diskEuler));
 
   // Without the hull, the area the boundary encloses is the triangles' area
-  // by the halfedge pairing alone, so there is nothing to compare (see
-  // ValidateOptions::requireConvexHull).
+  // by the halfedge pairing alone, so an area sum has nothing to compare;
+  // the cover count at one point (as validate3's) still catches a boundary
+  // that winds twice there.
   if (options.requireConvexHull && loops == 1)
     checkHullLoop(mesh, pts, rep);
+  else if (rep.count() == 0)
+    checkCoverage(mesh, pts, rep);
 
   if (options.requireDelaunay) {
     for (auto e : mesh.edges()) {

@@ -14,7 +14,8 @@ namespace vdt {
 // boundary and holes) one loop or more; the Euler characteristic of a disk
 // with that many holes; with requireConvexHull, that loop convex and turning
 // once (so the positive triangles cover the hull exactly once, decided
-// without an area sum); and, when
+// without an area sum), else the triangles covering one point (inside the
+// first triangle) exactly once; and, when
 // requireDelaunay, every interior edge that is not a constraint (an OpenMesh
 // feature edge) locally Delaunay (exact incircle <= 0, counted in
 // notDelaunay): the mesh is then constrained Delaunay.
