@@ -77,7 +77,11 @@ private:
       renderer_.update(*snapshot_);
   }
   void loaded() { renderer_.invalidate(); }
-  void writeMesh(const std::string& path) { writeMesh2(path, meshOfSnapshot(*snapshot_)); }
+  void writeMesh(const std::string& path) {
+    const Mesh2 shown = meshOfSnapshot(*snapshot_);
+    Mesh2 storage;
+    writeMesh2(path, inInputUnits(shown, scaleExponent_, storage));
+  }
   int elementCount() const { return int(snapshot_->triangles.size()); }
   int& selected() { return panels_.view.selectedTriangle; }
   glm::vec4 backgroundColour() const { return style().background; }

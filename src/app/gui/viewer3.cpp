@@ -74,7 +74,11 @@ private:
     drawVertexStep();
   }
   void loaded() {}
-  void writeMesh(const std::string& path) { writeMesh3(path, *snapshot_->mesh); }
+  void writeMesh(const std::string& path) {
+    TetMesh shown = *snapshot_->mesh;
+    toInputUnits(shown, scaleExponent_);
+    writeMesh3(path, shown);
+  }
   int elementCount() const { return int(snapshot_->mesh->tets.size()); }
   int& selected() { return panels_.view.selectedTet; }
   glm::vec4 backgroundColour() const { return style().background; }

@@ -16,7 +16,8 @@
 //   void drawPanels()                          the panels of this frame (into panels_, commands_)
 //   void drawOverlays()                        marks over the mesh (selection, arrows, vertex step)
 //   void uploadState()                         hands the renderer this frame's snapshot
-//   void writeMesh(const std::string& path)    the shown state as a mesh file
+//   void writeMesh(const std::string& path)    the shown state as a mesh file, in
+//                                              the input's units (scaleExponent_)
 //   int elementCount() const                   elements in the shown state
 //   int& selected()                            the inspected element (-1: none)
 //   bool dragButton(int button)                buttons that drag the view
@@ -164,6 +165,7 @@ protected:
   template <class SceneMesh> void load(SceneMesh scene) {
     this->stopPacing();
     this->worker_.load(std::move(scene.mesh));
+    this->scaleExponent_ = scene.scaleExponent;
     self().selected() = -1;
     self().loaded();
     needFit_ = true;

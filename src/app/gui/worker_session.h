@@ -8,6 +8,7 @@
 #include "optim/scheme/scheme.h"
 #include "ui/panels/ui_commands.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <type_traits>
@@ -125,7 +126,12 @@ protected:
   void applyOne(const ui::ResumeHere&) { worker_.resumeHere(); }
   // The columns of `vdt optimize`'s history.csv, from this frame's history.
   void applyOne(const ui::ExportHistory& e) {
-    writeTextAtomically(e.path, historyCsv(status_.initial, history_));
+    // The displacements in the input's units (scene_input.h: a scene outside
+    // [2^-100, 2^100] runs scaled by 2^scaleExponent_).
+    auto rows = history_;
+    for (auto& row : rows)
+      row.maxDisplacement = std::ldexp(row.maxDisplacement, -scaleExponent_);
+    writeTextAtomically(e.path, historyCsv(status_.initial, rows));
     saySaved("history", e.path);
   }
   // Loading another scene ends a paced run, as it ends a free one.
@@ -137,6 +143,7 @@ protected:
   std::decay_t<decltype(std::declval<const Worker&>().status())> status_;
   std::decay_t<decltype(std::declval<const Worker&>().history())> history_;
   TimelineInfo timeline_; // refreshed when the worker's timeline changes
+  int scaleExponent_ = 0; // the scene's positions are the input's times 2^scaleExponent_
   std::uint64_t timelineVersion_ = ~std::uint64_t(0);
 };
 
