@@ -157,4 +157,73 @@ TEST_F(AtomicFile, FailedWriteOfTextIsReportedNotIgnored) {
   EXPECT_EQ(listing(), std::set<std::string>{"big.txt"});
 }
 
+// --- OutputFolder: the files of `optimize --out DIR` appear together ---
+
+void writeInto(const vdt::OutputFolder& folder, const std::string& name, const std::string& text) {
+  folder.write(name, [&](const std::string& path) { vdt::writeTextAtomically(path, text); });
+}
+
+TEST_F(AtomicFile, OutputFolderAppearsOnlyWhenCommitted) {
+  const fs::path out = dir_ / "new" / "out";
+  {
+    vdt::OutputFolder folder(out.string() + "/");
+    writeInto(folder, "a.txt", "a");
+    writeInto(folder, "b.txt", "b");
+    EXPECT_FALSE(fs::exists(out));
+    folder.commit({});
+  }
+  EXPECT_EQ(slurp(out / "a.txt"), "a");
+  EXPECT_EQ(slurp(out / "b.txt"), "b");
+  EXPECT_EQ(listing(), std::set<std::string>{"new"});
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "new"), fs::directory_iterator()), 1);
+}
+
+TEST_F(AtomicFile, UncommittedOutputFolderLeavesNothingNotEvenItsParents) {
+  {
+    vdt::OutputFolder folder((dir_ / "p" / "q" / "out").string());
+    writeInto(folder, "a.txt", "a");
+  }
+  EXPECT_TRUE(listing().empty());
+}
+
+TEST_F(AtomicFile, CommitIntoAnExistingFolderReplacesEarlierOutputsAndKeepsOtherFiles) {
+  fs::create_directory(dir_ / "out");
+  spit(dir_ / "out" / "stats.json", "old");
+  spit(dir_ / "out" / "before.off", "old mesh");
+  spit(dir_ / "out" / "notes.txt", "mine");
+  {
+    vdt::OutputFolder folder((dir_ / "out").string());
+    writeInto(folder, "stats.json", "new");
+    writeInto(folder, "before.mesh", "new mesh");
+    EXPECT_EQ(slurp(dir_ / "out" / "stats.json"), "old"); // until the commit
+    folder.commit({"stats.json", "before.off", "before.mesh"});
+  }
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir_ / "out"))
+    names.insert(e.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"before.mesh", "notes.txt", "stats.json"}));
+  EXPECT_EQ(slurp(dir_ / "out" / "stats.json"), "new");
+  EXPECT_EQ(slurp(dir_ / "out" / "notes.txt"), "mine");
+}
+
+TEST_F(AtomicFile, OutputFolderErrorsNameTheFolderNotItsTemporary) {
+  spit(dir_ / "file", "x");
+  try {
+    vdt::OutputFolder folder((dir_ / "file").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "cannot write " + (dir_ / "file").string() + ": it exists and is not a folder");
+  }
+  vdt::OutputFolder folder((dir_ / "out").string());
+  try {
+    folder.write("a.txt", [](const std::string& path) { vdt::writeTextAtomically(path + "/no/such", "x"); });
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(
+        std::string(e.what()).rfind("cannot write " + (dir_ / "out" / "a.txt").string() + "/no/such", 0), 0u)
+        << e.what();
+  }
+}
+
 } // namespace

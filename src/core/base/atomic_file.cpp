@@ -1,14 +1,19 @@
 #include "core/base/atomic_file.h"
 
 #include "core/base/errors.h"
+#include "core/base/signal_cleanup.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
+#include <optional>
 #include <system_error>
 
 #include <fcntl.h>
+#include <stdio_ext.h>
 #include <unistd.h>
 
 namespace vdt {
@@ -84,7 +89,9 @@ std::string temporarySibling(const std::string& target) {
 
 void writeAtomically(const std::string& target, const std::function<bool(const std::string&)>& write) {
   const std::string tmp = createTemporary(target);
+  std::optional<TemporaryPath> registered;
   try {
+    registered.emplace(tmp); // an interrupt from here on removes it (signal_cleanup.h)
     if (!write(tmp))
       fail(target, "the writer reported a failure");
     flushToDisk(target, tmp);
@@ -117,6 +124,121 @@ void writeTextAtomically(const std::string& target, const std::string& content) 
       fail(target, reason(errno));
     return true;
   });
+}
+
+void writeStdout(const std::string& text) {
+  std::cout.flush(); // what came before stays before
+  errno = 0;
+  const std::size_t written = std::fwrite(text.data(), 1, text.size(), stdout);
+  if (written != text.size() || std::fflush(stdout) != 0) {
+    const int err = errno;
+    // Said once, here: checkedStdout must not find the same loss again.
+    __fpurge(stdout);
+    std::clearerr(stdout);
+    fail("stdout", err != 0 ? reason(err) : "write error");
+  }
+}
+
+int checkedStdout(int exitCode) {
+  errno = 0;
+  std::cout.flush();
+  const bool lost = !std::cout.good() || std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
+  if (!lost)
+    return exitCode;
+  const int err = errno;
+  std::cerr << "vdt: error: cannot write stdout: " << (err != 0 ? reason(err) : "write error") << "\n";
+  return exitCode == 0 ? 2 : exitCode;
+}
+
+OutputFolder::OutputFolder(const std::string& dir) {
+  fs::path p(dir);
+  if (!p.has_filename()) // "out/"
+    p = p.parent_path();
+  if (p.empty())
+    p = ".";
+  dir_ = p;
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir_, ec);
+  dirExisted_ = fs::exists(st);
+  if (dirExisted_ && !fs::is_directory(st))
+    fail(dir, "it exists and is not a folder");
+  auto giveUp = [&](const std::string& why) {
+    removeCreatedParents();
+    fail(dir, why);
+  };
+  if (!dirExisted_) {
+    // Missing parents now, as the temporary needs its own; they go again if
+    // the run fails, so a bad input leaves nothing behind.
+    std::vector<fs::path> missing;
+    for (fs::path q = fs::absolute(dir_, ec).parent_path(); !q.empty() && !fs::exists(q, ec);
+         q = q.parent_path())
+      missing.insert(missing.begin(), q);
+    for (const fs::path& q : missing) {
+      if (!fs::create_directory(q, ec) && ec)
+        giveUp("cannot create folder " + q.string() + ": " + ec.message());
+      createdParents_.push_back(q);
+    }
+  }
+  staging_ = temporarySibling((dirExisted_ ? dir_ / "outputs" : dir_).string());
+  if (!fs::create_directory(staging_, ec))
+    giveUp(ec ? ec.message() : "a temporary folder of that name exists");
+  registered_ = std::make_unique<TemporaryPath>(staging_.string(), TemporaryPath::Kind::Folder);
+}
+
+void OutputFolder::write(const std::string& name,
+                         const std::function<void(const std::string& path)>& write) const {
+  try {
+    write((staging_ / name).string());
+  } catch (const InputError& e) {
+    std::string message = e.what();
+    const std::string staging = staging_.string();
+    for (std::size_t at; (at = message.find(staging)) != std::string::npos;)
+      message.replace(at, staging.size(), dir_.string());
+    throw InputError(message);
+  }
+}
+
+OutputFolder::~OutputFolder() {
+  if (committed_)
+    return;
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+  removeCreatedParents();
+}
+
+void OutputFolder::removeCreatedParents() {
+  std::error_code ec;
+  for (auto q = createdParents_.rbegin(); q != createdParents_.rend(); ++q)
+    fs::remove(*q, ec); // only while empty
+}
+
+void OutputFolder::commit(const std::vector<std::string>& previous) {
+  std::error_code ec;
+  if (!dirExisted_) {
+    fs::rename(staging_, dir_, ec);
+    if (ec)
+      fail(dir_.string(), ec.message());
+    committed_ = true;
+    return;
+  }
+  std::vector<fs::path> written;
+  for (const fs::directory_entry& e : fs::directory_iterator(staging_, ec))
+    written.push_back(e.path().filename());
+  if (ec)
+    fail(dir_.string(), ec.message());
+  {
+    const DeferSignals wait; // all old files or all new ones
+    for (const std::string& name : previous)
+      if (std::find(written.begin(), written.end(), fs::path(name)) == written.end())
+        fs::remove(dir_ / name, ec);
+    for (const fs::path& name : written) {
+      fs::rename(staging_ / name, dir_ / name, ec);
+      if (ec)
+        fail((dir_ / name).string(), ec.message());
+    }
+    fs::remove(staging_, ec);
+    committed_ = true;
+  }
 }
 
 } // namespace vdt
