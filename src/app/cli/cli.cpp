@@ -2,7 +2,9 @@
 
 #include "app/cli/commands.h"
 #include "app/gui/viewer.h"
+#include "core/base/atomic_file.h"
 #include "core/base/errors.h"
+#include "core/base/signal_cleanup.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -31,9 +33,7 @@ void addMshOptions(CLI::App& cmd, MshArgs& msh) {
                "Gmsh .msh output in binary (native little-endian, as Gmsh writes it)");
 }
 
-} // namespace
-
-int runCli(int argc, char** argv) {
+int runCommand(int argc, char** argv) {
   CLI::App app{"vdt: Delaunay meshes optimised by the hyperbolic-volume energy"};
   app.require_subcommand(0, 1);
 
@@ -189,6 +189,13 @@ int runCli(int argc, char** argv) {
     std::cerr << "vdt: internal error: " << e.what() << "\n";
     return 1;
   }
+}
+
+} // namespace
+
+int runCli(int argc, char** argv) {
+  removeTemporariesOnSignal(); // before any command writes a file
+  return checkedStdout(runCommand(argc, argv));
 }
 
 } // namespace vdt

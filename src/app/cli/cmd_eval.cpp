@@ -1,6 +1,7 @@
 #include "app/cli/commands.h"
 
 #include "app/cli/report_json.h"
+#include "core/base/atomic_file.h"
 #include "core/io/mesh_io2.h"
 #include "core/io/mesh_io3.h"
 #include "core/io/poly_io.h"
@@ -10,10 +11,18 @@
 
 namespace vdt {
 
+namespace {
+
+void printJson(const nlohmann::json& q) {
+  writeStdout(q.dump(2) + "\n"); // checked: `eval m.off > /dev/full` fails
+}
+
+} // namespace
+
 int runEval(const std::string& file) {
   // A mesh is evaluated as it is; a point file is triangulated first.
   if (isMesh3File(file)) {
-    std::cout << toJson(evaluate3(readMesh3(file))).dump(2) << "\n";
+    printJson(toJson(evaluate3(readMesh3(file))));
     return 0;
   }
   Mesh2 mesh;
@@ -28,12 +37,12 @@ int runEval(const std::string& file) {
     else
       std::cerr << "note: " << file << " holds points; evaluating their Delaunay triangulation\n";
     if (sceneDimension(scene) == 3) {
-      std::cout << toJson(evaluate3(loadScene3(scene).mesh)).dump(2) << "\n";
+      printJson(toJson(evaluate3(loadScene3(scene).mesh)));
       return 0;
     }
     mesh = loadScene2(scene).mesh;
   }
-  std::cout << toJson(evaluate2(mesh)).dump(2) << "\n";
+  printJson(toJson(evaluate2(mesh)));
   return 0;
 }
 

@@ -35,13 +35,13 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
     return runOptimize3(scene, opts, outDir);
   const auto o = optimizerOptions<Optimizer2Options>(opts);
   const std::string ext = meshExtension(opts.format, "a 2D mesh", {"off", "obj", "ply", "msh"});
-  const std::filesystem::path dir = prepareOutputDirectory(outDir);
+  OutputFolder dir(outDir); // after the options are checked: a usage error leaves no folder
 
   SceneMesh2 s = loadScene2(scene);
   if (scene.delaunay != "incremental")
     std::cerr << "note: --delaunay " << scene.delaunay
               << " applies to 3D; 2D meshes are built incrementally\n";
-  writeMesh2((dir / ("before" + ext)).string(), s.mesh, opts.msh);
+  dir.write("before" + ext, [&](const std::string& path) { writeMesh2(path, s.mesh, opts.msh); });
   auto picture = [&](const Mesh2& mesh, int iteration, double energy, const char* name) {
     writePicture(opts, dir, s.description, name, iteration, {},
                  [&](const PictureOptions& p, const std::string& path) {
@@ -68,7 +68,7 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   const Quality2 after = evaluate2(optimizer.mesh());
   const BoundaryShape boundaryAfter = boundaryShape(optimizer.mesh());
 
-  writeMesh2((dir / ("after" + ext)).string(), optimizer.mesh(), opts.msh);
+  dir.write("after" + ext, [&](const std::string& path) { writeMesh2(path, optimizer.mesh(), opts.msh); });
   picture(optimizer.mesh(), optimizer.iterations(), optimizer.energy(), "after");
   report.iterations = optimizer.iterations();
   report.converged = optimizer.converged();
@@ -81,6 +81,7 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   stats["boundary"] = toJson(boundaryBefore, boundaryAfter, "area");
   stats["domain"] = s.domain;
   writeRunFiles(dir, run.history, stats);
+  dir.commit(optimizeOutputNames());
   printOptimized(report) << ", min angle " << before.angleMinDeg << "° -> " << after.angleMinDeg
                          << "°; wrote " << outDir << "\n";
   return 0;

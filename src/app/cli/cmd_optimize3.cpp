@@ -20,7 +20,7 @@ namespace vdt {
 int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir) {
   const auto o = optimizerOptions<Optimizer3Options>(opts);
   const std::string ext = meshExtension(opts.format, "a 3D mesh", {"mesh", "ele", "vtk", "msh"});
-  const std::filesystem::path dir = prepareOutputDirectory(outDir);
+  OutputFolder dir(outDir); // after the options are checked: a usage error leaves no folder
 
   SceneMesh3 s = loadScene3(scene);
   if (!opts.quiet && s.domain)
@@ -31,7 +31,8 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
                  s.description.c_str(), s.mesh.finiteTetCount(), s.seconds);
   TetMesh beforeMesh = s.mesh.toTetMesh();
   carryGroups(s.groups, beforeMesh);
-  writeMesh3((dir / ("before" + ext)).string(), beforeMesh, nullptr, opts.msh);
+  dir.write("before" + ext,
+            [&](const std::string& path) { writeMesh3(path, beforeMesh, nullptr, opts.msh); });
   auto picture = [&](const TetMesh& mesh, int iteration, const char* name) {
     PictureOptions p;
     p.colorBy = "min-dihedral";
@@ -73,7 +74,7 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
               << " are no longer faces of the mesh and are not written\n";
   const BoundaryShape boundaryAfter = boundaryShape(afterMesh);
 
-  writeMesh3((dir / ("after" + ext)).string(), afterMesh, nullptr, opts.msh);
+  dir.write("after" + ext, [&](const std::string& path) { writeMesh3(path, afterMesh, nullptr, opts.msh); });
   picture(afterMesh, optimizer.iterations(), "after");
   report.iterations = optimizer.iterations();
   report.converged = optimizer.converged();
@@ -92,6 +93,7 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   stats["boundary"] = toJson(boundaryBefore, boundaryAfter, "volume");
   stats["domain"] = s.domain;
   writeRunFiles(dir, run.history, stats);
+  dir.commit(optimizeOutputNames());
   printOptimized(report) << ", min dihedral " << before.dihedralMinDeg << "° -> " << after.dihedralMinDeg
                          << "°, tets with min dihedral < 10°: " << before.fracMinDihedralLt10 * 100.0
                          << "% -> " << after.fracMinDihedralLt10 * 100.0 << "%; wrote " << outDir << "\n";

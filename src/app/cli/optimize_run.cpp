@@ -21,12 +21,12 @@ std::string meshExtension(const std::string& format, const char* meshKind,
   return "." + chosen;
 }
 
-std::filesystem::path prepareOutputDirectory(const std::string& outDir) {
-  std::error_code ec;
-  std::filesystem::create_directories(outDir, ec);
-  if (ec)
-    throw InputError("cannot create output directory " + outDir + ": " + ec.message());
-  return std::filesystem::path(outDir);
+std::vector<std::string> optimizeOutputNames() {
+  std::vector<std::string> names{"stats.json", "history.csv", "before.png", "after.png"};
+  for (const char* stem : {"before", "after"})
+    for (const char* ext : {"off", "obj", "ply", "msh", "mesh", "ele", "node", "vtk"})
+      names.push_back(std::string(stem) + "." + ext);
+  return names;
 }
 
 nlohmann::json runStats(const RunReport& run, const OptimizeOptions& opts, nlohmann::json before,
@@ -50,10 +50,9 @@ nlohmann::json runStats(const RunReport& run, const OptimizeOptions& opts, nlohm
   };
 }
 
-void writeRunFiles(const std::filesystem::path& dir, const std::string& history,
-                   const nlohmann::json& stats) {
-  writeTextAtomically((dir / "history.csv").string(), history);
-  writeTextAtomically((dir / "stats.json").string(), stats.dump(2) + "\n");
+void writeRunFiles(const OutputFolder& dir, const std::string& history, const nlohmann::json& stats) {
+  dir.write("history.csv", [&](const std::string& path) { writeTextAtomically(path, history); });
+  dir.write("stats.json", [&](const std::string& path) { writeTextAtomically(path, stats.dump(2) + "\n"); });
 }
 
 std::ostream& printOptimized(const RunReport& run) {

@@ -5,6 +5,8 @@
 // history and progress, the pictures (which may fail without a GL context),
 // and the files and summary line of the run.
 #include "app/cli/commands.h"
+#include "core/base/atomic_file.h"
+#include "core/base/errors.h"
 #include "optim/scheme/run_history.h"
 #include "optim/scheme/scheme.h"
 
@@ -16,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace vdt {
 
@@ -37,20 +40,24 @@ template <class Options> Options optimizerOptions(const OptimizeOptions& opts) {
 std::string meshExtension(const std::string& format, const char* meshKind,
                           std::initializer_list<const char*> formats);
 
-// Creates DIR (and parents); throws InputError with the reason when it cannot.
-std::filesystem::path prepareOutputDirectory(const std::string& outDir);
+// What an optimize run leaves in --out DIR, in any dimension and format:
+// an earlier run's files that the new one replaces (OutputFolder::commit).
+std::vector<std::string> optimizeOutputNames();
 
 // NAME.png in dir (unless --no-pictures), titled with the scene and the
 // iteration; write(options, path) draws it. One that fails (no GL context)
-// is a warning: the numbers are still worth having.
+// is a warning: the numbers are still worth having; a file that cannot be
+// written (InputError "cannot write ...") fails the run.
 template <class Write>
-void writePicture(const OptimizeOptions& opts, const std::filesystem::path& dir, const std::string& scene,
+void writePicture(const OptimizeOptions& opts, const OutputFolder& dir, const std::string& scene,
                   const char* name, int iteration, PictureOptions p, Write&& write) {
   if (!opts.pictures)
     return;
   p.title = scene + ", " + name + ": iteration " + std::to_string(iteration);
   try {
-    write(p, (dir / (std::string(name) + ".png")).string());
+    dir.write(std::string(name) + ".png", [&](const std::string& path) { write(p, path); });
+  } catch (const InputError&) {
+    throw; // the file could not be written: as every other output
   } catch (const std::runtime_error& e) {
     std::cerr << "warning: " << name << ".png not written: " << e.what() << "\n";
   }
@@ -114,7 +121,7 @@ struct RunReport {
 nlohmann::json runStats(const RunReport& run, const OptimizeOptions& opts, nlohmann::json before,
                         nlohmann::json after);
 // history.csv and stats.json in dir.
-void writeRunFiles(const std::filesystem::path& dir, const std::string& history, const nlohmann::json& stats);
+void writeRunFiles(const OutputFolder& dir, const std::string& history, const nlohmann::json& stats);
 // "optimized SCENE: N iterations in S s, energy A -> B (converged)" on
 // stdout; the caller goes on with its own measures and "; wrote DIR".
 std::ostream& printOptimized(const RunReport& run);

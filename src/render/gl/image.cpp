@@ -32,9 +32,18 @@ void writePng(const Image& image, const std::string& path) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
     throw std::invalid_argument("writePng: the image has no pixels or the wrong number of them");
-  writeAtomically(path, [&](const std::string& tmp) {
-    return stbi_write_png(tmp.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4) != 0;
-  });
+  // Encoded in memory and written by writeTextAtomically, which checks every
+  // write and the close: stbi_write_png's own fwrite calls go unchecked, so
+  // a full disk or a file size limit left a PNG cut mid-IDAT.
+  std::string png;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<std::size_t>(size));
+  };
+  if (stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(),
+                             image.width * 4) == 0)
+    throw InputError("cannot write " + path + ": the PNG encoder failed");
+  writeTextAtomically(path, png);
 }
 
 } // namespace vdt::render

@@ -1,0 +1,227 @@
+// Issue 13's hostile runs, each a test: every write checked (file size limit,
+// full disk, closed stdout), interrupted writes leaving no temporaries and no
+// mixed output folder, option abuse, text quirks. Inputs are in
+// tests/data/corpus/<format>/, named for the case.
+#include "cli_test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using vdt_test::runCommand;
+using vdt_test::RunResult;
+using vdt_test::runVdt;
+
+const std::string kCorpus = std::string(VDT_TEST_DATA) + "/corpus/";
+
+// vdt with a redirection of its stdout, its stderr still read by the test.
+RunResult runInGroup(const std::string& argsAndRedirection) {
+  return runCommand("{ " + std::string(VDT_EXECUTABLE) + " " + argsAndRedirection + "; }");
+}
+
+class Reliability : public vdt_test::ScratchDirTest {
+protected:
+  Reliability() : ScratchDirTest("vdt_reliability_") {}
+
+  // `args` under a file size limit of `blocks` KiB, SIGXFSZ ignored so that a
+  // write fails with EFBIG as a full disk would, run in the scratch folder.
+  RunResult runLimited(int blocks, const std::string& args) const {
+    return runCommand("cd " + dir.string() + " && bash -c \"trap '' XFSZ; ulimit -f " +
+                      std::to_string(blocks) + "; " + VDT_EXECUTABLE + " " + args + "\"");
+  }
+
+  // Every path under the scratch folder (hidden ones included).
+  std::vector<std::string> entries() const {
+    std::vector<std::string> all;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+      all.push_back(fs::relative(e.path(), dir).string());
+    return all;
+  }
+
+  void expectNoTemporaries() const {
+    for (const std::string& e : entries())
+      EXPECT_EQ(e.find(".tmp-"), std::string::npos) << "left behind: " << e;
+  }
+
+  // A plain one-triangle .off in the scratch folder.
+  std::string triangle() const {
+    write("t.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    return path("t.off");
+  }
+
+  std::map<std::string, std::string> contents(const fs::path& folder) const {
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::directory_iterator(folder))
+      files[e.path().filename().string()] = read(e.path().string());
+    return files;
+  }
+};
+
+// --- item 1: every write checked ---
+
+TEST_F(Reliability, OptimizeWhosePicturesHitTheFileSizeLimitFailsAndLeavesNoFolder) {
+  const RunResult r = runLimited(30, "optimize --random 100 --quiet --out r");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("cannot write r/before.png: File too large"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "r"));
+  expectNoTemporaries();
+}
+
+TEST_F(Reliability, RenderUnderTheFileSizeLimitFailsAndLeavesNoPicture) {
+  const RunResult r = runLimited(4, "render --random 2000 --out x.png");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("cannot write x.png: File too large"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("wrote"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+  expectNoTemporaries();
+}
+
+TEST_F(Reliability, EvalToAFullDiskFails) {
+  const RunResult r = runInGroup("eval " + triangle() + " > /dev/full");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("cannot write stdout: No space left on device"), std::string::npos) << r.out;
+}
+
+TEST_F(Reliability, EvalWithStdoutClosedFails) {
+  const RunResult r = runInGroup("eval " + triangle() + " >&-");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("cannot write stdout: Bad file descriptor"), std::string::npos) << r.out;
+}
+
+TEST_F(Reliability, EvalIntoAFileOverTheSizeLimitFails) {
+  const RunResult r = runLimited(1, "eval " + triangle() + " > q.json");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("cannot write stdout: File too large"), std::string::npos) << r.out;
+}
+
+TEST_F(Reliability, SummaryLineToAFullStdoutFails) {
+  const RunResult r = runInGroup("triangulate --random 50 --out " + path("m.off") + " > /dev/full");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("cannot write stdout"), std::string::npos) << r.out;
+}
+
+TEST_F(Reliability, FailedRunIntoAnExistingFolderLeavesTheOldOutputsAsTheyWere) {
+  ASSERT_EQ(runVdt("optimize --random 100 --quiet --out " + path("r")).code, 0);
+  const auto old = contents(dir / "r");
+  const RunResult r = runLimited(30, "optimize --random 200 --seed 2 --quiet --out r");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(contents(dir / "r"), old);
+  expectNoTemporaries();
+}
+
+TEST_F(Reliability, RunIntoAnExistingFolderReplacesEarlierOutputsAndKeepsOtherFiles) {
+  ASSERT_EQ(runVdt("optimize --random 100 --quiet --out " + path("r")).code, 0);
+  write("r/notes.txt", "mine");
+  ASSERT_EQ(runVdt("optimize --random 60 --dim 3 --no-pictures --quiet --out " + path("r")).code, 0);
+  const auto now = contents(dir / "r");
+  std::vector<std::string> names;
+  for (const auto& [name, text] : now)
+    names.push_back(name);
+  // before.off and the pictures were the 2D run's: not beside the 3D run's files.
+  EXPECT_EQ(names, (std::vector<std::string>{"after.mesh", "before.mesh", "history.csv", "notes.txt",
+                                             "stats.json"}));
+  EXPECT_EQ(now.at("notes.txt"), "mine");
+  EXPECT_NE(now.at("stats.json").find("\"dim\": 3"), std::string::npos);
+}
+
+// --- item 2: interrupted writes ---
+
+// Starts `vdt optimize` on 10^5 points in 3D (seconds of work before and
+// while before.mesh is written), interrupts it with `sig` as soon as a
+// temporary file shows, and waits for it.
+void interruptWhileWriting(const fs::path& dir, int sig) {
+  const std::string out = (dir / "D").string();
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    ::execl(VDT_EXECUTABLE, VDT_EXECUTABLE, "optimize", "--random", "100000", "--dim", "3", "--iters", "1",
+            "--quiet", "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  bool seen = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!seen && std::chrono::steady_clock::now() < deadline) {
+    std::error_code ec;
+    for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().filename().string().find(".before.tmp-") != std::string::npos)
+        seen = true;
+    if (!seen)
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  ::kill(pid, sig);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(seen) << "no temporary of before.mesh was seen";
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "status " << status;
+}
+
+TEST_F(Reliability, InterruptWhileWritingLeavesNoTemporaryAndNoFolder) {
+  interruptWhileWriting(dir, SIGINT);
+  expectNoTemporaries();
+  EXPECT_FALSE(fs::exists(dir / "D"));
+}
+
+TEST_F(Reliability, InterruptOfARunIntoAnExistingFolderLeavesTheOldOutputs) {
+  ASSERT_EQ(runVdt("optimize --random 300 --dim 3 --quiet --out " + path("D")).code, 0);
+  const auto old = contents(dir / "D");
+  interruptWhileWriting(dir, SIGTERM);
+  expectNoTemporaries();
+  EXPECT_EQ(contents(dir / "D"), old);
+}
+
+TEST_F(Reliability, BadInputMeshLeavesNoOutFolder) {
+  const RunResult r = runVdt("optimize --in " + kCorpus + "mesh/bad_tet_index.mesh --out " + path("o/p"));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "o"));
+  expectNoTemporaries();
+}
+
+bool haveXvfb() {
+  return std::system("command -v xvfb-run > /dev/null 2>&1") == 0;
+}
+
+TEST_F(Reliability, CtrlCInTheWindowEndsItAndLeavesNoTemporaries) {
+  if (!haveXvfb())
+    GTEST_SKIP() << "xvfb-run not installed";
+  // The window plays until interrupted; its pid is written by the shell
+  // that execs it, inside xvfb-run.
+  write("run.sh", "echo $$ > " + path("pid") + "; exec " + std::string(VDT_EXECUTABLE) +
+                      " gui --random 2000 --play --frames 100000000\n");
+  const std::string command = "xvfb-run -a -s '-screen 0 1280x800x24' sh " + path("run.sh");
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  pid_t pid = 0;
+  for (int k = 0; k < 600 && pid == 0; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const std::string text = read(path("pid"));
+    if (!text.empty() && text.back() == '\n')
+      pid = static_cast<pid_t>(std::stol(text));
+  }
+  ASSERT_GT(pid, 0);
+  std::this_thread::sleep_for(std::chrono::seconds(2)); // window open, the optimiser playing
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  std::string out;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
+    out.append(buffer, n);
+  ::pclose(pipe);
+  EXPECT_EQ(::kill(pid, 0), -1) << "the window is still running\n" << out;
+  EXPECT_EQ(out.find("internal error"), std::string::npos) << out;
+  expectNoTemporaries();
+}
+
+} // namespace
