@@ -182,12 +182,56 @@ TEST_F(Reliability, InterruptOfARunIntoAnExistingFolderLeavesTheOldOutputs) {
   EXPECT_EQ(contents(dir / "D"), old);
 }
 
+// --- item 5: options ---
+
+TEST_F(Reliability, AbsurdOptionsAreRefusedWithReadableMessagesAndNoFolder) {
+  const char* cases[] = {"--random -5",
+                         "--random 1000000000000",
+                         "--random 0",
+                         "--random 100 --step nan",
+                         "--random 100 --step 1e300",
+                         "--random 100 --step 0",
+                         "--random 100 --step 1e-320",
+                         "--random 100 --scheme thesis --step 1e10",
+                         "--random 100 --dim 3 --scheme thesis --step 1e10"};
+  for (const char* args : cases) {
+    const RunResult r = runVdt(std::string("optimize ") + args + " --out " + path("o"));
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
+    EXPECT_LT(r.out.size(), 400u) << args << "\n" << r.out; // no 309-digit numbers
+    EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir / "o")) << args;
+  }
+  EXPECT_NE(runVdt("optimize --random 1000000000000 --out x").out.find("from 1 to 10000000"),
+            std::string::npos);
+  EXPECT_NE(runVdt("optimize --random 100 --scheme thesis --step 1e10 --out x").out.find("mesh units"),
+            std::string::npos);
+}
+
 TEST_F(Reliability, BadInputMeshLeavesNoOutFolder) {
   const RunResult r = runVdt("optimize --in " + kCorpus + "mesh/bad_tet_index.mesh --out " + path("o/p"));
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_FALSE(fs::exists(dir / "o"));
   expectNoTemporaries();
 }
+
+TEST_F(Reliability, BadThreadLimitInTheEnvironmentIsAnError) {
+  for (const char* value : {"abc", "99999999999999", "0", "-3", "2x"}) {
+    const RunResult r = runVdt("eval " + triangle(), std::string("VDT_TBB_THREADS=") + value + " ");
+    EXPECT_EQ(r.code, 2) << value << "\n" << r.out;
+    EXPECT_NE(r.out.find("VDT_TBB_THREADS"), std::string::npos) << r.out;
+  }
+  EXPECT_EQ(runVdt("eval " + triangle(), "VDT_TBB_THREADS=2 ").code, 0);
+}
+
+TEST_F(Reliability, OutOfMemoryIsSaidSo) {
+  const RunResult r = runCommand("bash -c 'ulimit -v 400000; " + std::string(VDT_EXECUTABLE) +
+                                 " triangulate --random 10000000 --dim 3 --out " + path("m.mesh") + "'");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("vdt: error: out of memory"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "m.mesh"));
+}
+
+// --- the window's signals ---
 
 bool haveXvfb() {
   return std::system("command -v xvfb-run > /dev/null 2>&1") == 0;

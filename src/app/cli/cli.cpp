@@ -5,10 +5,15 @@
 #include "core/base/atomic_file.h"
 #include "core/base/errors.h"
 #include "core/base/signal_cleanup.h"
+#include "core/base/thread_limit.h"
+#include "core/io/text_write.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -31,6 +36,37 @@ void addMshOptions(CLI::App& cmd, MshArgs& msh) {
       ->check(CLI::IsMember({"4.1", "2.2"}));
   cmd.add_flag("--msh-binary", msh.binary,
                "Gmsh .msh output in binary (native little-endian, as Gmsh writes it)");
+}
+
+// SPEC §1.5: the fast scheme's step is a fraction of the local edge length,
+// and a step beyond the edge itself is only undone by the line search. The
+// thesis' ε is in mesh units: runOptimize checks it against the mesh's size.
+constexpr double kFastStepMin = 1e-9, kFastStepMax = 1.0;
+
+std::string formatNumber(double v) {
+  std::string text;
+  text::appendNumber(text, v);
+  return text;
+}
+
+void checkStep(const std::string& scheme, double step) {
+  if (scheme == "fast" && step != 0.0 && (step < kFastStepMin || step > kFastStepMax))
+    throw InputError("--step " + formatNumber(step) + ": the fast scheme's step is a fraction of the local " +
+                     "edge length, from " + formatNumber(kFastStepMin) + " to " + formatNumber(kFastStepMax));
+}
+
+// --step: CLI11's PositiveNumber lets NaN through and words its range with
+// DBL_MAX in full (309 digits). A denormal step moves nothing.
+CLI::Validator stepNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isnormal(v) && v > 0.0)
+          return "";
+        return "'" + text.substr(0, 40) + "': expected a positive number (at least 2.2e-308)";
+      },
+      "POSITIVE");
 }
 
 int runCommand(int argc, char** argv) {
@@ -73,7 +109,7 @@ int runCommand(int argc, char** argv) {
   gui->add_option("--step", viewer.step,
                   "Thesis: step ε in mesh units (default 1e-3). Fast: first trial step as a fraction of the "
                   "local edge length (default 0.1)")
-      ->check(CLI::PositiveNumber);
+      ->check(stepNumber());
   gui->add_flag("--step-schedule", viewer.stepSchedule,
                 "Thesis scheme: halve eps after a sweep without a new highest energy; stop at 1/1024 of it");
   gui->add_option("--size", windowSize, "Window size WIDTHxHEIGHT")->capture_default_str();
@@ -98,7 +134,7 @@ int runCommand(int argc, char** argv) {
       ->add_option("--step", opt.step,
                    "Thesis: step ε in mesh units (default 1e-3). Fast: first trial step as a fraction of the "
                    "local edge length (default 0.1)")
-      ->check(CLI::PositiveNumber);
+      ->check(stepNumber());
   optimize->add_flag("--allow-worse", opt.allowWorse,
                      "Fast scheme: the pure ascent, which may leave the worst element worse than the input's "
                      "(by default no iteration does)");
@@ -164,6 +200,8 @@ int runCommand(int argc, char** argv) {
   }
 
   try {
+    if (*optimize || *gui)
+      checkStep(*optimize ? opt.scheme : viewer.scheme, *optimize ? opt.step : viewer.step);
     if (*tri)
       return runTriangulate(scene, out, msh.options());
     if (*optimize) {
@@ -185,6 +223,9 @@ int runCommand(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "vdt: error: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "vdt: error: out of memory\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "vdt: internal error: " << e.what() << "\n";
     return 1;
@@ -195,6 +236,13 @@ int runCommand(int argc, char** argv) {
 
 int runCli(int argc, char** argv) {
   removeTemporariesOnSignal(); // before any command writes a file
+  std::unique_ptr<tbb::global_control> threads;
+  try {
+    threads = threadLimitFromEnvironment(); // VDT_TBB_THREADS, for the whole run
+  } catch (const InputError& e) {
+    std::cerr << "vdt: error: " << e.what() << "\n";
+    return 2;
+  }
   return checkedStdout(runCommand(argc, argv));
 }
 

@@ -38,6 +38,10 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   OutputFolder dir(outDir); // after the options are checked: a usage error leaves no folder
 
   SceneMesh2 s = loadScene2(scene);
+  std::vector<glm::dvec2> points;
+  for (auto v : s.mesh.vertices())
+    points.push_back(pos2(s.mesh, v));
+  checkThesisStep(opts, boundingDiagonal(points));
   if (scene.delaunay != "incremental")
     std::cerr << "note: --delaunay " << scene.delaunay
               << " applies to 3D; 2D meshes are built incrementally\n";

@@ -23,6 +23,7 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   OutputFolder dir(outDir); // after the options are checked: a usage error leaves no folder
 
   SceneMesh3 s = loadScene3(scene);
+  checkThesisStep(opts, boundingDiagonal(s.mesh.points()));
   if (!opts.quiet && s.domain)
     std::fprintf(stderr, "%s: %zu tets, taken as they are (%.3f s)\n", s.description.c_str(),
                  s.mesh.finiteTetCount(), s.seconds);

@@ -2,6 +2,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/errors.h"
+#include "core/io/text_write.h"
 
 namespace vdt {
 
@@ -19,6 +20,17 @@ std::string meshExtension(const std::string& format, const char* meshKind,
   if (!known)
     throw InputError("--format " + chosen + ": " + meshKind + " is written as " + names);
   return "." + chosen;
+}
+
+void checkThesisStep(const OptimizeOptions& opts, double diagonal) {
+  if (opts.scheme != "thesis" || opts.step == 0.0 || opts.step <= diagonal)
+    return;
+  std::string step;
+  text::appendNumber(step, opts.step);
+  char size[32];
+  std::snprintf(size, sizeof size, "%.3g", diagonal);
+  throw InputError("--step " + step + ": the thesis scheme's step is in mesh units and must not exceed the " +
+                   "mesh's size (bounding box diagonal " + std::string(size) + "); the default is 1e-3");
 }
 
 std::vector<std::string> optimizeOutputNames() {

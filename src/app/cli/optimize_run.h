@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <initializer_list>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -39,6 +40,25 @@ template <class Options> Options optimizerOptions(const OptimizeOptions& opts) {
 // throws InputError naming what `meshKind` ("a 2D mesh") is written as.
 std::string meshExtension(const std::string& format, const char* meshKind,
                           std::initializer_list<const char*> formats);
+
+// The thesis' step ε is in mesh units (SPEC §1.5): one beyond the mesh's
+// size (its bounding box's diagonal) moves every vertex out of its star and
+// the run would report "converged" having moved nothing. Throws InputError.
+void checkThesisStep(const OptimizeOptions& opts, double diagonal);
+
+// The diagonal of the points' bounding box.
+template <class Points> double boundingDiagonal(const Points& points) {
+  if (points.empty())
+    return 0.0;
+  bool first = true;
+  auto lo = *points.begin(), hi = lo;
+  for (const auto& p : points) {
+    lo = first ? p : glm::min(lo, p);
+    hi = first ? p : glm::max(hi, p);
+    first = false;
+  }
+  return glm::length(hi - lo);
+}
 
 // What an optimize run leaves in --out DIR, in any dimension and format:
 // an earlier run's files that the new one replaces (OutputFolder::commit).

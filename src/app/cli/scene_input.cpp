@@ -10,6 +10,7 @@
 #include "core/tri/input_mesh2.h"
 
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <chrono>
 #include <iostream>
 
@@ -19,8 +20,19 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& opts) {
   auto* in = cmd.add_option(
       "--in", opts.in,
       "Point file (.xyz .txt .node), 2D mesh (.off .obj .ply), planar graph (.poly) or 3D mesh (.mesh .ele)");
-  auto* random =
-      cmd.add_option("--random", opts.random, "Generate N random points instead of reading a file");
+  auto* random = cmd.add_option("--random", opts.random, "Generate N random points instead of reading a file")
+                     ->check(CLI::Validator(
+                         [](std::string& text) -> std::string {
+                           // Before CLI11 converts it: "-5" would wrap to 2^64 - 5 in a size_t.
+                           unsigned long long n = 0;
+                           const auto r = std::from_chars(text.data(), text.data() + text.size(), n);
+                           if (r.ec != std::errc() || r.ptr != text.data() + text.size() || n < 1 ||
+                               n > kMaxRandomPoints)
+                             return "'" + text.substr(0, 40) + "': expected a number of points from 1 to " +
+                                    std::to_string(kMaxRandomPoints);
+                           return "";
+                         },
+                         "1.." + std::to_string(kMaxRandomPoints)));
   in->excludes(random);
   cmd.add_option("--dim", opts.dim, "Dimension, 2 or 3 (default: follows the input)")
       ->check(CLI::IsMember({2, 3}));

@@ -13,6 +13,10 @@ class App;
 
 namespace vdt {
 
+// The largest --random: ten million points already take gigabytes in 3D;
+// more is refused up front rather than failing in an allocation later.
+inline constexpr std::size_t kMaxRandomPoints = 10'000'000;
+
 struct SceneOptions {
   std::string in; // point or mesh file
   std::size_t random = 0;

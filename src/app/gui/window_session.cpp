@@ -16,6 +16,7 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 namespace vdt {
 namespace {
@@ -86,6 +87,9 @@ int runInWindow(const ViewerOptions& options, const char* noDisplay,
   } catch (const InputError& e) {
     std::cerr << "vdt: error: " << e.what() << "\n";
     code = 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "vdt: error: out of memory\n";
+    code = 1;
   } catch (const std::exception& e) {
     std::cerr << "vdt: internal error: " << e.what() << "\n";
     code = 1;

@@ -9,8 +9,11 @@
 
 namespace vdt {
 
-// The limit the environment asks for (null: none, or not a positive
-// number); it holds while the returned object lives.
+inline constexpr long kMaxThreadLimit = 1024;
+
+// The limit the environment asks for (null: unset or empty); it holds while
+// the returned object lives. Anything but a whole number from 1 to
+// kMaxThreadLimit throws InputError naming the variable.
 std::unique_ptr<tbb::global_control> threadLimitFromEnvironment();
 
 } // namespace vdt
