@@ -231,10 +231,34 @@ TEST_F(Reliability, OutOfMemoryIsSaidSo) {
   EXPECT_FALSE(fs::exists(dir / "m.mesh"));
 }
 
-// --- the window's signals ---
+// --- item 6 and the window's signals ---
 
 bool haveXvfb() {
   return std::system("command -v xvfb-run > /dev/null 2>&1") == 0;
+}
+
+TEST_F(Reliability, SmallWindowsGiveAScreenshotOfTheMeshView) {
+  if (!haveXvfb())
+    GTEST_SKIP() << "xvfb-run not installed";
+  for (const char* size : {"480x360", "320x240"}) {
+    const std::string png = path(std::string("w") + size + ".png");
+    const RunResult r =
+        runVdt(std::string("gui --random 100 --frames 5 --size ") + size + " --no-panels --screenshot " + png,
+               "xvfb-run -a -s '-screen 0 1280x800x24' ");
+    EXPECT_EQ(r.code, 0) << size << "\n" << r.out;
+    EXPECT_TRUE(fs::exists(png)) << size;
+  }
+}
+
+TEST_F(Reliability, OversizedScreenshotIsRefusedBeforeTheWindowOpens) {
+  // No display needed: refused while parsing, in well under a second.
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult r = runVdt(
+      "gui --random 100 --frames 5 --size 16384x16384 --screenshot-scale 4 --screenshot " + path("big.png"),
+      "env -u DISPLAY -u WAYLAND_DISPLAY ");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("65536x65536 screenshot; at most 16384 pixels a side"), std::string::npos) << r.out;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
 }
 
 TEST_F(Reliability, CtrlCInTheWindowEndsItAndLeavesNoTemporaries) {

@@ -55,6 +55,18 @@ void checkStep(const std::string& scheme, double step) {
                      "edge length, from " + formatNumber(kFastStepMin) + " to " + formatNumber(kFastStepMax));
 }
 
+// Refused before a window opens: a screenshot larger than any picture vdt
+// draws (16384 a side, --size's limit) would fail only after every frame
+// has run. window_session.cpp checks the GL's own limit as well.
+void checkScreenshotSize(const ViewerOptions& v) {
+  const long w = long(v.width) * v.screenshotScale, h = long(v.height) * v.screenshotScale;
+  if (!v.screenshot.empty() && (w > kMaxPictureSide || h > kMaxPictureSide))
+    throw InputError("--size " + std::to_string(v.width) + "x" + std::to_string(v.height) +
+                     " with --screenshot-scale " + std::to_string(v.screenshotScale) + " makes a " +
+                     std::to_string(w) + "x" + std::to_string(h) + " screenshot; at most " +
+                     std::to_string(kMaxPictureSide) + " pixels a side");
+}
+
 // --step: CLI11's PositiveNumber lets NaN through and words its range with
 // DBL_MAX in full (309 digits). A denormal step moves nothing.
 CLI::Validator stepNumber() {
@@ -218,6 +230,7 @@ int runCommand(int argc, char** argv) {
     if (!viewer.screenshot.empty() && viewer.frames == 0 && viewer.untilIteration < 0)
       throw InputError("--screenshot needs --frames N or --until-iteration K (what to save)");
     parseSize(windowSize, viewer.width, viewer.height);
+    checkScreenshotSize(viewer);
     viewer.scene = scene;
     return runViewer(viewer);
   } catch (const InputError& e) {

@@ -16,11 +16,12 @@ void parseSize(const std::string& text, int& width, int& height) {
   const auto x = text.find('x');
   auto number = [&](std::string_view s, int& out) {
     const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size() && out >= 16 && out <= 16384;
+    return r.ec == std::errc() && r.ptr == s.data() + s.size() && out >= 16 && out <= kMaxPictureSide;
   };
   const std::string_view all(text);
   if (x == std::string::npos || !number(all.substr(0, x), width) || !number(all.substr(x + 1), height))
-    throw InputError("--size " + text + ": expected WIDTHxHEIGHT, each 16 to 16384, e.g. 1920x1080");
+    throw InputError("--size " + text + ": expected WIDTHxHEIGHT, each 16 to " +
+                     std::to_string(kMaxPictureSide) + ", e.g. 1920x1080");
 }
 
 void writeMeshPicture2(const Mesh2& mesh, int iteration, double energy, const PictureOptions& options,

@@ -17,7 +17,11 @@ struct PictureOptions {
   std::string title; // empty: "iteration K   E = ..."
 };
 
-// Parses "WxH" (e.g. 1920x1080); throws InputError naming the option.
+// The largest side of a picture or a window (--size).
+inline constexpr int kMaxPictureSide = 16384;
+
+// Parses "WxH" (e.g. 1920x1080), each side 16 to kMaxPictureSide; throws
+// InputError naming the option.
 void parseSize(const std::string& text, int& width, int& height);
 
 void writeMeshPicture2(const Mesh2& mesh, int iteration, double energy, const PictureOptions& options,

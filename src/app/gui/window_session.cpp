@@ -11,6 +11,7 @@
 #include "render/gl/gl_loader.h"
 #include "render/gl/image.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
@@ -64,6 +65,19 @@ int runInWindow(const ViewerOptions& options, const char* noDisplay,
   int code = 0;
   try {
     render::loadGl(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress));
+    if (!options.screenshot.empty()) {
+      // This GL's limit, before any frame runs (the CLI checks 16384).
+      GLint maxRenderbuffer = 0, maxViewport[2] = {0, 0};
+      glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
+      glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
+      const int limit = std::min({maxRenderbuffer, maxViewport[0], maxViewport[1]});
+      const int side = std::max(options.width, options.height) * options.screenshotScale;
+      if (limit > 0 && side > limit)
+        throw InputError("--screenshot-scale " + std::to_string(options.screenshotScale) + " at --size " +
+                         std::to_string(options.width) + "x" + std::to_string(options.height) + " needs " +
+                         std::to_string(side) + " pixels a side; this OpenGL draws at most " +
+                         std::to_string(limit));
+    }
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr; // the default layout every time, no file left behind
