@@ -231,6 +231,23 @@ TEST_F(Reliability, OutOfMemoryIsSaidSo) {
   EXPECT_FALSE(fs::exists(dir / "m.mesh"));
 }
 
+// --- item 8: text quirks ---
+
+TEST_F(Reliability, ByteOrderMarkIsSkippedInEveryTextFormat) {
+  for (const char* file : {"off/bom.off", "ply/bom.ply", "xyz/bom.xyz"}) {
+    const RunResult r = runVdt("eval " + kCorpus + file);
+    EXPECT_EQ(r.code, 0) << file << "\n" << r.out;
+    EXPECT_NE(r.out.find("\"energy\""), std::string::npos) << r.out;
+  }
+}
+
+TEST_F(Reliability, EvalOfAnUnknownExtensionFailsWithoutANoteAboutPoints) {
+  const RunResult r = runVdt("eval " + kCorpus + "stl/points_with_unknown_extension.stl");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(r.out.find("note:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unknown point file extension '.stl'"), std::string::npos) << r.out;
+}
+
 // --- item 6 and the window's signals ---
 
 bool haveXvfb() {

@@ -108,6 +108,20 @@ TEST_F(MeshIo2, RoundTripIsBitExactInEveryFormat) {
   EXPECT_EQ(listing().size(), 6u); // no temporaries left
 }
 
+// Issue 13: a BOM gave "'\xEF\xBB\xBFOFF' is not an OFF keyword" (the BOM
+// invisible) and rejected PLY; text_scan's readWholeFile now drops it for
+// every format.
+TEST_F(MeshIo2, ByteOrderMarkIsSkippedInEveryFormat) {
+  const Mesh2 mesh = sampleMesh();
+  for (const char* name : {"m.off", "m.obj", "m.ply", "m.msh"}) {
+    SCOPED_TRACE(name);
+    const std::string path = (dir_ / name).string();
+    vdt::writeMesh2(path, mesh);
+    const std::string withBom = write(std::string("bom_") + name, "\xEF\xBB\xBF" + slurp(path));
+    expectSameMesh(mesh, vdt::readMesh2(withBom));
+  }
+}
+
 TEST_F(MeshIo2, IsMesh2Path) {
   EXPECT_TRUE(vdt::isMesh2Path("a.off"));
   EXPECT_TRUE(vdt::isMesh2Path("dir.x/a.OBJ"));

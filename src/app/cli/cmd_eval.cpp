@@ -4,6 +4,7 @@
 #include "core/base/atomic_file.h"
 #include "core/io/mesh_io2.h"
 #include "core/io/mesh_io3.h"
+#include "core/io/point_io.h"
 #include "core/io/poly_io.h"
 #include "optim/report/evaluate3.h"
 
@@ -31,6 +32,8 @@ int runEval(const std::string& file) {
   } else {
     SceneOptions scene;
     scene.in = file;
+    if (!isPolyPath(file))
+      requirePointPath(file); // an unknown extension fails before any note about the file's content
     if (isPolyPath(file))
       std::cerr << "note: " << file
                 << " is a planar graph; evaluating its constrained Delaunay triangulation\n";

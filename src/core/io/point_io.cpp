@@ -1,6 +1,7 @@
 #include "core/io/point_io.h"
 
 #include "core/base/errors.h"
+#include "core/io/file_extension.h"
 #include "core/io/text_scan.h"
 
 #include <algorithm>
@@ -67,7 +68,7 @@ PointSet readXyz(const std::string& path) {
   const std::string data = text::readWholeFile(path);
   PointSet result;
   result.points.reserve(lineCountBound(data));
-  text::LineCursor lines(text::withoutByteOrderMark(data));
+  text::LineCursor lines(data);
   std::vector<std::string_view> fields;
   std::string_view line;
   std::size_t firstCount = 0;
@@ -111,7 +112,7 @@ PointSet readXyz(const std::string& path) {
 // defaults (dimension 3, no attributes, no markers), as TetGen itself reads it.
 PointSet readNode(const std::string& path) {
   const std::string data = text::readWholeFile(path);
-  text::LineCursor lines(text::withoutByteOrderMark(data));
+  text::LineCursor lines(data);
   std::vector<std::string_view> fields;
   std::string_view line;
   if (!lines.next(line))
@@ -194,16 +195,16 @@ PointSet readNode(const std::string& path) {
 
 } // namespace
 
+void requirePointPath(const std::string& path) {
+  const std::string ext = lowercaseExtension(path);
+  if (ext != ".xyz" && ext != ".txt" && ext != ".node")
+    throw InputError(path + ": unknown point file extension" + (ext.empty() ? "" : " '" + ext + "'") +
+                     " (accepted: .xyz, .txt, .node)");
+}
+
 PointSet readPoints(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".xyz" || ext == ".txt")
-    return readXyz(path);
-  if (ext == ".node")
-    return readNode(path);
-  throw InputError(path + ": unknown point file extension" + (ext.empty() ? "" : " '" + ext + "'") +
-                   " (accepted: .xyz, .txt, .node)");
+  requirePointPath(path);
+  return lowercaseExtension(path) == ".node" ? readNode(path) : readXyz(path);
 }
 
 } // namespace vdt

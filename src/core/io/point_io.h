@@ -17,4 +17,8 @@ struct PointSet {
 // lines, a .node header that disagrees with its body, an empty file).
 PointSet readPoints(const std::string& path);
 
+// Throws the InputError readPoints gives for a path whose extension is not
+// a point file's, without reading it.
+void requirePointPath(const std::string& path);
+
 } // namespace vdt

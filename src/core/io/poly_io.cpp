@@ -20,8 +20,7 @@ struct Source {
   std::string data;
   text::LineCursor lines;
 
-  explicit Source(const std::string& p)
-      : path(p), data(text::readWholeFile(p)), lines(text::withoutByteOrderMark(data)) {}
+  explicit Source(const std::string& p) : path(p), data(text::readWholeFile(p)), lines(data) {}
   Source(const Source&) = delete;
   Source& operator=(const Source&) = delete;
 

@@ -41,6 +41,10 @@ std::string readWholeFile(const std::string& path) {
   std::fclose(f);
   if (bad)
     throw InputError("cannot read " + path + ": " + reason(err));
+  // Here, once, for every format: each one starts with text (binary PLY and
+  // .msh too, in their headers).
+  if (withoutByteOrderMark(data).size() != data.size())
+    data.erase(0, 3);
   return data;
 }
 

@@ -11,6 +11,8 @@ namespace vdt::text {
 // One read of the whole file: per-line iostreams are several times slower than
 // the parsing itself at 10^6 points. Throws InputError "cannot open PATH: REASON"
 // or "cannot read PATH: REASON" (a directory opens but does not read on Linux).
+// A UTF-8 byte order mark at the start (Windows editors write one) is
+// dropped, so that no reader sees it.
 std::string readWholeFile(const std::string& path);
 
 // Line 0 stands for "no line" (binary data, a file-wide problem): the message
@@ -26,7 +28,8 @@ inline bool isBlank(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
 
-// Windows editors put a UTF-8 byte order mark before the first line.
+// Windows editors put a UTF-8 byte order mark before the first line
+// (readWholeFile already drops it).
 std::string_view withoutByteOrderMark(std::string_view data);
 
 std::vector<std::string_view> splitBlanks(std::string_view line);
