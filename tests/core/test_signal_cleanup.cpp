@@ -6,8 +6,8 @@
 
 #include <csignal>
 #include <filesystem>
-#include <fstream>
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,7 +18,8 @@ namespace {
 class SignalCleanup : public vdt::testing::TempDirTest {
 protected:
   // Runs body() in a child process with the handlers installed; the child's
-  // wait status.
+  // wait status. The test process may have threads (TBB) when it forks, so
+  // the child allocates nothing: paths are made before, files with creat().
   template <class Body> int inChild(Body&& body) {
     const pid_t pid = ::fork();
     if (pid == 0) {
@@ -35,15 +36,15 @@ protected:
 };
 
 TEST_F(SignalCleanup, SignalRemovesRegisteredFilesAndFoldersAndEndsTheProcess) {
-  const fs::path file = dir_ / ".x.tmp-1-0.off", folder = dir_ / ".out.tmp-1-1", kept = dir_ / "kept.off";
+  const std::string file = (dir_ / ".x.tmp-1-0.off").string(), folder = (dir_ / ".out.tmp-1-1").string();
+  write("kept.off", "done");
+  write(".x.tmp-1-0.off", "half");
+  fs::create_directory(folder);
+  write(".out.tmp-1-1/stats.json", "{}");
+  write(".out.tmp-1-1/.before.tmp-1-2.mesh", "half");
   const int status = inChild([&] {
-    std::ofstream(file) << "half";
-    std::ofstream(kept) << "done";
-    fs::create_directory(folder);
-    std::ofstream(folder / "stats.json") << "{}";
-    std::ofstream(folder / ".before.tmp-1-2.mesh") << "half";
-    vdt::TemporaryPath a(file.string());
-    vdt::TemporaryPath b(folder.string(), vdt::TemporaryPath::Kind::Folder);
+    vdt::TemporaryPath a(file);
+    vdt::TemporaryPath b(folder, vdt::TemporaryPath::Kind::Folder);
     ::raise(SIGTERM);
   });
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
@@ -51,10 +52,9 @@ TEST_F(SignalCleanup, SignalRemovesRegisteredFilesAndFoldersAndEndsTheProcess) {
 }
 
 TEST_F(SignalCleanup, EndedRegistrationIsNotRemoved) {
-  const fs::path file = dir_ / "renamed.off";
+  const std::string file = write("renamed.off", "complete");
   const int status = inChild([&] {
-    std::ofstream(file) << "complete";
-    { vdt::TemporaryPath a(file.string()); }
+    { vdt::TemporaryPath a(file); }
     ::raise(SIGINT);
   });
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << status;
@@ -62,14 +62,14 @@ TEST_F(SignalCleanup, EndedRegistrationIsNotRemoved) {
 }
 
 TEST_F(SignalCleanup, DeferredSignalWaitsForTheEndOfTheGuard) {
-  const fs::path file = dir_ / "a.txt", after = dir_ / "after.txt";
+  const std::string file = (dir_ / "a.txt").string(), after = (dir_ / "after.txt").string();
   const int status = inChild([&] {
     {
       const vdt::DeferSignals wait;
       ::raise(SIGTERM); // noted, not handled
-      std::ofstream(file) << "written inside the guard";
+      ::close(::creat(file.c_str(), 0644));
     }
-    std::ofstream(after) << "never"; // the signal ends the process first
+    ::close(::creat(after.c_str(), 0644)); // never: the signal ends the process first
   });
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
   EXPECT_TRUE(fs::exists(file));
