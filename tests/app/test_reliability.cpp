@@ -223,7 +223,21 @@ TEST_F(Reliability, BadThreadLimitInTheEnvironmentIsAnError) {
   EXPECT_EQ(runVdt("eval " + triangle(), "VDT_TBB_THREADS=2 ").code, 0);
 }
 
+// AddressSanitizer reserves terabytes of address space: no run of it fits
+// under ulimit -v. The test and vdt are built alike, so the test's own
+// build says.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define VDT_RELIABILITY_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define VDT_RELIABILITY_SANITIZED 1
+#endif
+#endif
+
 TEST_F(Reliability, OutOfMemoryIsSaidSo) {
+#ifdef VDT_RELIABILITY_SANITIZED
+  GTEST_SKIP() << "a sanitizer's shadow memory does not fit under ulimit -v";
+#endif
   const RunResult r = runCommand("bash -c 'ulimit -v 400000; " + std::string(VDT_EXECUTABLE) +
                                  " triangulate --random 10000000 --dim 3 --out " + path("m.mesh") + "'");
   EXPECT_EQ(r.code, 1) << r.out;
