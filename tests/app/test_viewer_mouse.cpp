@@ -160,7 +160,15 @@ TEST_F(ViewerMouse, ShortKeyTapsAreNotLost) {
   for (const char* scene : {"gui --random 15000 --dim 3", "gui --random 10000"}) {
     const auto r = runWithPointer(scene, taps + "sleep 4");
     ASSERT_EQ(r.code, 0) << r.out;
-    EXPECT_NE(r.out.find("at iteration 20,"), std::string::npos) << scene << ":\n" << r.out;
+    // A loaded machine may still be running the last steps when the window
+    // closes: shown and still to run add up to the 20 taps.
+    const std::regex state(
+        "closed after [0-9]+ frames at iteration ([0-9]+),[^\n]*?(, ([0-9]+) steps? still to run)?\n");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m, state)) << r.out;
+    const int shown = std::stoi(m[1]), owed = m[3].matched ? std::stoi(m[3]) : 0;
+    EXPECT_EQ(shown + owed, 20) << scene << ":\n" << r.out;
+    EXPECT_GE(shown, 10) << scene << ":\n" << r.out;
   }
 }
 

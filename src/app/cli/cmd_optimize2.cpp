@@ -35,16 +35,21 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   if (sceneDimension(scene) == 3)
     return runOptimize3(scene, opts, outDir);
   const std::string ext = meshExtension(opts.format, "a 2D mesh", {"off", "obj", "ply", "msh"});
-  const std::filesystem::path dir = prepareOutputDirectory(outDir);
+  OutputFolder dir(outDir); // after the options are checked: a usage error leaves no folder
 
   SceneMesh2 s = loadScene2(scene);
+  std::vector<glm::dvec2> points;
+  for (auto v : s.mesh.vertices())
+    points.push_back(pos2(s.mesh, v));
+  checkThesisStep(opts, std::ldexp(boundingDiagonal(points), -s.scaleExponent)); // in the input's units
   if (scene.delaunay != "incremental")
     std::cerr << "note: --delaunay " << scene.delaunay
               << " applies to 3D; 2D meshes are built incrementally\n";
   const int k = s.scaleExponent;
   const auto o = inMeshUnits(optimizerOptions<Optimizer2Options>(opts), opts, k);
   Mesh2 inUnits;
-  writeMesh2((dir / ("before" + ext)).string(), inInputUnits(s.mesh, k, inUnits), opts.msh);
+  dir.write("before" + ext,
+            [&](const std::string& path) { writeMesh2(path, inInputUnits(s.mesh, k, inUnits), opts.msh); });
   auto picture = [&](const Mesh2& mesh, int iteration, double energy, const char* name) {
     writePicture(opts, dir, s.description, name, iteration, {},
                  [&](const PictureOptions& p, const std::string& path) {
@@ -71,7 +76,9 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   const Quality2 after = evaluate2(optimizer.mesh());
   const BoundaryShape boundaryAfter = boundaryShape(optimizer.mesh());
 
-  writeMesh2((dir / ("after" + ext)).string(), inInputUnits(optimizer.mesh(), k, inUnits), opts.msh);
+  dir.write("after" + ext, [&](const std::string& path) {
+    writeMesh2(path, inInputUnits(optimizer.mesh(), k, inUnits), opts.msh);
+  });
   picture(optimizer.mesh(), optimizer.iterations(), optimizer.energy(), "after");
   report.iterations = optimizer.iterations();
   report.converged = optimizer.converged();
@@ -86,6 +93,7 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   measureInInputUnits(stats["boundary"], "area_after", 2, k);
   stats["domain"] = s.domain;
   writeRunFiles(dir, run.history, stats);
+  dir.commit(optimizeOutputNames());
   printOptimized(report) << ", min angle " << before.angleMinDeg << "° -> " << after.angleMinDeg
                          << "°; wrote " << outDir << "\n";
   return 0;

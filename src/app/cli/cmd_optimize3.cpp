@@ -33,9 +33,10 @@ void writeInInputUnits(const std::string& path, const TetMesh& mesh, int k, cons
 
 int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir) {
   const std::string ext = meshExtension(opts.format, "a 3D mesh", {"mesh", "ele", "vtk", "msh"});
-  const std::filesystem::path dir = prepareOutputDirectory(outDir);
+  OutputFolder dir(outDir); // after the options are checked: a usage error leaves no folder
 
   SceneMesh3 s = loadScene3(scene);
+  checkThesisStep(opts, std::ldexp(boundingDiagonal(s.mesh.points()), -s.scaleExponent)); // input units
   if (!opts.quiet && s.domain)
     std::fprintf(stderr, "%s: %zu tets, taken as they are (%.3f s)\n", s.description.c_str(),
                  s.mesh.finiteTetCount(), s.seconds);
@@ -46,7 +47,8 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   const auto o = inMeshUnits(optimizerOptions<Optimizer3Options>(opts), opts, k);
   TetMesh beforeMesh = s.mesh.toTetMesh();
   carryGroups(s.groups, beforeMesh);
-  writeInInputUnits((dir / ("before" + ext)).string(), beforeMesh, k, opts.msh);
+  dir.write("before" + ext,
+            [&](const std::string& path) { writeInInputUnits(path, beforeMesh, k, opts.msh); });
   auto picture = [&](const TetMesh& mesh, int iteration, const char* name) {
     PictureOptions p;
     p.colorBy = "min-dihedral";
@@ -89,7 +91,7 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
               << " are no longer faces of the mesh and are not written\n";
   const BoundaryShape boundaryAfter = boundaryShape(afterMesh);
 
-  writeInInputUnits((dir / ("after" + ext)).string(), afterMesh, k, opts.msh);
+  dir.write("after" + ext, [&](const std::string& path) { writeInInputUnits(path, afterMesh, k, opts.msh); });
   picture(afterMesh, optimizer.iterations(), "after");
   report.iterations = optimizer.iterations();
   report.converged = optimizer.converged();
@@ -110,6 +112,7 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   measureInInputUnits(stats["boundary"], "volume_after", 3, k);
   stats["domain"] = s.domain;
   writeRunFiles(dir, run.history, stats);
+  dir.commit(optimizeOutputNames());
   printOptimized(report) << ", min dihedral " << before.dihedralMinDeg << "° -> " << after.dihedralMinDeg
                          << "°, tets with min dihedral < 10°: " << before.fracMinDihedralLt10 * 100.0
                          << "% -> " << after.fracMinDihedralLt10 * 100.0 << "%; wrote " << outDir << "\n";

@@ -2,6 +2,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/errors.h"
+#include "core/io/text_write.h"
 
 namespace vdt {
 
@@ -21,12 +22,23 @@ std::string meshExtension(const std::string& format, const char* meshKind,
   return "." + chosen;
 }
 
-std::filesystem::path prepareOutputDirectory(const std::string& outDir) {
-  std::error_code ec;
-  std::filesystem::create_directories(outDir, ec);
-  if (ec)
-    throw InputError("cannot create output directory " + outDir + ": " + ec.message());
-  return std::filesystem::path(outDir);
+void checkThesisStep(const OptimizeOptions& opts, double diagonal) {
+  if (opts.scheme != "thesis" || opts.step == 0.0 || opts.step <= diagonal)
+    return;
+  std::string step;
+  text::appendNumber(step, opts.step);
+  char size[32];
+  std::snprintf(size, sizeof size, "%.3g", diagonal);
+  throw InputError("--step " + step + ": the thesis scheme's step is in mesh units and must not exceed the " +
+                   "mesh's size (bounding box diagonal " + std::string(size) + "); the default is 1e-3");
+}
+
+std::vector<std::string> optimizeOutputNames() {
+  std::vector<std::string> names{"stats.json", "history.csv", "before.png", "after.png"};
+  for (const char* stem : {"before", "after"})
+    for (const char* ext : {"off", "obj", "ply", "msh", "mesh", "ele", "node", "vtk"})
+      names.push_back(std::string(stem) + "." + ext);
+  return names;
 }
 
 nlohmann::json runStats(const RunReport& run, const OptimizeOptions& opts, nlohmann::json before,
@@ -50,10 +62,9 @@ nlohmann::json runStats(const RunReport& run, const OptimizeOptions& opts, nlohm
   };
 }
 
-void writeRunFiles(const std::filesystem::path& dir, const std::string& history,
-                   const nlohmann::json& stats) {
-  writeTextAtomically((dir / "history.csv").string(), history);
-  writeTextAtomically((dir / "stats.json").string(), stats.dump(2) + "\n");
+void writeRunFiles(const OutputFolder& dir, const std::string& history, const nlohmann::json& stats) {
+  dir.write("history.csv", [&](const std::string& path) { writeTextAtomically(path, history); });
+  dir.write("stats.json", [&](const std::string& path) { writeTextAtomically(path, stats.dump(2) + "\n"); });
 }
 
 std::ostream& printOptimized(const RunReport& run) {

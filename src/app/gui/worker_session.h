@@ -89,6 +89,13 @@ protected:
     s += energy;
     if (status_.viewingPast)
       s += " (a past state: the run is at iteration " + std::to_string(status_.iteration) + ")";
+    // Steps asked for and not yet shown (a slow machine is behind the keys):
+    // done but not yet on show, the one in flight, and those queued.
+    const WorkerStatus now = worker_.status();
+    const bool inFlight = now.phase == WorkerPhase::Iterating || now.phase == WorkerPhase::Publishing;
+    const int owed = (now.iteration - snapshot_->iteration) + now.stepsLeft + (inFlight ? 1 : 0);
+    if (owed > 0 && !now.playing && !now.viewingPast && perFrame_ == 0)
+      s += ", " + std::to_string(owed) + (owed == 1 ? " step" : " steps") + " still to run";
     return s;
   }
   bool hasMesh() const override { return snapshot_ != nullptr; }
