@@ -1,8 +1,10 @@
 #include "ui/panels/panel_inspector2.h"
 
+#include "optim/energy/ideal_tetrahedron.h"
 #include "optim/energy/lobachevsky.h"
 #include "ui/panels/panel_inspector.h"
 #include "ui/panels/snapshot_metrics2.h"
+#include "ui/widgets/half_space_picture.h"
 #include "ui/widgets/plot_widget.h"
 
 #include <numbers>
@@ -39,6 +41,36 @@ void drawLobachevskyPlot(const TriangleInspection& t) {
               "this triangle's three angles on it: its energy is the sum of their heights.");
 }
 
+// The ideal tetrahedron over the triangle, in the panel or (for a lecture)
+// in a window of its own. The camera and the choice are the UI thread's.
+void drawHalfSpace(const TriangleInspection& t) {
+  static HalfSpaceCamera camera;
+  static bool ownWindow = false;
+  if (!ImGui::CollapsingHeader("ideal tetrahedron (upper half-space)", ImGuiTreeNodeFlags_DefaultOpen))
+    return;
+  const IdealTetrahedron tet = idealTetrahedron(t.positions[0], t.positions[1], t.positions[2]);
+  const unsigned names[3] = {t.vertices[0], t.vertices[1], t.vertices[2]};
+  ImGui::Checkbox("in a window of its own", &ownWindow);
+  itemTooltip("A larger picture in a window that can be moved and resized, for a lecture.");
+  ImGui::TextWrapped("volume = %.4f + %.4f + %.4f = %.4f (at most 3 Lambda(pi/3) = %.4f, equilateral)",
+                     tet.lambda[0], tet.lambda[1], tet.lambda[2], tet.volume,
+                     3.0 * lobachevsky(std::numbers::pi / 3.0));
+  if (!ownWindow) {
+    drawHalfSpacePicture("##halfspace", tet, names, camera, ImVec2(-1.0f, 220.0f));
+    return;
+  }
+  const ImVec2 screen = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowSize(ImVec2(520.0f, 520.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(0.5f * screen.x, 0.5f * screen.y), ImGuiCond_FirstUseEver,
+                          ImVec2(0.5f, 0.5f));
+  if (ImGui::Begin("Ideal tetrahedron", &ownWindow)) {
+    ImGui::TextWrapped("triangle %u, %u, %u: volume %.4f = its energy", names[0], names[1], names[2],
+                       tet.volume);
+    drawHalfSpacePicture("##halfspace_window", tet, names, camera, ImVec2(-1.0f, -1.0f));
+  }
+  ImGui::End();
+}
+
 void drawTriangle(const TriangleInspection& t) {
   drawInspectorTable("##angles", {"vertex", "angle (deg)", "Lambda(angle)"}, 3, [&](std::size_t i) {
     cellText(0, "%u%s", t.vertices[i], t.fixed[i] ? " fixed" : "");
@@ -54,6 +86,7 @@ void drawTriangle(const TriangleInspection& t) {
       t.energy, t.energyRatio,
       "Lambda(a) + Lambda(b) + Lambda(c); the ratio is to 3 Lambda(pi/3), the equilateral triangle.");
   drawLobachevskyPlot(t);
+  drawHalfSpace(t);
 }
 
 } // namespace
