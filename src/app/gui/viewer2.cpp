@@ -68,6 +68,7 @@ private:
     ui::drawPanels(in, panels_, commands_);
   }
   void drawOverlays() {
+    drawFlipGains();
     drawCircumcircle();
     drawGradientArrows();
     drawVertexStep();
@@ -222,6 +223,54 @@ private:
     for (std::size_t k = 0; k < 3; ++k)
       drawArrow(dl, toScreen(p[k]), toScreen(p[k] + g.grad[k] * scale));
   }
+
+  // The flips of the states shown lately: those of the state on show
+  // labelled with the energy each gained (when few enough to read), those
+  // of the three states before it fading out, so a run that plays shows
+  // where the repair has been working.
+  struct ShownFlip {
+    glm::dvec2 a, b;
+    float gain;
+  };
+  void drawFlipGains() {
+    if (!snapshot_ || !panels_.view.showFlipped)
+      return;
+    if (snapshot_ != flipsOf_) {
+      const bool later = flipsOf_ && snapshot_->iteration > flipsOf_->iteration;
+      if (!later)
+        recentFlips_.clear();
+      else if (!currentFlips_.empty())
+        recentFlips_.insert(recentFlips_.begin(), std::move(currentFlips_));
+      if (recentFlips_.size() > 3)
+        recentFlips_.resize(3);
+      currentFlips_.clear();
+      for (std::size_t i = 0; i < snapshot_->flippedEdges.size(); ++i) {
+        const auto& e = snapshot_->flippedEdges[i];
+        currentFlips_.push_back({snapshot_->positions[e[0]], snapshot_->positions[e[1]],
+                                 i < snapshot_->flipGain.size() ? snapshot_->flipGain[i] : NAN});
+      }
+      flipsOf_ = snapshot_;
+    }
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    for (std::size_t age = 0; age < recentFlips_.size(); ++age) {
+      const int alpha = int(150 / (age + 2));
+      for (const ShownFlip& f : recentFlips_[age])
+        dl->AddLine(toScreen(f.a), toScreen(f.b), IM_COL32(255, 80, 40, alpha), 2.0f);
+    }
+    if (currentFlips_.size() > kFlipLabels)
+      return;
+    for (const ShownFlip& f : currentFlips_) {
+      if (std::isnan(f.gain))
+        continue;
+      char text[32];
+      std::snprintf(text, sizeof text, "%+.2e", double(f.gain));
+      drawLabel(dl, toScreen(0.5 * (f.a + f.b)), text);
+    }
+  }
+  static constexpr std::size_t kFlipLabels = 24; // more would cover the mesh
+  SnapshotPtr2 flipsOf_;
+  std::vector<ShownFlip> currentFlips_;
+  std::vector<std::vector<ShownFlip>> recentFlips_; // newest first
 
   // A thesis vertex step: where the vertex was, where it went.
   void drawVertexStep() {

@@ -18,6 +18,11 @@ struct MeshState2 : StateStamp {
   std::vector<std::array<std::uint32_t, 3>> triangles;    // counter-clockwise
   std::vector<char> fixed;                                // per vertex: boundary, never moves
   std::vector<std::array<std::uint32_t, 2>> flippedEdges; // vertex pairs flipped by the step shown
+  // Per flipped edge: the energy its two triangles have over those of the
+  // other diagonal of their quadrilateral, at the positions shown (what the
+  // flip gained, as the mesh now stands); NaN where that quadrilateral is
+  // not convex (a later flip changed it).
+  std::vector<float> flipGain;
 
   // Per-triangle quantities for colouring and the inspector.
   std::vector<float> minAngleDeg;

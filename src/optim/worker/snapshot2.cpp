@@ -6,11 +6,33 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <numbers>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 namespace vdt {
+
+namespace {
+
+// What edge e's triangles have over the other diagonal's (mesh_state2.h).
+float energyGainOfFlip(const Mesh2& mesh, Mesh2::EdgeHandle e) {
+  if (mesh.is_boundary(e))
+    return std::numeric_limits<float>::quiet_NaN();
+  const EdgeQuad q = edgeQuad(mesh, e); // a→b the edge, c left of it, d right
+  // The other diagonal c–d splits the quadrilateral a, d, b, c (counter-
+  // clockwise) into a, d, c and d, b, c, both positive when it is convex.
+  auto positive = [](const glm::dvec2& x, const glm::dvec2& y, const glm::dvec2& z) {
+    return (y.x - x.x) * (z.y - x.y) - (y.y - x.y) * (z.x - x.x) > 0.0;
+  };
+  if (!positive(q.a, q.d, q.c) || !positive(q.d, q.b, q.c))
+    return std::numeric_limits<float>::quiet_NaN();
+  const double now = triangleEnergy(q.a, q.b, q.c) + triangleEnergy(q.b, q.a, q.d);
+  const double other = triangleEnergy(q.a, q.d, q.c) + triangleEnergy(q.d, q.b, q.c);
+  return static_cast<float>(now - other);
+}
+
+} // namespace
 
 Snapshot2 Snapshot2::of(const Mesh2& mesh, int iteration, double energy, const IterationRecord2& shown,
                         const std::atomic<bool>*) {
@@ -51,6 +73,7 @@ Snapshot2 Snapshot2::of(const Mesh2& mesh, int iteration, double energy, const I
     const auto h = mesh.halfedge_handle(Mesh2::EdgeHandle(e), 0);
     s.flippedEdges.push_back({static_cast<std::uint32_t>(mesh.from_vertex_handle(h).idx()),
                               static_cast<std::uint32_t>(mesh.to_vertex_handle(h).idx())});
+    s.flipGain.push_back(energyGainOfFlip(mesh, Mesh2::EdgeHandle(e)));
   }
   return s;
 }
