@@ -132,6 +132,21 @@ int runCommand(int argc, char** argv) {
       ->required();
   addMshOptions(*tri, msh);
 
+  FigureOptions fig;
+  std::string figEnergy = "all";
+  auto* figures = app.add_subcommand(
+      "figures",
+      "The figure set of a scene: each energy's run as SVG plots and histograms, CSV and mesh pictures");
+  addSceneOptions(*figures, scene);
+  figures->add_option("--out", out, "Output directory")->required();
+  figures->add_option("--energy", figEnergy, "hyperbolic | odt | cvt | all (the three side by side)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"hyperbolic", "odt", "cvt", "all"}));
+  figures->add_option("--iters", fig.iters, "Maximum number of iterations of each run")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  figures->add_flag("!--no-pictures", fig.pictures, "No PNG pictures of the meshes (SVG and CSV only)");
+
   auto* optimize =
       app.add_subcommand("optimize", "Run the optimiser headless and write results to a directory");
   addSceneOptions(*optimize, scene);
@@ -222,6 +237,11 @@ int runCommand(int argc, char** argv) {
     }
     if (*eval)
       return runEval(file);
+    if (*figures) {
+      if (figEnergy != "all")
+        fig.energies = {figEnergy};
+      return runFigures(scene, fig, out);
+    }
     if (*render) {
       parseSize(size, picture.width, picture.height);
       return runRender(scene, file, picture, out);

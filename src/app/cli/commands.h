@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace vdt {
 
@@ -32,6 +33,15 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
 int runTriangulate(const SceneOptions& scene, const std::string& out, const MshOptions& msh);
 int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const std::string& outDir);
 int runEval(const std::string& file);
+
+// vdt figures: each energy's run of the scene, as figures (cmd_figures.cpp).
+struct FigureOptions {
+  std::vector<std::string> energies{"hyperbolic", "odt", "cvt"};
+  int iters = 300;
+  bool pictures = true; // the meshes as PNG too (needs OSMesa)
+  int threads = 0;
+};
+int runFigures(const SceneOptions& scene, const FigureOptions& options, const std::string& outDir);
 int runRender(const SceneOptions& scene, const std::string& file, const PictureOptions& picture,
               const std::string& out);
 
