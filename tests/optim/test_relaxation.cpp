@@ -52,12 +52,20 @@ TriangleSoup hexagonStar(const glm::dvec2& centre) {
   return TriangleSoup::fromMesh(m);
 }
 
-// The Voronoi cell of p among `others`: a big square clipped by each
-// bisector half-plane (Sutherland–Hodgman), then its area centroid.
+// The Voronoi cell of p among `others` (a counter-clockwise ring around p,
+// the domain's boundary), clipped to the domain: a big square clipped by
+// each bisector half-plane and by each ring edge's inner half-plane
+// (Sutherland–Hodgman), then its area centroid.
 glm::dvec2 voronoiCentroid(const glm::dvec2& p, const std::vector<glm::dvec2>& others) {
   std::vector<glm::dvec2> cell{{-10, -10}, {10, -10}, {10, 10}, {-10, 10}};
-  for (const glm::dvec2& q : others) {
-    const glm::dvec2 n = q - p, mid = 0.5 * (p + q);
+  std::vector<std::pair<glm::dvec2, glm::dvec2>> halfPlanes; // (point on the line, outward normal)
+  for (const glm::dvec2& q : others)
+    halfPlanes.push_back({0.5 * (p + q), q - p});
+  for (std::size_t i = 0; i < others.size(); ++i) {
+    const glm::dvec2 a = others[i], b = others[(i + 1) % others.size()];
+    halfPlanes.push_back({a, glm::dvec2(b.y - a.y, a.x - b.x)}); // right of a→b: outside
+  }
+  for (const auto& [mid, n] : halfPlanes) {
     auto inside = [&](const glm::dvec2& x) { return glm::dot(x - mid, n) <= 0.0; };
     std::vector<glm::dvec2> out;
     for (std::size_t i = 0; i < cell.size(); ++i) {
@@ -97,8 +105,9 @@ TEST(Relaxation, CvtTargetIsTheVoronoiCellsCentroidAlsoWithObtuseTriangles) {
     EXPECT_NEAR(got.y, want.y, 1e-12) << centre.y;
   }
   // An obtuse triangle in the star (the centre close to a ring edge, so its
-  // circumcentre lies outside the triangle): the signed chambers still add
-  // up to the cell.
+  // circumcentre lies outside the triangle and the cell reaches past the
+  // boundary): the cell is clipped to the hexagon, the domain, so that it
+  // does not pull the vertex onto the boundary.
   const glm::dvec2 nearEdge(0.62, 0.33);
   const TriangleSoup s = hexagonStar(nearEdge);
   for (const auto& t : s.tris)
@@ -200,9 +209,10 @@ TEST(Relaxation, OdtAndCvtIterationsKeepTheMeshValidAndDelaunay) {
       const Validation v = validate2(opt.mesh());
       ASSERT_TRUE(v.ok) << energyName(e) << " iteration " << k << ": " << v.firstProblem();
     }
-    if (e == Energy::Odt) {
-      EXPECT_GT(evaluate2(opt.mesh()).angleMinDeg, before);
-    }
+    // Both raise the smallest angle: CVT too, now that cells are clipped to
+    // the domain (unclipped, cells past the boundary pulled their vertices
+    // onto it: 0.001° after 150 iterations of disk-ring 600).
+    EXPECT_GT(evaluate2(opt.mesh()).angleMinDeg, before) << energyName(e);
   }
   for (Energy e : {Energy::Odt, Energy::Cvt}) {
     Optimizer3Options o;
@@ -215,6 +225,20 @@ TEST(Relaxation, OdtAndCvtIterationsKeepTheMeshValidAndDelaunay) {
       ASSERT_TRUE(v.ok) << energyName(e) << " iteration " << k << ": " << v.firstProblem();
     }
   }
+}
+
+// Lloyd's iteration near the boundary: with the cells clipped to the
+// domain, no triangle is flattened against it.
+TEST(Relaxation, CvtKeepsTrianglesNearTheBoundaryFromFlattening) {
+  std::vector<glm::dvec2> flat;
+  for (const auto& q : makeScene({"disk-ring", 600, 1}))
+    flat.emplace_back(q.x, q.y);
+  Optimizer2Options o;
+  o.energy = Energy::Cvt;
+  Optimizer2 opt(delaunay2(flat).mesh, o);
+  for (int k = 0; k < 150 && !opt.converged(); ++k)
+    opt.iterate();
+  EXPECT_GT(evaluate2(opt.mesh()).angleMinDeg, 20.0);
 }
 
 } // namespace

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <vector>
 
 namespace vdt {
 namespace {
@@ -63,8 +65,94 @@ glm::dvec3 circumcentre(const glm::dvec3& a, const glm::dvec3& b, const glm::dve
                  (2.0 * det);
 }
 
+namespace {
+
+// Directed edge a→b of a triangle has no twin b→a: it is on the boundary
+// (the hull or a hole), with the domain on its left.
+bool boundaryEdge(const TriangleSoup& soup, std::uint32_t a, std::uint32_t b) {
+  for (std::uint32_t i = soup.incStart[b]; i < soup.incStart[b + 1]; ++i) {
+    const auto& t = soup.tris[soup.incCorner[i] / 3];
+    if (t[(soup.incCorner[i] % 3 + 1) % 3] == a)
+      return false;
+  }
+  return true;
+}
+
+// The boundary edges near interior vertex v: those of its triangles and
+// those at its neighbours on the boundary, which its Voronoi cell can reach
+// past.
+std::vector<std::array<std::uint32_t, 2>> nearbyBoundary(const TriangleSoup& soup, std::uint32_t v) {
+  std::vector<std::array<std::uint32_t, 2>> edges;
+  for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i) {
+    const auto& t = soup.tris[soup.incCorner[i] / 3];
+    const std::uint32_t k = soup.incCorner[i] % 3;
+    const std::uint32_t a = t[(k + 1) % 3];
+    if (!soup.fixed[a])
+      continue;
+    for (std::uint32_t j = soup.incStart[a]; j < soup.incStart[a + 1]; ++j) {
+      const auto& u = soup.tris[soup.incCorner[j] / 3];
+      const std::uint32_t c = soup.incCorner[j] % 3;
+      const std::uint32_t next = u[(c + 1) % 3], prev = u[(c + 2) % 3];
+      if (soup.fixed[next] && boundaryEdge(soup, a, next))
+        edges.push_back({a, next});
+      if (soup.fixed[prev] && boundaryEdge(soup, prev, a))
+        edges.push_back({prev, a});
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+// The centroid of v's Voronoi cell clipped to the domain near the boundary
+// edges given: the cell (its incident triangles' circumcentres in angular
+// order about v, a convex polygon around v in a Delaunay mesh) cut by the
+// half-plane left of each edge (Sutherland-Hodgman), so that a cell that
+// reaches past the boundary no longer pulls its vertex onto it.
+glm::dvec2 clippedCellCentroid(const TriangleSoup& soup, std::span<const glm::dvec2> pos, std::uint32_t v,
+                               std::span<const std::array<std::uint32_t, 2>> boundary) {
+  const glm::dvec2 p = pos[v];
+  std::vector<glm::dvec2> cell;
+  for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i) {
+    const auto& t = soup.tris[soup.incCorner[i] / 3];
+    const std::uint32_t k = soup.incCorner[i] % 3;
+    cell.push_back(circumcentre(p, pos[t[(k + 1) % 3]], pos[t[(k + 2) % 3]]));
+  }
+  std::sort(cell.begin(), cell.end(), [&](const glm::dvec2& a, const glm::dvec2& b) {
+    return std::atan2(a.y - p.y, a.x - p.x) < std::atan2(b.y - p.y, b.x - p.x);
+  });
+  for (const auto& [ia, ib] : boundary) {
+    const glm::dvec2 a = pos[ia], b = pos[ib];
+    auto side = [&](const glm::dvec2& x) { return cross2(b - a, x - a); }; // > 0: the domain's side
+    std::vector<glm::dvec2> kept;
+    for (std::size_t i = 0; i < cell.size(); ++i) {
+      const glm::dvec2 x = cell[i], y = cell[(i + 1) % cell.size()];
+      const double sx = side(x), sy = side(y);
+      if (sx >= 0.0)
+        kept.push_back(x);
+      if ((sx >= 0.0) != (sy >= 0.0))
+        kept.push_back(x + (sx / (sx - sy)) * (y - x));
+    }
+    cell = std::move(kept);
+  }
+  WeightedMean<glm::dvec2> mean;
+  for (std::size_t i = 0; i < cell.size(); ++i) {
+    const glm::dvec2 x = cell[i], y = cell[(i + 1) % cell.size()];
+    const double w = area(p, x, y);
+    mean.add(w, (p + x + y) / 3.0);
+  }
+  return mean.value(p);
+}
+
+} // namespace
+
 glm::dvec2 relaxationTarget2(Relaxation relaxation, const TriangleSoup& soup, std::span<const glm::dvec2> pos,
                              std::uint32_t v) {
+  if (relaxation == Relaxation::Cvt) {
+    const auto boundary = nearbyBoundary(soup, v);
+    if (!boundary.empty())
+      return clippedCellCentroid(soup, pos, v, boundary);
+  }
   WeightedMean<glm::dvec2> mean;
   const glm::dvec2 p = pos[v];
   for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i) {

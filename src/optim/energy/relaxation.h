@@ -12,10 +12,12 @@
 // the vertex, the edge's midpoint, (the face's circumcentre,) and the
 // simplex's circumcentre, signed by the chain's orientation, so that an
 // obtuse simplex whose circumcentre lies outside it still adds up to the
-// cell of a Delaunay mesh. The cell is not clipped to the domain (a vertex
-// next to the boundary may see its cell reach past it; the optimiser's step
-// control keeps every simplex positive). Plain floating point: these are
-// targets, not decisions.
+// cell of a Delaunay mesh. In 2D a cell near the boundary is clipped to the
+// domain (Du et al.'s constrained CVT): the cell polygon cut by the
+// boundary edges it can reach past, which would otherwise pull the vertex
+// onto the boundary and flatten its triangles. In 3D the cell is not
+// clipped yet (the optimiser's step control keeps every simplex positive).
+// Plain floating point: these are targets, not decisions.
 #include "optim/energy/tet_soup.h"
 #include "optim/energy/triangle_soup.h"
 
