@@ -162,11 +162,13 @@ TEST_F(ViewerMouse, ShortKeyTapsAreNotLost) {
     ASSERT_EQ(r.code, 0) << r.out;
     // A loaded machine may still be running the last steps when the window
     // closes: shown and still to run add up to the 20 taps.
-    const std::regex state(
-        "closed after [0-9]+ frames at iteration ([0-9]+),[^\n]*?(, ([0-9]+) steps? still to run)?\n");
-    std::smatch m;
+    const std::regex state("closed after [0-9]+ frames at iteration ([0-9]+),([^\n]*)");
+    const std::regex owedSteps(", ([0-9]+) steps? still to run");
+    std::smatch m, o;
     ASSERT_TRUE(std::regex_search(r.out, m, state)) << r.out;
-    const int shown = std::stoi(m[1]), owed = m[3].matched ? std::stoi(m[3]) : 0;
+    const std::string rest = m[2];
+    const bool behind = std::regex_search(rest, o, owedSteps);
+    const int shown = std::stoi(m[1]), owed = behind ? std::stoi(o[1]) : 0;
     EXPECT_EQ(shown + owed, 20) << scene << ":\n" << r.out;
     EXPECT_GE(shown, 10) << scene << ":\n" << r.out;
   }

@@ -107,5 +107,21 @@ TEST_F(KeyTapsTest, KeysOutsideTheTableAreIgnored) {
   EXPECT_FALSE(framePresses(kKeyN));
 }
 
+// Step keys take the presses queued behind the one shown at once: five
+// taps between two slow frames are five steps in the first of them.
+TEST_F(KeyTapsTest, QueuedPressesCanBeTakenAtOnce) {
+  for (int k = 0; k < 5; ++k) {
+    event(kKeyN, true);
+    event(kKeyN, false);
+  }
+  ASSERT_TRUE(framePresses(kKeyN));
+  EXPECT_EQ(taps_.takeQueued(kKeyN), 4);
+  EXPECT_EQ(taps_.takeQueued(kKeyN), 0);
+  int later = 0;
+  for (int f = 0; f < 6; ++f)
+    later += framePresses(kKeyN) ? 1 : 0;
+  EXPECT_EQ(later, 0); // taken, not shown again
+}
+
 } // namespace
 } // namespace vdt::ui

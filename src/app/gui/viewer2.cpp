@@ -64,7 +64,7 @@ private:
   static SceneMesh2 loadScene(const SceneOptions& scene) { return loadScene2(scene); }
 
   void drawPanels() {
-    ui::PanelInputs2 in{snapshot_, status_, history_, message_, messageIsError_, 0, &timeline_};
+    ui::PanelInputs2 in{snapshot_, status_, history_, message_, messageIsError_, 0, &timeline_, &keyTaps_};
     ui::drawPanels(in, panels_, commands_);
   }
   void drawOverlays() {

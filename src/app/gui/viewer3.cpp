@@ -65,8 +65,8 @@ private:
   static SceneMesh3 loadScene(const SceneOptions& scene) { return loadScene3(scene); }
 
   void drawPanels() {
-    ui::PanelInputs3 in{snapshot_, status_, history_, message_, messageIsError_, renderer_.visibleTets(),
-                        &timeline_};
+    ui::PanelInputs3 in{snapshot_,  status_,  history_, message_, messageIsError_, renderer_.visibleTets(),
+                        &timeline_, &keyTaps_};
     ui::drawPanels(in, panels_, commands_);
   }
   void drawOverlays() {

@@ -46,6 +46,9 @@ public:
   std::optional<SceneOptions> takeNextScene() { return std::exchange(nextScene_, std::nullopt); }
 
 protected:
+  // Key presses shorter than a frame; the panels take the queued presses
+  // of the shortcuts that add up (PanelInputs::taps).
+  ui::KeyTaps keyTaps_;
   // Takes the worker's newest state for this frame (before the UI frame).
   virtual void update() = 0;
   // The panels and overlays, between ImGui's NewFrame and Render; keeps
@@ -130,7 +133,6 @@ private:
   bool meshAlone_ = false; // a screenshot of the mesh view: its area starts at the target's origin
   std::string dropped_;
   double scroll_ = 0.0;
-  ui::KeyTaps keyTaps_; // key presses shorter than a frame
   std::optional<SceneOptions> nextScene_;
   int frames_ = 0;
   // Frames drawn since the window last had something to do; it waits for

@@ -19,6 +19,7 @@
 #include "ui/panels/panel_optimiser.h"
 #include "ui/panels/panel_scene.h"
 #include "ui/panels/ui_commands.h"
+#include "ui/widgets/key_taps.h"
 #include "ui/widgets/panel_common.h"
 #include "ui/widgets/panel_layout.h"
 
@@ -60,6 +61,8 @@ template <int Dim> struct PanelInputs {
   std::size_t shownElements = 0;
   // The worker's timeline (null: none drawn).
   const TimelineInfo* timeline = nullptr;
+  // The window's key taps: presses queued within one frame (null: none).
+  KeyTaps* taps = nullptr;
 };
 
 template <int Dim> struct PanelState {

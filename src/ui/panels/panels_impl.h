@@ -36,9 +36,17 @@ void handleShortcuts(const PanelInputs<Dim>& in, PanelState<Dim>& state, UiComma
     RunRequests run = runKeysPressed(k);
     if (in.status.viewingPast && keyPressed(k.step, true))
       run.step = keyPressed(k.stepAlt, true); // Right moves along the timeline, N still steps
-    pushRunCommands(run, in.status.playing, state.optimiser.stepCount, state.optimiser.perFrame, out);
-    if (state.optimiser.options.scheme == Scheme::Thesis && keyPressed(k.stepVertex, true))
-      out.push(StepVertex{});
+    // Taps queued behind this frame's add up now (a presenter's clicker on
+    // a slow frame).
+    int steps = 1;
+    if (run.step && in.taps)
+      steps += in.taps->takeQueued(k.stepAlt) + (in.status.viewingPast ? 0 : in.taps->takeQueued(k.step));
+    pushRunCommands(run, in.status.playing, state.optimiser.stepCount * steps, state.optimiser.perFrame, out);
+    if (state.optimiser.options.scheme == Scheme::Thesis && keyPressed(k.stepVertex, true)) {
+      const int vertexSteps = 1 + (in.taps ? in.taps->takeQueued(k.stepVertex) : 0);
+      for (int i = 0; i < vertexSteps; ++i)
+        out.push(StepVertex{});
+    }
   }
   if (keyPressed(k.screenshot, false))
     out.push(Screenshot{state.exporting.scale, state.exporting.withPanels});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <imgui.h>
+#include <utility>
 
 namespace vdt::ui {
 
@@ -37,6 +38,12 @@ void KeyTaps::beginFrame(ImGuiIO& io) {
     const auto k = std::size_t(key);
     return unseen_[k] == 0 && shown_[k] == down_[k];
   });
+}
+
+int KeyTaps::takeQueued(int key) {
+  if (key < 0 || key >= kKeys)
+    return 0;
+  return std::exchange(unseen_[std::size_t(key)], 0);
 }
 
 } // namespace vdt::ui

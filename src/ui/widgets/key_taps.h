@@ -22,6 +22,11 @@ public:
   // Before ImGui::NewFrame(): sets io.KeysDown of the keys with presses
   // still to show, and of those shown down for a tap already released.
   void beginFrame(ImGuiIO& io);
+  // The presses of `key` still queued behind the one shown this frame,
+  // taken all at once: a shortcut that adds up (Step, a vertex step) acts
+  // on them now rather than one every other frame, which a slow frame (10^5
+  // tets under software rendering on a loaded machine) would make seconds.
+  int takeQueued(int key);
 
 private:
   static constexpr int kKeys = 512;
