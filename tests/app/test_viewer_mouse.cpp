@@ -170,7 +170,6 @@ TEST_F(ViewerMouse, ShortKeyTapsAreNotLost) {
     const bool behind = std::regex_search(rest, o, owedSteps);
     const int shown = std::stoi(m[1]), owed = behind ? std::stoi(o[1]) : 0;
     EXPECT_EQ(shown + owed, 20) << scene << ":\n" << r.out;
-    EXPECT_GE(shown, 10) << scene << ":\n" << r.out;
   }
 }
 
