@@ -50,6 +50,15 @@ TEST(Inspector3, NumbersAgreeWithTheSnapshotAndTheQualityMeasures) {
     EXPECT_NEAR(r.energyRatio, s->values->energyRatio[t], 1e-9);
     EXPECT_NEAR(r.radiusRatio, s->values->radiusRatio[t], 1e-12);
     EXPECT_NEAR(r.minSine, q.minSine, 1e-15);
+    // The angles' pulls add up to the whole gradient (their central
+    // differences against the analytic gradient), the strongest marked.
+    double pulls = 0.0;
+    for (double share : r.pull)
+      pulls += share;
+    EXPECT_NEAR(pulls, 1.0, 1e-5) << "tet " << t;
+    ASSERT_GE(r.strongestPull, 0);
+    for (double share : r.pull)
+      EXPECT_LE(share, r.pull[std::size_t(r.strongestPull)]);
     for (std::size_t i = 0; i < 4; ++i) {
       EXPECT_EQ(r.vertices[i], m.tets[t][i]);
       EXPECT_EQ(r.boundary[i], m.boundary[m.tets[t][i]] != 0);

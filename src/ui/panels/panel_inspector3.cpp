@@ -33,14 +33,20 @@ void drawTet(const TetInspection& t) {
     cellText(1, "%.3g, %.3g, %.3g", g.x, g.y, g.z);
     cellText(2, "%.3g", glm::length(g));
   });
-  // The 10 angles of the ideal 4-simplex: the energy is 4π²/3 − (π/3)·Σ.
-  drawInspectorTable("##tetangles", {"edge", "dihedral (deg)", "face", "phi (deg)"}, 6, [&](std::size_t k) {
+  // The 10 angles of the ideal 4-simplex: the energy is 4π²/3 − (π/3)·Σ;
+  // "pull" is each one's share of the gradient, the strongest marked.
+  auto pullText = [&](int column, std::size_t k) {
+    cellText(column, "%+.0f%%%s", 100.0 * t.pull[k], int(k) == t.strongestPull ? " <" : "");
+  };
+  drawInspectorTable("##tetdihedrals", {"edge", "dihedral (deg)", "pull"}, 6, [&](std::size_t k) {
     cellText(0, "%d%d", kEdgeVertex[k][0], kEdgeVertex[k][1]);
     cellText(1, "%.4f", t.dihedralDeg[k]);
-    if (k < 4) {
-      cellText(2, "opp. %zu", k);
-      cellText(3, "%.4f", t.phiDeg[k]);
-    }
+    pullText(2, k);
+  });
+  drawInspectorTable("##tetphis", {"face", "phi (deg)", "pull"}, 4, [&](std::size_t k) {
+    cellText(0, "opp. %zu", k);
+    cellText(1, "%.4f", t.phiDeg[k]);
+    pullText(2, 6 + k);
   });
   drawElementEnergy(
       t.energy, t.energyRatio,
@@ -75,6 +81,34 @@ TetInspection inspectTet(const Snapshot3& s, int tet) {
   r.energy = g.energy;
   r.energyRatio = g.energy / kTetEnergyMax;
   r.gradient = g.grad;
+  // Each angle's share of the gradient (TetInspection::pull).
+  double squared = 0.0;
+  for (const auto& v : g.grad)
+    squared += glm::dot(v, v);
+  double scale = 0.0;
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = i + 1; j < 4; ++j)
+      scale = std::max(scale, glm::length(p[i] - p[j]));
+  if (squared > 0.0 && scale > 0.0) {
+    const double h = 1e-6 * scale;
+    std::array<double, 10> along{};
+    for (std::size_t i = 0; i < 4; ++i)
+      for (int axis = 0; axis < 3; ++axis) {
+        auto moved = [&](double d) {
+          std::array<glm::dvec3, 4> q = p;
+          q[i][axis] += d;
+          return idealSimplexAngles(q[0], q[1], q[2], q[3]);
+        };
+        const auto plus = moved(h), minus = moved(-h);
+        for (std::size_t k = 0; k < 10; ++k)
+          along[k] += -std::numbers::pi / 3.0 * (plus[k] - minus[k]) / (2.0 * h) * g.grad[i][axis];
+      }
+    for (std::size_t k = 0; k < 10; ++k) {
+      r.pull[k] = along[k] / squared;
+      if (r.strongestPull < 0 || r.pull[k] > r.pull[std::size_t(r.strongestPull)])
+        r.strongestPull = int(k);
+    }
+  }
   const TetQuality q = tetQuality(p[0], p[1], p[2], p[3]);
   r.minSine = q.minSine;
   r.volumeLength = q.volumeLength;

@@ -26,6 +26,13 @@ struct TetInspection {
   double energyRatio = 0.0; // E / E_reg
   double minSine = 0.0, volumeLength = 0.0, radiusRatio = 0.0;
   std::array<glm::dvec3, 4> gradient{}; // dE/dp_i of this tet's energy
+  // How much each of the 10 angles (6 dihedral, then 4 φ) pulls the
+  // gradient: E = 4π²/3 − (π/3)·Σθ_k, so the gradient is −(π/3)·Σ∇θ_k, and
+  // angle k's share is its term's component along the whole gradient,
+  // divided by the gradient's squared length (the shares add up to 1; a
+  // negative one pushes against the others). ∇θ_k by central differences.
+  std::array<double, 10> pull{};
+  int strongestPull = -1; // the angle with the largest share
 };
 
 // The numbers the panel shows for tet `tet` of the snapshot.

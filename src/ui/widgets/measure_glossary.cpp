@@ -6,13 +6,16 @@
 namespace vdt::ui {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, const char*>, 29> kTips{{
+constexpr std::array<std::pair<std::string_view, const char*>, 30> kTips{{
     {"energy", "The sum over the elements of the volume of the ideal hyperbolic simplex over each one; the "
                "optimiser raises it, and it is largest for regular elements."},
     {"energy ratio",
      "The energy divided by that of as many regular (equilateral) elements: 1 would mean every "
      "element is regular."},
     {"min angle", "The smallest interior angle of all triangles: one small angle is one bad triangle."},
+    {"pull",
+     "This angle's share of the tet's energy gradient (the energy falls as the 10 angles grow, so the "
+     "gradient is the sum of their pulls; the shares add up to 100 %, < marks the strongest)."},
     {"max angle", "The largest interior angle of all triangles: near 180 deg a triangle is flat."},
     {"min dihedral", "The smallest angle between two faces of a tet, over all tets: near 0 deg is a sliver."},
     {"max dihedral",
