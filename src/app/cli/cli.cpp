@@ -153,7 +153,16 @@ int runCommand(int argc, char** argv) {
   optimize->add_flag(
       "--step-schedule", opt.stepSchedule,
       "Thesis scheme: halve eps after a sweep without a new highest energy; stop at 1/1024 of it");
-  optimize->add_option("--iters", opt.iters, "Maximum number of iterations")
+  optimize
+      ->add_option("--restarts", opt.restarts,
+                   "After convergence: K times perturb the interior vertices (seeded by --seed), ascend "
+                   "again, keep the mesh of highest energy")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  optimize->add_flag("--escape", opt.escape,
+                     "3D: after the ascent, move the vertices of tets with a dihedral angle below 10° "
+                     "where that raises the energy and removes slivers (sliver escape)");
+  optimize->add_option("--iters", opt.iters, "Maximum number of iterations per run")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   optimize->add_option("--tol", opt.tol, "Stop when the relative energy change falls below this")

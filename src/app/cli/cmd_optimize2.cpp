@@ -45,6 +45,8 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   if (scene.delaunay != "incremental")
     std::cerr << "note: --delaunay " << scene.delaunay
               << " applies to 3D; 2D meshes are built incrementally\n";
+  if (opts.escape)
+    std::cerr << "note: --escape (sliver escape) applies to 3D\n";
   const int k = s.scaleExponent;
   const auto o = inMeshUnits(optimizerOptions<Optimizer2Options>(opts), opts, k);
   Mesh2 inUnits;
@@ -70,8 +72,8 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   // A domain's boundary need not be convex: the check asks for the boundary
   // to be closed, the area filled and the mesh constrained Delaunay.
   const ValidateOptions check{.requireDelaunay = true, .requireConvexHull = !s.domain};
-  const IterationsRun run = runIterations(
-      optimizer, opts, [&](const Mesh2& mesh) { return validate2(mesh, check).firstProblem(); },
+  IterationsRun run = runOptimizer(
+      optimizer, opts, scene.seed, [&](const Mesh2& mesh) { return validate2(mesh, check).firstProblem(); },
       [](const IterationRecord2&) { return ""; }, k);
   const Quality2 after = evaluate2(optimizer.mesh());
   const BoundaryShape boundaryAfter = boundaryShape(optimizer.mesh());
@@ -92,6 +94,7 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   measureInInputUnits(stats["boundary"], "area_before", 2, k);
   measureInInputUnits(stats["boundary"], "area_after", 2, k);
   stats["domain"] = s.domain;
+  stats["restarts"] = toJson(run.restarts);
   writeRunFiles(dir, run.history, stats);
   dir.commit(optimizeOutputNames());
   printOptimized(report) << ", min angle " << before.angleMinDeg << "° -> " << after.angleMinDeg

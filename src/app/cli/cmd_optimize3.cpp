@@ -73,8 +73,9 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   // valid complex that fills its boundary.
   const ValidateOptions check{.requireDelaunay = !s.domain, .requireConvexHull = !s.domain};
   std::string note;
-  const IterationsRun run = runIterations(
-      optimizer, opts, [&](const TetComplex& mesh) { return validate3(mesh, check).firstProblem(); },
+  IterationsRun run = runOptimizer(
+      optimizer, opts, scene.seed,
+      [&](const TetComplex& mesh) { return validate3(mesh, check).firstProblem(); },
       [&](const IterationRecord3& r) {
         stuckFaces += r.stuckFaces;
         if (r.stuckRepairs == 0)
@@ -84,6 +85,21 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
         return note.c_str();
       },
       k);
+  EscapeReport3 escape;
+  if (opts.escape) {
+    escape = optimizer.escapeSlivers();
+    run.seconds += escape.seconds;
+    if (!opts.quiet && !escape.ran)
+      std::fprintf(stderr, "sliver escape: not on a domain (its constraints need not stay Delaunay)\n");
+    else if (!opts.quiet)
+      std::fprintf(
+          stderr,
+          "sliver escape: interior slivers %zu -> %zu (tets below 10° with a free vertex %zu -> %zu), "
+          "%zu of %zu moves kept, energy %.12g -> %.12g (%.3g s)\n",
+          escape.interiorSliversBefore, escape.interiorSliversAfter, escape.movableSliversBefore,
+          escape.movableSliversAfter, escape.movesAccepted, escape.movesTried, escape.energyBefore,
+          escape.energyAfter, escape.seconds);
+  }
   const Quality3 after = evaluate3(optimizer.mesh());
   TetMesh afterMesh = optimizer.mesh().toTetMesh();
   if (const std::size_t dropped = carryGroups(s.groups, afterMesh))
@@ -111,6 +127,18 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   measureInInputUnits(stats["boundary"], "volume_before", 3, k);
   measureInInputUnits(stats["boundary"], "volume_after", 3, k);
   stats["domain"] = s.domain;
+  stats["restarts"] = toJson(run.restarts);
+  if (opts.escape)
+    stats["escape"] = {{"ran", escape.ran},
+                       {"slivers_before", escape.interiorSliversBefore},
+                       {"slivers_after", escape.interiorSliversAfter},
+                       {"movable_slivers_before", escape.movableSliversBefore},
+                       {"movable_slivers_after", escape.movableSliversAfter},
+                       {"moves_tried", escape.movesTried},
+                       {"moves_accepted", escape.movesAccepted},
+                       {"energy_before", escape.energyBefore},
+                       {"energy_after", escape.energyAfter},
+                       {"seconds", escape.seconds}};
   writeRunFiles(dir, run.history, stats);
   dir.commit(optimizeOutputNames());
   printOptimized(report) << ", min dihedral " << before.dihedralMinDeg << "° -> " << after.dihedralMinDeg

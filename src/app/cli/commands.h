@@ -16,6 +16,8 @@ struct OptimizeOptions {
   double step = 0.0;         // 0: the scheme's default
   bool stepSchedule = false; // thesis: halve ε when the energy stalls
   bool allowWorse = false;   // fast: drop the never-worse rule (the pure method)
+  int restarts = 0;          // perturb and ascend again K times, keep the best (restarts.h)
+  bool escape = false;       // 3D: sliver escape after the ascent (optimizer3.h)
   int iters = 1000;
   double tol = 1e-10;
   int threads = 0;

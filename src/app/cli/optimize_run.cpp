@@ -33,6 +33,26 @@ void checkThesisStep(const OptimizeOptions& opts, double diagonal) {
                    "mesh's size (bounding box diagonal " + std::string(size) + "); the default is 1e-3");
 }
 
+std::string restartsLine(const RestartsReport& r) {
+  std::string line = "restarts: " + std::to_string(r.tried) + " tried, " + std::to_string(r.improved) +
+                     " found a higher maximum; energies";
+  char number[32];
+  for (std::size_t i = 0; i < r.energies.size(); ++i) {
+    std::snprintf(number, sizeof number, "%s%.12g", i == 0 ? " " : ", ", r.energies[i]);
+    line += number;
+  }
+  std::snprintf(number, sizeof number, " (%.3g s)", r.seconds);
+  return line + "; kept run " + std::to_string(r.bestRun) + number;
+}
+
+nlohmann::json toJson(const RestartsReport& r) {
+  return {{"tried", r.tried},
+          {"improved", r.improved},
+          {"energies", r.energies},
+          {"best_run", r.bestRun},
+          {"seconds", r.seconds}};
+}
+
 std::vector<std::string> optimizeOutputNames() {
   std::vector<std::string> names{"stats.json", "history.csv", "before.png", "after.png"};
   for (const char* stem : {"before", "after"})

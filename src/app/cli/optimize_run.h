@@ -7,6 +7,7 @@
 #include "app/cli/commands.h"
 #include "core/base/atomic_file.h"
 #include "core/base/errors.h"
+#include "optim/scheme/restarts.h"
 #include "optim/scheme/run_history.h"
 #include "optim/scheme/scheme.h"
 
@@ -84,9 +85,15 @@ void writePicture(const OptimizeOptions& opts, const OutputFolder& dir, const st
   }
 }
 
+// "restarts: K tried, n found a higher maximum, energies ..., kept run j".
+std::string restartsLine(const RestartsReport& r);
+// stats.json's "restarts": {"tried", "improved", "energies", "best_run", "seconds"}.
+nlohmann::json toJson(const RestartsReport& r);
+
 struct IterationsRun {
   std::string history; // history.csv
   double seconds = 0.0;
+  RestartsReport restarts; // runOptimizer's --restarts
 };
 
 // Iterates until convergence or --iters: a history row each, the exact
@@ -95,13 +102,16 @@ struct IterationsRun {
 // last. onIteration(record) sees each record and returns a note for its
 // progress line. The mesh is the input scaled by 2^scaleExponent
 // (normaliseScale): displacements are reported in the input's units.
+// The rows are appended to run.history, which gets the header and the
+// initial row when it is empty.
 template <class Optimizer, class Problem, class OnIteration>
-IterationsRun runIterations(Optimizer& optimizer, const OptimizeOptions& opts, Problem&& problem,
-                            OnIteration&& onIteration, int scaleExponent = 0) {
-  IterationsRun run;
-  HistoryRow initial;
-  initial.energy = optimizer.energy();
-  run.history = historyCsvHeader() + historyCsvLine(initial);
+void runIterations(IterationsRun& run, Optimizer& optimizer, const OptimizeOptions& opts, Problem&& problem,
+                   OnIteration&& onIteration, int scaleExponent = 0) {
+  if (run.history.empty()) {
+    HistoryRow initial;
+    initial.energy = optimizer.energy();
+    run.history = historyCsvHeader() + historyCsvLine(initial);
+  }
   const auto start = std::chrono::steady_clock::now();
   auto lastReport = start;
   for (int k = 0; k < opts.iters && !optimizer.converged(); ++k) {
@@ -122,7 +132,28 @@ IterationsRun runIterations(Optimizer& optimizer, const OptimizeOptions& opts, P
       lastReport = now;
     }
   }
-  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// runIterations to convergence, then --restarts K (restarts.h) seeded by
+// the scene's seed, each restart's iterations appended to the history, and
+// unless --quiet a line on stderr saying what they found.
+template <class Optimizer, class Problem, class OnIteration>
+IterationsRun runOptimizer(Optimizer& optimizer, const OptimizeOptions& opts, std::uint64_t seed,
+                           Problem&& problem, OnIteration&& onIteration, int scaleExponent = 0) {
+  IterationsRun run;
+  runIterations(run, optimizer, opts, problem, onIteration, scaleExponent);
+  if (opts.restarts <= 0)
+    return run;
+  const auto start = std::chrono::steady_clock::now();
+  const double seconds = run.seconds;
+  run.restarts =
+      runRestarts(optimizer, RestartOptions{opts.restarts, kRestartFraction, seed},
+                  [&](Optimizer& o) { runIterations(run, o, opts, problem, onIteration, scaleExponent); });
+  run.restarts.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.seconds = seconds + run.restarts.seconds;
+  if (!opts.quiet)
+    std::cerr << restartsLine(run.restarts) << "\n";
   return run;
 }
 

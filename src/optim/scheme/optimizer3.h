@@ -14,6 +14,7 @@
 
 #include <atomic>
 #include <memory>
+#include <span>
 #include <tbb/task_arena.h>
 #include <utility>
 #include <vector>
@@ -35,6 +36,36 @@ struct RepairCounts3 {
   std::size_t rejectedMoves = 0;
 };
 
+// Sliver escape (issue 12; SPEC §1.3: slivers can sit at stationary points
+// of the total energy, where the ascent stops with them). For each vertex
+// of a tet whose smallest dihedral angle is below thresholdDeg and that has
+// a vertex free to move, a few trial positions (along the axes, the star's
+// gradient and random directions, at a few fractions of the mean edge
+// length), each through relocateVertex, which keeps the complex exactly
+// Delaunay; the best trial is kept when it raises the total energy, leaves
+// fewer such tets around the vertex, and no dihedral angle there worse than
+// both the input's worst and what was there. Rounds until no such tet is
+// left, a round keeps nothing, or the budget of trials is spent. Not on a
+// domain (a constrained complex need not stay Delaunay when a vertex is
+// removed and inserted again).
+struct EscapeOptions3 {
+  double thresholdDeg = 10.0;
+  int rounds = 4;
+  std::size_t maxTrials = 200000;
+};
+
+struct EscapeReport3 {
+  // Tets below the threshold with all four vertices interior (evaluate3's
+  // interior slivers), and those with at least one vertex free to move
+  // (what the escape can reach).
+  std::size_t interiorSliversBefore = 0, interiorSliversAfter = 0;
+  std::size_t movableSliversBefore = 0, movableSliversAfter = 0;
+  std::size_t movesTried = 0, movesAccepted = 0;
+  double energyBefore = 0.0, energyAfter = 0.0;
+  double seconds = 0.0;
+  bool ran = false; // false on a domain
+};
+
 class Optimizer3
     : public OptimizerBase<Optimizer3, TetComplex, glm::dvec3, Optimizer3Options, IterationRecord3> {
 public:
@@ -45,6 +76,9 @@ public:
   // not finite: the meshes no optimiser can start from.
   static void checkMesh(const TetComplex& mesh);
   const RepairCounts3& repairCounts() const { return counts_; }
+
+  // The sliver escape above, from the current mesh; the run may go on after.
+  EscapeReport3 escapeSlivers(const EscapeOptions3& options = {});
 
 private:
   friend OptimizerBase;
@@ -64,6 +98,20 @@ private:
   void repair(const std::vector<TetId>& seeds, IterationRecord3& rec);
   void rebuild();
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
+
+  // The escape's pieces (sliver_escape3.cpp).
+  struct SliverCount {
+    std::size_t interior = 0, movable = 0;
+  };
+  struct Neighbourhood {
+    double energy = 0.0;
+    double minDihedralDeg = 180.0, maxDihedralDeg = 0.0;
+    std::size_t slivers = 0;
+  };
+  glm::dvec3 starGradient(VertexId v) const; // ∇_v of the energy of v's tets
+  SliverCount countSlivers(double thresholdDeg, std::vector<VertexId>* vertices) const;
+  Neighbourhood neighbourhood(std::span<const VertexId> around, double thresholdDeg) const;
+  bool escapeVertex(VertexId v, const EscapeOptions3& options, std::uint64_t seed, EscapeReport3& report);
 
   TetSoup soup_;
   QualityFloor3 floor_;         // the input's worst element (options().keepWorst)

@@ -76,6 +76,21 @@ public:
   // the run goes on from the new positions.
   Step dragVertex(std::uint32_t v, const Vec& to);
 
+  // Restarts (restarts.h). perturb: every interior vertex towards a random
+  // point within `fraction` of its mean edge length (seeded: the same seed,
+  // the same moves), each as far as keeps its simplices positive; with the
+  // never-worse rule, vertices whose move would leave an element below the
+  // input's worst go back where they were; then the Delaunay repair, the
+  // energy again, and the scheme's convergence and curvature history
+  // forgotten, so that iterate() ascends again from there.
+  void perturb(double fraction, std::uint64_t seed);
+  // The optimiser goes on from `mesh` (one of its own earlier meshes, the
+  // same vertices and fixed set): the best of several runs taken back.
+  void restoreMesh(const Mesh& mesh);
+  // No element is below the input's worst (the never-worse floor), or the
+  // rule is off.
+  bool meetsFloor();
+
   // Interior vertices already visited in the current thesis iteration.
   std::size_t verticesDoneThisIteration() const { return cursor_; }
   std::size_t interiorVertexCount() const { return interior_.size(); }
@@ -146,6 +161,10 @@ protected:
   using Clock = std::chrono::steady_clock;
   static double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
   bool cancelRequested() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
+  // After the mesh changed by other means than the scheme (a restart taken
+  // back, the sliver escape): the energy and the derived arrays again, and
+  // the curvature history forgotten.
+  void adoptChangedMesh();
 
   Options options_;
   const std::atomic<bool>* cancel_ = nullptr; // see setCancelFlag

@@ -4,6 +4,8 @@
 // hooks are complete.
 #include "optim/scheme/optimizer_base.h"
 
+#include "optim/scheme/restarts.h"
+
 #include <glm/geometric.hpp>
 
 namespace vdt {
@@ -198,6 +200,67 @@ Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::finishSweep() {
   rec.iteration = iteration_;
   rec.energy = energy_;
   return rec;
+}
+
+template <class Derived, class Mesh, class Vec, class Options, class Record>
+void OptimizerBase<Derived, Mesh, Vec, Options, Record>::perturb(double fraction, std::uint64_t seed) {
+  arena_->execute([&] {
+    auto hooks = derived().fastHooks();
+    std::vector<Vec>& pos = hooks.positions();
+    std::vector<double> h, reach;
+    hooks.scales(h, reach);
+    RestartRandom random(seed);
+    std::vector<Vec> target(interior_.size());
+    for (std::size_t i = 0; i < interior_.size(); ++i)
+      target[i] = pos[interior_[i]] + (fraction * h[i]) * random.inBall<Vec>();
+    const std::vector<Vec> start = pos;
+    derived().dampedMove(target);
+    // A vertex taken back can make another element worse or flat (its other
+    // vertices moved): take back the vertices of each violator until none is
+    // new; if a simplex is then inverted, no perturbation at all.
+    std::vector<char> back(pos.size(), 0);
+    std::vector<std::uint32_t> bad;
+    for (bool again = true; again;) {
+      again = false;
+      bad.clear();
+      hooks.belowFloor(pos, bad);
+      for (std::uint32_t v : bad)
+        if (!back[v]) {
+          back[v] = 1;
+          pos[v] = start[v];
+          again = true;
+        }
+    }
+    if (!hooks.positive(pos))
+      pos = start;
+    Record rec;
+    hooks.repair(rec);
+  });
+  adoptChangedMesh();
+  converged_ = false;
+  stopReason_ = StopReason::None;
+}
+
+template <class Derived, class Mesh, class Vec, class Options, class Record>
+void OptimizerBase<Derived, Mesh, Vec, Options, Record>::restoreMesh(const Mesh& mesh) {
+  mesh_ = mesh;
+  adoptChangedMesh();
+}
+
+template <class Derived, class Mesh, class Vec, class Options, class Record>
+void OptimizerBase<Derived, Mesh, Vec, Options, Record>::adoptChangedMesh() {
+  arena_->execute([&] { energy_ = derived().sweepEnergy(); });
+  ascent_.reset();
+}
+
+template <class Derived, class Mesh, class Vec, class Options, class Record>
+bool OptimizerBase<Derived, Mesh, Vec, Options, Record>::meetsFloor() {
+  std::vector<std::uint32_t> bad;
+  arena_->execute([&] {
+    auto hooks = derived().fastHooks();
+    hooks.belowFloor(hooks.positions(), bad);
+  });
+  return bad.empty();
 }
 
 } // namespace vdt

@@ -1,0 +1,78 @@
+// `vdt optimize --restarts K` (2D and 3D) and `--escape` (3D) through the
+// real executable: stats.json carries what they did, with real values, the
+// line on stderr says so, and the result is the best run, valid and Delaunay.
+#include "cli_test_util.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+using vdt_test::RunResult;
+using vdt_test::runVdt;
+
+namespace {
+
+class CliRestartsEscape : public vdt_test::ScratchDirTest {
+protected:
+  CliRestartsEscape() : ScratchDirTest("vdt_cli_restarts_") {}
+  nlohmann::json stats(const std::string& out) const {
+    return nlohmann::json::parse(read(path(out + "/stats.json")));
+  }
+};
+
+TEST_F(CliRestartsEscape, RestartsAreReportedAndKeepTheBestIn2D) {
+  const RunResult plain = runVdt("optimize --random 1000 --seed 1 --no-pictures --quiet --out " + path("a"));
+  ASSERT_EQ(plain.code, 0) << plain.out;
+  const RunResult r = runVdt("optimize --random 1000 --seed 1 --restarts 3 --no-pictures --out " + path("b"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("restarts: 3 tried"), std::string::npos) << r.out;
+  const nlohmann::json a = stats("a"), b = stats("b");
+  EXPECT_EQ(a["restarts"]["tried"], 0);
+  const auto& rs = b["restarts"];
+  EXPECT_EQ(rs["tried"], 3);
+  ASSERT_EQ(rs["energies"].size(), 4u);
+  // The optimiser's sum and eval's compensated one agree to rounding.
+  EXPECT_NEAR(rs["energies"][0].get<double>(), a["after"]["energy"].get<double>(),
+              1e-9 * a["after"]["energy"].get<double>());
+  EXPECT_GE(rs["improved"].get<int>(), 1);
+  EXPECT_GE(b["after"]["energy"].get<double>(), a["after"]["energy"].get<double>());
+  EXPECT_NEAR(b["after"]["energy"].get<double>(),
+              rs["energies"][rs["best_run"].get<std::size_t>()].get<double>(),
+              1e-9 * b["after"]["energy"].get<double>());
+  EXPECT_TRUE(b["after"]["delaunay"].get<bool>());
+  EXPECT_EQ(b["after"]["inverted"], 0);
+  EXPECT_GE(b["after"]["angle_min_deg"].get<double>(), b["before"]["angle_min_deg"].get<double>());
+  // Deterministic for a seed.
+  ASSERT_EQ(
+      runVdt("optimize --random 1000 --seed 1 --restarts 3 --no-pictures --quiet --out " + path("c")).code,
+      0);
+  EXPECT_EQ(stats("c")["restarts"]["energies"], rs["energies"]);
+}
+
+TEST_F(CliRestartsEscape, EscapeAndRestartsIn3D) {
+  const RunResult r =
+      runVdt("optimize --random 1000 --dim 3 --seed 1 --restarts 1 --escape --no-pictures --check "
+             "--out " +
+             path("e"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("sliver escape: interior slivers"), std::string::npos) << r.out;
+  const nlohmann::json s = stats("e");
+  EXPECT_EQ(s["restarts"]["tried"], 1);
+  const auto& e = s["escape"];
+  for (const char* key : {"slivers_before", "slivers_after", "moves_tried", "moves_accepted"})
+    ASSERT_TRUE(e.contains(key)) << key;
+  EXPECT_GT(e["moves_tried"].get<int>(), 0);
+  EXPECT_LT(e["slivers_after"].get<int>(), e["slivers_before"].get<int>());
+  EXPECT_GE(e["energy_after"].get<double>(), e["energy_before"].get<double>());
+  EXPECT_EQ(e["slivers_after"], s["after"]["interior_slivers"]);
+  EXPECT_TRUE(s["after"]["delaunay"].get<bool>());
+  EXPECT_EQ(s["after"]["inverted"], 0);
+}
+
+TEST_F(CliRestartsEscape, EscapeIsA3DOptionAndRestartsAreBounded) {
+  const RunResult r = runVdt("optimize --random 200 --escape --no-pictures --quiet --out " + path("f"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("applies to 3D"), std::string::npos) << r.out;
+  EXPECT_EQ(runVdt("optimize --random 200 --restarts -1 --out " + path("g")).code, 2);
+}
+
+} // namespace

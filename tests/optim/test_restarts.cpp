@@ -1,0 +1,109 @@
+// Restarts (restarts.h) in both dimensions: the kept mesh has at least the
+// plain run's energy, is valid and Delaunay, keeps the never-worse rule
+// (2D, where it covers the flips), and the same seed gives the same run.
+#include "core/points/scenes.h"
+#include "core/tet/delaunay3.h"
+#include "core/tet/validate3.h"
+#include "core/tri/delaunay2.h"
+#include "core/tri/validate2.h"
+#include "optim/report/evaluate2.h"
+#include "optim/report/evaluate3.h"
+#include "optim/scheme/optimizer2.h"
+#include "optim/scheme/optimizer3.h"
+#include "optim/scheme/restarts.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace vdt {
+namespace {
+
+Mesh2 mesh2(const std::string& domain, std::size_t n, std::uint64_t seed) {
+  std::vector<glm::dvec2> p;
+  for (const auto& q : makeScene({domain, n, seed}))
+    p.emplace_back(q.x, q.y);
+  return delaunay2(p).mesh;
+}
+
+TetComplex mesh3(const std::string& domain, std::size_t n, std::uint64_t seed) {
+  return delaunay3(makeScene({domain, n, seed})).mesh;
+}
+
+template <class Optimizer> void ascend(Optimizer& opt) {
+  for (int k = 0; k < 400 && !opt.converged(); ++k)
+    opt.iterate();
+}
+
+template <class Optimizer> RestartsReport restarted(Optimizer& opt, int count, std::uint64_t seed) {
+  ascend(opt);
+  return runRestarts(opt, RestartOptions{count, kRestartFraction, seed}, [](Optimizer& o) { ascend(o); });
+}
+
+TEST(Restarts, KeepAtLeastThePlainMaximumIn2D) {
+  for (const char* domain : {"disk", "square"}) {
+    Optimizer2 plain(mesh2(domain, 500, 3), {}), opt(mesh2(domain, 500, 3), {});
+    const Quality2 before = evaluate2(opt.mesh());
+    ascend(plain);
+    const RestartsReport r = restarted(opt, 3, 7);
+    EXPECT_EQ(r.tried, 3);
+    ASSERT_EQ(r.energies.size(), 4u);
+    EXPECT_EQ(r.energies[0], plain.energy()) << domain; // the first run is the plain one
+    EXPECT_GE(opt.energy(), plain.energy()) << domain;
+    EXPECT_EQ(opt.energy(), r.energies[static_cast<std::size_t>(r.bestRun)]);
+    const Quality2 after = evaluate2(opt.mesh());
+    EXPECT_NEAR(after.energy, opt.energy(), 1e-9 * opt.energy());
+    EXPECT_GE(after.angleMinDeg, before.angleMinDeg) << domain; // never worse
+    const Validation v = validate2(opt.mesh());
+    EXPECT_TRUE(v.ok) << v.firstProblem();
+    EXPECT_TRUE(after.delaunay);
+  }
+}
+
+TEST(Restarts, FindAHigherMaximumOnARandomDisk) {
+  // issue 12: maxima 0.5 % apart on one scene; three restarts find a
+  // higher one here.
+  Optimizer2 opt(mesh2("disk", 1000, 1), {});
+  const RestartsReport r = restarted(opt, 3, 1);
+  EXPECT_GE(r.improved, 1);
+  EXPECT_GT(opt.energy(), r.energies[0]);
+}
+
+TEST(Restarts, KeepAtLeastThePlainMaximumIn3D) {
+  Optimizer3 plain(mesh3("cube-shell", 400, 2), {}), opt(mesh3("cube-shell", 400, 2), {});
+  ascend(plain);
+  const RestartsReport r = restarted(opt, 2, 5);
+  EXPECT_EQ(r.tried, 2);
+  EXPECT_EQ(r.energies[0], plain.energy());
+  EXPECT_GE(opt.energy(), plain.energy());
+  const Validation v = validate3(opt.mesh());
+  EXPECT_TRUE(v.ok) << v.firstProblem();
+  EXPECT_NEAR(evaluate3(opt.mesh()).energy, opt.energy(), 1e-9 * opt.energy());
+}
+
+TEST(Restarts, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
+  Optimizer2 a(mesh2("disk", 400, 4), {}), b(mesh2("disk", 400, 4), {}), c(mesh2("disk", 400, 4), {});
+  const RestartsReport ra = restarted(a, 2, 11), rb = restarted(b, 2, 11), rc = restarted(c, 2, 12);
+  EXPECT_EQ(ra.energies, rb.energies);
+  for (auto v : a.mesh().vertices())
+    EXPECT_EQ(a.mesh().point(v), b.mesh().point(v));
+  EXPECT_NE(ra.energies[1], rc.energies[1]);
+
+  Optimizer3 d(mesh3("cube", 300, 4), {}), e(mesh3("cube", 300, 4), {});
+  const RestartsReport rd = restarted(d, 1, 11), re = restarted(e, 1, 11);
+  EXPECT_EQ(rd.energies, re.energies);
+  EXPECT_EQ(d.mesh().points(), e.mesh().points());
+}
+
+TEST(Restarts, NoRestartsLeaveTheRunAsItIs) {
+  Optimizer2 opt(mesh2("disk", 300, 1), {});
+  ascend(opt);
+  const double e = opt.energy();
+  const RestartsReport r = runRestarts(opt, RestartOptions{0, kRestartFraction, 1}, [](Optimizer2&) {});
+  EXPECT_EQ(r.tried, 0);
+  EXPECT_EQ(opt.energy(), e);
+}
+
+} // namespace
+} // namespace vdt
