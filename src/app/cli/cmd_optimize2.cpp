@@ -74,7 +74,7 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   const ValidateOptions check{.requireDelaunay = true, .requireConvexHull = !s.domain};
   IterationsRun run = runOptimizer(
       optimizer, opts, scene.seed, [&](const Mesh2& mesh) { return validate2(mesh, check).firstProblem(); },
-      [](const IterationRecord2&) { return ""; }, k);
+      [](const IterationRecord2&) { return ""; }, [](Optimizer2&) {}, k);
   const Quality2 after = evaluate2(optimizer.mesh());
   const BoundaryShape boundaryAfter = boundaryShape(optimizer.mesh());
 

@@ -73,6 +73,7 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   // valid complex that fills its boundary.
   const ValidateOptions check{.requireDelaunay = !s.domain, .requireConvexHull = !s.domain};
   std::string note;
+  std::vector<EscapeReport3> escapes; // --escape: one per run, the first run's first
   IterationsRun run = runOptimizer(
       optimizer, opts, scene.seed,
       [&](const TetComplex& mesh) { return validate3(mesh, check).firstProblem(); },
@@ -84,11 +85,16 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
                         : "  (flips stuck: rebuilt)";
         return note.c_str();
       },
+      [&](Optimizer3& finished) {
+        if (opts.escape)
+          escapes.push_back(finished.escapeSlivers());
+      },
       k);
   EscapeReport3 escape;
   if (opts.escape) {
-    escape = optimizer.escapeSlivers();
-    run.seconds += escape.seconds;
+    // The escape of the run kept (with restarts, each run had its own
+    // before the runs were compared).
+    escape = escapes.at(static_cast<std::size_t>(run.restarts.bestRun));
     if (!opts.quiet && !escape.ran)
       std::fprintf(stderr, "sliver escape: not on a domain (its constraints need not stay Delaunay)\n");
     else if (!opts.quiet)
@@ -138,7 +144,8 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
                        {"moves_accepted", escape.movesAccepted},
                        {"energy_before", escape.energyBefore},
                        {"energy_after", escape.energyAfter},
-                       {"seconds", escape.seconds}};
+                       {"seconds", escape.seconds},
+                       {"runs", escapes.size()}};
   writeRunFiles(dir, run.history, stats);
   dir.commit(optimizeOutputNames());
   printOptimized(report) << ", min dihedral " << before.dihedralMinDeg << "° -> " << after.dihedralMinDeg

@@ -137,19 +137,26 @@ void runIterations(IterationsRun& run, Optimizer& optimizer, const OptimizeOptio
 
 // runIterations to convergence, then --restarts K (restarts.h) seeded by
 // the scene's seed, each restart's iterations appended to the history, and
-// unless --quiet a line on stderr saying what they found.
-template <class Optimizer, class Problem, class OnIteration>
+// unless --quiet a line on stderr saying what they found. afterRun(optimizer)
+// finishes each run before the runs are compared (3D: the sliver escape).
+template <class Optimizer, class Problem, class OnIteration, class AfterRun>
 IterationsRun runOptimizer(Optimizer& optimizer, const OptimizeOptions& opts, std::uint64_t seed,
-                           Problem&& problem, OnIteration&& onIteration, int scaleExponent = 0) {
+                           Problem&& problem, OnIteration&& onIteration, AfterRun&& afterRun,
+                           int scaleExponent = 0) {
   IterationsRun run;
   runIterations(run, optimizer, opts, problem, onIteration, scaleExponent);
+  auto start = std::chrono::steady_clock::now();
+  afterRun(optimizer);
+  run.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (opts.restarts <= 0)
     return run;
-  const auto start = std::chrono::steady_clock::now();
+  start = std::chrono::steady_clock::now();
   const double seconds = run.seconds;
   run.restarts =
-      runRestarts(optimizer, RestartOptions{opts.restarts, kRestartFraction, seed},
-                  [&](Optimizer& o) { runIterations(run, o, opts, problem, onIteration, scaleExponent); });
+      runRestarts(optimizer, RestartOptions{opts.restarts, kRestartFraction, seed}, [&](Optimizer& o) {
+        runIterations(run, o, opts, problem, onIteration, scaleExponent);
+        afterRun(o);
+      });
   run.restarts.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.seconds = seconds + run.restarts.seconds;
   if (!opts.quiet)

@@ -66,8 +66,10 @@ inline std::uint64_t restartSeed(std::uint64_t seed, int k) {
 
 // Runs options.count restarts of an optimiser that has converged, leaving it
 // on the best mesh. A run replaces the best only with a higher energy and,
-// under the never-worse rule, a mesh that meets the floor (unless the best
-// does not either).
+// under the never-worse rule, a mesh that meets the input's floor (unless
+// the best does not either: in 3D a flip can break it). Held to the first
+// run's worst element instead, the 3D restarts found nothing on cube-shell
+// (every higher maximum had a flip-made tet below it) and ascended slower.
 template <class Optimizer, class Ascend>
 RestartsReport runRestarts(Optimizer& optimizer, const RestartOptions& options, Ascend&& ascend) {
   RestartsReport report;
