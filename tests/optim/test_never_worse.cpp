@@ -8,6 +8,8 @@
 #include "optim/report/evaluate2.h"
 #include "optim/scheme/optimizer2.h"
 
+#include "scene_mesh_test_util.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -16,12 +18,7 @@
 namespace vdt {
 namespace {
 
-Mesh2 mesh2(const std::string& domain, std::size_t n, std::uint64_t seed) {
-  std::vector<glm::dvec2> p;
-  for (const auto& q : makeScene({domain, n, seed}))
-    p.emplace_back(q.x, q.y);
-  return delaunay2(p).mesh;
-}
+using vdt_test::sceneMesh2;
 
 template <class Optimizer> void run(Optimizer& opt, int iterations) {
   for (int k = 0; k < iterations && !opt.converged(); ++k)
@@ -31,7 +28,7 @@ template <class Optimizer> void run(Optimizer& opt, int iterations) {
 TEST(NeverWorse, TheSmallestAngleNeverDropsIn2D) {
   for (const char* domain : {"disk", "disk-ring", "square"})
     for (std::uint64_t seed : {1u, 2u, 3u}) {
-      Optimizer2 opt(mesh2(domain, 400, seed), {});
+      Optimizer2 opt(sceneMesh2(domain, 400, seed), {});
       const Quality2 before = evaluate2(opt.mesh());
       run(opt, 300);
       const Quality2 after = evaluate2(opt.mesh());
@@ -46,7 +43,7 @@ TEST(NeverWorse, ThePureAscentCanMakeTheWorstTriangleWorse) {
   // interior vertex onto a hull edge (0.0185° -> about 1e-6°).
   Optimizer2Options pure;
   pure.keepWorst = false;
-  Optimizer2 plain(mesh2("disk", 100, 2), pure), kept(mesh2("disk", 100, 2), {});
+  Optimizer2 plain(sceneMesh2("disk", 100, 2), pure), kept(sceneMesh2("disk", 100, 2), {});
   const double before = evaluate2(plain.mesh()).angleMinDeg;
   run(plain, 300);
   run(kept, 300);

@@ -7,18 +7,15 @@
 #include "optim/report/evaluate2.h"
 #include "optim/scheme/optimizer2.h"
 
+#include "scene_mesh_test_util.h"
 #include <glm/geometric.hpp>
+
 #include <gtest/gtest.h>
 
 namespace vdt {
 namespace {
 
-Mesh2 sceneMesh(const std::string& domain, std::size_t n, std::uint64_t seed) {
-  std::vector<glm::dvec2> pts;
-  for (const auto& p : makeScene({domain, n, seed}))
-    pts.push_back({p.x, p.y});
-  return delaunay2(pts).mesh;
-}
+using vdt_test::sceneMesh2;
 
 std::vector<glm::dvec2> positions(const Mesh2& m) {
   std::vector<glm::dvec2> p;
@@ -28,7 +25,7 @@ std::vector<glm::dvec2> positions(const Mesh2& m) {
 }
 
 TEST(FastScheme, EnergyNeverDecreasesAndMeshStaysDelaunay) {
-  Optimizer2 opt(sceneMesh("disk", 400, 3), {});
+  Optimizer2 opt(sceneMesh2("disk", 400, 3), {});
   const auto boundaryBefore = positions(opt.mesh());
   double previous = opt.energy();
   std::size_t flips = 0;
@@ -59,7 +56,7 @@ TEST(FastScheme, EnergyNeverDecreasesAndMeshStaysDelaunay) {
 class DiskRing1000 : public ::testing::TestWithParam<std::uint64_t> {};
 
 TEST_P(DiskRing1000, ReproducesTheThesisFindings) {
-  Mesh2 mesh = sceneMesh("disk-ring", 1000, GetParam());
+  Mesh2 mesh = sceneMesh2("disk-ring", 1000, GetParam());
   const Quality2 before = evaluate2(mesh);
   Optimizer2 opt(std::move(mesh), {});
   for (int k = 0; k < 3000 && !opt.converged(); ++k)
@@ -87,7 +84,7 @@ INSTANTIATE_TEST_SUITE_P(Seeds, DiskRing1000, ::testing::Values(1, 2, 3, 4));
 TEST(FastScheme, StopsAtAStationaryPointNotAtASmallStep) {
   // Convergence means the gradient vanishes, measured scale-free as
   // |∇_v E|·h_v with h_v the vertex's mean edge length.
-  Optimizer2 opt(sceneMesh("disk-ring", 1000, 2), {});
+  Optimizer2 opt(sceneMesh2("disk-ring", 1000, 2), {});
   for (int k = 0; k < 3000 && !opt.converged(); ++k)
     opt.iterate();
   ASSERT_TRUE(opt.converged());
@@ -115,7 +112,7 @@ TEST(FastScheme, ResultDoesNotDependOnThreadCount) {
   Optimizer2Options one, two;
   one.threads = 1;
   two.threads = 2;
-  Optimizer2 a(sceneMesh("disk", 20000, 5), one), b(sceneMesh("disk", 20000, 5), two);
+  Optimizer2 a(sceneMesh2("disk", 20000, 5), one), b(sceneMesh2("disk", 20000, 5), two);
   for (int k = 0; k < 5; ++k) {
     a.iterate();
     b.iterate();
@@ -128,7 +125,7 @@ TEST(ThesisScheme, RaisesTheEnergyOn100Points) {
   Optimizer2Options o;
   o.scheme = Scheme::Thesis;
   o.step = 1e-3;
-  Optimizer2 opt(sceneMesh("disk", 100, 2), o);
+  Optimizer2 opt(sceneMesh2("disk", 100, 2), o);
   const double e0 = opt.energy();
   for (int k = 0; k < 20; ++k) {
     const IterationRecord2 r = opt.iterate();
@@ -142,7 +139,7 @@ TEST(ThesisScheme, VertexStepsAddUpToIterationsExactly) {
   Optimizer2Options o;
   o.scheme = Scheme::Thesis;
   o.step = 2e-3;
-  Optimizer2 byIteration(sceneMesh("disk", 150, 4), o), byVertex(sceneMesh("disk", 150, 4), o);
+  Optimizer2 byIteration(sceneMesh2("disk", 150, 4), o), byVertex(sceneMesh2("disk", 150, 4), o);
   std::size_t interior = 0;
   for (auto v : byVertex.mesh().vertices())
     interior += byVertex.mesh().is_boundary(v) ? 0 : 1;
@@ -186,7 +183,7 @@ TEST(ThesisScheme, StopsByItsStallRuleOrItsStepSchedule) {
   Optimizer2Options o;
   o.scheme = Scheme::Thesis;
   o.step = 0.01;
-  Optimizer2 fixed(sceneMesh("disk", 200, 1), o);
+  Optimizer2 fixed(sceneMesh2("disk", 200, 1), o);
   double best = fixed.energy();
   int sinceBest = 0;
   while (!fixed.converged() && fixed.iterations() < 2000) {
@@ -200,7 +197,7 @@ TEST(ThesisScheme, StopsByItsStallRuleOrItsStepSchedule) {
   EXPECT_EQ(fixed.thesisStep(), o.step);
 
   o.stepSchedule = true;
-  Optimizer2 scheduled(sceneMesh("disk", 200, 1), o);
+  Optimizer2 scheduled(sceneMesh2("disk", 200, 1), o);
   const double start = scheduled.energy();
   while (!scheduled.converged() && scheduled.iterations() < 2000)
     scheduled.iterate();
@@ -212,7 +209,7 @@ TEST(ThesisScheme, StopsByItsStallRuleOrItsStepSchedule) {
 }
 
 TEST(FastScheme, RefusesVertexSteps) {
-  Optimizer2 opt(sceneMesh("disk", 50, 1), {});
+  Optimizer2 opt(sceneMesh2("disk", 50, 1), {});
   EXPECT_ANY_THROW(opt.stepVertex());
 }
 

@@ -9,16 +9,16 @@
 #include "optim/report/evaluate3.h"
 #include "optim/scheme/optimizer3.h"
 
+#include "scene_mesh_test_util.h"
 #include <algorithm>
+
 #include <gtest/gtest.h>
 #include <random>
 
 namespace vdt {
 namespace {
 
-TetComplex sceneComplex(const std::string& domain, std::size_t n, std::uint64_t seed) {
-  return delaunay3(makeScene({domain, n, seed})).mesh;
-}
+using vdt_test::sceneMesh3;
 
 // A lattice with jittered interior points: many nearly cospherical
 // configurations, where flips are most likely to meet degenerate cases.
@@ -81,11 +81,11 @@ void runAndCheck(TetComplex mesh, Scheme scheme, int iterations, bool energyMono
 }
 
 TEST(Optimizer3Fast, RandomCubeStaysValidDelaunayAndEnergyRises) {
-  runAndCheck(sceneComplex("cube", 400, 2), Scheme::Fast, 25, true);
+  runAndCheck(sceneMesh3("cube", 400, 2), Scheme::Fast, 25, true);
 }
 
 TEST(Optimizer3Fast, CubeShellStaysValidDelaunay) {
-  runAndCheck(sceneComplex("cube-shell", 600, 3), Scheme::Fast, 20, true);
+  runAndCheck(sceneMesh3("cube-shell", 600, 3), Scheme::Fast, 20, true);
 }
 
 TEST(Optimizer3Fast, JitteredLatticeStaysValidDelaunay) {
@@ -99,7 +99,7 @@ TEST(Optimizer3Fast, ExactLatticeStaysValidDelaunay) {
 }
 
 TEST(Optimizer3Thesis, StaysValidDelaunay) {
-  runAndCheck(sceneComplex("cube", 200, 5), Scheme::Thesis, 4, false);
+  runAndCheck(sceneMesh3("cube", 200, 5), Scheme::Thesis, 4, false);
 }
 
 TEST(Optimizer3Thesis, VertexStepsAddUpToIterationsExactly) {
@@ -107,7 +107,7 @@ TEST(Optimizer3Thesis, VertexStepsAddUpToIterationsExactly) {
   o.scheme = Scheme::Thesis;
   o.step = 0.01;
   o.threads = 1;
-  const TetComplex mesh = sceneComplex("cube", 150, 8);
+  const TetComplex mesh = sceneMesh3("cube", 150, 8);
   Optimizer3 byIteration(mesh, o), byVertex(mesh, o);
   const std::size_t interior = byVertex.interiorVertexCount();
   ASSERT_GT(interior, 20u);
@@ -158,7 +158,7 @@ TEST(Optimizer3Thesis, VertexStepsAddUpToIterationsExactly) {
 TEST(Optimizer3, FixedInteriorVerticesStayPut) {
   for (const Scheme scheme : {Scheme::Fast, Scheme::Thesis})
     for (const bool rebuild : {false, true}) {
-      TetComplex mesh = sceneComplex("cube", 300, 3);
+      TetComplex mesh = sceneMesh3("cube", 300, 3);
       std::vector<VertexId> pinned;
       std::size_t free = 0;
       for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
@@ -194,7 +194,7 @@ TEST(Optimizer3, FixedInteriorVerticesStayPut) {
 }
 
 TEST(Optimizer3Fast, RefusesVertexSteps) {
-  Optimizer3 opt(sceneComplex("cube", 60, 1), {});
+  Optimizer3 opt(sceneMesh3("cube", 60, 1), {});
   EXPECT_THROW(opt.stepVertex(), InputError);
 }
 
@@ -203,8 +203,8 @@ TEST(Optimizer3Fast, FlipRepairEqualsRebuild) {
   // did, it must be the complex that rebuilding from the moved points gives.
   Optimizer3Options flipsFirst, rebuildAlways;
   rebuildAlways.alwaysRebuild = true;
-  Optimizer3 a(sceneComplex("cube", 500, 6), flipsFirst);
-  Optimizer3 b(sceneComplex("cube", 500, 6), rebuildAlways);
+  Optimizer3 a(sceneMesh3("cube", 500, 6), flipsFirst);
+  Optimizer3 b(sceneMesh3("cube", 500, 6), rebuildAlways);
   const IterationRecord3 ra = a.iterate();
   const IterationRecord3 rb = b.iterate();
   EXPECT_GT(ra.flips, 0u) << "the first iteration of a random cube should flip";
@@ -217,8 +217,8 @@ TEST(Optimizer3Fast, ThreadCountDoesNotChangeTheResult) {
   Optimizer3Options one, two;
   one.threads = 1;
   two.threads = 2;
-  Optimizer3 a(sceneComplex("cube", 300, 7), one);
-  Optimizer3 b(sceneComplex("cube", 300, 7), two);
+  Optimizer3 a(sceneMesh3("cube", 300, 7), one);
+  Optimizer3 b(sceneMesh3("cube", 300, 7), two);
   for (int k = 0; k < 5; ++k) {
     const IterationRecord3 ra = a.iterate(), rb = b.iterate();
     EXPECT_EQ(ra.energy, rb.energy) << "iteration " << k + 1;
@@ -229,7 +229,7 @@ TEST(Optimizer3Fast, ThreadCountDoesNotChangeTheResult) {
 TEST(Optimizer3Fast, FewerBadTetsOnTheCube) {
   // The target for the pure ascent, on a small cube: the fraction of
   // tets with a min dihedral angle below 10° falls by at least 70 %.
-  TetComplex mesh = sceneComplex("cube", 1000, 1);
+  TetComplex mesh = sceneMesh3("cube", 1000, 1);
   const Quality3 before = evaluate3(mesh);
   Optimizer3Options pure;
   pure.keepWorst = false;

@@ -12,6 +12,8 @@
 #include "optim/scheme/optimizer3.h"
 #include "optim/scheme/restarts.h"
 
+#include "scene_mesh_test_util.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -20,16 +22,8 @@
 namespace vdt {
 namespace {
 
-Mesh2 mesh2(const std::string& domain, std::size_t n, std::uint64_t seed) {
-  std::vector<glm::dvec2> p;
-  for (const auto& q : makeScene({domain, n, seed}))
-    p.emplace_back(q.x, q.y);
-  return delaunay2(p).mesh;
-}
-
-TetComplex mesh3(const std::string& domain, std::size_t n, std::uint64_t seed) {
-  return delaunay3(makeScene({domain, n, seed})).mesh;
-}
+using vdt_test::sceneMesh2;
+using vdt_test::sceneMesh3;
 
 template <class Optimizer> void ascend(Optimizer& opt) {
   for (int k = 0; k < 400 && !opt.converged(); ++k)
@@ -43,7 +37,7 @@ template <class Optimizer> RestartsReport restarted(Optimizer& opt, int count, s
 
 TEST(Restarts, KeepAtLeastThePlainMaximumIn2D) {
   for (const char* domain : {"disk", "square"}) {
-    Optimizer2 plain(mesh2(domain, 500, 3), {}), opt(mesh2(domain, 500, 3), {});
+    Optimizer2 plain(sceneMesh2(domain, 500, 3), {}), opt(sceneMesh2(domain, 500, 3), {});
     const Quality2 before = evaluate2(opt.mesh());
     ascend(plain);
     const RestartsReport r = restarted(opt, 3, 7);
@@ -64,14 +58,14 @@ TEST(Restarts, KeepAtLeastThePlainMaximumIn2D) {
 TEST(Restarts, FindAHigherMaximumOnARandomDisk) {
   // issue 12: maxima 0.5 % apart on one scene; three restarts find a
   // higher one here.
-  Optimizer2 opt(mesh2("disk", 1000, 1), {});
+  Optimizer2 opt(sceneMesh2("disk", 1000, 1), {});
   const RestartsReport r = restarted(opt, 3, 1);
   EXPECT_GE(r.improved, 1);
   EXPECT_GT(opt.energy(), r.energies[0]);
 }
 
 TEST(Restarts, KeepAtLeastThePlainMaximumIn3D) {
-  Optimizer3 plain(mesh3("cube-shell", 400, 2), {}), opt(mesh3("cube-shell", 400, 2), {});
+  Optimizer3 plain(sceneMesh3("cube-shell", 400, 2), {}), opt(sceneMesh3("cube-shell", 400, 2), {});
   ascend(plain);
   const RestartsReport r = restarted(opt, 2, 5);
   EXPECT_EQ(r.tried, 2);
@@ -83,21 +77,22 @@ TEST(Restarts, KeepAtLeastThePlainMaximumIn3D) {
 }
 
 TEST(Restarts, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
-  Optimizer2 a(mesh2("disk", 400, 4), {}), b(mesh2("disk", 400, 4), {}), c(mesh2("disk", 400, 4), {});
+  Optimizer2 a(sceneMesh2("disk", 400, 4), {}), b(sceneMesh2("disk", 400, 4), {}),
+      c(sceneMesh2("disk", 400, 4), {});
   const RestartsReport ra = restarted(a, 2, 11), rb = restarted(b, 2, 11), rc = restarted(c, 2, 12);
   EXPECT_EQ(ra.energies, rb.energies);
   for (auto v : a.mesh().vertices())
     EXPECT_EQ(a.mesh().point(v), b.mesh().point(v));
   EXPECT_NE(ra.energies[1], rc.energies[1]);
 
-  Optimizer3 d(mesh3("cube", 300, 4), {}), e(mesh3("cube", 300, 4), {});
+  Optimizer3 d(sceneMesh3("cube", 300, 4), {}), e(sceneMesh3("cube", 300, 4), {});
   const RestartsReport rd = restarted(d, 1, 11), re = restarted(e, 1, 11);
   EXPECT_EQ(rd.energies, re.energies);
   EXPECT_EQ(d.mesh().points(), e.mesh().points());
 }
 
 TEST(Restarts, NoRestartsLeaveTheRunAsItIs) {
-  Optimizer2 opt(mesh2("disk", 300, 1), {});
+  Optimizer2 opt(sceneMesh2("disk", 300, 1), {});
   ascend(opt);
   const double e = opt.energy();
   const RestartsReport r = runRestarts(opt, RestartOptions{0, kRestartFraction, 1}, [](Optimizer2&) {});

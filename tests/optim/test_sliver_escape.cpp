@@ -7,13 +7,17 @@
 #include "optim/report/evaluate3.h"
 #include "optim/scheme/optimizer3.h"
 
+#include "scene_mesh_test_util.h"
+
 #include <gtest/gtest.h>
 
 namespace vdt {
 namespace {
 
+using vdt_test::sceneMesh3;
+
 TEST(SliverEscape, RemovesSliversLeftByTheAscentAndRaisesTheEnergy) {
-  Optimizer3 opt(delaunay3(makeScene({"cube", 1000, 1})).mesh, {});
+  Optimizer3 opt(sceneMesh3("cube", 1000, 1), {});
   for (int k = 0; k < 600 && !opt.converged(); ++k)
     opt.iterate();
   const Quality3 before = evaluate3(opt.mesh());
@@ -40,7 +44,7 @@ TEST(SliverEscape, RemovesSliversLeftByTheAscentAndRaisesTheEnergy) {
 }
 
 TEST(SliverEscape, TheRunGoesOnFromTheEscapedMesh) {
-  Optimizer3 opt(delaunay3(makeScene({"cube", 400, 3})).mesh, {});
+  Optimizer3 opt(sceneMesh3("cube", 400, 3), {});
   for (int k = 0; k < 600 && !opt.converged(); ++k)
     opt.iterate();
   opt.escapeSlivers();
