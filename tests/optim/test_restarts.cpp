@@ -91,6 +91,23 @@ TEST(Restarts, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
   EXPECT_EQ(d.mesh().points(), e.mesh().points());
 }
 
+TEST(Restarts, TheThesisSchemesStoppingRuleStartsAgain) {
+  // A restart ascends for more than one sweep: the stall count and ε of
+  // the first run do not stop it at once.
+  Optimizer2Options thesis;
+  thesis.scheme = Scheme::Thesis;
+  thesis.step = 0.01;
+  Optimizer2 opt(sceneMesh2("disk", 200, 1), thesis);
+  ascend(opt);
+  const int first = opt.iterations();
+  const RestartsReport r =
+      runRestarts(opt, RestartOptions{1, kRestartFraction, 3}, [](Optimizer2& o) { ascend(o); });
+  EXPECT_EQ(r.tried, 1);
+  EXPECT_GT(opt.iterations(), first + kThesisStallSweeps);
+  EXPECT_GE(opt.energy(), r.energies[0]);
+  EXPECT_TRUE(validate2(opt.mesh()).ok);
+}
+
 TEST(Restarts, NoRestartsLeaveTheRunAsItIs) {
   Optimizer2 opt(sceneMesh2("disk", 300, 1), {});
   ascend(opt);

@@ -237,8 +237,14 @@ void OptimizerBase<Derived, Mesh, Vec, Options, Record>::perturb(double fraction
     hooks.repair(rec);
   });
   adoptChangedMesh();
+  // Each scheme's stopping rule starts again (thesis: its stall count and
+  // ε; odt/cvt: the settled count).
   converged_ = false;
   stopReason_ = StopReason::None;
+  bestEnergy_ = -1.0;
+  stalledSweeps_ = 0;
+  smallRelaxationMoves_ = 0;
+  thesisStep_ = options_.step;
 }
 
 template <class Derived, class Mesh, class Vec, class Options, class Record>
