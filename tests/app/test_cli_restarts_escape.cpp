@@ -75,4 +75,23 @@ TEST_F(CliRestartsEscape, EscapeIsA3DOptionAndRestartsAreBounded) {
   EXPECT_EQ(runVdt("optimize --random 200 --restarts -1 --out " + path("g")).code, 2);
 }
 
+// --best turns on what measured best for the worst element: restarts in
+// 2D, the sliver escape in 3D; either way the worst element is no worse.
+TEST_F(CliRestartsEscape, BestIsRestartsIn2DAndTheEscapeIn3D) {
+  const RunResult two = runVdt("optimize --random 500 --seed 2 --best --no-pictures --out " + path("d"));
+  ASSERT_EQ(two.code, 0) << two.out;
+  EXPECT_NE(two.out.find("--best: --restarts 3"), std::string::npos) << two.out;
+  const nlohmann::json d = stats("d");
+  EXPECT_EQ(d["restarts"]["tried"], 3);
+  EXPECT_GE(d["after"]["angle_min_deg"].get<double>(), d["before"]["angle_min_deg"].get<double>());
+
+  const RunResult three =
+      runVdt("optimize --random 600 --dim 3 --seed 2 --best --no-pictures --out " + path("e"));
+  ASSERT_EQ(three.code, 0) << three.out;
+  EXPECT_NE(three.out.find("--best: --escape"), std::string::npos) << three.out;
+  const nlohmann::json e = stats("e");
+  ASSERT_TRUE(e.contains("escape")) << e.dump();
+  EXPECT_EQ(e["restarts"]["tried"], 0);
+}
+
 } // namespace
