@@ -19,6 +19,22 @@ if(VDT_SANITIZE)
   add_link_options(-fsanitize=${VDT_SANITIZE})
 endif()
 
+# libFuzzer harnesses for the file readers (fuzz/, scripts/fuzz.sh): clang
+# only. Everything is built with ASan + UBSan and libFuzzer's coverage
+# instrumentation, so that the readers in vdt_core are what the fuzzer sees.
+option(VDT_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; -fsanitize=fuzzer,address,undefined)" OFF)
+if(VDT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VDT_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  # clang's -Wconversion also warns of sign conversions, which GCC (the
+  # project's compiler) leaves out; they would bury what matters here.
+  add_compile_options(-Wno-sign-conversion)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings for the project's own targets only (third-party headers are SYSTEM).
 add_library(vdt_warnings INTERFACE)
 target_compile_options(vdt_warnings INTERFACE -Wall -Wextra -Wshadow -Wconversion)
@@ -44,4 +60,7 @@ if(VDT_BUILD_TESTS)
 endif()
 if(VDT_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(VDT_FUZZ)
+  add_subdirectory(fuzz)
 endif()
