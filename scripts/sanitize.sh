@@ -1,25 +1,50 @@
 #!/usr/bin/env bash
-# The threaded code under a sanitizer: builds into build-SANITIZER/ (after
-# setup.sh's packages) and runs the tests of the optimisation workers, the
-# background geometry builder and the renderer that uses it.
+# Tests under a sanitizer, each in its own build folder build-SANITIZER/
+# (after setup.sh's packages); scripts/test.sh (CI) runs both:
+#  address,undefined  every test of test_core (predicates, meshes, Delaunay,
+#                     flips, validation, every file reader and writer),
+#                     test_optim (energies, schemes) and test_worker (the
+#                     optimisation workers). Not test_render/test_ui/test_app:
+#                     those drive Mesa (uninstrumented) and the vdt binary in
+#                     Xvfb windows, slow under ASan and mostly not our code;
+#                     the readers they reach through the CLI are test_core's
+#                     and the fuzzers' (scripts/fuzz.sh).
+#  thread             the threaded code: the tests of the optimisation
+#                     workers, the stepping through them, the background
+#                     geometry builder and the renderer that uses it.
 # Usage: scripts/sanitize.sh [thread|address,undefined] [ctest -R regex]
+# VDT_SANITIZE_TARGETS="test_x test_y" builds and runs other executables.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sanitizer="${1:-thread}"
-filter="${2:-Worker|Stepping|TetGeometryBuilder3|MeshRenderer3Background}"
+if [[ "$sanitizer" == thread ]]; then
+  filter="${2:-Worker|Stepping|TetGeometryBuilder3|MeshRenderer3Background}"
+  targets="${VDT_SANITIZE_TARGETS:-test_worker test_render test_optim}"
+else
+  filter="${2:-.}"
+  targets="${VDT_SANITIZE_TARGETS:-test_core test_optim test_worker}"
+fi
 dir="build-${sanitizer//,/-}"
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVDT_SANITIZE="$sanitizer" \
-  -DVDT_BUILD_BENCH=OFF > /dev/null
-cmake --build "$dir" -j "$(nproc)" --target test_worker test_render test_optim
+  -DVDT_BUILD_BENCH=OFF "${launcher[@]}" > /dev/null
+# shellcheck disable=SC2086 # targets is a list
+cmake --build "$dir" -j "$(nproc)" --target $targets
 cd "$dir"
 # Under TSan, the libraries that are not instrumented run on the calling
 # thread: TBB (tests/tbb_thread_limit.cpp says why) and Mesa's llvmpipe,
 # whose own thread pool's locking would read as races inside libOSMesa.
+# That is the whole of the suppression: no TSan suppression file, no race
+# report is ignored.
 if [[ "$sanitizer" == thread ]]; then
   export VDT_TBB_THREADS=1 LP_NUM_THREADS=0
 fi
-# halt_on_error: the first race fails its test rather than scrolling past.
+# halt_on_error: the first race or undefined behaviour fails its test rather
+# than scrolling past.
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ${TSAN_OPTIONS:-}"
 export ASAN_OPTIONS="detect_leaks=1 ${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="halt_on_error=1 print_stacktrace=1 ${UBSAN_OPTIONS:-}"
-ctest -R "$filter" --output-on-failure -j "$(nproc)"
+# -E _NOT_BUILT: the placeholders gtest_discover_tests leaves for the test
+# executables this folder does not build.
+ctest -R "$filter" -E _NOT_BUILT --output-on-failure -j "$(nproc)"

@@ -14,6 +14,7 @@ packages=(
   gmsh python3-gmsh python3-meshio # Gmsh and meshio open the files vdt writes; Gmsh makes test domains
   xdotool          # real mouse clicks and drags in the window tests
   clang-format     # the test command checks every file against .clang-format
+  clang-14 libclang-rt-14-dev # the fuzzers (scripts/fuzz.sh, CI): clang's libFuzzer, ASan and UBSan runtimes
 )
 missing=()
 for p in "${packages[@]}"; do
