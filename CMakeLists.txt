@@ -15,7 +15,9 @@ option(VDT_BUILD_BENCH "Build the benchmarks (needs CGAL)" ON)
 # the background geometry builder) or address,undefined; scripts/sanitize.sh.
 set(VDT_SANITIZE "" CACHE STRING "Sanitizers to build everything with (-fsanitize=...), empty for none")
 if(VDT_SANITIZE)
-  add_compile_options(-fsanitize=${VDT_SANITIZE} -fno-omit-frame-pointer -g)
+  # No -g here: the build type says how much debug information (scripts/
+  # sanitize.sh: RelWithDebInfo at -O1 -g1, line tables for the reports).
+  add_compile_options(-fsanitize=${VDT_SANITIZE} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${VDT_SANITIZE})
 endif()
 

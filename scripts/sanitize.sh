@@ -27,8 +27,11 @@ fi
 dir="build-${sanitizer//,/-}"
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVDT_SANITIZE="$sanitizer" \
-  -DVDT_BUILD_BENCH=OFF "${launcher[@]}" > /dev/null
+# -O1 -g1: line numbers in the reports, and a faster build
+# than RelWithDebInfo's -O2 -g (in CI the build takes the time,
+# the tests run in seconds).
+cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DVDT_SANITIZE="$sanitizer" -DVDT_BUILD_BENCH=OFF "${launcher[@]}" > /dev/null
 # shellcheck disable=SC2086 # targets is a list
 cmake --build "$dir" -j "$(nproc)" --target $targets
 cd "$dir"
