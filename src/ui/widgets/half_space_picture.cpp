@@ -1,9 +1,11 @@
 #include "ui/widgets/half_space_picture.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <span>
 #include <vector>
 
 namespace vdt::ui {
@@ -85,26 +87,22 @@ void drawHalfSpacePicture(const char* id, const IdealTetrahedron& t, const unsig
 
   // The faces, far to near: the floor on the hemisphere and the walls.
   std::vector<Fill> fills;
-  for (const auto& tri : t.floor) {
-    Fill f{{}, 0.0f, IM_COL32(70, 140, 230, 120)};
-    for (const auto& p : tri) {
+  auto addFill = [&](std::span<const glm::dvec3> corners, ImU32 colour) {
+    Fill f{{}, 0.0f, colour};
+    for (const auto& p : corners) {
       float d = 0.0f;
       f.points.push_back(screen(p, &d));
-      f.depth += d / 3.0f;
+      f.depth += d / float(corners.size());
     }
     fills.push_back(std::move(f));
-  }
+  };
+  for (const auto& tri : t.floor)
+    addFill(tri, IM_COL32(70, 140, 230, 120));
   for (const auto& arc : t.arcs)
     for (std::size_t k = 0; k + 1 < arc.size(); ++k) {
       const glm::dvec3 a = arc[k], b = arc[k + 1];
-      const glm::dvec3 quad[4] = {a, b, {b.x, b.y, t.top}, {a.x, a.y, t.top}};
-      Fill f{{}, 0.0f, IM_COL32(240, 150, 60, 55)};
-      for (const auto& p : quad) {
-        float d = 0.0f;
-        f.points.push_back(screen(p, &d));
-        f.depth += d / 4.0f;
-      }
-      fills.push_back(std::move(f));
+      const std::array<glm::dvec3, 4> quad{a, b, {b.x, b.y, t.top}, {a.x, a.y, t.top}};
+      addFill(quad, IM_COL32(240, 150, 60, 55));
     }
   std::sort(fills.begin(), fills.end(), [](const Fill& a, const Fill& b) { return a.depth < b.depth; });
   // Without anti-aliasing: the fringes of neighbouring translucent pieces
