@@ -225,9 +225,9 @@ private:
   }
 
   // The flips of the states shown lately: those of the state on show
-  // labelled with the energy each gained (when few enough to read), those
-  // of the three states before it fading out, so a run that plays shows
-  // where the repair has been working.
+  // labelled with the energy each gained (when few enough to read), and,
+  // while playing, those of the three states before it fading out, so a
+  // run shows where the repair has been working.
   struct ShownFlip {
     glm::dvec2 a, b;
     float gain;
@@ -252,7 +252,11 @@ private:
       flipsOf_ = snapshot_;
     }
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    for (std::size_t age = 0; age < recentFlips_.size(); ++age) {
+    // Only while playing: which earlier states a frame saw depends on the
+    // machine's speed, and a paused picture (--until-iteration K) must be
+    // the same every time.
+    const std::size_t fading = status_.playing ? recentFlips_.size() : 0;
+    for (std::size_t age = 0; age < fading; ++age) {
       const int alpha = int(150 / (age + 2));
       for (const ShownFlip& f : recentFlips_[age])
         dl->AddLine(toScreen(f.a), toScreen(f.b), IM_COL32(255, 80, 40, alpha), 2.0f);
