@@ -181,6 +181,15 @@ TEST_F(Domains, SolidsKeepTheirSurfaceAndCavitiesAndOpenInGmshAndMeshio) {
     const nlohmann::json s = optimize(in, shape, "--iters 15");
     expectDomainKept(s, "volume", shape);
     EXPECT_EQ(s["repair"]["rebuilds"], 0) << shape << ": a rebuild would fill the holes";
+    // Never worse (issue 12): neither the moves nor the flips after them
+    // leave a dihedral angle outside the input's extremes (a rounding's slack:
+    // the floor compares cosines, the report gives degrees).
+    EXPECT_GE(s["after"]["dihedral_min_deg"].get<double>(),
+              s["before"]["dihedral_min_deg"].get<double>() - 1e-9)
+        << shape;
+    EXPECT_LE(s["after"]["dihedral_max_deg"].get<double>(),
+              s["before"]["dihedral_max_deg"].get<double>() + 1e-9)
+        << shape;
     // Faces left illegal are counted, and only then is the mesh not Delaunay.
     EXPECT_EQ(s["after"]["delaunay"].get<bool>(), s["after"]["not_delaunay_faces"].get<int>() == 0) << shape;
     const nlohmann::json v = fieldVolumes(path(std::string(shape) + "/after.mesh"));

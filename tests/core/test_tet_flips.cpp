@@ -9,9 +9,11 @@
 #include "core/tet/validate3.h"
 #include "tet_test_util.h"
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -343,6 +345,75 @@ TEST(LawsonRepair3, DelaunayMeshNeedsNoFlip) {
   EXPECT_TRUE(s.delaunay);
   EXPECT_EQ(s.flips23 + s.flips32 + s.flips44, 0u);
   EXPECT_EQ(s.stuckFaces, 0u);
+}
+
+TEST(LawsonRepair3, AGuardThatRefusesEveryTetUndoesEveryFlip) {
+  // The optimiser's never-worse floor on a domain: a flip whose new tets the
+  // guard refuses is taken back by its inverse, and its face counts as
+  // stuck. Refusing all leaves the complex's tets as they were, valid.
+  for (std::uint64_t trial = 0; trial < 6; ++trial) {
+    Delaunay3Result d = delaunay3(randomPoints(250, 300 + trial));
+    TetComplex& mesh = d.mesh;
+    ASSERT_GT(jitter(mesh, 0.01, 400 + trial), 0u);
+    const auto before = tetSet(mesh);
+    const Repair3Stats s =
+        lawsonRepair3(mesh, {}, nullptr, [](const std::array<glm::dvec3, 4>&) { return false; });
+    EXPECT_EQ(s.flips23 + s.flips32 + s.flips44, 0u);
+    EXPECT_EQ(tetSet(mesh), before) << "trial " << trial;
+    EXPECT_TRUE(isValid(mesh, false));
+    TetComplex free = mesh;
+    const Repair3Stats unguarded = lawsonRepair3(free);
+    if (unguarded.flips23 + unguarded.flips32 + unguarded.flips44 > 0) {
+      EXPECT_GT(s.stuckFaces, 0u) << "trial " << trial;
+      EXPECT_FALSE(s.delaunay);
+    }
+  }
+}
+
+TEST(LawsonRepair3, AGuardKeepsEveryNewTetItsTestAccepts) {
+  // A guard on the smallest dihedral angle: every tet the guarded repair
+  // leaves that was not there before passes it.
+  auto minSine = [](const std::array<glm::dvec3, 4>& p) {
+    // 6V·|edge| / (2 areas): the sine of the dihedral angle at each edge.
+    const double v6 = std::abs(glm::dot(p[1] - p[0], glm::cross(p[2] - p[0], p[3] - p[0])));
+    double lowest = 1.0;
+    const int edges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (const auto& e : edges) {
+      int o[2], k = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != e[0] && i != e[1])
+          o[k++] = i;
+      const glm::dvec3 a = p[std::size_t(e[0])], b = p[std::size_t(e[1])];
+      const double f1 = glm::length(glm::cross(b - a, p[std::size_t(o[0])] - a));
+      const double f2 = glm::length(glm::cross(b - a, p[std::size_t(o[1])] - a));
+      lowest = std::min(lowest, v6 * glm::length(b - a) / (f1 * f2));
+    }
+    return lowest;
+  };
+  const double floor = 0.05; // sin of about 2.9°
+  int refusedSomewhere = 0;
+  for (std::uint64_t trial = 0; trial < 6; ++trial) {
+    Delaunay3Result d = delaunay3(randomPoints(250, 500 + trial));
+    TetComplex& mesh = d.mesh;
+    ASSERT_GT(jitter(mesh, 0.01, 600 + trial), 0u);
+    const auto before = tetSet(mesh);
+    const Repair3Stats s = lawsonRepair3(
+        mesh, {}, nullptr, [&](const std::array<glm::dvec3, 4>& p) { return minSine(p) >= floor; });
+    ASSERT_TRUE(isValid(mesh, false));
+    refusedSomewhere += s.delaunay ? 0 : 1;
+    for (TetId t = 0; t < mesh.tetSlots(); ++t) {
+      if (!mesh.isFinite(t))
+        continue;
+      const Tet& tv = mesh.tetVertices(t);
+      Tet key = tv;
+      std::sort(key.begin(), key.end());
+      if (before.count(key) != 0)
+        continue;
+      const auto& P = mesh.points();
+      EXPECT_GE(minSine({P[tv[0]], P[tv[1]], P[tv[2]], P[tv[3]]}), floor) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(refusedSomewhere, 0) << "the guard never had to refuse: the test shows nothing";
 }
 
 TEST(LawsonRepair3, JitteredMeshRepairsToTheDelaunayOfTheMovedPoints) {

@@ -1,12 +1,15 @@
-// The fast scheme's never-worse rule (quality_floor.h) in 2D: on every scene
-// and seed, the smallest angle after a default run is no smaller than
-// before, where the pure ascent (keepWorst off) can make it far worse. (In
-// 3D the rule covers the moves but not yet the flips, so no such guarantee
-// is tested there.)
+// The fast scheme's never-worse rule (quality_floor.h): on every scene and
+// seed, the smallest angle (2D) or the dihedral extremes (3D) after each
+// iteration of a default run are no worse than before, where the pure ascent
+// (keepWorst off) can make them far worse. In 3D the flips after a step are
+// held to it too (never_worse3.cpp): on a convex scene by taking moves back,
+// on a domain by undoing the flips.
 #include "core/points/scenes.h"
 #include "core/tri/delaunay2.h"
 #include "optim/report/evaluate2.h"
+#include "optim/report/evaluate3.h"
 #include "optim/scheme/optimizer2.h"
+#include "optim/scheme/optimizer3.h"
 
 #include "scene_mesh_test_util.h"
 
@@ -19,6 +22,31 @@ namespace vdt {
 namespace {
 
 using vdt_test::sceneMesh2;
+using vdt_test::sceneMesh3;
+
+// The floor compares cosines; evaluate3 reports degrees through acos. A tet
+// whose cosine equals the floor's may read a rounding lower in degrees.
+constexpr double kDegreesRounding = 1e-9;
+
+// Every iteration of a default fast run on `mesh`: dihedral extremes within
+// the input's, valid, Delaunay (convex scenes) or with its stuck faces
+// counted (domains); the energy rises overall.
+void expectNeverWorse3(TetComplex mesh, const std::string& what, int iterations) {
+  const bool domain = mesh.isDomain();
+  const Quality3 before = evaluate3(mesh);
+  Optimizer3 opt(std::move(mesh), {});
+  for (int k = 0; k < iterations && !opt.converged(); ++k) {
+    opt.iterate();
+    const Quality3 q = evaluate3(opt.mesh());
+    ASSERT_GE(q.dihedralMinDeg, before.dihedralMinDeg - kDegreesRounding) << what << ", iteration " << k + 1;
+    ASSERT_LE(q.dihedralMaxDeg, before.dihedralMaxDeg + kDegreesRounding) << what << ", iteration " << k + 1;
+    ASSERT_EQ(q.inverted, 0u) << what;
+    if (!domain) {
+      ASSERT_TRUE(q.delaunay) << what << ", iteration " << k + 1;
+    }
+  }
+  EXPECT_GT(evaluate3(opt.mesh()).energy, before.energy) << what;
+}
 
 template <class Optimizer> void run(Optimizer& opt, int iterations) {
   for (int k = 0; k < iterations && !opt.converged(); ++k)
@@ -49,6 +77,47 @@ TEST(NeverWorse, ThePureAscentCanMakeTheWorstTriangleWorse) {
   run(kept, 300);
   EXPECT_LT(evaluate2(plain.mesh()).angleMinDeg, 0.5 * before);
   EXPECT_GE(evaluate2(kept.mesh()).angleMinDeg, before);
+}
+
+TEST(NeverWorse, TheDihedralExtremesNeverWorsenIn3D) {
+  for (const char* domain : {"cube", "cube-shell"})
+    for (std::uint64_t seed : {1u, 2u, 3u})
+      expectNeverWorse3(sceneMesh3(domain, 800, seed), std::string(domain) + " seed " + std::to_string(seed),
+                        120);
+}
+
+TEST(NeverWorse, OnADomainTheFlipsKeepTheFloorThemselves) {
+  // A domain's complex is not rebuilt and may keep faces not Delaunay: there
+  // the repair undoes each flip that would make a tet outside the floor.
+  for (std::uint64_t seed : {1u, 2u}) {
+    TetComplex mesh = sceneMesh3("cube-shell", 800, seed);
+    mesh.setDomain(true);
+    expectNeverWorse3(std::move(mesh), "cube-shell as a domain, seed " + std::to_string(seed), 120);
+  }
+}
+
+TEST(NeverWorse, ThePureAscentCanMakeTheWorstTetWorse) {
+  // On this scene the pure ascent drives the smallest dihedral angle from
+  // 0.005° to about 1e-16°.
+  Optimizer3Options pure;
+  pure.keepWorst = false;
+  Optimizer3 plain(sceneMesh3("cube", 1000, 1), pure), kept(sceneMesh3("cube", 1000, 1), {});
+  const double before = evaluate3(plain.mesh()).dihedralMinDeg;
+  run(plain, 300);
+  run(kept, 300);
+  EXPECT_LT(evaluate3(plain.mesh()).dihedralMinDeg, 0.5 * before);
+  EXPECT_GE(evaluate3(kept.mesh()).dihedralMinDeg, before - kDegreesRounding);
+}
+
+TEST(NeverWorse, TheFlipsAfterAStepAreHeldToTheFloorToo) {
+  // Here the line search lets every move through, yet the Delaunay repair
+  // after one step makes a tet flatter than the input's worst (0.088° ->
+  // 0.063° before the flips were held): the repair takes those moves back.
+  Optimizer3 kept(sceneMesh3("cube-shell", 3000, 1), {});
+  const double before = evaluate3(kept.mesh()).dihedralMinDeg;
+  run(kept, 100);
+  EXPECT_GT(kept.repairCounts().heldBack, 0u);
+  EXPECT_GE(evaluate3(kept.mesh()).dihedralMinDeg, before - kDegreesRounding);
 }
 
 } // namespace

@@ -125,10 +125,14 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   const RepairCounts3& rc = optimizer.repairCounts();
   nlohmann::json stats = runStats(report, opts, toJson(before), toJson(after));
   stats["delaunay_construction"] = scene.delaunay;
-  stats["repair"] = {{"flip_repairs", rc.flipRepairs},    {"rebuilds", rc.rebuilds},
-                     {"stuck_faces", stuckFaces},         {"flips_2_3", rc.flips23},
-                     {"flips_3_2", rc.flips32},           {"flips_4_4", rc.flips44},
-                     {"rejected_moves", rc.rejectedMoves}};
+  stats["repair"] = {{"flip_repairs", rc.flipRepairs},
+                     {"rebuilds", rc.rebuilds},
+                     {"stuck_faces", stuckFaces},
+                     {"flips_2_3", rc.flips23},
+                     {"flips_3_2", rc.flips32},
+                     {"flips_4_4", rc.flips44},
+                     {"rejected_moves", rc.rejectedMoves},
+                     {"steps_held_back", rc.heldBack}};
   stats["boundary"] = toJson(boundaryBefore, boundaryAfter, "volume");
   measureInInputUnits(stats["boundary"], "volume_before", 3, k);
   measureInInputUnits(stats["boundary"], "volume_after", 3, k);

@@ -126,6 +126,12 @@ WindowSession::WindowSession(GLFWwindow* window, const ViewerOptions& options)
   });
   glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
     ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods); // the backend's own, chained
+    // Ctrl+Q closes the window, as in most desktop programs; read here, with
+    // the modifiers of the press itself: on a slow frame the whole chord can
+    // come and go between two frames, and a tap replayed later would find
+    // Ctrl up (a window test under load hung at 120 s that way).
+    if (key == GLFW_KEY_Q && action == GLFW_PRESS && (mods & GLFW_MOD_CONTROL) != 0)
+      glfwSetWindowShouldClose(w, GLFW_TRUE);
     if (action != GLFW_REPEAT)
       static_cast<WindowSession*>(glfwGetWindowUserPointer(w))->keyTaps_.keyEvent(key, action == GLFW_PRESS);
   });
@@ -149,10 +155,6 @@ int WindowSession::run() {
       say("stopped after " + std::to_string(options_.frames) + " frames at " + shownState(), false);
       return 0;
     }
-    // Ctrl+Q closes the window, as in most desktop programs.
-    const ImGuiIO& io = ImGui::GetIO();
-    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false))
-      glfwSetWindowShouldClose(window_, GLFW_TRUE);
     applyCommands();
     glfwSwapBuffers(window_);
     // An idle window draws nothing until input comes (a frame of 10^5 tets

@@ -341,12 +341,17 @@ enum class FlipKind { None, F23, F32, F44 };
 // passes: all positive, it crosses the face (2-3); one negative, it passes
 // beyond that edge, removable if the edge has degree 3 (3-2); one zero, it
 // meets the edge, removable if the edge has degree 4 (4-4).
-FlipKind flipIllegalFace(TetComplex& mesh, TetId t, int i, std::vector<TetId>& created) {
+// `apexes` receives d and e (the new edge of a 2-3 or a 4-4, the new face's
+// corners with the 3-2's), and `edge` the removed edge of a 3-2 or 4-4: what
+// the inverse flip needs.
+FlipKind flipIllegalFace(TetComplex& mesh, TetId t, int i, std::vector<TetId>& created,
+                         std::array<VertexId, 2>& apexes, std::array<VertexId, 2>& edge) {
   const TetId n = mesh.tetNeighbors(t)[i];
   if (!mesh.isFinite(t) || !mesh.isFinite(n))
     return FlipKind::None;
   const Tet tv = mesh.tetVertices(t);
   const VertexId e = mesh.mirrorVertex(t, i);
+  apexes = {tv[i], e};
   int neg = 0, zero = 0, mNeg = -1, mZero = -1;
   for (int m = 0; m < 3; ++m) {
     Tet x = tv;
@@ -366,13 +371,48 @@ FlipKind flipIllegalFace(TetComplex& mesh, TetId t, int i, std::vector<TetId>& c
     return flip23(mesh, t, i, &created) ? FlipKind::F23 : FlipKind::None;
   if (neg == 1 && zero == 0) {
     edgeOpposite(mNeg, a, b);
+    edge = {a, b};
     return flip32(mesh, t, a, b, &created) ? FlipKind::F32 : FlipKind::None;
   }
   if (neg == 0 && zero == 1) {
     edgeOpposite(mZero, a, b);
+    edge = {a, b};
     return flip44(mesh, t, a, b, tv[i], &created) ? FlipKind::F44 : FlipKind::None;
   }
   return FlipKind::None;
+}
+
+// Takes back the flip that made `created`: a 2-3 by the 3-2 of its new edge
+// (d, e), a 3-2 by the 2-3 of its new face, a 4-4 by the 4-4 of (d, e) back
+// to (a, b). Each inverse is possible: it makes the positive tets that were
+// there. `restored` receives the tets it makes.
+void undoFlip(TetComplex& mesh, FlipKind kind, const std::vector<TetId>& created,
+              const std::array<VertexId, 2>& apexes, const std::array<VertexId, 2>& edge,
+              std::vector<TetId>& restored) {
+  [[maybe_unused]] bool ok = false;
+  switch (kind) {
+  case FlipKind::F23:
+    ok = flip32(mesh, created[0], apexes[0], apexes[1], &restored);
+    break;
+  case FlipKind::F32:
+    ok = flip23(mesh, created[0], mesh.neighborIndex(created[0], created[1]), &restored);
+    break;
+  case FlipKind::F44:
+    ok = flip44(mesh, created[0], apexes[0], apexes[1], edge[0], &restored);
+    break;
+  case FlipKind::None:
+    break;
+  }
+  assert(ok);
+}
+
+bool passesGuard(const TetComplex& mesh, const std::vector<TetId>& created, const FlipGuard& guard) {
+  for (TetId c : created) {
+    const Tet& tv = mesh.tetVertices(c);
+    if (!guard({mesh.point(tv[0]), mesh.point(tv[1]), mesh.point(tv[2]), mesh.point(tv[3])}))
+      return false;
+  }
+  return true;
 }
 
 // One name per face: the side with the smaller tet id.
@@ -390,12 +430,12 @@ void sortUnique(std::vector<FaceRef>& v) {
 
 } // namespace
 
-Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds,
-                           const std::atomic<bool>* cancel) {
+Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds, const std::atomic<bool>* cancel,
+                           const FlipGuard& guard) {
   Repair3Stats stats;
   // Scratch kept between calls: the optimiser repairs every iteration.
   thread_local std::vector<FaceRef> queue, deferred;
-  thread_local std::vector<TetId> created;
+  thread_local std::vector<TetId> created, restored;
   queue.clear();
   deferred.clear();
 
@@ -429,7 +469,20 @@ Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds,
         continue;
       }
       created.clear();
-      switch (flipIllegalFace(mesh, f.tet, i, created)) {
+      std::array<VertexId, 2> apexes{}, edge{};
+      const FlipKind kind = flipIllegalFace(mesh, f.tet, i, created, apexes, edge);
+      if (kind != FlipKind::None && guard && !passesGuard(mesh, created, guard)) {
+        restored.clear();
+        undoFlip(mesh, kind, created, apexes, edge, restored);
+        // The face is among the restored tets' faces: defer them all (the
+        // legal ones are passed over when retried and when counted).
+        for (TetId c : restored)
+          for (int j = 0; j < 4; ++j)
+            if (mesh.isFinite(mesh.tetNeighbors(c)[j]))
+              deferred.push_back(canonical(mesh, c, j));
+        continue;
+      }
+      switch (kind) {
       case FlipKind::None:
         deferred.push_back(canonical(mesh, f.tet, i));
         continue;

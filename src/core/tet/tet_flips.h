@@ -11,8 +11,11 @@
 // that queue their faces.
 #include "core/tet/tet_complex.h"
 
+#include <array>
 #include <atomic>
 #include <cstddef>
+#include <functional>
+#include <glm/vec3.hpp>
 #include <vector>
 
 namespace vdt {
@@ -61,8 +64,14 @@ struct Repair3Stats {
 // fixed, so the hull stays Delaunay). A cap of 50 flips per tet guards
 // termination (never reached in exact arithmetic with the perturbation).
 // `cancel`, when raised, stops the repair early (delaunay = false).
+//
+// `guard`, when given, vets every tet a flip creates (by its corners); a flip
+// that makes one the guard refuses is undone by the inverse flip, and its
+// face counts as stuck like any other. The optimiser's never-worse floor on
+// a domain, whose stuck faces are kept.
+using FlipGuard = std::function<bool(const std::array<glm::dvec3, 4>& corners)>;
 Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds = {},
-                           const std::atomic<bool>* cancel = nullptr);
+                           const std::atomic<bool>* cancel = nullptr, const FlipGuard& guard = {});
 
 // True when the face i of tet t is locally Delaunay (insphereSoS < 0 for the
 // neighbour's apex; ghost faces by ghostConflictSoS, or always for a domain's

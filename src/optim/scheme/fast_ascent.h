@@ -50,11 +50,16 @@ public:
   // never-worse floor (quality_floor.h): those vertices are held where they
   // are for this move and the trial is made again at the same length, so
   // one bad element holds back its own vertices, not the whole mesh.
+  // heldAtStart (per interior index, or empty): vertices held from the
+  // start, left out of the step's scaling too (the 3D repair took their
+  // last steps back; without this, the step they are not allowed to take
+  // would set the length of everyone else's).
   template <class Positive, class BelowFloor, class Energy, class Cancelled>
   AscentStep<Vec> move(double e0, std::span<const std::uint32_t> interior, const std::vector<Vec>& g,
                        const std::vector<double>& h, const std::vector<double>& reach,
                        const std::vector<Vec>& pos, std::vector<Vec>& trial, double firstStep,
-                       Positive&& positive, BelowFloor&& belowFloor, Energy&& energy, Cancelled&& cancelled) {
+                       std::span<const char> heldAtStart, Positive&& positive, BelowFloor&& belowFloor,
+                       Energy&& energy, Cancelled&& cancelled) {
     using Clock = std::chrono::steady_clock;
     AscentStep<Vec> out;
     out.energy = e0;
@@ -63,6 +68,8 @@ public:
     for (std::size_t i = 0; i < m; ++i)
       slot[interior[i]] = static_cast<std::int64_t>(i);
     std::vector<char> held(m, 0);
+    if (heldAtStart.size() == m)
+      std::copy(heldAtStart.begin(), heldAtStart.end(), held.begin());
     std::vector<std::uint32_t> bad;
     // f = −E is minimised, as in the textbook L-BFGS.
     std::vector<Vec> gf(m);
@@ -77,13 +84,14 @@ public:
     auto maxRelative = [&](const std::vector<Vec>& p) {
       double r = 0.0;
       for (std::size_t i = 0; i < m; ++i)
-        r = std::max(r, glm::length(p[i]) / h[i]);
+        if (!held[i])
+          r = std::max(r, glm::length(p[i]) / h[i]);
       return r;
     };
     auto gradientDirection = [&] {
       std::vector<Vec> p(m);
       for (std::size_t i = 0; i < m; ++i)
-        p[i] = precond[i] * g[i];
+        p[i] = held[i] ? Vec(0.0) : precond[i] * g[i];
       const double r = maxRelative(p);
       if (r > 0.0)
         for (auto& pi : p)
@@ -166,6 +174,17 @@ public:
     return out;
   }
 
+  // The repair after a move may take some vertices' steps back (3D, the
+  // never-worse floor): the curvature pair must hold the step really taken.
+  template <class Positions>
+  void amendLastStep(std::span<const std::uint32_t> interior, const Positions& before,
+                     const Positions& after) {
+    if (!haveLastStep_)
+      return;
+    for (std::size_t i = 0; i < interior.size(); ++i)
+      lastStep_[i] = after[interior[i]] - before[interior[i]];
+  }
+
   // Forgets the curvature history and the convergence count: the positions
   // changed by other means (a vertex dragged by hand).
   void reset() {
@@ -200,9 +219,13 @@ private:
 //                                                  vertices of elements below the never-worse floor
 //   void scales(std::vector<double>& h, std::vector<double>& reach)  per interior vertex
 //   std::vector<Vec>& positions()                  all vertices' positions now
-//   bool repair(Record& rec)                       after positions() took the step: write it back,
-//                                                  restore Delaunay, fill rec's flips; true when the
-//                                                  connectivity changed (E must be evaluated again)
+//   bool repair(Record& rec, const std::vector<Vec>& before)
+//                                                  after positions() took the step from `before`:
+//                                                  write it back, restore Delaunay, fill rec's flips;
+//                                                  may take vertices back to `before` (3D floor);
+//                                                  true when the connectivity or the positions
+//                                                  changed (E must be evaluated again)
+//   void heldAtStart(std::vector<char>& held)      per interior vertex: held for this move (or empty)
 //   bool cancelled()
 // and Record the timing fields (secondsEnergy, secondsMove, secondsRepair),
 // lineSearchTrials, maxDisplacement, energy and cancelled. Returns with
@@ -229,8 +252,10 @@ Record fastIteration(FastAscent<Vec>& ascent, Mesh& mesh, std::span<const std::u
   for (std::size_t i = 0; i < interior.size(); ++i)
     g[i] = grad[interior[i]];
   std::vector<Vec> trial;
+  std::vector<char> held;
+  mesh.heldAtStart(held);
   const AscentStep<Vec> step = ascent.move(
-      e0, interior, g, h, reach, mesh.positions(), trial, firstStep,
+      e0, interior, g, h, reach, mesh.positions(), trial, firstStep, held,
       [&](const std::vector<Vec>& q) { return mesh.positive(q); },
       [&](const std::vector<Vec>& q, std::vector<std::uint32_t>& out) { mesh.belowFloor(q, out); },
       [&](const std::vector<Vec>& q) { return mesh.energy(q); }, [&] { return mesh.cancelled(); });
@@ -245,9 +270,10 @@ Record fastIteration(FastAscent<Vec>& ascent, Mesh& mesh, std::span<const std::u
 
   if (step.accepted) {
     rec.maxDisplacement = step.maxDisplacement;
-    mesh.positions().swap(trial);
+    mesh.positions().swap(trial); // trial: the positions before the step
     tick = Clock::now();
-    const bool changed = mesh.repair(rec);
+    const bool changed = mesh.repair(rec, trial);
+    ascent.amendLastStep(interior, trial, mesh.positions());
     rec.secondsRepair = since(tick);
     if (mesh.cancelled()) {
       rec.cancelled = true;

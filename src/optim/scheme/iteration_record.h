@@ -33,6 +33,9 @@ struct IterationRecord3 : IterationRecord {
   std::size_t flips23 = 0, flips32 = 0, flips44 = 0; // flips adds them up
   std::size_t stuckRepairs = 0; // Lawson repairs that got stuck, so the complex was rebuilt
   std::size_t stuckFaces = 0;   // illegal faces no flip could remove, over those repairs
+  // Vertices whose step the repair took back: the flips after it made a tet
+  // worse than the input's worst (the never-worse floor, never_worse3.cpp).
+  std::size_t heldBack = 0;
 };
 
 // Bytes a record holds beyond its own size (for the timeline's budget).

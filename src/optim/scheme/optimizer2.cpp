@@ -91,8 +91,11 @@ struct Optimizer2::FastHooks {
       reach[i] = rv[o.interior_[i]];
     }
   }
+  void heldAtStart(std::vector<char>& held) { held.clear(); } // (the floor holds in the line search alone)
   std::vector<glm::dvec2>& positions() { return o.soup_.pos; }
-  bool repair(IterationRecord2& rec) {
+  // Lawson flips in 2D never lower the smallest angle: the floor needs no
+  // second look here, and no vertex goes back to `before`.
+  bool repair(IterationRecord2& rec, const std::vector<glm::dvec2>& /*before*/) {
     o.writeBack();
     const std::vector<Mesh2::EdgeHandle> illegal = illegalEdges(o.mesh_, o.cancel_);
     if (o.cancelRequested())

@@ -78,7 +78,7 @@ void Optimizer3::rebuild() {
   mesh_.adoptTets(delaunay3(mesh_.points()).mesh);
 }
 
-void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec) {
+void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec, const FlipGuard& guard) {
   // A rebuild is the Delaunay tetrahedralisation of the points, which
   // knows nothing of a domain's boundary: never for a domain.
   const bool mayRebuild = !mesh_.isDomain();
@@ -87,7 +87,7 @@ void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec) 
     rebuild();
     return;
   }
-  const Repair3Stats r = lawsonRepair3(mesh_, seeds, cancel_);
+  const Repair3Stats r = lawsonRepair3(mesh_, seeds, cancel_, guard);
   rec.flips23 += r.flips23;
   rec.flips32 += r.flips32;
   rec.flips44 += r.flips44;
@@ -123,16 +123,30 @@ struct Optimizer3::FastHooks {
   bool keepWorst() const { return o.options_.keepWorst && o.options_.energy == Energy::Hyperbolic; }
   bool positive(const std::vector<glm::dvec3>& q) { return MeshEnergy3::allPositive(o.soup_, q, o.cancel_); }
   // The never-worse rule for the moves: every dihedral angle within the
-  // input's extremes (quality_floor.h). The flips after them are not held
-  // to it yet (a 3D flip can make a sliver).
+  // input's extremes (quality_floor.h). The flips after them are held to it
+  // by repairKeepingFloor.
   void belowFloor(const std::vector<glm::dvec3>& q, std::vector<std::uint32_t>& out) {
     if (!keepWorst())
       return;
     o.floor_.violators(o.soup_, q, out);
   }
   void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
+  // Vertices whose recent steps the floor took back rest a few moves.
+  void heldAtStart(std::vector<char>& held) {
+    held.clear();
+    if (!keepWorst() || o.floorHold_.empty())
+      return;
+    held.assign(o.interior_.size(), 0);
+    for (std::size_t i = 0; i < o.interior_.size(); ++i)
+      if (std::uint8_t& rest = o.floorHold_[o.interior_[i]]; rest > 0) {
+        held[i] = 1;
+        --rest;
+      }
+  }
   std::vector<glm::dvec3>& positions() { return o.pos_; }
-  bool repair(IterationRecord3& rec) {
+  bool repair(IterationRecord3& rec, const std::vector<glm::dvec3>& before) {
+    if (keepWorst())
+      return o.repairKeepingFloor(before, rec);
     for (VertexId v : o.interior_)
       o.mesh_.setPoint(v, o.pos_[v]);
     o.repair({}, rec);
@@ -243,6 +257,7 @@ void Optimizer3::relaxationTargets(Relaxation relaxation, std::vector<glm::dvec3
 }
 
 double Optimizer3::sweepEnergy() {
+  floorHold_.clear(); // of other positions (a drag, a restored state)
   soup_ = TetSoup::fromComplex(mesh_);
   pos_ = mesh_.points();
   return MeshEnergy3::energy(soup_, pos_, ws_);

@@ -7,6 +7,7 @@
 // tetrahedralisation is unique, so the fallback gives exactly the complex a
 // perfect flip sequence would have reached; it only costs more.
 #include "core/tet/tet_complex.h"
+#include "core/tet/tet_flips.h"
 #include "optim/energy/mesh_energy3.h"
 #include "optim/energy/tet_soup.h"
 #include "optim/scheme/optimizer_base.h"
@@ -34,6 +35,7 @@ struct RepairCounts3 {
   std::size_t rebuilds = 0;    // repairs that needed the fallback
   std::size_t flips23 = 0, flips32 = 0, flips44 = 0;
   std::size_t rejectedMoves = 0;
+  std::size_t heldBack = 0; // steps the never-worse floor took back after the flips
 };
 
 // Sliver escape (issue 12; SPEC §1.3: slivers can sit at stationary points
@@ -94,9 +96,13 @@ private:
   void relaxationTargets(Relaxation relaxation, std::vector<glm::dvec3>& target) const;
   void dampedMove(const std::vector<glm::dvec3>& target) { dampedMove3(soup_, pos_, interior_, target); }
   // Restores the Delaunay property after moves (flips, else rebuild) and
-  // refreshes the soup. `seeds`: tets to start from (empty: all).
-  void repair(const std::vector<TetId>& seeds, IterationRecord3& rec);
+  // refreshes the soup. `seeds`: tets to start from (empty: all); `guard`:
+  // flips that may be made (tet_flips.h).
+  void repair(const std::vector<TetId>& seeds, IterationRecord3& rec, const FlipGuard& guard = {});
   void rebuild();
+  // The repair after a fast step from `before` under the never-worse rule
+  // (never_worse3.cpp): true when the connectivity or the positions changed.
+  bool repairKeepingFloor(const std::vector<glm::dvec3>& before, IterationRecord3& rec);
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
 
   // The escape's pieces (sliver_escape3.cpp).
@@ -118,6 +124,9 @@ private:
   std::vector<glm::dvec3> pos_; // the complex's points, mirrored for the line search's trial copies
   RepairCounts3 counts_;
   std::vector<TetId> thesisStar_; // thesis: scratch for a vertex's star
+  // Per vertex, the fast moves it still rests after the floor took its step
+  // back (never_worse3.cpp); empty when none does.
+  std::vector<std::uint8_t> floorHold_;
 };
 
 } // namespace vdt

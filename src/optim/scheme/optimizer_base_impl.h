@@ -48,7 +48,7 @@ Record OptimizerBase<Derived, Mesh, Vec, Options, Record>::iterateRelaxation() {
   rec.secondsMove += since(tick);
   tick = Clock::now();
   if (accepted)
-    hooks.repair(rec);
+    hooks.repair(rec, before);
   rec.secondsRepair += since(tick);
   if (cancelRequested()) {
     rec.cancelled = true;
@@ -234,7 +234,7 @@ void OptimizerBase<Derived, Mesh, Vec, Options, Record>::perturb(double fraction
     if (!hooks.positive(pos))
       pos = start;
     Record rec;
-    hooks.repair(rec);
+    hooks.repair(rec, start);
   });
   adoptChangedMesh();
   // Each scheme's stopping rule starts again (thesis: its stall count and

@@ -63,17 +63,23 @@ template <class T, class F, class Combine> T reduce(std::size_t n, T init, F&& f
       combine);
 }
 
-// Appends the vertices of the elements failing ok(e), in element order; in
-// parallel (a line search asks once per trial).
+// Appends the vertices of the elements failing ok(e) (or, with
+// elementIds, the elements' indices), in element order; in parallel (a line
+// search asks once per trial).
 template <class Elements, class Ok>
-void collectViolators(const Elements& elements, Ok&& ok, std::vector<std::uint32_t>& out) {
+void collectViolators(const Elements& elements, Ok&& ok, std::vector<std::uint32_t>& out,
+                      bool elementIds = false) {
   using List = std::vector<std::uint32_t>;
   const List found = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, elements.size(), kGrain), List{},
       [&](const tbb::blocked_range<std::size_t>& r, List acc) {
         for (std::size_t e = r.begin(); e != r.end(); ++e)
-          if (!ok(e))
-            acc.insert(acc.end(), elements[e].begin(), elements[e].end());
+          if (!ok(e)) {
+            if (elementIds)
+              acc.push_back(static_cast<std::uint32_t>(e));
+            else
+              acc.insert(acc.end(), elements[e].begin(), elements[e].end());
+          }
         return acc;
       },
       [](List a, const List& b) {
@@ -119,15 +125,21 @@ void QualityFloor2::violators(const TriangleSoup& soup, std::span<const glm::dve
       out);
 }
 
+bool QualityFloor3::meets(const std::array<glm::dvec3, 4>& p) const {
+  const auto c = dihedralCosineRange(p);
+  return c[1] <= cosMinDihedral && c[0] >= cosMaxDihedral;
+}
+
 void QualityFloor3::violators(const TetSoup& soup, std::span<const glm::dvec3> pos,
                               std::vector<std::uint32_t>& out) const {
   collectViolators(
-      soup.tets,
-      [&](std::size_t t) {
-        const auto c = dihedralCosineRange(corners(soup.tets[t], pos));
-        return c[1] <= cosMinDihedral && c[0] >= cosMaxDihedral;
-      },
-      out);
+      soup.tets, [&](std::size_t t) { return meets(corners(soup.tets[t], pos)); }, out);
+}
+
+void QualityFloor3::violatingTets(const TetSoup& soup, std::span<const glm::dvec3> pos,
+                                  std::vector<std::uint32_t>& out) const {
+  collectViolators(
+      soup.tets, [&](std::size_t t) { return meets(corners(soup.tets[t], pos)); }, out, true);
 }
 
 } // namespace vdt

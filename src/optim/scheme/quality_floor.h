@@ -11,10 +11,12 @@
 // in 2D: a Lawson flip never lowers the smaller of the two triangles'
 // minimum angles (the Delaunay diagonal of four points maximises it), so the
 // flips after a step keep it. In 3D a flip can make a sliver the moves never
-// did: there the rule covers the moves only, not yet the flips.
+// did: there the repair after a step checks the floor again and takes back
+// the moves that led to it (Optimizer3::repairKeepingFloor).
 #include "optim/energy/tet_soup.h"
 #include "optim/energy/triangle_soup.h"
 
+#include <array>
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -39,6 +41,10 @@ struct QualityFloor3 {
   // Appends the vertices of the tets with a dihedral angle outside
   // [min, max] at positions pos (in tet order).
   void violators(const TetSoup& soup, std::span<const glm::dvec3> pos, std::vector<std::uint32_t>& out) const;
+  // Appends the indices (into soup.tets) of those tets.
+  void violatingTets(const TetSoup& soup, std::span<const glm::dvec3> pos,
+                     std::vector<std::uint32_t>& out) const;
+  bool meets(const std::array<glm::dvec3, 4>& corners) const; // every dihedral angle within [min, max]
 };
 
 } // namespace vdt
