@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Compare vdt's 3D optimiser with Gmsh's and Netgen's on the same input.
+"""Compare vdt's 3D optimiser with Gmsh's, Netgen's and CGAL's on the same input.
 
 For each shape (default: a sphere of radius 1 and the box with a spherical
 cavity, from tests/tools/gmsh_domain.py) Gmsh meshes the geometry without
@@ -20,28 +20,35 @@ from it:
                           Debian's Gmsh refuses ("Netgen optimizer is not
                           compiled in this version of Gmsh")
   Netgen                  Netgen's OptimizeVolumeMesh (Debian python3-netgen) on
-                          the raw mesh; it collapses edges, so it removes
-                          vertices (the count is reported)
-
-CGAL is not compared: its Mesh_3 optimisers (odt, lloyd, perturb, exude) work
-on a complex built from its own domain oracle, not on a given tet mesh, and a
-program for that is slow to compile on this project's 2-core machines.
+                          the raw mesh; it collapses and splits edges, so the
+                          vertex count changes (it is reported)
+  CGAL remeshing          CGAL::tetrahedral_isotropic_remeshing on the raw mesh
+                          (bench/tools/cgal_remesh.cpp, compiled on first use
+                          into build/cgal_remesh, ~20 s): target edge length the
+                          input's mean, 3 iterations, remesh_boundaries(false);
+                          it splits and collapses edges, so the vertex count
+                          changes. CGAL's Mesh_3 optimisers (odt, lloyd,
+                          perturb, exude) are not compared: they work on a
+                          complex made from CGAL's own domain oracle, not on a
+                          given tet mesh.
 
 Every quality number comes from one implementation here: each tet's six
 dihedral angles, computed from the written file (read with meshio). Columns:
 vertices (those used by a tet), tets, min and max dihedral over all tets, the
 percentage of tets whose smallest dihedral is below 10, 20 and 30 degrees and
 of tets whose largest is above 160 degrees, the mesh volume's relative change
-from the raw mesh (below 1e-14, round-off, printed as 0), and seconds: the wall time of the command that made the
-row (for the Gmsh rows that includes meshing, so subtract the raw row's time
-to get Gmsh's optimiser alone; for Netgen only its OptimizeVolumeMesh call).
+from the raw mesh (below 1e-14, round-off, printed as 0), and seconds: the
+wall time of the command that made the row (for the Gmsh rows that includes
+meshing, so subtract the raw row's time to get Gmsh's optimiser alone; for
+Netgen only its OptimizeVolumeMesh call, for CGAL only the remeshing call).
 vdt's own stats.json is used only as a cross-check of the min and max
-dihedral.
+dihedral (a note is printed where they differ by more than 1e-3 degrees).
 
 usage: bench/compare_optimisers.py [--vdt build/vdt] [--shapes sphere,box-cavity]
                                    [--sizes sphere=0.12,box-cavity=0.143]
                                    [--quick] [--no-best] [--no-allow-worse]
-                                   [--no-netgen] [--netgen-timeout S] [--out DIR]
+                                   [--no-netgen] [--netgen-timeout S] [--no-cgal]
+                                   [--out DIR]
 
 --sizes gives Gmsh's mesh size per shape (a bare number applies to all
 shapes); the defaults give 2566 vertices on the sphere (the issue's case) and
@@ -199,6 +206,32 @@ def netgen_worker(src, out):
     print("NETGEN_SECONDS %r" % seconds)
 
 
+def cgal_binary(build_dir):
+    """build/cgal_remesh, compiled from bench/tools/cgal_remesh.cpp when missing or
+    older than its source; None (and why) where that fails."""
+    src = os.path.join(HERE, "tools", "cgal_remesh.cpp")
+    exe = os.path.join(build_dir, "cgal_remesh")
+    if os.path.exists(exe) and os.path.getmtime(exe) >= os.path.getmtime(src):
+        return exe, None
+    if not shutil.which("g++") or not os.path.exists("/usr/include/CGAL/tetrahedral_remeshing.h"):
+        return None, "no g++ or no CGAL headers (libcgal-dev), CGAL row skipped"
+    os.makedirs(build_dir, exist_ok=True)
+    cmd = ["g++", "-O2", "-std=c++17", "-DNDEBUG", src, "-o", exe, "-lgmp", "-lmpfr"]
+    print("compiling %s (once, ~20 s) ..." % exe, file=sys.stderr, flush=True)
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        return None, "compiling cgal_remesh failed: " + (r.stderr.strip().splitlines() or ["?"])[0]
+    return exe, None
+
+
+def cgal_remesh(exe, src, out, timeout):
+    _, stdout = run([exe, src, out, "3"], timeout=timeout)
+    for line in stdout.splitlines():
+        if line.startswith("CGAL_SECONDS "):
+            return float(line.split()[1])
+    raise RuntimeError("cgal_remesh printed no time")
+
+
 # --------------------------------------------------------------------------
 # The table
 
@@ -242,7 +275,8 @@ def main():
     ap.add_argument("--no-best", action="store_true", help="skip the vdt --best row")
     ap.add_argument("--no-allow-worse", action="store_true", help="skip the vdt --allow-worse row")
     ap.add_argument("--no-netgen", action="store_true", help="skip the Netgen rows")
-    ap.add_argument("--netgen-timeout", type=float, default=300)
+    ap.add_argument("--netgen-timeout", type=float, default=300, help="seconds per Netgen or CGAL run")
+    ap.add_argument("--no-cgal", action="store_true", help="skip the CGAL row")
     ap.add_argument("--out", help="keep every mesh in this folder (default: a temporary one)")
     a = ap.parse_args()
     shapes = a.shapes.split(",")
@@ -258,6 +292,13 @@ def main():
             have_netgen = False
             print("note: no python3-netgen, Netgen rows skipped", file=sys.stderr)
 
+    notes = []
+    cgal = None
+    if not a.no_cgal:
+        cgal, why = cgal_binary(os.path.dirname(vdt))
+        if why:
+            notes.append(why)
+
     tmp = None
     if a.out:
         folder = os.path.abspath(a.out)
@@ -265,7 +306,6 @@ def main():
     else:
         tmp = tempfile.TemporaryDirectory()
         folder = tmp.name
-    notes = []
     print(HEADER, flush=True)
     try:
         for shape in shapes:
@@ -306,6 +346,14 @@ def main():
                         notes.append("%s, %s: %s" % (shape, name, str(e).splitlines()[0]))
                         continue
                     print(fmt_row(label, name, quality(out), raw, base + t), flush=True)
+
+            if cgal:
+                out = raw_path.replace(".mesh", "_cgal.mesh")
+                try:
+                    t = cgal_remesh(cgal, raw_path, out, a.netgen_timeout)
+                    print(fmt_row(label, "CGAL tetrahedral remeshing", quality(out), raw, t), flush=True)
+                except (RuntimeError, subprocess.TimeoutExpired) as e:
+                    notes.append("%s, CGAL: %s" % (shape, str(e).splitlines()[0]))
     finally:
         if tmp:
             tmp.cleanup()
