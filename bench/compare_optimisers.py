@@ -11,6 +11,7 @@ from it:
                           (default: fast scheme, never-worse)
   vdt --allow-worse       the same with --allow-worse: the pure ascent, without
                           the never-worse rule, for reference
+  vdt --polish            the same with --polish: the non-Delaunay last pass
   vdt --best              the same with --best
   Gmsh Optimize=1         Gmsh's own optimiser: the same geometry and mesh size
                           meshed with Mesh.Optimize=1 (it moves vertices and
@@ -320,6 +321,7 @@ def main():
             if not a.no_allow_worse:
                 variants.append(("vdt optimize --allow-worse", ["--allow-worse"]))
             if not a.no_best:
+                variants.append(("vdt optimize --polish", ["--polish"]))
                 variants.append(("vdt optimize --best", ["--best"]))
             for name, extra in variants:
                 sub = os.path.join(folder, "%s_vdt%s" % (shape, "".join(extra).replace("-", "_")))

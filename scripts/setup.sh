@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev python3-glad libstb-dev libimgui-dev libglfw3-dev xvfb xauth
   qhull-bin tetgen # reference tools: tests and benchmarks compare against them
   gmsh python3-gmsh python3-meshio # Gmsh and meshio open the files vdt writes; Gmsh makes test domains
+  python3-netgen   # bench/compare_optimisers.py: Netgen's optimiser on the same raw mesh
   xdotool          # real mouse clicks and drags in the window tests
   clang-format     # the test command checks every file against .clang-format
   clang-14 libclang-rt-14-dev # the fuzzers (scripts/fuzz.sh, CI): clang's libFuzzer, ASan and UBSan runtimes

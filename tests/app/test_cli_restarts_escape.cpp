@@ -83,6 +83,8 @@ TEST_F(CliRestartsEscape, BestIsRestartsIn2DAndTheEscapeIn3D) {
   EXPECT_NE(two.out.find("--best: --restarts 3"), std::string::npos) << two.out;
   const nlohmann::json d = stats("d");
   EXPECT_EQ(d["restarts"]["tried"], 3);
+  ASSERT_TRUE(d.contains("polish")) << d.dump();
+  EXPECT_TRUE(d["polish"]["delaunay_kept"].get<bool>()); // 2D: the polish keeps Delaunay
   EXPECT_GE(d["after"]["angle_min_deg"].get<double>(), d["before"]["angle_min_deg"].get<double>());
 
   const RunResult three =
@@ -92,6 +94,8 @@ TEST_F(CliRestartsEscape, BestIsRestartsIn2DAndTheEscapeIn3D) {
   const nlohmann::json e = stats("e");
   ASSERT_TRUE(e.contains("escape")) << e.dump();
   EXPECT_EQ(e["restarts"]["tried"], 0);
+  ASSERT_TRUE(e.contains("polish")) << e.dump();
+  EXPECT_NE(three.out.find("no longer Delaunay"), std::string::npos) << three.out;
 }
 
 } // namespace

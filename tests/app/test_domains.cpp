@@ -199,6 +199,28 @@ TEST_F(Domains, SolidsKeepTheirSurfaceAndCavitiesAndOpenInGmshAndMeshio) {
   }
 }
 
+TEST_F(Domains, PolishRaisesTheWorstTetOfAGmshSolidAndKeepsItsSurface) {
+  // --polish gives up the Delaunay property (said on stderr and in
+  // stats.json) for the worst tets; the boundary, the volume and the
+  // never-worse rule hold as in any run.
+  const std::string in = gmshDomain("box-cavity", ".mesh", 0.25);
+  const RunResult r =
+      runVdt("optimize --in " + in + " --out " + path("polished") + " --check --no-pictures --polish");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("no longer Delaunay"), std::string::npos) << r.out;
+  const nlohmann::json s = nlohmann::json::parse(read(path("polished/stats.json")));
+  expectDomainKept(s, "volume", "box-cavity --polish");
+  EXPECT_GT(s["after"]["dihedral_min_deg"].get<double>(),
+            s["before"]["dihedral_min_deg"].get<double>() + 5.0);
+  EXPECT_LT(s["after"]["dihedral_max_deg"].get<double>(), s["before"]["dihedral_max_deg"].get<double>());
+  EXPECT_DOUBLE_EQ(s["polish"]["min_dihedral_after"].get<double>(),
+                   s["after"]["dihedral_min_deg"].get<double>());
+  EXPECT_LT(s["polish"]["outside_target_after"].get<int>(), s["polish"]["outside_target_before"].get<int>());
+  const nlohmann::json v = fieldVolumes(path("polished/after.mesh"));
+  EXPECT_EQ(v["meshio"]["negative"], 0);
+  EXPECT_EQ(v["gmsh"]["negative"], 0);
+}
+
 TEST_F(Domains, TheThesisSchemeKeepsASolidTorus) {
   const std::string in = gmshDomain("torus", ".mesh", 0.35);
   const nlohmann::json s = optimize(in, "thesis", "--scheme thesis --iters 3");

@@ -177,9 +177,14 @@ int runCommand(int argc, char** argv) {
   optimize->add_flag("--escape", opt.escape,
                      "3D: after the ascent, move the vertices of tets with a dihedral angle below 10° "
                      "where that raises the energy and removes slivers (sliver escape)");
+  optimize->add_flag(
+      "--polish", opt.polish,
+      "3D: after everything else, flips and vertex moves chosen by the worst tets' "
+      "dihedral angles; the mesh is then no longer Delaunay (said on stderr and in stats.json)");
   optimize->add_flag("--best", opt.best,
-                     "The best worst element vdt makes from these vertices today: 2D --restarts 3, 3D "
-                     "--escape (restarts raise a 3D mesh's energy but not its worst tet; see the README)");
+                     "The best worst element vdt makes from these vertices today: 2D --restarts 3 --polish, "
+                     "3D --escape --polish (restarts raise a 3D mesh's energy but not its worst tet; see the "
+                     "README)");
   optimize->add_option("--iters", opt.iters, "Maximum number of iterations per run")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
@@ -247,16 +252,18 @@ int runCommand(int argc, char** argv) {
       opt.msh = msh.options();
       if (opt.best) {
         // What measured best for the worst element (README, restarts and
-        // sliver escape): restarts in 2D, the escape in 3D.
+        // sliver escape, polish): restarts in 2D, the escape in 3D, the polish in both.
         const bool threeD = sceneDimension(scene) == 3;
         if (threeD)
           opt.escape = true;
         else
           opt.restarts = std::max(opt.restarts, 3);
+        opt.polish = true;
         if (!opt.quiet)
           std::cerr << "note: --best: "
-                    << (threeD ? "--escape" : "--restarts " + std::to_string(opt.restarts))
-                    << " (boundary sliding and a non-Delaunay polish are not built yet)\n";
+                    << (threeD ? "--escape --polish"
+                               : "--restarts " + std::to_string(opt.restarts) + " --polish")
+                    << " (boundary sliding is not built yet)\n";
       }
       return runOptimize2(scene, opt, out);
     }

@@ -6,12 +6,15 @@
 #include "core/base/errors.h"
 #include "core/io/mesh_io2.h"
 #include "core/tri/validate2.h"
+#include "optim/polish/polish2.h"
 #include "optim/report/boundary_shape.h"
 #include "optim/scheme/optimizer2.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 namespace vdt {
 namespace {
@@ -75,13 +78,32 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   IterationsRun run = runOptimizer(
       optimizer, opts, scene.seed, [&](const Mesh2& mesh) { return validate2(mesh, check).firstProblem(); },
       [](const IterationRecord2&) { return ""; }, [](Optimizer2&) {}, k);
-  const Quality2 after = evaluate2(optimizer.mesh());
-  const BoundaryShape boundaryAfter = boundaryShape(optimizer.mesh());
+  // --polish: on a copy; in 2D it keeps the mesh (constrained) Delaunay.
+  const Mesh2* finalMesh = &optimizer.mesh();
+  Mesh2 polished;
+  PolishReport2 polish;
+  if (opts.polish) {
+    polished = optimizer.mesh();
+    polish = polish2(polished);
+    finalMesh = &polished;
+    if (opts.check)
+      if (const std::string problem = validate2(polished, check).firstProblem(); !problem.empty())
+        throw std::logic_error("mesh invalid after the polish: " + problem);
+    if (!opts.quiet)
+      std::fprintf(stderr,
+                   "polish: min angle %.6g° -> %.6g°, triangles below %g° %zu -> %zu, %zu vertex moves "
+                   "and %zu flips in %d rounds (%.3g s); the mesh stays Delaunay\n",
+                   polish.minAngleBefore, polish.minAngleAfter, PolishOptions2{}.targetDeg,
+                   polish.belowTargetBefore, polish.belowTargetAfter, polish.moves, polish.flips,
+                   polish.rounds, polish.seconds);
+  }
+  const Quality2 after = evaluate2(*finalMesh);
+  const BoundaryShape boundaryAfter = boundaryShape(*finalMesh);
 
   dir.write("after" + ext, [&](const std::string& path) {
-    writeMesh2(path, inInputUnits(optimizer.mesh(), k, inUnits), opts.msh);
+    writeMesh2(path, inInputUnits(*finalMesh, k, inUnits), opts.msh);
   });
-  picture(optimizer.mesh(), optimizer.iterations(), optimizer.energy(), "after");
+  picture(*finalMesh, optimizer.iterations(), opts.polish ? after.energy : optimizer.energy(), "after");
   report.iterations = optimizer.iterations();
   report.converged = optimizer.converged();
   report.stopReason = optimizer.converged() ? stopReasonText(optimizer.stopReason()) : "the iteration limit";
@@ -95,6 +117,17 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   measureInInputUnits(stats["boundary"], "area_after", 2, k);
   stats["domain"] = s.domain;
   stats["restarts"] = toJson(run.restarts);
+  if (opts.polish)
+    stats["polish"] = {{"delaunay_kept", after.delaunay},
+                       {"target_deg", PolishOptions2{}.targetDeg},
+                       {"min_angle_before", polish.minAngleBefore},
+                       {"min_angle_after", polish.minAngleAfter},
+                       {"below_target_before", polish.belowTargetBefore},
+                       {"below_target_after", polish.belowTargetAfter},
+                       {"moves", polish.moves},
+                       {"flips", polish.flips},
+                       {"rounds", polish.rounds},
+                       {"seconds", polish.seconds}};
   writeRunFiles(dir, run.history, stats);
   dir.commit(optimizeOutputNames());
   printOptimized(report) << ", min angle " << before.angleMinDeg << "° -> " << after.angleMinDeg

@@ -7,6 +7,7 @@
 #include "core/io/mesh_io3.h"
 #include "core/tet/tet_groups.h"
 #include "core/tet/validate3.h"
+#include "optim/polish/polish3.h"
 #include "optim/report/boundary_shape.h"
 #include "optim/report/evaluate3.h"
 #include "optim/scheme/optimizer3.h"
@@ -15,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 namespace vdt {
 namespace {
@@ -106,8 +108,31 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
           escape.movableSliversAfter, escape.movesAccepted, escape.movesTried, escape.energyBefore,
           escape.energyAfter, escape.seconds);
   }
-  const Quality3 after = evaluate3(optimizer.mesh());
-  TetMesh afterMesh = optimizer.mesh().toTetMesh();
+  // --polish: on a copy (the optimiser's mesh stays the Delaunay one it made).
+  const TetComplex* finalMesh = &optimizer.mesh();
+  TetComplex polished;
+  PolishReport3 polish;
+  if (opts.polish) {
+    polished = optimizer.mesh();
+    polish = polish3(polished);
+    finalMesh = &polished;
+    if (opts.check)
+      if (const std::string problem =
+              validate3(polished, {.requireDelaunay = false, .requireConvexHull = !s.domain}).firstProblem();
+          !problem.empty())
+        throw std::logic_error("mesh invalid after the polish: " + problem);
+    if (!opts.quiet)
+      std::fprintf(
+          stderr,
+          "polish: min dihedral %.6g° -> %.6g°, max %.6g° -> %.6g°, tets outside [%g°, %g°] %zu -> %zu, "
+          "%zu flips and %zu vertex moves in %d rounds (%.3g s); the mesh is no longer Delaunay\n",
+          polish.minDihedralBefore, polish.minDihedralAfter, polish.maxDihedralBefore,
+          polish.maxDihedralAfter, PolishOptions3{}.targetDeg, 180.0 - PolishOptions3{}.targetDeg,
+          polish.belowTargetBefore, polish.belowTargetAfter, polish.flips, polish.moves, polish.rounds,
+          polish.seconds);
+  }
+  const Quality3 after = evaluate3(*finalMesh);
+  TetMesh afterMesh = finalMesh->toTetMesh();
   if (const std::size_t dropped = carryGroups(s.groups, afterMesh))
     std::cerr << "warning: " << dropped << " tagged triangles of " << s.description
               << " are no longer faces of the mesh and are not written\n";
@@ -137,6 +162,19 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   measureInInputUnits(stats["boundary"], "volume_before", 3, k);
   measureInInputUnits(stats["boundary"], "volume_after", 3, k);
   stats["domain"] = s.domain;
+  if (opts.polish)
+    stats["polish"] = {{"delaunay_kept", after.delaunay},
+                       {"target_deg", PolishOptions3{}.targetDeg},
+                       {"min_dihedral_before", polish.minDihedralBefore},
+                       {"min_dihedral_after", polish.minDihedralAfter},
+                       {"max_dihedral_before", polish.maxDihedralBefore},
+                       {"max_dihedral_after", polish.maxDihedralAfter},
+                       {"outside_target_before", polish.belowTargetBefore},
+                       {"outside_target_after", polish.belowTargetAfter},
+                       {"flips", polish.flips},
+                       {"moves", polish.moves},
+                       {"rounds", polish.rounds},
+                       {"seconds", polish.seconds}};
   stats["restarts"] = toJson(run.restarts);
   if (opts.escape)
     stats["escape"] = {{"ran", escape.ran},

@@ -332,9 +332,7 @@ bool scanIllegalFaces(const TetComplex& mesh, std::vector<FaceRef>& out, const s
   return true;
 }
 
-enum class FlipKind { None, F23, F32, F44 };
-
-// Removes the illegal face i of finite tet t (finite neighbour) by the flip
+// Flips face i of finite tet t (finite neighbour; illegal, in the repair) by the flip
 // its configuration allows. With (a, b, c) the face, d the apex of t and e
 // the neighbour's apex, the sign of t with face vertex m replaced by e tells
 // on which side of the plane through d, e and the edge opposite m segment de
@@ -344,8 +342,8 @@ enum class FlipKind { None, F23, F32, F44 };
 // `apexes` receives d and e (the new edge of a 2-3 or a 4-4, the new face's
 // corners with the 3-2's), and `edge` the removed edge of a 3-2 or 4-4: what
 // the inverse flip needs.
-FlipKind flipIllegalFace(TetComplex& mesh, TetId t, int i, std::vector<TetId>& created,
-                         std::array<VertexId, 2>& apexes, std::array<VertexId, 2>& edge) {
+FlipKind flipFaceKind(TetComplex& mesh, TetId t, int i, std::vector<TetId>& created,
+                      std::array<VertexId, 2>& apexes, std::array<VertexId, 2>& edge) {
   const TetId n = mesh.tetNeighbors(t)[i];
   if (!mesh.isFinite(t) || !mesh.isFinite(n))
     return FlipKind::None;
@@ -430,6 +428,18 @@ void sortUnique(std::vector<FaceRef>& v) {
 
 } // namespace
 
+FaceFlip flipFace(TetComplex& mesh, TetId t, int i, std::vector<TetId>& created) {
+  created.clear();
+  FaceFlip flip;
+  flip.kind = flipFaceKind(mesh, t, i, created, flip.apexes, flip.edge);
+  return flip;
+}
+
+void undoFaceFlip(TetComplex& mesh, const FaceFlip& flip, const std::vector<TetId>& created,
+                  std::vector<TetId>& restored) {
+  undoFlip(mesh, flip.kind, created, flip.apexes, flip.edge, restored);
+}
+
 Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds, const std::atomic<bool>* cancel,
                            const FlipGuard& guard) {
   Repair3Stats stats;
@@ -470,7 +480,7 @@ Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds, co
       }
       created.clear();
       std::array<VertexId, 2> apexes{}, edge{};
-      const FlipKind kind = flipIllegalFace(mesh, f.tet, i, created, apexes, edge);
+      const FlipKind kind = flipFaceKind(mesh, f.tet, i, created, apexes, edge);
       if (kind != FlipKind::None && guard && !passesGuard(mesh, created, guard)) {
         restored.clear();
         undoFlip(mesh, kind, created, apexes, edge, restored);

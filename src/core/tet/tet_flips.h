@@ -42,6 +42,25 @@ bool flip32(TetComplex& mesh, TetId t, VertexId a, VertexId b, std::vector<TetId
 bool flip44(TetComplex& mesh, TetId t, VertexId a, VertexId b, VertexId c,
             std::vector<TetId>* created = nullptr);
 
+// A flip of one face by whichever flip its configuration allows: with (a, b,
+// c) the face, d the apex of t and e the neighbour's apex, a 2-3 when
+// segment de crosses the face, a 3-2 when it passes beyond an edge of degree
+// 3, a 4-4 when it meets an edge of degree 4. What undoFaceFlip needs to take
+// it back is kept with it.
+enum class FlipKind { None, F23, F32, F44 };
+struct FaceFlip {
+  FlipKind kind = FlipKind::None;
+  std::array<VertexId, 2> apexes{}; // d and e
+  std::array<VertexId, 2> edge{};   // the edge a 3-2 or 4-4 removed
+};
+// kind None (nothing changed) when no flip is possible. `created`: the new
+// tets (cleared first).
+FaceFlip flipFace(TetComplex& mesh, TetId t, int i, std::vector<TetId>& created);
+// Takes back the flip that made `created` (its inverse, always possible);
+// `restored` receives the tets it makes again.
+void undoFaceFlip(TetComplex& mesh, const FaceFlip& flip, const std::vector<TetId>& created,
+                  std::vector<TetId>& restored);
+
 struct Repair3Stats {
   std::size_t flips23 = 0, flips32 = 0, flips44 = 0;
   std::size_t stuckFaces = 0; // illegal faces that no flip could remove

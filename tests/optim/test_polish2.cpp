@@ -1,0 +1,74 @@
+// --polish in 2D (polish2.h): on an optimised mesh it raises the smallest
+// angle, never lowers it, keeps the mesh valid and Delaunay, moves no fixed
+// vertex and keeps the area.
+#include "core/tri/constraints2.h"
+#include "core/tri/validate2.h"
+#include "optim/polish/polish2.h"
+#include "optim/report/evaluate2.h"
+#include "optim/scheme/optimizer2.h"
+
+#include "scene_mesh_test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace vdt {
+namespace {
+
+using vdt_test::sceneMesh2;
+
+Mesh2 optimised(const std::string& domain, std::size_t n, std::uint64_t seed) {
+  Optimizer2 opt(sceneMesh2(domain, n, seed), {});
+  for (int k = 0; k < 300 && !opt.converged(); ++k)
+    opt.iterate();
+  return opt.mesh();
+}
+
+double area(const Mesh2& mesh) {
+  double a = 0.0;
+  for (auto f : mesh.faces()) {
+    std::array<glm::dvec2, 3> p;
+    int k = 0;
+    for (auto v : mesh.fv_range(f))
+      p[std::size_t(k++)] = pos2(mesh, v);
+    a += 0.5 * ((p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[1].y - p[0].y) * (p[2].x - p[0].x));
+  }
+  return a;
+}
+
+TEST(Polish2, RaisesTheSmallestAngleAndStaysDelaunay) {
+  for (const char* domain : {"disk", "disk-ring", "square"})
+    for (std::uint64_t seed : {1u, 2u}) {
+      const std::string what = std::string(domain) + " seed " + std::to_string(seed);
+      const Mesh2 before = optimised(domain, 1500, seed);
+      Mesh2 after = before;
+      const PolishReport2 r = polish2(after);
+      const Quality2 qb = evaluate2(before), qa = evaluate2(after);
+      const Validation v = validate2(after, {.requireDelaunay = true, .requireConvexHull = true});
+      EXPECT_TRUE(v.ok) << what << ": " << v.firstProblem();
+      EXPECT_GE(qa.angleMinDeg, qb.angleMinDeg) << what;
+      EXPECT_LE(r.belowTargetAfter, r.belowTargetBefore) << what;
+      EXPECT_GT(r.moves, 0u) << what;
+      EXPECT_NEAR(r.minAngleAfter, qa.angleMinDeg, 1e-9) << what;
+      ASSERT_EQ(after.n_vertices(), before.n_vertices());
+      for (auto w : before.vertices())
+        if (isFixedVertex(before, w)) {
+          ASSERT_EQ(pos2(after, w), pos2(before, w)) << what << ": fixed vertex " << w.idx() << " moved";
+        }
+      EXPECT_NEAR(area(after), area(before), 1e-12 * area(before)) << what;
+    }
+}
+
+TEST(Polish2, ItHasWorkToDoOnTheDisk) {
+  // The default run leaves a 3.95° triangle among 10^4 points; here, at
+  // 1500, the polish lifts the smallest angle by more than a degree.
+  const Mesh2 before = optimised("disk", 1500, 1);
+  Mesh2 after = before;
+  const PolishReport2 r = polish2(after);
+  EXPECT_GT(r.minAngleAfter, r.minAngleBefore + 1.0);
+}
+
+} // namespace
+} // namespace vdt
