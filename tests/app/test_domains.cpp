@@ -87,6 +87,23 @@ TEST_F(Domains, PlanarDomainsKeepTheirBoundaryAndHolesAndEndConstrainedDelaunay)
   }
 }
 
+TEST_F(Domains, BoundarySlideMovesThePlatesStraightSidesAndKeepsItsArea) {
+  // The plate's outer sides are straight: their vertices slide along them;
+  // the holes' polygons are curved (every vertex a corner) and stay.
+  const std::string in = gmshDomain("plate-holes", ".off", 0.1);
+  const nlohmann::json s = optimize(in, "slide", "--boundary slide --iters 40");
+  ASSERT_TRUE(s.contains("boundary")) << s.dump();
+  EXPECT_GT(s["boundary"]["sliding_vertices"].get<int>(), 10);
+  EXPECT_FALSE(s["boundary"]["kept"].get<bool>()) << "no boundary vertex slid";
+  EXPECT_LE(s["boundary"]["area_relative_change"].get<double>(), 1e-9);
+  EXPECT_EQ(s["after"]["inverted"], 0);
+  EXPECT_GE(s["after"]["angle_min_deg"].get<double>(), s["before"]["angle_min_deg"].get<double>());
+  const RunResult thesis =
+      runVdt("optimize --in " + in + " --out " + path("t") + " --scheme thesis --boundary slide --quiet");
+  EXPECT_EQ(thesis.code, 2) << thesis.out;
+  EXPECT_NE(thesis.out.find("--boundary slide needs the fast scheme"), std::string::npos) << thesis.out;
+}
+
 TEST_F(Domains, PlanarRegionsKeepTheEdgesBetweenThem) {
   // Two unit squares sharing the edge x = 1, one physical surface each: the
   // edges along x = 1 are constraints, counted among the facets kept.
@@ -197,6 +214,21 @@ TEST_F(Domains, SolidsKeepTheirSurfaceAndCavitiesAndOpenInGmshAndMeshio) {
     EXPECT_EQ(v["meshio"]["negative"], 0) << shape;
     EXPECT_EQ(v["gmsh"]["negative"], 0) << shape;
   }
+}
+
+TEST_F(Domains, BoundarySlideMovesTheBoxFacesVerticesAndKeepsTheVolume) {
+  // The box's six faces are flat: their vertices slide within them (and
+  // along the box's edges); the spherical cavity's vertices stay.
+  const std::string in = gmshDomain("box-cavity", ".mesh", 0.25);
+  const nlohmann::json s = optimize(in, "slide3", "--boundary slide --iters 30");
+  ASSERT_TRUE(s.contains("boundary")) << s.dump();
+  EXPECT_GT(s["boundary"]["sliding_vertices"].get<int>(), 50);
+  EXPECT_FALSE(s["boundary"]["kept"].get<bool>()) << "no boundary vertex slid";
+  EXPECT_LE(s["boundary"]["volume_relative_change"].get<double>(), 1e-9);
+  EXPECT_EQ(s["after"]["inverted"], 0);
+  EXPECT_GE(s["after"]["dihedral_min_deg"].get<double>(),
+            s["before"]["dihedral_min_deg"].get<double>() - 1e-9);
+  EXPECT_GT(s["after"]["energy"].get<double>(), s["before"]["energy"].get<double>());
 }
 
 TEST_F(Domains, PolishRaisesTheWorstTetOfAGmshSolidAndKeepsItsSurface) {

@@ -183,8 +183,8 @@ int runCommand(int argc, char** argv) {
       "dihedral angles; the mesh is then no longer Delaunay (said on stderr and in stats.json)");
   optimize->add_flag("--best", opt.best,
                      "The best worst element vdt makes from these vertices today: 2D --restarts 3 --polish, "
-                     "3D --escape --polish (restarts raise a 3D mesh's energy but not its worst tet; see the "
-                     "README)");
+                     "3D --escape --polish, both --boundary slide with the fast scheme (restarts raise a 3D "
+                     "mesh's energy but not its worst tet; see the README)");
   optimize->add_option("--iters", opt.iters, "Maximum number of iterations per run")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
@@ -252,18 +252,22 @@ int runCommand(int argc, char** argv) {
       opt.msh = msh.options();
       if (opt.best) {
         // What measured best for the worst element (README, restarts and
-        // sliver escape, polish): restarts in 2D, the escape in 3D, the polish in both.
+        // sliver escape, polish): restarts in 2D, the escape in 3D, the polish
+        // and the boundary slide in both.
         const bool threeD = sceneDimension(scene) == 3;
         if (threeD)
           opt.escape = true;
         else
           opt.restarts = std::max(opt.restarts, 3);
         opt.polish = true;
+        const bool slide = opt.scheme == "fast" && opt.energy == "hyperbolic";
+        if (slide)
+          opt.boundary = "slide";
         if (!opt.quiet)
           std::cerr << "note: --best: "
                     << (threeD ? "--escape --polish"
                                : "--restarts " + std::to_string(opt.restarts) + " --polish")
-                    << " (boundary sliding is not built yet)\n";
+                    << (slide ? " --boundary slide" : "") << "\n";
       }
       return runOptimize2(scene, opt, out);
     }

@@ -20,9 +20,8 @@ namespace vdt {
 namespace {
 
 void checkOptions(const OptimizeOptions& o) {
-  if (o.boundary != "fixed")
-    throw NotImplementedError("--boundary " + o.boundary +
-                              " is not available yet; boundary vertices stay fixed");
+  if (o.boundary == "slide" && (o.scheme != "fast" || o.energy != "hyperbolic"))
+    throw InputError("--boundary slide needs the fast scheme and the hyperbolic energy");
   if (o.iters < 0)
     throw InputError("--iters must be >= 0");
   if (!(o.tol >= 0.0))
@@ -97,6 +96,9 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
                    polish.belowTargetBefore, polish.belowTargetAfter, polish.moves, polish.flips,
                    polish.rounds, polish.seconds);
   }
+  if (opts.boundary == "slide" && !opts.quiet)
+    std::fprintf(stderr, "boundary slide: %zu boundary vertices slide along straight sides\n",
+                 optimizer.slidingVertices());
   const Quality2 after = evaluate2(*finalMesh);
   const BoundaryShape boundaryAfter = boundaryShape(*finalMesh);
 
@@ -116,6 +118,7 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   measureInInputUnits(stats["boundary"], "area_before", 2, k);
   measureInInputUnits(stats["boundary"], "area_after", 2, k);
   stats["domain"] = s.domain;
+  stats["boundary"]["sliding_vertices"] = optimizer.slidingVertices();
   stats["restarts"] = toJson(run.restarts);
   if (opts.polish)
     stats["polish"] = {{"delaunay_kept", after.delaunay},

@@ -108,6 +108,9 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
           escape.movableSliversAfter, escape.movesAccepted, escape.movesTried, escape.energyBefore,
           escape.energyAfter, escape.seconds);
   }
+  if (opts.boundary == "slide" && !opts.quiet)
+    std::fprintf(stderr, "boundary slide: %zu boundary vertices slide within flat facets and along creases\n",
+                 optimizer.slidingVertices());
   // --polish: on a copy (the optimiser's mesh stays the Delaunay one it made).
   const TetComplex* finalMesh = &optimizer.mesh();
   TetComplex polished;
@@ -162,6 +165,7 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
   measureInInputUnits(stats["boundary"], "volume_before", 3, k);
   measureInInputUnits(stats["boundary"], "volume_after", 3, k);
   stats["domain"] = s.domain;
+  stats["boundary"]["sliding_vertices"] = optimizer.slidingVertices();
   if (opts.polish)
     stats["polish"] = {{"delaunay_kept", after.delaunay},
                        {"target_deg", PolishOptions3{}.targetDeg},

@@ -33,6 +33,7 @@ template <class Options> Options optimizerOptions(const OptimizeOptions& opts) {
   o.step = opts.step;
   o.stepSchedule = opts.stepSchedule;
   o.keepWorst = !opts.allowWorse;
+  o.slideBoundary = opts.boundary == "slide";
   o.tol = opts.tol;
   o.threads = opts.threads;
   return o;

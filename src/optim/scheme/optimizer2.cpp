@@ -4,6 +4,7 @@
 
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
+#include "core/tri/constraints2.h"
 #include "core/tri/flips2.h"
 #include "optim/energy/triangle_energy.h"
 
@@ -17,11 +18,54 @@
 #include <tbb/parallel_for.h>
 
 namespace vdt {
+namespace {
+
+// --boundary slide in 2D: a boundary vertex slides along its side when its
+// two boundary neighbours are exactly collinear with it, on either side of
+// it, and no constrained edge but its boundary edges meets it (a region
+// interface stays where it ends). Corners (and every vertex of a curved
+// boundary's polygon) stay.
+void findSliders2(const Mesh2& mesh, BoundarySlide<glm::dvec2>& slide) {
+  for (auto v : mesh.vertices()) {
+    if (!mesh.is_boundary(v))
+      continue;
+    int outgoing = 0;
+    Mesh2::HalfedgeHandle out;
+    bool interface = false;
+    for (auto h : mesh.voh_range(v)) {
+      if (mesh.is_boundary(h)) {
+        ++outgoing;
+        out = h;
+      }
+      const auto e = mesh.edge_handle(h);
+      if (isConstrained(mesh, e) && !mesh.is_boundary(e))
+        interface = true;
+    }
+    if (outgoing != 1 || interface)
+      continue; // a vertex where two boundary loops touch, or an interface's end
+    const glm::dvec2 p = pos2(mesh, v);
+    const glm::dvec2 next = pos2(mesh, mesh.to_vertex_handle(out));
+    const glm::dvec2 prev = pos2(mesh, mesh.from_vertex_handle(mesh.prev_halfedge_handle(out)));
+    if (predicates::orient2d(prev, p, next) != 0 || glm::dot(prev - p, next - p) >= 0.0)
+      continue;
+    SlideDirections<glm::dvec2> d;
+    d.count = 1;
+    d.basis[0] = glm::normalize(next - prev);
+    slide.add(static_cast<std::uint32_t>(v.idx()), d, mesh.n_vertices());
+  }
+}
+
+} // namespace
+
 Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options) : OptimizerBase(std::move(mesh), options) {
   soup_ = TriangleSoup::fromMesh(mesh_);
   for (std::uint32_t v = 0; v < soup_.numVertices(); ++v)
     if (!soup_.fixed[v])
       interior_.push_back(v);
+  if (options_.slideBoundary && options_.scheme == Scheme::Fast && options_.energy == Energy::Hyperbolic) {
+    findSliders2(mesh_, slide_);
+    interior_.insert(interior_.end(), slide_.vertices().begin(), slide_.vertices().end());
+  }
   arena_->execute([&] {
     energy_ = MeshEnergy2::energy(soup_, soup_.pos, ws_);
     floor_ = QualityFloor2::of(soup_, soup_.pos);
@@ -71,7 +115,9 @@ void Optimizer2::writeBack() {
 struct Optimizer2::FastHooks {
   Optimizer2& o;
   double energyGradient(std::vector<glm::dvec2>& grad) {
-    return MeshEnergy2::energyGradient(o.soup_, o.soup_.pos, o.ws_, grad);
+    const double e = MeshEnergy2::energyGradient(o.soup_, o.soup_.pos, o.ws_, grad);
+    o.slide_.projectAll(grad); // sliding vertices: the tangential part
+    return e;
   }
   double energy(const std::vector<glm::dvec2>& q) { return MeshEnergy2::energy(o.soup_, q, o.ws_); }
   bool positive(const std::vector<glm::dvec2>& q) { return MeshEnergy2::allPositive(o.soup_, q, o.cancel_); }

@@ -19,12 +19,131 @@
 #include <utility>
 
 namespace vdt {
+namespace {
+
+// The unit vector along d when d lies on a coordinate axis (exactly), so
+// that projections onto it are exact; plain normalisation otherwise.
+glm::dvec3 unitDirection(const glm::dvec3& d) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (d[(axis + 1) % 3] == 0.0 && d[(axis + 2) % 3] == 0.0) {
+      glm::dvec3 e(0.0);
+      e[axis] = d[axis] > 0.0 ? 1.0 : -1.0;
+      return e;
+    }
+  return glm::normalize(d);
+}
+
+// --boundary slide in 3D: a boundary vertex whose boundary faces lie in one
+// plane slides within it; one whose faces lie in exactly two planes, on a
+// crease between two flat facets, slides along the crease when its two
+// neighbours on it are collinear with it on either side. Coplanarity and
+// collinearity are exact (orient3d, and a zero cross product). Vertices on
+// a region interface, where three or more planes meet, and those of curved
+// surfaces (every face its own plane) stay.
+void findSliders3(const TetComplex& mesh, BoundarySlide<glm::dvec3>& slide) {
+  std::vector<TetId> star;
+  struct Plane {
+    std::array<VertexId, 3> face;
+    std::vector<VertexId> vertices; // of its faces at v, v excluded
+  };
+  std::vector<Plane> planes;
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+    if (!mesh.isFixed(v) || mesh.vertexTet(v) == kNoTet)
+      continue;
+    mesh.incidentTets(v, star);
+    planes.clear();
+    bool ok = true, boundary = false;
+    for (TetId t : star) {
+      if (!mesh.isGhost(t)) {
+        for (int i = 0; i < 4; ++i) // the faces through v of an interface stay
+          if (mesh.tetVertices(t)[i] != v && mesh.isFinite(mesh.tetNeighbors(t)[i]) && mesh.isInterface(t, i))
+            ok = false;
+        continue;
+      }
+      boundary = true;
+      std::array<VertexId, 3> f{};
+      int k = 0;
+      for (VertexId w : mesh.tetVertices(t))
+        if (w != kInfinite)
+          f[std::size_t(k++)] = w;
+      const auto& P = mesh.points();
+      Plane* home = nullptr;
+      for (Plane& pl : planes) {
+        bool coplanar = true;
+        for (VertexId w : f)
+          coplanar = coplanar && predicates::orient3d(P[pl.face[0]], P[pl.face[1]], P[pl.face[2]], P[w]) == 0;
+        if (coplanar) {
+          home = &pl;
+          break;
+        }
+      }
+      if (!home) {
+        planes.push_back({f, {}});
+        home = &planes.back();
+      }
+      for (VertexId w : f)
+        if (w != v)
+          home->vertices.push_back(w);
+    }
+    if (!ok || !boundary || planes.size() > 2)
+      continue;
+    const glm::dvec3 p = mesh.point(v);
+    SlideDirections<glm::dvec3> d;
+    if (planes.size() == 1) {
+      const auto& f = planes[0].face;
+      const glm::dvec3 n =
+          glm::cross(mesh.point(f[1]) - mesh.point(f[0]), mesh.point(f[2]) - mesh.point(f[0]));
+      d.count = 2;
+      if ((n.x == 0.0) + (n.y == 0.0) + (n.z == 0.0) == 2) {
+        // A facet on a coordinate plane: the other two axes, exactly.
+        int k = 0;
+        for (int axis = 0; axis < 3; ++axis)
+          if (n[axis] == 0.0) {
+            glm::dvec3 e(0.0);
+            e[axis] = 1.0;
+            d.basis[std::size_t(k++)] = e;
+          }
+      } else {
+        const glm::dvec3 e1 = glm::normalize(mesh.point(f[1]) - mesh.point(f[0]));
+        d.basis = {e1, glm::normalize(glm::cross(glm::normalize(n), e1))};
+      }
+    } else {
+      // The crease: the neighbours in both planes.
+      std::vector<VertexId> shared;
+      for (VertexId w : planes[0].vertices)
+        if (std::find(planes[1].vertices.begin(), planes[1].vertices.end(), w) != planes[1].vertices.end() &&
+            std::find(shared.begin(), shared.end(), w) == shared.end())
+          shared.push_back(w);
+      if (shared.size() != 2)
+        continue;
+      const glm::dvec3 a = mesh.point(shared[0]), b = mesh.point(shared[1]);
+      // Exactly collinear: zero orientation in each coordinate plane.
+      bool collinear = true;
+      for (int axis = 0; axis < 3; ++axis) {
+        const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+        collinear = collinear && predicates::orient2d({a[i], a[j]}, {p[i], p[j]}, {b[i], b[j]}) == 0;
+      }
+      if (!collinear || glm::dot(a - p, b - p) >= 0.0)
+        continue;
+      d.count = 1;
+      d.basis[0] = unitDirection(b - a);
+    }
+    slide.add(v, d, mesh.vertexCount());
+  }
+}
+
+} // namespace
+
 Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options) : OptimizerBase(std::move(mesh), options) {
   soup_ = TetSoup::fromComplex(mesh_);
   pos_ = mesh_.points();
   for (VertexId v = 0; v < mesh_.vertexCount(); ++v)
     if (!mesh_.isFixed(v) && mesh_.vertexTet(v) != kNoTet)
       interior_.push_back(v);
+  if (options_.slideBoundary && options_.scheme == Scheme::Fast && options_.energy == Energy::Hyperbolic) {
+    findSliders3(mesh_, slide_);
+    interior_.insert(interior_.end(), slide_.vertices().begin(), slide_.vertices().end());
+  }
   arena_->execute([&] {
     energy_ = MeshEnergy3::energy(soup_, pos_, ws_);
     floor_ = QualityFloor3::of(soup_, pos_);
@@ -117,7 +236,9 @@ void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec, 
 struct Optimizer3::FastHooks {
   Optimizer3& o;
   double energyGradient(std::vector<glm::dvec3>& grad) {
-    return MeshEnergy3::energyGradient(o.soup_, o.pos_, o.ws_, grad);
+    const double e = MeshEnergy3::energyGradient(o.soup_, o.pos_, o.ws_, grad);
+    o.slide_.projectAll(grad); // sliding vertices: the part within their facet or crease
+    return e;
   }
   double energy(const std::vector<glm::dvec3>& q) { return MeshEnergy3::energy(o.soup_, q, o.ws_); }
   bool keepWorst() const { return o.options_.keepWorst && o.options_.energy == Energy::Hyperbolic; }

@@ -26,6 +26,7 @@
 #include "core/base/errors.h"
 #include "optim/energy/mesh_energy.h"
 #include "optim/energy/relaxation.h"
+#include "optim/scheme/boundary_slide.h"
 #include "optim/scheme/fast_ascent.h"
 #include "optim/scheme/iteration_record.h"
 #include "optim/scheme/scheme.h"
@@ -152,6 +153,9 @@ public:
   // line-search trials, before the repair, between thesis vertices). The
   // optimiser's state is then partial (moved but not yet repaired, say), so
   // cancel only when that state will be discarded, as the worker does.
+  // --boundary slide: how many boundary vertices slide (boundary_slide.h).
+  std::size_t slidingVertices() const { return slide_.size(); }
+
   void setCancelFlag(const std::atomic<bool>* cancel) {
     cancel_ = cancel;
     ws_.cancel = cancel;
@@ -172,6 +176,7 @@ protected:
   EnergyWorkspace<Vec> ws_;
   std::unique_ptr<tbb::task_arena> arena_;
   std::vector<std::uint32_t> interior_; // the vertices that move, in sweep order
+  BoundarySlide<Vec> slide_;            // --boundary slide: those of interior_ on the boundary
   double energy_ = 0.0;
   int iteration_ = 0;
   bool converged_ = false;

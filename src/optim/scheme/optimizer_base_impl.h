@@ -212,7 +212,7 @@ void OptimizerBase<Derived, Mesh, Vec, Options, Record>::perturb(double fraction
     RestartRandom random(seed);
     std::vector<Vec> target(interior_.size());
     for (std::size_t i = 0; i < interior_.size(); ++i)
-      target[i] = pos[interior_[i]] + (fraction * h[i]) * random.inBall<Vec>();
+      target[i] = pos[interior_[i]] + slide_.project(interior_[i], (fraction * h[i]) * random.inBall<Vec>());
     const std::vector<Vec> start = pos;
     derived().dampedMove(target);
     // A vertex taken back can make another element worse or flat (its other

@@ -40,6 +40,10 @@ struct OptimizerOptions {
   // the worst element worse than the input's). Off, the ascent is the pure
   // method, which may buy energy with one flat element.
   bool keepWorst = true;
+  // Fast scheme, hyperbolic energy: boundary vertices where the boundary is
+  // straight (2D) or flat (3D) slide along it (boundary_slide.h). Ignored by
+  // the other schemes and energies.
+  bool slideBoundary = false;
   bool operator==(const OptimizerOptions&) const = default;
 };
 
