@@ -107,6 +107,44 @@ void writeAtomically(const std::string& target, const std::function<bool(const s
   }
 }
 
+void writeAtomicallyTogether(const std::vector<AtomicOutput>& outputs) {
+  std::vector<std::string> tmps;
+  std::vector<std::unique_ptr<TemporaryPath>> registered;
+  auto removeAll = [&] {
+    std::error_code ignored;
+    for (const std::string& tmp : tmps)
+      fs::remove(tmp, ignored);
+  };
+  try {
+    for (const AtomicOutput& o : outputs) {
+      tmps.push_back(createTemporary(o.target));
+      registered.push_back(std::make_unique<TemporaryPath>(tmps.back()));
+      if (!o.write(tmps.back()))
+        fail(o.target, "the writer reported a failure");
+      flushToDisk(o.target, tmps.back());
+      copyPermissions(o.target, tmps.back());
+    }
+  } catch (...) {
+    removeAll();
+    throw;
+  }
+  const DeferSignals wait; // all old files or all new ones
+  std::string replaced;
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    std::error_code ec;
+    fs::rename(tmps[k], outputs[k].target, ec);
+    if (ec) {
+      removeAll();
+      if (replaced.empty())
+        fail(outputs[k].target, ec.message());
+      throw InputError("cannot write " + outputs[k].target + ": " + ec.message() + "; " + replaced +
+                       (k > 1 ? " were" : " was") + " already replaced, so " + (k > 1 ? "they" : "it") +
+                       " no longer match" + (k > 1 ? "" : "es") + " the old " + outputs[k].target);
+    }
+    replaced += (replaced.empty() ? "" : ", ") + outputs[k].target;
+  }
+}
+
 void writeTextAtomically(const std::string& target, const std::string& content) {
   writeAtomically(target, [&](const std::string& tmp) {
     // stdio rather than ofstream: every failing call leaves errno, so a full

@@ -25,6 +25,18 @@ std::string temporarySibling(const std::string& target);
 // "cannot write TARGET: REASON".
 void writeAtomically(const std::string& target, const std::function<bool(const std::string&)>& write);
 
+// Files that belong together (TetGen's .node and .ele): every temporary is
+// written and flushed first, then all are renamed, in order, while signals
+// wait (signal_cleanup.h), so an interrupt leaves all old files or all new
+// ones. A failure before the renames leaves every target as it was; a rename
+// failing after others succeeded (rare: the same directory, files already
+// flushed) throws an InputError that names the targets already replaced.
+struct AtomicOutput {
+  std::string target;
+  std::function<bool(const std::string& tmp)> write;
+};
+void writeAtomicallyTogether(const std::vector<AtomicOutput>& outputs);
+
 // The whole content at once, bytes as given (binary-safe). Short writes and a
 // failing close (full disk, file size limit) throw InputError with the reason.
 void writeTextAtomically(const std::string& target, const std::string& content);

@@ -316,24 +316,17 @@ void writeTetgen(const std::string& path, const TetMesh& mesh) {
     ele += '\n';
   }
 
-  // Two phases: the .ele temporary is filled, then the .node file is written
-  // and renamed in full, then the .ele temporary is flushed and renamed. Any
-  // failure before the .node rename leaves both files as they were; only the
-  // .ele's own flush and rename can fail after it, and then the error says so.
-  bool nodeReplaced = false;
-  try {
-    writeAtomically(path, [&](const std::string& tmp) {
-      writeBytes(path, tmp, ele);
-      writeTextAtomically(nodePath, node);
-      nodeReplaced = true;
-      return true;
-    });
-  } catch (const InputError& e) {
-    if (!nodeReplaced)
-      throw;
-    throw InputError(std::string(e.what()) + "; " + nodePath +
-                     " was already replaced, so it no longer matches the old " + path);
-  }
+  // Both temporaries written and flushed, then renamed while signals wait:
+  // the pair is always both old or both new (atomic_file.h).
+  writeAtomicallyTogether({{nodePath,
+                            [&](const std::string& tmp) {
+                              writeBytes(nodePath, tmp, node);
+                              return true;
+                            }},
+                           {path, [&](const std::string& tmp) {
+                              writeBytes(path, tmp, ele);
+                              return true;
+                            }}});
 }
 
 } // namespace vdt::mesh_io3_detail
