@@ -10,7 +10,8 @@
 //   --dump FILE   write the energies and gradients (mesh order) to FILE
 //   --dim 2|3     only that dimension (the check then compares only it)
 //   --check FILE  compare them with FILE (written by --dump, e.g. by an older build): prints the largest
-//                 relative differences and exits 1 when one exceeds 1e-12
+//                 relative differences and exits 1 when one exceeds 1e-12 (per element relative to
+//                 max(|E|, 1e-3): the kernels' accuracy is absolute, ~1e-15)
 #include "core/points/scenes.h"
 #include "core/points/spatial_sort.h"
 #include "core/tet/delaunay3.h"
@@ -230,10 +231,18 @@ template <class V>
 void compare(const char* what, double eNew, double eOld, const std::vector<double>& elemNew,
              const std::vector<double>& elemOld, const std::vector<V>& gNew, const std::vector<V>& gOld,
              double& worst) {
-  double elemRel = 0.0, gRel = 0.0, gAbs = 0.0, gMax = 0.0;
-  for (std::size_t i = 0; i < elemOld.size(); ++i)
-    if (elemOld[i] != 0.0 || elemNew[i] != 0.0)
-      elemRel = std::max(elemRel, std::abs(elemNew[i] - elemOld[i]) / std::abs(elemOld[i]));
+  double elemRel = 0.0, elemAbs = 0.0, elemTol = 0.0, gRel = 0.0, gAbs = 0.0, gMax = 0.0, atE = 0.0;
+  for (std::size_t i = 0; i < elemOld.size(); ++i) {
+    const double d = std::abs(elemNew[i] - elemOld[i]);
+    elemAbs = std::max(elemAbs, d);
+    // The kernels are accurate to ~1e-15 absolute (tet_energy.h): a sliver's energy of 1e-5 changes by
+    // more than 1e-12 relative when only the rounding does.
+    elemTol = std::max(elemTol, d / std::max(std::abs(elemOld[i]), 1e-3));
+    if (d > 0.0 && d / std::abs(elemOld[i]) > elemRel) {
+      elemRel = d / std::abs(elemOld[i]);
+      atE = elemOld[i];
+    }
+  }
   for (const V& g : gOld)
     gMax = std::max(gMax, glm::length(g));
   for (std::size_t v = 0; v < gOld.size(); ++v) {
@@ -243,10 +252,10 @@ void compare(const char* what, double eNew, double eOld, const std::vector<doubl
       gRel = std::max(gRel, d / l);
   }
   const double eRel = std::abs(eNew - eOld) / std::abs(eOld);
-  std::printf("check %s: total energy rel %.2e, per element max rel %.2e, gradient per vertex max rel %.2e,"
-              " max |dg|/max|g| %.2e\n",
-              what, eRel, elemRel, gRel, gAbs);
-  worst = std::max({worst, eRel, elemRel, gRel, gAbs});
+  std::printf("check %s: total energy rel %.2e; per element max abs %.2e, max rel %.2e (at E = %.2e), max"
+              " |dE|/max(|E|, 1e-3) %.2e; gradient per vertex max rel %.2e, max |dg|/max|g| %.2e\n",
+              what, eRel, elemAbs, elemRel, atE, elemTol, gRel, gAbs);
+  worst = std::max({worst, eRel, elemTol, gRel, gAbs});
 }
 
 } // namespace

@@ -191,25 +191,58 @@ Tet setup(const Vec& q0, const Vec& q1, const Vec& q2, const Vec& q3) {
   return t;
 }
 
+// atan2(im, re) for the argument of the angle product below, which lies in [−3E_reg/π, 0] ⊂ (−0.257, 0]:
+// there re > 0 and |im/re| ≤ tan(0.257) < 0.2626, where atan's Taylor series, 14 terms (the tail is below
+// 2e-17 relative for |x| ≤ 0.28125), is accurate to an ulp or two and costs a third of libm's atan2 (which
+// handles every quadrant and is no more than correctly rounded). Anything else (a flat tet's rounding
+// noise, NaN) goes to std::atan2.
+constexpr double kAtanCoef[14] = {1.0,       -1.0 / 3, 1.0 / 5,   -1.0 / 7, 1.0 / 9,   -1.0 / 11, 1.0 / 13,
+                                  -1.0 / 15, 1.0 / 17, -1.0 / 19, 1.0 / 21, -1.0 / 23, 1.0 / 25,  -1.0 / 27};
+inline double productArgument(double im, double re) {
+  if (re > 0.0 && std::abs(im) <= 0.28125 * re) {
+    const double x = im / re;
+    const double y = x * x, y2 = y * y, y4 = y2 * y2;
+    const double* c = kAtanCoef;
+    // x·(1 + y·q(y)), q(y) = Σ_{n=1..13} c_n y^(n−1), by Estrin (a chain of ~5 steps instead of 13).
+    const double q01 = c[1] + c[2] * y, q23 = c[3] + c[4] * y, q45 = c[5] + c[6] * y, q67 = c[7] + c[8] * y;
+    const double q89 = c[9] + c[10] * y, q1011 = c[11] + c[12] * y;
+    const double q03 = q01 + y2 * q23, q47 = q45 + y2 * q67, q811 = q89 + y2 * q1011;
+    const double q = (q03 + y4 * q47) + (y4 * y4) * (q811 + y4 * c[13]);
+    return x + (x * y) * q;
+  }
+  return std::atan2(im, re);
+}
+
+struct Complex {
+  double re, im;
+};
+// a·b, rescaled (exactly, by 2^500) when |a·b| is below 2^-500: on a needle of relative thickness ε the
+// product of the ten factors is ~ε^28 and would underflow. A rescaled or unrescaled product is then
+// above ~2^-501 in modulus, so multiplying two of them gives nothing subnormal. The scaled edge vectors
+// are O(1) (at most 2√3 long), so a factor is below ~1e4 in modulus and the product of all ten cannot
+// overflow; the branch is almost never taken.
+inline Complex mul(const Complex& a, const Complex& b) {
+  Complex r{a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
+  if (std::abs(r.re) + std::abs(r.im) < 0x1p-500) {
+    r.re *= 0x1p500;
+    r.im *= 0x1p500;
+  }
+  return r;
+}
+
 // E = (π/3)·(4π − Σ angles) (SPEC §1.3). Since 0 ≤ E ≤ E_reg, the sum lies in [4π − 3E_reg/π, 4π], so it
 // is fixed by its value modulo 2π, which is the argument of Π_k (C_k + i·S_k): one atan2 instead of ten.
 // Each complex product is accurate to a few ulps in norm, so the argument is accurate to ~1e-15 absolute,
 // like a sum of ten atan2.
 double energyOf(const Tet& t) {
-  double re = t.C[0], im = t.S[0];
-  for (int k = 1; k < 10; ++k) {
-    const double r = re * t.C[k] - im * t.S[k];
-    im = re * t.S[k] + im * t.C[k];
-    re = r;
-    // |Π| ~ ε^28 on a needle of relative thickness ε: rescale (exactly) before it underflows. The scaled
-    // edge vectors are O(1), so the product can only shrink, and this branch is almost never taken.
-    if (std::abs(re) + std::abs(im) < 0x1p-500) {
-      re *= 0x1p500;
-      im *= 0x1p500;
-    }
-  }
+  Complex z[10];
+  for (int k = 0; k < 10; ++k)
+    z[k] = {t.C[k], t.S[k]};
+  // A balanced tree of products (4 dependent multiplications instead of 9 in a chain).
+  const Complex p =
+      mul(mul(mul(z[0], z[1]), mul(z[2], z[3])), mul(mul(mul(z[4], z[5]), mul(z[6], z[7])), mul(z[8], z[9])));
   // A flat tet's angles sum to 4π up to rounding; E ≥ 0 holds exactly.
-  return std::max(0.0, -kAngleWeight * std::atan2(im, re));
+  return std::max(0.0, -kAngleWeight * productArgument(p.im, p.re));
 }
 
 } // namespace
