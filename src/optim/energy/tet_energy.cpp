@@ -234,7 +234,7 @@ inline Complex mul(const Complex& a, const Complex& b) {
 // is fixed by its value modulo 2π, which is the argument of Π_k (C_k + i·S_k): one atan2 instead of ten.
 // Each complex product is accurate to a few ulps in norm, so the argument is accurate to ~1e-15 absolute,
 // like a sum of ten atan2.
-double energyOf(const Tet& t) {
+[[gnu::always_inline]] inline double energyOf(const Tet& t) {
   Complex z[10];
   for (int k = 0; k < 10; ++k)
     z[k] = {t.C[k], t.S[k]};
