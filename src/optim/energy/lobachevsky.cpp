@@ -17,51 +17,41 @@ constexpr double kInvPi = 0.318309886183790671537767526745028724;
 // Beyond this the Cody–Waite products are no longer exact; the slow path below is then used.
 constexpr double kCodyWaiteMax = 0x1p19 * 3.0;
 
-// c_n = 2^(2n−1)·|B_2n| / (n·(2n)!·(2n+1)), n = 1..25 (SPEC §1.1), from mpmath at 40 digits.
-// At |θ| = π/2 the terms decay by ~4.3 per n; the 25th term is 1.1e-18 and the tail beyond it 3e-19,
-// so the truncation error is far below one ulp of Λ. The padding zeros complete the last group of four.
-constexpr double kC[28] = {5.55555555555555555556e-2,
-                           1.11111111111111111111e-3,
-                           5.0390526581002771479e-5,
-                           2.93944738389182833627e-6,
-                           1.94343628687063030497e-7,
-                           1.38743864154256231315e-8,
-                           1.04409275485113227618e-9,
-                           8.16713558455135260149e-11,
-                           6.58124167158157685796e-12,
-                           5.42979790585528163473e-13,
-                           4.56648865592937235109e-14,
-                           3.90195113663748065987e-15,
-                           3.37906230772559177992e-16,
-                           2.95990336617089977575e-17,
-                           2.61848968055735147646e-18,
-                           2.33652348912614343806e-19,
-                           2.10081283791771504033e-20,
-                           1.90164897578125738102e-21,
-                           1.73175571544037021668e-22,
-                           1.58559124756934595052e-23,
-                           1.45887336900076419389e-24,
-                           1.34824993139262371387e-25,
-                           1.25106582891259527772e-26,
-                           1.16519547379674802076e-27,
-                           1.08892051659468371926e-28,
+// Σ_{n≥1} c_n x^(n−1), c_n = 2^(2n−1)·|B_2n| / (n·(2n)!·(2n+1)) (SPEC §1.1), for 0 ≤ x = θ² ≤ (π/2)²:
+// the SPEC's Taylor series needs ~25 terms there; this is its near-minimax polynomial of degree 12 on
+// [0, 2.5] (mpmath's chebyfit at 50 digits, of the series summed to 80 terms), whose error, 8e-19, is far
+// below one ulp of Λ (θ·x·error < 4e-18). The coefficients are close to the c_n for small n. The padding
+// zeros complete the last group of four.
+constexpr double kC[16] = {5.55555555555555561986e-2,
+                           1.11111111111102422968e-3,
+                           5.03905265829424157253e-5,
+                           2.93944736692833694088e-6,
+                           1.94343705508437180767e-7,
+                           1.38741802120849493742e-8,
+                           1.04444620873949052489e-9,
+                           8.12681562614864096252e-11,
+                           6.89301074342756299759e-12,
+                           3.79908991341638379949e-13,
+                           1.01830599805457720084e-13,
+                           -7.98134216629256618192e-15,
+                           1.6277891200022914343e-15,
                            0.0,
                            0.0,
                            0.0};
 
-// Σ c_{n+1} x^n. Plain Horner would be a chain of 24 dependent multiply-adds (the latency, not the
-// arithmetic, dominates a call); groups of four in x, then Horner in x⁴, cut the chain to ~8 steps.
-// All coefficients and x are positive, so no evaluation order loses accuracy.
+// Plain Horner would be a chain of 12 dependent multiply-adds (the latency, not the arithmetic,
+// dominates a call); groups of four in x, then Horner in x⁴, cut the chain to ~5 steps. All terms but
+// one are positive, and that one is below 2e-10 of the sum, so no evaluation order loses accuracy.
 inline double seriesSum(double x) {
   const double x2 = x * x;
   const double x4 = x2 * x2;
-  double g[7];
-  for (int j = 0; j < 7; ++j) {
+  double g[4];
+  for (int j = 0; j < 4; ++j) {
     const double* c = kC + 4 * j;
     g[j] = (c[0] + c[1] * x) + x2 * (c[2] + c[3] * x);
   }
-  double s = g[6];
-  for (int j = 5; j >= 0; --j)
+  double s = g[3];
+  for (int j = 2; j >= 0; --j)
     s = g[j] + x4 * s;
   return s;
 }
