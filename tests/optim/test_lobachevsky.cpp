@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -156,6 +157,39 @@ TEST(Lobachevsky, MaximumAtPiOverSix) {
   for (int i = 0; i <= 10000; ++i) {
     const double t = -kPi + 2 * kPi * i / 10000.0;
     EXPECT_LE(vdt::lobachevsky(t), top + 1e-16) << t;
+  }
+}
+
+// Densely over (0, π/2], against the SPEC's Taylor series (25 terms, coefficients from mpmath) summed in
+// long double: the library evaluates the series as a degree-12 near-minimax polynomial, and this pins
+// that fit down between the reference points above (max error of the double evaluation ~3e-16).
+TEST(Lobachevsky, DenseAgainstTaylorSeriesInLongDouble) {
+  constexpr long double c[25] = {
+      5.55555555555555555556e-2L,  1.11111111111111111111e-3L,  5.0390526581002771479e-5L,
+      2.93944738389182833627e-6L,  1.94343628687063030497e-7L,  1.38743864154256231315e-8L,
+      1.04409275485113227618e-9L,  8.16713558455135260149e-11L, 6.58124167158157685796e-12L,
+      5.42979790585528163473e-13L, 4.56648865592937235109e-14L, 3.90195113663748065987e-15L,
+      3.37906230772559177992e-16L, 2.95990336617089977575e-17L, 2.61848968055735147646e-18L,
+      2.33652348912614343806e-19L, 2.10081283791771504033e-20L, 1.90164897578125738102e-21L,
+      1.73175571544037021668e-22L, 1.58559124756934595052e-23L, 1.45887336900076419389e-24L,
+      1.34824993139262371387e-25L, 1.25106582891259527772e-26L, 1.16519547379674802076e-27L,
+      1.08892051659468371926e-28L};
+  const auto reference = [&](long double a) {
+    const long double x = a * a;
+    long double s = 0.0L;
+    for (int n = 24; n >= 0; --n)
+      s = c[n] + x * s;
+    return a * ((1.0L - std::log(2.0L * a)) + x * s);
+  };
+  double worst = 0.0;
+  for (int i = 1; i <= 200000; ++i) {
+    const double theta = (kPi / 2) * i / 200000.0;
+    worst = std::max(worst, static_cast<double>(std::abs(vdt::lobachevsky(theta) - reference(theta))));
+  }
+  EXPECT_LT(worst, 4e-16);
+  for (double theta = 1e-12; theta < 0.1; theta *= 1.01) { // relative accuracy near 0
+    const double r = static_cast<double>(reference(theta));
+    EXPECT_NEAR(vdt::lobachevsky(theta), r, 4e-16 * r) << "theta = " << theta;
   }
 }
 
