@@ -193,9 +193,9 @@ Tet setup(const Vec& q0, const Vec& q1, const Vec& q2, const Vec& q3) {
 
 // atan2(im, re) for the argument of the angle product below, which lies in [−3E_reg/π, 0] ⊂ (−0.257, 0]:
 // there re > 0 and |im/re| ≤ tan(0.257) < 0.2626, where atan's Taylor series, 14 terms (the tail is below
-// 2e-17 relative for |x| ≤ 0.28125), is accurate to an ulp or two and costs a third of libm's atan2 (which
-// handles every quadrant and is no more than correctly rounded). Anything else (a flat tet's rounding
-// noise, NaN) goes to std::atan2.
+// 2e-17 relative for |x| ≤ 0.28125), is accurate to an ulp or two and cheaper than libm's atan2, which
+// handles every quadrant (tetEnergy 120 -> 108 ns per call). Anything else (a flat tet's rounding noise,
+// NaN) goes to std::atan2.
 constexpr double kAtanCoef[14] = {1.0,       -1.0 / 3, 1.0 / 5,   -1.0 / 7, 1.0 / 9,   -1.0 / 11, 1.0 / 13,
                                   -1.0 / 15, 1.0 / 17, -1.0 / 19, 1.0 / 21, -1.0 / 23, 1.0 / 25,  -1.0 / 27};
 inline double productArgument(double im, double re) {
