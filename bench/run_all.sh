@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Runs every benchmark and comparison (issue 14) and keeps their output:
+#   bench/run_all.sh [--quick] [OUT_DIR]     (default OUT_DIR: bench/results/latest)
+# Needs a Release build in ./build (scripts/setup.sh makes one) and, for the
+# comparisons, the reference tools scripts/setup.sh installs (CGAL, qhull,
+# TetGen, Gmsh, Netgen). Each program prints its figures with their ratio
+# against the reference computed in the same run; nothing here asserts a
+# time. --quick: smaller sizes (a smoke run of a few minutes); the figures in
+# the README come from a full run on an otherwise idle machine.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+quick=0
+if [ "${1:-}" = "--quick" ]; then
+  quick=1
+  shift
+fi
+out="${1:-bench/results/latest}"
+mkdir -p "$out"
+b=build/bench
+ninja -C build > /dev/null
+
+run() { # NAME COMMAND...: the output into OUT/NAME.txt and on the terminal
+  local name="$1"
+  shift
+  echo "== $name: $*"
+  "$@" 2>&1 | tee "$out/$name.txt"
+}
+
+if [ $quick -eq 1 ]; then
+  run delaunay2 $b/bench_delaunay2 100000
+  run delaunay3 $b/bench_delaunay3 100000
+  run energy_floor $b/bench_energy_floor 20000 3
+  run iteration2 $b/bench_iteration2 20000 3
+  run iteration3 $b/bench_iteration3 20000 2
+  run compare_optimisers /usr/bin/python3 bench/compare_optimisers.py --quick
+else
+  run delaunay2 $b/bench_delaunay2 100000 1000000
+  run delaunay3 $b/bench_delaunay3 100000 1000000
+  run predicates $b/bench_predicates
+  run energy $b/bench_energy
+  run energy_floor $b/bench_energy_floor 100000 7
+  run iteration2 $b/bench_iteration2 100000 5
+  run iteration3 $b/bench_iteration3 100000 3
+  run timeline $b/bench_timeline
+  run worker_latency $b/bench_worker_latency
+  run compare_optimisers /usr/bin/python3 bench/compare_optimisers.py
+  run compare_tetgen /usr/bin/python3 bench/compare_tetgen.py
+  run domains /usr/bin/python3 bench/bench_domains.py --sizes 10000
+fi
+echo "outputs in $out"
