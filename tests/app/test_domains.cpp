@@ -87,19 +87,29 @@ TEST_F(Domains, PlanarDomainsKeepTheirBoundaryAndHolesAndEndConstrainedDelaunay)
   }
 }
 
-TEST_F(Domains, BoundarySlideMovesThePlatesStraightSidesAndKeepsItsArea) {
-  // The plate's outer sides are straight: their vertices slide along them;
-  // the holes' polygons are curved (every vertex a corner) and stay.
-  const std::string in = gmshDomain("plate-holes", ".off", 0.1);
-  const nlohmann::json s = optimize(in, "slide", "--boundary slide --iters 40");
+TEST_F(Domains, BoundarySlideKeepsAFlatSidedDomainExactlyAndACurvedOneClosely) {
+  // The L-shape's sides are straight and axis-aligned: its vertices slide
+  // along them and the area does not change at all. The plate's holes are
+  // circles: their vertices slide on the smooth curve through the input's
+  // polygon, so the area changes by far less than the polygon's own error
+  // against the circles (about 2e-3 here).
+  const std::string l = gmshDomain("l-shape", ".off", 0.1);
+  const nlohmann::json a = optimize(l, "slide_l", "--boundary slide --iters 40");
+  ASSERT_TRUE(a.contains("boundary")) << a.dump();
+  EXPECT_GT(a["boundary"]["sliding_vertices"].get<int>(), 20);
+  EXPECT_FALSE(a["boundary"]["kept"].get<bool>()) << "no boundary vertex slid";
+  EXPECT_LE(a["boundary"]["area_relative_change"].get<double>(), 1e-9);
+  EXPECT_GE(a["after"]["angle_min_deg"].get<double>(), a["before"]["angle_min_deg"].get<double>());
+
+  const std::string plate = gmshDomain("plate-holes", ".off", 0.1);
+  const nlohmann::json s = optimize(plate, "slide", "--boundary slide --iters 40");
   ASSERT_TRUE(s.contains("boundary")) << s.dump();
-  EXPECT_GT(s["boundary"]["sliding_vertices"].get<int>(), 10);
-  EXPECT_FALSE(s["boundary"]["kept"].get<bool>()) << "no boundary vertex slid";
-  EXPECT_LE(s["boundary"]["area_relative_change"].get<double>(), 1e-9);
+  EXPECT_GT(s["boundary"]["sliding_vertices"].get<int>(), 40);
+  EXPECT_LE(s["boundary"]["area_relative_change"].get<double>(), 2e-4);
   EXPECT_EQ(s["after"]["inverted"], 0);
   EXPECT_GE(s["after"]["angle_min_deg"].get<double>(), s["before"]["angle_min_deg"].get<double>());
   const RunResult thesis =
-      runVdt("optimize --in " + in + " --out " + path("t") + " --scheme thesis --boundary slide --quiet");
+      runVdt("optimize --in " + plate + " --out " + path("t") + " --scheme thesis --boundary slide --quiet");
   EXPECT_EQ(thesis.code, 2) << thesis.out;
   EXPECT_NE(thesis.out.find("--boundary slide needs the fast scheme"), std::string::npos) << thesis.out;
 }
@@ -216,15 +226,22 @@ TEST_F(Domains, SolidsKeepTheirSurfaceAndCavitiesAndOpenInGmshAndMeshio) {
   }
 }
 
-TEST_F(Domains, BoundarySlideMovesTheBoxFacesVerticesAndKeepsTheVolume) {
-  // The box's six faces are flat: their vertices slide within them (and
-  // along the box's edges); the spherical cavity's vertices stay.
+TEST_F(Domains, BoundarySlideKeepsAFlatFacedSolidExactlyAndACurvedOneClosely) {
+  // The L-bracket's faces are flat: vertices slide within them and along
+  // its edges, and the volume stays to 1e-9. The box's cavity is a sphere:
+  // its vertices slide on the smooth surface through the input's faces.
+  const std::string bracket = gmshDomain("l-bracket", ".mesh", 0.25);
+  const nlohmann::json b = optimize(bracket, "slide_bracket", "--boundary slide --iters 30");
+  ASSERT_TRUE(b.contains("boundary")) << b.dump();
+  EXPECT_GT(b["boundary"]["sliding_vertices"].get<int>(), 30);
+  EXPECT_FALSE(b["boundary"]["kept"].get<bool>()) << "no boundary vertex slid";
+  EXPECT_LE(b["boundary"]["volume_relative_change"].get<double>(), 1e-9);
+
   const std::string in = gmshDomain("box-cavity", ".mesh", 0.25);
   const nlohmann::json s = optimize(in, "slide3", "--boundary slide --iters 30");
   ASSERT_TRUE(s.contains("boundary")) << s.dump();
   EXPECT_GT(s["boundary"]["sliding_vertices"].get<int>(), 50);
-  EXPECT_FALSE(s["boundary"]["kept"].get<bool>()) << "no boundary vertex slid";
-  EXPECT_LE(s["boundary"]["volume_relative_change"].get<double>(), 1e-9);
+  EXPECT_LE(s["boundary"]["volume_relative_change"].get<double>(), 1e-3);
   EXPECT_EQ(s["after"]["inverted"], 0);
   EXPECT_GE(s["after"]["dihedral_min_deg"].get<double>(),
             s["before"]["dihedral_min_deg"].get<double>() - 1e-9);

@@ -50,7 +50,8 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
   if (opts.escape)
     std::cerr << "note: --escape (sliver escape) applies to 3D\n";
   const int k = s.scaleExponent;
-  const auto o = inMeshUnits(optimizerOptions<Optimizer2Options>(opts), opts, k);
+  auto o = inMeshUnits(optimizerOptions<Optimizer2Options>(opts), opts, k);
+  o.slideCurved = s.domain; // a mesh's curved boundary samples a shape; a point cloud's hull does not
   Mesh2 inUnits;
   dir.write("before" + ext,
             [&](const std::string& path) { writeMesh2(path, inInputUnits(s.mesh, k, inUnits), opts.msh); });
@@ -97,7 +98,8 @@ int runOptimize2(const SceneOptions& scene, const OptimizeOptions& opts, const s
                    polish.rounds, polish.seconds);
   }
   if (opts.boundary == "slide" && !opts.quiet)
-    std::fprintf(stderr, "boundary slide: %zu boundary vertices slide along straight sides\n",
+    std::fprintf(stderr,
+                 "boundary slide: %zu boundary vertices slide along straight sides and smooth curves\n",
                  optimizer.slidingVertices());
   const Quality2 after = evaluate2(*finalMesh);
   const BoundaryShape boundaryAfter = boundaryShape(*finalMesh);

@@ -46,7 +46,8 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
     std::fprintf(stderr, "Delaunay (%s) of %s: %zu tets in %.3f s\n", scene.delaunay.c_str(),
                  s.description.c_str(), s.mesh.finiteTetCount(), s.seconds);
   const int k = s.scaleExponent;
-  const auto o = inMeshUnits(optimizerOptions<Optimizer3Options>(opts), opts, k);
+  auto o = inMeshUnits(optimizerOptions<Optimizer3Options>(opts), opts, k);
+  o.slideCurved = s.domain; // a mesh's curved boundary samples a shape; a point cloud's hull does not
   TetMesh beforeMesh = s.mesh.toTetMesh();
   carryGroups(s.groups, beforeMesh);
   dir.write("before" + ext,
@@ -109,8 +110,11 @@ int runOptimize3(const SceneOptions& scene, const OptimizeOptions& opts, const s
           escape.energyAfter, escape.seconds);
   }
   if (opts.boundary == "slide" && !opts.quiet)
-    std::fprintf(stderr, "boundary slide: %zu boundary vertices slide within flat facets and along creases\n",
-                 optimizer.slidingVertices());
+    std::fprintf(
+        stderr,
+        "boundary slide: %zu boundary vertices slide within flat facets, along creases and on smooth curved "
+        "parts\n",
+        optimizer.slidingVertices());
   // --polish: on a copy (the optimiser's mesh stays the Delaunay one it made).
   const TetComplex* finalMesh = &optimizer.mesh();
   TetComplex polished;

@@ -10,7 +10,9 @@
 // in the projection, none for axis-aligned ones: the projection onto a unit
 // axis is exact), and it cannot pass the corners and feature edges around
 // it, where a triangle or tet would flatten first (the line search's exact
-// positivity test). Curved boundaries are not slid.
+// positivity test). On a curved part of a 3D boundary (boundary_surface3.h)
+// a vertex moves in its tangent plane, is lifted back onto a smooth surface
+// through the input's boundary after each trial, and its plane follows it.
 #include <array>
 #include <cstdint>
 #include <glm/geometric.hpp>
@@ -37,6 +39,10 @@ public:
     index_[v] = static_cast<std::int32_t>(sliders_.size());
     sliders_.push_back(directions);
     vertices_.push_back(v);
+  }
+  // New directions for v (a curved boundary's tangent plane where v is now).
+  void setDirections(std::uint32_t v, const SlideDirections<Vec>& directions) {
+    sliders_[static_cast<std::size_t>(index_[v])] = directions;
   }
   bool empty() const { return vertices_.empty(); }
   std::size_t size() const { return vertices_.size(); }

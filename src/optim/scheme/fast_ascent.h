@@ -54,12 +54,15 @@ public:
   // start, left out of the step's scaling too (the 3D repair took their
   // last steps back; without this, the step they are not allowed to take
   // would set the length of everyone else's).
-  template <class Positive, class BelowFloor, class Energy, class Cancelled>
+  // constrain(trial, pos) puts the trial positions back on the constraints
+  // a vertex moves on (a curved boundary, boundary_slide.h) before they are
+  // tested.
+  template <class Constrain, class Positive, class BelowFloor, class Energy, class Cancelled>
   AscentStep<Vec> move(double e0, std::span<const std::uint32_t> interior, const std::vector<Vec>& g,
                        const std::vector<double>& h, const std::vector<double>& reach,
                        const std::vector<Vec>& pos, std::vector<Vec>& trial, double firstStep,
-                       std::span<const char> heldAtStart, Positive&& positive, BelowFloor&& belowFloor,
-                       Energy&& energy, Cancelled&& cancelled) {
+                       std::span<const char> heldAtStart, Constrain&& constrain, Positive&& positive,
+                       BelowFloor&& belowFloor, Energy&& energy, Cancelled&& cancelled) {
     using Clock = std::chrono::steady_clock;
     AscentStep<Vec> out;
     out.energy = e0;
@@ -129,6 +132,7 @@ public:
           stepSlope += glm::dot(si, g[i]);
           trial[interior[i]] = pos[interior[i]] + si;
         }
+        constrain(trial, pos);
         if (!positive(trial))
           continue;
         bad.clear();
@@ -226,6 +230,8 @@ private:
 //                                                  true when the connectivity or the positions
 //                                                  changed (E must be evaluated again)
 //   void heldAtStart(std::vector<char>& held)      per interior vertex: held for this move (or empty)
+//   void constrain(std::vector<Vec>& trial, const std::vector<Vec>& pos)
+//                                                  trial positions back onto curved boundaries
 //   bool cancelled()
 // and Record the timing fields (secondsEnergy, secondsMove, secondsRepair),
 // lineSearchTrials, maxDisplacement, energy and cancelled. Returns with
@@ -256,6 +262,7 @@ Record fastIteration(FastAscent<Vec>& ascent, Mesh& mesh, std::span<const std::u
   mesh.heldAtStart(held);
   const AscentStep<Vec> step = ascent.move(
       e0, interior, g, h, reach, mesh.positions(), trial, firstStep, held,
+      [&](std::vector<Vec>& q, const std::vector<Vec>& p) { mesh.constrain(q, p); },
       [&](const std::vector<Vec>& q) { return mesh.positive(q); },
       [&](const std::vector<Vec>& q, std::vector<std::uint32_t>& out) { mesh.belowFloor(q, out); },
       [&](const std::vector<Vec>& q) { return mesh.energy(q); }, [&] { return mesh.cancelled(); });

@@ -7,6 +7,7 @@
 #include "core/tri/constraints2.h"
 #include "core/tri/flips2.h"
 #include "optim/energy/triangle_energy.h"
+#include "optim/scheme/boundary_curve2.h"
 
 #include <algorithm>
 #include <chrono>
@@ -25,7 +26,19 @@ namespace {
 // it, and no constrained edge but its boundary edges meets it (a region
 // interface stays where it ends). Corners (and every vertex of a curved
 // boundary's polygon) stay.
-void findSliders2(const Mesh2& mesh, BoundarySlide<glm::dvec2>& slide) {
+// Turning by more than this between two boundary edges makes a corner (the
+// 3D slide's feature angle, kFeatureDeg there).
+constexpr double kCornerDeg = 30.0;
+
+SlideDirections<glm::dvec2> along(const glm::dvec2& t) {
+  SlideDirections<glm::dvec2> d;
+  d.count = 1;
+  d.basis[0] = t;
+  return d;
+}
+
+void findSliders2(const Mesh2& mesh, bool curvedToo, BoundarySlide<glm::dvec2>& slide, BoundaryCurve2& curve,
+                  std::vector<std::uint32_t>& curved) {
   for (auto v : mesh.vertices()) {
     if (!mesh.is_boundary(v))
       continue;
@@ -46,8 +59,15 @@ void findSliders2(const Mesh2& mesh, BoundarySlide<glm::dvec2>& slide) {
     const glm::dvec2 p = pos2(mesh, v);
     const glm::dvec2 next = pos2(mesh, mesh.to_vertex_handle(out));
     const glm::dvec2 prev = pos2(mesh, mesh.from_vertex_handle(mesh.prev_halfedge_handle(out)));
-    if (predicates::orient2d(prev, p, next) != 0 || glm::dot(prev - p, next - p) >= 0.0)
+    if (predicates::orient2d(prev, p, next) != 0 || glm::dot(prev - p, next - p) >= 0.0) {
+      const auto vi = static_cast<std::uint32_t>(v.idx());
+      if (curvedToo && curve.smoothAt(vi, kCornerDeg)) { // on the smooth curve
+        curve.track(vi);
+        slide.add(vi, along(curve.tangent(vi)), mesh.n_vertices());
+        curved.push_back(vi);
+      }
       continue;
+    }
     SlideDirections<glm::dvec2> d;
     d.count = 1;
     d.basis[0] = glm::normalize(next - prev);
@@ -63,7 +83,9 @@ Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options) : OptimizerBase(st
     if (!soup_.fixed[v])
       interior_.push_back(v);
   if (options_.slideBoundary && options_.scheme == Scheme::Fast && options_.energy == Energy::Hyperbolic) {
-    findSliders2(mesh_, slide_);
+    if (options_.slideCurved)
+      curve_ = BoundaryCurve2(mesh_);
+    findSliders2(mesh_, options_.slideCurved, slide_, curve_, curved_);
     interior_.insert(interior_.end(), slide_.vertices().begin(), slide_.vertices().end());
   }
   arena_->execute([&] {
@@ -104,6 +126,13 @@ void Optimizer2::localScales(std::vector<double>& meanEdge, std::vector<double>&
   }
 }
 
+void Optimizer2::settleCurved() {
+  for (std::uint32_t v : curved_) {
+    curve_.settle(v, soup_.pos[v]);
+    slide_.setDirections(v, along(curve_.tangent(v)));
+  }
+}
+
 void Optimizer2::writeBack() {
   for (std::uint32_t v : interior_) {
     const auto& p = soup_.pos[v];
@@ -138,10 +167,13 @@ struct Optimizer2::FastHooks {
     }
   }
   void heldAtStart(std::vector<char>& held) { held.clear(); } // (the floor holds in the line search alone)
+  void constrain(std::vector<glm::dvec2>&, const std::vector<glm::dvec2>&) {
+  } // (2D slides on straight sides only)
   std::vector<glm::dvec2>& positions() { return o.soup_.pos; }
   // Lawson flips in 2D never lower the smallest angle: the floor needs no
   // second look here, and no vertex goes back to `before`.
   bool repair(IterationRecord2& rec, const std::vector<glm::dvec2>& /*before*/) {
+    o.settleCurved();
     o.writeBack();
     const std::vector<Mesh2::EdgeHandle> illegal = illegalEdges(o.mesh_, o.cancel_);
     if (o.cancelRequested())

@@ -7,6 +7,7 @@
 #include "core/tri/mesh2.h"
 #include "optim/energy/mesh_energy2.h"
 #include "optim/energy/triangle_soup.h"
+#include "optim/scheme/boundary_curve2.h"
 #include "optim/scheme/optimizer_base.h"
 #include "optim/scheme/quality_floor.h"
 
@@ -44,6 +45,11 @@ private:
 
   TriangleSoup soup_;
   QualityFloor2 floor_; // the input's worst element (options().keepWorst)
+  // --boundary slide on curved parts of the boundary: the smooth curve the
+  // vertices in curved_ are lifted onto (boundary_curve2.h).
+  BoundaryCurve2 curve_;
+  std::vector<std::uint32_t> curved_;
+  void settleCurved(); // after a step: each curved slider's place and tangent
 };
 
 } // namespace vdt

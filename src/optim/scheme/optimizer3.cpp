@@ -37,10 +37,27 @@ glm::dvec3 unitDirection(const glm::dvec3& d) {
 // plane slides within it; one whose faces lie in exactly two planes, on a
 // crease between two flat facets, slides along the crease when its two
 // neighbours on it are collinear with it on either side. Coplanarity and
-// collinearity are exact (orient3d, and a zero cross product). Vertices on
-// a region interface, where three or more planes meet, and those of curved
-// surfaces (every face its own plane) stay.
-void findSliders3(const TetComplex& mesh, BoundarySlide<glm::dvec3>& slide) {
+// collinearity are exact (orient3d, and zero orientations in the three
+// coordinate planes). On a domain, a vertex of a curved part (its faces in
+// more than two planes) slides on the smooth surface of boundary_surface3.h
+// when no edge at it is a feature (kFeatureDeg). Vertices on a region
+// interface, at corners and on features stay.
+// The tangent plane of unit normal n as an orthonormal pair.
+SlideDirections<glm::dvec3> tangentPlane(const glm::dvec3& n) {
+  const glm::dvec3 a = std::abs(n.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  SlideDirections<glm::dvec3> d;
+  d.count = 2;
+  d.basis[0] = glm::normalize(glm::cross(n, a));
+  d.basis[1] = glm::cross(n, d.basis[0]);
+  return d;
+}
+
+// A dihedral angle between two boundary faces below 180° minus this makes a
+// feature edge (the 150°), whose vertices do not slide on a curve.
+constexpr double kFeatureDeg = 30.0;
+
+void findSliders3(const TetComplex& mesh, bool curvedToo, BoundarySlide<glm::dvec3>& slide,
+                  BoundarySurface3& surface, std::vector<VertexId>& curved) {
   std::vector<TetId> star;
   struct Plane {
     std::array<VertexId, 3> face;
@@ -85,8 +102,20 @@ void findSliders3(const TetComplex& mesh, BoundarySlide<glm::dvec3>& slide) {
         if (w != v)
           home->vertices.push_back(w);
     }
-    if (!ok || !boundary || planes.size() > 2)
+    if (!ok || !boundary)
       continue;
+    if (planes.size() > 2) {
+      // Curved, where no edge at v is a feature: on the smooth surface. On a
+      // domain only: a point cloud's hull is its points' convex hull, which
+      // a vertex lifted onto a patch could dent (the hull of random points
+      // in a cube is nearly flat on each side, not a curved surface).
+      if (curvedToo && mesh.isDomain() && surface.smoothAt(v, kFeatureDeg)) {
+        surface.track(v);
+        slide.add(v, tangentPlane(surface.normal(v)), mesh.vertexCount());
+        curved.push_back(v);
+      }
+      continue;
+    }
     const glm::dvec3 p = mesh.point(v);
     SlideDirections<glm::dvec3> d;
     if (planes.size() == 1) {
@@ -141,7 +170,9 @@ Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options) : OptimizerBa
     if (!mesh_.isFixed(v) && mesh_.vertexTet(v) != kNoTet)
       interior_.push_back(v);
   if (options_.slideBoundary && options_.scheme == Scheme::Fast && options_.energy == Energy::Hyperbolic) {
-    findSliders3(mesh_, slide_);
+    if (options_.slideCurved)
+      surface_ = BoundarySurface3(mesh_);
+    findSliders3(mesh_, options_.slideCurved, slide_, surface_, curved_);
     interior_.insert(interior_.end(), slide_.vertices().begin(), slide_.vertices().end());
   }
   arena_->execute([&] {
@@ -252,6 +283,12 @@ struct Optimizer3::FastHooks {
     o.floor_.violators(o.soup_, q, out);
   }
   void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
+  // Curved sliders' trial positions back onto the smooth boundary surface.
+  void constrain(std::vector<glm::dvec3>& q, const std::vector<glm::dvec3>& p) {
+    for (VertexId v : o.curved_)
+      if (q[v] != p[v])
+        q[v] = o.surface_.lift(v, q[v]);
+  }
   // Vertices whose recent steps the floor took back rest a few moves.
   void heldAtStart(std::vector<char>& held) {
     held.clear();
@@ -266,6 +303,10 @@ struct Optimizer3::FastHooks {
   }
   std::vector<glm::dvec3>& positions() { return o.pos_; }
   bool repair(IterationRecord3& rec, const std::vector<glm::dvec3>& before) {
+    struct Settle { // whichever way the repair returns
+      Optimizer3& o;
+      ~Settle() { o.settleCurved(); }
+    } settle{o};
     if (keepWorst())
       return o.repairKeepingFloor(before, rec);
     for (VertexId v : o.interior_)
@@ -375,6 +416,13 @@ void Optimizer3::relaxationTargets(Relaxation relaxation, std::vector<glm::dvec3
     for (std::size_t i = range.begin(); i != range.end(); ++i)
       target[i] = relaxationTarget3(relaxation, soup_, pos_, interior_[i]);
   });
+}
+
+void Optimizer3::settleCurved() {
+  for (VertexId v : curved_) {
+    surface_.settle(v, pos_[v]);
+    slide_.setDirections(v, tangentPlane(surface_.normal(v)));
+  }
 }
 
 double Optimizer3::sweepEnergy() {

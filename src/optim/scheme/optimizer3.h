@@ -10,6 +10,7 @@
 #include "core/tet/tet_flips.h"
 #include "optim/energy/mesh_energy3.h"
 #include "optim/energy/tet_soup.h"
+#include "optim/scheme/boundary_surface3.h"
 #include "optim/scheme/optimizer_base.h"
 #include "optim/scheme/quality_floor.h"
 
@@ -124,6 +125,11 @@ private:
   std::vector<glm::dvec3> pos_; // the complex's points, mirrored for the line search's trial copies
   RepairCounts3 counts_;
   std::vector<TetId> thesisStar_; // thesis: scratch for a vertex's star
+  // --boundary slide on curved parts of the boundary: the smooth surface the
+  // vertices in curved_ are lifted onto (boundary_surface3.h).
+  BoundarySurface3 surface_;
+  std::vector<VertexId> curved_;
+  void settleCurved(); // after a step: each curved slider's place and tangent plane
   // Per vertex, the fast moves it still rests after the floor took its step
   // back (never_worse3.cpp); empty when none does.
   std::vector<std::uint8_t> floorHold_;

@@ -44,6 +44,11 @@ struct OptimizerOptions {
   // straight (2D) or flat (3D) slide along it (boundary_slide.h). Ignored by
   // the other schemes and energies.
   bool slideBoundary = false;
+  // With slideBoundary, vertices of smooth curved parts slide too, on a
+  // smooth curve or surface through the input's boundary (boundary_curve2.h,
+  // boundary_surface3.h): for a domain's mesh, whose boundary samples a
+  // curved shape. Not for a point cloud's convex hull.
+  bool slideCurved = false;
   bool operator==(const OptimizerOptions&) const = default;
 };
 
