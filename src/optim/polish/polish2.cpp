@@ -4,6 +4,7 @@
 #include "core/tri/constraints2.h"
 #include "core/tri/flips2.h"
 #include "core/tri/quality2.h"
+#include "optim/polish/vertex_hill_climb.h"
 
 #include <algorithm>
 #include <array>
@@ -46,12 +47,6 @@ Mesh2::FaceHandle findFace(const Mesh2& mesh, const Tri& t) {
   return Mesh2::FaceHandle();
 }
 
-struct StarGrade {
-  double lowest = 180.0; // smallest angle, degrees
-  int below = 0;         // triangles below the target
-  bool valid = true;     // every triangle positive (exact)
-};
-
 class Polisher2 {
 public:
   Polisher2(Mesh2& mesh, double targetDeg) : mesh_(mesh), targetDeg_(targetDeg) {}
@@ -73,33 +68,11 @@ public:
       return false;
     centroid /= double(count);
     length /= double(count);
-    const StarGrade q0 = starGrade(v, p0);
-    const double h = 1e-4 * length;
-    glm::dvec2 g(0.0);
-    for (int axis = 0; axis < 2; ++axis) {
-      glm::dvec2 p = p0;
-      p[axis] += h;
-      const StarGrade q = starGrade(v, p);
-      g[axis] = q.valid ? (q.lowest - q0.lowest) / h : 0.0;
-    }
-    trials_.clear();
-    for (double f : {1.0, 0.5, 0.25})
-      trials_.push_back(p0 + f * (centroid - p0));
-    if (const double gl = glm::length(g); gl > 0.0)
-      for (double f : {0.2, 0.1, 0.05, 0.02, 0.005})
-        trials_.push_back(p0 + (f * length / gl) * g);
-    double best = q0.lowest;
-    glm::dvec2 bestPoint = p0;
-    for (const glm::dvec2& p : trials_) {
-      const StarGrade q = starGrade(v, p);
-      if (q.valid && q.below <= q0.below && q.lowest > best) {
-        best = q.lowest;
-        bestPoint = p;
-      }
-    }
-    if (!(best > q0.lowest))
+    const auto better =
+        betterPosition(p0, centroid, length, [&](const glm::dvec2& p) { return starGrade(v, p); });
+    if (!better)
       return false;
-    mesh_.set_point(v, Mesh2::Point(bestPoint.x, bestPoint.y, 0.0));
+    mesh_.set_point(v, Mesh2::Point(better->x, better->y, 0.0));
     // The star's outer edges may have become illegal: Lawson from them
     // (each flip raises the smaller angle of its pair; it never lowers the
     // mesh's smallest angle).
@@ -132,7 +105,6 @@ private:
 
   Mesh2& mesh_;
   double targetDeg_;
-  std::vector<glm::dvec2> trials_;
   std::vector<Mesh2::EdgeHandle> seeds_;
 };
 

@@ -3,6 +3,7 @@
 #include "core/exact/predicates.h"
 #include "core/tet/quality3.h"
 #include "core/tet/tet_flips.h"
+#include "optim/polish/vertex_hill_climb.h"
 
 #include <algorithm>
 #include <array>
@@ -50,16 +51,10 @@ TetId findTet(const TetComplex& mesh, const Tet& key, std::vector<TetId>& scratc
   return kNoTet;
 }
 
-// A star's grade: its smallest sine, and how many of its tets are below
-// the target. A move must raise the first without raising the second (a
-// star whose worst tet cannot get better, one of fixed vertices, would
-// otherwise trade its good tets for a sliver's sake).
-struct StarGrade {
-  double lowest = 2.0;
-  int below = 0;
-  bool valid = true;
-};
-
+// A star's grade (vertex_hill_climb.h): its smallest sine, and how many of
+// its tets are below the target. A move must raise the first without raising
+// the second (a star whose worst tet cannot get better, one of fixed
+// vertices, would otherwise trade its good tets for a sliver's sake).
 class Polisher {
 public:
   Polisher(TetComplex& mesh, const Extremes& floor, double targetSine)
@@ -120,35 +115,11 @@ public:
       return false;
     centroid /= double(count);
     length /= double(count);
-    const StarGrade q0 = starGrade(v, p0);
-    // The numerical gradient of the star's worst sine (one-sided: the worst
-    // tet can change within a step, the line below only tries).
-    const double h = 1e-4 * length;
-    glm::dvec3 g(0.0);
-    for (int axis = 0; axis < 3; ++axis) {
-      glm::dvec3 p = p0;
-      p[axis] += h;
-      const StarGrade q = starGrade(v, p);
-      g[axis] = q.valid ? (q.lowest - q0.lowest) / h : 0.0;
-    }
-    std::vector<glm::dvec3>& trials = trials_;
-    trials.clear();
-    for (double f : {1.0, 0.5, 0.25})
-      trials.push_back(p0 + f * (centroid - p0));
-    if (const double gl = glm::length(g); gl > 0.0)
-      for (double f : {0.2, 0.1, 0.05, 0.02, 0.005})
-        trials.push_back(p0 + (f * length / gl) * g);
-    double best = q0.lowest;
-    glm::dvec3 bestPoint = p0;
-    for (const glm::dvec3& p : trials) {
-      const StarGrade q = starGrade(v, p);
-      if (q.valid && q.below <= q0.below && q.lowest > best) {
-        best = q.lowest;
-        bestPoint = p;
-      }
-    }
-    mesh_.setPoint(v, bestPoint);
-    return best > q0.lowest;
+    const auto better =
+        betterPosition(p0, centroid, length, [&](const glm::dvec3& p) { return starGrade(v, p); });
+    if (better)
+      mesh_.setPoint(v, *better);
+    return better.has_value();
   }
 
 private:
@@ -181,7 +152,6 @@ private:
   Extremes floor_;
   double targetSine_;
   std::vector<TetId> scratch_, created_, restored_, star_;
-  std::vector<glm::dvec3> trials_;
 };
 
 struct Survey {
