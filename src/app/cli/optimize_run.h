@@ -77,6 +77,8 @@ void writePicture(const OptimizeOptions& opts, const OutputFolder& dir, const st
   if (!opts.pictures)
     return;
   p.title = scene + ", " + name + ": iteration " + std::to_string(iteration);
+  if (opts.polish && std::string(name) == "after")
+    p.title += ", polished"; // a figure must not pass for the optimiser's own mesh
   try {
     dir.write(std::string(name) + ".png", [&](const std::string& path) { write(p, path); });
   } catch (const InputError&) {
