@@ -3,11 +3,13 @@
 # (after setup.sh's packages); scripts/test.sh (CI) runs both:
 #  address,undefined  every test of test_core (predicates, meshes, Delaunay,
 #                     flips, validation, every file reader and writer),
-#                     test_optim (energies, schemes) and test_worker (the
-#                     optimisation workers). Not test_render/test_ui/test_app:
-#                     those drive Mesa (uninstrumented) and the vdt binary in
-#                     Xvfb windows, slow under ASan and mostly not our code;
-#                     the readers they reach through the CLI are test_core's
+#                     test_optim (energies, schemes), test_worker (the
+#                     optimisation workers), test_ui (the panels) and
+#                     test_render (the renderers, through OSMesa; Mesa's own
+#                     lifetime allocations are the one LeakSanitizer
+#                     suppression, scripts/lsan_mesa.supp). Not test_app: it
+#                     drives the vdt binary in Xvfb windows, slow under ASan;
+#                     the readers it reaches through the CLI are test_core's
 #                     and the fuzzers' (scripts/fuzz.sh).
 #  thread             the threaded code: the tests of the optimisation
 #                     workers, the stepping through them, the background
@@ -22,7 +24,7 @@ if [[ "$sanitizer" == thread ]]; then
   targets="${VDT_SANITIZE_TARGETS:-test_worker test_render test_optim}"
 else
   filter="${2:-.}"
-  targets="${VDT_SANITIZE_TARGETS:-test_core test_optim test_worker}"
+  targets="${VDT_SANITIZE_TARGETS:-test_core test_optim test_worker test_ui test_render}"
 fi
 dir="build-${sanitizer//,/-}"
 launcher=()
@@ -47,6 +49,7 @@ fi
 # than scrolling past.
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ${TSAN_OPTIONS:-}"
 export ASAN_OPTIONS="detect_leaks=1 ${ASAN_OPTIONS:-}"
+export LSAN_OPTIONS="suppressions=$PWD/../scripts/lsan_mesa.supp print_suppressions=0 ${LSAN_OPTIONS:-}"
 export UBSAN_OPTIONS="halt_on_error=1 print_stacktrace=1 ${UBSAN_OPTIONS:-}"
 # -E _NOT_BUILT: the placeholders gtest_discover_tests leaves for the test
 # executables this folder does not build.

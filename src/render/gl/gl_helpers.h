@@ -16,11 +16,21 @@ inline void setColorUniform(GLint location, const glm::vec4& c) {
 }
 
 // Replaces the store of the buffer bound to `target` with `data`
-// (GL_DYNAMIC_DRAW). An empty one gets 16 undefined bytes instead: some
-// drivers reject a buffer texture over a buffer without storage.
+// (GL_DYNAMIC_DRAW). One smaller than 16 bytes gets a 16-byte store (the
+// rest undefined): some drivers reject a buffer texture over a buffer
+// without storage.
 template <class T> void uploadDynamic(GLenum target, std::span<const T> data) {
-  glBufferData(target, static_cast<GLsizeiptr>(std::max<std::size_t>(data.size_bytes(), 16)),
-               data.empty() ? nullptr : data.data(), GL_DYNAMIC_DRAW);
+  // The store is at least 16 bytes, but only the data's own bytes are read:
+  // glBufferData copies the whole size it is given from the pointer (ASan
+  // caught a read past a two-triangle value array).
+  const std::size_t bytes = data.size_bytes();
+  if (bytes >= 16) {
+    glBufferData(target, static_cast<GLsizeiptr>(bytes), data.data(), GL_DYNAMIC_DRAW);
+    return;
+  }
+  glBufferData(target, 16, nullptr, GL_DYNAMIC_DRAW);
+  if (bytes > 0)
+    glBufferSubData(target, 0, static_cast<GLsizeiptr>(bytes), data.data());
 }
 
 // One attribute of interleaved vertices: `components` values of `type` at
