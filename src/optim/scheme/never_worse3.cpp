@@ -99,13 +99,23 @@ bool Optimizer3::repairKeepingFloor(const std::vector<glm::dvec3>& before, Itera
     ++heldBack;
     return true;
   };
+  bool flippedAny = false;
   for (;;) {
     for (VertexId v : interior_)
       mesh_.setPoint(v, pos_[v]);
+    const std::size_t flipsBefore = rec.flips, stuckBefore = rec.stuckRepairs;
     repair({}, rec, guard);
     if (cancelRequested())
       return false;
-    soup_.updateConnectivity(mesh_);
+    const bool flipped = repairChanged(flipsBefore, stuckBefore, rec);
+    // Unflipped, the step as the line search checked it keeps the floor;
+    // after moves were sent back, the mixed positions need the check too.
+    if (!flipped && heldBack == 0)
+      break;
+    if (flipped) {
+      soup_.updateConnectivity(mesh_);
+      flippedAny = true;
+    }
     bad.clear();
     floor_.violatingTets(soup_, pos_, bad);
     if (bad.empty())
@@ -141,7 +151,7 @@ bool Optimizer3::repairKeepingFloor(const std::vector<glm::dvec3>& before, Itera
   }
   rec.heldBack += heldBack;
   counts_.heldBack += heldBack;
-  return true;
+  return flippedAny || heldBack > 0; // the connectivity or the positions differ from the trial's
 }
 
 } // namespace vdt

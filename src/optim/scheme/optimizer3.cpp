@@ -303,19 +303,17 @@ struct Optimizer3::FastHooks {
   }
   std::vector<glm::dvec3>& positions() { return o.pos_; }
   bool repair(IterationRecord3& rec, const std::vector<glm::dvec3>& before) {
-    struct Settle { // whichever way the repair returns
-      Optimizer3& o;
-      ~Settle() { o.settleCurved(); }
-    } settle{o};
-    if (keepWorst())
-      return o.repairKeepingFloor(before, rec);
+    const bool changed = keepWorst() ? o.repairKeepingFloor(before, rec) : plainRepair(rec);
+    o.settleCurved();
+    return changed;
+  }
+  bool plainRepair(IterationRecord3& rec) {
     for (VertexId v : o.interior_)
       o.mesh_.setPoint(v, o.pos_[v]);
     o.repair({}, rec);
     if (o.cancelRequested())
       return false;
-    const bool changed =
-        rec.flips > 0 || (!o.mesh_.isDomain() && (rec.stuckRepairs > 0 || o.options_.alwaysRebuild));
+    const bool changed = o.repairChanged(0, 0, rec);
     if (changed)
       o.soup_.updateConnectivity(o.mesh_);
     return changed;
@@ -416,6 +414,13 @@ void Optimizer3::relaxationTargets(Relaxation relaxation, std::vector<glm::dvec3
     for (std::size_t i = range.begin(); i != range.end(); ++i)
       target[i] = relaxationTarget3(relaxation, soup_, pos_, interior_[i]);
   });
+}
+
+bool Optimizer3::repairChanged(std::size_t flipsBefore, std::size_t stuckBefore,
+                               const IterationRecord3& rec) const {
+  // A rebuild (a stuck repair, or always) makes a new complex; never on a domain.
+  return rec.flips != flipsBefore ||
+         (!mesh_.isDomain() && (rec.stuckRepairs != stuckBefore || options_.alwaysRebuild));
 }
 
 void Optimizer3::settleCurved() {

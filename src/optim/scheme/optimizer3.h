@@ -104,6 +104,8 @@ private:
   // The repair after a fast step from `before` under the never-worse rule
   // (never_worse3.cpp): true when the connectivity or the positions changed.
   bool repairKeepingFloor(const std::vector<glm::dvec3>& before, IterationRecord3& rec);
+  // Whether the repair that took rec from these counts changed the connectivity.
+  bool repairChanged(std::size_t flipsBefore, std::size_t stuckBefore, const IterationRecord3& rec) const;
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
 
   // The escape's pieces (sliver_escape3.cpp).
