@@ -10,6 +10,7 @@
 #include "core/tet/quality3.h"
 #include "optim/energy/triangle_energy.h"
 #include "optim/report/evaluate2.h"
+#include "optim/report/evaluate3.h"
 #include "optim/scheme/optimizer2.h"
 #include "optim/scheme/optimizer3.h"
 #include "render/view/svg_figure.h"
@@ -50,20 +51,11 @@ template <> struct FigureDim<3> {
   using Optimizer = Optimizer3;
   using Options = Optimizer3Options;
   static constexpr const char* angle = "dihedral angle";
-  // The smallest dihedral angle and the histogram alone, as evaluate3
-  // computes them (tetQuality of each tet), without its exact Delaunay test
-  // and the rest, which cost most of a 10^5-tet run's figures.
+  // Without evaluate3's exact Delaunay test, which costs most of a
+  // 10^5-tet run's figures.
   static auto quality(const TetComplex& m) {
-    const std::vector<TetQuality> q = tetQualities(m.points(), m.finiteTets());
-    double lowest = 180.0;
-    std::vector<std::size_t> histogram(180, 0);
-    for (const TetQuality& x : q) {
-      lowest = std::min(lowest, x.minDihedralDeg);
-      for (double d : x.dihedralDeg)
-        if (d >= 0.0)
-          ++histogram[std::min<std::size_t>(static_cast<std::size_t>(d), 179)];
-    }
-    return std::make_pair(lowest, histogram);
+    DihedralSummary d = dihedralSummary(tetQualities(m.points(), m.finiteTets()));
+    return std::make_pair(d.minDeg, std::move(d.histogram));
   }
   static void picture(const TetComplex& m, int, double, PictureOptions p, const std::string& path) {
     p.colorBy = "min-dihedral";

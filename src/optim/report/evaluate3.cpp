@@ -97,8 +97,10 @@ Quality3 summarise(std::span<const glm::dvec3> p, std::span<const Tet> tets,
   if (raised(cancel))
     return q;
   q.energy = compensatedSum(energy);
-  q.dihedralHistogram.assign(180, 0);
-  q.dihedralMinDeg = 180.0;
+  DihedralSummary dihedrals = dihedralSummary(tq);
+  q.dihedralMinDeg = dihedrals.minDeg;
+  q.dihedralMaxDeg = dihedrals.maxDeg;
+  q.dihedralHistogram = std::move(dihedrals.histogram);
   q.minSineMin = 1.0;
   q.volumeLengthMin = 1.0;
   q.radiusRatioMin = 1.0;
@@ -107,11 +109,6 @@ Quality3 summarise(std::span<const glm::dvec3> p, std::span<const Tet> tets,
     const TetQuality& x = tq[t];
     if (orient[t] <= 0)
       ++q.inverted;
-    for (double d : x.dihedralDeg)
-      if (d >= 0.0) // skips NaN from non-finite coordinates
-        ++q.dihedralHistogram[std::min<std::size_t>(static_cast<std::size_t>(d), 179)];
-    q.dihedralMinDeg = std::min(q.dihedralMinDeg, x.minDihedralDeg);
-    q.dihedralMaxDeg = std::max(q.dihedralMaxDeg, x.maxDihedralDeg);
     lt10 += x.minDihedralDeg < 10.0 ? 1 : 0;
     lt20 += x.minDihedralDeg < 20.0 ? 1 : 0;
     gt160 += x.maxDihedralDeg > 160.0 ? 1 : 0;
@@ -128,7 +125,7 @@ Quality3 summarise(std::span<const glm::dvec3> p, std::span<const Tet> tets,
     q.fracMinDihedralLt20 = double(lt20) / double(m);
     q.fracMaxDihedralGt160 = double(gt160) / double(m);
   } else {
-    q.dihedralMinDeg = q.minSineMin = q.volumeLengthMin = q.radiusRatioMin = 0.0;
+    q.minSineMin = q.volumeLengthMin = q.radiusRatioMin = 0.0;
   }
   // An inverted or flat tet makes the mesh invalid, whatever its faces say
   // (its circumsphere test would be about a different tet); the face test
@@ -148,6 +145,22 @@ struct FaceRecord {
 };
 
 } // namespace
+
+DihedralSummary dihedralSummary(std::span<const TetQuality> tets) {
+  DihedralSummary s;
+  s.histogram.assign(180, 0);
+  if (tets.empty())
+    return s;
+  s.minDeg = 180.0;
+  for (const TetQuality& x : tets) {
+    for (double d : x.dihedralDeg)
+      if (d >= 0.0) // skips NaN from non-finite coordinates
+        ++s.histogram[std::min<std::size_t>(static_cast<std::size_t>(d), 179)];
+    s.minDeg = std::min(s.minDeg, x.minDihedralDeg);
+    s.maxDeg = std::max(s.maxDeg, x.maxDihedralDeg);
+  }
+  return s;
+}
 
 Quality3 evaluate3(const TetMesh& mesh) {
   const std::span<const glm::dvec3> p(mesh.points);

@@ -44,6 +44,15 @@ struct Quality3 {
   std::size_t interiorSlivers = 0;
 };
 
+// The dihedral angles of these tets as Quality3 reports them: the extremes
+// (0 for no tet) and the 180 bins of 1°. What `vdt figures` reads after every
+// iteration without the rest of evaluate3 (its exact Delaunay test).
+struct DihedralSummary {
+  double minDeg = 0.0, maxDeg = 0.0;
+  std::vector<std::size_t> histogram;
+};
+DihedralSummary dihedralSummary(std::span<const TetQuality> tets);
+
 // Boundary vertices (for interiorSlivers): mesh.boundary when it has one
 // flag per point, else the vertices of faces that belong to a single tet.
 Quality3 evaluate3(const TetMesh& mesh);
