@@ -87,26 +87,6 @@ std::string temporarySibling(const std::string& target) {
   return (path.parent_path() / name).string();
 }
 
-void writeAtomically(const std::string& target, const std::function<bool(const std::string&)>& write) {
-  const std::string tmp = createTemporary(target);
-  std::optional<TemporaryPath> registered;
-  try {
-    registered.emplace(tmp); // an interrupt from here on removes it (signal_cleanup.h)
-    if (!write(tmp))
-      fail(target, "the writer reported a failure");
-    flushToDisk(target, tmp);
-    copyPermissions(target, tmp);
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec)
-      fail(target, ec.message());
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw;
-  }
-}
-
 void writeAtomicallyTogether(const std::vector<AtomicOutput>& outputs) {
   std::vector<std::string> tmps;
   std::vector<std::unique_ptr<TemporaryPath>> registered;
@@ -128,7 +108,10 @@ void writeAtomicallyTogether(const std::vector<AtomicOutput>& outputs) {
     removeAll();
     throw;
   }
-  const DeferSignals wait; // all old files or all new ones
+  // All old files or all new ones; one file's rename is atomic by itself.
+  std::optional<DeferSignals> wait;
+  if (outputs.size() > 1)
+    wait.emplace();
   std::string replaced;
   for (std::size_t k = 0; k < outputs.size(); ++k) {
     std::error_code ec;
@@ -143,6 +126,10 @@ void writeAtomicallyTogether(const std::vector<AtomicOutput>& outputs) {
     }
     replaced += (replaced.empty() ? "" : ", ") + outputs[k].target;
   }
+}
+
+void writeAtomically(const std::string& target, const std::function<bool(const std::string&)>& write) {
+  writeAtomicallyTogether({{target, write}});
 }
 
 void writeTextAtomically(const std::string& target, const std::string& content) {
