@@ -38,17 +38,22 @@ def rss_mb(pid):
     return None
 
 
-def sample(proc, seconds=None, tick=None):
-    """RSS samples (t, MB) of proc until it ends (or `seconds` pass)."""
+def read_pid(path):
+    try:
+        with open(path) as f:
+            return int(f.read())
+    except (OSError, ValueError):  # not written yet, or half written
+        return None
+
+
+def sample(proc, pid):
+    """RSS samples (t, MB) of process pid() until proc ends."""
     samples, start = [], time.time()
     while proc.poll() is None:
-        m = rss_mb(proc.pid)
+        p = pid()
+        m = rss_mb(p) if p else None
         if m is not None:
             samples.append((time.time() - start, m))
-        if tick:
-            tick(time.time() - start)
-        if seconds is not None and time.time() - start > seconds:
-            break
         time.sleep(0.2)
     return samples
 
@@ -71,7 +76,7 @@ def verdict(name, samples, code, growth):
 def run_cli(vdt, args, name, growth, out):
     cmd = [vdt, "optimize"] + args + ["--out", os.path.join(out, name), "--quiet", "--no-pictures"]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    s = sample(proc)
+    s = sample(proc, lambda: proc.pid)
     text = proc.communicate()[0]
     line, ok = verdict(name + " (" + " ".join(args) + ")", s, proc.returncode, growth)
     try:
@@ -110,18 +115,7 @@ wait $pid
         with open(sh, "w") as f:
             f.write(script)
         proc = subprocess.Popen(["xvfb-run", "-a", "-s", "-screen 0 1280x800x24", "sh", sh, log])
-        pid = None
-        for _ in range(600):
-            if os.path.exists(log + ".pid"):
-                pid = int(open(log + ".pid").read())
-                break
-            time.sleep(0.1)
-        samples, start = [], time.time()
-        while proc.poll() is None:
-            m = rss_mb(pid) if pid else None
-            if m is not None:
-                samples.append((time.time() - start, m))
-            time.sleep(1.0)
+        samples = sample(proc, lambda: read_pid(log + ".pid"))  # vdt's, not xvfb-run's shell
         text = open(log).read() if os.path.exists(log) else ""
     line, ok = verdict("window (gui --random %d --play, R then Space every %d s, %g min)" % (n, reset_every, minutes),
                        samples, proc.returncode, growth)

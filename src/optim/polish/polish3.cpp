@@ -65,7 +65,10 @@ public:
   // Flips of the faces of the tet `key`, kept when every new tet beats the
   // smaller grade of the two on the face.
   bool flipAway(const Tet& key) {
+    const double own =
+        grade(mesh_.point(key[0]), mesh_.point(key[1]), mesh_.point(key[2]), mesh_.point(key[3])).sine;
     for (VertexId opposite : key) {
+      // Found again each time: an undone flip puts the tet in another slot.
       const TetId t = findTet(mesh_, key, scratch_);
       if (t == kNoTet)
         return false;
@@ -73,7 +76,7 @@ public:
       const TetId n = mesh_.tetNeighbors(t)[i];
       if (!mesh_.isFinite(n))
         continue;
-      const double old = std::min(grade(mesh_, t).sine, grade(mesh_, n).sine);
+      const double old = std::min(own, grade(mesh_, n).sine);
       const FaceFlip flip = flipFace(mesh_, t, i, created_);
       if (flip.kind == FlipKind::None)
         continue;
@@ -193,8 +196,7 @@ PolishReport3 polish3(TetComplex& mesh, const PolishOptions3& options, const std
     for (const auto& [sine, key] : s.below) {
       if (cancelled())
         break;
-      const TetId t = findTet(mesh, key, scratch);
-      if (t == kNoTet)
+      if (findTet(mesh, key, scratch) == kNoTet)
         continue; // gone with an earlier change
       if (polisher.flipAway(key)) {
         ++report.flips;

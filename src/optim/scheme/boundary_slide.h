@@ -44,7 +44,6 @@ public:
   void setDirections(std::uint32_t v, const SlideDirections<Vec>& directions) {
     sliders_[static_cast<std::size_t>(index_[v])] = directions;
   }
-  bool empty() const { return vertices_.empty(); }
   std::size_t size() const { return vertices_.size(); }
   const std::vector<std::uint32_t>& vertices() const { return vertices_; }
   bool slides(std::uint32_t v) const { return v < index_.size() && index_[v] >= 0; }
