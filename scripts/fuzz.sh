@@ -31,7 +31,7 @@ copy() { # copy DEST FILE...: the files that exist
   return 0
 }
 copy points_xyz "$corpus"/xyz/*
-copy points_node "$corpus"/xyz/*.node tests/data/*.node
+copy points_node "$corpus"/xyz/*.node "$corpus"/node/* tests/data/*.node
 copy mesh2_off "$corpus"/off/*
 copy mesh2_ply "$corpus"/ply/*
 copy mesh2_msh "$corpus"/msh/*

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 using vdt_test::RunResult;
@@ -43,6 +44,22 @@ TEST(CliBrokenMeshes3, AFlatTetIsRefused) {
   expectRefused("mesh/flat_tet_collinear.mesh", 18, "tetrahedron 3 is flat");
   expectRefused("mesh/flat_tet_coplanar.mesh", 18, "tetrahedron 3 is flat");
   expectRefused("ele/flat_tet_collinear.ele", 4, "tetrahedron 3 is flat");
+}
+
+// Found by fuzz_mesh3_ele: 4 + attributes overflowed a long. A count no
+// line of the file can hold is refused at the header, in both .node readers
+// (the mesh's, through its .ele, and the point set's).
+TEST(CliBrokenMeshes3, AnAttributeCountNoLineCanHoldIsRefused) {
+  for (const std::string& name :
+       {std::string("ele/huge_attribute_count.ele"), std::string("node/huge_attribute_count.node")}) {
+    const std::string file = vdt_test::corpusFile(name);
+    const std::string node = std::filesystem::path(file).replace_extension(".node").string();
+    const RunResult r = runVdt("eval " + file);
+    EXPECT_EQ(r.code, 2) << file << ": " << r.out;
+    EXPECT_NE(r.out.find(node + ":2: the header says 9223372036854775807 attributes per point"),
+              std::string::npos)
+        << file << ": " << r.out;
+  }
 }
 
 } // namespace

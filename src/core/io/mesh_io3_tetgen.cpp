@@ -98,6 +98,12 @@ NodeFile readNode(const std::string& path) {
   if (markers > 1)
     text::fail(path, headerLine,
                "the number of boundary markers must be 0 or 1, found " + std::to_string(markers));
+  // Each field takes at least two bytes, so no line of this file can hold
+  // more; the bound also keeps the field count below overflow.
+  if (static_cast<std::size_t>(attributes) > data.size() / 2)
+    text::fail(path, headerLine,
+               "the header says " + std::to_string(attributes) +
+                   " attributes per point, more than any line of this file can hold");
   const std::size_t width = static_cast<std::size_t>(4 + attributes + markers);
   const std::string layout = "expected " + std::to_string(width) + " fields (index, 3 coordinates, " +
                              std::to_string(attributes) + " attributes, " + std::to_string(markers) +

@@ -136,6 +136,12 @@ PointSet readNode(const std::string& path) {
   if (markers > 1)
     throw InputError(path, headerLine,
                      "the number of boundary markers must be 0 or 1, found " + std::to_string(markers));
+  // Each field takes at least two bytes, so no line of this file can hold
+  // more; the bound also keeps the field count below overflow.
+  if (static_cast<std::size_t>(attributes) > data.size() / 2)
+    throw InputError(path, headerLine,
+                     "the header says " + std::to_string(attributes) +
+                         " attributes per point, more than any line of this file can hold");
   const std::size_t expected = static_cast<std::size_t>(1 + dim + attributes + markers);
   const std::string layout = "expected " + std::to_string(expected) + " fields (index, " +
                              std::to_string(dim) + " coordinates, " + std::to_string(attributes) +
