@@ -1,7 +1,7 @@
 # Benchmark programs: they print figures and assert nothing about time.
 # Only the comparisons against CGAL link it (CGAL adds -frounding-math).
 find_package(CGAL REQUIRED)
-set(VDT_BENCH_WITH_CGAL bench_delaunay2 bench_delaunay3 bench_predicates)
+set(VDT_BENCH_WITH_CGAL bench_delaunay2 bench_delaunay3 bench_memory bench_predicates)
 file(GLOB VDT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${VDT_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)

@@ -4,10 +4,15 @@
 // Usage: bench_iteration2 [N] [iterations] [threads]
 #include "core/points/scenes.h"
 #include "core/tri/delaunay2.h"
+#include "optim/energy/mesh_energy2.h"
+#include "optim/energy/triangle_soup.h"
 #include "optim/scheme/optimizer2.h"
+
+#include "iteration_against_pass.h"
 
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 int main(int argc, char** argv) {
   const std::size_t n = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 100000;
@@ -22,17 +27,24 @@ int main(int argc, char** argv) {
   std::printf("%5s %10s %10s %10s %10s %8s %7s\n", "iter", "total[ms]", "energy", "move", "repair", "flips",
               "trials");
   double sum = 0, sumE = 0, sumM = 0, sumR = 0;
+  std::vector<double> seconds;
   for (int k = 0; k < iters; ++k) {
     const vdt::IterationRecord2 r = opt.iterate();
     std::printf("%5d %10.2f %10.2f %10.2f %10.2f %8zu %7d\n", r.iteration, 1e3 * r.seconds,
                 1e3 * r.secondsEnergy, 1e3 * r.secondsMove, 1e3 * r.secondsRepair, r.flips,
                 r.lineSearchTrials);
     sum += r.seconds;
+    seconds.push_back(r.seconds);
     sumE += r.secondsEnergy;
     sumM += r.secondsMove;
     sumR += r.secondsRepair;
   }
   std::printf("mean  %10.2f %10.2f %10.2f %10.2f\n", 1e3 * sum / iters, 1e3 * sumE / iters,
               1e3 * sumM / iters, 1e3 * sumR / iters);
+  const vdt::TriangleSoup soup = vdt::TriangleSoup::fromMesh(opt.mesh());
+  vdt::EnergyWorkspace2 ws;
+  std::vector<glm::dvec2> grad;
+  vdt_bench::printIterationAgainstPass(seconds, o.threads,
+                                       [&] { vdt::MeshEnergy2::energyGradient(soup, soup.pos, ws, grad); });
   return 0;
 }

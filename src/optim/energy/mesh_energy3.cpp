@@ -1,10 +1,12 @@
 #include "optim/energy/mesh_energy3.h"
 
+#include "optim/energy/energy_cache_impl.h"
 #include "optim/energy/mesh_energy_driver.h"
 
 namespace vdt {
 
 template struct MeshEnergy<TetKernel>;
+template class EnergyGradientCache<TetKernel>;
 
 StarEnergy3 vertexStarEnergy3(const TetSoup& soup, std::span<const glm::dvec3> pos, std::uint32_t v) {
   StarEnergy3 s;

@@ -3,6 +3,7 @@
 // (mesh_energy.h) over the tets of a TetSoup, and the energy of one vertex's
 // star for the thesis scheme.
 #include "core/exact/predicates.h"
+#include "optim/energy/energy_cache.h"
 #include "optim/energy/mesh_energy.h"
 #include "optim/energy/tet_energy.h"
 #include "optim/energy/tet_soup.h"
@@ -20,6 +21,8 @@ struct TetKernel : SimplexKernel<TetSoup, glm::dvec3, 4> {
   static constexpr std::size_t kVertexGrain = 4096;
 
   static const std::vector<Element>& elements(const TetSoup& soup) { return soup.tets; }
+  // A tet's complex slot: flips free and fill a few (EnergyGradientCache).
+  static std::uint32_t key(const TetSoup& soup, std::size_t e) { return soup.slots[e]; }
   static double energy(std::span<const Vec> p, const Element& t) {
     return tetEnergy(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
   }
@@ -34,6 +37,7 @@ struct TetKernel : SimplexKernel<TetSoup, glm::dvec3, 4> {
 
 using MeshEnergy3 = MeshEnergy<TetKernel>;
 using EnergyWorkspace3 = MeshEnergy3::Workspace;
+using EnergyCache3 = EnergyGradientCache<TetKernel>;
 
 // The energy of the tets around vertex v and its gradient at v (the thesis
 // scheme moves one vertex at a time). Serial; same incidence order as

@@ -16,6 +16,9 @@ TetSoup TetSoup::fromComplex(const TetComplex& complex) {
 TetSoup TetSoup::fromTets(std::size_t vertexCount, std::span<const std::array<std::uint32_t, 4>> tets) {
   TetSoup s;
   s.tets.assign(tets.begin(), tets.end());
+  s.slots.resize(s.tets.size());
+  for (std::size_t t = 0; t < s.slots.size(); ++t)
+    s.slots[t] = static_cast<std::uint32_t>(t);
   for (std::size_t t = 0; t < s.tets.size(); ++t)
     for (std::uint32_t v : s.tets[t])
       if (v >= vertexCount)
@@ -26,7 +29,16 @@ TetSoup TetSoup::fromTets(std::size_t vertexCount, std::span<const std::array<st
 }
 
 void TetSoup::updateConnectivity(const TetComplex& complex) {
-  tets = complex.finiteTets();
+  if (complex.tetSlots() > (std::size_t{1} << 32))
+    throw InputError(std::to_string(complex.tetSlots()) +
+                     " tet slots: more than the 2^32 this build supports");
+  tets.clear();
+  slots.clear();
+  for (TetId t = 0; t < complex.tetSlots(); ++t)
+    if (complex.isFinite(t)) {
+      tets.push_back(complex.tetVertices(t));
+      slots.push_back(static_cast<std::uint32_t>(t));
+    }
   buildIncidence(complex.vertexCount());
 }
 

@@ -14,6 +14,10 @@ namespace vdt {
 
 struct TetSoup {
   std::vector<std::array<std::uint32_t, 4>> tets; // positively oriented when built from a complex
+  // The complex slot of each tet (increasing; 0, 1, ... for fromTets): the
+  // key under which EnergyGradientCache (energy_cache.h) finds a tet again
+  // after flips have shifted the tets after it.
+  std::vector<std::uint32_t> slots;
   // Incidence (corner_incidence.h): for vertex v, entries
   // incStart[v]..incStart[v+1] of incCorner hold 4·t + k for each tet t whose corner k is v, in increasing
   // order.

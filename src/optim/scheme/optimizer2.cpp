@@ -107,23 +107,28 @@ void Optimizer2::checkMesh(const Mesh2& mesh) {
 Optimizer2::~Optimizer2() = default;
 
 void Optimizer2::localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const {
-  meanEdge.assign(soup_.numVertices(), 0.0);
-  reach.assign(soup_.numVertices(), 0.0);
-  for (std::uint32_t v : interior_) {
-    double sum = 0.0, minAltitude = std::numeric_limits<double>::infinity();
-    const std::uint32_t n = soup_.incStart[v + 1] - soup_.incStart[v];
-    for (std::uint32_t i = soup_.incStart[v]; i < soup_.incStart[v + 1]; ++i) {
-      const auto& tri = soup_.tris[soup_.incCorner[i] / 3];
-      const glm::dvec2 &a = soup_.pos[tri[0]], &b = soup_.pos[tri[1]], &c = soup_.pos[tri[2]];
-      const double lab = glm::length(b - a), lbc = glm::length(c - b), lca = glm::length(a - c);
-      const double area2 = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-      minAltitude = std::min(minAltitude, area2 / std::max({lab, lbc, lca}));
-      const std::uint32_t k = soup_.incCorner[i] % 3;
-      sum += k == 0 ? lab + lca : k == 1 ? lab + lbc : lbc + lca; // the two edges at v
+  // Per interior vertex (index into interior_), as FastAscent wants them.
+  // Each vertex writes only its own entries: parallel and deterministic.
+  meanEdge.assign(interior_.size(), 0.0);
+  reach.assign(interior_.size(), 0.0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, interior_.size(), 2048), [&](const auto& range) {
+    for (std::size_t j = range.begin(); j != range.end(); ++j) {
+      const std::uint32_t v = interior_[j];
+      double sum = 0.0, minAltitude = std::numeric_limits<double>::infinity();
+      const std::uint32_t n = soup_.incStart[v + 1] - soup_.incStart[v];
+      for (std::uint32_t i = soup_.incStart[v]; i < soup_.incStart[v + 1]; ++i) {
+        const auto& tri = soup_.tris[soup_.incCorner[i] / 3];
+        const glm::dvec2 &a = soup_.pos[tri[0]], &b = soup_.pos[tri[1]], &c = soup_.pos[tri[2]];
+        const double lab = glm::length(b - a), lbc = glm::length(c - b), lca = glm::length(a - c);
+        const double area2 = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+        minAltitude = std::min(minAltitude, area2 / std::max({lab, lbc, lca}));
+        const std::uint32_t k = soup_.incCorner[i] % 3;
+        sum += k == 0 ? lab + lca : k == 1 ? lab + lbc : lbc + lca; // the two edges at v
+      }
+      meanEdge[j] = n > 0 ? sum / (2.0 * n) : 0.0;
+      reach[j] = kReachOfAltitude * minAltitude;
     }
-    meanEdge[v] = n > 0 ? sum / (2.0 * n) : 0.0;
-    reach[v] = kReachOfAltitude * minAltitude;
-  }
+  });
 }
 
 void Optimizer2::settleCurved() {
@@ -144,11 +149,15 @@ void Optimizer2::writeBack() {
 struct Optimizer2::FastHooks {
   Optimizer2& o;
   double energyGradient(std::vector<glm::dvec2>& grad) {
-    const double e = MeshEnergy2::energyGradient(o.soup_, o.soup_.pos, o.ws_, grad);
+    const double e = o.cache_.energyGradient(o.soup_, o.soup_.pos, grad, o.cancel_);
     o.slide_.projectAll(grad); // sliding vertices: the tangential part
     return e;
   }
-  double energy(const std::vector<glm::dvec2>& q) { return MeshEnergy2::energy(o.soup_, q, o.ws_); }
+  // With the gradient: the accepted trial's is the next iteration's, less
+  // what the repair changes (energy_cache.h).
+  double energy(const std::vector<glm::dvec2>& q) {
+    return o.cache_.energyGradient(o.soup_, q, o.trialGrad_, o.cancel_);
+  }
   bool positive(const std::vector<glm::dvec2>& q) { return MeshEnergy2::allPositive(o.soup_, q, o.cancel_); }
   // The never-worse rule: every angle at or above the input's smallest (the
   // flips after a step cannot lower it: quality_floor.h).
@@ -156,16 +165,7 @@ struct Optimizer2::FastHooks {
     if (o.options_.keepWorst)
       o.floor_.violators(o.soup_, q, out);
   }
-  void scales(std::vector<double>& h, std::vector<double>& reach) {
-    std::vector<double> hv, rv;
-    o.localScales(hv, rv);
-    h.resize(o.interior_.size());
-    reach.resize(o.interior_.size());
-    for (std::size_t i = 0; i < o.interior_.size(); ++i) {
-      h[i] = hv[o.interior_[i]];
-      reach[i] = rv[o.interior_[i]];
-    }
-  }
+  void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
   void heldAtStart(std::vector<char>& held) { held.clear(); } // (the floor holds in the line search alone)
   void constrain(std::vector<glm::dvec2>&, const std::vector<glm::dvec2>&) {
   } // (2D slides on straight sides only)

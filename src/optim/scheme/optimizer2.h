@@ -40,10 +40,15 @@ private:
   void relaxationTargets(Relaxation relaxation, std::vector<glm::dvec2>& target) const;
   void dampedMove(const std::vector<glm::dvec2>& target) { dampedMove2(soup_, soup_.pos, interior_, target); }
   void writeBack();
-  // Per interior vertex: mean incident edge length, and how far it may move.
+  // Per interior vertex, in interior_'s order: mean incident edge length,
+  // and how far it may move.
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
 
   TriangleSoup soup_;
+  // The fast scheme's E and ∇E: the accepted trial's values, brought up to
+  // date after the repair's flips by the triangles they changed alone.
+  EnergyCache2 cache_;
+  std::vector<glm::dvec2> trialGrad_;
   QualityFloor2 floor_; // the input's worst element (options().keepWorst)
   // --boundary slide on curved parts of the boundary: the smooth curve the
   // vertices in curved_ are lifted onto (boundary_curve2.h).

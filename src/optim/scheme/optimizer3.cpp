@@ -267,11 +267,15 @@ void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec, 
 struct Optimizer3::FastHooks {
   Optimizer3& o;
   double energyGradient(std::vector<glm::dvec3>& grad) {
-    const double e = MeshEnergy3::energyGradient(o.soup_, o.pos_, o.ws_, grad);
+    const double e = o.cache_.energyGradient(o.soup_, o.pos_, grad, o.cancel_);
     o.slide_.projectAll(grad); // sliding vertices: the part within their facet or crease
     return e;
   }
-  double energy(const std::vector<glm::dvec3>& q) { return MeshEnergy3::energy(o.soup_, q, o.ws_); }
+  // With the gradient: the accepted trial's is the next iteration's, less
+  // what the repair changes (energy_cache.h).
+  double energy(const std::vector<glm::dvec3>& q) {
+    return o.cache_.energyGradient(o.soup_, q, o.trialGrad_, o.cancel_);
+  }
   bool keepWorst() const { return o.options_.keepWorst && o.options_.energy == Energy::Hyperbolic; }
   bool positive(const std::vector<glm::dvec3>& q) { return MeshEnergy3::allPositive(o.soup_, q, o.cancel_); }
   // The never-worse rule for the moves: every dihedral angle within the

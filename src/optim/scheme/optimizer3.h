@@ -123,6 +123,10 @@ private:
   bool escapeVertex(VertexId v, const EscapeOptions3& options, std::uint64_t seed, EscapeReport3& report);
 
   TetSoup soup_;
+  // The fast scheme's E and ∇E: the accepted trial's values, brought up to
+  // date after the repair by the tets it changed alone.
+  EnergyCache3 cache_;
+  std::vector<glm::dvec3> trialGrad_;
   QualityFloor3 floor_;         // the input's worst element (options().keepWorst)
   std::vector<glm::dvec3> pos_; // the complex's points, mirrored for the line search's trial copies
   RepairCounts3 counts_;

@@ -1,0 +1,131 @@
+#pragma once
+// EnergyGradientCache's evaluation (energy_cache.h), for the file that
+// instantiates it for its dimension's kernel (mesh_energy2.cpp,
+// mesh_energy3.cpp).
+#include "optim/energy/energy_cache.h"
+#include "optim/energy/parallel_blocks.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace vdt {
+
+template <class Kernel>
+double EnergyGradientCache<Kernel>::energyGradient(const Soup& soup, std::span<const Vec> pos,
+                                                   std::vector<Vec>& grad, const std::atomic<bool>* cancel) {
+  const std::size_t n = soup.numVertices();
+  if (!valid_ || pos_.size() != n || call_ >= kUnknown - 1)
+    return fullPass(soup, pos, grad, cancel);
+  // The vertices that moved since the last call, compared bit for bit (the
+  // values are a function of the bits).
+  moved_.assign(n, 0);
+  std::size_t movedCount = 0;
+  for (std::size_t v = 0; v < n; ++v)
+    if (std::memcmp(&pos[v], &pos_[v], sizeof(Vec)) != 0) {
+      moved_[v] = 1;
+      pos_[v] = pos[v];
+      ++movedCount;
+    }
+  if (static_cast<double>(movedCount) > kFullPassFraction * static_cast<double>(n))
+    return fullPass(soup, pos, grad, cancel);
+
+  const auto& elements = Kernel::elements(soup);
+  const std::uint32_t previous = call_++;
+  if (!elements.empty()) {
+    const std::size_t keys = std::size_t{Kernel::key(soup, elements.size() - 1)} + 1;
+    if (keys > tuple_.size()) {
+      tuple_.resize(keys);
+      stamp_.resize(keys, kUnknown);
+      energy_.resize(keys);
+      corner_.resize(Kernel::kCorners * keys);
+    }
+  }
+  stale_.clear();
+  for (std::size_t e = 0; e < elements.size(); ++e) {
+    const std::uint32_t key = Kernel::key(soup, e);
+    const Element& t = elements[e];
+    bool same = stamp_[key] == previous && tuple_[key] == t;
+    for (std::size_t k = 0; same && k < Kernel::kCorners; ++k)
+      same = !moved_[t[k]];
+    if (!same) {
+      stale_.push_back(static_cast<std::uint32_t>(e));
+      tuple_[key] = t;
+    }
+    stamp_[key] = call_;
+  }
+  forEachInBlocks(stale_.size(), Kernel::kElementGrain, cancel, [&](std::size_t i) {
+    const std::size_t e = stale_[i];
+    const std::size_t key = Kernel::key(soup, e);
+    const auto eg = Kernel::energyGradient(pos, elements[e]);
+    energy_[key] = eg.energy;
+    for (std::size_t k = 0; k < Kernel::kCorners; ++k)
+      corner_[Kernel::kCorners * key + k] = eg.grad[k];
+  });
+  recomputed_ = stale_.size();
+  if (stale_.empty() && elements.size() == count0_ && !(cancel && cancel->load(std::memory_order_relaxed))) {
+    grad = grad0_;
+    return energy0_;
+  }
+  return finish(soup, grad, cancel);
+}
+
+template <class Kernel>
+double EnergyGradientCache<Kernel>::fullPass(const Soup& soup, std::span<const Vec> pos,
+                                             std::vector<Vec>& grad, const std::atomic<bool>* cancel) {
+  const auto& elements = Kernel::elements(soup);
+  const std::size_t n = soup.numVertices();
+  if (call_ >= kUnknown - 1) { // the stamps start again
+    call_ = 0;
+    std::fill(stamp_.begin(), stamp_.end(), kUnknown);
+  }
+  ++call_;
+  pos_.assign(pos.begin(), pos.begin() + static_cast<std::ptrdiff_t>(n));
+  const std::size_t keys = elements.empty() ? 0 : std::size_t{Kernel::key(soup, elements.size() - 1)} + 1;
+  tuple_.resize(keys);
+  stamp_.assign(keys, kUnknown);
+  energy_.resize(keys);
+  corner_.resize(Kernel::kCorners * keys);
+  forEachInBlocks(elements.size(), Kernel::kElementGrain, cancel, [&](std::size_t e) {
+    const std::size_t key = Kernel::key(soup, e);
+    const auto eg = Kernel::energyGradient(pos, elements[e]);
+    tuple_[key] = elements[e];
+    stamp_[key] = call_;
+    energy_[key] = eg.energy;
+    for (std::size_t k = 0; k < Kernel::kCorners; ++k)
+      corner_[Kernel::kCorners * key + k] = eg.grad[k];
+  });
+  valid_ = true;
+  recomputed_ = elements.size();
+  return finish(soup, grad, cancel);
+}
+
+// The sum and the gather of MeshEnergy::energyGradient, reading each
+// element's values under its key.
+template <class Kernel>
+double EnergyGradientCache<Kernel>::finish(const Soup& soup, std::vector<Vec>& grad,
+                                           const std::atomic<bool>* cancel) {
+  constexpr std::size_t K = Kernel::kCorners;
+  const auto& elements = Kernel::elements(soup);
+  ordered_.resize(elements.size());
+  for (std::size_t e = 0; e < elements.size(); ++e)
+    ordered_[e] = energy_[Kernel::key(soup, e)];
+  grad.resize(soup.numVertices());
+  forEachInBlocks(soup.numVertices(), Kernel::kVertexGrain, cancel, [&](std::size_t v) {
+    Vec g(0.0);
+    for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i) {
+      const std::uint32_t c = soup.incCorner[i];
+      g += corner_[K * Kernel::key(soup, c / K) + c % K];
+    }
+    grad[v] = g;
+  });
+  if (cancel && cancel->load(std::memory_order_relaxed)) {
+    valid_ = false; // some values were skipped
+    return 0.0;
+  }
+  energy0_ = compensatedSum(ordered_);
+  grad0_ = grad;
+  count0_ = elements.size();
+  return energy0_;
+}
+
+} // namespace vdt
