@@ -1,5 +1,6 @@
 #pragma once
-// Incremental 2D Delaunay triangulation on the OpenMesh half-edge mesh.
+// Incremental 2D Delaunay triangulation (triangulation2.h), delivered as the
+// OpenMesh half-edge mesh.
 #include "core/tri/mesh2.h"
 
 #include <cstdint>
