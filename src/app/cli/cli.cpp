@@ -114,6 +114,15 @@ int runCommand(int argc, char** argv) {
                   "Iterations per displayed frame while playing (0: as fast as possible; the panel has the "
                   "same control)")
       ->check(CLI::Range(0, 20));
+  gui->add_option("--energy", viewer.energy,
+                  "Optimiser energy at start: hyperbolic | odt | cvt (the panel can "
+                  "change it)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"hyperbolic", "odt", "cvt"}));
+  gui->add_option("--split", viewer.split,
+                  "Split view: this energy's run (hyperbolic | odt | cvt) on the same scene beside the "
+                  "--energy one, both driven together (D toggles it)")
+      ->check(CLI::IsMember({"hyperbolic", "odt", "cvt"}));
   gui->add_option("--scheme", viewer.scheme,
                   "Optimiser scheme at start: fast | thesis (the panel can change it)")
       ->capture_default_str()

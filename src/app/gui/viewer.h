@@ -26,8 +26,11 @@ struct ViewerOptions {
   std::string screenshot;  // with frames: save the window here first
   int screenshotScale = 1; // 1, 2 or 4 times the window
   bool screenshotPanels = true;
-  bool play = false;           // start the optimiser at once
-  int perFrame = 0;            // with play: at most this many iterations per frame (0: no limit)
+  bool play = false;                 // start the optimiser at once
+  int perFrame = 0;                  // with play: at most this many iterations per frame (0: no limit)
+  std::string energy = "hyperbolic"; // the optimiser's energy at start: hyperbolic | odt | cvt
+  // The split view: this energy's run beside the first (empty: none).
+  std::string split;
   std::string scheme = "fast"; // the optimiser's scheme at start: fast | thesis
   double step = 0.0;           // its step (0: the scheme's default)
   bool stepSchedule = false;   // thesis: halve ε when the energy stalls (scheme.h)

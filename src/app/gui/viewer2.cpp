@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
+#include <optional>
 
 namespace vdt {
 namespace {
@@ -64,7 +65,9 @@ private:
   static SceneMesh2 loadScene(const SceneOptions& scene) { return loadScene2(scene); }
 
   void drawPanels() {
-    ui::PanelInputs2 in{snapshot_, status_, history_, message_, messageIsError_, 0, &timeline_, &keyTaps_};
+    ui::SplitInputs<2> split;
+    ui::PanelInputs2 in{snapshot_, status_,    history_,  message_,          messageIsError_,
+                        0,         &timeline_, &keyTaps_, splitInputs(split)};
     ui::drawPanels(in, panels_, commands_);
   }
   void drawOverlays() {
@@ -73,11 +76,23 @@ private:
     drawGradientArrows();
     drawVertexStep();
   }
+  // The split view's second run gets a renderer of its own while it is on.
   void uploadState() {
     if (snapshot_)
       renderer_.update(*snapshot_);
+    if (!split_)
+      besideRenderer_.reset();
+    else if (split_->snapshot) {
+      if (!besideRenderer_)
+        besideRenderer_.emplace();
+      besideRenderer_->update(*split_->snapshot);
+    }
   }
-  void loaded() { renderer_.invalidate(); }
+  void loaded() {
+    renderer_.invalidate();
+    if (besideRenderer_)
+      besideRenderer_->invalidate();
+  }
   void writeMesh(const std::string& path) {
     const Mesh2 shown = meshOfSnapshot(*snapshot_);
     Mesh2 storage;
@@ -92,34 +107,47 @@ private:
     return view;
   }
 
-  render::Style2 style(double scale = 1.0) const {
+  // `width`: the pane's, which the split view's titles are fitted to (0: none).
+  render::Style2 style(double scale = 1.0, int pane = 0, int width = 0) const {
     render::Style2 s;
     const ui::ViewSettings2& v = panels_.view;
     s.quantity = static_cast<render::Quantity2>(v.colourBy);
     s.showEdges = v.showEdges;
     s.showFixed = v.showFixed;
     s.showFlipped = v.showFlipped;
-    s.showLegend = v.showLegend;
-    s.highlightTriangle = v.selectedTriangle;
+    // One colour bar for both halves of the split view (the range is fixed),
+    // in the right one; the left keeps its empty column, so the one camera
+    // puts both meshes at the same place.
+    s.showLegend = v.showLegend && pane == meshPanes() - 1;
+    s.highlightTriangle = pane == 0 ? v.selectedTriangle : -1; // the inspector's is the first run's
     s.uiScale = static_cast<float>(contentScale() * scale * options_.uiScale);
-    s.title = frameTitle();
+    if (width > 0) {
+      const render::UiMetrics m = render::uiMetrics2(s);
+      s.title = frameTitle(pane, float(width) - 2.0f * m.margin, m.textScale);
+    } else {
+      s.title = frameTitle(pane);
+    }
     return s;
   }
 
   // The fit needs the mesh view's size: it happens at the next draw.
   void fit() { needFit_ = true; }
-  void drawMesh(double scale, int w, int h) override {
+  // Both panes of the split view through the one camera.
+  void drawMesh(int pane, double scale, int w, int h) override {
     if (needFit_ && scale == 1.0) {
-      view_ = render::fitView2(renderer_.bounds(), style(), w, h);
+      view_ = render::fitView2(renderer_.bounds(), style(1.0, meshPanes() - 1), w, h);
       needFit_ = false;
     }
-    renderer_.draw(scale == 1.0 ? view_ : view_.scaled(scale), style(scale), w, h);
+    render::MeshRenderer2* renderer = pane == 0 ? &renderer_ : besideRenderer_ ? &*besideRenderer_ : nullptr;
+    if (renderer)
+      renderer->draw(scale == 1.0 ? view_ : view_.scaled(scale), style(scale, pane, w), w, h);
   }
 
-  // A window position in the mesh view's pixels.
+  // A window position in the mesh view's pixels (of the first pane: a
+  // position in the second is the same place of the mesh).
   glm::dvec2 cursorPixel(const glm::dvec2& at) const {
     const ui::PanelRect& area = panels_.layout.mesh;
-    return (at - glm::dvec2(area.min.x, area.min.y)) * contentScale();
+    return foldIntoFirstPane((at - glm::dvec2(area.min.x, area.min.y)) * contentScale());
   }
   bool dragButton(int button) const { return button == 0; }
   // Shift + left press within 8 pixels of an interior vertex takes it: while
@@ -286,9 +314,10 @@ private:
   }
 
   using ViewerShell::applyOne;
-  void applyOne(const ui::SetOptions2& o) { worker_.setOptions(o.options); }
+  void applyOne(const ui::SetOptions2& o) { setWorkerOptions(o.options); }
 
   render::MeshRenderer2 renderer_;
+  std::optional<render::MeshRenderer2> besideRenderer_; // the split view's second run
   render::View2 view_;
 };
 

@@ -21,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace vdt {
 namespace {} // namespace
@@ -43,11 +44,7 @@ constexpr double kOrbitDegPerPixel = 0.4;
 // pans, the wheel zooms), the cut-away tet mesh, a click picks a tet as drawn.
 class Viewer3 : public ViewerShell<Viewer3, OptimizationWorker3, ui::PanelState3, ui::UiCommands3> {
 public:
-  Viewer3(GLFWwindow* window, const ViewerOptions& options) : ViewerShell(window, options, 3, "tet") {
-    // At 10^5 tets a new state's triangles take tens of milliseconds: built
-    // beside the UI thread, so orbiting stays smooth while the mesh changes.
-    renderer_.buildInBackground(true);
-  }
+  Viewer3(GLFWwindow* window, const ViewerOptions& options) : ViewerShell(window, options, 3, "tet") {}
 
 private:
   int dragged_ = -1;          // the vertex under a Shift+drag, or -1
@@ -65,8 +62,10 @@ private:
   static SceneMesh3 loadScene(const SceneOptions& scene) { return loadScene3(scene); }
 
   void drawPanels() {
-    ui::PanelInputs3 in{snapshot_,  status_,  history_, message_, messageIsError_, renderer_.visibleTets(),
-                        &timeline_, &keyTaps_};
+    ui::SplitInputs<3> split;
+    ui::PanelInputs3 in{snapshot_,  status_,         history_,
+                        message_,   messageIsError_, first_.renderer.visibleTets(),
+                        &timeline_, &keyTaps_,       splitInputs(split)};
     ui::drawPanels(in, panels_, commands_);
   }
   void drawOverlays() {
@@ -88,26 +87,55 @@ private:
     return camera;
   }
 
-  bool idle() const override { return ViewerShell::idle() && !renderer_.geometryPending(); }
-  void beforeScreenshot() override { renderer_.finishGeometry(style().geometry); }
-
-  // Hands the renderer what changed since the last frame: the snapshot's
-  // mesh and neighbours (shared, not copied) when it changed, else the
-  // values when another quantity is coloured by.
-  void uploadState() {
-    if (!snapshot_)
-      return;
-    const ui::ColourBy3 colour = panels_.view.colourBy;
-    const std::vector<double>& values = ui::colourValues3(*snapshot_->values, colour);
-    if (!uploaded_ || snapshot_->mesh != uploaded_->mesh)
-      renderer_.setMesh(snapshot_->mesh, snapshot_->neighbours, values);
-    else if (snapshot_->values != uploaded_->values || colour != uploadedColour_)
-      renderer_.setValues(values);
-    uploaded_ = snapshot_;
-    uploadedColour_ = colour;
+  bool idle() const override {
+    return ViewerShell::idle() && !first_.renderer.geometryPending() &&
+           !(beside_ && beside_->renderer.geometryPending());
+  }
+  void beforeScreenshot() override {
+    first_.renderer.finishGeometry(style().geometry);
+    if (beside_)
+      beside_->renderer.finishGeometry(style().geometry);
   }
 
-  render::Style3 style(double scale = 1.0) const {
+  // A run's renderer and what it holds: the first run's, and the split
+  // view's second run's while it is on.
+  struct Pane {
+    // At 10^5 tets a new state's triangles take tens of milliseconds: built
+    // beside the UI thread, so orbiting stays smooth while the mesh changes.
+    Pane() { renderer.buildInBackground(true); }
+    render::MeshRenderer3 renderer;
+    SnapshotPtr3 uploaded; // what the renderer holds
+    ui::ColourBy3 colour = ui::ColourBy3::MinDihedral;
+  };
+
+  void uploadState() {
+    upload(first_, snapshot_);
+    if (!split_)
+      beside_.reset();
+    else if (split_->snapshot) {
+      if (!beside_)
+        beside_.emplace();
+      upload(*beside_, split_->snapshot);
+    }
+  }
+  // Hands the pane's renderer what changed since the last frame: the
+  // snapshot's mesh and neighbours (shared, not copied) when it changed,
+  // else the values when another quantity is coloured by.
+  void upload(Pane& pane, const SnapshotPtr3& snapshot) {
+    if (!snapshot)
+      return;
+    const ui::ColourBy3 colour = panels_.view.colourBy;
+    const std::vector<double>& values = ui::colourValues3(*snapshot->values, colour);
+    if (!pane.uploaded || snapshot->mesh != pane.uploaded->mesh)
+      pane.renderer.setMesh(snapshot->mesh, snapshot->neighbours, values);
+    else if (snapshot->values != pane.uploaded->values || colour != pane.colour)
+      pane.renderer.setValues(values);
+    pane.uploaded = snapshot;
+    pane.colour = colour;
+  }
+
+  // `width`: the pane's, which the split view's titles are fitted to (0: none).
+  render::Style3 style(double scale = 1.0, int pane = 0, int width = 0) const {
     render::Style3 s;
     const ui::ViewSettings3& v = panels_.view;
     s.geometry.shrink = double(v.shrink);
@@ -122,9 +150,16 @@ private:
     s.rangeLo = 0.0;
     s.rangeHi = ui::colourByMax3(v.colourBy);
     s.showEdges = v.wireframe;
-    s.showLegend = v.showLegend;
+    // One colour bar for both halves of the split view, in the right one
+    // (the range is fixed; the left keeps its empty column).
+    s.showLegend = v.showLegend && pane == meshPanes() - 1;
     s.uiScale = static_cast<float>(contentScale() * scale * options_.uiScale);
-    s.title = frameTitle();
+    if (width > 0) {
+      const render::UiMetrics m = render::uiMetrics3(s);
+      s.title = frameTitle(pane, float(width) - 2.0f * m.margin, m.textScale);
+    } else {
+      s.title = frameTitle(pane);
+    }
     return s;
   }
 
@@ -133,16 +168,20 @@ private:
     const render::PixelRect r = meshRect(1.0);
     if (r.width < 16 || r.height < 16)
       return;
-    view_ = render::fitView3(renderer_.bounds(), style(), int(r.width), int(r.height), yawDeg, pitchDeg);
+    view_ = render::fitView3(first_.renderer.bounds(), style(1.0, meshPanes() - 1), int(r.width),
+                             int(r.height), yawDeg, pitchDeg);
     needFit_ = false;
   }
 
-  void drawMesh(double scale, int w, int h) override {
+  // Both panes of the split view through the one camera.
+  void drawMesh(int pane, double scale, int w, int h) override {
     if (needFit_ && scale == 1.0)
       fit();
     // The perspective depends only on the aspect ratio: the same view at
     // any scale; the text and lines grow with uiScale.
-    renderer_.draw(view_, style(scale), w, h);
+    Pane* p = pane == 0 ? &first_ : beside_ ? &*beside_ : nullptr;
+    if (p)
+      p->renderer.draw(view_, style(scale, pane, w), w, h);
   }
 
   // Shift + left press within 8 pixels of an interior vertex takes it, as in
@@ -161,7 +200,7 @@ private:
       // Mesh units per pixel at the vertex's depth, measured along the
       // screen's x axis; screen y grows downwards.
       const glm::dvec3 p0 = dragFrom_;
-      const double eps = 1e-3 * glm::length(renderer_.bounds().size());
+      const double eps = 1e-3 * glm::length(first_.renderer.bounds().size());
       const glm::dvec3 a = view_.project(p0, w, h), b = view_.project(p0 + eps * view_.right(), w, h);
       const double perPixel = eps / std::max(glm::length(glm::dvec2(b - a)), 1e-12);
       const glm::dvec2 moved = (toPixel(at) - toPixel(dragPress_)) * perPixel;
@@ -203,11 +242,12 @@ private:
   void wheel(double turns, const glm::dvec2&) { view_.zoom(std::pow(1.15, turns)); }
 
   // The mesh view's pixel under a window position: where the renderer drew
-  // it (the offscreen target is blitted at meshRect's corner).
+  // it (the offscreen target is blitted at meshRect's corner); a position in
+  // the split view's second pane is the same place of the first.
   glm::dvec2 toPixel(const glm::dvec2& at) const {
     const render::PixelRect r = meshRect(1.0);
     const double s = contentScale();
-    return {at.x * s - r.x, at.y * s - r.y};
+    return foldIntoFirstPane({at.x * s - r.x, at.y * s - r.y});
   }
 
   // A mesh point in window coordinates, where the overlays are drawn;
@@ -229,7 +269,7 @@ private:
       return;
     const std::vector<double>& values = ui::colourValues3(*snapshot_->values, panels_.view.colourBy);
     panels_.view.selectedTet =
-        render::pickTetAtPixel(*snapshot_->mesh, values, style().geometry, renderer_.bounds(), view_,
+        render::pickTetAtPixel(*snapshot_->mesh, values, style().geometry, first_.renderer.bounds(), view_,
                                toPixel(at), int(r.width), int(r.height));
   }
 
@@ -319,14 +359,13 @@ private:
   }
 
   using ViewerShell::applyOne;
-  void applyOne(const ui::SetOptions3& o) { worker_.setOptions(o.options); }
+  void applyOne(const ui::SetOptions3& o) { setWorkerOptions(o.options); }
   void applyOne(const ui::ResetView3&) { fitAt(kDefaultYawDeg, kDefaultPitchDeg); }
   void applyOne(const ui::Orbit3& o) { view_.orbit(o.yawDeg, o.pitchDeg); }
 
-  render::MeshRenderer3 renderer_;
+  Pane first_;
+  std::optional<Pane> beside_; // the split view's second run
   render::View3 view_;
-  SnapshotPtr3 uploaded_; // what the renderer holds
-  ui::ColourBy3 uploadedColour_ = ui::ColourBy3::MinDihedral;
   SnapshotPtr3 starOf_;           // the snapshot whose vertex step star_ holds
   std::vector<std::size_t> star_; // tets around that step's vertex
 };

@@ -9,7 +9,8 @@
 //
 // The view (Derived) gives its dimension and the name of its element
 // ("triangle", "tet") to the constructor and supplies, besides
-// WindowSession's drawMesh:
+// WindowSession's drawMesh (pane 1: the split view's second run, with
+// WorkerSession's paneSnapshot and frameTitle of the pane):
 //   static void defaultScene(SceneOptions&)    the scene when none is given
 //   static auto loadScene(const SceneOptions&) the dimension's SceneMesh
 //   bool dragsVertex(glm::dvec2 at)            a vertex drag under way or begun here
@@ -56,8 +57,10 @@ public:
     }
     load(Derived::loadScene(scene));
     panels_.optimiser.perFrame = this->options_.perFrame;
+    if (!this->options_.split.empty())
+      applyOne(ui::SetSplit{true, parseEnergy(this->options_.split)});
     if (this->options_.untilIteration > 0)
-      this->worker_.step(this->options_.untilIteration);
+      applyOne(ui::Step{this->options_.untilIteration}); // both runs of a split view
     else if (this->options_.play)
       applyOne(ui::Play{this->options_.perFrame});
   }
@@ -147,6 +150,17 @@ protected:
     open(scene);
   }
   void applyOne(const ui::Screenshot& s) { this->saveScreenshot(s); }
+  // The split view on (with the energy of the run beside) or off; the
+  // panes' size changed, so the view is framed again.
+  void applyOne(const ui::SetSplit& s) {
+    if (s.on)
+      this->startSplit(s.energy);
+    else
+      this->stopSplit();
+    panels_.optimiser.split = s.on;
+    panels_.optimiser.splitEnergy = s.energy;
+    needFit_ = true;
+  }
   void applyOne(const ui::ExportMesh& e) {
     if (!this->snapshot_)
       return;
@@ -164,7 +178,7 @@ protected:
 
   template <class SceneMesh> void load(SceneMesh scene) {
     this->stopPacing();
-    this->worker_.load(std::move(scene.mesh));
+    this->loadWorkers(std::move(scene.mesh));
     this->scaleExponent_ = scene.scaleExponent;
     self().selected() = -1;
     self().loaded();

@@ -213,8 +213,16 @@ render::PixelRect WindowSession::meshRect(double scale) const {
   const ui::PanelRect& r = meshArea();
   const double s = contentScale() * scale;
   const ImVec2 origin = meshAlone_ ? ImVec2(0, 0) : r.min;
-  return {std::floor(origin.x * s), std::floor(origin.y * s), std::floor((r.max.x - r.min.x) * s),
+  const double width = std::floor((r.max.x - r.min.x) * s);
+  return {std::floor(origin.x * s), std::floor(origin.y * s), std::floor(width / double(meshPanes())),
           std::floor((r.max.y - r.min.y) * s)};
+}
+
+glm::dvec2 WindowSession::foldIntoFirstPane(glm::dvec2 pixel) const {
+  const double w = meshRect(1.0).width;
+  if (meshPanes() > 1 && w > 0.0 && pixel.x >= w)
+    pixel.x -= w * std::min(std::floor(pixel.x / w), double(meshPanes() - 1));
+  return pixel;
 }
 
 bool WindowSession::cursorInMeshArea() const {
@@ -232,13 +240,31 @@ void WindowSession::drawMeshInto(GLuint target, double scale, int targetH) {
     return;
   if (!meshFbo_ || meshFbo_->width() != w || meshFbo_->height() != h)
     meshFbo_.emplace(w, h);
-  meshFbo_->bind();
-  drawMesh(scale, w, h);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, meshFbo_->id());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  const int panes = meshPanes();
   const int x0 = int(r.x), y0 = targetH - int(r.y) - h; // GL rows start at the bottom
-  glBlitFramebuffer(0, 0, w, h, x0, y0, x0 + w, y0 + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  const glm::vec4 bg = background();
+  for (int pane = 0; pane < panes; ++pane) {
+    meshFbo_->bind();
+    glClearColor(bg.r, bg.g, bg.b, bg.a); // a pane whose run has no state yet stays empty
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    drawMesh(pane, scale, w, h);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, meshFbo_->id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    const int x = x0 + pane * w;
+    glBlitFramebuffer(0, 0, w, h, x, y0, x + w, y0 + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, target);
+  if (panes > 1) {
+    // A grey rule between the halves, as wide as a line at this scale.
+    const int rule = std::max(2, int(std::lround(2.0 * contentScale() * scale)));
+    glEnable(GL_SCISSOR_TEST);
+    for (int pane = 1; pane < panes; ++pane) {
+      glScissor(x0 + pane * w - rule / 2, y0, rule, h);
+      glClearColor(0.55f, 0.55f, 0.55f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
+    glDisable(GL_SCISSOR_TEST);
+  }
 }
 
 void WindowSession::saveScreenshot(int scale, bool withPanels, const std::string& path) {
@@ -248,7 +274,7 @@ void WindowSession::saveScreenshot(int scale, bool withPanels, const std::string
   render::Image image;
   if (!withPanels) {
     const render::PixelRect r = meshRect(scale);
-    render::Framebuffer target(int(r.width), int(r.height));
+    render::Framebuffer target(int(r.width) * meshPanes(), int(r.height));
     target.bind();
     glClearColor(1, 1, 1, 1);
     glClear(GL_COLOR_BUFFER_BIT);

@@ -13,6 +13,7 @@
 #include "ui/widgets/key_taps.h"
 
 #include <functional>
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 #include <optional>
 #include <string>
@@ -70,9 +71,12 @@ protected:
   // What the window shows, for the line a scripted run (--frames) ends with,
   // e.g. "iteration 12".
   virtual std::string shownState() const = 0;
-  // Draws the mesh view into the bound width x height target at `scale`
-  // times the window, framing the mesh first when it needs it.
-  virtual void drawMesh(double scale, int width, int height) = 0;
+  // The mesh view's halves: 2 in the split view (two runs side by side,
+  // one camera), else 1.
+  virtual int meshPanes() const { return 1; }
+  // Draws pane `pane` of the mesh view into the bound width x height target
+  // at `scale` times the window, framing the mesh first when it needs it.
+  virtual void drawMesh(int pane, double scale, int width, int height) = 0;
   // Before a screenshot is drawn: bring what lags behind (geometry built in
   // the background) up to the state the panels show.
   virtual void beforeScreenshot() {}
@@ -90,8 +94,14 @@ protected:
   }
 
   double contentScale() const;
-  // The mesh area in framebuffer pixels at `scale` times the window.
+  // The mesh area in framebuffer pixels at `scale` times the window; in
+  // the split view its left half, the first pane (the second lies right
+  // of it, as wide).
   render::PixelRect meshRect(double scale) const;
+  // A pixel of the mesh view (meshRect(1) coordinates, framebuffer pixels)
+  // moved from the pane it falls in to the same place in the first: the
+  // camera is one for both panes.
+  glm::dvec2 foldIntoFirstPane(glm::dvec2 pixel) const;
   bool cursorInMeshArea() const;
   // The wheel's turn since the last call.
   double takeScroll() { return std::exchange(scroll_, 0.0); }

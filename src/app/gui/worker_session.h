@@ -1,15 +1,21 @@
 #pragma once
 // The part of a visualiser that follows its optimisation worker, the same
 // for OptimizationWorker2 and OptimizationWorker3: this frame's snapshot,
-// status and history, and the panels' play / pause / step / reset.
+// status and history, and the panels' play / pause / step / reset. With the
+// split view on, a second worker (split_run.h) runs another energy on the
+// same scene; the run commands drive both, the timeline, vertex steps and
+// drags the first alone.
+#include "app/gui/split_run.h"
 #include "app/gui/window_session.h"
 #include "core/base/atomic_file.h"
 #include "optim/scheme/run_history.h"
 #include "optim/scheme/scheme.h"
+#include "render/draw/screen_text.h"
 #include "ui/panels/ui_commands.h"
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -22,6 +28,7 @@ protected:
   // (the derived view copies worker_.options() into its panel).
   WorkerSession(GLFWwindow* window, const ViewerOptions& options) : WindowSession(window, options) {
     auto o = worker_.options();
+    o.energy = parseEnergy(options.energy);
     o.scheme = parseScheme(options.scheme);
     o.step = options.step;
     o.stepSchedule = options.stepSchedule;
@@ -39,24 +46,97 @@ protected:
       timeline_ = worker_.timeline();
       timelineVersion_ = status_.timelineVersion;
     }
+    if (split_)
+      split_->fetch();
     if (perFrame_ > 0) {
-      if (status_.converged || !status_.hasScene || !status_.error.empty()) {
+      const bool first = !status_.converged && status_.hasScene && status_.error.empty();
+      const bool second = split_ && split_->runnable();
+      if (!first && !second) {
         perFrame_ = 0;
       } else {
-        if (status_.idle)
+        if (first && status_.idle)
           worker_.step(perFrame_);
+        if (second && split_->status.idle)
+          split_->worker.step(perFrame_);
         status_.playing = true; // the panels show Pause for a paced run too
       }
     }
   }
 
+  // The split view: a second worker runs `energy` on the scene loaded last,
+  // brought to the first's iteration and playing if it plays.
+  void startSplit(Energy energy) {
+    if (split_ && split_->energy == energy)
+      return;
+    split_.reset(); // the old one's thread joins first
+    if (!scene_)
+      return;
+    split_ = std::make_unique<SplitRun<Worker>>(energy, worker_.options(), *scene_);
+    const WorkerStatus s = worker_.status();
+    if (s.iteration > 0)
+      split_->worker.step(s.iteration);
+    if (s.playing)
+      split_->worker.play();
+  }
+  void stopSplit() { split_.reset(); }
+  int meshPanes() const override { return split_ ? 2 : 1; }
+  // The energy of the run drawn in `pane` (0: the first's).
+  Energy paneEnergy(int pane) const {
+    return pane == 1 && split_ ? split_->energy : worker_.options().energy;
+  }
+  // The newest snapshot of the run drawn in `pane`.
+  const auto& paneSnapshot(int pane) const { return pane == 1 && split_ ? split_->snapshot : snapshot_; }
+  // The panels' view of the second run (null without a split view); `in`
+  // holds it for the frame.
+  template <class SplitInputs> const SplitInputs* splitInputs(SplitInputs& in) const {
+    if (!split_)
+      return nullptr;
+    in.snapshot = split_->snapshot;
+    in.status = split_->status;
+    in.history = split_->history;
+    in.first = worker_.options().energy;
+    in.energy = split_->energy;
+    return &in;
+  }
+
+  // A new scene for the first worker and the second (its copy kept for a
+  // split view turned on later).
+  void loadWorkers(typename Worker::Mesh&& mesh) {
+    scene_ = std::make_unique<const typename Worker::Mesh>(mesh);
+    if (split_)
+      split_->worker.load(*scene_);
+    worker_.load(std::move(mesh));
+  }
+  void setWorkerOptions(const typename Worker::Options& options) {
+    worker_.setOptions(options);
+    if (split_)
+      split_->setOptions(options);
+  }
+
   // The picture's title: what changes from frame to frame (the panels list
   // the counts); empty, the renderer's own, before the first scene.
-  std::string frameTitle() const {
-    if (!snapshot_)
+  // In the split view each half's title starts with its run's energy, and
+  // gives E with fewer digits, or not at all, where the full line would not
+  // fit in `width` pixels of text at `textScale` (a half is narrow).
+  std::string frameTitle(int pane = 0, float width = 0.0f, float textScale = 1.0f) const {
+    const auto& snapshot = paneSnapshot(pane);
+    if (!snapshot)
       return {};
-    char title[96];
-    std::snprintf(title, sizeof title, "iteration %d   E = %.6f", snapshot_->iteration, snapshot_->energy);
+    char title[128];
+    if (!split_) {
+      std::snprintf(title, sizeof title, "iteration %d   E = %.6f", snapshot->iteration, snapshot->energy);
+      return title;
+    }
+    for (int digits : {6, 2, -1}) {
+      if (digits >= 0)
+        std::snprintf(title, sizeof title, "%s   iteration %d   E = %.*f", energyName(paneEnergy(pane)),
+                      snapshot->iteration, digits, snapshot->energy);
+      else
+        std::snprintf(title, sizeof title, "%s   iteration %d", energyName(paneEnergy(pane)),
+                      snapshot->iteration);
+      if (width <= 0.0f || render::textWidth(title, textScale) <= width)
+        break;
+    }
     return title;
   }
 
@@ -65,13 +145,16 @@ protected:
   // publishes nothing more).
   // A paced run is never idle: it hands the worker its next steps each frame.
   bool idle() const override {
-    return perFrame_ == 0 && worker_.status().idle && worker_.latest() == snapshot_;
+    return perFrame_ == 0 && worker_.status().idle && worker_.latest() == snapshot_ &&
+           (!split_ || split_->idle());
   }
+  // Both runs of a split view.
   bool showsFinishedIteration(int iteration) override {
     const WorkerStatus s = worker_.status();
     if (s.converged && s.stepsLeft > 0)
       worker_.pause(); // the steps left would change nothing
-    return idle() && snapshot_ && s.stepsLeft == 0 &&
+    const bool second = !split_ || split_->showsFinished(iteration);
+    return idle() && second && snapshot_ && s.stepsLeft == 0 &&
            (snapshot_->iteration == iteration || (s.converged && snapshot_->iteration == s.iteration));
   }
   // What a script needs to check a window run: the iteration shown, the
@@ -96,6 +179,11 @@ protected:
     const int owed = (now.iteration - snapshot_->iteration) + now.stepsLeft + (inFlight ? 1 : 0);
     if (owed > 0 && !now.playing && !now.viewingPast && perFrame_ == 0)
       s += ", " + std::to_string(owed) + (owed == 1 ? " step" : " steps") + " still to run";
+    if (split_ && split_->snapshot) {
+      std::snprintf(energy, sizeof energy, "%.9g", split_->snapshot->energy);
+      s += std::string("; beside it ") + energyName(split_->energy) + " at iteration " +
+           std::to_string(split_->snapshot->iteration) + ", energy " + energy;
+    }
     return s;
   }
   bool hasMesh() const override { return snapshot_ != nullptr; }
@@ -103,28 +191,40 @@ protected:
   // A derived viewer adds its own with `using WorkerSession::applyOne;`.
   void applyOne(const ui::Play& p) {
     perFrame_ = p.perFrame;
-    if (perFrame_ == 0)
+    if (perFrame_ == 0) {
       worker_.play();
+      if (split_)
+        split_->worker.play();
+    }
   }
   void applyOne(const ui::SetPace& p) {
     const bool running = perFrame_ > 0 || status_.playing;
     if (!running)
       return;
-    worker_
-        .pause(); // a free run stops after the iteration in flight; a paced one goes on from the next frame
+    // A free run stops after the iteration in flight; a paced one goes on
+    // from the next frame.
+    worker_.pause();
+    if (split_)
+      split_->worker.pause();
     applyOne(ui::Play{p.perFrame});
   }
   void applyOne(const ui::Pause&) {
     perFrame_ = 0;
     worker_.pause();
+    if (split_)
+      split_->worker.pause();
   }
   void applyOne(const ui::Step& s) {
     perFrame_ = 0;
     worker_.step(s.n);
+    if (split_)
+      split_->worker.step(s.n);
   }
   void applyOne(const ui::Reset&) {
     perFrame_ = 0;
     worker_.reset();
+    if (split_)
+      split_->worker.reset();
   }
   void applyOne(const ui::ShowFrame& f) {
     perFrame_ = 0;
@@ -145,7 +245,9 @@ protected:
   void stopPacing() { perFrame_ = 0; }
 
   Worker worker_;
-  int perFrame_ = 0; // > 0: a paced run, this many iterations per frame
+  std::unique_ptr<SplitRun<Worker>> split_;            // the split view's second run, if on
+  std::unique_ptr<const typename Worker::Mesh> scene_; // the scene loaded last, for a second run
+  int perFrame_ = 0;                                   // > 0: a paced run, this many iterations per frame
   std::decay_t<decltype(std::declval<const Worker&>().latest())> snapshot_;
   std::decay_t<decltype(std::declval<const Worker&>().status())> status_;
   std::decay_t<decltype(std::declval<const Worker&>().history())> history_;

@@ -167,6 +167,23 @@ bool drawThreadsOption(int& threads) {
   return send;
 }
 
+bool drawSplitOption(bool& split, Energy& energy, ItemRect& rect) {
+  bool changed = ImGui::Checkbox("split view (D)", &split);
+  rect = lastItemRect();
+  itemTooltip("Two energies on the same scene side by side: the left half runs the energy above, the right "
+              "half this one; Play, Step and Reset drive both, and the plots show both runs.");
+  ImGui::SameLine();
+  int which = static_cast<int>(energy);
+  const char* energies[] = {"hyperbolic", "ODT", "CVT"};
+  ImGui::SetNextItemWidth(-optionLabelWidth());
+  if (ImGui::Combo("beside", &which, energies, 3)) {
+    energy = static_cast<Energy>(which);
+    changed = true;
+  }
+  itemTooltip("The energy of the run in the right half of the split view.");
+  return changed;
+}
+
 bool drawStepVertexButton(bool thesis, ItemRect& rect) {
   if (!thesis) {
     rect = {};

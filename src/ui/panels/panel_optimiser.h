@@ -17,8 +17,13 @@ template <class Options> struct OptimiserPanelState {
   Options options;
   int stepCount = 1; // iterations per Step click or key press
   int perFrame = 0;  // iterations per frame while playing; 0: as fast as possible
+  // The split view: a second run of `splitEnergy` beside this one (the app
+  // sets both from the command line; the panel and D change them).
+  bool split = false;
+  Energy splitEnergy = Energy::Odt;
   ItemRect playPauseRect, stepRect, resetRect, stepVertexRect, schemeRect, perFrameRect;
   ItemRect stepSliderRect, tolRect; // the sliders' frames, without their labels
+  ItemRect splitRect;               // the split view's checkbox
 };
 
 // Which of Play/Pause, Step and Reset the user asked for this frame, by
@@ -74,6 +79,10 @@ bool drawStepVertexButton(bool thesis, ItemRect& rect);
 
 const char* phaseName(WorkerPhase p);
 
+// The split view's checkbox and the energy of the run beside: true when
+// either changed (to be sent as SetSplit).
+bool drawSplitOption(bool& split, Energy& energy, ItemRect& rect);
+
 // The optimiser panel's controls, in their order: run buttons, Step vertex
 // (thesis scheme), scheme options and threads. A change of the options is
 // sent as SetOptions{state.options}. The caller draws its status lines after
@@ -97,6 +106,8 @@ void drawOptimiserControls(const WorkerStatus& status, OptimiserPanelState<Optio
   send |= drawThreadsOption(o.threads);
   if (send)
     out.push(SetOptions<Options>{o});
+  if (drawSplitOption(state.split, state.splitEnergy, state.splitRect))
+    out.push(SetSplit{state.split, state.splitEnergy});
 }
 
 // "no scene loaded" and the worker's last error, under the status line.

@@ -56,30 +56,71 @@ float plotHeight(int parts) {
   return std::max((avail - float(parts - 1) * spacing) / float(parts), 80.0f);
 }
 
-void drawEnergyPlot(const WorkerStatus& status, std::span<const HistoryRow> history, bool deficit,
-                    const StateStamp* current, float height) {
-  std::vector<double> x, y;
-  energySeries(status, history, deficit, x, y);
-  const LinePlot plot = energyPlot(x, y, deficit, status.initial.energy, current != nullptr,
-                                   current ? current->iteration : 0, current ? current->energy : 0.0);
-  drawLinePlot("##energy", plot, ImVec2(-1.0f, height));
+namespace {
+
+// The second run's series beside the first's, both named by their energies.
+void addBeside(LinePlot& plot, const BesideRun& beside, const std::vector<double>& x,
+               const std::vector<double>& y) {
+  plot.series.front().label = beside.firstName;
+  plot.series.push_back({beside.name, x, y, 0});
 }
 
-void drawMinAnglePlot(const char* id, const WorkerStatus& status, std::span<const HistoryRow> history,
-                      bool fractionBelow10, const char* yLabel, const char* seriesLabel, PlotMarker marker,
-                      float height) {
+} // namespace
+
+LinePlot energyCurves(const WorkerStatus& status, std::span<const HistoryRow> history, bool deficit,
+                      const StateStamp* current, const BesideRun* beside, CurveData& data) {
+  energySeries(status, history, deficit, data.x[0], data.y[0]);
+  LinePlot plot = energyPlot(data.x[0], data.y[0], deficit, status.initial.energy, current != nullptr,
+                             current ? current->iteration : 0, current ? current->energy : 0.0);
+  if (beside && beside->status) {
+    energySeries(*beside->status, beside->history, deficit, data.x[1], data.y[1]);
+    addBeside(plot, *beside, data.x[1], data.y[1]);
+  }
+  return plot;
+}
+
+LinePlot minAngleCurves(const WorkerStatus& status, std::span<const HistoryRow> history, bool fractionBelow10,
+                        const char* yLabel, const char* seriesLabel, PlotMarker marker,
+                        const BesideRun* beside, CurveData& data) {
   // From the worker's history: every iteration, also those no frame showed.
-  std::vector<double> x, y;
-  minAngleSeries(status, history, fractionBelow10, x, y);
+  minAngleSeries(status, history, fractionBelow10, data.x[0], data.y[0]);
   LinePlot plot;
   plot.xLabel = "iteration";
   plot.wholeX = true;
   plot.yLabel = yLabel;
-  plot.series.push_back({seriesLabel, x, y, 0});
+  plot.series.push_back({seriesLabel, data.x[0], data.y[0], 0});
   plot.hasMarker = marker.shown;
   plot.markerX = marker.x;
   plot.markerY = marker.y;
-  drawLinePlot(id, plot, ImVec2(-1.0f, height));
+  if (beside && beside->status) {
+    minAngleSeries(*beside->status, beside->history, fractionBelow10, data.x[1], data.y[1]);
+    addBeside(plot, *beside, data.x[1], data.y[1]);
+  }
+  return plot;
+}
+
+Histogram besideHistogram(Histogram first, std::vector<std::size_t> secondCounts, const char* firstName,
+                          const char* secondName) {
+  first.overlay = std::move(secondCounts);
+  first.label = firstName;
+  first.overlayLabel = secondName;
+  return first;
+}
+
+void drawEnergyPlot(const WorkerStatus& status, std::span<const HistoryRow> history, bool deficit,
+                    const StateStamp* current, float height, const BesideRun* beside) {
+  CurveData data;
+  drawLinePlot("##energy", energyCurves(status, history, deficit, current, beside, data),
+               ImVec2(-1.0f, height));
+}
+
+void drawMinAnglePlot(const char* id, const WorkerStatus& status, std::span<const HistoryRow> history,
+                      bool fractionBelow10, const char* yLabel, const char* seriesLabel, PlotMarker marker,
+                      float height, const BesideRun* beside) {
+  CurveData data;
+  drawLinePlot(id,
+               minAngleCurves(status, history, fractionBelow10, yLabel, seriesLabel, marker, beside, data),
+               ImVec2(-1.0f, height));
 }
 
 void drawInitialToggle(bool& showInitial) {

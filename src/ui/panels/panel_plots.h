@@ -53,6 +53,43 @@ void minAngleSeries(const WorkerStatus& status, std::span<const HistoryRow> hist
 LinePlot energyPlot(const std::vector<double>& x, const std::vector<double>& y, bool deficit,
                     double initialEnergy, bool hasCurrent, int currentIteration, double currentEnergy);
 
+// The split view's second run as the plots see it: its status and history,
+// and the energies that name both runs' series ("hyperbolic", "odt").
+struct BesideRun {
+  const WorkerStatus* status = nullptr;
+  std::span<const HistoryRow> history;
+  const char* firstName = "";
+  const char* name = "";
+};
+
+// The samples behind a plot of one or two runs (PlotSeries hold spans).
+struct CurveData {
+  std::vector<double> x[2], y[2];
+};
+
+// The energy plot (energyPlot) of the run, and with `beside` the second
+// run's curve too, both named by their energies; `data` keeps the samples.
+// Every energy's run records the hyperbolic energy of its mesh (the
+// yardstick, scheme.h), so the two share one axis; the deficit is each
+// run's to its own best.
+LinePlot energyCurves(const WorkerStatus& status, std::span<const HistoryRow> history, bool deficit,
+                      const StateStamp* current, const BesideRun* beside, CurveData& data);
+
+struct PlotMarker {
+  bool shown = false;
+  double x = 0.0, y = 0.0;
+};
+
+// minAngleSeries as a plot, and with `beside` the second run's as well.
+LinePlot minAngleCurves(const WorkerStatus& status, std::span<const HistoryRow> history, bool fractionBelow10,
+                        const char* yLabel, const char* seriesLabel, PlotMarker marker,
+                        const BesideRun* beside, CurveData& data);
+
+// Two runs' distributions in one histogram: the first's as bars, the
+// second's as the outline over them, each named by its energy.
+Histogram besideHistogram(Histogram first, std::vector<std::size_t> secondCounts, const char* firstName,
+                          const char* secondName);
+
 // The height of one of `parts` plots stacked in what is left of the
 // current cell (at least 80 pixels).
 float plotHeight(int parts);
@@ -60,17 +97,12 @@ float plotHeight(int parts);
 // Draws the energy plot, `height` high, marked at `current` (the snapshot
 // shown; null: no marker).
 void drawEnergyPlot(const WorkerStatus& status, std::span<const HistoryRow> history, bool deficit,
-                    const StateStamp* current, float height);
+                    const StateStamp* current, float height, const BesideRun* beside = nullptr);
 
-struct PlotMarker {
-  bool shown = false;
-  double x = 0.0, y = 0.0;
-};
-
-// Draws minAngleSeries as plot `id`, `height` high.
+// Draws minAngleCurves as plot `id`, `height` high.
 void drawMinAnglePlot(const char* id, const WorkerStatus& status, std::span<const HistoryRow> history,
                       bool fractionBelow10, const char* yLabel, const char* seriesLabel, PlotMarker marker,
-                      float height);
+                      float height, const BesideRun* beside = nullptr);
 
 // The "iteration 0" checkbox of a histogram: its outline, the run's
 // distribution at iteration 0, shown or not.

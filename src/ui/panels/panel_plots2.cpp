@@ -42,10 +42,26 @@ Histogram cachedHistogram(const HistogramPanelState2::Cache& cache, bool showIni
           .xLabel = xLabel};
 }
 
+// The run's histogram (refreshed into `cache`) and, with `beside`, the
+// second run's counts (into `besideCache`) as its outline in place of
+// iteration 0.
+Histogram histogramOf(const RunHistoryView2& run, HistogramPanelState2::Cache& cache,
+                      HistogramPanelState2::Cache& besideCache, float lo, float hi, float bin,
+                      bool showInitial, const char* xLabel, Beside2 beside,
+                      const std::vector<double>& (*values)(const SnapshotMetrics2&)) {
+  refresh(cache, run, lo, hi, bin, values);
+  if (!beside)
+    return cachedHistogram(cache, showInitial, xLabel);
+  refresh(besideCache, *beside.view, lo, hi, bin, values);
+  return besideHistogram(cachedHistogram(cache, false, xLabel), besideCache.counts, beside.run->firstName,
+                         beside.run->name);
+}
+
 } // namespace
 
 void drawEnergyPanel2(const WorkerStatus& status, std::span<const HistoryRow> history,
-                      const RunHistoryView2& run, const Snapshot2* current, EnergyPanelState2& state) {
+                      const RunHistoryView2& run, const Snapshot2* current, EnergyPanelState2& state,
+                      Beside2 beside) {
   ImGui::Checkbox("log deficit", &state.logDeficit);
   itemTooltip("Plot E_best - E_k on a log scale (E_best: the largest energy so far), "
               "which shows the convergence rate.");
@@ -53,32 +69,44 @@ void drawEnergyPanel2(const WorkerStatus& status, std::span<const HistoryRow> hi
   ImGui::Checkbox("min angle", &state.showMinAngle);
 
   const float h = plotHeight(state.showMinAngle ? 2 : 1);
-  drawEnergyPlot(status, history, state.logDeficit, current, h);
+  drawEnergyPlot(status, history, state.logDeficit, current, h, beside.run);
   if (state.showMinAngle) {
     // The marker at the snapshot shown, measured as the panels measure it.
     PlotMarker marker;
     if (current && !run.iterations().empty())
       marker = {true, run.iterations().back(), run.minAngleDeg().back()};
-    drawMinAnglePlot("##minangle", status, history, false, "min angle (deg)", "min angle", marker, h);
+    drawMinAnglePlot("##minangle", status, history, false, "min angle (deg)", "min angle", marker, h,
+                     beside.run);
   }
 }
 
-void drawAngleHistogram2(const RunHistoryView2& run, HistogramPanelState2& state) {
+Histogram angleHistogram2(const RunHistoryView2& run, HistogramPanelState2& state, Beside2 beside) {
+  return histogramOf(run, state.angleCache, state.angleBeside, 0.0f, 180.0f, state.angleBinDeg,
+                     state.showInitial, "interior angle (deg)", beside, angles);
+}
+
+void drawAngleHistogram2(const RunHistoryView2& run, HistogramPanelState2& state, Beside2 beside) {
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
   ImGui::SliderFloat("bin (deg)", &state.angleBinDeg, 0.5f, 10.0f, "%.1f");
   state.angleBinDeg = std::clamp(state.angleBinDeg, 0.1f, 90.0f);
-  ImGui::SameLine();
-  drawInitialToggle(state.showInitial);
+  if (!beside) { // in the split view the outline is the second run's (the legend says so)
+    ImGui::SameLine();
+    drawInitialToggle(state.showInitial);
+  }
 
-  refresh(state.angleCache, run, 0.0f, 180.0f, state.angleBinDeg, angles);
-  const Histogram h = cachedHistogram(state.angleCache, state.showInitial, "interior angle (deg)");
+  const Histogram h = angleHistogram2(run, state, beside);
   const auto& m = run.current();
   ImGui::Text("[50, 70] deg: %.1f%%   min %.2f  max %.2f", 100.0 * m.fracAngles50to70, m.angleMinDeg,
               m.angleMaxDeg);
+  if (beside) {
+    const auto& b = beside.view->current();
+    ImGui::Text("%s: %.1f%%   min %.2f  max %.2f", beside.run->name, 100.0 * b.fracAngles50to70,
+                b.angleMinDeg, b.angleMaxDeg);
+  }
   drawHistogram("##angles", h, ImVec2(-1.0f, plotHeight(1)));
 }
 
-void drawCrossRatioHistogram2(const RunHistoryView2& run, HistogramPanelState2& state) {
+void drawCrossRatioHistogram2(const RunHistoryView2& run, HistogramPanelState2& state, Beside2 beside) {
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
   ImGui::SliderFloat("bin", &state.rhoBin, 0.005f, 0.2f, "%.3f", ImGuiSliderFlags_Logarithmic);
   state.rhoBin = std::clamp(state.rhoBin, 0.001f, 1.0f);
@@ -87,11 +115,15 @@ void drawCrossRatioHistogram2(const RunHistoryView2& run, HistogramPanelState2& 
   ImGui::SliderFloat("max rho", &state.rhoHi, 1.2f, 5.0f, "%.1f");
   state.rhoHi = std::max(state.rhoHi, state.rhoLo + 0.1f);
 
-  refresh(state.rhoCache, run, state.rhoLo, state.rhoHi, state.rhoBin, rhos);
-  const Histogram h = cachedHistogram(state.rhoCache, state.showInitial, "cross ratio rho of interior edges");
+  const Histogram h =
+      histogramOf(run, state.rhoCache, state.rhoBeside, state.rhoLo, state.rhoHi, state.rhoBin,
+                  state.showInitial, "cross ratio rho of interior edges", beside, rhos);
   const auto& m = run.current();
   ImGui::Text("rho in [0.9, 1.1]: %.1f%% of %zu", 100.0 * m.fracCrossRatio09to11, m.crossRatios.size());
-  if (state.rhoCache.outside > 0) {
+  if (beside) {
+    ImGui::SameLine();
+    ImGui::Text("  %s: %.1f%%", beside.run->name, 100.0 * beside.view->current().fracCrossRatio09to11);
+  } else if (state.rhoCache.outside > 0) {
     ImGui::SameLine();
     ImGui::TextDisabled("(%zu above %.1f)", state.rhoCache.outside, double(state.rhoHi));
   }

@@ -5,6 +5,7 @@
 // ratio ρ of the interior edges (SPEC §1.2).
 #include "optim/worker/optimization_worker.h"
 #include "optim/worker/snapshot2.h"
+#include "ui/panels/panel_plots.h"
 #include "ui/panels/run_history_view2.h"
 
 #include <cstdint>
@@ -33,6 +34,7 @@ struct HistogramPanelState2 {
     std::size_t outside = 0;
   };
   Cache angleCache, rhoCache;
+  Cache angleBeside, rhoBeside; // the split view's second run
 };
 
 struct PlotsState2 {
@@ -41,12 +43,28 @@ struct PlotsState2 {
   // The snapshots these panels saw: the histograms' counts and outline, the
   // minimum angle's marker (and the statistics' figures).
   RunHistoryView2 run;
+  // The same of the split view's second run (cleared without one).
+  RunHistoryView2 besideRun;
 };
+
+// The split view's second run for the 2D plots: its curves' source and its
+// snapshots' measures (both null: no split view).
+struct Beside2 {
+  const BesideRun* run = nullptr;
+  const RunHistoryView2* view = nullptr;
+  explicit operator bool() const { return run && view; }
+};
+
+// The angle histogram as drawn: the run's interior angles over [0°, 180°]
+// with iteration 0 as the outline, or, with `beside`, the second run's
+// angles as the outline (each named by its energy).
+Histogram angleHistogram2(const RunHistoryView2& run, HistogramPanelState2& state, Beside2 beside = {});
 
 // Each draws into the current cell, filling its remaining height.
 void drawEnergyPanel2(const WorkerStatus& status, std::span<const HistoryRow> history,
-                      const RunHistoryView2& run, const Snapshot2* current, EnergyPanelState2& state);
-void drawAngleHistogram2(const RunHistoryView2& run, HistogramPanelState2& state);
-void drawCrossRatioHistogram2(const RunHistoryView2& run, HistogramPanelState2& state);
+                      const RunHistoryView2& run, const Snapshot2* current, EnergyPanelState2& state,
+                      Beside2 beside = {});
+void drawAngleHistogram2(const RunHistoryView2& run, HistogramPanelState2& state, Beside2 beside = {});
+void drawCrossRatioHistogram2(const RunHistoryView2& run, HistogramPanelState2& state, Beside2 beside = {});
 
 } // namespace vdt::ui

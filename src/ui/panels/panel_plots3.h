@@ -4,6 +4,7 @@
 // snapshot with iteration 0 as an outline.
 #include "optim/worker/optimization_worker.h"
 #include "optim/worker/snapshot3.h"
+#include "ui/panels/panel_plots.h"
 
 #include <span>
 
@@ -16,12 +17,24 @@ struct PlotsState3 {
   bool showInitial = true;
 };
 
+// The split view's second run for the 3D plots (run null: no split view).
+struct Beside3 {
+  const BesideRun* run = nullptr;
+  const Snapshot3* snapshot = nullptr; // its newest, may be null
+  explicit operator bool() const { return run != nullptr; }
+};
+
+// The dihedral histogram as drawn: the snapshot's 1° bins merged to the
+// bin width, with iteration 0 as the outline, or, with `beside`, the
+// second run's dihedral angles as the outline (each named by its energy).
+Histogram dihedralHistogram3(const Snapshot3* current, const PlotsState3& state, Beside3 beside = {});
+
 // Each draws into the current cell, filling its remaining height; `current`
 // (the snapshot shown) may be null.
 void drawEnergyPanel3(const WorkerStatus& status, std::span<const HistoryRow> history,
-                      const Snapshot3* current, PlotsState3& state);
+                      const Snapshot3* current, PlotsState3& state, Beside3 beside = {});
 void drawMinDihedralPanel3(const WorkerStatus& status, std::span<const HistoryRow> history,
-                           const Snapshot3* current, PlotsState3& state);
-void drawDihedralHistogram3(const Snapshot3* current, PlotsState3& state);
+                           const Snapshot3* current, PlotsState3& state, Beside3 beside = {});
+void drawDihedralHistogram3(const Snapshot3* current, PlotsState3& state, Beside3 beside = {});
 
 } // namespace vdt::ui

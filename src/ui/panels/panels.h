@@ -48,6 +48,17 @@ struct PanelTypesOf {
 
 template <int Dim> using UiCommands = CommandList<typename PanelTypes<Dim>::Command>;
 
+// The split view's second run, beside the first (PanelInputs::split): its
+// newest snapshot, status and history, and both runs' energies, which name
+// the plots' series.
+template <int Dim> struct SplitInputs {
+  std::shared_ptr<const typename PanelTypes<Dim>::Snapshot> snapshot; // null until its scene is ready
+  WorkerStatus status;
+  std::span<const HistoryRow> history;
+  Energy first = Energy::Hyperbolic; // the left half's
+  Energy energy = Energy::Odt;       // this run's, the right half's
+};
+
 template <int Dim> struct PanelInputs {
   std::shared_ptr<const typename PanelTypes<Dim>::Snapshot>
       snapshot;                        // the newest one; null before the first scene
@@ -63,6 +74,8 @@ template <int Dim> struct PanelInputs {
   const TimelineInfo* timeline = nullptr;
   // The window's key taps: presses queued within one frame (null: none).
   KeyTaps* taps = nullptr;
+  // The split view's second run (null: no split view).
+  const SplitInputs<Dim>* split = nullptr;
 };
 
 template <int Dim> struct PanelState {

@@ -61,6 +61,10 @@ const SceneChoices PanelParts<2>::sceneChoices{
 
 template <> void PanelParts<2>::beginFrame(const PanelInputs<2>& in, PanelState<2>& state) {
   state.plots.run.observe(in.snapshot);
+  if (in.split)
+    state.plots.besideRun.observe(in.split->snapshot);
+  else if (!state.plots.besideRun.iterations().empty())
+    state.plots.besideRun.clear();
 }
 
 template <> void PanelParts<2>::drawRunStatus(const WorkerStatus& status) {
@@ -89,12 +93,14 @@ template <> bool PanelParts<2>::drawInspector(const Snapshot2* s, ViewSettings2&
 
 template <> void PanelParts<2>::drawPlot(int column, const PanelInputs<2>& in, PanelState<2>& state) {
   PlotsState2& p = state.plots;
+  const BesideRun run = besideRunOf(in.split);
+  const Beside2 beside = in.split ? Beside2{&run, &p.besideRun} : Beside2{};
   if (column == 0)
-    drawEnergyPanel2(in.status, in.history, p.run, in.snapshot.get(), p.energy);
+    drawEnergyPanel2(in.status, in.history, p.run, in.snapshot.get(), p.energy, beside);
   else if (column == 1)
-    drawAngleHistogram2(p.run, p.histograms);
+    drawAngleHistogram2(p.run, p.histograms, beside);
   else
-    drawCrossRatioHistogram2(p.run, p.histograms);
+    drawCrossRatioHistogram2(p.run, p.histograms, beside);
 }
 
 template <> bool PanelParts<2>::viewShortcuts(PanelState<2>&, UiCommands2&) {

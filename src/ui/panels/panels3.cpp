@@ -149,12 +149,14 @@ template <> bool PanelParts<3>::drawInspector(const Snapshot3* s, ViewSettings3&
 
 template <> void PanelParts<3>::drawPlot(int column, const PanelInputs<3>& in, PanelState<3>& state) {
   const Snapshot3* s = in.snapshot.get();
+  const BesideRun run = besideRunOf(in.split);
+  const Beside3 beside = in.split ? Beside3{&run, in.split->snapshot.get()} : Beside3{};
   if (column == 0)
-    drawEnergyPanel3(in.status, in.history, s, state.plots);
+    drawEnergyPanel3(in.status, in.history, s, state.plots, beside);
   else if (column == 1)
-    drawMinDihedralPanel3(in.status, in.history, s, state.plots);
+    drawMinDihedralPanel3(in.status, in.history, s, state.plots, beside);
   else
-    drawDihedralHistogram3(s, state.plots);
+    drawDihedralHistogram3(s, state.plots, beside);
 }
 
 template <> bool PanelParts<3>::viewShortcuts(PanelState<3>& state, UiCommands3& out) {

@@ -1,6 +1,7 @@
 #pragma once
 // The definitions of panels.h's templates, instantiated by panels2.cpp and
 // panels3.cpp for their dimension, after they define its PanelParts.
+#include "ui/panels/panel_plots.h"
 #include "ui/panels/panel_timeline.h"
 #include "ui/panels/panels.h"
 #include "ui/widgets/panel_common.h"
@@ -14,7 +15,14 @@ inline constexpr const char* kFastSchemeTooltip = "fast: all vertices at once, L
 inline constexpr const char* kMeshFormatsTooltip = "The format follows the extension: ";
 inline constexpr const char* kRunKeysHint =
     "Keys: Space play/pause, N or Right step, V vertex step (thesis), R reset, Left/Home/End timeline, "
-    "S screenshot, F fit view, Tab panels on/off, ";
+    "S screenshot, F fit view, D split view, Tab panels on/off, ";
+
+// The split view's second run as the plots take it (no status: none).
+template <int Dim> BesideRun besideRunOf(const SplitInputs<Dim>* split) {
+  if (!split)
+    return {};
+  return {&split->status, split->history, energyName(split->first), energyName(split->energy)};
+}
 
 template <int Dim> PanelState<Dim>::PanelState() {
   scene.spec.domain = PanelParts<Dim>::sceneChoices.domains.front();
@@ -52,6 +60,10 @@ void handleShortcuts(const PanelInputs<Dim>& in, PanelState<Dim>& state, UiComma
     out.push(Screenshot{state.exporting.scale, state.exporting.withPanels});
   if (keyPressed(k.fitView, false))
     out.push(FitView{});
+  if (keyPressed(k.split, false)) {
+    state.optimiser.split = !state.optimiser.split;
+    out.push(SetSplit{state.optimiser.split, state.optimiser.splitEnergy});
+  }
   if (keyPressed(k.hidePanels, false)) {
     state.panelsHidden = !state.panelsHidden;
     // The mesh area changes now, so that the fit below frames the new one.

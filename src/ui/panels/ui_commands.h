@@ -5,6 +5,7 @@
 // commands and the view settings its panels edit in place are in
 // ui_commands2.h and ui_commands3.h.
 #include "core/points/scenes.h"
+#include "optim/scheme/scheme.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -55,12 +56,18 @@ struct ShowFrame {
   std::uint64_t id = 0;
 };
 struct ResumeHere {};
+// The split view: a second worker runs `energy` on the same scene beside
+// the first, in the right half of the mesh view (off: the second goes).
+struct SetSplit {
+  bool on = false;
+  Energy energy = Energy::Odt;
+};
 
 // The commands of a dimension: those above, then its view's own.
 template <class Options, class... ViewCommands>
-using UiCommandOf =
-    std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions<Options>, Regenerate, LoadFile,
-                 Screenshot, ExportMesh, ExportHistory, FitView, ShowFrame, ResumeHere, ViewCommands...>;
+using UiCommandOf = std::variant<Play, Pause, SetPace, Step, StepVertex, Reset, SetOptions<Options>,
+                                 Regenerate, LoadFile, Screenshot, ExportMesh, ExportHistory, FitView,
+                                 ShowFrame, ResumeHere, SetSplit, ViewCommands...>;
 
 // The commands of one frame, for the 2D (UiCommand2) and the 3D (UiCommand3)
 // variants alike.
@@ -92,6 +99,7 @@ struct KeyMap {
   int screenshot = 83;  // S
   int fitView = 70;     // F
   int hidePanels = 258; // Tab: the mesh takes the whole window
+  int split = 68;       // D: the split view on/off (two energies side by side)
   // The timeline: Left one state back, Home the first, End the newest
   // (Right steps, or goes one state forward while looking back).
   int frameBack = 263;  // Left arrow
