@@ -122,6 +122,24 @@ TEST_F(ViewerMouse, TheDimensionChoiceSwitchesTheViewInTheSameWindow) {
                                                                          << r.out;
 }
 
+// D turns the split view on in the middle of a run: the second run (ODT,
+// the panel's default) catches up with the first's iteration, and N then
+// steps both; D again turns it off.
+TEST_F(ViewerMouse, DSplitsTheViewMidRunAndBothRunsStepTogether) {
+  const std::string steps = "key --delay 40 n sleep 0.3 key --delay 40 n sleep 0.3 ";
+  const auto on = runWithPointer("gui --random 300", "mousemove 640 260 sleep 0.3 " + steps +
+                                                         "key --delay 40 d sleep 1 key --delay 40 n sleep 1");
+  ASSERT_EQ(on.code, 0) << on.out;
+  EXPECT_NE(on.out.find("frames at iteration 3, energy "), std::string::npos) << on.out;
+  EXPECT_NE(on.out.find("beside it odt at iteration 3, energy "), std::string::npos) << on.out;
+
+  const auto off = runWithPointer("gui --random 300 --split cvt",
+                                  "mousemove 640 260 sleep 0.3 " + steps + "key --delay 40 d sleep 1");
+  ASSERT_EQ(off.code, 0) << off.out;
+  EXPECT_NE(off.out.find("frames at iteration 2, energy "), std::string::npos) << off.out;
+  EXPECT_EQ(off.out.find("beside it"), std::string::npos) << off.out;
+}
+
 // Idle, the window waits for input instead of redrawing ten times a second
 // (a frame of 10^5 tets costs llvmpipe 0.1 s): three seconds with nothing
 // to do draw only the first frames and those of the closing key.

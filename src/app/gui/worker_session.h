@@ -116,27 +116,38 @@ protected:
   // The picture's title: what changes from frame to frame (the panels list
   // the counts); empty, the renderer's own, before the first scene.
   // In the split view each half's title starts with its run's energy, and
-  // gives E with fewer digits, or not at all, where the full line would not
-  // fit in `width` pixels of text at `textScale` (a half is narrow).
+  // both give E with fewer digits, or not at all, where the full line of
+  // either would not fit in `width` pixels of text at `textScale` (a half
+  // is narrow): the two titles always read alike.
   std::string frameTitle(int pane = 0, float width = 0.0f, float textScale = 1.0f) const {
+    if (!paneSnapshot(pane))
+      return {};
+    if (!split_)
+      return paneTitle(pane, 6);
+    int digits = 6;
+    for (int d : {6, 2, -1}) {
+      digits = d;
+      bool fits = true;
+      for (int p = 0; p < meshPanes(); ++p)
+        fits = fits && (width <= 0.0f || render::textWidth(paneTitle(p, d), textScale) <= width);
+      if (fits)
+        break;
+    }
+    return paneTitle(pane, digits);
+  }
+  // One pane's title with E to `digits` decimals (< 0: without E).
+  std::string paneTitle(int pane, int digits) const {
     const auto& snapshot = paneSnapshot(pane);
     if (!snapshot)
       return {};
     char title[128];
-    if (!split_) {
-      std::snprintf(title, sizeof title, "iteration %d   E = %.6f", snapshot->iteration, snapshot->energy);
-      return title;
-    }
-    for (int digits : {6, 2, -1}) {
-      if (digits >= 0)
-        std::snprintf(title, sizeof title, "%s   iteration %d   E = %.*f", energyName(paneEnergy(pane)),
-                      snapshot->iteration, digits, snapshot->energy);
-      else
-        std::snprintf(title, sizeof title, "%s   iteration %d", energyName(paneEnergy(pane)),
-                      snapshot->iteration);
-      if (width <= 0.0f || render::textWidth(title, textScale) <= width)
-        break;
-    }
+    const char* energy = split_ ? energyName(paneEnergy(pane)) : "";
+    const char* gap = split_ ? "   " : "";
+    if (digits >= 0)
+      std::snprintf(title, sizeof title, "%s%siteration %d   E = %.*f", energy, gap, snapshot->iteration,
+                    digits, snapshot->energy);
+    else
+      std::snprintf(title, sizeof title, "%s%siteration %d", energy, gap, snapshot->iteration);
     return title;
   }
 
