@@ -140,6 +140,18 @@ TEST_F(ViewerMouse, DSplitsTheViewMidRunAndBothRunsStepTogether) {
   EXPECT_EQ(off.out.find("beside it"), std::string::npos) << off.out;
 }
 
+// The timeline moves both halves of the split view: Left shows the first
+// run's iteration before, and the second run its state of that iteration.
+TEST_F(ViewerMouse, TheTimelineKeysMoveBothRunsOfTheSplitView) {
+  const auto r = runWithPointer("gui --random 300 --split cvt",
+                                "mousemove 640 260 sleep 0.3 key --delay 40 n sleep 0.3 key --delay 40 n "
+                                "sleep 0.3 key --delay 40 n sleep 0.5 key --delay 40 Left sleep 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("frames at iteration 2, energy "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("a past state: the run is at iteration 3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("beside it cvt at iteration 2, energy "), std::string::npos) << r.out;
+}
+
 // Idle, the window waits for input instead of redrawing ten times a second
 // (a frame of 10^5 tets costs llvmpipe 0.1 s): three seconds with nothing
 // to do draw only the first frames and those of the closing key.

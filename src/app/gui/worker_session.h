@@ -3,8 +3,8 @@
 // for OptimizationWorker2 and OptimizationWorker3: this frame's snapshot,
 // status and history, and the panels' play / pause / step / reset. With the
 // split view on, a second worker (split_run.h) runs another energy on the
-// same scene; the run commands drive both, the timeline, vertex steps and
-// drags the first alone.
+// same scene; the run commands and the timeline drive both (the second
+// shows the first's iteration), vertex steps and drags the first alone.
 #include "app/gui/split_run.h"
 #include "app/gui/window_session.h"
 #include "core/base/atomic_file.h"
@@ -13,6 +13,7 @@
 #include "render/draw/screen_text.h"
 #include "ui/panels/ui_commands.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -237,11 +238,31 @@ protected:
     if (split_)
       split_->worker.reset();
   }
+  // The timeline is the first run's; the split view's second run shows its
+  // own state of the same iteration (the newest whole iteration at or before
+  // it that its timeline kept), so both halves show the same moment.
   void applyOne(const ui::ShowFrame& f) {
     perFrame_ = 0;
     worker_.showFrame(f.id);
+    if (!split_)
+      return;
+    const auto shown = std::find_if(timeline_.frames.begin(), timeline_.frames.end(),
+                                    [&](const TimelineMark& m) { return m.id == f.id; });
+    if (shown == timeline_.frames.end())
+      return;
+    const TimelineInfo second = split_->worker.timeline();
+    const TimelineMark* same = nullptr;
+    for (const TimelineMark& m : second.frames)
+      if (m.iteration <= shown->iteration && m.verticesDone == 0 && !m.drag)
+        same = &m;
+    if (same)
+      split_->worker.showFrame(same->id);
   }
-  void applyOne(const ui::ResumeHere&) { worker_.resumeHere(); }
+  void applyOne(const ui::ResumeHere&) {
+    worker_.resumeHere();
+    if (split_)
+      split_->worker.resumeHere();
+  }
   // The columns of `vdt optimize`'s history.csv, from this frame's history.
   void applyOne(const ui::ExportHistory& e) {
     // The displacements in the input's units (scene_input.h: a scene outside
