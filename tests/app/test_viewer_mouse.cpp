@@ -104,9 +104,10 @@ TEST_F(ViewerMouse, In2DAClickInspectsATriangleAndADragPans) {
 
 // Where the panels put the dimension's radio buttons in a 1280x800 window
 // (the ui tests check that they send the command): "3D" in the 2D window,
-// "2D" in the 3D window.
-constexpr const char* kClick3DRadio = "mousemove 63 340 sleep 0.5 click 1 sleep 2";
-constexpr const char* kClick2DRadio = "mousemove 18 323 sleep 0.5 click 1 sleep 2";
+// "2D" in the 3D window (one row lower since the optimiser panel has the
+// split view's checkbox).
+constexpr const char* kClick3DRadio = "mousemove 63 363 sleep 0.5 click 1 sleep 2";
+constexpr const char* kClick2DRadio = "mousemove 18 346 sleep 0.5 click 1 sleep 2";
 
 TEST_F(ViewerMouse, TheDimensionChoiceSwitchesTheViewInTheSameWindow) {
   const auto r = runWithPointer("gui --random 300 --domain disk-ring",
@@ -119,6 +120,36 @@ TEST_F(ViewerMouse, TheDimensionChoiceSwitchesTheViewInTheSameWindow) {
   EXPECT_NE(r.out.find("window closed after"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("camera yaw 30.0 pitch 20.0"), std::string::npos) << "the 3D view closed last:\n"
                                                                          << r.out;
+}
+
+// D turns the split view on in the middle of a run: the second run (ODT,
+// the panel's default) catches up with the first's iteration, and N then
+// steps both; D again turns it off.
+TEST_F(ViewerMouse, DSplitsTheViewMidRunAndBothRunsStepTogether) {
+  const std::string steps = "key --delay 40 n sleep 0.3 key --delay 40 n sleep 0.3 ";
+  const auto on = runWithPointer("gui --random 300", "mousemove 640 260 sleep 0.3 " + steps +
+                                                         "key --delay 40 d sleep 1 key --delay 40 n sleep 1");
+  ASSERT_EQ(on.code, 0) << on.out;
+  EXPECT_NE(on.out.find("frames at iteration 3, energy "), std::string::npos) << on.out;
+  EXPECT_NE(on.out.find("beside it odt at iteration 3, energy "), std::string::npos) << on.out;
+
+  const auto off = runWithPointer("gui --random 300 --split cvt",
+                                  "mousemove 640 260 sleep 0.3 " + steps + "key --delay 40 d sleep 1");
+  ASSERT_EQ(off.code, 0) << off.out;
+  EXPECT_NE(off.out.find("frames at iteration 2, energy "), std::string::npos) << off.out;
+  EXPECT_EQ(off.out.find("beside it"), std::string::npos) << off.out;
+}
+
+// The timeline moves both halves of the split view: Left shows the first
+// run's iteration before, and the second run its state of that iteration.
+TEST_F(ViewerMouse, TheTimelineKeysMoveBothRunsOfTheSplitView) {
+  const auto r = runWithPointer("gui --random 300 --split cvt",
+                                "mousemove 640 260 sleep 0.3 key --delay 40 n sleep 0.3 key --delay 40 n "
+                                "sleep 0.3 key --delay 40 n sleep 0.5 key --delay 40 Left sleep 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("frames at iteration 2, energy "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("a past state: the run is at iteration 3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("beside it cvt at iteration 2, energy "), std::string::npos) << r.out;
 }
 
 // Idle, the window waits for input instead of redrawing ten times a second
