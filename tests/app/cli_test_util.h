@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <utility>
 
 namespace vdt_test {
 
@@ -72,5 +74,16 @@ protected:
 private:
   std::string prefix_;
 };
+
+// Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23).
+inline std::pair<unsigned, unsigned> pngSize(const std::string& bytes) {
+  if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0)
+    return {0, 0};
+  auto be32 = [&](std::size_t i) {
+    return (unsigned(std::uint8_t(bytes[i])) << 24) | (unsigned(std::uint8_t(bytes[i + 1])) << 16) |
+           (unsigned(std::uint8_t(bytes[i + 2])) << 8) | unsigned(std::uint8_t(bytes[i + 3]));
+  };
+  return {be32(16), be32(20)};
+}
 
 } // namespace vdt_test

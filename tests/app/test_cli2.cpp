@@ -24,16 +24,7 @@ namespace {
 using vdt_test::RunResult;
 using vdt_test::runVdt;
 
-// Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23).
-std::pair<unsigned, unsigned> pngSize(const std::string& bytes) {
-  if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0)
-    return {0, 0};
-  auto be32 = [&](std::size_t i) {
-    return (unsigned(std::uint8_t(bytes[i])) << 24) | (unsigned(std::uint8_t(bytes[i + 1])) << 16) |
-           (unsigned(std::uint8_t(bytes[i + 2])) << 8) | unsigned(std::uint8_t(bytes[i + 3]));
-  };
-  return {be32(16), be32(20)};
-}
+using vdt_test::pngSize;
 
 class Cli2 : public vdt_test::ScratchDirTest {
 protected:

@@ -81,6 +81,16 @@ TEST_F(Figures, OneEnergyAndIn3D) {
   EXPECT_TRUE(std::filesystem::exists(path("g/angles.csv")));
   EXPECT_FALSE(std::filesystem::exists(path("g/mesh_odt.svg")));
   EXPECT_NE(read(path("g/angles.svg")).find("dihedral angle"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(path("g/energy.png"))); // --no-pictures: no PNG at all
+}
+
+// With pictures, each plot is also a PNG for slides (figure_raster.h: the
+// SVG's layout at twice its size).
+TEST_F(Figures, ThePlotsAreAlsoPictures) {
+  const auto r = vdt_test::runVdt("figures --random 150 --energy hyperbolic --iters 3 --out " + path("h"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* name : {"energy.png", "min_angle.png", "angles.png"})
+    EXPECT_EQ(vdt_test::pngSize(read(path("h/" + std::string(name)))), std::make_pair(1440u, 880u)) << name;
 }
 
 TEST_F(Figures, ABadEnergyIsAUsageErrorAndWritesNothing) {

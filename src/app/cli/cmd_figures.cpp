@@ -2,7 +2,8 @@
 // thesis' Chapter 4 comparison: the scene optimised by each energy asked for
 // (hyperbolic, ODT, CVT), then the energy and the smallest angle against
 // iteration, the angle histograms before and after, and the meshes, each as
-// SVG (vector, for papers), CSV (the numbers) and, for the meshes, PNG.
+// PNG (slides) and SVG (vector, for papers; the 3D meshes as PNG only), with
+// CSV for the numbers.
 #include "app/cli/commands.h"
 #include "app/cli/optimize_run.h"
 #include "core/base/atomic_file.h"
@@ -13,6 +14,7 @@
 #include "optim/report/evaluate3.h"
 #include "optim/scheme/optimizer2.h"
 #include "optim/scheme/optimizer3.h"
+#include "render/draw/figure_raster.h"
 #include "render/view/svg_figure.h"
 
 #include <cstdio>
@@ -186,11 +188,18 @@ int figures(SceneMesh s, const FigureOptions& f, const std::string& outDir) {
     anglePlot.series.push_back({r.energy, r.iteration, r.minAngle});
     histogram.series.push_back({r.energy, {}, merged(r.histogram, 2)});
   }
+  auto png = [&](const std::string& name, const render::Image& image) {
+    if (f.pictures)
+      dir.write(name, [&](const std::string& path) { render::writePng(image, path); });
+  };
   text("energy.svg", render::svgLinePlot(energyPlot));
+  png("energy.png", render::linePlotImage(energyPlot));
   text("energy.csv", csvOfRuns(runs, false));
   text("min_angle.svg", render::svgLinePlot(anglePlot));
+  png("min_angle.png", render::linePlotImage(anglePlot));
   text("min_angle.csv", csvOfRuns(runs, true));
   text("angles.svg", render::svgHistogram(histogram));
+  png("angles.png", render::histogramImage(histogram));
   text("angles.csv", csvOfHistograms(initialHistogram, runs));
   dir.commit({});
   std::cout << "wrote the figures of " << s.description << " to " << outDir << "\n";

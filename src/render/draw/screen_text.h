@@ -6,6 +6,7 @@
 #include "render/draw/screen_overlay.h"
 
 #include <string_view>
+#include <vector>
 
 namespace vdt::render {
 
@@ -13,6 +14,13 @@ inline constexpr float kTextCapHeight = 7.0f; // font units
 
 // Width in pixels of the inked text (without the gap after the last glyph).
 float textWidth(std::string_view text, float scale);
+// The glyphs' rectangles (x, y, width, height in pixels, y down) with the
+// top of the capitals at topLeft.y: what appendText draws, for other
+// drawing (figure_raster.h).
+struct TextRect {
+  float x, y, w, h;
+};
+std::vector<TextRect> textRects(std::string_view text, glm::vec2 topLeft, float scale);
 // Appends the glyphs with the top of the capitals at topLeft.y. Characters
 // outside printable ASCII are drawn as '?'.
 void appendText(OverlayGeometry& out, std::string_view text, glm::vec2 topLeft, float scale,

@@ -1,6 +1,7 @@
 #include "render/view/svg_figure.h"
 
 #include "render/view/color_map.h"
+#include "render/view/figure_canvas.h"
 #include "render/view/ticks.h"
 
 #include <algorithm>
@@ -11,9 +12,6 @@
 namespace vdt::render {
 
 namespace {
-
-// Distinct colours for the series (Okabe and Ito's colour-blind-safe set).
-constexpr const char* kSeriesColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9"};
 
 std::string num(double v) {
   char b[32];
@@ -71,64 +69,34 @@ std::string rgb(const std::array<std::uint8_t, 3>& c) {
   return b;
 }
 
-// The plot frame: maps data to the rectangle (x0, y0)-(x1, y1), y up.
-struct Frame {
-  double x0, y0, x1, y1;
-  double xlo, xhi, ylo, yhi;
-  bool logY;
-  double px(double x) const { return x0 + (x - xlo) / (xhi - xlo) * (x1 - x0); }
-  double py(double y) const {
-    const double v = logY ? std::log10(y) : y;
-    return y1 - (v - ylo) / (yhi - ylo) * (y1 - y0);
+// SVG elements for the plots' layout (figure_plots.h).
+class SvgCanvas : public FigureCanvas {
+public:
+  explicit SvgCanvas(std::string& out) : s_(out) {}
+  void line(glm::dvec2 a, glm::dvec2 b, const char* colour, double width) override {
+    s_ += "<line x1=\"" + num(a.x) + "\" y1=\"" + num(a.y) + "\" x2=\"" + num(b.x) + "\" y2=\"" + num(b.y) +
+          "\" stroke=\"" + colour + "\"" + strokeWidth(width) + "/>\n";
   }
+  void polyline(const std::vector<glm::dvec2>& points, const char* colour, double width) override {
+    s_ +=
+        "<polyline fill=\"none\" stroke=\"" + std::string(colour) + "\"" + strokeWidth(width) + " points=\"";
+    for (const glm::dvec2& q : points)
+      s_ += num(q.x) + "," + num(q.y) + " ";
+    s_ += "\"/>\n";
+  }
+  void outline(double x, double y, double w, double h, const char* colour) override {
+    s_ += "<rect x=\"" + num(x) + "\" y=\"" + num(y) + "\" width=\"" + num(w) + "\" height=\"" + num(h) +
+          "\" fill=\"none\" stroke=\"" + colour + "\"/>\n";
+  }
+  void text(glm::dvec2 at, const std::string& t, TextAnchor anchor, int size, bool vertical) override {
+    const char* a = anchor == TextAnchor::Start ? "start" : anchor == TextAnchor::Middle ? "middle" : "end";
+    s_ += render::text(at.x, at.y, t, a, size, vertical ? -90.0 : 0.0);
+  }
+
+private:
+  static std::string strokeWidth(double w) { return w == 1.0 ? "" : " stroke-width=\"" + num(w) + "\""; }
+  std::string& s_;
 };
-
-std::string axes(const Frame& f, const std::string& xLabel, const std::string& yLabel) {
-  std::string s = "<rect x=\"" + num(f.x0) + "\" y=\"" + num(f.y0) + "\" width=\"" + num(f.x1 - f.x0) +
-                  "\" height=\"" + num(f.y1 - f.y0) + "\" fill=\"none\" stroke=\"#333\"/>\n";
-  const Ticks xt = niceTicks(f.xlo, f.xhi, 6);
-  for (double v : xt.values) {
-    const double x = f.px(v);
-    s += "<line x1=\"" + num(x) + "\" y1=\"" + num(f.y1) + "\" x2=\"" + num(x) + "\" y2=\"" + num(f.y1 + 5) +
-         "\" stroke=\"#333\"/>\n";
-    s += "<line x1=\"" + num(x) + "\" y1=\"" + num(f.y0) + "\" x2=\"" + num(x) + "\" y2=\"" + num(f.y1) +
-         "\" stroke=\"#ddd\"/>\n";
-    s += text(x, f.y1 + 19, formatTick(v, xt.decimals), "middle");
-  }
-  const Ticks yt = niceTicks(f.ylo, f.yhi, 5);
-  for (double v : yt.values) {
-    const double y = f.y1 - (v - f.ylo) / (f.yhi - f.ylo) * (f.y1 - f.y0);
-    s += "<line x1=\"" + num(f.x0 - 5) + "\" y1=\"" + num(y) + "\" x2=\"" + num(f.x0) + "\" y2=\"" + num(y) +
-         "\" stroke=\"#333\"/>\n";
-    s += "<line x1=\"" + num(f.x0) + "\" y1=\"" + num(y) + "\" x2=\"" + num(f.x1) + "\" y2=\"" + num(y) +
-         "\" stroke=\"#ddd\"/>\n";
-    const std::string label = f.logY ? "1e" + formatTick(v, yt.decimals) : formatTick(v, yt.decimals);
-    s += text(f.x0 - 8, y + 4, label, "end");
-  }
-  s += text(0.5 * (f.x0 + f.x1), f.y1 + 38, xLabel, "middle");
-  s += text(f.x0 - 52, 0.5 * (f.y0 + f.y1), yLabel, "middle", 13, -90.0);
-  return s;
-}
-
-std::string legend(const std::vector<SvgSeries>& series, double x, double y) {
-  std::string s;
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    const double yy = y + 18.0 * double(i);
-    const char* c = kSeriesColours[i % std::size(kSeriesColours)];
-    s += "<line x1=\"" + num(x) + "\" y1=\"" + num(yy) + "\" x2=\"" + num(x + 22) + "\" y2=\"" + num(yy) +
-         "\" stroke=\"" + c + "\" stroke-width=\"2.5\"/>\n";
-    s += text(x + 28, yy + 4, series[i].name);
-  }
-  return s;
-}
-
-void widen(double& lo, double& hi) {
-  if (!(hi > lo)) {
-    const double pad = lo == 0.0 ? 1.0 : 0.05 * std::abs(lo);
-    lo -= pad;
-    hi += pad;
-  }
-}
 
 } // namespace
 
@@ -188,67 +156,16 @@ std::string svgMesh(const SvgMesh& m) {
 }
 
 std::string svgLinePlot(const SvgPlot& p) {
-  const int w = 720, h = 440;
-  std::string s = header(w, h);
-  s += text(20, 26, p.title, "start", 15);
-  double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo, ylo = xlo, yhi = -xlo;
-  for (const auto& ser : p.series)
-    for (std::size_t i = 0; i < ser.x.size() && i < ser.y.size(); ++i) {
-      if (p.logY && !(ser.y[i] > 0.0))
-        continue;
-      const double y = p.logY ? std::log10(ser.y[i]) : ser.y[i];
-      xlo = std::min(xlo, ser.x[i]);
-      xhi = std::max(xhi, ser.x[i]);
-      ylo = std::min(ylo, y);
-      yhi = std::max(yhi, y);
-    }
-  if (!(xhi >= xlo)) {
-    xlo = 0.0, xhi = 1.0, ylo = 0.0, yhi = 1.0;
-  }
-  widen(xlo, xhi);
-  widen(ylo, yhi);
-  const double pad = 0.04 * (yhi - ylo);
-  const Frame f{90, 50, 560, 370, xlo, xhi, ylo - pad, yhi + pad, p.logY};
-  s += axes(f, p.xLabel, p.yLabel);
-  for (std::size_t k = 0; k < p.series.size(); ++k) {
-    const auto& ser = p.series[k];
-    s += "<polyline fill=\"none\" stroke=\"" + std::string(kSeriesColours[k % std::size(kSeriesColours)]) +
-         "\" stroke-width=\"2\" points=\"";
-    for (std::size_t i = 0; i < ser.x.size() && i < ser.y.size(); ++i)
-      if (!p.logY || ser.y[i] > 0.0)
-        s += num(f.px(ser.x[i])) + "," + num(f.py(ser.y[i])) + " ";
-    s += "\"/>\n";
-  }
-  s += legend(p.series, 575, 70);
+  std::string s = header(kFigureWidth, kFigureHeight);
+  SvgCanvas canvas(s);
+  drawLinePlot(canvas, p);
   return s + "</svg>\n";
 }
 
-std::string svgHistogram(const SvgHistogram& hgram) {
-  const int w = 720, h = 440;
-  std::string s = header(w, h);
-  s += text(20, 26, hgram.title, "start", 15);
-  std::size_t bins = 0;
-  double most = 0.0;
-  for (const auto& ser : hgram.series) {
-    bins = std::max(bins, ser.y.size());
-    for (double c : ser.y)
-      most = std::max(most, c);
-  }
-  const double xhi = hgram.lo + hgram.bin * double(std::max<std::size_t>(bins, 1));
-  const Frame f{90, 50, 560, 370, hgram.lo, xhi, 0.0, most > 0.0 ? most * 1.05 : 1.0, false};
-  s += axes(f, hgram.xLabel, "count");
-  for (std::size_t k = 0; k < hgram.series.size(); ++k) {
-    const auto& ser = hgram.series[k];
-    s += "<polyline fill=\"none\" stroke=\"" + std::string(kSeriesColours[k % std::size(kSeriesColours)]) +
-         "\" stroke-width=\"1.8\" points=\"" + num(f.px(hgram.lo)) + "," + num(f.py(0.0)) + " ";
-    for (std::size_t i = 0; i < ser.y.size(); ++i) {
-      const double x0 = hgram.lo + hgram.bin * double(i);
-      s += num(f.px(x0)) + "," + num(f.py(ser.y[i])) + " " + num(f.px(x0 + hgram.bin)) + "," +
-           num(f.py(ser.y[i])) + " ";
-    }
-    s += num(f.px(hgram.lo + hgram.bin * double(ser.y.size()))) + "," + num(f.py(0.0)) + "\"/>\n";
-  }
-  s += legend(hgram.series, 575, 70);
+std::string svgHistogram(const SvgHistogram& h) {
+  std::string s = header(kFigureWidth, kFigureHeight);
+  SvgCanvas canvas(s);
+  drawHistogram(canvas, h);
   return s + "</svg>\n";
 }
 

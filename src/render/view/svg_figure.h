@@ -3,6 +3,8 @@
 // quantity with its colour bar, line plots against iteration and
 // histograms, as SVG text (the same colour map and tick rules as the
 // pictures). Pure text, no GL.
+#include "render/view/figure_plots.h"
+
 #include <array>
 #include <cstdint>
 #include <glm/vec2.hpp>
@@ -22,23 +24,8 @@ struct SvgMesh {
 // colour bar with ticks on the right, the title above.
 std::string svgMesh(const SvgMesh& mesh);
 
-struct SvgSeries {
-  std::string name;
-  std::vector<double> x, y;
-};
-struct SvgPlot {
-  std::string title, xLabel, yLabel;
-  std::vector<SvgSeries> series; // one colour each, with a legend
-  bool logY = false;             // non-positive values are left out
-};
-// Lines in a 720x440 figure with axes, ticks, labels and a legend.
+// The plots of figure_plots.h as SVG: 720x440, axes, ticks, labels, legend.
 std::string svgLinePlot(const SvgPlot& plot);
-
-struct SvgHistogram {
-  std::string title, xLabel;
-  double lo = 0.0, bin = 1.0;    // bin k covers [lo + k bin, lo + (k + 1) bin)
-  std::vector<SvgSeries> series; // y: the counts (x unused), drawn as steps
-};
 std::string svgHistogram(const SvgHistogram& h);
 
 } // namespace vdt::render
