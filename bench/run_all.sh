@@ -32,6 +32,8 @@ if [ $quick -eq 1 ]; then
   run energy_floor $b/bench_energy_floor 20000 3
   run iteration2 $b/bench_iteration2 20000 3
   run iteration3 $b/bench_iteration3 20000 2
+  run memory $b/bench_memory 100000
+  run growth $b/bench_growth "$out" 10000 30000 100000
   run compare_optimisers /usr/bin/python3 bench/compare_optimisers.py --quick
 else
   run delaunay2 $b/bench_delaunay2 100000 1000000
@@ -41,6 +43,11 @@ else
   run energy_floor $b/bench_energy_floor 100000 7
   run iteration2 $b/bench_iteration2 100000 5
   run iteration3 $b/bench_iteration3 100000 3
+  run iteration2_1thread $b/bench_iteration2 100000 5 1
+  run iteration3_1thread $b/bench_iteration3 100000 3 1
+  run memory $b/bench_memory 1000000
+  run memory2 $b/bench_memory --dim 2 1000000
+  run growth $b/bench_growth "$out"
   run timeline $b/bench_timeline
   run worker_latency $b/bench_worker_latency
   run compare_optimisers /usr/bin/python3 bench/compare_optimisers.py

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
 #include <limits>
 
@@ -35,26 +36,72 @@ struct Frame {
   }
 };
 
+// Ticks of a log axis (its limits are log10 values): whole decades when
+// the range spans two or more, else 1, 2 and 5 times the powers of ten in
+// it; the linear rule's when not even two of those fall inside. Labelled
+// with the values themselves ("0.01", "20000", "1e+06").
+Ticks axisTicks(double lo, double hi, bool log, int target) {
+  if (!log)
+    return niceTicks(lo, hi, target);
+  Ticks t;
+  if (hi - lo >= 2.0) {
+    const double step = std::max(1.0, std::round((hi - lo) / target));
+    for (double k = std::ceil(lo / step) * step; k <= hi + 1e-9; k += step)
+      t.values.push_back(k);
+    return t;
+  }
+  for (double k = std::floor(lo); k <= std::ceil(hi); k += 1.0)
+    for (double m : {1.0, 2.0, 5.0}) {
+      const double v = k + std::log10(m);
+      if (v >= lo - 1e-9 && v <= hi + 1e-9)
+        t.values.push_back(v);
+    }
+  return t.values.size() >= 2 ? t : niceTicks(lo, hi, target);
+}
+std::string tickLabel(double v, const Ticks& t, bool log) {
+  if (!log)
+    return formatTick(v, t.decimals);
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", std::pow(10.0, v));
+  return b;
+}
+
+// About 0.55 em per character of the figures' sans-serif (and wider than
+// stb's): what the layout reserves for a label it places.
+double textWidthEstimate(const std::string& s, int size) {
+  return 0.6 * double(size) * double(s.size());
+}
+
 void axes(FigureCanvas& c, const Frame& f, const std::string& xLabel, const std::string& yLabel) {
-  const Ticks xt = niceTicks(f.xlo, f.xhi, 6);
+  const Ticks xt = axisTicks(f.xlo, f.xhi, f.logX, 6);
   for (double v : xt.values) {
     const double x = f.x0 + (v - f.xlo) / (f.xhi - f.xlo) * (f.x1 - f.x0);
     c.line({x, f.y0}, {x, f.y1}, kGrid, 1.0);
     c.line({x, f.y1}, {x, f.y1 + 5}, kInk, 1.0);
-    const std::string label = f.logX ? "1e" + formatTick(v, xt.decimals) : formatTick(v, xt.decimals);
-    c.text({x, f.y1 + 19}, label, TextAnchor::Middle, 13);
+    c.text({x, f.y1 + 19}, tickLabel(v, xt, f.logX), TextAnchor::Middle, 13);
   }
-  const Ticks yt = niceTicks(f.ylo, f.yhi, 5);
+  const Ticks yt = axisTicks(f.ylo, f.yhi, f.logY, 5);
+  double widest = 0.0;
   for (double v : yt.values) {
     const double y = f.y1 - (v - f.ylo) / (f.yhi - f.ylo) * (f.y1 - f.y0);
     c.line({f.x0, y}, {f.x1, y}, kGrid, 1.0);
     c.line({f.x0 - 5, y}, {f.x0, y}, kInk, 1.0);
-    const std::string label = f.logY ? "1e" + formatTick(v, yt.decimals) : formatTick(v, yt.decimals);
+    const std::string label = tickLabel(v, yt, f.logY);
+    widest = std::max(widest, textWidthEstimate(label, 13));
     c.text({f.x0 - 8, y + 4}, label, TextAnchor::End, 13);
   }
   c.outline(f.x0, f.y0, f.x1 - f.x0, f.y1 - f.y0, kInk); // over the grid lines at its edges
   c.text({0.5 * (f.x0 + f.x1), f.y1 + 38}, xLabel, TextAnchor::Middle, 13);
-  c.text({f.x0 - 52, 0.5 * (f.y0 + f.y1)}, yLabel, TextAnchor::Middle, 13, true);
+  // The y label beside the widest tick label, never off the figure.
+  c.text({std::max(16.0, f.x0 - 18 - widest), 0.5 * (f.y0 + f.y1)}, yLabel, TextAnchor::Middle, 13, true);
+}
+
+// The plot's right edge: room for the legend's longest name beside it.
+double frameRight(const std::vector<SvgSeries>& series) {
+  double widest = 0.0;
+  for (const auto& s : series)
+    widest = std::max(widest, textWidthEstimate(s.name, 13));
+  return std::clamp(double(kFigureWidth) - 20.0 - (28.0 + widest) - 15.0, 360.0, 560.0);
 }
 
 void legend(FigureCanvas& c, const std::vector<SvgSeries>& series, double x, double y) {
@@ -96,7 +143,7 @@ void drawLinePlot(FigureCanvas& c, const SvgPlot& p) {
   widen(xlo, xhi);
   widen(ylo, yhi);
   const double pad = 0.04 * (yhi - ylo);
-  const Frame f{90, 50, 560, 370, xlo, xhi, ylo - pad, yhi + pad, p.logX, p.logY};
+  const Frame f{90, 50, frameRight(p.series), 370, xlo, xhi, ylo - pad, yhi + pad, p.logX, p.logY};
   axes(c, f, p.xLabel, p.yLabel);
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     const auto& ser = p.series[k];
@@ -106,7 +153,7 @@ void drawLinePlot(FigureCanvas& c, const SvgPlot& p) {
         points.push_back({f.px(ser.x[i]), f.py(ser.y[i])});
     c.polyline(points, seriesColour(k), 2.0);
   }
-  legend(c, p.series, 575, 70);
+  legend(c, p.series, f.x1 + 15, 70);
 }
 
 void drawHistogram(FigureCanvas& c, const SvgHistogram& hgram) {
@@ -119,7 +166,8 @@ void drawHistogram(FigureCanvas& c, const SvgHistogram& hgram) {
       most = std::max(most, n);
   }
   const double xhi = hgram.lo + hgram.bin * double(std::max<std::size_t>(bins, 1));
-  const Frame f{90, 50, 560, 370, hgram.lo, xhi, 0.0, most > 0.0 ? most * 1.05 : 1.0, false, false};
+  const Frame f{90,  50,  frameRight(hgram.series),       370,   hgram.lo,
+                xhi, 0.0, most > 0.0 ? most * 1.05 : 1.0, false, false};
   axes(c, f, hgram.xLabel, "count");
   for (std::size_t k = 0; k < hgram.series.size(); ++k) {
     const auto& ser = hgram.series[k];
@@ -132,7 +180,7 @@ void drawHistogram(FigureCanvas& c, const SvgHistogram& hgram) {
     points.push_back({f.px(hgram.lo + hgram.bin * double(ser.y.size())), f.py(0.0)});
     c.polyline(points, seriesColour(k), 1.8);
   }
-  legend(c, hgram.series, 575, 70);
+  legend(c, hgram.series, f.x1 + 15, 70);
 }
 
 } // namespace vdt::render
