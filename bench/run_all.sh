@@ -50,6 +50,7 @@ else
   run growth $b/bench_growth "$out"
   run timeline $b/bench_timeline
   run worker_latency $b/bench_worker_latency
+  run window /usr/bin/python3 bench/bench_window.py
   run compare_optimisers /usr/bin/python3 bench/compare_optimisers.py
   run compare_tetgen /usr/bin/python3 bench/compare_tetgen.py
   run domains /usr/bin/python3 bench/bench_domains.py --sizes 10000

@@ -153,10 +153,12 @@ int WindowSession::run() {
       if (!options_.screenshot.empty())
         saveScreenshot(options_.screenshotScale, options_.screenshotPanels, options_.screenshot);
       say("stopped after " + std::to_string(options_.frames) + " frames at " + shownState(), false);
+      sayFrameStats();
       return 0;
     }
     applyCommands();
     glfwSwapBuffers(window_);
+    frameStats_.frameShown(shownPublished());
     // An idle window draws nothing until input comes (a frame of 10^5 tets
     // costs llvmpipe 0.1 s), but a few frames after each event, which ImGui
     // needs to settle (popups open, hover states follow). A scripted run
@@ -178,7 +180,13 @@ int WindowSession::run() {
     return 0; // the other view takes the window over
   // What was shown last, for whoever ran it from a script or a terminal.
   say("window closed after " + std::to_string(frame) + " frames at " + shownState(), false);
+  sayFrameStats();
   return 0;
+}
+
+void WindowSession::sayFrameStats() {
+  if (const std::string s = frameStats_.summary(); !s.empty())
+    say("frame rate: " + s, false);
 }
 
 // Everything of one frame up to (not including) the swap.

@@ -5,6 +5,7 @@
 // the frame loop, the dropped file and the wheel, the mesh view's offscreen
 // target and its blit into the window, screenshots and the message line.
 // All GL work happens on the thread that runs the window.
+#include "app/gui/frame_stats.h"
 #include "app/gui/viewer.h"
 #include "ui/panels/panels2.h"
 
@@ -12,6 +13,7 @@
 #include "render/view/view2.h"
 #include "ui/widgets/key_taps.h"
 
+#include <chrono>
 #include <functional>
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
@@ -71,6 +73,8 @@ protected:
   // What the window shows, for the line a scripted run (--frames) ends with,
   // e.g. "iteration 12".
   virtual std::string shownState() const = 0;
+  // When the snapshot shown was published (FrameStats); none: a default time.
+  virtual std::chrono::steady_clock::time_point shownPublished() const { return {}; }
   // The mesh view's halves: 2 in the split view (two runs side by side,
   // one camera), else 1.
   virtual int meshPanes() const { return 1; }
@@ -125,6 +129,7 @@ protected:
   }
   // The message line of the panels, echoed on stdout (stderr for errors).
   void say(const std::string& text, bool error);
+  void sayFrameStats(); // FrameStats' summary, once the window stops
   static std::string absolute(const std::string& path);
 
   GLFWwindow* window_;
@@ -145,6 +150,7 @@ private:
   double scroll_ = 0.0;
   std::optional<SceneOptions> nextScene_;
   int frames_ = 0;
+  FrameStats frameStats_;
   // Frames drawn since the window last had something to do; it waits for
   // input once there were kSettleFrames of them.
   static constexpr int kSettleFrames = 3;

@@ -169,6 +169,9 @@ protected:
     return idle() && second && snapshot_ && s.stepsLeft == 0 &&
            (snapshot_->iteration == iteration || (s.converged && snapshot_->iteration == s.iteration));
   }
+  std::chrono::steady_clock::time_point shownPublished() const override {
+    return snapshot_ ? snapshot_->published : std::chrono::steady_clock::time_point{};
+  }
   // What a script needs to check a window run: the iteration shown, the
   // vertex steps taken into the next one, and the energy shown.
   std::string shownState() const override {

@@ -1,6 +1,7 @@
 #pragma once
 // Where a published mesh state sits in its run, and its version stamps, so
 // that a renderer uploads only what changed since the state it drew last.
+#include <chrono>
 #include <cstdint>
 
 namespace vdt {
@@ -13,6 +14,8 @@ struct StateStamp {
   // content.
   std::uint64_t connectivityVersion = 0;
   std::uint64_t positionsVersion = 0;
+  // When the worker published it (the window measures the time to display).
+  std::chrono::steady_clock::time_point published{};
 };
 
 } // namespace vdt

@@ -3,6 +3,7 @@
 // only the slot's own mutex, so the UI never waits behind the worker's
 // bookkeeping; publish() is called under the worker's mutex (which guards
 // the counters) and takes the slot's inside it, never the other way round.
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -25,6 +26,7 @@ public:
       ++connectivityVersion_;
     snapshot->positionsVersion = positionsVersion_;
     snapshot->connectivityVersion = connectivityVersion_;
+    snapshot->published = std::chrono::steady_clock::now();
     std::lock_guard lock(mutex_);
     return std::exchange(latest_, Ptr(std::move(snapshot)));
   }
