@@ -53,6 +53,7 @@ else
   run window /usr/bin/python3 bench/bench_window.py
   run compare_optimisers /usr/bin/python3 bench/compare_optimisers.py
   run compare_tetgen /usr/bin/python3 bench/compare_tetgen.py
+  run race_odt /usr/bin/python3 bench/race_odt.py
   run domains /usr/bin/python3 bench/bench_domains.py --sizes 10000
 fi
 echo "outputs in $out"
