@@ -14,10 +14,10 @@
 // Not part of the CMake build: the script compiles it on first use with
 //   g++ -O2 -std=c++17 -DNDEBUG bench/tools/cgal_odt_cube.cpp -o build/cgal_odt_cube -lgmp -lmpfr
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/Labeled_mesh_domain_3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
-#include <CGAL/Labeled_mesh_domain_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/make_mesh_3.h>
 #include <CGAL/odt_optimize_mesh_3.h>
 

@@ -79,6 +79,46 @@ TEST(NeverWorse, ThePureAscentCanMakeTheWorstTriangleWorse) {
   EXPECT_GE(evaluate2(kept.mesh()).angleMinDeg, before);
 }
 
+// ODT and CVT keep the floor too: their damped move halves the step of a
+// vertex whose move leaves an element below it, as it does for an inverted
+// one. Without the rule ODT drives a vertex onto the disk's hull
+// (0.508° -> 0°) and CVT makes slivers of a cube-shell (0.186° -> 1e-4°).
+TEST(NeverWorse, OdtAndCvtKeepTheFloorToo) {
+  for (bool keep : {true, false}) {
+    Optimizer2Options o;
+    o.energy = Energy::Odt;
+    o.keepWorst = keep;
+    Optimizer2 opt(sceneMesh2("disk", 300, 1), o);
+    const double before = evaluate2(opt.mesh()).angleMinDeg;
+    run(opt, 30);
+    const Quality2 after = evaluate2(opt.mesh());
+    if (keep) {
+      EXPECT_GE(after.angleMinDeg, before);
+      EXPECT_TRUE(after.delaunay);
+    } else {
+      EXPECT_LT(after.angleMinDeg, 0.1 * before);
+    }
+  }
+  for (bool keep : {true, false}) {
+    Optimizer3Options o;
+    o.energy = Energy::Cvt;
+    o.keepWorst = keep;
+    Optimizer3 opt(sceneMesh3("cube-shell", 800, 1), o);
+    const Quality3 before = evaluate3(opt.mesh());
+    for (int k = 0; k < 60; ++k) {
+      opt.iterate();
+      if (!keep)
+        continue;
+      const Quality3 q = evaluate3(opt.mesh());
+      ASSERT_GE(q.dihedralMinDeg, before.dihedralMinDeg - kDegreesRounding) << "iteration " << k + 1;
+      ASSERT_LE(q.dihedralMaxDeg, before.dihedralMaxDeg + kDegreesRounding) << "iteration " << k + 1;
+    }
+    if (!keep) {
+      EXPECT_LT(evaluate3(opt.mesh()).dihedralMinDeg, 0.1 * before.dihedralMinDeg);
+    }
+  }
+}
+
 TEST(NeverWorse, TheDihedralExtremesNeverWorsenIn3D) {
   for (const char* domain : {"cube", "cube-shell"})
     for (std::uint64_t seed : {1u, 2u, 3u})

@@ -256,17 +256,22 @@ double dampedMove(const Simplices& simplices, std::vector<Vec>& pos, std::span<c
 } // namespace
 
 double dampedMove2(const TriangleSoup& soup, std::vector<glm::dvec2>& pos,
-                   std::span<const std::uint32_t> interior, std::span<const glm::dvec2> target) {
-  return dampedMove<3>(soup.tris, pos, interior, target, [](const auto& t, const std::vector<glm::dvec2>& q) {
-    return predicates::orient2d(q[t[0]], q[t[1]], q[t[2]]) > 0;
-  });
+                   std::span<const std::uint32_t> interior, std::span<const glm::dvec2> target,
+                   const Acceptable2& acceptable) {
+  return dampedMove<3>(soup.tris, pos, interior, target,
+                       [&](const auto& t, const std::vector<glm::dvec2>& q) {
+                         return predicates::orient2d(q[t[0]], q[t[1]], q[t[2]]) > 0 &&
+                                (!acceptable || acceptable({q[t[0]], q[t[1]], q[t[2]]}));
+                       });
 }
 
 double dampedMove3(const TetSoup& soup, std::vector<glm::dvec3>& pos, std::span<const std::uint32_t> interior,
-                   std::span<const glm::dvec3> target) {
-  return dampedMove<4>(soup.tets, pos, interior, target, [](const auto& t, const std::vector<glm::dvec3>& q) {
-    return predicates::orient3d(q[t[0]], q[t[1]], q[t[2]], q[t[3]]) > 0;
-  });
+                   std::span<const glm::dvec3> target, const Acceptable3& acceptable) {
+  return dampedMove<4>(soup.tets, pos, interior, target,
+                       [&](const auto& t, const std::vector<glm::dvec3>& q) {
+                         return predicates::orient3d(q[t[0]], q[t[1]], q[t[2]], q[t[3]]) > 0 &&
+                                (!acceptable || acceptable({q[t[0]], q[t[1]], q[t[2]], q[t[3]]}));
+                       });
 }
 
 } // namespace vdt

@@ -21,6 +21,8 @@
 #include "optim/energy/tet_soup.h"
 #include "optim/energy/triangle_soup.h"
 
+#include <array>
+#include <functional>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <span>
@@ -38,13 +40,18 @@ glm::dvec3 relaxationTarget3(Relaxation relaxation, const TetSoup& soup, std::sp
 
 // Moves each vertex interior[i] from pos towards target[i] by a fraction of
 // its own, 1 at first: every simplex the move leaves flat or inverted (exact
-// orient2d/orient3d) halves the fractions of its moving vertices, until no
-// simplex is (after 20 halvings such a vertex stays). One vertex near
-// the boundary cannot so hold back the whole mesh. Returns the largest move.
+// orient2d/orient3d), or that `acceptable` (when given) refuses, halves the
+// fractions of its moving vertices, until no simplex is (after 20 halvings
+// such a vertex stays). One vertex near the boundary cannot so hold back the
+// whole mesh. The optimiser's never-worse floor is its `acceptable`.
+// Returns the largest move.
+using Acceptable2 = std::function<bool(const std::array<glm::dvec2, 3>&)>;
+using Acceptable3 = std::function<bool(const std::array<glm::dvec3, 4>&)>;
 double dampedMove2(const TriangleSoup& soup, std::vector<glm::dvec2>& pos,
-                   std::span<const std::uint32_t> interior, std::span<const glm::dvec2> target);
+                   std::span<const std::uint32_t> interior, std::span<const glm::dvec2> target,
+                   const Acceptable2& acceptable = {});
 double dampedMove3(const TetSoup& soup, std::vector<glm::dvec3>& pos, std::span<const std::uint32_t> interior,
-                   std::span<const glm::dvec3> target);
+                   std::span<const glm::dvec3> target, const Acceptable3& acceptable = {});
 
 // Circumcentres, in floating point (for the targets above and their tests).
 glm::dvec2 circumcentre(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c);

@@ -38,7 +38,12 @@ private:
   glm::dvec2 vertexPosition(std::uint32_t v) const;
   double sweepEnergy();
   void relaxationTargets(Relaxation relaxation, std::vector<glm::dvec2>& target) const;
-  void dampedMove(const std::vector<glm::dvec2>& target) { dampedMove2(soup_, soup_.pos, interior_, target); }
+  // ODT and CVT keep the never-worse floor too (unless --allow-worse).
+  void dampedMove(const std::vector<glm::dvec2>& target) {
+    dampedMove2(soup_, soup_.pos, interior_, target,
+                options_.keepWorst ? Acceptable2([this](const auto& c) { return floor_.meets(c); })
+                                   : Acceptable2());
+  }
   void writeBack();
   // Per interior vertex, in interior_'s order: mean incident edge length,
   // and how far it may move.

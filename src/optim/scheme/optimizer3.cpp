@@ -276,7 +276,7 @@ struct Optimizer3::FastHooks {
   double energy(const std::vector<glm::dvec3>& q) {
     return o.cache_.energyGradient(o.soup_, q, o.trialGrad_, o.cancel_);
   }
-  bool keepWorst() const { return o.options_.keepWorst && o.options_.energy == Energy::Hyperbolic; }
+  bool keepWorst() const { return o.options_.keepWorst; }
   bool positive(const std::vector<glm::dvec3>& q) { return MeshEnergy3::allPositive(o.soup_, q, o.cancel_); }
   // The never-worse rule for the moves: every dihedral angle within the
   // input's extremes (quality_floor.h). The flips after them are held to it

@@ -95,7 +95,12 @@ private:
   glm::dvec3 vertexPosition(std::uint32_t v) const;
   double sweepEnergy();
   void relaxationTargets(Relaxation relaxation, std::vector<glm::dvec3>& target) const;
-  void dampedMove(const std::vector<glm::dvec3>& target) { dampedMove3(soup_, pos_, interior_, target); }
+  // ODT and CVT keep the never-worse floor too (unless --allow-worse).
+  void dampedMove(const std::vector<glm::dvec3>& target) {
+    dampedMove3(soup_, pos_, interior_, target,
+                options_.keepWorst ? Acceptable3([this](const auto& c) { return floor_.meets(c); })
+                                   : Acceptable3());
+  }
   // Restores the Delaunay property after moves (flips, else rebuild) and
   // refreshes the soup. `seeds`: tets to start from (empty: all); `guard`:
   // flips that may be made (tet_flips.h).

@@ -125,6 +125,10 @@ void QualityFloor2::violators(const TriangleSoup& soup, std::span<const glm::dve
       out);
 }
 
+bool QualityFloor2::meets(const std::array<glm::dvec2, 3>& p) const {
+  return largestAngleCosine(p[0], p[1], p[2]) <= cosMinAngle;
+}
+
 bool QualityFloor3::meets(const std::array<glm::dvec3, 4>& p) const {
   const auto c = dihedralCosineRange(p);
   return c[1] <= cosMinDihedral && c[0] >= cosMaxDihedral;

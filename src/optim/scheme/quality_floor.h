@@ -32,6 +32,7 @@ struct QualityFloor2 {
   // positions pos (in triangle order).
   void violators(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
                  std::vector<std::uint32_t>& out) const;
+  bool meets(const std::array<glm::dvec2, 3>& corners) const; // every angle at least the smallest
 };
 
 struct QualityFloor3 {
