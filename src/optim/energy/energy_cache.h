@@ -54,12 +54,13 @@ private:
 
   double fullPass(const Soup& soup, std::span<const Vec> pos, std::vector<Vec>& grad,
                   const std::atomic<bool>* cancel);
-  double finish(const Soup& soup, std::vector<Vec>& grad, const std::atomic<bool>* cancel);
+  double finish(const Soup& soup, std::vector<Vec>& grad, const std::atomic<bool>* cancel, bool all);
 
   bool valid_ = false;
-  std::uint32_t call_ = 0;  // stamp of the current call
-  std::vector<Vec> pos_;    // the positions of the last call
-  std::vector<char> moved_; // per vertex, this call: its position differs from pos_
+  std::uint32_t call_ = 0;     // stamp of the current call
+  std::vector<Vec> pos_;       // the positions of the last call
+  std::vector<char> moved_;    // per vertex, this call: its position differs from pos_
+  std::vector<char> affected_; // per vertex, this call: in an element computed again
   // Per key: the tuple its values hold, the call that last confirmed them
   // (an element absent from a call's soup is not confirmed, so a key that
   // comes back later is computed again), its energy and corner gradients.
@@ -74,6 +75,7 @@ private:
   // positions has the same incidence and the same result.
   double energy0_ = 0.0;
   std::vector<Vec> grad0_;
+  std::vector<std::uint32_t> degree0_; // each vertex's element count in that soup
   std::size_t count0_ = 0;
   std::size_t recomputed_ = 0;
 };

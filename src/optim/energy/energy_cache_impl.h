@@ -41,6 +41,7 @@ double EnergyGradientCache<Kernel>::energyGradient(const Soup& soup, std::span<c
     }
   }
   stale_.clear();
+  affected_.assign(n, 0);
   for (std::size_t e = 0; e < elements.size(); ++e) {
     const std::uint32_t key = Kernel::key(soup, e);
     const Element& t = elements[e];
@@ -50,6 +51,8 @@ double EnergyGradientCache<Kernel>::energyGradient(const Soup& soup, std::span<c
     if (!same) {
       stale_.push_back(static_cast<std::uint32_t>(e));
       tuple_[key] = t;
+      for (std::uint32_t v : t)
+        affected_[v] = 1;
     }
     stamp_[key] = call_;
   }
@@ -66,7 +69,7 @@ double EnergyGradientCache<Kernel>::energyGradient(const Soup& soup, std::span<c
     grad = grad0_;
     return energy0_;
   }
-  return finish(soup, grad, cancel);
+  return finish(soup, grad, cancel, false);
 }
 
 template <class Kernel>
@@ -96,34 +99,48 @@ double EnergyGradientCache<Kernel>::fullPass(const Soup& soup, std::span<const V
   });
   valid_ = true;
   recomputed_ = elements.size();
-  return finish(soup, grad, cancel);
+  return finish(soup, grad, cancel, true);
 }
 
 // The sum and the gather of MeshEnergy::energyGradient, reading each
-// element's values under its key.
+// element's values under its key. Only the vertices of recomputed elements
+// and those whose number of elements changed are gathered again (unless
+// `all`): any other vertex has the same elements with the same values in
+// the same order (keys increase with the soup's order), so the same sum. A
+// vertex that lost elements without gaining a recomputed one is caught by
+// its count: with the count unchanged and no new element, its set is the
+// same.
 template <class Kernel>
 double EnergyGradientCache<Kernel>::finish(const Soup& soup, std::vector<Vec>& grad,
-                                           const std::atomic<bool>* cancel) {
+                                           const std::atomic<bool>* cancel, bool all) {
   constexpr std::size_t K = Kernel::kCorners;
   const auto& elements = Kernel::elements(soup);
+  const std::size_t n = soup.numVertices();
   ordered_.resize(elements.size());
   for (std::size_t e = 0; e < elements.size(); ++e)
     ordered_[e] = energy_[Kernel::key(soup, e)];
-  grad.resize(soup.numVertices());
-  forEachInBlocks(soup.numVertices(), Kernel::kVertexGrain, cancel, [&](std::size_t v) {
+  if (all) {
+    grad0_.assign(n, Vec(0.0));
+    degree0_.assign(n, 0);
+  }
+  forEachInBlocks(n, Kernel::kVertexGrain, cancel, [&](std::size_t v) {
+    const std::uint32_t degree = soup.incStart[v + 1] - soup.incStart[v];
+    if (!all && !affected_[v] && degree == degree0_[v])
+      return;
     Vec g(0.0);
     for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i) {
       const std::uint32_t c = soup.incCorner[i];
       g += corner_[K * Kernel::key(soup, c / K) + c % K];
     }
-    grad[v] = g;
+    grad0_[v] = g;
+    degree0_[v] = degree;
   });
   if (cancel && cancel->load(std::memory_order_relaxed)) {
     valid_ = false; // some values were skipped
     return 0.0;
   }
   energy0_ = compensatedSum(ordered_);
-  grad0_ = grad;
+  grad = grad0_;
   count0_ = elements.size();
   return energy0_;
 }

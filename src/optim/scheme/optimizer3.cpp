@@ -195,7 +195,30 @@ Optimizer3::~Optimizer3() = default;
 
 void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const {
   // Per interior vertex (index into interior_), as FastAscent wants them.
-  // Each vertex writes only its own entries: parallel and deterministic.
+  // First per tet, for each of its corners, the three edges at it and its
+  // altitude (each tet's points read once, not once per corner: the reads
+  // were a fifth of an iteration at 10^5 vertices); then per vertex, over
+  // its corners in incidence order. The same expressions in the same order
+  // as per corner, so the same values bit for bit; parallel and
+  // deterministic.
+  const std::size_t tets = soup_.tets.size();
+  scaleScratch_.resize(4 * tets);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tets, 1024), [&](const auto& range) {
+    for (std::size_t t = range.begin(); t != range.end(); ++t) {
+      const auto& tet = soup_.tets[t];
+      for (std::uint32_t k = 0; k < 4; ++k) {
+        const glm::dvec3& a = pos_[tet[k]];
+        const glm::dvec3& b = pos_[tet[(k + 1) % 4]];
+        const glm::dvec3& c = pos_[tet[(k + 2) % 4]];
+        const glm::dvec3& d = pos_[tet[(k + 3) % 4]];
+        const double edges = glm::length(b - a) + glm::length(c - a) + glm::length(d - a);
+        const double sixV = std::abs(glm::dot(b - a, glm::cross(c - a, d - a)));
+        const double twiceArea = glm::length(glm::cross(c - b, d - b));
+        scaleScratch_[4 * t + k] = {edges, twiceArea > 0.0 ? sixV / twiceArea
+                                                           : std::numeric_limits<double>::infinity()};
+      }
+    }
+  });
   meanEdge.assign(interior_.size(), 0.0);
   reach.assign(interior_.size(), 0.0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, interior_.size(), 1024), [&](const auto& range) {
@@ -204,17 +227,9 @@ void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>&
       double sum = 0.0, minAltitude = std::numeric_limits<double>::infinity();
       const std::uint32_t n = soup_.incStart[v + 1] - soup_.incStart[v];
       for (std::uint32_t i = soup_.incStart[v]; i < soup_.incStart[v + 1]; ++i) {
-        const auto& tet = soup_.tets[soup_.incCorner[i] / 4];
-        const std::uint32_t k = soup_.incCorner[i] % 4;
-        const glm::dvec3& a = pos_[tet[k]];
-        const glm::dvec3& b = pos_[tet[(k + 1) % 4]];
-        const glm::dvec3& c = pos_[tet[(k + 2) % 4]];
-        const glm::dvec3& d = pos_[tet[(k + 3) % 4]];
-        sum += glm::length(b - a) + glm::length(c - a) + glm::length(d - a);
-        const double sixV = std::abs(glm::dot(b - a, glm::cross(c - a, d - a)));
-        const double twiceArea = glm::length(glm::cross(c - b, d - b));
-        if (twiceArea > 0.0)
-          minAltitude = std::min(minAltitude, sixV / twiceArea);
+        const auto& corner = scaleScratch_[soup_.incCorner[i]];
+        sum += corner[0];
+        minAltitude = std::min(minAltitude, corner[1]);
       }
       meanEdge[j] = n > 0 ? sum / (3.0 * n) : 0.0;
       reach[j] = std::isfinite(minAltitude) ? kReachOfAltitude * minAltitude : 0.0;

@@ -10,10 +10,13 @@
 #include "core/tet/tet_flips.h"
 #include "optim/energy/mesh_energy3.h"
 #include "optim/energy/tet_soup.h"
+
 #include "optim/scheme/boundary_surface3.h"
 #include "optim/scheme/optimizer_base.h"
 #include "optim/scheme/quality_floor.h"
+#include <array>
 
+#include <array>
 #include <atomic>
 #include <memory>
 #include <span>
@@ -112,6 +115,8 @@ private:
   // Whether the repair that took rec from these counts changed the connectivity.
   bool repairChanged(std::size_t flipsBefore, std::size_t stuckBefore, const IterationRecord3& rec) const;
   void localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const;
+  // localScales' per-corner edge sums and altitudes (scratch, reused).
+  mutable std::vector<std::array<double, 2>> scaleScratch_;
 
   // The escape's pieces (sliver_escape3.cpp).
   struct SliverCount {
