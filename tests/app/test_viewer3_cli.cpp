@@ -5,9 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#define STB_IMAGE_IMPLEMENTATION
-#define STB_IMAGE_STATIC // test_cli2.cpp has its own copy
-#include <stb/stb_image.h>
+#include "png_reader.h"
 
 #include <array>
 #include <cstdio>
@@ -26,22 +24,6 @@ using ViewerRun = vdt_test::RunResult;
 ViewerRun runUnderXvfb(const std::string& args) {
   return vdt_test::runVdt(args, "xvfb-run -a -s '-screen 0 1280x800x24' ");
 }
-
-struct Png {
-  int w = 0, h = 0;
-  unsigned char* px = nullptr;
-  explicit Png(const std::string& path) {
-    int n = 0;
-    px = stbi_load(path.c_str(), &w, &h, &n, 3);
-  }
-  ~Png() { stbi_image_free(px); }
-  Png(const Png&) = delete;
-  Png& operator=(const Png&) = delete;
-  std::array<int, 3> at(int x, int y) const {
-    const unsigned char* p = px + 3 * (std::size_t(y) * std::size_t(w) + std::size_t(x));
-    return {p[0], p[1], p[2]};
-  }
-};
 
 // Faces coloured by viridis and lit: blue-purple to green-yellow, never grey,
 // white or ImGui's near-black. Green over red marks the map's middle.

@@ -8,9 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#define STB_IMAGE_IMPLEMENTATION
-#define STB_IMAGE_STATIC // the other window tests have their own copies
-#include <stb/stb_image.h>
+#include "png_reader.h"
 
 #include <algorithm>
 #include <array>
@@ -34,22 +32,6 @@ std::string energyAfter(const std::string& out, const std::string& key) {
   const auto from = at + key.size();
   return out.substr(from, out.find_first_of(",;\n", from) - from);
 }
-
-struct Png {
-  int w = 0, h = 0;
-  unsigned char* px = nullptr;
-  explicit Png(const std::string& path) {
-    int n = 0;
-    px = stbi_load(path.c_str(), &w, &h, &n, 3);
-  }
-  ~Png() { stbi_image_free(px); }
-  Png(const Png&) = delete;
-  Png& operator=(const Png&) = delete;
-  std::array<int, 3> at(int x, int y) const {
-    const unsigned char* p = px + 3 * (std::size_t(y) * std::size_t(w) + std::size_t(x));
-    return {p[0], p[1], p[2]};
-  }
-};
 
 // Over the mesh region (the box of the left half's ink below the title; the
 // layout keeps the colour bar, right of it in the right half, out of it):

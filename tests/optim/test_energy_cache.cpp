@@ -1,6 +1,7 @@
 // EnergyGradientCache (energy_cache.h): after moves, flips and a complex
 // restored from a copy, E and ∇E equal a full MeshEnergy pass bit for bit,
 // and only the elements that changed are computed again.
+#include "../core/tet_test_util.h"
 #include "core/tet/delaunay3.h"
 #include "core/tet/tet_flips.h"
 #include "core/tri/constraints2.h"
@@ -91,17 +92,8 @@ TEST(EnergyCache2, EqualsAFullPassAfterMovesAndFlips) {
   EXPECT_EQ((checkAgainstFullPass<EnergyCache2, MeshEnergy2>(cache, soup, soup.pos)), soup.tris.size());
 }
 
-std::vector<glm::dvec3> randomPoints3(std::size_t n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<glm::dvec3> p(n);
-  for (auto& q : p)
-    q = {u(rng), u(rng), u(rng)};
-  return p;
-}
-
 TEST(EnergyCache3, EqualsAFullPassAfterMovesFlipsAndARestoredCopy) {
-  TetComplex complex = delaunay3(randomPoints3(1500, 7)).mesh;
+  TetComplex complex = delaunay3(testing::randomPoints(1500, 7)).mesh;
   TetSoup soup = TetSoup::fromComplex(complex);
   EnergyCache3 cache;
   EXPECT_EQ((checkAgainstFullPass<EnergyCache3, MeshEnergy3>(cache, soup, complex.points())),
