@@ -69,7 +69,13 @@ for name in "${names[@]}"; do
     failed+=("$name")
   fi
 done
-rm -rf /dev/shm/vdt-fuzz-* 2> /dev/null || true
+# The harnesses' scratch folders (vdt-fuzz-PID), of the processes that have
+# ended only: another fuzz run at the same time keeps its own (a campaign
+# beside CI's run lost its folder, and its harness aborted, that way).
+for d in /dev/shm/vdt-fuzz-*; do
+  [[ -d "$d" ]] || continue
+  kill -0 "${d##*-}" 2> /dev/null || rm -rf "$d"
+done
 if [[ ${#failed[@]} -gt 0 ]]; then
   echo "fuzz: findings in ${failed[*]} (build-fuzz/findings/)"
   exit 1
