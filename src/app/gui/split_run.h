@@ -12,6 +12,20 @@
 
 namespace vdt {
 
+// Whether `snapshot`, what a window shows of `worker`, is iteration
+// `iteration` (or the earlier one the run converged at) with nothing left
+// to run; the steps still owed after convergence are dropped (they would
+// change nothing). For both runs of a split view (WorkerSession).
+// `idle()` is asked after that.
+template <class Worker, class Snapshot, class Idle>
+bool showsFinishedIteration(Worker& worker, const Snapshot& snapshot, Idle&& idle, int iteration) {
+  const WorkerStatus s = worker.status();
+  if (s.converged && s.stepsLeft > 0)
+    worker.pause();
+  return idle() && snapshot && s.stepsLeft == 0 &&
+         (snapshot->iteration == iteration || (s.converged && snapshot->iteration == s.iteration));
+}
+
 template <class Worker> struct SplitRun {
   using Options = typename Worker::Options;
   using Mesh = typename Worker::Mesh;
@@ -41,11 +55,8 @@ template <class Worker> struct SplitRun {
   // The frame shows iteration `iteration`, or the earlier one the run
   // converged at (the steps still owed are then dropped).
   bool showsFinished(int iteration) {
-    const WorkerStatus s = worker.status();
-    if (s.converged && s.stepsLeft > 0)
-      worker.pause();
-    return idle() && snapshot && s.stepsLeft == 0 &&
-           (snapshot->iteration == iteration || (s.converged && snapshot->iteration == s.iteration));
+    return showsFinishedIteration(
+        worker, snapshot, [this] { return idle(); }, iteration);
   }
 
   // Still something to do for a paced run (WorkerSession::fetchWorkerState).

@@ -162,12 +162,10 @@ protected:
   }
   // Both runs of a split view.
   bool showsFinishedIteration(int iteration) override {
-    const WorkerStatus s = worker_.status();
-    if (s.converged && s.stepsLeft > 0)
-      worker_.pause(); // the steps left would change nothing
     const bool second = !split_ || split_->showsFinished(iteration);
-    return idle() && second && snapshot_ && s.stepsLeft == 0 &&
-           (snapshot_->iteration == iteration || (s.converged && snapshot_->iteration == s.iteration));
+    return vdt::showsFinishedIteration(
+               worker_, snapshot_, [this] { return idle(); }, iteration) &&
+           second;
   }
   std::chrono::steady_clock::time_point shownPublished() const override {
     return snapshot_ ? snapshot_->published : std::chrono::steady_clock::time_point{};

@@ -136,7 +136,7 @@ private:
     vertexTriangle_[v] = t;
     vertexTriangle_[a] = tB;
     vertexTriangle_[b] = vertexTriangle_[c] = t;
-    pending_ = {{t, 0}, {tB, 1}, {tC, 2}};
+    stack_ = {{t, 0}, {tB, 1}, {tC, 2}}; // the edges opposite v, for restoreDelaunay
   }
 
   // The edge opposite corner k of t (a, b) and the triangle u across it
@@ -163,7 +163,7 @@ private:
     vertexTriangle_[v] = vertexTriangle_[a] = vertexTriangle_[c] = t;
     vertexTriangle_[b] = t2;
     vertexTriangle_[d] = u;
-    pending_ = {{t, 2}, {t2, 1}, {u, 2}, {u2, 1}};
+    stack_ = {{t, 2}, {t2, 1}, {u, 2}, {u2, 1}}; // the edges opposite v
   }
 
   // Should the edge opposite the new vertex v in (v, x, y) be flipped, d
@@ -184,7 +184,6 @@ private:
   // Lawson flips outwards from the new vertex: every edge opposite it is
   // tested, and a flip exposes two new edges opposite it.
   void restoreDelaunay() {
-    stack_.assign(pending_.begin(), pending_.end());
     while (!stack_.empty()) {
       const auto [t, i] = stack_.back();
       stack_.pop_back();
@@ -223,7 +222,7 @@ private:
   std::vector<Id> vertexTriangle_; // a triangle at each vertex inserted
   Id last_ = 0;
   std::uint64_t rotation_ = 0;
-  std::vector<Side> pending_, stack_;
+  std::vector<Side> stack_; // edges opposite the new vertex still to test
 };
 
 } // namespace
