@@ -462,6 +462,47 @@ TEST(SpatialSort3, HilbertIndexIsABijectionWithUnitSteps) {
   }
 }
 
+// Orders 1..8 take every path through the four-level table (order % 4 = 0..3
+// levels done one by one first).
+TEST(SpatialSort2, HilbertIndexIsABijectionWithUnitSteps) {
+  for (int order = 1; order <= 8; ++order) {
+    const std::uint32_t n = 1u << order;
+    std::vector<std::array<std::uint32_t, 2>> cell(std::size_t{n} * n, {n, n});
+    for (std::uint32_t x = 0; x < n; ++x)
+      for (std::uint32_t y = 0; y < n; ++y) {
+        const std::uint64_t d = hilbertIndex2(x, y, order);
+        ASSERT_LT(d, cell.size());
+        ASSERT_EQ(cell[d][0], n) << "index " << d << " used twice";
+        cell[d] = {x, y};
+      }
+    EXPECT_EQ(cell.front(), (std::array<std::uint32_t, 2>{0, 0})); // the curve starts at the origin
+    for (std::size_t d = 1; d < cell.size(); ++d) {
+      const int step = std::abs(static_cast<int>(cell[d][0]) - static_cast<int>(cell[d - 1][0])) +
+                       std::abs(static_cast<int>(cell[d][1]) - static_cast<int>(cell[d - 1][1]));
+      ASSERT_EQ(step, 1) << "order " << order << ", index " << d;
+    }
+  }
+}
+
+// Each BRIO round is sorted along the curve: the last (half the points) by
+// the index itself, computed as brioHilbertOrder3 scales the points.
+TEST(SpatialSort3, TheLastBrioRoundIsInHilbertOrder) {
+  const auto pts = randomPoints(5000, 132);
+  const auto order = brioHilbertOrder3(pts, 3);
+  glm::dvec3 lo = pts[0], hi = pts[0];
+  for (const auto& p : pts) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const double scale = (double(1u << 21) - 1.0) / std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  const auto key = [&](std::uint32_t i) {
+    const glm::dvec3 q = (pts[i] - lo) * scale;
+    return hilbertIndex3(std::uint32_t(q.x), std::uint32_t(q.y), std::uint32_t(q.z), 21);
+  };
+  for (std::size_t k = pts.size() / 2 + 1; k < pts.size(); ++k)
+    ASSERT_LE(key(order[k - 1]), key(order[k])) << k;
+}
+
 TEST(SpatialSort3, BrioOrderIsAReproduciblePermutation) {
   const auto pts = randomPoints(5000, 131);
   const auto a = brioHilbertOrder3(pts, 1), b = brioHilbertOrder3(pts, 1), c = brioHilbertOrder3(pts, 2);

@@ -20,8 +20,45 @@ template <class Vec> std::pair<Vec, Vec> boundsOf(std::span<const Vec> points) {
   return {lo, hi};
 }
 
+// A stable LSD radix sort of (key, index) pairs by key, 11 bits a pass,
+// passing over the digits every pair shares. The keys are computed once, so
+// moving them with their indices replaces the comparison sort's indirect
+// loads (key[order[i]], a cache miss each at 10^6 points) by streaming
+// passes: a BRIO order of 10^6 points took a fifth of the 2D construction.
+struct KeyIndex {
+  std::uint64_t key;
+  std::uint32_t index;
+};
+
+void radixSortByKey(std::vector<KeyIndex>& a, std::vector<KeyIndex>& scratch) {
+  constexpr int kBits = 11;
+  constexpr std::size_t kBuckets = std::size_t{1} << kBits;
+  if (a.size() < 64) { // small rounds: the histograms would cost more than the sort
+    std::stable_sort(a.begin(), a.end(), [](const KeyIndex& x, const KeyIndex& y) { return x.key < y.key; });
+    return;
+  }
+  std::uint64_t all = 0;
+  for (const KeyIndex& e : a)
+    all |= e.key;
+  scratch.resize(a.size());
+  std::vector<std::size_t> count(kBuckets);
+  for (int shift = 0; shift < 64 && (all >> shift) != 0; shift += kBits) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const KeyIndex& e : a)
+      ++count[(e.key >> shift) & (kBuckets - 1)];
+    if (count[a.front().key >> shift & (kBuckets - 1)] == a.size())
+      continue; // one digit for all: this pass would not move anything
+    std::size_t sum = 0;
+    for (std::size_t& c : count)
+      sum += std::exchange(c, sum);
+    for (const KeyIndex& e : a)
+      scratch[count[(e.key >> shift) & (kBuckets - 1)]++] = e;
+    a.swap(scratch);
+  }
+}
+
 // BRIO rounds [0, n/2^k), ..., [n/4, n/2), [n/2, n) of a shuffled order, each
-// sorted by key.
+// sorted by key (stably: points of one Hilbert cell keep the shuffle's order).
 void sortRoundsByKey(std::vector<std::uint32_t>& order, const std::vector<std::uint64_t>& key,
                      std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -34,29 +71,74 @@ void sortRoundsByKey(std::vector<std::uint32_t>& order, const std::vector<std::u
   }
   bounds.push_back(0);
   std::reverse(bounds.begin(), bounds.end());
-  for (std::size_t r = 0; r + 1 < bounds.size(); ++r)
-    std::sort(order.begin() + static_cast<std::ptrdiff_t>(bounds[r]),
-              order.begin() + static_cast<std::ptrdiff_t>(bounds[r + 1]),
-              [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  std::vector<KeyIndex> round, scratch;
+  for (std::size_t r = 0; r + 1 < bounds.size(); ++r) {
+    round.clear();
+    for (std::size_t i = bounds[r]; i < bounds[r + 1]; ++i)
+      round.push_back({key[order[i]], order[i]});
+    radixSortByKey(round, scratch);
+    for (std::size_t i = 0; i < round.size(); ++i)
+      order[bounds[r] + i] = round[i].index;
+  }
 }
 
 } // namespace
 
-std::uint64_t hilbertIndex2(std::uint32_t x, std::uint32_t y, int order) {
-  // The classic iterative conversion: at each level pick the quadrant, then
-  // rotate/reflect the coordinates so the sub-curve has the standard shape.
+namespace {
+
+// The classic conversion, level by level from bit `top` down: pick the
+// quadrant, then rotate/reflect the lower bits so the sub-curve has the
+// standard shape. The rotation is one of four states that commute (swap x
+// and y; reflect both), tracked in *swap and *reflect.
+std::uint64_t hilbertLevels2(std::uint32_t x, std::uint32_t y, int levels, bool* swap, bool* reflect) {
   std::uint64_t d = 0;
-  for (std::uint32_t s = 1u << (order - 1); s > 0; s >>= 1) {
-    const std::uint32_t rx = (x & s) ? 1u : 0u;
-    const std::uint32_t ry = (y & s) ? 1u : 0u;
-    d += static_cast<std::uint64_t>(s) * s * ((3u * rx) ^ ry);
-    if (ry == 0) {
-      if (rx == 1) {
-        x = s - 1 - (x & (s - 1)) + (x & ~(s - 1));
-        y = s - 1 - (y & (s - 1)) + (y & ~(s - 1));
-      }
-      std::swap(x, y);
+  for (int level = levels - 1; level >= 0; --level) {
+    std::uint32_t rx = (x >> level) & 1u, ry = (y >> level) & 1u;
+    if (*reflect) {
+      rx ^= 1u;
+      ry ^= 1u;
     }
+    if (*swap)
+      std::swap(rx, ry);
+    d = (d << 2) | ((3u * rx) ^ ry);
+    if (ry == 0) {
+      *reflect = *reflect != (rx == 1);
+      *swap = !*swap;
+    }
+  }
+  return d;
+}
+
+// hilbertLevels2 four levels at a time: for each state and pair of nibbles,
+// the 8 bits of index and the state after them. Without it the per-level
+// branches, taken at random, cost a sixth of the 2D construction.
+struct HilbertTable2 {
+  std::uint16_t entry[4][256]; // digits | next state << 8; state = swap + 2 reflect
+  HilbertTable2() {
+    for (int state = 0; state < 4; ++state)
+      for (std::uint32_t x = 0; x < 16; ++x)
+        for (std::uint32_t y = 0; y < 16; ++y) {
+          bool swap = (state & 1) != 0, reflect = (state & 2) != 0;
+          const std::uint64_t d = hilbertLevels2(x, y, 4, &swap, &reflect);
+          entry[state][x << 4 | y] =
+              static_cast<std::uint16_t>(d | (std::uint64_t(swap) + 2u * reflect) << 8);
+        }
+  }
+};
+
+} // namespace
+
+std::uint64_t hilbertIndex2(std::uint32_t x, std::uint32_t y, int order) {
+  static const HilbertTable2 table;
+  const int lead = order % 4; // levels above the last multiple of 4, one by one
+  bool swap = false, reflect = false;
+  std::uint64_t d =
+      lead > 0 ? hilbertLevels2(x >> (order - lead), y >> (order - lead), lead, &swap, &reflect) : 0;
+  unsigned state = unsigned(swap) + 2u * unsigned(reflect);
+  for (int shift = order - lead - 4; shift >= 0; shift -= 4) {
+    const std::uint16_t e = table.entry[state][((x >> shift) & 15u) << 4 | ((y >> shift) & 15u)];
+    d = (d << 8) | (e & 0xffu);
+    state = e >> 8;
   }
   return d;
 }
