@@ -2,6 +2,7 @@
 // degenerate inputs, and agreement with CGAL where the triangulation is unique.
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
+#include "core/points/merge_duplicates.h"
 #include "core/points/scenes.h"
 #include "core/tri/delaunay2.h"
 #include "core/tri/flips2.h"
@@ -152,6 +153,73 @@ TEST(Delaunay2, DuplicatesAreMergedAndCounted) {
   for (std::size_t i = 0; i < 100; ++i)
     EXPECT_EQ(r.vertexOfInput[original + i], r.vertexOfInput[i * 7]);
   expectValid(r.mesh);
+}
+
+// Duplicates are found during insertion, in BRIO order, so a point's later
+// copy may be inserted before its first occurrence: the numbering must still
+// be the contract's (distinct points by first occurrence, as mergeDuplicates
+// numbers them), and the triangles those of the distinct points.
+TEST(Delaunay2, DuplicatesAnywhereAreNumberedByFirstOccurrence) {
+  const auto distinct = randomPoints(2000, 41);
+  std::mt19937_64 rng(42);
+  std::vector<glm::dvec2> pts;
+  for (const auto& p : distinct)
+    for (std::uint64_t copies = 1 + rng() % 3; copies > 0; --copies)
+      pts.push_back(p);
+  std::shuffle(pts.begin(), pts.end(), rng);
+  pts.push_back({0.0, 0.0});
+  pts.push_back({-0.0, 0.0}); // == (0, 0): one point
+  const auto merged = mergeDuplicates(pts);
+  const auto r = delaunay2(pts);
+  EXPECT_EQ(r.stats.duplicates, pts.size() - merged.points.size());
+  EXPECT_EQ(r.vertexOfInput, merged.indexOf);
+  ASSERT_EQ(r.mesh.n_vertices(), merged.points.size());
+  for (auto v : r.mesh.vertices()) {
+    const auto q = r.mesh.point(v);
+    ASSERT_EQ(glm::dvec2(q[0], q[1]), merged.points[static_cast<std::size_t>(v.idx())]);
+  }
+  expectValid(r.mesh);
+  const auto triangles = [](const Mesh2& m) {
+    std::set<std::array<int, 3>> out;
+    for (auto f : m.faces()) {
+      std::array<int, 3> t{};
+      int k = 0;
+      for (auto v : m.fv_range(f))
+        t[static_cast<std::size_t>(k++)] = v.idx();
+      std::sort(t.begin(), t.end());
+      out.insert(t);
+    }
+    return out;
+  };
+  EXPECT_EQ(triangles(r.mesh), triangles(delaunay2(merged.points).mesh));
+}
+
+TEST(Delaunay2, AGridGivenTwiceIsTheGrid) {
+  auto pts = lattice(30);
+  const auto once = pts.size();
+  pts.insert(pts.end(), pts.rbegin(), pts.rend());
+  const auto r = delaunay2(pts);
+  EXPECT_EQ(r.stats.duplicates, once);
+  EXPECT_EQ(r.mesh.n_vertices(), once);
+  EXPECT_EQ(r.mesh.n_faces(), 2 * 29u * 29u);
+  expectValid(r.mesh);
+}
+
+TEST(Delaunay2, TooFewDistinctOrCollinearPointsAreRefused) {
+  const auto message = [](const std::vector<glm::dvec2>& pts) {
+    try {
+      delaunay2(pts);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const glm::dvec2 a{1, 2}, b{3, 5}, c{5, 8}, d{0, 1};
+  EXPECT_EQ(message({a, a}), "need at least 3 distinct points to triangulate, got 1");
+  EXPECT_EQ(message({a, a, a, a}), "need at least 3 distinct points to triangulate, got 1");
+  EXPECT_EQ(message({a, b, a, b, b}), "need at least 3 distinct points to triangulate, got 2");
+  EXPECT_EQ(message({a, b, c, a, c, b}), "all 3 distinct points are collinear");
+  EXPECT_EQ(message({a, a, b, c, d}), "accepted");
 }
 
 TEST(Delaunay2, CollinearHullPointsStayOnTheBoundary) {

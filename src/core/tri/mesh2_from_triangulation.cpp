@@ -12,14 +12,13 @@ Mesh2 meshFromTriangulation(const Triangulation2& tri, std::span<const glm::dvec
   // Face of each finite triangle, in order.
   std::vector<Id> faceOf(triangles.size(), kNone);
   Id faces = 0;
-  std::size_t hullEdges = 0;
-  for (std::size_t t = 0; t < triangles.size(); ++t)
+  std::size_t hullEdges = 0; // one per ghost triangle
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
     if (!tri.isGhost(triangles[t]))
       faceOf[t] = faces++;
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    if (faceOf[t] != kNone)
-      for (Id u : triangles[t].n)
-        hullEdges += faceOf[u] == kNone ? 1 : 0;
+    else
+      ++hullEdges;
+  }
   const std::size_t edges = (3 * std::size_t{faces} + hullEdges) / 2;
 
   Mesh2 mesh;
@@ -35,7 +34,16 @@ Mesh2 meshFromTriangulation(const Triangulation2& tri, std::span<const glm::dvec
   std::vector<Id> boundaryOut(points.size(), kNone); // per hull vertex, its outgoing one
   boundary.reserve(hullEdges);
   Id nextEdge = 0;
+  // The neighbours are read in the order of their creation, scattered over
+  // the 50 MB of triangles at 10^6 points: fetching them a few triangles
+  // ahead hides most of the misses that took half of this function's time.
+  constexpr std::size_t kAhead = 12;
   for (std::size_t t = 0; t < triangles.size(); ++t) {
+    if (t + kAhead < triangles.size())
+      for (Id u : triangles[t + kAhead].n) {
+        __builtin_prefetch(&triangles[u]);
+        __builtin_prefetch(&faceOf[u]);
+      }
     const Id f = faceOf[t];
     if (f == kNone)
       continue;

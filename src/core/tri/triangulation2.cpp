@@ -45,8 +45,12 @@ public:
 
   void insert(Id v) {
     const Location loc = locate(pts_[v]);
-    if (loc.kind == Location::OnVertex)
-      return; // unreachable after de-duplication
+    if (loc.kind == Location::OnVertex) {
+      const Triangle& t = at(loc.triangle);
+      const int k = p(t.v[0]) == pts_[v] ? 0 : p(t.v[1]) == pts_[v] ? 1 : 2;
+      t_.duplicates.push_back({v, t.v[static_cast<std::size_t>(k)]});
+      return;
+    }
     if (loc.kind == Location::InFace) {
       splitTriangle(loc.triangle, v);
     } else {
@@ -227,15 +231,14 @@ private:
 
 } // namespace
 
-Triangulation2 triangulate2(std::span<const glm::dvec2> points, std::span<const std::uint32_t> order,
-                            Delaunay2Stats& stats) {
+Triangulation2 triangulate2(std::span<const glm::dvec2> points, Delaunay2Stats& stats) {
   Triangulation2 tri;
   tri.ghost = static_cast<Id>(points.size());
   tri.triangles.reserve(2 * points.size() + 2);
   Builder builder(tri, points, stats);
-  builder.makeFirstTriangle(order[0], order[1], order[2]);
-  for (std::size_t k = 3; k < order.size(); ++k)
-    builder.insert(order[k]);
+  builder.makeFirstTriangle(0, 1, 2);
+  for (Id v = 3; v < points.size(); ++v)
+    builder.insert(v);
   return tri;
 }
 

@@ -22,19 +22,25 @@ struct Triangulation2 {
   };
   Id ghost = 0; // the vertex at infinity: the number of points
   std::vector<Triangle> triangles;
+  // Points equal to one inserted before them, with that vertex: (point,
+  // vertex), in insertion order. Neither appears in the other's place.
+  std::vector<std::array<Id, 2>> duplicates;
 
   bool isGhost(const Triangle& t) const { return t.v[0] == ghost || t.v[1] == ghost || t.v[2] == ghost; }
 };
 
 struct Delaunay2Stats;
 
-// Inserts the points in `order` (order[0..2] not collinear) with Lawson
-// flips: a point strictly inside a triangle splits it, a point exactly on an
-// edge splits the edge, and an edge is flipped only when the opposite point
-// is strictly inside the circle (the open half-plane outside a hull edge for
-// a ghost), so degenerate input gives no zero-area triangle. Points equal to
-// an earlier one are skipped (delaunay2 merges them first).
-Triangulation2 triangulate2(std::span<const glm::dvec2> points, std::span<const std::uint32_t> order,
-                            Delaunay2Stats& stats);
+// Inserts the points in their order (points 0, 1, 2 not collinear) with
+// Lawson flips: a point strictly inside a triangle splits it, a point exactly
+// on an edge splits the edge, and an edge is flipped only when the opposite
+// point is strictly inside the circle (the open half-plane outside a hull
+// edge for a ghost), so degenerate input gives no zero-area triangle. A
+// point equal to one inserted before it is found at that vertex by the walk
+// and only recorded (Triangulation2::duplicates): no pass sorting the input
+// to find duplicates first. The caller gives the points in insertion order
+// (delaunay2: BRIO + Hilbert), so that the walk's and the flips' point reads
+// follow the triangles' memory order instead of the input's.
+Triangulation2 triangulate2(std::span<const glm::dvec2> points, Delaunay2Stats& stats);
 
 } // namespace vdt
