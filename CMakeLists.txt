@@ -4,6 +4,11 @@ project(vdt VERSION 0.1 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# The exact predicates' filters are inline (src/core/exact/predicates_filters.h)
+# and their error bounds assume every operation rounded on its own: no
+# multiply-add contracted anywhere (GCC contracts by default in GNU modes and
+# clang in all modes once FMA is enabled, e.g. -march=native).
+add_compile_options(-ffp-contract=off)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

@@ -36,22 +36,25 @@
 namespace vdt::predicates {
 
 // +1 if a, b, c are in counter-clockwise order, -1 if clockwise, 0 if collinear.
-int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c);
+inline int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c);
 
 // For a, b, c in counter-clockwise order: +1 if d lies strictly inside their
 // circumcircle, -1 if strictly outside, 0 if cocircular. (Sign flips when
 // a, b, c are clockwise.)
-int incircle(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, const glm::dvec2& d);
+inline int incircle(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, const glm::dvec2& d);
 
 // Sign of det[a-d, b-d, c-d] (Shewchuk's convention): +1 if d lies below the
 // plane through a, b, c, "below" being the side from which a, b, c appear
 // clockwise. The tet complex calls (a, b, c, d) positively oriented when
 // orient3d(a, b, c, d) > 0.
-int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
+inline int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
 
 // Sign of the insphere determinant: for orient3d(a,b,c,d) > 0, +1 if e lies
 // strictly inside the sphere through a, b, c, d, -1 outside, 0 cospherical.
-int insphere(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
-             const glm::dvec3& e);
+inline int insphere(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
+                    const glm::dvec3& e);
 
 } // namespace vdt::predicates
+
+// The definitions: the filters inline, the rest out of line.
+#include "core/exact/predicates_filters.h"

@@ -56,11 +56,13 @@ namespace {
   return ((compress(term_a) - compress(term_b)) + (compress(term_c) - compress(term_d))).sign();
 }
 
-// ---------------------------------------------------------------------------
-// Stage B, falling back to the exact stage (see predicates_detail.h).
+} // namespace
 
-[[gnu::noinline]] int orient2d_adapt(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c,
-                                     double permanent) {
+// ---------------------------------------------------------------------------
+// Stage B, falling back to the exact stage (see predicates_detail.h), for
+// the calls the inline filters (predicates_filters.h) left undecided.
+
+int detail::orient2dAdapt(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, double permanent) {
   if (stageBApplies(permanent, kMinPermanent2)) {
     const Difference d[4] = {difference(a.x, c.x), difference(b.x, c.x), difference(a.y, c.y),
                              difference(b.y, c.y)};
@@ -73,8 +75,8 @@ namespace {
   return orient2d_exact(a, b, c);
 }
 
-[[gnu::noinline]] int incircle_adapt(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c,
-                                     const glm::dvec2& pd, double permanent) {
+int detail::incircleAdapt(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, const glm::dvec2& pd,
+                          double permanent) {
   if (stageBApplies(permanent, kMinPermanent4)) {
     const Difference d[6] = {difference(a.x, pd.x), difference(b.x, pd.x), difference(c.x, pd.x),
                              difference(a.y, pd.y), difference(b.y, pd.y), difference(c.y, pd.y)};
@@ -92,57 +94,6 @@ namespace {
     }
   }
   return incircle_exact(a, b, c, pd);
-}
-
-} // namespace
-
-// ---------------------------------------------------------------------------
-// Filters. Each computes Shewchuk's stage-A expression on differences to the
-// last point, in the operation order his error analysis assumes.
-
-int orient2d(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
-  const double acx = a.x - c.x;
-  const double bcx = b.x - c.x;
-  const double acy = a.y - c.y;
-  const double bcy = b.y - c.y;
-  const double left = acx * bcy;
-  const double right = acy * bcx;
-  const double det = left - right;
-  const double permanent = std::fabs(left) + std::fabs(right);
-  const double bound = kOrient2dBound * permanent;
-  if (permanent > kMinPermanent2 && (det > bound || -det > bound)) {
-    return signOf(det);
-  }
-  return orient2d_adapt(a, b, c, permanent);
-}
-
-int incircle(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, const glm::dvec2& d) {
-  const double adx = a.x - d.x;
-  const double bdx = b.x - d.x;
-  const double cdx = c.x - d.x;
-  const double ady = a.y - d.y;
-  const double bdy = b.y - d.y;
-  const double cdy = c.y - d.y;
-
-  const double bdxcdy = bdx * cdy;
-  const double cdxbdy = cdx * bdy;
-  const double alift = adx * adx + ady * ady;
-  const double cdxady = cdx * ady;
-  const double adxcdy = adx * cdy;
-  const double blift = bdx * bdx + bdy * bdy;
-  const double adxbdy = adx * bdy;
-  const double bdxady = bdx * ady;
-  const double clift = cdx * cdx + cdy * cdy;
-
-  const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
-  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
-                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
-                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
-  const double bound = kIncircleBound * permanent;
-  if (permanent > kMinPermanent4 && (det > bound || -det > bound)) {
-    return signOf(det);
-  }
-  return incircle_adapt(a, b, c, d, permanent);
 }
 
 } // namespace vdt::predicates

@@ -111,11 +111,14 @@ inline Expansion<96> orient3d_from_orients(const Point3& pi, const Point3& pj, c
   return det.sign();
 }
 
-// ---------------------------------------------------------------------------
-// Stage B, falling back to the exact stage (see predicates_detail.h).
+} // namespace
 
-[[gnu::noinline]] int orient3d_adapt(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                                     const glm::dvec3& pd, double permanent) {
+// ---------------------------------------------------------------------------
+// Stage B, falling back to the exact stage (see predicates_detail.h), for
+// the calls the inline filters (predicates_filters.h) left undecided.
+
+int detail::orient3dAdapt(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& pd,
+                          double permanent) {
   if (stageBApplies(permanent, kMinPermanent3)) {
     const Difference d[9] = {difference(a.x, pd.x), difference(b.x, pd.x), difference(c.x, pd.x),
                              difference(a.y, pd.y), difference(b.y, pd.y), difference(c.y, pd.y),
@@ -134,8 +137,8 @@ inline Expansion<96> orient3d_from_orients(const Point3& pi, const Point3& pj, c
   return orient3d_exact(a, b, c, pd);
 }
 
-[[gnu::noinline]] int insphere_adapt(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                                     const glm::dvec3& pd, const glm::dvec3& e, double permanent) {
+int detail::insphereAdapt(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& pd,
+                          const glm::dvec3& e, double permanent) {
   if (stageBApplies(permanent, kMinPermanent5)) {
     const Difference d[12] = {difference(a.x, e.x),  difference(b.x, e.x),  difference(c.x, e.x),
                               difference(pd.x, e.x), difference(a.y, e.y),  difference(b.y, e.y),
@@ -168,110 +171,6 @@ inline Expansion<96> orient3d_from_orients(const Point3& pi, const Point3& pj, c
     }
   }
   return insphere_exact(a, b, c, pd, e);
-}
-
-} // namespace
-
-// ---------------------------------------------------------------------------
-// Filters. Each computes Shewchuk's stage-A expression on differences to the
-// last point, in the operation order his error analysis assumes.
-
-int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
-  const double adx = a.x - d.x;
-  const double bdx = b.x - d.x;
-  const double cdx = c.x - d.x;
-  const double ady = a.y - d.y;
-  const double bdy = b.y - d.y;
-  const double cdy = c.y - d.y;
-  const double adz = a.z - d.z;
-  const double bdz = b.z - d.z;
-  const double cdz = c.z - d.z;
-
-  const double bdxcdy = bdx * cdy;
-  const double cdxbdy = cdx * bdy;
-  const double cdxady = cdx * ady;
-  const double adxcdy = adx * cdy;
-  const double adxbdy = adx * bdy;
-  const double bdxady = bdx * ady;
-
-  const double det = adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
-  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
-                           (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
-                           (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
-  const double bound = kOrient3dBound * permanent;
-  if (permanent > kMinPermanent3 && (det > bound || -det > bound)) {
-    return signOf(det);
-  }
-  return orient3d_adapt(a, b, c, d, permanent);
-}
-
-int insphere(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
-             const glm::dvec3& e) {
-  const double aex = a.x - e.x;
-  const double bex = b.x - e.x;
-  const double cex = c.x - e.x;
-  const double dex = d.x - e.x;
-  const double aey = a.y - e.y;
-  const double bey = b.y - e.y;
-  const double cey = c.y - e.y;
-  const double dey = d.y - e.y;
-  const double aez = a.z - e.z;
-  const double bez = b.z - e.z;
-  const double cez = c.z - e.z;
-  const double dez = d.z - e.z;
-
-  // 2x2 minors of the xy columns: pq = pex qey - qex pey.
-  const double aexbey = aex * bey;
-  const double bexaey = bex * aey;
-  const double ab = aexbey - bexaey;
-  const double bexcey = bex * cey;
-  const double cexbey = cex * bey;
-  const double bc = bexcey - cexbey;
-  const double cexdey = cex * dey;
-  const double dexcey = dex * cey;
-  const double cd = cexdey - dexcey;
-  const double dexaey = dex * aey;
-  const double aexdey = aex * dey;
-  const double da = dexaey - aexdey;
-  const double aexcey = aex * cey;
-  const double cexaey = cex * aey;
-  const double ac = aexcey - cexaey;
-  const double bexdey = bex * dey;
-  const double dexbey = dex * bey;
-  const double bd = bexdey - dexbey;
-
-  // 3x3 minors det[p-e; q-e; r-e], expanded along z.
-  const double abc = aez * bc - bez * ac + cez * ab;
-  const double bcd = bez * cd - cez * bd + dez * bc;
-  const double cda = cez * da + dez * ac + aez * cd;
-  const double dab = dez * ab + aez * bd + bez * da;
-
-  const double alift = aex * aex + aey * aey + aez * aez;
-  const double blift = bex * bex + bey * bey + bez * bez;
-  const double clift = cex * cex + cey * cey + cez * cez;
-  const double dlift = dex * dex + dey * dey + dez * dez;
-
-  const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
-
-  const double aezplus = std::fabs(aez);
-  const double bezplus = std::fabs(bez);
-  const double cezplus = std::fabs(cez);
-  const double dezplus = std::fabs(dez);
-  const double abplus = std::fabs(aexbey) + std::fabs(bexaey);
-  const double bcplus = std::fabs(bexcey) + std::fabs(cexbey);
-  const double cdplus = std::fabs(cexdey) + std::fabs(dexcey);
-  const double daplus = std::fabs(dexaey) + std::fabs(aexdey);
-  const double acplus = std::fabs(aexcey) + std::fabs(cexaey);
-  const double bdplus = std::fabs(bexdey) + std::fabs(dexbey);
-  const double permanent = (cdplus * bezplus + bdplus * cezplus + bcplus * dezplus) * alift +
-                           (daplus * cezplus + acplus * dezplus + cdplus * aezplus) * blift +
-                           (abplus * dezplus + bdplus * aezplus + daplus * bezplus) * clift +
-                           (bcplus * aezplus + acplus * bezplus + abplus * cezplus) * dlift;
-  const double bound = kInsphereBound * permanent;
-  if (permanent > kMinPermanent5 && (det > bound || -det > bound)) {
-    return signOf(det);
-  }
-  return insphere_adapt(a, b, c, d, e, permanent);
 }
 
 } // namespace vdt::predicates

@@ -46,6 +46,7 @@
 // expansion.h, everything here has internal linkage, so each of those files
 // compiles its own copy with its own flags.
 #include "core/exact/expansion.h"
+#include "core/exact/predicates_filters.h"
 
 #include <algorithm>
 #include <bit>
@@ -59,14 +60,12 @@ namespace {
 // ---------------------------------------------------------------------------
 // Filter constants.
 
-// Half an ulp of 1: the relative rounding error of one operation.
-constexpr double kEpsilon = 0x1p-53;
-
-// Shewchuk's stage-A error bounds (relative to the permanent).
-constexpr double kOrient2dBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
-constexpr double kOrient3dBound = (7.0 + 56.0 * kEpsilon) * kEpsilon;
-constexpr double kIncircleBound = (10.0 + 96.0 * kEpsilon) * kEpsilon;
-constexpr double kInsphereBound = (16.0 + 224.0 * kEpsilon) * kEpsilon;
+// Stage A's constants, shared with the inline filters (predicates_filters.h).
+using filter::kEpsilon;
+using filter::kIncircleBound;
+using filter::kInsphereBound;
+using filter::kOrient2dBound;
+using filter::kOrient3dBound;
 
 // Shewchuk's stage-B bounds: the error, relative to the same permanent, of the
 // exact determinant of the rounded differences (and of its estimate) with
@@ -94,10 +93,10 @@ constexpr double kInsphereBoundB = (5.0 + 72.0 * kEpsilon) * kEpsilon;
 // same argument keeps it clear of underflow; an upper limit on the permanent
 // keeps its exact intermediates (all bounded by a few times the permanent)
 // clear of overflow.
-constexpr double kMinPermanent2 = 0x1p-128; // orient2d, degree 2
-constexpr double kMinPermanent3 = 0x1p-192; // orient3d, degree 3
-constexpr double kMinPermanent4 = 0x1p-256; // incircle, degree 4
-constexpr double kMinPermanent5 = 0x1p-320; // insphere, degree 5
+using filter::kMinPermanent2;
+using filter::kMinPermanent3;
+using filter::kMinPermanent4;
+using filter::kMinPermanent5;
 constexpr double kMaxPermanent = 0x1p1020;
 
 // Exact stage: the largest |coordinate| is scaled into [2^(t-1), 2^t). With
