@@ -82,7 +82,9 @@ TEST(NeverWorse, ThePureAscentCanMakeTheWorstTriangleWorse) {
 // ODT and CVT keep the floor too: their damped move halves the step of a
 // vertex whose move leaves an element below it, as it does for an inverted
 // one. Without the rule ODT drives a vertex onto the disk's hull
-// (0.508° -> 0°) and CVT makes slivers of a cube-shell (0.186° -> 1e-4°).
+// (0.508° -> 0°). CVT made slivers of a cube-shell without it too
+// (0.186° -> 1e-4°) while its cells were not clipped to the domain; clipped,
+// it raises the worst tet even without the rule (0.186° -> 2.2°).
 TEST(NeverWorse, OdtAndCvtKeepTheFloorToo) {
   for (bool keep : {true, false}) {
     Optimizer2Options o;
@@ -114,7 +116,7 @@ TEST(NeverWorse, OdtAndCvtKeepTheFloorToo) {
       ASSERT_LE(q.dihedralMaxDeg, before.dihedralMaxDeg + kDegreesRounding) << "iteration " << k + 1;
     }
     if (!keep) {
-      EXPECT_LT(evaluate3(opt.mesh()).dihedralMinDeg, 0.1 * before.dihedralMinDeg);
+      EXPECT_GT(evaluate3(opt.mesh()).dihedralMinDeg, before.dihedralMinDeg);
     }
   }
 }

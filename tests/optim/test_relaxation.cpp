@@ -1,7 +1,7 @@
 // The ODT and CVT relaxations: their targets against independent
 // computations (circumcentres equidistant from the vertices; the Voronoi
 // cell of a vertex as the intersection of its bisector half-planes, or a
-// box in 3D), and the optimiser's --energy odt|cvt iterations: the mesh
+// box in 3D; a cube cut by planes), and the optimiser's --energy odt|cvt iterations: the mesh
 // valid and Delaunay after each, every simplex positive.
 #include "core/exact/predicates.h"
 #include "core/points/scenes.h"
@@ -9,8 +9,10 @@
 #include "core/tet/validate3.h"
 #include "core/tri/delaunay2.h"
 #include "core/tri/validate2.h"
+#include "optim/energy/convex_polyhedron.h"
 #include "optim/energy/relaxation.h"
 #include "optim/report/evaluate2.h"
+#include "optim/report/evaluate3.h"
 #include "optim/scheme/optimizer2.h"
 #include "optim/scheme/optimizer3.h"
 
@@ -152,10 +154,12 @@ TEST(Relaxation, OdtTargetIsTheAreaWeightedMeanOfCircumcentres) {
 
 TEST(Relaxation, CvtTargetIn3DIsTheCentroidOfTheVoronoiCell) {
   // A vertex d near the centre of the octahedron ±e_i, joined to its eight
-  // faces (a Delaunay star for small d). Its Voronoi cell's centroid,
-  // measured independently by sampling a fine grid (each sample in the
-  // cell when d is its nearest point), agrees to the grid's accuracy; at
-  // d = 0 the cell is the cube [-1/2, 1/2]³ and the target is 0 exactly.
+  // faces (a Delaunay star for small d). Its Voronoi cell clipped to the
+  // octahedron (the domain; the cell's corners reach past its faces): the
+  // centroid, measured independently by sampling a fine grid (each sample
+  // in the cell when d is its nearest point and it is in the octahedron),
+  // agrees to the grid's accuracy; at d = 0 the cell is the cube
+  // [-1/2, 1/2]³ less its corners and the target is 0.
   for (const glm::dvec3 d : {glm::dvec3(0.0), glm::dvec3(0.1, -0.05, 0.08)}) {
     std::vector<glm::dvec3> p{d, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     std::vector<std::array<std::uint32_t, 4>> tets;
@@ -176,7 +180,7 @@ TEST(Relaxation, CvtTargetIn3DIsTheCentroidOfTheVoronoiCell) {
       for (int j = 0; j < kSamples; ++j)
         for (int k = 0; k < kSamples; ++k) {
           const glm::dvec3 x = -0.8 + 1.6 * (glm::dvec3(i, j, k) + 0.5) / double(kSamples);
-          bool nearest = true;
+          bool nearest = std::abs(x.x) + std::abs(x.y) + std::abs(x.z) <= 1.0;
           for (std::size_t q = 1; q < p.size() && nearest; ++q)
             nearest = glm::length(x - p[0]) <= glm::length(x - p[q]);
           if (nearest) {
@@ -191,6 +195,134 @@ TEST(Relaxation, CvtTargetIn3DIsTheCentroidOfTheVoronoiCell) {
       EXPECT_NEAR(glm::length(got), 0.0, 1e-15);
     }
   }
+}
+
+TEST(ConvexPolyhedron, TheUnitCubeCutByPlanesHasTheKnownVolumeAndCentroid) {
+  auto expectNear = [](const glm::dvec3& got, const glm::dvec3& want, const char* what) {
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(got[a], want[a], 1e-14) << what << " axis " << a;
+  };
+  const ConvexPolyhedron cube = ConvexPolyhedron::box(glm::dvec3(0.0), glm::dvec3(1.0));
+  EXPECT_NEAR(cube.volume(), 1.0, 1e-15);
+  expectNear(cube.centroid({}), glm::dvec3(0.5), "cube");
+  // x <= 0.3: a slab.
+  ConvexPolyhedron slab = cube;
+  slab.clip({1, 0, 0}, 0.3);
+  EXPECT_NEAR(slab.volume(), 0.3, 1e-15);
+  expectNear(slab.centroid({}), {0.15, 0.5, 0.5}, "slab");
+  // x + y <= 1, through two edges: a prism on the right triangle.
+  ConvexPolyhedron prism = cube;
+  prism.clip({1, 1, 0}, 1.0);
+  EXPECT_NEAR(prism.volume(), 0.5, 1e-15);
+  expectNear(prism.centroid({}), {1.0 / 3.0, 1.0 / 3.0, 0.5}, "prism");
+  // x + y + z <= 1, through three corners: the corner tet.
+  ConvexPolyhedron corner = cube;
+  corner.clip({1, 1, 1}, 1.0);
+  EXPECT_NEAR(corner.volume(), 1.0 / 6.0, 1e-15);
+  expectNear(corner.centroid({}), glm::dvec3(0.25), "corner");
+  // x + y + z <= 1.5 through the middle: half the cube, a hexagonal cut, its
+  // centroid on the diagonal; then z >= 0.5 too (-z <= -0.5), twice.
+  ConvexPolyhedron half = cube;
+  half.clip({1, 1, 1}, 1.5);
+  EXPECT_NEAR(half.volume(), 0.5, 1e-15);
+  const glm::dvec3 c = half.centroid({});
+  EXPECT_NEAR(c.x, c.y, 1e-15);
+  EXPECT_NEAR(c.x, c.z, 1e-15);
+  EXPECT_LT(c.x, 0.5);
+  // Its part with z >= 1/2: the cross-section at z is x + y <= 3/2 - z in
+  // the unit square, of area (3/2 - z)² / 2, so the volume is
+  // ∫_{1/2}^{1} (3/2 - z)² / 2 dz = 7/48.
+  half.clip({0, 0, -1}, -0.5);
+  half.clip({0, 0, -1}, -0.5); // again: nothing changes
+  EXPECT_NEAR(half.volume(), 7.0 / 48.0, 1e-15);
+  // Everything cut off, or nothing.
+  ConvexPolyhedron none = cube;
+  none.clip({1, 0, 0}, -0.1);
+  EXPECT_TRUE(none.empty());
+  EXPECT_EQ(none.centroid({7, 7, 7}), glm::dvec3(7, 7, 7));
+  ConvexPolyhedron all = cube;
+  all.clip({1, 0, 0}, 1.0);
+  EXPECT_EQ(all.faces(), cube.faces());
+}
+
+// A Delaunay mesh of the unit cube's surface grid and random points inside,
+// as a soup.
+struct CubeShell {
+  TetComplex mesh;
+  TetSoup soup;
+  CubeShell(std::size_t n, std::uint64_t seed)
+      : mesh(delaunay3(makeScene({"cube-shell", n, seed})).mesh), soup(TetSoup::fromComplex(mesh)) {}
+};
+
+TEST(Relaxation, CvtIn3DAwayFromTheBoundaryTheClippedCellIsTheChamberSum) {
+  // Far from the boundary relaxationTarget3 keeps the chamber sum; the
+  // polyhedron of clippedCellCentroid3 with no facet to clip by is the same
+  // cell, built the other way (a box cut by the bisectors).
+  const CubeShell m(1500, 2);
+  const auto& pos = m.mesh.points();
+  int far = 0;
+  for (std::uint32_t v = 0; v < m.soup.numVertices(); ++v) {
+    if (m.mesh.isFixed(v) || m.soup.incStart[v] == m.soup.incStart[v + 1] ||
+        !nearbyBoundary3(m.soup, v).empty())
+      continue;
+    ++far;
+    const glm::dvec3 chambers = relaxationTarget3(Relaxation::Cvt, m.soup, pos, v);
+    const glm::dvec3 cell = clippedCellCentroid3(m.soup, pos, v, {});
+    // Relative to the distance from v to its target, the scale of the cell.
+    const double scale = glm::length(chambers - pos[v]) + 1e-3;
+    EXPECT_LT(glm::length(cell - chambers), 1e-9 * scale) << "vertex " << v;
+  }
+  EXPECT_GT(far, 200);
+}
+
+TEST(Relaxation, CvtIn3DNearTheBoundaryTargetsStayInsideTheDomain) {
+  // Next to the cube's flat faces the Voronoi cell of an interior vertex can
+  // reach past them; clipped, its centroid lies strictly inside the cube and
+  // on the inner side of every boundary facet near the vertex, nearer the
+  // inside than the unclipped cell's centroid.
+  const CubeShell m(1500, 2);
+  const auto& pos = m.mesh.points();
+  // The hull's vertices are the fixed ones, and those with a boundary face.
+  std::vector<char> onBoundary(m.soup.numVertices());
+  for (std::uint32_t v = 0; v < m.soup.numVertices(); ++v) {
+    onBoundary[v] = hasBoundaryFace3(m.soup, v) ? 1 : 0;
+    ASSERT_EQ(onBoundary[v] != 0, m.mesh.isFixed(v)) << "vertex " << v;
+  }
+  int near = 0, past = 0;
+  for (std::uint32_t v = 0; v < m.soup.numVertices(); ++v) {
+    if (m.mesh.isFixed(v) || m.soup.incStart[v] == m.soup.incStart[v + 1])
+      continue;
+    const auto facets = nearbyBoundary3(m.soup, v);
+    // The flags computed once (as the optimiser passes them) change nothing.
+    EXPECT_EQ(relaxationTarget3(Relaxation::Cvt, m.soup, pos, v, onBoundary),
+              relaxationTarget3(Relaxation::Cvt, m.soup, pos, v));
+    EXPECT_EQ(nearbyBoundary3(m.soup, v, onBoundary).size(), facets.size());
+    if (facets.empty())
+      continue;
+    ++near;
+    const glm::dvec3 target = relaxationTarget3(Relaxation::Cvt, m.soup, pos, v);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_GT(target[a], 0.0) << "vertex " << v;
+      EXPECT_LT(target[a], 1.0) << "vertex " << v;
+    }
+    for (const BoundaryFacet& f : facets) {
+      EXPECT_TRUE(m.mesh.isFixed(f.face[0]) && m.mesh.isFixed(f.face[1]) && m.mesh.isFixed(f.face[2]));
+      const glm::dvec3 a = pos[f.face[0]], b = pos[f.face[1]], c = pos[f.face[2]];
+      EXPECT_GT(predicates::orient3d(a, b, c, target) * predicates::orient3d(a, b, c, pos[f.opposite]), 0)
+          << "vertex " << v << ": the target is not on the domain's side of a boundary facet";
+    }
+    // The unclipped cell: its centroid outside the cube for some vertices,
+    // farther out than the clipped one along the face it passes.
+    const glm::dvec3 unclipped = clippedCellCentroid3(m.soup, pos, v, {});
+    for (int a = 0; a < 3; ++a) {
+      if (unclipped[a] < 0.0 || unclipped[a] > 1.0) {
+        ++past;
+        EXPECT_LT(std::abs(target[a] - 0.5), std::abs(unclipped[a] - 0.5)) << "vertex " << v;
+      }
+    }
+  }
+  EXPECT_GT(near, 100);
+  EXPECT_GT(past, 0);
 }
 
 TEST(Relaxation, OdtAndCvtIterationsKeepTheMeshValidAndDelaunay) {
@@ -225,6 +357,32 @@ TEST(Relaxation, OdtAndCvtIterationsKeepTheMeshValidAndDelaunay) {
       ASSERT_TRUE(v.ok) << energyName(e) << " iteration " << k << ": " << v.firstProblem();
     }
   }
+}
+
+// Lloyd's iteration in 3D on a domain (a constrained complex, not rebuilt):
+// valid after every iteration, and with the cells clipped to the cube the
+// tets near its faces no longer flatten: in 40 iterations the tets below
+// 10° go from 7.4% to 0.4% and the worst from 0.186° to 1.9° (unclipped:
+// to 3.8%, and the worst held at 0.186° by the never-worse floor only).
+TEST(Relaxation, CvtIn3DOnADomainStaysValidAndImproves) {
+  TetComplex mesh = delaunay3(makeScene({"cube-shell", 800, 1})).mesh;
+  mesh.setDomain(true);
+  Optimizer3Options o;
+  o.energy = Energy::Cvt;
+  Optimizer3 opt(std::move(mesh), o);
+  const Quality3 before = evaluate3(opt.mesh());
+  for (int k = 0; k < 40; ++k) {
+    opt.iterate();
+    // A domain's complex may keep faces that are not Delaunay (stuck flips).
+    ValidateOptions check;
+    check.requireDelaunay = false;
+    const Validation v = validate3(opt.mesh(), check);
+    ASSERT_TRUE(v.ok) << "iteration " << k << ": " << v.firstProblem();
+  }
+  const Quality3 after = evaluate3(opt.mesh());
+  EXPECT_EQ(after.inverted, 0u);
+  EXPECT_GT(after.dihedralMinDeg, 5.0 * before.dihedralMinDeg);
+  EXPECT_LT(after.fracMinDihedralLt10, 0.25 * before.fracMinDihedralLt10);
 }
 
 // Lloyd's iteration near the boundary: with the cells clipped to the

@@ -1,7 +1,9 @@
 #include "optim/energy/relaxation.h"
 
 #include "core/exact/predicates.h"
+#include "optim/energy/convex_polyhedron.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -177,8 +179,75 @@ glm::dvec2 relaxationTarget2(Relaxation relaxation, const TriangleSoup& soup, st
   return mean.value(p);
 }
 
+namespace {
+
+// The inner side of a boundary facet's plane: dot(n, x - a) >= 0.
+struct InnerSide {
+  glm::dvec3 a, n;
+  InnerSide(std::span<const glm::dvec3> pos, const BoundaryFacet& f) : a(pos[f.face[0]]) {
+    n = glm::cross(pos[f.face[1]] - a, pos[f.face[2]] - a);
+    if (glm::dot(n, pos[f.opposite] - a) < 0.0)
+      n = -n;
+  }
+  double of(const glm::dvec3& x) const { return glm::dot(n, x - a); }
+};
+
+// Whether v's cell reaches past the plane of a facet that has v inside: a
+// circumcentre of its tets (the cell's vertices) strictly outside.
+bool cellReachesPast(const TetSoup& soup, std::span<const glm::dvec3> pos, std::uint32_t v,
+                     std::span<const BoundaryFacet> boundary) {
+  std::vector<InnerSide> planes;
+  for (const BoundaryFacet& f : boundary)
+    if (const InnerSide s(pos, f); s.of(pos[v]) > 0.0)
+      planes.push_back(s);
+  for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i) {
+    const auto& t = soup.tets[soup.incCorner[i] / 4];
+    const glm::dvec3 c = circumcentre(pos[t[0]], pos[t[1]], pos[t[2]], pos[t[3]]);
+    for (const InnerSide& s : planes)
+      if (s.of(c) < 0.0)
+        return true;
+  }
+  return false;
+}
+
+} // namespace
+
+glm::dvec3 clippedCellCentroid3(const TetSoup& soup, std::span<const glm::dvec3> pos, std::uint32_t v,
+                                std::span<const BoundaryFacet> boundary) {
+  const glm::dvec3 p = pos[v];
+  // A box holding every circumcentre of v's tets: the cell's vertices in a
+  // Delaunay mesh, so the box cuts nothing off it.
+  glm::dvec3 lo = p, hi = p;
+  for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i) {
+    const auto& t = soup.tets[soup.incCorner[i] / 4];
+    const glm::dvec3 c = circumcentre(pos[t[0]], pos[t[1]], pos[t[2]], pos[t[3]]);
+    lo = glm::min(lo, c);
+    hi = glm::max(hi, c);
+  }
+  const glm::dvec3 margin = 0.01 * (hi - lo) + 1e-9 * (glm::abs(p) + 1.0);
+  ConvexPolyhedron cell = ConvexPolyhedron::box(lo - margin, hi + margin);
+  for (std::uint32_t w : neighbours3(soup, v)) { // nearer to v than to w
+    const glm::dvec3 n = pos[w] - p;
+    cell.clip(n, glm::dot(n, 0.5 * (p + pos[w])));
+  }
+  for (const BoundaryFacet& f : boundary) {
+    // A plane with v on its outer side (a facet past a reflex edge of a
+    // non-convex domain) would cut away v's own surroundings: skipped.
+    if (const InnerSide s(pos, f); s.of(p) > 0.0)
+      cell.clip(-s.n, -glm::dot(s.n, s.a)); // dot(-n, x) <= dot(-n, a)
+  }
+  return cell.centroid(p);
+}
+
 glm::dvec3 relaxationTarget3(Relaxation relaxation, const TetSoup& soup, std::span<const glm::dvec3> pos,
-                             std::uint32_t v) {
+                             std::uint32_t v, std::span<const char> onBoundary) {
+  if (relaxation == Relaxation::Cvt) {
+    // Clipped only where the cell reaches past the boundary: elsewhere the
+    // chamber sum, unchanged.
+    const auto boundary = nearbyBoundary3(soup, v, onBoundary);
+    if (!boundary.empty() && cellReachesPast(soup, pos, v, boundary))
+      return clippedCellCentroid3(soup, pos, v, boundary);
+  }
   WeightedMean<glm::dvec3> mean;
   const glm::dvec3 p = pos[v];
   for (std::uint32_t i = soup.incStart[v]; i < soup.incStart[v + 1]; ++i) {

@@ -15,9 +15,12 @@
 // cell of a Delaunay mesh. In 2D a cell near the boundary is clipped to the
 // domain (Du et al.'s constrained CVT): the cell polygon cut by the
 // boundary edges it can reach past, which would otherwise pull the vertex
-// onto the boundary and flatten its triangles. In 3D the cell is not
-// clipped yet (the optimiser's step control keeps every simplex positive).
+// onto the boundary and flatten its triangles; in 3D likewise, the cell as a
+// polyhedron cut by the planes of the boundary facets near the vertex
+// (clippedCellCentroid3). A cell that reaches past no boundary keeps the
+// chamber sum, in both.
 // Plain floating point: these are targets, not decisions.
+#include "optim/energy/boundary_facets3.h"
 #include "optim/energy/tet_soup.h"
 #include "optim/energy/triangle_soup.h"
 
@@ -35,8 +38,19 @@ enum class Relaxation { Odt, Cvt };
 // Where `relaxation` moves interior vertex v of the soup, from positions `pos`.
 glm::dvec2 relaxationTarget2(Relaxation relaxation, const TriangleSoup& soup, std::span<const glm::dvec2> pos,
                              std::uint32_t v);
+// In 3D `onBoundary`, when given, holds hasBoundaryFace3 for every vertex
+// (computed once for all targets; else per neighbour of v, for CVT).
 glm::dvec3 relaxationTarget3(Relaxation relaxation, const TetSoup& soup, std::span<const glm::dvec3> pos,
-                             std::uint32_t v);
+                             std::uint32_t v, std::span<const char> onBoundary = {});
+
+// The centroid of v's Voronoi cell clipped to the domain near `boundary`: a
+// box around v's tets' circumcentres cut by the bisector of v and each
+// neighbour, then by the inner half-space of each facet's plane (one with v
+// outside it is skipped). With no facets, the cell the chamber sum adds up
+// (in a Delaunay mesh). relaxationTarget3's CVT where a circumcentre of v's
+// tets (a vertex of the cell) lies past one of nearbyBoundary3's facets.
+glm::dvec3 clippedCellCentroid3(const TetSoup& soup, std::span<const glm::dvec3> pos, std::uint32_t v,
+                                std::span<const BoundaryFacet> boundary);
 
 // Moves each vertex interior[i] from pos towards target[i] by a fraction of
 // its own, 1 at first: every simplex the move leaves flat or inverted (exact

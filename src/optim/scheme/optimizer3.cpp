@@ -429,9 +429,20 @@ glm::dvec3 Optimizer3::vertexPosition(std::uint32_t v) const {
 
 void Optimizer3::relaxationTargets(Relaxation relaxation, std::vector<glm::dvec3>& target) const {
   target.resize(interior_.size());
+  // CVT clips the cells near the boundary: its vertices found once, not
+  // once per neighbour.
+  std::vector<char> onBoundary;
+  if (relaxation == Relaxation::Cvt) {
+    onBoundary.resize(soup_.numVertices());
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, std::uint32_t(onBoundary.size()), 1024),
+                      [&](const auto& range) {
+                        for (std::uint32_t v = range.begin(); v != range.end(); ++v)
+                          onBoundary[v] = hasBoundaryFace3(soup_, v) ? 1 : 0;
+                      });
+  }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, interior_.size(), 1024), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i)
-      target[i] = relaxationTarget3(relaxation, soup_, pos_, interior_[i]);
+      target[i] = relaxationTarget3(relaxation, soup_, pos_, interior_[i], onBoundary);
   });
 }
 
