@@ -83,6 +83,38 @@ TEST_F(Viewer3Cli, WindowShowsTetsColourBarAndPanels) {
   EXPECT_GT(barColumnBest, 100) << "a colour bar beside the mesh";
 }
 
+// The flip colour (overlay_marks.h's kFlipColour, orange-red: absent from
+// viridis, the selection's amber and the moves' crimson), blended or not.
+bool flipLike(const std::array<int, 3>& c) {
+  return c[0] > 180 && c[1] > 35 && c[1] < 120 && c[2] < 60 && c[0] > c[1] + 100;
+}
+
+int flipPixels(const Png& png) {
+  int n = 0;
+  for (int y = 40; y < 520; ++y)
+    for (int x = 310; x < 980; ++x)
+      n += flipLike(png.at(x, y)) ? 1 : 0;
+  return n;
+}
+
+// Every step shows its effect: after an iteration whose repair flipped, its
+// flipped edges are marked in the flip colour over the mesh; iteration 0
+// made no flips and shows none.
+TEST_F(Viewer3Cli, FlippedEdgesAreMarkedAfterAnIterationWithFlips) {
+  int marked[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const std::string shot = path("flips" + std::to_string(k) + ".png");
+    const ViewerRun r = runUnderXvfb("gui --random 1000 --dim 3 --until-iteration " + std::to_string(k) +
+                                     " --screenshot " + shot);
+    ASSERT_EQ(r.code, 0) << r.out;
+    const Png png(shot);
+    ASSERT_NE(png.px, nullptr);
+    marked[k] = flipPixels(png);
+  }
+  EXPECT_EQ(marked[0], 0) << "iteration 0 flipped nothing";
+  EXPECT_GT(marked[1], 200) << "iteration 1's flips marked";
+}
+
 TEST_F(Viewer3Cli, MeshViewAloneAtTwiceTheSize) {
   const ViewerRun r =
       runUnderXvfb("gui --random 200 --domain cube-shell --frames 3 --no-panels --screenshot-scale 2 "

@@ -104,10 +104,10 @@ TEST_F(ViewerMouse, In2DAClickInspectsATriangleAndADragPans) {
 
 // Where the panels put the dimension's radio buttons in a 1280x800 window
 // (the ui tests check that they send the command): "3D" in the 2D window,
-// "2D" in the 3D window (one row lower since the optimiser panel has the
-// split view's checkbox).
-constexpr const char* kClick3DRadio = "mousemove 63 363 sleep 0.5 click 1 sleep 2";
-constexpr const char* kClick2DRadio = "mousemove 18 346 sleep 0.5 click 1 sleep 2";
+// "2D" in the 3D window (one row higher: the 2D panel says whether the run
+// converged), both below the run buttons' two rows (Reset has its own).
+constexpr const char* kClick3DRadio = "mousemove 63 386 sleep 0.5 click 1 sleep 2";
+constexpr const char* kClick2DRadio = "mousemove 18 369 sleep 0.5 click 1 sleep 2";
 
 TEST_F(ViewerMouse, TheDimensionChoiceSwitchesTheViewInTheSameWindow) {
   const auto r = runWithPointer("gui --random 300 --domain disk-ring",

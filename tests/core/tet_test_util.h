@@ -1,6 +1,7 @@
 #pragma once
 // Point sets, tet sets and complex comparisons shared by the 3D complex
 // tests (construction, validation, flips, vertex removal and relocation).
+#include "core/exact/predicates.h"
 #include "core/tet/tet_complex.h"
 #include "core/tet/validate3.h"
 #include "validation_test_util.h" // passes
@@ -76,6 +77,34 @@ struct ComplexState {
   }
   bool operator==(const ComplexState&) const = default;
 };
+
+// Moves every interior vertex by up to `step` in each coordinate; a move that
+// would make an incident tet non-positive (exact orient3d) is undone, so the
+// complex stays valid (maybe no longer Delaunay).
+inline std::size_t jitter(TetComplex& mesh, double step, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-step, step);
+  std::vector<TetId> star;
+  std::size_t moved = 0;
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+    if (mesh.isOnHull(v) || mesh.vertexTet(v) == kNoTet)
+      continue;
+    const glm::dvec3 old = mesh.point(v);
+    const double dx = u(rng), dy = u(rng), dz = u(rng); // in this order, whatever the compiler
+    mesh.setPoint(v, old + glm::dvec3(dx, dy, dz));
+    mesh.incidentTets(v, star);
+    const bool ok = std::all_of(star.begin(), star.end(), [&](TetId t) {
+      const auto& tv = mesh.tetVertices(t);
+      const auto& p = mesh.points();
+      return predicates::orient3d(p[tv[0]], p[tv[1]], p[tv[2]], p[tv[3]]) > 0;
+    });
+    if (ok)
+      ++moved;
+    else
+      mesh.setPoint(v, old);
+  }
+  return moved;
+}
 
 } // namespace vdt::testing
 

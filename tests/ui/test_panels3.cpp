@@ -34,6 +34,19 @@ TEST_F(Panels3, TheViewControlsAreLaidOut) {
   EXPECT_FALSE(state_.viewRects.thresholdSliderRect.empty());
 }
 
+// At the default window size the run buttons fit the controls panel: a
+// button that would be clipped at its right edge goes to the next row.
+TEST_F(Panels3, TheRunButtonsFitThePanelsWidth) {
+  settle();
+  const float right = state_.layout.controls.max.x - ImGui::GetStyle().WindowPadding.x;
+  for (const ItemRect& r :
+       {state_.optimiser.playPauseRect, state_.optimiser.stepRect, state_.optimiser.resetRect}) {
+    ASSERT_FALSE(r.empty());
+    EXPECT_GE(r.min.x, state_.layout.controls.min.x);
+    EXPECT_LE(r.max.x, right);
+  }
+}
+
 TEST_F(Panels3, ButtonsEmitTheirCommands) {
   settle();
   click(state_.optimiser.stepRect.centre());

@@ -2,6 +2,7 @@
 // Marks the views draw over the mesh with ImGui's draw lists, in window
 // coordinates: the same look in 2D and 3D.
 #include <algorithm>
+#include <cstddef>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <imgui.h>
@@ -11,6 +12,13 @@
 namespace vdt {
 
 inline constexpr ImU32 kMarkColour = IM_COL32(220, 20, 60, 255); // crimson: moves and gradients
+// Flipped edges: Style2::flippedColor's orange-red (absent from viridis), and
+// the fainter tint of the flips of the states shown just before, fading with
+// their age (0 the state before the one on show) while a run plays.
+inline constexpr ImU32 kFlipColour = IM_COL32(255, 69, 0, 255);
+inline ImU32 fadedFlipColour(std::size_t age) {
+  return IM_COL32(255, 80, 40, int(150 / (age + 2)));
+}
 
 // A line from `from` to `to` with a head at `to` (no head when shorter than
 // the head: seen end-on, an arrow has no direction to show).

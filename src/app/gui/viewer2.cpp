@@ -285,9 +285,8 @@ private:
     // the same every time.
     const std::size_t fading = status_.playing ? recentFlips_.size() : 0;
     for (std::size_t age = 0; age < fading; ++age) {
-      const int alpha = int(150 / (age + 2));
       for (const ShownFlip& f : recentFlips_[age])
-        dl->AddLine(toScreen(f.a), toScreen(f.b), IM_COL32(255, 80, 40, alpha), 2.0f);
+        dl->AddLine(toScreen(f.a), toScreen(f.b), fadedFlipColour(age), 2.0f);
     }
     if (currentFlips_.size() > kFlipLabels)
       return;

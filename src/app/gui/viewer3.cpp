@@ -1,4 +1,5 @@
 #include "app/gui/viewer3.h"
+#include "app/gui/flip_marks3.h"
 #include "app/gui/overlay_marks.h"
 #include "app/gui/viewer_shell.h"
 
@@ -12,6 +13,7 @@
 #include "optim/worker/worker3.h"
 #include "render/draw/mesh_renderer3.h"
 #include "render/view/pick3.h"
+#include "render/view/tet_geometry3.h"
 #include "ui/panels/panels3.h"
 #include "ui/widgets/pointer_gesture.h"
 
@@ -69,6 +71,7 @@ private:
     ui::drawPanels(in, panels_, commands_);
   }
   void drawOverlays() {
+    drawFlips();
     drawSelection();
     drawVertexStep();
   }
@@ -273,6 +276,30 @@ private:
                                toPixel(at), int(r.width), int(r.height));
   }
 
+  // The flips of the state on show and, while playing, of those before it
+  // (flip_marks3.h), on the side of the mesh the slice keeps.
+  void drawFlips() {
+    if (!snapshot_ || !panels_.view.showFlipped)
+      return;
+    flipMarks_.show(snapshot_);
+    const render::TetGeometryOptions geometry = style().geometry;
+    const bool slicing = geometry.slice.enabled;
+    const glm::dvec3 normal = geometry.slice.normal;
+    const double offset = render::sliceOffset(geometry.slice, first_.renderer.bounds());
+    const ui::PanelRect& area = panels_.layout.mesh;
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    dl->PushClipRect(area.min, area.max, true);
+    flipMarks_.draw(
+        dl, status_.playing,
+        [this](const glm::dvec3& q) -> std::optional<ImVec2> {
+          bool inFront = false;
+          const ImVec2 at = toScreen(q, inFront);
+          return inFront ? std::optional<ImVec2>(at) : std::nullopt;
+        },
+        [&](const glm::dvec3& q) { return !slicing || glm::dot(normal, q) <= offset; });
+    dl->PopClipRect();
+  }
+
   // The thesis scheme's last vertex step: the edges of the vertex's star
   // after its flips, where it was (ring) and is (dot), and its number.
   void drawVertexStep() {
@@ -366,6 +393,7 @@ private:
   Pane first_;
   std::optional<Pane> beside_; // the split view's second run
   render::View3 view_;
+  FlipMarks3 flipMarks_;
   SnapshotPtr3 starOf_;           // the snapshot whose vertex step star_ holds
   std::vector<std::size_t> star_; // tets around that step's vertex
 };

@@ -5,6 +5,7 @@
 // const data, so a state can be published again (a reset shows iteration 0)
 // by copying a few pointers, never the mesh.
 #include "core/base/state_stamp.h"
+#include "core/tet/flip_mark3.h"
 #include "core/tet/tet_mesh.h"
 
 #include <memory>
@@ -26,6 +27,10 @@ struct MeshState3 : StateStamp {
   // the renderer need not match faces (never null in a published state).
   std::shared_ptr<const TetNeighbours> neighbours;
   std::shared_ptr<const TetValues3> values; // never null in a published state
+  // The flips of the step shown (at most kFlipMarksKept3; the record's
+  // counters have them all), each by its edge and the energy it gained:
+  // the window marks them. Small, so held by value.
+  std::vector<FlipMark3> flips;
 
   bool samePositions(const MeshState3& o) const { return mesh == o.mesh || mesh->points == o.mesh->points; }
   bool sameConnectivity(const MeshState3& o) const { return mesh == o.mesh || mesh->tets == o.mesh->tets; }

@@ -441,7 +441,7 @@ void undoFaceFlip(TetComplex& mesh, const FaceFlip& flip, const std::vector<TetI
 }
 
 Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds, const std::atomic<bool>* cancel,
-                           const FlipGuard& guard) {
+                           const FlipGuard& guard, const FlipObserver& observe) {
   Repair3Stats stats;
   // Scratch kept between calls: the optimiser repairs every iteration.
   thread_local std::vector<FaceRef> queue, deferred;
@@ -507,6 +507,8 @@ Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds, co
         break;
       }
       ++flips;
+      if (observe)
+        observe(FaceFlip{kind, apexes, edge}, created);
       // The faces inside the flipped region are Delaunay by construction;
       // its boundary faces have a new apex on one side.
       for (TetId c : created)

@@ -88,9 +88,16 @@ struct Repair3Stats {
 // that makes one the guard refuses is undone by the inverse flip, and its
 // face counts as stuck like any other. The optimiser's never-worse floor on
 // a domain, whose stuck faces are kept.
+//
+// `observe`, when given, hears of every flip the repair keeps (after the
+// guard), with the tets it made, before the next flip changes them: what
+// the window's flip marks are made of (flip_region3.h names the tets the
+// flip replaced). It must not change the complex.
 using FlipGuard = std::function<bool(const std::array<glm::dvec3, 4>& corners)>;
+using FlipObserver = std::function<void(const FaceFlip& flip, const std::vector<TetId>& created)>;
 Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds = {},
-                           const std::atomic<bool>* cancel = nullptr, const FlipGuard& guard = {});
+                           const std::atomic<bool>* cancel = nullptr, const FlipGuard& guard = {},
+                           const FlipObserver& observe = {});
 
 // True when the face i of tet t is locally Delaunay (insphereSoS < 0 for the
 // neighbour's apex; ghost faces by ghostConflictSoS, or always for a domain's

@@ -2,6 +2,8 @@
 // What one iteration of an optimiser did, and what one vertex of the thesis
 // scheme did: the same fields in 2D and 3D, each dimension adding the
 // details of its Delaunay repair.
+#include "core/tet/flip_mark3.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <glm/vec2.hpp>
@@ -36,14 +38,18 @@ struct IterationRecord3 : IterationRecord {
   // Vertices whose step the repair took back: the flips after it made a tet
   // worse than the input's worst (the never-worse floor, never_worse3.cpp).
   std::size_t heldBack = 0;
+  // The first kFlipMarksKept3 of the repair's flips, in the order made
+  // (flip_mark3.h): what the window marks. A step the floor took back
+  // takes its flips' marks back with it.
+  std::vector<FlipMark3> flipMarks;
 };
 
 // Bytes a record holds beyond its own size (for the timeline's budget).
 inline std::size_t recordBytes(const IterationRecord2& r) {
   return r.flippedEdges.capacity() * sizeof(int);
 }
-inline std::size_t recordBytes(const IterationRecord3&) {
-  return 0;
+inline std::size_t recordBytes(const IterationRecord3& r) {
+  return r.flipMarks.capacity() * sizeof(FlipMark3);
 }
 
 // One vertex of the thesis scheme, for stepping through an iteration.

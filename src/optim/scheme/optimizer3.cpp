@@ -6,6 +6,7 @@
 #include "core/exact/predicates.h"
 #include "core/tet/delaunay3.h"
 #include "core/tet/tet_flips.h"
+#include "optim/energy/flip_energy3.h"
 #include "optim/energy/tet_energy.h"
 
 #include <algorithm>
@@ -247,12 +248,22 @@ void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec, 
   // A rebuild is the Delaunay tetrahedralisation of the points, which
   // knows nothing of a domain's boundary: never for a domain.
   const bool mayRebuild = !mesh_.isDomain();
+  flipMarks_.clear();
   if (options_.alwaysRebuild && mayRebuild) {
     ++counts_.rebuilds;
     rebuild();
     return;
   }
-  const Repair3Stats r = lawsonRepair3(mesh_, seeds, cancel_, guard);
+  // Each flip's mark, with its energy gain measured before the next flip
+  // changes its tets; past the cap only the counters go on.
+  const auto mark = [this](const FaceFlip& flip, const std::vector<TetId>& created) {
+    if (flipMarks_.size() < kFlipMarksKept3)
+      flipMarks_.push_back(flipMark3(mesh_, flip, created));
+  };
+  const Repair3Stats r = lawsonRepair3(mesh_, seeds, cancel_, guard, mark);
+  const std::size_t room = kFlipMarksKept3 - std::min(kFlipMarksKept3, rec.flipMarks.size());
+  rec.flipMarks.insert(rec.flipMarks.end(), flipMarks_.begin(),
+                       flipMarks_.begin() + std::ptrdiff_t(std::min(room, flipMarks_.size())));
   rec.flips23 += r.flips23;
   rec.flips32 += r.flips32;
   rec.flips44 += r.flips44;
@@ -416,6 +427,7 @@ bool Optimizer3::moveVertexTo(VertexId v, const glm::dvec3& moved, IterationReco
   step.moved = true;
   step.repair.flips = rec.flips - flipsBefore;
   step.repair.stuckRepairs = rec.stuckRepairs - stuckBefore;
+  step.repair.flipMarks = flipMarks_;
   return true;
 }
 

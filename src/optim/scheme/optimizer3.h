@@ -140,7 +140,8 @@ private:
   QualityFloor3 floor_;         // the input's worst element (options().keepWorst)
   std::vector<glm::dvec3> pos_; // the complex's points, mirrored for the line search's trial copies
   RepairCounts3 counts_;
-  std::vector<TetId> thesisStar_; // thesis: scratch for a vertex's star
+  std::vector<TetId> thesisStar_;    // thesis: scratch for a vertex's star
+  std::vector<FlipMark3> flipMarks_; // the last repair's (at most kFlipMarksKept3)
   // --boundary slide on curved parts of the boundary: the smooth surface the
   // vertices in curved_ are lifted onto (boundary_surface3.h).
   BoundarySurface3 surface_;

@@ -4,8 +4,8 @@
 
 namespace vdt {
 
-Snapshot3 Snapshot3::of(const TetComplex& complex, int iteration, double energy, const IterationRecord3&,
-                        const std::atomic<bool>* cancel) {
+Snapshot3 Snapshot3::of(const TetComplex& complex, int iteration, double energy,
+                        const IterationRecord3& shown, const std::atomic<bool>* cancel) {
   if (cancel && cancel->load(std::memory_order_relaxed))
     return {};
   auto mesh = std::make_shared<TetMesh>(complex.toTetMesh());
@@ -38,6 +38,10 @@ Snapshot3 Snapshot3::of(const TetComplex& complex, int iteration, double energy,
   s.mesh = std::move(mesh);
   s.neighbours = std::make_shared<const TetNeighbours>(complex.finiteNeighbours());
   s.values = std::move(values);
+  // The marks name vertices; a rebuild keeps their ids (Optimizer3::rebuild).
+  for (const FlipMark3& f : shown.flipMarks)
+    if (f.edge[0] < complex.vertexCount() && f.edge[1] < complex.vertexCount())
+      s.flips.push_back(f);
   s.iteration = iteration;
   s.energy = energy;
   return s;

@@ -16,11 +16,12 @@
 namespace vdt {
 
 struct Snapshot3 : SnapshotOf<Snapshot3, MeshState3, IterationRecord3, VertexStep3> {
-  // The complex as it is (mesh, neighbours, per-tet values, quality report);
-  // the run's fields other than iteration and energy are left for the
-  // worker (`shown` is kept for the same arguments as Snapshot2::of: no
-  // flips are drawn in 3D). A raised *cancel (may be null) cuts the work
-  // short: the snapshot is then incomplete and must be dropped.
+  // The complex as it is (mesh, neighbours, per-tet values, quality report)
+  // with the flip marks of `shown`, the step on show (MeshState3::flips: each
+  // flip's edge and the energy it gained, measured when it was made); the
+  // run's fields other than iteration and energy are left for the worker. A
+  // raised *cancel (may be null) cuts the work short: the snapshot is then
+  // incomplete and must be dropped.
   static Snapshot3 of(const TetComplex& mesh, int iteration, double energy,
                       const IterationRecord3& shown = {}, const std::atomic<bool>* cancel = nullptr);
   // The history row of the iteration that left `mesh` as it is: the min

@@ -65,7 +65,7 @@ RunRequests drawRunButtons(bool playing, bool converged, int& stepCount, int& pe
     stepCount = std::clamp(stepCount, 1, 100000);
   itemTooltip("Iterations per Step");
 
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("Reset (R)"));
   r.reset = ImGui::Button("Reset (R)");
   resetRect = lastItemRect();
   itemTooltip("Back to iteration 0 of this scene, paused.");

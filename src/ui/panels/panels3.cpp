@@ -53,6 +53,12 @@ void drawViewPanel3(ViewSettings3& view, ViewPanelState3& rects, UiCommands3& ou
   rects.wireframeRect = lastItemRect();
   ImGui::SameLine();
   ImGui::Checkbox("legend", &view.showLegend);
+  // The checkbox's square is a frame's height wide.
+  sameLineIfFits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+                 buttonWidth("flipped edges"));
+  ImGui::Checkbox("flipped edges", &view.showFlipped);
+  itemTooltip("Mark the edges flipped in the last iteration (or vertex step): each edge a 2-3 or 4-4 flip "
+              "made, thinner each a 3-2 removed; the largest energy gains labelled.");
 
   ImGui::Checkbox("slice (X)", &view.slice);
   rects.sliceRect = lastItemRect();

@@ -46,6 +46,9 @@ struct ViewSettings3 {
   // by a click on the view or typed in the inspector.
   int selectedTet = -1;
   bool showGradients = true; // arrows at the inspected tet's vertices
+  // Mark the edges flipped by the step shown, the largest energy gains
+  // labelled (as ViewSettings2::showFlipped does in 2D).
+  bool showFlipped = true;
 };
 
 // The 2D keys (Space, N / Right, V, R, S, F) and the 3D view's.

@@ -30,6 +30,20 @@ inline ItemRect lastFrameRect(const char* label) {
   return r;
 }
 
+// Keeps the next widget, `width` wide, on the row just drawn when the panel
+// has room for it there, else puts it on a row of its own: a row of buttons
+// that fits the default window need not be clipped at a narrower one.
+inline void sameLineIfFits(float width) {
+  ImGui::SameLine();
+  if (ImGui::GetContentRegionAvail().x < width)
+    ImGui::NewLine();
+}
+
+// The width of a button (or checkbox text) labelled `label`, frame included.
+inline float buttonWidth(const char* label) {
+  return ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+}
+
 // A tooltip now, wrapped at 35 characters' width so that a sentence reads
 // as a paragraph.
 inline void showTooltip(const char* text) {
