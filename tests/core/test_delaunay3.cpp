@@ -5,6 +5,7 @@
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/exact/predicates_sos.h"
+#include "core/points/merge_duplicates.h"
 #include "core/points/spatial_sort.h"
 #include "core/tet/delaunay3.h"
 #include "core/tet/validate3.h"
@@ -300,6 +301,54 @@ TEST(Delaunay3, DuplicatesAreMerged) {
   }
   EXPECT_EQ(next, pts.size());
   expectValid(r.mesh);
+}
+
+// Duplicates are found during insertion, in BRIO order, so a later copy may
+// be inserted before the first occurrence; hull corners (a cube's) are
+// duplicated too. The numbering must be mergeDuplicates' and the tets those
+// of the distinct points, by both methods.
+TEST(Delaunay3, DuplicatesAnywhereAreNumberedByFirstOccurrence) {
+  std::vector<dvec3> distinct = randomPoints(1500, 73);
+  for (int k = 0; k < 8; ++k)
+    distinct.push_back({k & 1, (k >> 1) & 1, (k >> 2) & 1}); // the unit cube's corners hold the hull
+  std::mt19937_64 rng(74);
+  std::vector<dvec3> input;
+  for (const auto& p : distinct)
+    for (std::uint64_t copies = 1 + rng() % 3; copies > 0; --copies)
+      input.push_back(p);
+  std::shuffle(input.begin(), input.end(), rng);
+  const auto merged = mergeDuplicates(input);
+  const auto reference = sortedTets(delaunay3(merged.points).mesh);
+  for (const auto method : {Delaunay3Method::Incremental, Delaunay3Method::QuickHull}) {
+    const auto r = delaunay3(input, method);
+    EXPECT_EQ(r.stats.duplicates, input.size() - distinct.size());
+    EXPECT_EQ(r.vertexOfInput, merged.indexOf);
+    ASSERT_EQ(r.mesh.vertexCount(), merged.points.size());
+    for (VertexId v = 0; v < r.mesh.vertexCount(); ++v)
+      ASSERT_EQ(r.mesh.point(v), merged.points[v]);
+    expectValid(r.mesh);
+    EXPECT_EQ(sortedTets(r.mesh), reference);
+  }
+}
+
+TEST(Delaunay3, TooFewDistinctCollinearOrCoplanarPointsAreRefused) {
+  const auto message = [](const std::vector<dvec3>& pts) {
+    try {
+      delaunay3(pts);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const dvec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0}, d{0, 0, 1}, e{2, 0, 0};
+  EXPECT_EQ(message({a, a, a}), "need at least 4 distinct points to tetrahedralise, got 1");
+  EXPECT_EQ(message({a, a, a, a, a}), "need at least 4 distinct points to tetrahedralise, got 1");
+  EXPECT_EQ(message({a, b, a, b}), "need at least 4 distinct points to tetrahedralise, got 2");
+  EXPECT_EQ(message({a, b, c, b, a, c}), "need at least 4 distinct points to tetrahedralise, got 3");
+  EXPECT_EQ(message({a, b, e, b, e, a}), "need at least 4 distinct points to tetrahedralise, got 3");
+  EXPECT_EQ(message({a, b, e, {3, 0, 0}, a}), "all 4 distinct points are collinear");
+  EXPECT_EQ(message({a, b, c, {1, 1, 0}, c}), "all 4 distinct points are coplanar");
+  EXPECT_EQ(message({a, a, b, c, d}), "accepted");
 }
 
 TEST(Delaunay3, DegenerateInputThrows) {

@@ -37,7 +37,49 @@ template <class Point> MergedPoints<Point> merge(std::span<const Point> input) {
   return out;
 }
 
+template <class Point>
+InsertionNumbering<Point> number(std::span<const Point> input, std::span<const std::uint32_t> order,
+                                 std::span<const std::array<std::uint32_t, 2>> duplicates) {
+  constexpr std::uint32_t kNone = InsertionNumbering<Point>::kNone;
+  InsertionNumbering<Point> out;
+  MergedPoints<Point>& merged = out.merged;
+  merged.duplicates = duplicates.size();
+  merged.indexOf.resize(input.size());
+  merged.points.reserve(input.size() - duplicates.size());
+  // Each input point's inserted equal (itself when it was inserted), as an
+  // input index; then the inserted ones numbered by first occurrence.
+  std::vector<std::uint32_t> inserted(input.size());
+  std::iota(inserted.begin(), inserted.end(), 0u);
+  for (const auto& [rank, equal] : duplicates)
+    inserted[order[rank]] = order[equal];
+  std::vector<std::uint32_t> vertex(input.size(), kNone);
+  for (std::size_t i = 0; i < input.size(); ++i) {
+    std::uint32_t& v = vertex[inserted[i]];
+    if (v == kNone) {
+      v = static_cast<std::uint32_t>(merged.points.size());
+      merged.points.push_back(input[i]); // the first occurrence's coordinates (-0.0 and 0.0 are one point)
+    }
+    merged.indexOf[i] = v;
+  }
+  out.vertexOfRank.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    out.vertexOfRank[k] = inserted[order[k]] == order[k] ? vertex[order[k]] : kNone;
+  return out;
+}
+
 } // namespace
+
+InsertionNumbering<glm::dvec2> numberInserted(std::span<const glm::dvec2> input,
+                                              std::span<const std::uint32_t> order,
+                                              std::span<const std::array<std::uint32_t, 2>> duplicates) {
+  return number(input, order, duplicates);
+}
+
+InsertionNumbering<glm::dvec3> numberInserted(std::span<const glm::dvec3> input,
+                                              std::span<const std::uint32_t> order,
+                                              std::span<const std::array<std::uint32_t, 2>> duplicates) {
+  return number(input, order, duplicates);
+}
 
 MergedPoints<glm::dvec2> mergeDuplicates(std::span<const glm::dvec2> input) {
   return merge(input);

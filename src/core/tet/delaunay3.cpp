@@ -208,13 +208,19 @@ public:
 
   // Bowyer–Watson insertion of vertex v; returns a new tet incident to v, or
   // kNoTet when v coincides with an existing vertex.
-  TetId insert(VertexId v, TetId hint, bool maintainHullFlags) {
+  // Returns a tet of v's star, or kNoTet when v equals a vertex already in
+  // the complex (then *equal, when given, is that vertex): the walk ends in
+  // a tet of that vertex, since q is on no hull face's far side.
+  TetId insert(VertexId v, TetId hint, bool maintainHullFlags, VertexId* equal = nullptr) {
     const dvec3 q = m_.point(v);
     const TetId start = walk(m_, q, hint, s_.rng, stats_.walkSteps);
     if (!m_.isGhost(start))
       for (VertexId w : m_.tetVertices(start))
-        if (m_.point(w) == q)
+        if (m_.point(w) == q) {
+          if (equal != nullptr)
+            *equal = w;
           return kNoTet;
+        }
 
     // The cavity: tets in conflict with q, grown from the located tet (in
     // conflict: q is in its closed tet but no vertex of it, hence strictly
@@ -380,16 +386,24 @@ Delaunay3Result delaunay3(std::span<const glm::dvec3> input, Delaunay3Method met
   if (input.size() >= kInfinite)
     throw InputError("too many points (" + std::to_string(input.size()) + ") for 32-bit vertex ids");
 
-  MergedPoints<glm::dvec3> merged = mergeDuplicates(input);
-  stats.duplicates = merged.duplicates;
-  result.vertexOfInput = std::move(merged.indexOf);
-  std::vector<glm::dvec3> pts = std::move(merged.points);
-  if (pts.size() < 4)
-    throw InputError("need at least 4 distinct points to tetrahedralise, got " + std::to_string(pts.size()));
+  // Duplicates are found by the insertion itself (the walk ends on the equal
+  // vertex) instead of by sorting the input first; only the errors and the
+  // QuickHull path count distinct points.
+  const auto distinctCount = [&] { return mergeDuplicates(input).points.size(); };
+  const auto tooFew = [](std::size_t n) {
+    return InputError("need at least 4 distinct points to tetrahedralise, got " + std::to_string(n));
+  };
+  if (input.size() < 4)
+    throw tooFew(distinctCount());
 
   if (method == Delaunay3Method::QuickHull) {
+    MergedPoints<glm::dvec3> merged = mergeDuplicates(input);
+    if (merged.points.size() < 4)
+      throw tooFew(merged.points.size());
+    stats.duplicates = merged.duplicates;
+    result.vertexOfInput = std::move(merged.indexOf);
     Delaunay3Stats hullStats;
-    result.mesh = quickhullDelaunay3(pts, &hullStats);
+    result.mesh = quickhullDelaunay3(merged.points, &hullStats);
     stats.walkSteps = hullStats.walkSteps;
     stats.cavityTets = hullStats.cavityTets;
     stats.degenerateTies = hullStats.degenerateTies;
@@ -397,24 +411,31 @@ Delaunay3Result delaunay3(std::span<const glm::dvec3> input, Delaunay3Method met
     return result;
   }
 
-  std::vector<std::uint32_t> order = brioHilbertOrder3(pts, seed);
-  // The first tet: the first two points, the first point not collinear with
-  // them, the first point not coplanar with those three. The points skipped
-  // are inserted later like any other.
-  const dvec3 &a = pts[order[0]], &b = pts[order[1]];
-  if (!bringForward(order, 2, [&](std::uint32_t i) { return !collinear(a, b, pts[i]); }))
-    throw InputError("all " + std::to_string(pts.size()) + " distinct points are collinear");
-  const dvec3& c = pts[order[2]];
-  if (!bringForward(order, 3, [&](std::uint32_t i) { return orient3d(a, b, c, pts[i]) != 0; }))
-    throw InputError("all " + std::to_string(pts.size()) + " distinct points are coplanar");
+  std::vector<std::uint32_t> order = brioHilbertOrder3(input, seed);
+  // The first tet: the first point, the first point unlike it, the first
+  // point not collinear with them, the first point not coplanar with those
+  // three. The points skipped are inserted later like any other.
+  const dvec3& a = input[order[0]];
+  if (!bringForward(order, 1, [&](std::uint32_t i) { return input[i] != a; }))
+    throw tooFew(1);
+  const dvec3& b = input[order[1]];
+  if (!bringForward(order, 2, [&](std::uint32_t i) { return !collinear(a, b, input[i]); })) {
+    const std::size_t n = distinctCount();
+    throw n < 4 ? tooFew(n) : InputError("all " + std::to_string(n) + " distinct points are collinear");
+  }
+  const dvec3& c = input[order[2]];
+  if (!bringForward(order, 3, [&](std::uint32_t i) { return orient3d(a, b, c, input[i]) != 0; })) {
+    const std::size_t n = distinctCount();
+    throw n < 4 ? tooFew(n) : InputError("all " + std::to_string(n) + " distinct points are coplanar");
+  }
 
   // Build on the points renumbered in insertion order, so that vertices
   // close in space are close in memory (the Hilbert order's locality then
   // reaches the point reads of the predicates), and map the ids back after.
-  const std::size_t n = pts.size();
+  const std::size_t n = input.size();
   std::vector<glm::dvec3> ranked(n);
   for (std::size_t k = 0; k < n; ++k)
-    ranked[k] = pts[order[k]];
+    ranked[k] = input[order[k]];
   std::array<VertexId, 4> first{0, 1, 2, 3};
   if (orient3d(ranked[0], ranked[1], ranked[2], ranked[3]) < 0)
     std::swap(first[0], first[1]);
@@ -429,14 +450,22 @@ Delaunay3Result delaunay3(std::span<const glm::dvec3> input, Delaunay3Method met
   scratch.boundary.reserve(128);
   scratch.created.reserve(128);
   Inserter inserter(mesh, scratch, stats);
+  std::vector<std::array<std::uint32_t, 2>> duplicates; // (rank, rank of the equal vertex)
   TetId last = 0;
   for (std::size_t k = 4; k < n; ++k) {
-    const TetId t = inserter.insert(static_cast<VertexId>(k), last, false);
+    VertexId equal = kNoVertex;
+    const TetId t = inserter.insert(static_cast<VertexId>(k), last, false, &equal);
     if (t != kNoTet)
       last = t;
+    else
+      duplicates.push_back({static_cast<std::uint32_t>(k), equal});
   }
 
-  mesh.renumberVertices(order, std::move(pts));
+  static_assert(InsertionNumbering<glm::dvec3>::kNone == kNoVertex, "a dropped vertex is kNoVertex");
+  InsertionNumbering<glm::dvec3> numbering = numberInserted(input, order, duplicates);
+  stats.duplicates = numbering.merged.duplicates;
+  result.vertexOfInput = std::move(numbering.merged.indexOf);
+  mesh.renumberVertices(numbering.vertexOfRank, std::move(numbering.merged.points));
   mesh.markHullVertices();
   return result;
 }

@@ -182,6 +182,8 @@ void TetComplex::renumberVertices(std::span<const VertexId> newId, std::vector<g
   std::vector<char> taken(n, 0);
   for (std::size_t v = 0; v < newId.size(); ++v) {
     const VertexId w = newId[v];
+    if (w == kNoVertex && vertexTet_[v] == kNoTet)
+      continue; // a vertex in no tet, dropped
     if (w >= n || taken[w] || !(points[w] == points_[v]))
       throw std::logic_error("renumberVertices: vertex " + std::to_string(v) + " cannot become vertex " +
                              std::to_string(w));

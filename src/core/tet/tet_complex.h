@@ -109,9 +109,11 @@ public:
   void detachVertex(VertexId v) { vertexTet_[v] = kNoTet; }
   // Renames vertex v to newId[v] (one entry per vertex, distinct ids) in a
   // complex over `points`, where points[newId[v]] must equal point(v); ids
-  // that no vertex takes are vertices outside the triangulation. Flags go
-  // with their vertex (none for the new ones). For constructions that build
-  // on the points in another order and give the vertices back their ids.
+  // that no vertex takes are vertices outside the triangulation. A vertex in
+  // no tet may be dropped (newId kNoVertex: a duplicate the construction
+  // skipped). Flags go with their vertex (none for the new ones). For
+  // constructions that build on the points in another order and give the
+  // vertices back their ids.
   void renumberVertices(std::span<const VertexId> newId, std::vector<glm::dvec3> points);
   // Takes the tets of `rebuilt`, a complex over the same points with the same
   // vertex ids (a Delaunay rebuild), with its vertexTet and on-hull flags,

@@ -15,55 +15,6 @@ namespace vdt {
 
 using predicates::orient2d;
 
-namespace {
-
-// Relabels a triangulation built on the points in insertion order (vertex k
-// is input point order[k]) with the contract's numbering (Delaunay2Result):
-// the distinct input points in the order of their first occurrence, so
-// vertex v is input point v when there are no duplicates. Fills
-// vertexOfInput; returns the distinct points when some were duplicates
-// (empty otherwise: the input is the mesh's points).
-std::vector<glm::dvec2> numberAsInput(Triangulation2& tri, std::span<const std::uint32_t> order,
-                                      std::span<const glm::dvec2> input,
-                                      std::vector<std::uint32_t>& vertexOfInput) {
-  using Id = Triangulation2::Id;
-  constexpr Id kNone = 0xffffffffu;
-  std::vector<Id> label(input.size() + 1); // by insertion rank
-  std::vector<glm::dvec2> distinct;
-  vertexOfInput.resize(input.size());
-  if (tri.duplicates.empty()) {
-    std::copy(order.begin(), order.end(), label.begin());
-    std::iota(vertexOfInput.begin(), vertexOfInput.end(), 0u);
-  } else {
-    // Each input point's inserted equal (itself when it was inserted), as
-    // an input index; then the inserted ones numbered by first occurrence.
-    std::vector<Id> inserted(input.size());
-    std::iota(inserted.begin(), inserted.end(), 0u);
-    for (const auto& [point, vertex] : tri.duplicates)
-      inserted[order[point]] = order[vertex];
-    std::vector<Id> number(input.size(), kNone);
-    distinct.reserve(input.size() - tri.duplicates.size());
-    for (std::size_t i = 0; i < input.size(); ++i) {
-      Id& n = number[inserted[i]];
-      if (n == kNone) {
-        n = static_cast<Id>(distinct.size());
-        distinct.push_back(input[i]); // the first occurrence's coordinates (-0.0 and 0.0 are one point)
-      }
-      vertexOfInput[i] = n;
-    }
-    for (std::size_t k = 0; k < order.size(); ++k)
-      label[k] = number[order[k]]; // kNone for a duplicate: no triangle has it
-  }
-  label[tri.ghost] = static_cast<Id>(tri.duplicates.empty() ? input.size() : distinct.size());
-  tri.ghost = label[tri.ghost];
-  for (auto& t : tri.triangles)
-    for (Id& v : t.v)
-      v = label[v];
-  return distinct;
-}
-
-} // namespace
-
 Delaunay2Result delaunay2(std::span<const glm::dvec2> input, std::uint64_t seed) {
   Delaunay2Result result;
   Delaunay2Stats& stats = result.stats;
@@ -102,9 +53,17 @@ Delaunay2Result delaunay2(std::span<const glm::dvec2> input, std::uint64_t seed)
     sorted[k] = input[order[k]];
   Triangulation2 tri = triangulate2(sorted, stats);
   sorted = {};
-  const std::vector<glm::dvec2> distinct = numberAsInput(tri, order, input, result.vertexOfInput);
-  stats.duplicates = tri.duplicates.size();
-  result.mesh = meshFromTriangulation(tri, distinct.empty() ? input : std::span<const glm::dvec2>(distinct));
+  // Back to the contract's numbering (Delaunay2Result): vertex v is input
+  // point v when there are no duplicates.
+  InsertionNumbering<glm::dvec2> numbering = numberInserted(input, order, tri.duplicates);
+  for (auto& t : tri.triangles)
+    for (Triangulation2::Id& v : t.v)
+      v = v == tri.ghost ? static_cast<Triangulation2::Id>(numbering.merged.points.size())
+                         : numbering.vertexOfRank[v];
+  tri.ghost = static_cast<Triangulation2::Id>(numbering.merged.points.size());
+  stats.duplicates = numbering.merged.duplicates;
+  result.vertexOfInput = std::move(numbering.merged.indexOf);
+  result.mesh = meshFromTriangulation(tri, numbering.merged.points);
   return result;
 }
 
