@@ -7,13 +7,8 @@
 
 namespace vdt::predicates {
 
-int insphereSoS(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
-                const glm::dvec3& e, bool* perturbed) {
-  const int s = insphere(a, b, c, d, e);
-  if (perturbed)
-    *perturbed = s == 0;
-  if (s != 0)
-    return s;
+int detail::insphereSymbolic(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                             const glm::dvec3& d, const glm::dvec3& e) {
   // Perturbed: sign of Σ ε^(rank i) · cofactor_i, decided by the cofactor of
   // the highest-ranked point whose cofactor is nonzero. Lifting e raises it
   // above the sphere's lifted hyperplane: outside. Lifting tet vertex i tilts

@@ -15,6 +15,8 @@
 // decides every tie the same way. orient3d itself is not perturbed: no flat
 // tet can arise, and coplanar points on the hull are handled explicitly by
 // the ghost rule below.
+#include "core/exact/predicates.h"
+
 #include <glm/vec3.hpp>
 
 namespace vdt::predicates {
@@ -34,8 +36,24 @@ inline bool lexicographicLess(const glm::dvec3& a, const glm::dvec3& b) {
 // that is nonzero. `perturbed`, when given, is set to whether the
 // perturbation decided (the exact insphere was 0), so callers can count ties
 // without a second evaluation.
-int insphereSoS(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
-                const glm::dvec3& e, bool* perturbed = nullptr);
+// Inline, so that the filter (predicates_filters.h) is too: the scan of the
+// 3D repair and the cavity search call this for every face they test.
+inline int insphereSoS(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
+                       const glm::dvec3& e, bool* perturbed = nullptr);
+
+namespace detail {
+// insphereSoS where the exact insphere is 0: the perturbation decides.
+int insphereSymbolic(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
+                     const glm::dvec3& e);
+} // namespace detail
+
+inline int insphereSoS(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
+                       const glm::dvec3& e, bool* perturbed) {
+  const int s = insphere(a, b, c, d, e);
+  if (perturbed)
+    *perturbed = s == 0;
+  return s != 0 ? s : detail::insphereSymbolic(a, b, c, d, e);
+}
 
 // The conflict test of a ghost tet with finite face (a, b, c), ordered so that
 // orient3d(a, b, c, q) > 0 for q beyond the hull face, and `inner` the apex
