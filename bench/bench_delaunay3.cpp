@@ -4,9 +4,14 @@
 // Delaunay_triangulation_3 (Epick, range insert: spatially sorted), and
 // qhull's qdelaunay (a separate process reading a text file: its time
 // includes parsing the input, and it is timed with `TI FILE s Qt`, the
-// summary output only). Prints figures; asserts nothing.
-// Usage: bench_delaunay3 [--no-quickhull] [N ...]   (default 100000 1000000)
+// summary output only). The incremental construction and CGAL's run K times
+// alternately: their medians and the median of the pairs' ratios
+// (alternating_runs.h); the others once. Prints figures; asserts nothing.
+// Usage: bench_delaunay3 [--no-quickhull] [--no-qdelaunay] [--runs K] [N ...]
+//        (default 100000 1000000; K 3)
 #include "core/tet/delaunay3.h"
+
+#include "alternating_runs.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -51,17 +56,23 @@ double timeQhull(const std::vector<glm::dvec3>& pts) {
 
 int main(int argc, char** argv) {
   std::vector<std::size_t> sizes;
-  bool quickhull = true;
+  bool quickhull = true, qdelaunay = true;
+  int runs = 3;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-quickhull") == 0)
       quickhull = false;
+    else if (std::strcmp(argv[i], "--no-qdelaunay") == 0)
+      qdelaunay = false;
+    else if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc)
+      runs = std::atoi(argv[++i]);
     else
       sizes.push_back(std::strtoull(argv[i], nullptr, 10));
   }
   if (sizes.empty())
     sizes = {100000, 1000000};
-  std::printf("%9s %10s %10s %10s %10s %9s %8s %s\n", "points", "vdt incr", "vdt qhull", "CGAL", "qdelaunay",
-              "tets", "B/tet", "(seconds; one run each)");
+  std::printf(
+      "%9s %10s %10s %10s %10s %11s %9s %8s (seconds; incr and CGAL: medians of %d alternating runs)\n",
+      "points", "vdt incr", "vdt qhull", "CGAL", "qdelaunay", "incr/CGAL", "tets", "B/tet", runs);
   for (std::size_t n : sizes) {
     std::mt19937_64 rng(42);
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -69,36 +80,37 @@ int main(int argc, char** argv) {
     for (auto& p : pts)
       p = {u(rng), u(rng), u(rng)};
 
-    auto t = Clock::now();
-    const vdt::Delaunay3Result inc = vdt::delaunay3(pts, vdt::Delaunay3Method::Incremental);
-    const double tInc = seconds(t);
-    const std::size_t tets = inc.mesh.finiteTetCount();
-
-    double tQh = -1.0;
-    std::size_t qhTets = tets;
-    if (quickhull) {
-      t = Clock::now();
-      const vdt::Delaunay3Result qh = vdt::delaunay3(pts, vdt::Delaunay3Method::QuickHull);
-      tQh = seconds(t);
-      qhTets = qh.mesh.finiteTetCount();
-    }
-
     std::vector<K::Point_3> cgalPts;
     cgalPts.reserve(n);
     for (const auto& p : pts)
       cgalPts.emplace_back(p.x, p.y, p.z);
-    t = Clock::now();
-    std::size_t cgalTets = 0;
-    {
-      CGAL::Delaunay_triangulation_3<K> dt(cgalPts.begin(), cgalPts.end());
-      cgalTets = dt.number_of_finite_cells();
+    std::size_t tets = 0, cgalTets = 0;
+    double bytesPerTet = 0;
+    const vdt_bench::Alternating alt = vdt_bench::alternate(
+        runs,
+        [&] {
+          const vdt::Delaunay3Result inc = vdt::delaunay3(pts, vdt::Delaunay3Method::Incremental);
+          tets = inc.mesh.finiteTetCount();
+          bytesPerTet = inc.mesh.bytesPerTet();
+        },
+        [&] {
+          CGAL::Delaunay_triangulation_3<K> dt(cgalPts.begin(), cgalPts.end());
+          cgalTets = dt.number_of_finite_cells();
+        });
+
+    double tQh = -1.0;
+    std::size_t qhTets = tets;
+    if (quickhull) {
+      const auto t = Clock::now();
+      const vdt::Delaunay3Result qh = vdt::delaunay3(pts, vdt::Delaunay3Method::QuickHull);
+      tQh = seconds(t);
+      qhTets = qh.mesh.finiteTetCount();
     }
-    const double tCgal = seconds(t);
-    const double tQhull = timeQhull(pts);
+    const double tQhull = qdelaunay ? timeQhull(pts) : -1.0;
 
     auto cell = [](double s) { return s < 0 ? std::string("-") : std::to_string(s).substr(0, 6); };
-    std::printf("%9zu %10s %10s %10s %10s %9zu %8.1f%s\n", n, cell(tInc).c_str(), cell(tQh).c_str(),
-                cell(tCgal).c_str(), cell(tQhull).c_str(), tets, inc.mesh.bytesPerTet(),
+    std::printf("%9zu %10s %10s %10s %10s %11.2f %9zu %8.1f%s\n", n, cell(alt.a).c_str(), cell(tQh).c_str(),
+                cell(alt.b).c_str(), cell(tQhull).c_str(), alt.ratio, tets, bytesPerTet,
                 (tets == cgalTets && tets == qhTets) ? "" : "  (tet counts differ!)");
   }
   return 0;
