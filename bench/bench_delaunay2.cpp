@@ -12,6 +12,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -28,8 +29,10 @@ int main(int argc, char** argv) {
   }
   if (sizes.empty())
     sizes = {100000, 1000000};
-  std::printf("%10s %12s %12s %8s %10s   (medians of %d alternating runs)\n", "points", "vdt [s]", "CGAL [s]",
-              "ratio", "triangles", runs);
+  // "flat/CGAL": the ratio without the OpenMesh fill (vdt's construction on
+  // its flat arrays alone); "fill": the fill's share of vdt's time.
+  std::printf("%10s %12s %12s %8s %10s %11s %11s   (medians of %d alternating runs)\n", "points", "vdt [s]",
+              "CGAL [s]", "ratio", "triangles", "flat/CGAL", "fill", runs);
   for (std::size_t n : sizes) {
     std::mt19937_64 rng(42);
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -42,14 +45,22 @@ int main(int argc, char** argv) {
       cgalPts.emplace_back(p.x, p.y);
 
     std::size_t ours = 0, theirs = 0;
+    std::vector<double> fill; // the share of vdt's time spent filling OpenMesh
     const vdt_bench::Alternating t = vdt_bench::alternate(
-        runs, [&] { ours = vdt::delaunay2(pts).mesh.n_faces(); },
+        runs,
+        [&] {
+          const vdt::Delaunay2Result r = vdt::delaunay2(pts);
+          ours = r.mesh.n_faces();
+          fill.push_back(r.stats.secondsFill / (r.stats.secondsBuild + r.stats.secondsFill));
+        },
         [&] {
           CGAL::Delaunay_triangulation_2<K> dt(cgalPts.begin(), cgalPts.end());
           theirs = dt.number_of_faces();
         });
-    std::printf("%10zu %12.3f %12.3f %8.2f %10zu%s\n", n, t.a, t.b, t.ratio, ours,
-                ours == theirs ? "" : "  (triangle counts differ!)");
+    std::sort(fill.begin(), fill.end());
+    const double fillShare = fill[fill.size() / 2];
+    std::printf("%10zu %12.3f %12.3f %8.2f %10zu %11.2f %10.0f%%%s\n", n, t.a, t.b, t.ratio, ours,
+                t.ratio * (1.0 - fillShare), 100.0 * fillShare, ours == theirs ? "" : "  (triangle counts differ!)");
   }
   return 0;
 }

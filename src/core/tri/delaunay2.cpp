@@ -7,6 +7,7 @@
 #include "core/tri/mesh2_from_triangulation.h"
 #include "core/tri/triangulation2.h"
 
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -30,6 +31,7 @@ Delaunay2Result delaunay2(std::span<const glm::dvec2> input, std::uint64_t seed)
   if (input.size() < 3)
     throw InputError("need at least 3 distinct points to triangulate, got " + distinctCount());
 
+  const auto start = std::chrono::steady_clock::now();
   std::vector<std::uint32_t> order = brioHilbertOrder2(input, seed);
   // The first triangle: the first point, the first point unlike it, and the
   // first point not collinear with them. The ones skipped are inserted later.
@@ -63,7 +65,10 @@ Delaunay2Result delaunay2(std::span<const glm::dvec2> input, std::uint64_t seed)
   tri.ghost = static_cast<Triangulation2::Id>(numbering.merged.points.size());
   stats.duplicates = numbering.merged.duplicates;
   result.vertexOfInput = std::move(numbering.merged.indexOf);
+  const auto built = std::chrono::steady_clock::now();
   result.mesh = meshFromTriangulation(tri, numbering.merged.points);
+  stats.secondsBuild = std::chrono::duration<double>(built - start).count();
+  stats.secondsFill = std::chrono::duration<double>(std::chrono::steady_clock::now() - built).count();
   return result;
 }
 

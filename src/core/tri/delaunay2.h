@@ -16,6 +16,10 @@ struct Delaunay2Stats {
   std::size_t flips = 0;      // Lawson flips during insertion
   std::size_t walkSteps = 0;  // faces visited by point location
   std::size_t edgeSplits = 0; // points that landed exactly on an edge
+  // Wall time of the construction on flat arrays (spatial sort included)
+  // and of filling the half-edge mesh from them (issue 14: the fill is what
+  // CGAL's construction does not pay).
+  double secondsBuild = 0, secondsFill = 0;
 };
 
 struct Delaunay2Result {
