@@ -425,12 +425,7 @@ TEST(LawsonRepair3, SeededRepairOfOneMovedVertex) {
     const glm::dvec3 old = mesh.point(v);
     const double dx = u(rng), dy = u(rng), dz = u(rng);
     mesh.setPoint(v, old + glm::dvec3(dx, dy, dz));
-    mesh.incidentTets(v, star);
-    const bool ok = std::all_of(star.begin(), star.end(), [&](TetId t) {
-      const auto& tv = mesh.tetVertices(t);
-      const auto& p = mesh.points();
-      return predicates::orient3d(p[tv[0]], p[tv[1]], p[tv[2]], p[tv[3]]) > 0;
-    });
+    const bool ok = starPositive(mesh, v, star);
     if (!ok) {
       mesh.setPoint(v, old);
       continue;

@@ -78,6 +78,17 @@ struct ComplexState {
   bool operator==(const ComplexState&) const = default;
 };
 
+// Whether every tet around v is positively oriented (exactly), with `star`
+// as scratch for its tets.
+inline bool starPositive(const TetComplex& mesh, VertexId v, std::vector<TetId>& star) {
+  mesh.incidentTets(v, star);
+  return std::all_of(star.begin(), star.end(), [&](TetId t) {
+    const auto& tv = mesh.tetVertices(t);
+    const auto& p = mesh.points();
+    return predicates::orient3d(p[tv[0]], p[tv[1]], p[tv[2]], p[tv[3]]) > 0;
+  });
+}
+
 // Moves every interior vertex by up to `step` in each coordinate; a move that
 // would make an incident tet non-positive (exact orient3d) is undone, so the
 // complex stays valid (maybe no longer Delaunay).
@@ -92,12 +103,7 @@ inline std::size_t jitter(TetComplex& mesh, double step, std::uint64_t seed) {
     const glm::dvec3 old = mesh.point(v);
     const double dx = u(rng), dy = u(rng), dz = u(rng); // in this order, whatever the compiler
     mesh.setPoint(v, old + glm::dvec3(dx, dy, dz));
-    mesh.incidentTets(v, star);
-    const bool ok = std::all_of(star.begin(), star.end(), [&](TetId t) {
-      const auto& tv = mesh.tetVertices(t);
-      const auto& p = mesh.points();
-      return predicates::orient3d(p[tv[0]], p[tv[1]], p[tv[2]], p[tv[3]]) > 0;
-    });
+    const bool ok = starPositive(mesh, v, star);
     if (ok)
       ++moved;
     else
