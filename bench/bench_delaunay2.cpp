@@ -10,9 +10,9 @@
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -60,7 +60,8 @@ int main(int argc, char** argv) {
     std::sort(fill.begin(), fill.end());
     const double fillShare = fill[fill.size() / 2];
     std::printf("%10zu %12.3f %12.3f %8.2f %10zu %11.2f %10.0f%%%s\n", n, t.a, t.b, t.ratio, ours,
-                t.ratio * (1.0 - fillShare), 100.0 * fillShare, ours == theirs ? "" : "  (triangle counts differ!)");
+                t.ratio * (1.0 - fillShare), 100.0 * fillShare,
+                ours == theirs ? "" : "  (triangle counts differ!)");
   }
   return 0;
 }
