@@ -11,21 +11,14 @@ namespace vdt {
 void FlipMarks3::show(const SnapshotPtr3& snapshot) {
   if (snapshot == of_)
     return;
-  const bool later = snapshot && of_ && snapshot->iteration > of_->iteration;
-  if (!later)
-    recent_.clear();
-  else if (!current_.empty())
-    recent_.insert(recent_.begin(), std::move(current_));
-  if (recent_.size() > 3)
-    recent_.resize(3);
-  current_.clear();
+  std::vector<Shown>& current = marks_.next(snapshot && of_ && snapshot->iteration > of_->iteration);
   of_ = snapshot;
   if (!snapshot || !snapshot->mesh)
     return;
   const std::vector<glm::dvec3>& p = snapshot->mesh->points;
   for (const FlipMark3& f : snapshot->flips)
     if (f.edge[0] < p.size() && f.edge[1] < p.size())
-      current_.push_back({p[f.edge[0]], p[f.edge[1]], f.gain, f.removed});
+      current.push_back({p[f.edge[0]], p[f.edge[1]], f.gain, f.removed});
 }
 
 void FlipMarks3::draw(ImDrawList* dl, bool playing, const Project& toScreen, const Keeps& kept) const {
@@ -41,14 +34,15 @@ void FlipMarks3::draw(ImDrawList* dl, bool playing, const Project& toScreen, con
     return true;
   };
   ImVec2 a, b;
+  const std::vector<Shown>& current = marks_.current();
   if (playing)
-    for (std::size_t age = 0; age < recent_.size(); ++age)
-      for (const Shown& f : recent_[age])
+    for (std::size_t age = 0; age < marks_.recent().size(); ++age)
+      for (const Shown& f : marks_.recent()[age])
         if (line(f, a, b))
           dl->AddLine(a, b, fadedFlipColour(age), f.removed ? 1.0f : 2.0f);
   std::vector<std::size_t> labelled;
-  for (std::size_t i = 0; i < current_.size(); ++i) {
-    const Shown& f = current_[i];
+  for (std::size_t i = 0; i < current.size(); ++i) {
+    const Shown& f = current[i];
     if (!line(f, a, b))
       continue;
     // A dark casing under the colour reads on any face colour.
@@ -61,14 +55,14 @@ void FlipMarks3::draw(ImDrawList* dl, bool playing, const Project& toScreen, con
   // The largest gains by size first; ties by order made, so a picture is
   // the same every time.
   std::sort(labelled.begin(), labelled.end(), [&](std::size_t x, std::size_t y) {
-    const float gx = std::abs(current_[x].gain), gy = std::abs(current_[y].gain);
+    const float gx = std::abs(current[x].gain), gy = std::abs(current[y].gain);
     return gx != gy ? gx > gy : x < y;
   });
   // A label that would cover one already drawn (a larger gain's) is left
   // out: two gains on top of each other read as neither.
   std::vector<ImVec4> taken; // min x, min y, max x, max y
   for (std::size_t k = 0; k < labelled.size() && taken.size() < kLabels; ++k) {
-    const Shown& f = current_[labelled[k]];
+    const Shown& f = current[labelled[k]];
     const auto mid = toScreen(0.5 * (f.a + f.b));
     if (!mid)
       continue;

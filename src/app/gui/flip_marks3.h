@@ -5,6 +5,7 @@
 // the largest energy gains labelled beside their edges, none over another;
 // and, while a run plays, the flips of the three states shown before fading
 // out, so a run shows where the repair has been working.
+#include "app/gui/overlay_marks.h"
 #include "optim/worker/snapshot3.h"
 
 #include <functional>
@@ -41,9 +42,8 @@ private:
     float gain;
     bool removed;
   };
-  SnapshotPtr3 of_; // the snapshot current_ is of
-  std::vector<Shown> current_;
-  std::vector<std::vector<Shown>> recent_; // newest first, at most 3
+  SnapshotPtr3 of_; // the snapshot marks_.current() is of
+  RecentMarks<Shown> marks_;
 };
 
 } // namespace vdt

@@ -8,6 +8,7 @@
 #include <imgui.h>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace vdt {
 
@@ -19,6 +20,32 @@ inline constexpr ImU32 kFlipColour = IM_COL32(255, 69, 0, 255);
 inline ImU32 fadedFlipColour(std::size_t age) {
   return IM_COL32(255, 80, 40, int(150 / (age + 2)));
 }
+
+// The flip marks of the state on show and of the three states shown before
+// it (newest first), for the fading while a run plays; the 2D and 3D views
+// each keep one. A later iteration pushes the current marks into the
+// history; any other state (a reset, the timeline's past) starts afresh.
+template <class Mark> class RecentMarks {
+public:
+  static constexpr std::size_t kKept = 3;
+  // The next state's marks go into the list returned, emptied.
+  std::vector<Mark>& next(bool later) {
+    if (!later)
+      recent_.clear();
+    else if (!current_.empty())
+      recent_.insert(recent_.begin(), std::move(current_));
+    if (recent_.size() > kKept)
+      recent_.resize(kKept);
+    current_.clear();
+    return current_;
+  }
+  const std::vector<Mark>& current() const { return current_; }
+  const std::vector<std::vector<Mark>>& recent() const { return recent_; }
+
+private:
+  std::vector<Mark> current_;
+  std::vector<std::vector<Mark>> recent_;
+};
 
 // A line from `from` to `to` with a head at `to` (no head when shorter than
 // the head: seen end-on, an arrow has no direction to show).

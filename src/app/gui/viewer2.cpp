@@ -264,18 +264,11 @@ private:
     if (!snapshot_ || !panels_.view.showFlipped)
       return;
     if (snapshot_ != flipsOf_) {
-      const bool later = flipsOf_ && snapshot_->iteration > flipsOf_->iteration;
-      if (!later)
-        recentFlips_.clear();
-      else if (!currentFlips_.empty())
-        recentFlips_.insert(recentFlips_.begin(), std::move(currentFlips_));
-      if (recentFlips_.size() > 3)
-        recentFlips_.resize(3);
-      currentFlips_.clear();
+      std::vector<ShownFlip>& current = flips_.next(flipsOf_ && snapshot_->iteration > flipsOf_->iteration);
       for (std::size_t i = 0; i < snapshot_->flippedEdges.size(); ++i) {
         const auto& e = snapshot_->flippedEdges[i];
-        currentFlips_.push_back({snapshot_->positions[e[0]], snapshot_->positions[e[1]],
-                                 i < snapshot_->flipGain.size() ? snapshot_->flipGain[i] : NAN});
+        current.push_back({snapshot_->positions[e[0]], snapshot_->positions[e[1]],
+                           i < snapshot_->flipGain.size() ? snapshot_->flipGain[i] : NAN});
       }
       flipsOf_ = snapshot_;
     }
@@ -283,14 +276,14 @@ private:
     // Only while playing: which earlier states a frame saw depends on the
     // machine's speed, and a paused picture (--until-iteration K) must be
     // the same every time.
-    const std::size_t fading = status_.playing ? recentFlips_.size() : 0;
+    const std::size_t fading = status_.playing ? flips_.recent().size() : 0;
     for (std::size_t age = 0; age < fading; ++age) {
-      for (const ShownFlip& f : recentFlips_[age])
+      for (const ShownFlip& f : flips_.recent()[age])
         dl->AddLine(toScreen(f.a), toScreen(f.b), fadedFlipColour(age), 2.0f);
     }
-    if (currentFlips_.size() > kFlipLabels)
+    if (flips_.current().size() > kFlipLabels)
       return;
-    for (const ShownFlip& f : currentFlips_) {
+    for (const ShownFlip& f : flips_.current()) {
       if (std::isnan(f.gain))
         continue;
       char text[32];
@@ -300,8 +293,7 @@ private:
   }
   static constexpr std::size_t kFlipLabels = 24; // more would cover the mesh
   SnapshotPtr2 flipsOf_;
-  std::vector<ShownFlip> currentFlips_;
-  std::vector<std::vector<ShownFlip>> recentFlips_; // newest first
+  RecentMarks<ShownFlip> flips_;
 
   // A thesis vertex step: where the vertex was, where it went.
   void drawVertexStep() {
