@@ -9,7 +9,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <numeric>
 #include <string>
 
 namespace vdt {
@@ -27,9 +26,12 @@ Delaunay2Result delaunay2(std::span<const glm::dvec2> input, std::uint64_t seed)
   // Duplicates are found by the insertion itself (the walk ends on the equal
   // vertex) instead of by sorting the input first, which took a tenth of the
   // construction at 10^6 points. Only the errors count distinct points.
-  const auto distinctCount = [&] { return std::to_string(mergeDuplicates(input).points.size()); };
+  const auto distinctCount = [&] { return mergeDuplicates(input).points.size(); };
+  const auto tooFew = [](std::size_t n) {
+    return InputError("need at least 3 distinct points to triangulate, got " + std::to_string(n));
+  };
   if (input.size() < 3)
-    throw InputError("need at least 3 distinct points to triangulate, got " + distinctCount());
+    throw tooFew(distinctCount());
 
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::uint32_t> order = brioHilbertOrder2(input, seed);
@@ -37,13 +39,11 @@ Delaunay2Result delaunay2(std::span<const glm::dvec2> input, std::uint64_t seed)
   // first point not collinear with them. The ones skipped are inserted later.
   const glm::dvec2& a = input[order[0]];
   if (!bringForward(order, 1, [&](std::uint32_t i) { return input[i] != a; }))
-    throw InputError("need at least 3 distinct points to triangulate, got 1");
+    throw tooFew(1);
   const glm::dvec2& b = input[order[1]];
   if (!bringForward(order, 2, [&](std::uint32_t i) { return orient2d(a, b, input[i]) != 0; })) {
-    const std::string n = distinctCount();
-    if (n == "2")
-      throw InputError("need at least 3 distinct points to triangulate, got 2");
-    throw InputError("all " + n + " distinct points are collinear");
+    const std::size_t n = distinctCount();
+    throw n < 3 ? tooFew(n) : InputError("all " + std::to_string(n) + " distinct points are collinear");
   }
 
   // Built on flat arrays, then the half-edge mesh filled once; the ghost
