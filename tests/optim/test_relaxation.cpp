@@ -287,6 +287,7 @@ TEST(Relaxation, CvtIn3DNearTheBoundaryTargetsStayInsideTheDomain) {
   for (std::uint32_t v = 0; v < m.soup.numVertices(); ++v) {
     onBoundary[v] = hasBoundaryFace3(m.soup, v) ? 1 : 0;
     ASSERT_EQ(onBoundary[v] != 0, m.mesh.isFixed(v)) << "vertex " << v;
+    ASSERT_EQ(onBoundary[v] != 0, m.mesh.isOnHull(v)) << "vertex " << v; // the flags Optimizer3 passes
   }
   int near = 0, past = 0;
   for (std::uint32_t v = 0; v < m.soup.numVertices(); ++v) {

@@ -39,7 +39,8 @@ enum class Relaxation { Odt, Cvt };
 glm::dvec2 relaxationTarget2(Relaxation relaxation, const TriangleSoup& soup, std::span<const glm::dvec2> pos,
                              std::uint32_t v);
 // In 3D `onBoundary`, when given, holds hasBoundaryFace3 for every vertex
-// (computed once for all targets; else per neighbour of v, for CVT).
+// (known once for all targets, e.g. a complex's hull flags; else computed
+// per neighbour of v, for CVT).
 glm::dvec3 relaxationTarget3(Relaxation relaxation, const TetSoup& soup, std::span<const glm::dvec3> pos,
                              std::uint32_t v, std::span<const char> onBoundary = {});
 

@@ -441,16 +441,14 @@ glm::dvec3 Optimizer3::vertexPosition(std::uint32_t v) const {
 
 void Optimizer3::relaxationTargets(Relaxation relaxation, std::vector<glm::dvec3>& target) const {
   target.resize(interior_.size());
-  // CVT clips the cells near the boundary: its vertices found once, not
-  // once per neighbour.
+  // CVT clips the cells near the boundary. The vertices with a boundary
+  // face are the complex's hull vertices (a domain's boundary faces are hull
+  // faces too), flagged already: no pass over the soup's faces.
   std::vector<char> onBoundary;
   if (relaxation == Relaxation::Cvt) {
     onBoundary.resize(soup_.numVertices());
-    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, std::uint32_t(onBoundary.size()), 1024),
-                      [&](const auto& range) {
-                        for (std::uint32_t v = range.begin(); v != range.end(); ++v)
-                          onBoundary[v] = hasBoundaryFace3(soup_, v) ? 1 : 0;
-                      });
+    for (VertexId v = 0; v < onBoundary.size(); ++v)
+      onBoundary[v] = mesh_.isOnHull(v) ? 1 : 0;
   }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, interior_.size(), 1024), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i)
