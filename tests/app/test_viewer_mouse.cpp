@@ -122,6 +122,34 @@ TEST_F(ViewerMouse, TheDimensionChoiceSwitchesTheViewInTheSameWindow) {
                                                                          << r.out;
 }
 
+// In the split view a click inspects the run of the half it falls in: the
+// right half's mesh is the second run's (its triangle, its circumcircle);
+// a click in the left half goes back to the first run.
+TEST_F(ViewerMouse, InTheSplitViewAClickInspectsTheRunOfItsHalf) {
+  const std::string scene = "gui --random 300 --domain disk-ring --split odt";
+  // The mesh view's halves in a 1280x800 window: x 307-640 and 640-973, the
+  // disk near the middle of each.
+  const auto right = runWithPointer(scene, "mousemove 720 277 sleep 0.5 click 1 sleep 0.5");
+  ASSERT_EQ(right.code, 0) << right.out;
+  EXPECT_TRUE(std::regex_search(right.out, std::regex("triangle [0-9]+ inspected in the right half\n")))
+      << right.out;
+  const auto back =
+      runWithPointer(scene, "mousemove 720 277 sleep 0.5 click 1 sleep 0.5 mousemove 388 277 sleep 0.5 "
+                            "click 1 sleep 0.5");
+  ASSERT_EQ(back.code, 0) << back.out;
+  EXPECT_TRUE(std::regex_search(back.out, std::regex("triangle [0-9]+ inspected\n"))) << back.out;
+}
+
+// The split view goes with the scene into the other dimension's view: the
+// 3D view opens with the same two energies side by side.
+TEST_F(ViewerMouse, TheSplitViewGoesIntoTheOtherDimension) {
+  const auto r = runWithPointer("gui --random 300 --domain disk-ring --split cvt", kClick3DRadio);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::size_t cube = r.out.find("loaded cube, 300 points");
+  ASSERT_NE(cube, std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("beside it cvt at iteration 0", cube), std::string::npos) << r.out;
+}
+
 // D turns the split view on in the middle of a run: the second run (ODT,
 // the panel's default) catches up with the first's iteration, and N then
 // steps both; D again turns it off.

@@ -57,7 +57,7 @@ TEST(MeasureGlossaryTable, EveryStatisticMeasureHasOneSentence) {
                             "max angle",
                             "min dihedral",
                             "max dihedral",
-                            "angles in [50, 70] deg",
+                            "angles 50-70 deg",
                             "min angle < 30 deg",
                             "rho in [0.9, 1.1]",
                             "min dihedral < 10 deg",

@@ -12,10 +12,15 @@
 #include "ui/panels/panel_plots.h"
 #include "ui/panels/panel_plots2.h"
 #include "ui/panels/panel_plots3.h"
+#include "ui/panels/panel_statistics.h"
+#include "ui/panels/panel_statistics2.h"
 
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <array>
+#include <cstdio>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -177,6 +182,57 @@ TEST_F(SplitPanels, ThePanelsDrawASecondRunAndMeasureItsSnapshots) {
   in_.split = nullptr;
   frame();
   EXPECT_TRUE(state_.plots.besideRun.iterations().empty()) << "off, the second run is forgotten";
+}
+
+// The statistics of a split view read across: one column per run, each
+// with its own run's figures, units moved to the labels so that the narrow
+// columns hold the numbers; a row one run lacks is "-" in its column.
+TEST(SplitStatistics, EachRunHasAColumnOfItsOwnFigures) {
+  const Mesh2 scene = diskMesh(200, 1);
+  const double e0 = evaluate2(scene).energy;
+  const Run2 hyperbolic(scene, Energy::Hyperbolic, 2, e0), odt(scene, Energy::Odt, 2, e0);
+  RunHistoryView2 first, second;
+  first.observe(hyperbolic.snapshot);
+  second.observe(odt.snapshot);
+  const StatisticsRows a = statisticsRows2(*hyperbolic.snapshot, first.current(), hyperbolic.history);
+  StatisticsRows b = statisticsRows2(*odt.snapshot, second.current(), odt.history);
+  b.push_back({"vertex step", "vertex 7 (1 done)", {}}); // a row the first run lacks
+  const std::array<StatisticsColumn, 2> columns{{{"hyperbolic", &a}, {"odt", &b}}};
+  const std::vector<StatisticsTableRow> table = statisticsTable(columns);
+  auto rowOf = [&](const std::string& key) {
+    const auto it = std::find_if(table.begin(), table.end(), [&](const auto& r) { return r.key == key; });
+    EXPECT_NE(it, table.end()) << key;
+    return it == table.end() ? StatisticsTableRow{} : *it;
+  };
+  auto text = [](const char* fmt, double x) {
+    char s[32];
+    std::snprintf(s, sizeof s, fmt, x);
+    return std::string(s);
+  };
+  const StatisticsTableRow energy = rowOf("energy");
+  ASSERT_EQ(energy.cells.size(), 2u);
+  EXPECT_EQ(energy.cells[0], text("%.8g", hyperbolic.snapshot->energy));
+  EXPECT_EQ(energy.cells[1], text("%.8g", odt.snapshot->energy));
+  EXPECT_NE(energy.cells[0], energy.cells[1]);
+  const StatisticsTableRow minAngle = rowOf("min angle");
+  EXPECT_EQ(minAngle.label, "min angle (deg)");
+  EXPECT_EQ(minAngle.cells[1], text("%.3f", second.current().angleMinDeg));
+  const StatisticsTableRow step = rowOf("vertex step");
+  EXPECT_EQ(step.cells, (std::vector<std::string>{"-", "vertex 7 (1 done)"}));
+  EXPECT_EQ(table.back().key, "vertex step") << "after the first run's rows";
+
+  // Alone, the unit follows the value; a run with no snapshot says why.
+  const std::array<StatisticsColumn, 1> alone{{{nullptr, &a}}};
+  const std::vector<StatisticsTableRow> single = statisticsTable(alone);
+  const auto angle =
+      std::find_if(single.begin(), single.end(), [](const auto& r) { return r.key == "min angle"; });
+  ASSERT_NE(angle, single.end());
+  EXPECT_EQ(angle->label, "min angle");
+  EXPECT_EQ(angle->cells, (std::vector<std::string>{text("%.3f", first.current().angleMinDeg) + " deg"}));
+  const std::array<StatisticsColumn, 2> building{
+      {{"hyperbolic", &a}, {"odt", nullptr, "building the scene..."}}};
+  const StatisticsTableRow iteration = statisticsTable(building)[0];
+  EXPECT_EQ(iteration.cells, (std::vector<std::string>{"2", "building the scene..."}));
 }
 
 } // namespace

@@ -50,6 +50,9 @@ struct ViewEnd {
   int code = 0;
   int frames = 0;
   std::optional<SceneOptions> next;
+  // The energy and the split view's (empty: none) at the end, which the
+  // other dimension's view takes on.
+  std::string energy, split;
 };
 ViewEnd runView2(GLFWwindow* window, const ViewerOptions& options);
 ViewEnd runView3(GLFWwindow* window, const ViewerOptions& options); // viewer3.cpp

@@ -68,10 +68,12 @@ private:
     ui::SplitInputs<2> split;
     ui::PanelInputs2 in{snapshot_, status_,    history_,  message_,          messageIsError_,
                         0,         &timeline_, &keyTaps_, splitInputs(split)};
+    in.inspectedPane = inspectedPane_;
     ui::drawPanels(in, panels_, commands_);
   }
   void drawOverlays() {
-    drawFlipGains();
+    for (int pane = 0; pane < meshPanes(); ++pane)
+      drawFlipGains(pane);
     drawCircumcircle();
     drawGradientArrows();
     drawVertexStep();
@@ -98,7 +100,7 @@ private:
     Mesh2 storage;
     writeMesh2(path, inInputUnits(shown, scaleExponent_, storage));
   }
-  int elementCount() const { return int(snapshot_->triangles.size()); }
+  static int elementCount(const Snapshot2& s) { return int(s.triangles.size()); }
   int& selected() { return panels_.view.selectedTriangle; }
   glm::vec4 backgroundColour() const { return style().background; }
   std::string viewState() const {
@@ -119,7 +121,7 @@ private:
     // in the right one; the left keeps its empty column, so the one camera
     // puts both meshes at the same place.
     s.showLegend = v.showLegend && pane == meshPanes() - 1;
-    s.highlightTriangle = pane == 0 ? v.selectedTriangle : -1; // the inspector's is the first run's
+    s.highlightTriangle = pane == inspectedPane_ ? v.selectedTriangle : -1; // picked in this half
     s.uiScale = static_cast<float>(contentScale() * scale * options_.uiScale);
     if (width > 0) {
       const render::UiMetrics m = render::uiMetrics2(s);
@@ -182,27 +184,40 @@ private:
     return dragged_ >= 0;
   }
   void drag(int, const glm::dvec2& moved) { view_.panPixels(moved * contentScale()); }
+  // A click picks in the half it falls in: that run's triangle there.
   void click(const glm::dvec2& at) {
     const render::PixelRect r = meshRect(1.0);
-    pick(view_.pixelToMesh(cursorPixel(at), int(r.width), int(r.height)));
+    const int pane = paneAt(at);
+    if (!paneSnapshot(pane))
+      return;
+    inspectedPane_ = pane;
+    pick(*paneSnapshot(pane), view_.pixelToMesh(cursorPixel(at), int(r.width), int(r.height)));
   }
   void wheel(double turns, const glm::dvec2& at) {
     const render::PixelRect r = meshRect(1.0);
     view_.zoomAbout(cursorPixel(at), std::pow(1.15, turns), int(r.width), int(r.height));
   }
 
-  // A mesh point in window coordinates, where the overlays are drawn.
-  ImVec2 toScreen(const glm::dvec2& q) const {
+  // A mesh point in window coordinates, where the overlays are drawn, in
+  // pane `pane` of the split view.
+  ImVec2 toScreen(const glm::dvec2& q, int pane = 0) const {
     const render::PixelRect r = meshRect(1.0);
     const ui::PanelRect& area = panels_.layout.mesh;
     const double s = contentScale();
     const glm::dvec2 px = view_.meshToPixel(q, int(r.width), int(r.height));
-    return ImVec2(float(area.min.x + px.x / s), float(area.min.y + px.y / s));
+    return ImVec2(float(area.min.x + px.x / s) + paneOffset(pane), float(area.min.y + px.y / s));
+  }
+  // The background draw list, clipped to the pane: a mark never spills
+  // into the other half.
+  ImDrawList* paneDrawList(int pane) const {
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    const ui::PanelRect clip = paneArea(pane);
+    dl->PushClipRect(clip.min, clip.max, true);
+    return dl;
   }
 
-  // The triangle under a mesh point, for the inspector.
-  void pick(const glm::dvec2& p) {
-    const Snapshot2& s = *snapshot_;
+  // The triangle of `s` under a mesh point, for the inspector.
+  void pick(const Snapshot2& s, const glm::dvec2& p) {
     for (std::size_t t = 0; t < s.triangles.size(); ++t) {
       const auto& tri = s.triangles[t];
       if (predicates::orient2d(s.positions[tri[0]], s.positions[tri[1]], p) >= 0 &&
@@ -219,81 +234,91 @@ private:
   // it (exact incircle) marked: none while the mesh is Delaunay.
   void drawCircumcircle() {
     const int t = panels_.view.selectedTriangle;
-    if (!snapshot_ || !panels_.view.showCircumcircle || t < 0 ||
-        std::size_t(t) >= snapshot_->triangles.size())
+    const SnapshotPtr2& shown = inspectedSnapshot();
+    if (!shown || !panels_.view.showCircumcircle || t < 0 || std::size_t(t) >= shown->triangles.size())
       return;
-    const auto& tri = snapshot_->triangles[std::size_t(t)];
-    const glm::dvec2 a = snapshot_->positions[tri[0]], b = snapshot_->positions[tri[1]],
-                     c = snapshot_->positions[tri[2]];
+    const int pane = inspectedPane_;
+    const auto& tri = shown->triangles[std::size_t(t)];
+    const glm::dvec2 a = shown->positions[tri[0]], b = shown->positions[tri[1]], c = shown->positions[tri[2]];
     const glm::dvec2 o = circumcentre(a, b, c);
     const float radius = float(glm::length(a - o) * view_.pixelsPerUnit / contentScale());
-    ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    dl->AddCircle(toScreen(o), radius, IM_COL32(230, 60, 140, 255), 96, 2.0f);
-    for (const glm::dvec2& p : snapshot_->positions)
+    ImDrawList* dl = paneDrawList(pane);
+    dl->AddCircle(toScreen(o, pane), radius, IM_COL32(230, 60, 140, 255), 96, 2.0f);
+    for (const glm::dvec2& p : shown->positions)
       if (predicates::incircle(a, b, c, p) > 0)
-        dl->AddCircleFilled(toScreen(p), 5.0f, IM_COL32(230, 40, 40, 255));
+        dl->AddCircleFilled(toScreen(p, pane), 5.0f, IM_COL32(230, 40, 40, 255));
+    dl->PopClipRect();
   }
 
   // The energy gradient at the inspected triangle's vertices.
   void drawGradientArrows() {
     const int t = panels_.view.selectedTriangle;
-    if (!snapshot_ || !panels_.view.showGradients || t < 0 || std::size_t(t) >= snapshot_->triangles.size())
+    const SnapshotPtr2& shown = inspectedSnapshot();
+    if (!shown || !panels_.view.showGradients || t < 0 || std::size_t(t) >= shown->triangles.size())
       return;
-    const auto& tri = snapshot_->triangles[std::size_t(t)];
+    const int pane = inspectedPane_;
+    const auto& tri = shown->triangles[std::size_t(t)];
     std::array<glm::dvec2, 3> p;
     for (std::size_t k = 0; k < 3; ++k)
-      p[k] = snapshot_->positions[tri[k]];
+      p[k] = shown->positions[tri[k]];
     const TriangleEnergyGradient g = triangleEnergyGradient(p[0], p[1], p[2]);
     const double scale = gradientArrowScale<glm::dvec2>(p, g.grad);
     if (scale == 0.0)
       return;
-    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    ImDrawList* dl = paneDrawList(pane);
     for (std::size_t k = 0; k < 3; ++k)
-      drawArrow(dl, toScreen(p[k]), toScreen(p[k] + g.grad[k] * scale));
+      drawArrow(dl, toScreen(p[k], pane), toScreen(p[k] + g.grad[k] * scale, pane));
+    dl->PopClipRect();
   }
 
-  // The flips of the states shown lately: those of the state on show
-  // labelled with the energy each gained (when few enough to read), and,
-  // while playing, those of the three states before it fading out, so a
-  // run shows where the repair has been working.
+  // The flips of the states shown lately in pane `pane` (each run of the
+  // split view its own): those of the state on show labelled with the
+  // energy each gained (when few enough to read), and, while playing, those
+  // of the three states before it fading out, so a run shows where the
+  // repair has been working.
   struct ShownFlip {
     glm::dvec2 a, b;
     float gain;
   };
-  void drawFlipGains() {
-    if (!snapshot_ || !panels_.view.showFlipped)
+  struct PaneFlips {
+    SnapshotPtr2 of; // the snapshot marks.current() is of
+    RecentMarks<ShownFlip> marks;
+  };
+  void drawFlipGains(int pane) {
+    const SnapshotPtr2& shown = paneSnapshot(pane);
+    PaneFlips& flips = flips_[std::size_t(pane)];
+    if (!shown || !panels_.view.showFlipped)
       return;
-    if (snapshot_ != flipsOf_) {
-      std::vector<ShownFlip>& current = flips_.next(flipsOf_ && snapshot_->iteration > flipsOf_->iteration);
-      for (std::size_t i = 0; i < snapshot_->flippedEdges.size(); ++i) {
-        const auto& e = snapshot_->flippedEdges[i];
-        current.push_back({snapshot_->positions[e[0]], snapshot_->positions[e[1]],
-                           i < snapshot_->flipGain.size() ? snapshot_->flipGain[i] : NAN});
+    if (shown != flips.of) {
+      std::vector<ShownFlip>& current = flips.marks.next(flips.of && shown->iteration > flips.of->iteration);
+      for (std::size_t i = 0; i < shown->flippedEdges.size(); ++i) {
+        const auto& e = shown->flippedEdges[i];
+        current.push_back({shown->positions[e[0]], shown->positions[e[1]],
+                           i < shown->flipGain.size() ? shown->flipGain[i] : NAN});
       }
-      flipsOf_ = snapshot_;
+      flips.of = shown;
     }
-    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    ImDrawList* dl = paneDrawList(pane);
     // Only while playing: which earlier states a frame saw depends on the
     // machine's speed, and a paused picture (--until-iteration K) must be
     // the same every time.
-    const std::size_t fading = status_.playing ? flips_.recent().size() : 0;
+    const std::size_t fading = status_.playing ? flips.marks.recent().size() : 0;
     for (std::size_t age = 0; age < fading; ++age) {
-      for (const ShownFlip& f : flips_.recent()[age])
-        dl->AddLine(toScreen(f.a), toScreen(f.b), fadedFlipColour(age), 2.0f);
+      for (const ShownFlip& f : flips.marks.recent()[age])
+        dl->AddLine(toScreen(f.a, pane), toScreen(f.b, pane), fadedFlipColour(age), 2.0f);
     }
-    if (flips_.current().size() > kFlipLabels)
-      return;
-    for (const ShownFlip& f : flips_.current()) {
-      if (std::isnan(f.gain))
-        continue;
-      char text[32];
-      std::snprintf(text, sizeof text, "%+.2e", double(f.gain));
-      drawLabel(dl, toScreen(0.5 * (f.a + f.b)), text);
-    }
+    if (flips.marks.current().size() <= kFlipLabels)
+      for (const ShownFlip& f : flips.marks.current()) {
+        if (std::isnan(f.gain))
+          continue;
+        char text[32];
+        std::snprintf(text, sizeof text, "%+.2e", double(f.gain));
+        drawLabel(dl, toScreen(0.5 * (f.a + f.b), pane), text);
+      }
+    dl->PopClipRect();
   }
   static constexpr std::size_t kFlipLabels = 24; // more would cover the mesh
-  SnapshotPtr2 flipsOf_;
-  RecentMarks<ShownFlip> flips_;
+  std::array<PaneFlips, 2> flips_;
 
   // A thesis vertex step: where the vertex was, where it went.
   void drawVertexStep() {
@@ -329,6 +354,8 @@ int runViewer(const ViewerOptions& options) {
       // The other view, in the same window: a scripted run's frames go on
       // counting, and the new scene starts paused.
       o.scene = *end.next;
+      o.energy = end.energy;
+      o.split = end.split;
       o.play = false;
       if (o.frames > 0)
         o.frames = std::max(1, o.frames - end.frames);

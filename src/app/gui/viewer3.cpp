@@ -68,10 +68,13 @@ private:
     ui::PanelInputs3 in{snapshot_,  status_,         history_,
                         message_,   messageIsError_, first_.renderer.visibleTets(),
                         &timeline_, &keyTaps_,       splitInputs(split)};
+    split.shownElements = beside_ ? beside_->renderer.visibleTets() : 0;
+    in.inspectedPane = inspectedPane_;
     ui::drawPanels(in, panels_, commands_);
   }
   void drawOverlays() {
-    drawFlips();
+    for (int pane = 0; pane < meshPanes(); ++pane)
+      drawFlips(pane);
     drawSelection();
     drawVertexStep();
   }
@@ -81,7 +84,7 @@ private:
     toInputUnits(shown, scaleExponent_);
     writeMesh3(path, shown);
   }
-  int elementCount() const { return int(snapshot_->mesh->tets.size()); }
+  static int elementCount(const Snapshot3& s) { return s.mesh ? int(s.mesh->tets.size()) : 0; }
   int& selected() { return panels_.view.selectedTet; }
   glm::vec4 backgroundColour() const { return style().background; }
   std::string viewState() const {
@@ -256,44 +259,52 @@ private:
   // A mesh point in window coordinates, where the overlays are drawn;
   // inFront is false for a point behind the eye (the position is then
   // meaningless).
-  ImVec2 toScreen(const glm::dvec3& q, bool& inFront) const {
+  // In pane `pane` of the split view.
+  ImVec2 toScreen(const glm::dvec3& q, bool& inFront, int pane = 0) const {
     const render::PixelRect r = meshRect(1.0);
     const double s = contentScale();
     const glm::dvec3 p = view_.project(q, int(r.width), int(r.height));
     inFront = p.z > 0.0;
-    return ImVec2(float((r.x + p.x) / s), float((r.y + p.y) / s));
+    return ImVec2(float((r.x + p.x) / s) + paneOffset(pane), float((r.y + p.y) / s));
   }
 
-  // The tet under a click, for the inspector: the one drawn there, with the
-  // slice, filter and shrink as drawn; the background clears the selection.
+  // The tet under a click, for the inspector: the one drawn there, in the
+  // half of the split view it falls in, with the slice, filter and shrink as
+  // drawn (and the first run's bounds, which the one camera frames); the
+  // background clears the selection.
   void pick(const glm::dvec2& at) {
     const render::PixelRect r = meshRect(1.0);
-    if (r.width < 16 || r.height < 16)
+    const int pane = paneAt(at);
+    const SnapshotPtr3& shown = paneSnapshot(pane);
+    if (r.width < 16 || r.height < 16 || !shown || !shown->mesh)
       return;
-    const std::vector<double>& values = ui::colourValues3(*snapshot_->values, panels_.view.colourBy);
+    inspectedPane_ = pane;
+    const std::vector<double>& values = ui::colourValues3(*shown->values, panels_.view.colourBy);
     panels_.view.selectedTet =
-        render::pickTetAtPixel(*snapshot_->mesh, values, style().geometry, first_.renderer.bounds(), view_,
+        render::pickTetAtPixel(*shown->mesh, values, style().geometry, first_.renderer.bounds(), view_,
                                toPixel(at), int(r.width), int(r.height));
   }
 
-  // The flips of the state on show and, while playing, of those before it
-  // (flip_marks3.h), on the side of the mesh the slice keeps.
-  void drawFlips() {
-    if (!snapshot_ || !panels_.view.showFlipped)
+  // The flips of the state on show in pane `pane` and, while playing, of
+  // those before it (flip_marks3.h), on the side of the mesh the slice keeps.
+  void drawFlips(int pane) {
+    const SnapshotPtr3& shown = paneSnapshot(pane);
+    if (!shown || !panels_.view.showFlipped)
       return;
-    flipMarks_.show(snapshot_);
+    FlipMarks3& marks = flipMarks_[std::size_t(pane)];
+    marks.show(shown);
     const render::TetGeometryOptions geometry = style().geometry;
     const bool slicing = geometry.slice.enabled;
     const glm::dvec3 normal = geometry.slice.normal;
     const double offset = render::sliceOffset(geometry.slice, first_.renderer.bounds());
-    const ui::PanelRect& area = panels_.layout.mesh;
+    const ui::PanelRect area = paneArea(pane);
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     dl->PushClipRect(area.min, area.max, true);
-    flipMarks_.draw(
+    marks.draw(
         dl, status_.playing,
-        [this](const glm::dvec3& q) -> std::optional<ImVec2> {
+        [this, pane](const glm::dvec3& q) -> std::optional<ImVec2> {
           bool inFront = false;
-          const ImVec2 at = toScreen(q, inFront);
+          const ImVec2 at = toScreen(q, inFront, pane);
           return inFront ? std::optional<ImVec2>(at) : std::nullopt;
         },
         [&](const glm::dvec3& q) { return !slicing || glm::dot(normal, q) <= offset; });
@@ -314,7 +325,7 @@ private:
           star_.push_back(t);
       starOf_ = snapshot_;
     }
-    const ui::PanelRect& area = panels_.layout.mesh;
+    const ui::PanelRect area = paneArea(0); // the first run's: vertex steps are its alone
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     dl->PushClipRect(area.min, area.max, true);
     for (std::size_t t : star_)
@@ -338,9 +349,11 @@ private:
   // slice shows too.
   void drawSelection() {
     const int t = panels_.view.selectedTet;
-    if (!snapshot_ || t < 0 || std::size_t(t) >= snapshot_->mesh->tets.size())
+    const SnapshotPtr3& shown = inspectedSnapshot();
+    const int pane = inspectedPane_;
+    if (!shown || !shown->mesh || t < 0 || std::size_t(t) >= shown->mesh->tets.size())
       return;
-    const TetMesh& m = *snapshot_->mesh;
+    const TetMesh& m = *shown->mesh;
     const auto& tet = m.tets[std::size_t(t)];
     std::array<glm::dvec3, 4> p;
     std::array<ImVec2, 4> q;
@@ -349,11 +362,11 @@ private:
         return;
       p[i] = m.points[tet[i]];
       bool inFront = false;
-      q[i] = toScreen(p[i], inFront);
+      q[i] = toScreen(p[i], inFront, pane);
       if (!inFront)
         return;
     }
-    const ui::PanelRect& area = panels_.layout.mesh;
+    const ui::PanelRect area = paneArea(pane);
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     dl->PushClipRect(area.min, area.max, true);
     const ImU32 outline = IM_COL32(0, 0, 0, 230), edge = IM_COL32(255, 200, 0, 255);
@@ -362,7 +375,7 @@ private:
     for (const auto& e : kEdgeVertex)
       dl->AddLine(q[std::size_t(e[0])], q[std::size_t(e[1])], edge, 2.5f);
     if (panels_.view.showGradients)
-      drawGradientArrows(p, q, dl);
+      drawGradientArrows(p, q, pane, dl);
     for (std::size_t i = 0; i < 4; ++i) {
       dl->AddCircleFilled(q[i], 4.5f, outline);
       dl->AddCircleFilled(q[i], 3.0f, edge);
@@ -371,7 +384,7 @@ private:
     dl->PopClipRect();
   }
 
-  void drawGradientArrows(const std::array<glm::dvec3, 4>& p, const std::array<ImVec2, 4>& q,
+  void drawGradientArrows(const std::array<glm::dvec3, 4>& p, const std::array<ImVec2, 4>& q, int pane,
                           ImDrawList* dl) {
     const TetEnergyGradient g = tetEnergyGradient(p[0], p[1], p[2], p[3]);
     const double scale = gradientArrowScale<glm::dvec3>(p, g.grad);
@@ -379,7 +392,7 @@ private:
       return;
     for (std::size_t i = 0; i < 4; ++i) {
       bool inFront = false;
-      const ImVec2 tip = toScreen(p[i] + g.grad[i] * scale, inFront);
+      const ImVec2 tip = toScreen(p[i] + g.grad[i] * scale, inFront, pane);
       if (inFront)
         drawArrow(dl, q[i], tip);
     }
@@ -393,9 +406,9 @@ private:
   Pane first_;
   std::optional<Pane> beside_; // the split view's second run
   render::View3 view_;
-  FlipMarks3 flipMarks_;
-  SnapshotPtr3 starOf_;           // the snapshot whose vertex step star_ holds
-  std::vector<std::size_t> star_; // tets around that step's vertex
+  std::array<FlipMarks3, 2> flipMarks_; // each pane's
+  SnapshotPtr3 starOf_;                 // the snapshot whose vertex step star_ holds
+  std::vector<std::size_t> star_;       // tets around that step's vertex
 };
 
 } // namespace

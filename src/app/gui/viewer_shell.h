@@ -19,8 +19,9 @@
 //   void uploadState()                         hands the renderer this frame's snapshot
 //   void writeMesh(const std::string& path)    the shown state as a mesh file, in
 //                                              the input's units (scaleExponent_)
-//   int elementCount() const                   elements in the shown state
-//   int& selected()                            the inspected element (-1: none)
+//   static int elementCount(const Snapshot&)   elements in a state
+//   int& selected()                            the inspected element (-1: none) of
+//                                              inspectedSnapshot()
 //   bool dragButton(int button)                buttons that drag the view
 //   void drag(int button, glm::dvec2 moved)    a drag step (window coordinates)
 //   void click(glm::dvec2 at)                  a click on the mesh (window coordinates)
@@ -74,7 +75,8 @@ protected:
     // A new scene (or a rebuilt one with fewer elements) may not have the
     // inspected index any more.
     int& selected = self().selected();
-    if (this->snapshot_ && selected >= self().elementCount())
+    const auto& inspected = inspectedSnapshot();
+    if (inspected && selected >= Derived::elementCount(*inspected))
       selected = -1;
     self().uploadState();
   }
@@ -99,7 +101,8 @@ protected:
     std::string s = Base::shownState() + self().viewState();
     const int selected = const_cast<Derived&>(self()).selected();
     if (selected >= 0)
-      s += std::string(", ") + element_ + " " + std::to_string(selected) + " inspected";
+      s += std::string(", ") + element_ + " " + std::to_string(selected) + " inspected" +
+           (inspectedPane_ == 1 ? " in the right half" : "");
     return s;
   }
 
@@ -153,10 +156,14 @@ protected:
   // The split view on (with the energy of the run beside) or off; the
   // panes' size changed, so the view is framed again.
   void applyOne(const ui::SetSplit& s) {
-    if (s.on)
+    if (s.on) {
       this->startSplit(s.energy);
-    else
+    } else {
       this->stopSplit();
+      if (inspectedPane_ == 1)
+        self().selected() = -1; // its run is gone
+      inspectedPane_ = 0;
+    }
     panels_.optimiser.split = s.on;
     panels_.optimiser.splitEnergy = s.energy;
     needFit_ = true;
@@ -181,6 +188,7 @@ protected:
     this->loadWorkers(std::move(scene.mesh));
     this->scaleExponent_ = scene.scaleExponent;
     self().selected() = -1;
+    inspectedPane_ = 0;
     self().loaded();
     needFit_ = true;
     panels_.scene.current = scene.description;
@@ -188,8 +196,13 @@ protected:
     this->announceLoaded(scene.description, scene.duplicates);
   }
 
+  // The pane whose run's element the inspector shows: the one it was
+  // picked in (1: the split view's right half).
+  const auto& inspectedSnapshot() const { return this->paneSnapshot(inspectedPane_); }
+
   PanelState panels_;
-  Commands commands_;          // of the frame drawn last
+  Commands commands_; // of the frame drawn last
+  int inspectedPane_ = 0;
   ui::PointerGesture gesture_; // the press on the mesh in progress, window coordinates
   bool needFit_ = true;        // frame the mesh at the next draw
 

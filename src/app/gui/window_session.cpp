@@ -233,6 +233,27 @@ glm::dvec2 WindowSession::foldIntoFirstPane(glm::dvec2 pixel) const {
   return pixel;
 }
 
+int WindowSession::paneAt(const glm::dvec2& at) const {
+  const double w = meshRect(1.0).width;
+  if (meshPanes() < 2 || w <= 0.0)
+    return 0;
+  const double x = (at.x - double(meshArea().min.x)) * contentScale();
+  return std::clamp(int(std::floor(x / w)), 0, meshPanes() - 1);
+}
+
+float WindowSession::paneOffset(int pane) const {
+  return float(double(pane) * meshRect(1.0).width / contentScale());
+}
+
+ui::PanelRect WindowSession::paneArea(int pane) const {
+  ui::PanelRect r = meshArea();
+  if (meshPanes() > 1) {
+    r.min.x += paneOffset(pane);
+    r.max.x = r.min.x + paneOffset(1);
+  }
+  return r;
+}
+
 bool WindowSession::cursorInMeshArea() const {
   const ImVec2 p = ImGui::GetIO().MousePos;
   const ui::PanelRect& area = meshArea();

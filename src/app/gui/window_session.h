@@ -106,6 +106,12 @@ protected:
   // moved from the pane it falls in to the same place in the first: the
   // camera is one for both panes.
   glm::dvec2 foldIntoFirstPane(glm::dvec2 pixel) const;
+  // The pane under a window position (0 but in the split view's right half).
+  int paneAt(const glm::dvec2& at) const;
+  // How far right of the first pane `pane` lies, and its rectangle, in
+  // window coordinates (where the overlays are drawn).
+  float paneOffset(int pane) const;
+  ui::PanelRect paneArea(int pane) const;
   bool cursorInMeshArea() const;
   // The wheel's turn since the last call.
   double takeScroll() { return std::exchange(scroll_, 0.0); }

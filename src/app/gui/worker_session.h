@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -80,6 +81,15 @@ protected:
       split_->worker.play();
   }
   void stopSplit() { split_.reset(); }
+
+public:
+  // The first run's energy, and the split view's second (none: no split view).
+  Energy energy() const { return worker_.options().energy; }
+  std::optional<Energy> splitEnergy() const {
+    return split_ ? std::optional<Energy>(split_->energy) : std::nullopt;
+  }
+
+protected:
   int meshPanes() const override { return split_ ? 2 : 1; }
   // The energy of the run drawn in `pane` (0: the first's).
   Energy paneEnergy(int pane) const {
@@ -298,6 +308,8 @@ template <class View> ViewEnd runSession(GLFWwindow* window, const ViewerOptions
   end.code = view.run();
   end.frames = view.framesDrawn();
   end.next = view.takeNextScene();
+  end.energy = energyName(view.energy());
+  end.split = view.splitEnergy() ? energyName(*view.splitEnergy()) : "";
   return end;
 }
 

@@ -3,13 +3,15 @@
 // of its iteration.
 #include "optim/scheme/run_history.h"
 #include "optim/worker/snapshot2.h"
+#include "ui/panels/panel_statistics.h"
 #include "ui/panels/snapshot_metrics2.h"
 
 #include <span>
 
 namespace vdt::ui {
 
-// Draws into the current window. `s` may be null (no scene yet).
-void drawStatisticsPanel2(const Snapshot2* s, const SnapshotMetrics2& m, std::span<const HistoryRow> history);
+// The statistics rows of a snapshot (panel_statistics.h).
+StatisticsRows statisticsRows2(const Snapshot2& s, const SnapshotMetrics2& m,
+                               std::span<const HistoryRow> history);
 
 } // namespace vdt::ui

@@ -18,6 +18,7 @@
 #include "ui/panels/panel_export.h"
 #include "ui/panels/panel_optimiser.h"
 #include "ui/panels/panel_scene.h"
+#include "ui/panels/panel_statistics.h"
 #include "ui/panels/ui_commands.h"
 #include "ui/widgets/key_taps.h"
 #include "ui/widgets/panel_common.h"
@@ -57,6 +58,7 @@ template <int Dim> struct SplitInputs {
   std::span<const HistoryRow> history;
   Energy first = Energy::Hyperbolic; // the left half's
   Energy energy = Energy::Odt;       // this run's, the right half's
+  std::size_t shownElements = 0;     // as PanelInputs' (3D), of this run's view
 };
 
 template <int Dim> struct PanelInputs {
@@ -76,6 +78,9 @@ template <int Dim> struct PanelInputs {
   KeyTaps* taps = nullptr;
   // The split view's second run (null: no split view).
   const SplitInputs<Dim>* split = nullptr;
+  // The run whose element the inspector shows: 0 the first, 1 the split
+  // view's second (the element was picked in its half).
+  int inspectedPane = 0;
 };
 
 template <int Dim> struct PanelState {
@@ -134,7 +139,9 @@ template <int Dim> struct PanelParts {
   static void drawRunStatus(const WorkerStatus& status);
   // The scene panel and the view controls, with their headers.
   static void drawSceneAndView(PanelState<Dim>& state, UiCommands<Dim>& out);
-  static void drawStatistics(const PanelInputs<Dim>& in, const PanelState<Dim>& state);
+  // The statistics rows of the first run's snapshot, or (beside) of the
+  // split view's second run's; the snapshot is there.
+  static StatisticsRows statisticsRows(const PanelInputs<Dim>& in, const PanelState<Dim>& state, bool beside);
   // The inspector of the snapshot's selected element; true when one was shown.
   static bool drawInspector(const typename Types::Snapshot* s, typename Types::View& view,
                             ItemRect* fieldRect);

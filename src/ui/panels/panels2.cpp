@@ -83,8 +83,12 @@ template <> void PanelParts<2>::drawSceneAndView(PanelState<2>& state, UiCommand
   drawViewPanel2(state.view, state.viewRects, labelW, out);
 }
 
-template <> void PanelParts<2>::drawStatistics(const PanelInputs<2>& in, const PanelState<2>& state) {
-  drawStatisticsPanel2(in.snapshot.get(), state.plots.run.current(), in.history);
+template <>
+StatisticsRows PanelParts<2>::statisticsRows(const PanelInputs<2>& in, const PanelState<2>& state,
+                                             bool beside) {
+  if (beside)
+    return statisticsRows2(*in.split->snapshot, state.plots.besideRun.current(), in.split->history);
+  return statisticsRows2(*in.snapshot, state.plots.run.current(), in.history);
 }
 
 template <> bool PanelParts<2>::drawInspector(const Snapshot2* s, ViewSettings2& view, ItemRect* fieldRect) {

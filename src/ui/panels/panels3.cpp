@@ -145,8 +145,11 @@ template <> void PanelParts<3>::drawSceneAndView(PanelState<3>& state, UiCommand
     drawViewPanel3(state.view, state.viewRects, out);
 }
 
-template <> void PanelParts<3>::drawStatistics(const PanelInputs<3>& in, const PanelState<3>&) {
-  drawStatisticsPanel3(in.snapshot.get(), in.status.hasScene, in.shownElements, in.history);
+template <>
+StatisticsRows PanelParts<3>::statisticsRows(const PanelInputs<3>& in, const PanelState<3>&, bool beside) {
+  if (beside)
+    return statisticsRows3(*in.split->snapshot, in.split->shownElements, in.split->history);
+  return statisticsRows3(*in.snapshot, in.shownElements, in.history);
 }
 
 template <> bool PanelParts<3>::drawInspector(const Snapshot3* s, ViewSettings3& view, ItemRect* fieldRect) {

@@ -7,6 +7,7 @@
 #include "ui/widgets/panel_common.h"
 
 #include <string>
+#include <vector>
 
 namespace vdt::ui {
 
@@ -72,6 +73,35 @@ void handleShortcuts(const PanelInputs<Dim>& in, PanelState<Dim>& state, UiComma
   }
 }
 
+// "ODT run (right half)": whose figures follow, in the split view.
+inline void splitRunHeading(Energy energy, const char* half) {
+  ImGui::TextDisabled("%s run (%s half)", energyName(energy), half);
+}
+
+// What there is instead of a run's statistics while it has no snapshot.
+inline const char* statisticsAbsent(const WorkerStatus& status) {
+  return status.hasScene ? "building the scene..." : "no scene loaded";
+}
+
+// The statistics: the run's, or in the split view both runs' side by side,
+// each column under its energy's name.
+template <int Dim> void drawStatistics(const PanelInputs<Dim>& in, const PanelState<Dim>& state) {
+  using Parts = PanelParts<Dim>;
+  StatisticsRows first, second;
+  if (in.snapshot)
+    first = Parts::statisticsRows(in, state, false);
+  if (in.split && in.split->snapshot)
+    second = Parts::statisticsRows(in, state, true);
+  std::vector<StatisticsColumn> columns{
+      {nullptr, in.snapshot ? &first : nullptr, statisticsAbsent(in.status)}};
+  if (in.split) {
+    columns[0].heading = energyName(in.split->first);
+    columns.push_back({energyName(in.split->energy), in.split->snapshot ? &second : nullptr,
+                       statisticsAbsent(in.split->status)});
+  }
+  drawStatisticsTable("##stats", columns);
+}
+
 template <int Dim> void drawPanels(const PanelInputs<Dim>& in, PanelState<Dim>& state, UiCommands<Dim>& out) {
   using Parts = PanelParts<Dim>;
   Parts::beginFrame(in, state);
@@ -107,10 +137,17 @@ template <int Dim> void drawPanels(const PanelInputs<Dim>& in, PanelState<Dim>& 
 
   placeWindow(state.layout.details, relayout);
   if (ImGui::Begin("Mesh", nullptr, flags)) {
+    // In the split view each run has its statistics, under its energy's
+    // name; the inspector shows the element picked, in either half.
     if (ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen))
-      Parts::drawStatistics(in, state);
-    if (ImGui::CollapsingHeader("Inspector", ImGuiTreeNodeFlags_DefaultOpen))
-      Parts::drawInspector(in.snapshot.get(), state.view, &state.inspectorFieldRect);
+      drawStatistics(in, state);
+    if (ImGui::CollapsingHeader("Inspector", ImGuiTreeNodeFlags_DefaultOpen)) {
+      const bool beside = in.split && in.inspectedPane == 1;
+      if (in.split)
+        splitRunHeading(beside ? in.split->energy : in.split->first, beside ? "right" : "left");
+      Parts::drawInspector(beside ? in.split->snapshot.get() : in.snapshot.get(), state.view,
+                           &state.inspectorFieldRect);
+    }
   }
   ImGui::End();
 

@@ -20,7 +20,7 @@ constexpr std::array<std::pair<std::string_view, const char*>, 30> kTips{{
     {"min dihedral", "The smallest angle between two faces of a tet, over all tets: near 0 deg is a sliver."},
     {"max dihedral",
      "The largest angle between two faces of a tet, over all tets: near 180 deg a tet is flat."},
-    {"angles in [50, 70] deg", "The share of interior angles within 10 deg of the equilateral 60 deg."},
+    {"angles 50-70 deg", "The share of interior angles within 10 deg of the equilateral 60 deg."},
     {"min angle < 30 deg", "The share of triangles whose smallest angle is below 30 deg."},
     {"rho in [0.9, 1.1]",
      "The cross ratio rho of an interior edge is |ac| |bd| / (|ad| |bc|) over its two "
