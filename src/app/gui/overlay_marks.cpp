@@ -1,5 +1,7 @@
 #include "app/gui/overlay_marks.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace vdt {
@@ -21,6 +23,28 @@ void drawArrow(ImDrawList* dl, ImVec2 from, ImVec2 to, ImU32 colour) {
 void drawLabel(ImDrawList* dl, ImVec2 at, const std::string& text) {
   dl->AddText(ImVec2(at.x + 1.0f, at.y + 1.0f), IM_COL32(0, 0, 0, 255), text.c_str());
   dl->AddText(at, IM_COL32(255, 255, 255, 255), text.c_str());
+}
+
+void drawGainLabels(ImDrawList* dl, std::vector<GainLabel> labels, std::size_t most) {
+  std::stable_sort(labels.begin(), labels.end(), [](const GainLabel& x, const GainLabel& y) {
+    return std::abs(x.gain) > std::abs(y.gain);
+  });
+  std::vector<ImVec4> taken; // min x, min y, max x, max y
+  for (const GainLabel& l : labels) {
+    if (taken.size() >= most)
+      break;
+    char text[32];
+    std::snprintf(text, sizeof text, "%+.2e", double(l.gain));
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    const ImVec2 at(l.at.x + 3.0f, l.at.y - size.y - 2.0f);
+    const ImVec4 box(at.x, at.y, at.x + size.x, at.y + size.y);
+    if (std::any_of(taken.begin(), taken.end(), [&](const ImVec4& o) {
+          return box.x < o.z && o.x < box.z && box.y < o.w && o.y < box.w;
+        }))
+      continue;
+    taken.push_back(box);
+    drawLabel(dl, at, text);
+  }
 }
 
 void drawVertexMove(ImDrawList* dl, ImVec2 from, ImVec2 to, const std::string& label) {

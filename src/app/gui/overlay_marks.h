@@ -52,6 +52,17 @@ private:
 void drawArrow(ImDrawList* dl, ImVec2 from, ImVec2 to, ImU32 colour = kMarkColour);
 // White text on a dark shadow: readable on every colour of the colour map.
 void drawLabel(ImDrawList* dl, ImVec2 at, const std::string& text);
+// A flip's energy gain and where its edge's middle is on screen.
+struct GainLabel {
+  ImVec2 at;
+  float gain;
+};
+// Labels the largest gains (either sign) first, ties in the order given,
+// at most `most`, each above and right of its point: they say where the
+// repair mattered most. A label that would cover one already drawn is left
+// out, since two gains on top of each other read as neither.
+void drawGainLabels(ImDrawList* dl, std::vector<GainLabel> labels, std::size_t most);
+
 // A vertex step: where the vertex was (ring), where it went (dot), the move
 // between them and a label beside the dot.
 void drawVertexMove(ImDrawList* dl, ImVec2 from, ImVec2 to, const std::string& label);

@@ -272,8 +272,8 @@ private:
   }
 
   // The flips of the states shown lately in pane `pane` (each run of the
-  // split view its own): those of the state on show labelled with the
-  // energy each gained (when few enough to read), and, while playing, those
+  // split view its own): those of the state on show, the largest gains
+  // labelled (overlay_marks.h), and, while playing, those
   // of the three states before it fading out, so a run shows where the
   // repair has been working.
   struct ShownFlip {
@@ -307,14 +307,11 @@ private:
       for (const ShownFlip& f : flips.marks.recent()[age])
         dl->AddLine(toScreen(f.a, pane), toScreen(f.b, pane), fadedFlipColour(age), 2.0f);
     }
-    if (flips.marks.current().size() <= kFlipLabels)
-      for (const ShownFlip& f : flips.marks.current()) {
-        if (std::isnan(f.gain))
-          continue;
-        char text[32];
-        std::snprintf(text, sizeof text, "%+.2e", double(f.gain));
-        drawLabel(dl, toScreen(0.5 * (f.a + f.b), pane), text);
-      }
+    std::vector<GainLabel> labels;
+    for (const ShownFlip& f : flips.marks.current())
+      if (!std::isnan(f.gain))
+        labels.push_back({toScreen(0.5 * (f.a + f.b), pane), f.gain});
+    drawGainLabels(dl, std::move(labels), kFlipLabels);
     dl->PopClipRect();
   }
   static constexpr std::size_t kFlipLabels = 24; // more would cover the mesh
