@@ -6,6 +6,7 @@
 #include "optim/scheme/scheme.h"
 #include "optim/worker/optimization_worker.h"
 
+#include <memory>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -31,9 +32,9 @@ template <class Worker> struct SplitRun {
   using Mesh = typename Worker::Mesh;
 
   // Starts on `scene` with the first run's `options` but its own energy.
-  SplitRun(Energy energy_, const Options& options, const Mesh& scene) : energy(energy_) {
+  SplitRun(Energy energy_, const Options& options, std::shared_ptr<const Mesh> scene) : energy(energy_) {
     setOptions(options);
-    worker.load(scene);
+    worker.load(std::move(scene));
   }
 
   // The first run's options, with this run's energy.

@@ -73,7 +73,7 @@ protected:
     split_.reset(); // the old one's thread joins first
     if (!scene_)
       return;
-    split_ = std::make_unique<SplitRun<Worker>>(energy, worker_.options(), *scene_);
+    split_ = std::make_unique<SplitRun<Worker>>(energy, worker_.options(), scene_);
     const WorkerStatus s = worker_.status();
     if (s.iteration > 0)
       split_->worker.step(s.iteration);
@@ -110,13 +110,15 @@ protected:
     return &in;
   }
 
-  // A new scene for the first worker and the second (its copy kept for a
-  // split view turned on later).
+  // A new scene for the first worker and the second: one copy for both,
+  // kept for a split view turned on later. The old scene goes first: two
+  // large scenes need not be in memory together.
   void loadWorkers(typename Worker::Mesh&& mesh) {
-    scene_ = std::make_unique<const typename Worker::Mesh>(mesh);
+    scene_.reset();
+    scene_ = std::make_shared<const typename Worker::Mesh>(std::move(mesh));
     if (split_)
-      split_->worker.load(*scene_);
-    worker_.load(std::move(mesh));
+      split_->worker.load(scene_);
+    worker_.load(scene_);
   }
   void setWorkerOptions(const typename Worker::Options& options) {
     worker_.setOptions(options);
@@ -288,9 +290,11 @@ protected:
   void stopPacing() { perFrame_ = 0; }
 
   Worker worker_;
-  std::unique_ptr<SplitRun<Worker>> split_;            // the split view's second run, if on
-  std::unique_ptr<const typename Worker::Mesh> scene_; // the scene loaded last, for a second run
-  int perFrame_ = 0;                                   // > 0: a paced run, this many iterations per frame
+  std::unique_ptr<SplitRun<Worker>> split_; // the split view's second run, if on
+  // The scene loaded last: both workers' iteration 0 (shared, not copied),
+  // and a split view turned on later starts from it.
+  std::shared_ptr<const typename Worker::Mesh> scene_;
+  int perFrame_ = 0; // > 0: a paced run, this many iterations per frame
   std::decay_t<decltype(std::declval<const Worker&>().latest())> snapshot_;
   std::decay_t<decltype(std::declval<const Worker&>().status())> status_;
   std::decay_t<decltype(std::declval<const Worker&>().history())> history_;

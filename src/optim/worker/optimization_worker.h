@@ -118,10 +118,13 @@ public:
   // flight is abandoned, but latest() shows the old scene until the new
   // one's optimiser and iteration-0 snapshot are built (phase Preparing):
   // work in proportion to the mesh, not a wait. OpenMesh has no real move (a "move" copies), so
-  // the unique_ptr overload is the one that never copies a 2D mesh.
+  // the pointer overloads are those that never copy a 2D mesh; the shared
+  // one keeps the caller's scene as this worker's iteration 0 (the split
+  // view's two workers and the window share one).
   void load(const Mesh& mesh);
   void load(Mesh&& mesh);
   void load(std::unique_ptr<Mesh> mesh);
+  void load(std::shared_ptr<const Mesh> mesh);
   // Takes effect from the next iteration. An optimiser fixes its options at
   // construction, so a change (of any field) rebuilds it from the current
   // mesh: iteration numbers go on, the L-BFGS memory starts empty. Invalid
@@ -158,7 +161,7 @@ private:
   // Commands the worker has yet to apply; any number of them fold into one:
   // the last scene, one restart for any number of resets, the last options.
   struct Pending {
-    std::unique_ptr<Mesh> scene;
+    std::shared_ptr<const Mesh> scene;
     bool reset = false;
     bool shown = false; // reset() already published the iteration-0 snapshot
     std::optional<Options> options;
@@ -171,7 +174,7 @@ private:
 
   void run();
   void apply(Pending pending, std::uint64_t generation);
-  void restart(std::unique_ptr<Mesh> scene, bool shown, std::uint64_t generation);
+  void restart(std::shared_ptr<const Mesh> scene, bool shown, std::uint64_t generation);
   void publishInitial(std::uint64_t generation);
   void iterateOnce(std::uint64_t generation);
   void stepVertexOnce(std::uint64_t generation);
@@ -242,7 +245,7 @@ private:
   std::atomic<bool> stop_{false};
 
   // The worker thread's own state.
-  std::unique_ptr<Mesh> initialMesh_;
+  std::shared_ptr<const Mesh> initialMesh_; // never changed: shared, read by the optimisers built from it
   std::shared_ptr<const Snapshot> initialSnapshot_;
   HistoryRow initialRow_;
   std::unique_ptr<Optimizer> optimizer_;

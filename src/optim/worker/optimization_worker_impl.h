@@ -135,10 +135,15 @@ template <class Optimizer, class Snapshot> void OptimizationWorker<Optimizer, Sn
 
 template <class Optimizer, class Snapshot>
 void OptimizationWorker<Optimizer, Snapshot>::load(std::unique_ptr<Mesh> mesh) {
+  load(std::shared_ptr<const Mesh>(std::move(mesh)));
+}
+
+template <class Optimizer, class Snapshot>
+void OptimizationWorker<Optimizer, Snapshot>::load(std::shared_ptr<const Mesh> mesh) {
   if (!mesh)
     throw InputError("no mesh to load");
   Optimizer::checkMesh(*mesh);
-  std::unique_ptr<Mesh> old; // a scene the worker has not taken yet is freed outside the lock
+  std::shared_ptr<const Mesh> old; // a scene the worker has not taken yet is freed outside the lock
   std::shared_ptr<Snapshot> oldSpare;
   {
     std::lock_guard lock(mutex_);
@@ -325,7 +330,7 @@ void OptimizationWorker<Optimizer, Snapshot>::apply(Pending pending, std::uint64
 }
 
 template <class Optimizer, class Snapshot>
-void OptimizationWorker<Optimizer, Snapshot>::restart(std::unique_ptr<Mesh> scene, bool shown,
+void OptimizationWorker<Optimizer, Snapshot>::restart(std::shared_ptr<const Mesh> scene, bool shown,
                                                       std::uint64_t generation) {
   const bool newScene = scene != nullptr;
   if (newScene) {
