@@ -169,6 +169,7 @@ TEST(Worker2, VertexStepsShowEachMoveAndAddUpToAnIteration) {
     const SnapshotPtr2 s = worker.latest();
     ASSERT_TRUE(s);
     EXPECT_NE(s->vertexStep.vertex, VertexStep2::kNone);
+    EXPECT_FALSE(s->vertexStep.dragged);
     // The energy shown is the mesh's after this step (it was the sweep's
     // start until the sweep ended).
     EXPECT_EQ(s->energy, s->vertexStep.energy);
@@ -472,6 +473,7 @@ TEST(Worker2, ADraggedVertexMovesFlipsAndUpdatesTheEnergy) {
   ASSERT_TRUE(waitUntil([&] { return worker.status().idle && worker.latest()->vertexStep.vertex == v; }));
   SnapshotPtr2 s = worker.latest();
   EXPECT_TRUE(s->vertexStep.moved);
+  EXPECT_TRUE(s->vertexStep.dragged) << "the window labels it as a drag, not a scheme's step";
   EXPECT_EQ(s->positions[v], from + glm::dvec2(0.004, -0.003));
   EXPECT_NE(s->energy, e0);
   EXPECT_EQ(s->energy, s->vertexStep.energy);

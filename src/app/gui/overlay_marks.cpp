@@ -54,8 +54,13 @@ void drawVertexMove(ImDrawList* dl, ImVec2 from, ImVec2 to, const std::string& l
   drawLabel(dl, ImVec2(to.x + 9.0f, to.y - 9.0f), label);
 }
 
-std::string vertexMoveLabel(unsigned vertex, std::size_t verticesDone, bool moved) {
+std::string vertexMoveLabel(unsigned vertex, std::size_t verticesDone, bool moved, bool dragged,
+                            double energyChange) {
   char label[96];
+  if (dragged) {
+    std::snprintf(label, sizeof label, "vertex %u dragged, dE %+.2e", vertex, energyChange);
+    return label;
+  }
   std::snprintf(label, sizeof label, "vertex %u (%zu done)%s", vertex, verticesDone,
                 moved ? "" : ", not moved");
   return label;

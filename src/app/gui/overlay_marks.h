@@ -66,7 +66,10 @@ void drawGainLabels(ImDrawList* dl, std::vector<GainLabel> labels, std::size_t m
 // A vertex step: where the vertex was (ring), where it went (dot), the move
 // between them and a label beside the dot.
 void drawVertexMove(ImDrawList* dl, ImVec2 from, ImVec2 to, const std::string& label);
-std::string vertexMoveLabel(unsigned vertex, std::size_t verticesDone, bool moved);
+// "vertex 12 (3 done)" for a thesis step, "vertex 12 dragged, dE -8.4e-01"
+// for one moved by hand (energyChange: since the drag began).
+std::string vertexMoveLabel(unsigned vertex, std::size_t verticesDone, bool moved, bool dragged = false,
+                            double energyChange = 0.0);
 
 // The factor that draws the energy gradients at a simplex's corners so that
 // the longest arrow is 40% of its longest edge; 0 when every gradient is zero.

@@ -181,6 +181,7 @@ private:
         dragged_ = static_cast<int>(v);
       }
     lastDrag_ = p;
+    dragStartEnergy_ = s.energy;
     return dragged_ >= 0;
   }
   void drag(int, const glm::dvec2& moved) { view_.panPixels(moved * contentScale()); }
@@ -323,7 +324,8 @@ private:
       return;
     const VertexStep2& step = snapshot_->vertexStep;
     drawVertexMove(ImGui::GetBackgroundDrawList(), toScreen(step.from), toScreen(step.to),
-                   vertexMoveLabel(step.vertex, snapshot_->verticesDone, step.moved));
+                   vertexMoveLabel(step.vertex, snapshot_->verticesDone, step.moved, step.dragged,
+                                   snapshot_->energy - dragStartEnergy_));
   }
 
   using ViewerShell::applyOne;

@@ -234,6 +234,7 @@ private:
     if (dragged_ < 0)
       return false;
     dragFrom_ = lastDrag_ = m.points[static_cast<std::size_t>(dragged_)];
+    dragStartEnergy_ = snapshot_->energy;
     dragPress_ = at;
     return true;
   }
@@ -339,7 +340,9 @@ private:
     bool frontFrom = false, frontTo = false;
     const ImVec2 from = toScreen(step.from, frontFrom), to = toScreen(step.to, frontTo);
     if (frontFrom && frontTo)
-      drawVertexMove(dl, from, to, vertexMoveLabel(step.vertex, snapshot_->verticesDone, step.moved));
+      drawVertexMove(dl, from, to,
+                     vertexMoveLabel(step.vertex, snapshot_->verticesDone, step.moved, step.dragged,
+                                     snapshot_->energy - dragStartEnergy_));
     dl->PopClipRect();
   }
 

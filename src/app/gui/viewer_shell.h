@@ -203,8 +203,9 @@ protected:
   PanelState panels_;
   Commands commands_; // of the frame drawn last
   int inspectedPane_ = 0;
-  ui::PointerGesture gesture_; // the press on the mesh in progress, window coordinates
-  bool needFit_ = true;        // frame the mesh at the next draw
+  double dragStartEnergy_ = 0.0; // the energy when the vertex drag shown began (its label's dE)
+  ui::PointerGesture gesture_;   // the press on the mesh in progress, window coordinates
+  bool needFit_ = true;          // frame the mesh at the next draw
 
 private:
   const int dimension_;

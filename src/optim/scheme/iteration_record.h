@@ -62,6 +62,7 @@ template <class Vec, class Record> struct VertexStep {
   // The mesh's energy after this step (move and flips) and the change it
   // made: a step shows its effect at once, not only at the sweep's end.
   double energy = 0.0, energyChange = 0.0;
+  bool dragged = false;       // moved by hand (a drag in the window), not by the scheme
   bool iterationDone = false; // this vertex was the last of an iteration
   Record iteration;           // that iteration's record, when iterationDone
 };

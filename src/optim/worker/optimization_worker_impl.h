@@ -501,7 +501,8 @@ void OptimizationWorker<Optimizer, Snapshot>::dragVertexOnce(std::uint32_t v, co
   if (viewed_)
     branch(generation);
   pristine_ = false;
-  const Step step = optimizer_->dragVertex(v, to);
+  Step step = optimizer_->dragVertex(v, to);
+  step.dragged = true;
   if (!step.moved || superseded(generation))
     return;
   recordFrame(step.repair, &step, true);

@@ -52,7 +52,10 @@ void addVertexStepRows(StatisticsRows& rows, const Step& v, std::size_t done, co
                        const char* element) {
   if (v.vertex == Step::kNone)
     return;
-  addRow(rows, "vertex step", "vertex %u (%zu done)", v.vertex, done);
+  if (v.dragged)
+    addRow(rows, "vertex step", "vertex %u, dragged", v.vertex);
+  else
+    addRow(rows, "vertex step", "vertex %u (%zu done)", v.vertex, done);
   if (v.moved)
     addRow(rows, "  move", "%s", moved);
   else
