@@ -5,7 +5,10 @@
 // mesh is (constrained) Delaunay after the run, or its illegal faces are
 // counted. --retriangulate gives back the convex hull of the points.
 #include "cli_test_util.h"
+#include "core/io/mesh_io2.h"
 
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -106,6 +109,20 @@ TEST_F(Domains, BoundarySlideKeepsAFlatSidedDomainExactlyAndACurvedOneClosely) {
   ASSERT_TRUE(s.contains("boundary")) << s.dump();
   EXPECT_GT(s["boundary"]["sliding_vertices"].get<int>(), 40);
   EXPECT_LE(s["boundary"]["area_relative_change"].get<double>(), 2e-4);
+  // The holes' vertices stay on their circles (the Gmsh input's are on them
+  // exactly): lifted onto the curve after each move, not left on its
+  // tangent (which put them 1.3e-3 off).
+  const vdt::Mesh2 after = vdt::readMesh2(path("slide/after.off"));
+  std::size_t onHoles = 0;
+  for (auto v : after.vertices()) {
+    const glm::dvec2 p(after.point(v)[0], after.point(v)[1]);
+    for (const auto& [centre, radius] : {std::pair{glm::dvec2(0.9, 1.0), 0.4}, {glm::dvec2(2.1, 1.0), 0.3}})
+      if (const double off = std::abs(glm::length(p - centre) - radius); off < 0.02) {
+        ++onHoles;
+        EXPECT_LT(off, 1e-4) << "vertex " << v.idx() << " at (" << p.x << ", " << p.y << ")";
+      }
+  }
+  EXPECT_GT(onHoles, 30u);
   EXPECT_EQ(s["after"]["inverted"], 0);
   EXPECT_GE(s["after"]["angle_min_deg"].get<double>(), s["before"]["angle_min_deg"].get<double>());
   const RunResult thesis =

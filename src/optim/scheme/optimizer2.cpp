@@ -167,8 +167,13 @@ struct Optimizer2::FastHooks {
   }
   void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
   void heldAtStart(std::vector<char>& held) { held.clear(); } // (the floor holds in the line search alone)
-  void constrain(std::vector<glm::dvec2>&, const std::vector<glm::dvec2>&) {
-  } // (2D slides on straight sides only)
+  // A vertex sliding on a curved part moved along its tangent: back onto
+  // the curve (boundary_curve2.h) before the trial is tested.
+  void constrain(std::vector<glm::dvec2>& q, const std::vector<glm::dvec2>& p) {
+    for (std::uint32_t v : o.curved_)
+      if (q[v] != p[v])
+        q[v] = o.curve_.lift(v, q[v]);
+  }
   std::vector<glm::dvec2>& positions() { return o.soup_.pos; }
   // Lawson flips in 2D never lower the smallest angle: the floor needs no
   // second look here, and no vertex goes back to `before`.
