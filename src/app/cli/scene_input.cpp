@@ -82,20 +82,21 @@ std::string describe(const SceneSpec& spec) {
 // Runs the Delaunay construction build() into `out` (a SceneMesh2 or
 // SceneMesh3 with its description set), naming the scene in its errors,
 // and warns on stderr about merged duplicates.
+// build(out.mesh) builds the mesh where it is (a 2D mesh has no real move)
+// and returns its construction's stats.
 template <class Scene, class Build> void triangulateInto(Scene& out, Build&& build) {
-  auto dt = [&] {
+  const auto stats = [&] {
     try {
-      return build();
+      return build(out.mesh);
     } catch (const InputError& e) {
       throw InputError(out.description + ": " + e.what());
     }
   }();
-  if (dt.stats.duplicates > 0)
-    std::cerr << "warning: " << out.description << ": merged " << dt.stats.duplicates << " duplicate point"
-              << (dt.stats.duplicates == 1 ? "" : "s") << "\n";
-  out.mesh = std::move(dt.mesh);
-  out.inputPoints = dt.stats.inputPoints;
-  out.duplicates = dt.stats.duplicates;
+  if (stats.duplicates > 0)
+    std::cerr << "warning: " << out.description << ": merged " << stats.duplicates << " duplicate point"
+              << (stats.duplicates == 1 ? "" : "s") << "\n";
+  out.inputPoints = stats.inputPoints;
+  out.duplicates = stats.duplicates;
 }
 
 template <class Vec> int normaliseSpan(std::span<Vec> points, const std::string& what) {
@@ -205,7 +206,7 @@ SceneMesh2 loadScene2(const SceneOptions& opts) {
     out.description = describe(spec);
   }
   out.scaleExponent = normaliseScale(std::span(pts), out.description);
-  triangulateInto(out, [&] { return delaunay2(pts); });
+  triangulateInto(out, [&](Mesh2& mesh) { return delaunay2Into(pts, mesh); });
   return out;
 }
 
@@ -252,11 +253,12 @@ SceneMesh3 loadScene3(const SceneOptions& opts) {
   out.scaleExponent = normaliseScale(std::span(pts), out.description);
   const Delaunay3Method method =
       opts.delaunay == "quickhull" ? Delaunay3Method::QuickHull : Delaunay3Method::Incremental;
-  triangulateInto(out, [&] {
+  triangulateInto(out, [&](TetComplex& mesh) {
     const auto start = std::chrono::steady_clock::now();
     Delaunay3Result dt = delaunay3(pts, method);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return dt;
+    mesh = std::move(dt.mesh);
+    return dt.stats;
   });
   return out;
 }

@@ -73,11 +73,8 @@ Cdt2Result constrainedDelaunay2(const Pslg& pslg) {
   stats.inputPoints = pslg.points.size();
   stats.inputSegments = pslg.segments.size();
 
-  Delaunay2Result dt = delaunay2(pslg.points);
-  stats.duplicatePoints = dt.stats.duplicates;
-  result.vertexOfInput = std::move(dt.vertexOfInput);
-  result.mesh = std::move(dt.mesh);
-  Mesh2& mesh = result.mesh;
+  Mesh2& mesh = result.mesh; // built in place (delaunay2Into says why)
+  stats.duplicatePoints = delaunay2Into(pslg.points, mesh, &result.vertexOfInput).duplicates;
 
   const std::vector<cdt2::VertexSegment> segments =
       vertexSegments(pslg, result.vertexOfInput, stats.duplicateSegments);

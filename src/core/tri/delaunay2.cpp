@@ -17,7 +17,13 @@ using predicates::orient2d;
 
 Delaunay2Result delaunay2(std::span<const glm::dvec2> input, std::uint64_t seed) {
   Delaunay2Result result;
-  Delaunay2Stats& stats = result.stats;
+  result.stats = delaunay2Into(input, result.mesh, &result.vertexOfInput, seed);
+  return result;
+}
+
+Delaunay2Stats delaunay2Into(std::span<const glm::dvec2> input, Mesh2& mesh,
+                             std::vector<std::uint32_t>* vertexOfInput, std::uint64_t seed) {
+  Delaunay2Stats stats;
   stats.inputPoints = input.size();
   for (std::size_t i = 0; i < input.size(); ++i)
     if (!std::isfinite(input[i].x) || !std::isfinite(input[i].y))
@@ -64,12 +70,15 @@ Delaunay2Result delaunay2(std::span<const glm::dvec2> input, std::uint64_t seed)
                          : numbering.vertexOfRank[v];
   tri.ghost = static_cast<Triangulation2::Id>(numbering.merged.points.size());
   stats.duplicates = numbering.merged.duplicates;
-  result.vertexOfInput = std::move(numbering.merged.indexOf);
+  if (vertexOfInput)
+    *vertexOfInput = std::move(numbering.merged.indexOf);
   const auto built = std::chrono::steady_clock::now();
-  result.mesh = meshFromTriangulation(tri, numbering.merged.points);
+  if (mesh.n_vertices() > 0)
+    mesh.clean();
+  meshFromTriangulation(tri, numbering.merged.points, mesh);
   stats.secondsBuild = std::chrono::duration<double>(built - start).count();
   stats.secondsFill = std::chrono::duration<double>(std::chrono::steady_clock::now() - built).count();
-  return result;
+  return stats;
 }
 
 } // namespace vdt

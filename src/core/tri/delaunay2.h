@@ -41,5 +41,12 @@ struct Delaunay2Result {
 // point exactly on an edge splits the edge, so no zero-area triangle appears.
 // Throws InputError for fewer than 3 distinct points or all points collinear.
 Delaunay2Result delaunay2(std::span<const glm::dvec2> points, std::uint64_t seed = 0x5eed);
+// The same into `mesh` (emptied first), built where it is: OpenMesh 9's
+// meshes have no move, so a result's mesh moved into place is a copy (at
+// 10^6 points a tenth of the construction). vertexOfInput, when given,
+// receives Delaunay2Result's.
+Delaunay2Stats delaunay2Into(std::span<const glm::dvec2> points, Mesh2& mesh,
+                             std::vector<std::uint32_t>* vertexOfInput = nullptr,
+                             std::uint64_t seed = 0x5eed);
 
 } // namespace vdt

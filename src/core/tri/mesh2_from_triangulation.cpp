@@ -5,7 +5,7 @@
 
 namespace vdt {
 
-Mesh2 meshFromTriangulation(const Triangulation2& tri, std::span<const glm::dvec2> points) {
+void meshFromTriangulation(const Triangulation2& tri, std::span<const glm::dvec2> points, Mesh2& mesh) {
   using Id = Triangulation2::Id;
   constexpr Id kNone = 0xffffffffu;
   const auto& triangles = tri.triangles;
@@ -21,7 +21,6 @@ Mesh2 meshFromTriangulation(const Triangulation2& tri, std::span<const glm::dvec
   }
   const std::size_t edges = (3 * std::size_t{faces} + hullEdges) / 2;
 
-  Mesh2 mesh;
   mesh.resize(points.size(), edges, faces);
   for (std::size_t v = 0; v < points.size(); ++v)
     mesh.set_point(Mesh2::VertexHandle(static_cast<int>(v)), {points[v].x, points[v].y, 0.0});
@@ -82,7 +81,6 @@ Mesh2 meshFromTriangulation(const Triangulation2& tri, std::span<const glm::dvec
     mesh.set_next_halfedge_handle(h, HH(static_cast<int>(boundaryOut[w])));
     mesh.set_halfedge_handle(mesh.from_vertex_handle(h), h);
   }
-  return mesh;
 }
 
 } // namespace vdt

@@ -13,6 +13,9 @@
 
 namespace vdt {
 
-Mesh2 meshFromTriangulation(const Triangulation2& tri, std::span<const glm::dvec2> points);
+// Fills `mesh`, which must be empty, in place: OpenMesh 9's meshes have no
+// move (a "move" copies every array), so a mesh returned and assigned would
+// be built twice.
+void meshFromTriangulation(const Triangulation2& tri, std::span<const glm::dvec2> points, Mesh2& mesh);
 
 } // namespace vdt
