@@ -46,11 +46,14 @@ if [[ "$sanitizer" == thread ]]; then
   export VDT_TBB_THREADS=1 LP_NUM_THREADS=0
 fi
 # halt_on_error: the first race or undefined behaviour fails its test rather
-# than scrolling past.
-export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ${TSAN_OPTIONS:-}"
-export ASAN_OPTIONS="detect_leaks=1 ${ASAN_OPTIONS:-}"
+# than scrolling past. exitcode=86: a report (a leak included) ends the
+# process with 86, never a code that vdt itself exits with, so a report in a
+# vdt run by test_app cannot pass for its expected exit 1 or 2
+# (tests/app/cli_test_util.h fails any run of vdt that exits 86).
+export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 exitcode=86 ${TSAN_OPTIONS:-}"
+export ASAN_OPTIONS="detect_leaks=1 exitcode=86 ${ASAN_OPTIONS:-}"
 export LSAN_OPTIONS="suppressions=$PWD/../scripts/lsan_mesa.supp print_suppressions=0 ${LSAN_OPTIONS:-}"
-export UBSAN_OPTIONS="halt_on_error=1 print_stacktrace=1 ${UBSAN_OPTIONS:-}"
+export UBSAN_OPTIONS="halt_on_error=1 print_stacktrace=1 exitcode=86 ${UBSAN_OPTIONS:-}"
 # -E _NOT_BUILT: the placeholders gtest_discover_tests leaves for the test
 # executables this folder does not build.
 ctest -R "$filter" -E _NOT_BUILT --output-on-failure -j "$(nproc)"

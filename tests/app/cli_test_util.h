@@ -34,6 +34,11 @@ inline RunResult runCommand(const std::string& command) {
     r.out.append(buf.data(), n);
   const int status = pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  // 86 is the exit code scripts/sanitize.sh gives a sanitizer's report (a
+  // leak included); vdt never exits with it. A report in the child fails the
+  // test that ran it, whatever the test expects of the run's code or output.
+  if (r.code == 86)
+    ADD_FAILURE() << "exit 86, a sanitizer's report, from: " << command << "\n" << r.out;
   return r;
 }
 
