@@ -1,21 +1,33 @@
 #!/usr/bin/env bash
 # Tests under a sanitizer, each in its own build folder build-SANITIZER/
-# (after setup.sh's packages); scripts/test.sh (CI) runs both:
+# (after setup.sh's packages); .ci/run runs both:
 #  address,undefined  every test of test_core (predicates, meshes, Delaunay,
 #                     flips, validation, every file reader and writer),
 #                     test_optim (energies, schemes), test_worker (the
 #                     optimisation workers), test_ui (the panels) and
 #                     test_render (the renderers, through OSMesa; Mesa's own
 #                     lifetime allocations are the one LeakSanitizer
-#                     suppression, scripts/lsan_mesa.supp). Not test_app: it
-#                     drives the vdt binary in Xvfb windows, slow under ASan;
-#                     the readers it reaches through the CLI are test_core's
-#                     and the fuzzers' (scripts/fuzz.sh).
+#                     suppression, scripts/lsan_mesa.supp), and test_app's
+#                     command-line tests, which run the vdt of this folder,
+#                     built with the same sanitizers (test_app depends on
+#                     it): optimize, eval, render, figures, triangulate and
+#                     the readers and writers they reach. A report in that
+#                     vdt exits 86 and fails the test (cli_test_util.h).
+#                     Not test_app's window tests (vdt gui under Xvfb,
+#                     window_tests below): at exit Mesa's GLX driver is
+#                     unloaded before LeakSanitizer looks, so its lifetime
+#                     allocations come without a library name for the
+#                     suppression to match; and they add 1.5 min at -j2.
+#                     Without the leak check they pass (2026-12-25): run
+#                     them by hand with
+#                     ASAN_OPTIONS=detect_leaks=0 VDT_SANITIZE_EXCLUDE= \
+#                       scripts/sanitize.sh address,undefined 'Viewer|Window'
 #  thread             the threaded code: the tests of the optimisation
 #                     workers, the stepping through them, the background
 #                     geometry builder and the renderer that uses it.
 # Usage: scripts/sanitize.sh [thread|address,undefined] [ctest -R regex]
-# VDT_SANITIZE_TARGETS="test_x test_y" builds and runs other executables.
+# VDT_SANITIZE_TARGETS="test_x test_y" builds and runs other executables;
+# VDT_SANITIZE_EXCLUDE (a ctest -E regex) replaces the default exclusion.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sanitizer="${1:-thread}"
@@ -24,8 +36,11 @@ if [[ "$sanitizer" == thread ]]; then
   targets="${VDT_SANITIZE_TARGETS:-test_worker test_render test_optim}"
 else
   filter="${2:-.}"
-  targets="${VDT_SANITIZE_TARGETS:-test_core test_optim test_worker test_ui test_render}"
+  targets="${VDT_SANITIZE_TARGETS:-test_core test_optim test_worker test_ui test_render test_app}"
 fi
+# test_app's tests that open a window (the header says why they are left out).
+window_tests='^(Viewer3Cli|ViewerMouse|ViewerSplit)\.|^Cli2\.Viewer(Window|Screenshot)|^Reliability\.(SmallWindows|CtrlCInTheWindow)'
+exclude="${VDT_SANITIZE_EXCLUDE-$window_tests}"
 dir="build-${sanitizer//,/-}"
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
@@ -56,4 +71,4 @@ export LSAN_OPTIONS="suppressions=$PWD/../scripts/lsan_mesa.supp print_suppressi
 export UBSAN_OPTIONS="halt_on_error=1 print_stacktrace=1 exitcode=86 ${UBSAN_OPTIONS:-}"
 # -E _NOT_BUILT: the placeholders gtest_discover_tests leaves for the test
 # executables this folder does not build.
-ctest -R "$filter" -E _NOT_BUILT --output-on-failure -j "$(nproc)"
+ctest -R "$filter" -E "_NOT_BUILT${exclude:+|$exclude}" --output-on-failure -j "$(nproc)"
