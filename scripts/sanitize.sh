@@ -38,9 +38,12 @@ else
   filter="${2:-.}"
   targets="${VDT_SANITIZE_TARGETS:-test_core test_optim test_worker test_ui test_render test_app}"
 fi
-# test_app's tests that open a window (the header says why they are left out).
+# test_app's tests that open a window (the header says why they are left
+# out), and its 3D escape-and-restarts run: 100-120 s under ASan, the
+# longest test of the stage, whose code test_optim's sliver escape and
+# restart tests cover under ASan already.
 window_tests='^(Viewer3Cli|ViewerMouse|ViewerSplit)\.|^Cli2\.Viewer(Window|Screenshot)|^Reliability\.(SmallWindows|CtrlCInTheWindow)'
-exclude="${VDT_SANITIZE_EXCLUDE-$window_tests}"
+exclude="${VDT_SANITIZE_EXCLUDE-$window_tests|^CliRestartsEscape\.EscapeAndRestartsIn3D\$}"
 dir="build-${sanitizer//,/-}"
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
