@@ -11,6 +11,7 @@
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
@@ -282,6 +283,34 @@ TEST(LawsonRepair2, RestoreDelaunayAfterVerticesMove) {
   const Repair2Stats fr = lawsonRepairAll2(mesh);
   EXPECT_GT(fr.flips, 0u);
   expectValid(mesh);
+}
+
+// The half-edge mesh is filled in parallel blocks of faces (issue 14); it
+// must be the one a single thread makes, handle for handle, since the
+// handles fix the order every circulator and so every later sum follows.
+TEST(Delaunay2, TheHalfedgeMeshIsTheSameOnAnyNumberOfThreads) {
+  std::vector<glm::dvec2> pts;
+  for (const auto& p : makeScene({"disk", 20000, 3}))
+    pts.emplace_back(p.x, p.y);
+  const Mesh2 parallel = delaunay2(pts).mesh;
+  Mesh2 single;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    single = delaunay2(pts).mesh;
+  }
+  ASSERT_EQ(parallel.n_halfedges(), single.n_halfedges());
+  ASSERT_EQ(parallel.n_vertices(), single.n_vertices());
+  for (auto v : single.vertices())
+    ASSERT_EQ(parallel.halfedge_handle(v), single.halfedge_handle(v)) << "vertex " << v.idx();
+  for (auto f : single.faces())
+    ASSERT_EQ(parallel.halfedge_handle(f), single.halfedge_handle(f)) << "face " << f.idx();
+  for (auto h : single.halfedges()) {
+    ASSERT_EQ(parallel.next_halfedge_handle(h), single.next_halfedge_handle(h)) << "half-edge " << h.idx();
+    ASSERT_EQ(parallel.prev_halfedge_handle(h), single.prev_halfedge_handle(h)) << "half-edge " << h.idx();
+    ASSERT_EQ(parallel.to_vertex_handle(h), single.to_vertex_handle(h)) << "half-edge " << h.idx();
+    ASSERT_EQ(parallel.face_handle(h), single.face_handle(h)) << "half-edge " << h.idx();
+  }
+  EXPECT_TRUE(validate2(parallel).ok);
 }
 
 } // namespace
