@@ -37,6 +37,7 @@ if [ $quick -eq 1 ]; then
   run compare_optimisers /usr/bin/python3 bench/compare_optimisers.py --quick
 else
   run delaunay2 $b/bench_delaunay2 100000 1000000
+  run whole_process2 /usr/bin/python3 bench/whole_process2.py
   run delaunay3 $b/bench_delaunay3 100000 1000000
   run predicates $b/bench_predicates
   run energy $b/bench_energy

@@ -14,6 +14,7 @@
 #include "core/io/file_orientation.h"
 #include "core/io/mesh_io2_detail.h"
 #include "core/io/mesh_write.h"
+#include "core/io/parallel_text.h"
 #include "core/io/text_scan.h"
 #include "core/io/text_write.h"
 #include "core/tri/constraints2.h"
@@ -244,24 +245,40 @@ void writeMesh2(const std::string& path, const Mesh2& mesh, MshOptions msh) {
     out += "\nproperty list uchar int vertex_indices\nend_header\n";
     break;
   }
+  // The vertices and faces the file holds, in order (deleted ones skipped).
+  std::vector<Mesh2::VertexHandle> vertices;
+  vertices.reserve(static_cast<std::size_t>(nv));
   for (auto v : mesh.vertices()) {
-    const auto& p = mesh.point(v);
-    requireFiniteVertex(path, static_cast<std::size_t>(v.idx()), p);
+    requireFiniteVertex(path, static_cast<std::size_t>(v.idx()), mesh.point(v));
+    vertices.push_back(v);
+  }
+  std::vector<Mesh2::FaceHandle> faces;
+  faces.reserve(static_cast<std::size_t>(nf));
+  for (auto f : mesh.faces())
+    faces.push_back(f);
+  text::appendInParallel(out, vertices.size(), 60, [&](std::string& s, std::size_t i) {
+    const auto& p = mesh.point(vertices[i]);
     if (obj)
-      out += "v ";
+      s += "v ";
     for (std::size_t k = 0; k < 3; ++k) {
-      text::appendNumber(out, p[k]);
-      out += k < 2 ? ' ' : '\n';
+      text::appendNumber(s, p[k]);
+      s += k < 2 ? ' ' : '\n';
     }
-  }
-  for (auto f : mesh.faces()) {
-    out += obj ? "f" : "3";
-    for (auto v : mesh.fv_range(f)) {
-      out += ' ';
-      text::appendInteger(out, index[static_cast<std::size_t>(v.idx())] + (obj ? 1 : 0));
+  });
+  // A triangle's corners as fv_range gives them (from its half-edge's end,
+  // along next), without the circulator's bookkeeping: half of writing a
+  // large mesh went into it.
+  const bool renumbered = nv != static_cast<long>(mesh.n_vertices()); // else index[v] is v
+  text::appendInParallel(out, faces.size(), 24, [&](std::string& s, std::size_t i) {
+    s += obj ? "f" : "3";
+    Mesh2::HalfedgeHandle h = mesh.halfedge_handle(faces[i]);
+    for (int k = 0; k < 3; ++k, h = mesh.next_halfedge_handle(h)) {
+      const int v = mesh.to_vertex_handle(h).idx();
+      s += ' ';
+      text::appendInteger(s, (renumbered ? index[static_cast<std::size_t>(v)] : v) + (obj ? 1 : 0));
     }
-    out += '\n';
-  }
+    s += '\n';
+  });
   writeTextAtomically(path, out);
 }
 
