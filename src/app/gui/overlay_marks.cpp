@@ -58,7 +58,10 @@ std::string vertexMoveLabel(unsigned vertex, std::size_t verticesDone, bool move
                             double energyChange) {
   char label[96];
   if (dragged) {
-    std::snprintf(label, sizeof label, "vertex %u dragged, dE %+.2e", vertex, energyChange);
+    if (std::isnan(energyChange))
+      std::snprintf(label, sizeof label, "vertex %u dragged", vertex);
+    else
+      std::snprintf(label, sizeof label, "vertex %u dragged, dE %+.2e", vertex, energyChange);
     return label;
   }
   std::snprintf(label, sizeof label, "vertex %u (%zu done)%s", vertex, verticesDone,

@@ -67,7 +67,7 @@ void drawGainLabels(ImDrawList* dl, std::vector<GainLabel> labels, std::size_t m
 // between them and a label beside the dot.
 void drawVertexMove(ImDrawList* dl, ImVec2 from, ImVec2 to, const std::string& label);
 // "vertex 12 (3 done)" for a thesis step, "vertex 12 dragged, dE -8.4e-01"
-// for one moved by hand (energyChange: since the drag began).
+// for one moved by hand (energyChange: since the drag began; NaN: not said).
 std::string vertexMoveLabel(unsigned vertex, std::size_t verticesDone, bool moved, bool dragged = false,
                             double energyChange = 0.0);
 

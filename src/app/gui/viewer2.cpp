@@ -323,9 +323,9 @@ private:
     if (!snapshot_ || snapshot_->vertexStep.vertex == VertexStep2::kNone)
       return;
     const VertexStep2& step = snapshot_->vertexStep;
-    drawVertexMove(ImGui::GetBackgroundDrawList(), toScreen(step.from), toScreen(step.to),
-                   vertexMoveLabel(step.vertex, snapshot_->verticesDone, step.moved, step.dragged,
-                                   snapshot_->energy - dragStartEnergy_));
+    drawVertexMove(
+        ImGui::GetBackgroundDrawList(), toScreen(step.from), toScreen(step.to),
+        vertexMoveLabel(step.vertex, snapshot_->verticesDone, step.moved, step.dragged, dragEnergyChange()));
   }
 
   using ViewerShell::applyOne;

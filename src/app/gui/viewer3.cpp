@@ -342,7 +342,7 @@ private:
     if (frontFrom && frontTo)
       drawVertexMove(dl, from, to,
                      vertexMoveLabel(step.vertex, snapshot_->verticesDone, step.moved, step.dragged,
-                                     snapshot_->energy - dragStartEnergy_));
+                                     dragEnergyChange()));
     dl->PopClipRect();
   }
 

@@ -34,6 +34,7 @@
 #include "app/gui/worker_session.h"
 #include "ui/widgets/pointer_gesture.h"
 
+#include <cmath>
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 #include <imgui.h>
@@ -203,9 +204,14 @@ protected:
   PanelState panels_;
   Commands commands_; // of the frame drawn last
   int inspectedPane_ = 0;
-  double dragStartEnergy_ = 0.0; // the energy when the vertex drag shown began (its label's dE)
-  ui::PointerGesture gesture_;   // the press on the mesh in progress, window coordinates
-  bool needFit_ = true;          // frame the mesh at the next draw
+  double dragStartEnergy_ = 0.0; // the energy when the last vertex drag began
+  // What the drag shown has cost since its press, for its label; none (NaN)
+  // for a past state of the timeline, whose press is not the last one.
+  double dragEnergyChange() const {
+    return this->status_.viewingPast ? std::nan("") : this->snapshot_->energy - dragStartEnergy_;
+  }
+  ui::PointerGesture gesture_; // the press on the mesh in progress, window coordinates
+  bool needFit_ = true;        // frame the mesh at the next draw
 
 private:
   const int dimension_;
