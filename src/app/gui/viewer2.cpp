@@ -208,14 +208,6 @@ private:
     const glm::dvec2 px = view_.meshToPixel(q, int(r.width), int(r.height));
     return ImVec2(float(area.min.x + px.x / s) + paneOffset(pane), float(area.min.y + px.y / s));
   }
-  // The background draw list, clipped to the pane: a mark never spills
-  // into the other half.
-  ImDrawList* paneDrawList(int pane) const {
-    ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    const ui::PanelRect clip = paneArea(pane);
-    dl->PushClipRect(clip.min, clip.max, true);
-    return dl;
-  }
 
   // The triangle of `s` under a mesh point, for the inspector.
   void pick(const Snapshot2& s, const glm::dvec2& p) {

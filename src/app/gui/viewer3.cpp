@@ -298,9 +298,7 @@ private:
     const bool slicing = geometry.slice.enabled;
     const glm::dvec3 normal = geometry.slice.normal;
     const double offset = render::sliceOffset(geometry.slice, first_.renderer.bounds());
-    const ui::PanelRect area = paneArea(pane);
-    ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    dl->PushClipRect(area.min, area.max, true);
+    ImDrawList* dl = paneDrawList(pane);
     marks.draw(
         dl, status_.playing,
         [this, pane](const glm::dvec3& q) -> std::optional<ImVec2> {
@@ -326,9 +324,7 @@ private:
           star_.push_back(t);
       starOf_ = snapshot_;
     }
-    const ui::PanelRect area = paneArea(0); // the first run's: vertex steps are its alone
-    ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    dl->PushClipRect(area.min, area.max, true);
+    ImDrawList* dl = paneDrawList(0); // the first run's: vertex steps are its alone
     for (std::size_t t : star_)
       for (const auto& e : kEdgeVertex) {
         bool frontA = false, frontB = false;
@@ -369,9 +365,7 @@ private:
       if (!inFront)
         return;
     }
-    const ui::PanelRect area = paneArea(pane);
-    ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    dl->PushClipRect(area.min, area.max, true);
+    ImDrawList* dl = paneDrawList(pane);
     const ImU32 outline = IM_COL32(0, 0, 0, 230), edge = IM_COL32(255, 200, 0, 255);
     for (const auto& e : kEdgeVertex)
       dl->AddLine(q[std::size_t(e[0])], q[std::size_t(e[1])], outline, 5.0f);

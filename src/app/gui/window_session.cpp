@@ -254,6 +254,13 @@ ui::PanelRect WindowSession::paneArea(int pane) const {
   return r;
 }
 
+ImDrawList* WindowSession::paneDrawList(int pane) const {
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const ui::PanelRect clip = paneArea(pane);
+  dl->PushClipRect(clip.min, clip.max, true);
+  return dl;
+}
+
 bool WindowSession::cursorInMeshArea() const {
   const ImVec2 p = ImGui::GetIO().MousePos;
   const ui::PanelRect& area = meshArea();

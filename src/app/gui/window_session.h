@@ -112,6 +112,9 @@ protected:
   // window coordinates (where the overlays are drawn).
   float paneOffset(int pane) const;
   ui::PanelRect paneArea(int pane) const;
+  // The background draw list (where the overlays go) clipped to a pane, so
+  // that a mark never spills into the other half; the caller pops the clip.
+  ImDrawList* paneDrawList(int pane) const;
   bool cursorInMeshArea() const;
   // The wheel's turn since the last call.
   double takeScroll() { return std::exchange(scroll_, 0.0); }
