@@ -3,6 +3,7 @@
 // line on stderr says so, and the result is the best run, valid and Delaunay.
 #include "cli_test_util.h"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -96,6 +97,40 @@ TEST_F(CliRestartsEscape, BestIsRestartsIn2DAndTheEscapeIn3D) {
   EXPECT_EQ(e["restarts"]["tried"], 0);
   ASSERT_TRUE(e.contains("polish")) << e.dump();
   EXPECT_NE(three.out.find("no longer Delaunay"), std::string::npos) << three.out;
+}
+
+// The 2D --best on random points (issue 12's disk target, at 2000 points):
+// the hull refined, the restarts compared by their polished smallest angle
+// and the one kept that scored highest, past 30°, valid and Delaunay.
+TEST_F(CliRestartsEscape, BestRefinesTheHullAndKeepsTheRunThePolishTakesFurthest) {
+  const RunResult r = runVdt("optimize --random 2000 --best --no-pictures --out " + path("h"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("--refine-hull"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("found a higher polished min angle"), std::string::npos) << r.out;
+  const nlohmann::json s = stats("h");
+  ASSERT_TRUE(s.contains("refine_hull")) << s.dump();
+  EXPECT_GT(s["refine_hull"]["vertices_moved"].get<int>(), 20);
+  // The hull's edges are split, its area kept to 1e-9.
+  EXPECT_EQ(s["boundary"]["kept"], false);
+  EXPECT_LT(s["boundary"]["area_relative_change"].get<double>(), 1e-9);
+  const auto& rs = s["restarts"];
+  ASSERT_EQ(rs["scores"].size(), 4u) << rs.dump();
+  double best = 0.0;
+  for (const auto& x : rs["scores"])
+    best = std::max(best, x.get<double>());
+  EXPECT_EQ(rs["scores"][rs["best_run"].get<std::size_t>()].get<double>(), best);
+  EXPECT_NEAR(s["after"]["angle_min_deg"].get<double>(), best, 1e-9);
+  EXPECT_GT(s["after"]["angle_min_deg"].get<double>(), 30.0);
+  EXPECT_TRUE(s["after"]["delaunay"].get<bool>());
+}
+
+// --refine-hull is for point clouds: a mesh's boundary is its domain's own.
+TEST_F(CliRestartsEscape, RefineHullLeavesAMeshsBoundaryAsItIs) {
+  const RunResult r =
+      runVdt("optimize --in " + std::string(VDT_TEST_DATA) +
+             "/square_with_hole.poly --refine-hull --no-pictures --iters 5 --out " + path("i"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("--refine-hull applies to point clouds"), std::string::npos) << r.out;
 }
 
 } // namespace

@@ -2,9 +2,11 @@
 // angle, never lowers it, keeps the mesh valid and Delaunay, moves no fixed
 // vertex and keeps the area.
 #include "core/tri/constraints2.h"
+#include "core/tri/delaunay2.h"
 #include "core/tri/validate2.h"
 #include "optim/polish/polish2.h"
 #include "optim/report/evaluate2.h"
+#include "optim/scheme/hull_refine2.h"
 #include "optim/scheme/optimizer2.h"
 
 #include "scene_mesh_test_util.h"
@@ -12,7 +14,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <string>
+#include <vector>
 
 namespace vdt {
 namespace {
@@ -68,6 +72,40 @@ TEST(Polish2, ItHasWorkToDoOnTheDisk) {
   Mesh2 after = before;
   const PolishReport2 r = polish2(after);
   EXPECT_GT(r.minAngleAfter, r.minAngleBefore + 1.0);
+}
+
+// What each part of the polish adds, on the disk with its hull refined as
+// --best does it (hull_refine2.h): the ladder of targets and the moves
+// through flips (a vertex of degree 3 next to the hull sits at 120° in each
+// of its triangles wherever its star alone can put it) each raise the
+// smallest angle on some seeds and lower it on none (2026-12-25: the ladder
+// 30.5° → 35.2° on seed 4, the moves 20.8° → 27.8° on seed 2).
+TEST(Polish2, TheLadderAndTheMovesThroughFlipsEachRaiseTheSmallestAngle) {
+  int ladderHelped = 0, flipsHelped = 0;
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    Mesh2 mesh = sceneMesh2("disk", 2000, seed);
+    refineHull2(mesh);
+    Optimizer2 opt(std::move(mesh), {});
+    for (int k = 0; k < 600 && !opt.converged(); ++k)
+      opt.iterate();
+    auto polished = [&](PolishOptions2 o) {
+      Mesh2 m = opt.mesh();
+      const double angle = polish2(m, o).minAngleAfter;
+      const Validation v = validate2(m, {.requireDelaunay = true, .requireConvexHull = true});
+      EXPECT_TRUE(v.ok) << "seed " << seed << ": " << v.firstProblem();
+      return angle;
+    };
+    const double all = polished({});
+    const double noLadder = polished({.raiseToDeg = 30.0});
+    const double noFlips = polished({.throughFlips = false});
+    const double neither = polished({.raiseToDeg = 30.0, .throughFlips = false});
+    EXPECT_GE(all, noLadder) << "seed " << seed;
+    EXPECT_GE(noFlips, neither) << "seed " << seed;
+    ladderHelped += noFlips > neither ? 1 : 0;
+    flipsHelped += noLadder > neither ? 1 : 0;
+  }
+  EXPECT_GE(ladderHelped, 1);
+  EXPECT_GE(flipsHelped, 1);
 }
 
 } // namespace

@@ -190,10 +190,14 @@ int runCommand(int argc, char** argv) {
       "--polish", opt.polish,
       "3D: after everything else, flips and vertex moves chosen by the worst tets' "
       "dihedral angles; the mesh is then no longer Delaunay (said on stderr and in stats.json)");
+  optimize->add_flag("--refine-hull", opt.refineHull,
+                     "2D point cloud: before the ascent, move interior vertices onto the convex hull's long "
+                     "edges, about one mesh edge apart (same vertex count, same hull), so that the triangles "
+                     "on the hull can be well shaped");
   optimize->add_flag("--best", opt.best,
-                     "The best worst element vdt makes from these vertices today: 2D --restarts 3 --polish, "
-                     "3D --escape --polish, both --boundary slide with the fast scheme (restarts raise a 3D "
-                     "mesh's energy but not its worst tet; see the README)");
+                     "The best worst element vdt makes from these vertices today: 2D --restarts 3 --polish "
+                     "--refine-hull, 3D --escape --polish, both --boundary slide with the fast scheme "
+                     "(restarts raise a 3D mesh's energy but not its worst tet; see the README)");
   optimize->add_option("--iters", opt.iters, "Maximum number of iterations per run")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
@@ -264,10 +268,12 @@ int runCommand(int argc, char** argv) {
         // sliver escape, polish): restarts in 2D, the escape in 3D, the polish
         // and the boundary slide in both.
         const bool threeD = sceneDimension(scene) == 3;
-        if (threeD)
+        if (threeD) {
           opt.escape = true;
-        else
+        } else {
           opt.restarts = std::max(opt.restarts, 3);
+          opt.refineHull = true; // a point cloud's; a mesh's boundary is its own
+        }
         opt.polish = true;
         const bool slide = opt.scheme == "fast" && opt.energy == "hyperbolic";
         if (slide)
@@ -275,7 +281,7 @@ int runCommand(int argc, char** argv) {
         if (!opt.quiet)
           std::cerr << "note: --best: "
                     << (threeD ? "--escape --polish"
-                               : "--restarts " + std::to_string(opt.restarts) + " --polish")
+                               : "--restarts " + std::to_string(opt.restarts) + " --polish --refine-hull")
                     << (slide ? " --boundary slide" : "") << "\n";
       }
       return runOptimize2(scene, opt, out);

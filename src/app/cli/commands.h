@@ -20,6 +20,7 @@ struct OptimizeOptions {
   int restarts = 0;          // perturb and ascend again K times, keep the best (restarts.h)
   bool escape = false;       // 3D: sliver escape after the ascent (optimizer3.h)
   bool polish = false;       // a last pass that gives up Delaunay for the worst elements (polish3.h)
+  bool refineHull = false;   // 2D point cloud: interior vertices onto long hull edges first (hull_refine2.h)
   bool best = false;         // --best: what improves the worst element most (cli.cpp)
   int iters = 1000;
   double tol = 1e-10;

@@ -33,24 +33,36 @@ void checkThesisStep(const OptimizeOptions& opts, double diagonal) {
                    "mesh's size (bounding box diagonal " + std::string(size) + "); the default is 1e-3");
 }
 
-std::string restartsLine(const RestartsReport& r) {
-  std::string line = "restarts: " + std::to_string(r.tried) + " tried, " + std::to_string(r.improved) +
-                     " found a higher maximum; energies";
+std::string restartsLine(const RestartsReport& r, const char* scoreName) {
+  std::string line =
+      "restarts: " + std::to_string(r.tried) + " tried, " + std::to_string(r.improved) +
+      (scoreName != nullptr ? std::string(" found a higher ") + scoreName : " found a higher maximum") +
+      "; energies";
   char number[32];
   for (std::size_t i = 0; i < r.energies.size(); ++i) {
     std::snprintf(number, sizeof number, "%s%.12g", i == 0 ? " " : ", ", r.energies[i]);
     line += number;
+  }
+  if (scoreName != nullptr) {
+    line += std::string("; ") + scoreName;
+    for (std::size_t i = 0; i < r.scores.size(); ++i) {
+      std::snprintf(number, sizeof number, "%s%.6g", i == 0 ? " " : ", ", r.scores[i]);
+      line += number;
+    }
   }
   std::snprintf(number, sizeof number, " (%.3g s)", r.seconds);
   return line + "; kept run " + std::to_string(r.bestRun) + number;
 }
 
 nlohmann::json toJson(const RestartsReport& r) {
-  return {{"tried", r.tried},
-          {"improved", r.improved},
-          {"energies", r.energies},
-          {"best_run", r.bestRun},
-          {"seconds", r.seconds}};
+  nlohmann::json j = {{"tried", r.tried},
+                      {"improved", r.improved},
+                      {"energies", r.energies},
+                      {"best_run", r.bestRun},
+                      {"seconds", r.seconds}};
+  if (!r.scores.empty())
+    j["scores"] = r.scores; // what the runs were compared by, when not their energy
+  return j;
 }
 
 std::vector<std::string> optimizeOutputNames() {

@@ -89,7 +89,8 @@ void writePicture(const OptimizeOptions& opts, const OutputFolder& dir, const st
 }
 
 // "restarts: K tried, n found a higher maximum, energies ..., kept run j".
-std::string restartsLine(const RestartsReport& r);
+// scoreName: what the runs were compared by, when not their energy.
+std::string restartsLine(const RestartsReport& r, const char* scoreName = nullptr);
 // stats.json's "restarts": {"tried", "improved", "energies", "best_run", "seconds"}.
 nlohmann::json toJson(const RestartsReport& r);
 
@@ -141,11 +142,13 @@ void runIterations(IterationsRun& run, Optimizer& optimizer, const OptimizeOptio
 // runIterations to convergence, then --restarts K (restarts.h) seeded by
 // the scene's seed, each restart's iterations appended to the history, and
 // unless --quiet a line on stderr saying what they found. afterRun(optimizer)
-// finishes each run before the runs are compared (3D: the sliver escape).
-template <class Optimizer, class Problem, class OnIteration, class AfterRun>
+// finishes each run before the runs are compared (3D: the sliver escape);
+// score, when given, compares them instead of their energy (scoreName says
+// what it is on stderr).
+template <class Optimizer, class Problem, class OnIteration, class AfterRun, class Score>
 IterationsRun runOptimizer(Optimizer& optimizer, const OptimizeOptions& opts, std::uint64_t seed,
                            Problem&& problem, OnIteration&& onIteration, AfterRun&& afterRun,
-                           int scaleExponent = 0) {
+                           int scaleExponent, Score&& score, const char* scoreName) {
   IterationsRun run;
   runIterations(run, optimizer, opts, problem, onIteration, scaleExponent);
   auto start = std::chrono::steady_clock::now();
@@ -155,16 +158,27 @@ IterationsRun runOptimizer(Optimizer& optimizer, const OptimizeOptions& opts, st
     return run;
   start = std::chrono::steady_clock::now();
   const double seconds = run.seconds;
-  run.restarts =
-      runRestarts(optimizer, RestartOptions{opts.restarts, kRestartFraction, seed}, [&](Optimizer& o) {
-        runIterations(run, o, opts, problem, onIteration, scaleExponent);
-        afterRun(o);
-      });
+  auto ascend = [&](Optimizer& o) {
+    runIterations(run, o, opts, problem, onIteration, scaleExponent);
+    afterRun(o);
+  };
+  const RestartOptions restarts{opts.restarts, kRestartFraction, seed};
+  run.restarts = scoreName != nullptr ? runRestarts(optimizer, restarts, ascend, score, true)
+                                      : runRestarts(optimizer, restarts, ascend);
   run.restarts.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.seconds = seconds + run.restarts.seconds;
   if (!opts.quiet)
-    std::cerr << restartsLine(run.restarts) << "\n";
+    std::cerr << restartsLine(run.restarts, scoreName) << "\n";
   return run;
+}
+
+template <class Optimizer, class Problem, class OnIteration, class AfterRun>
+IterationsRun runOptimizer(Optimizer& optimizer, const OptimizeOptions& opts, std::uint64_t seed,
+                           Problem&& problem, OnIteration&& onIteration, AfterRun&& afterRun,
+                           int scaleExponent = 0) {
+  return runOptimizer(
+      optimizer, opts, seed, problem, onIteration, afterRun, scaleExponent,
+      [](const Optimizer& o) { return o.energy(); }, nullptr);
 }
 
 // The thesis step of the command line, in the units of a mesh that is the

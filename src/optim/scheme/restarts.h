@@ -22,8 +22,9 @@ struct RestartOptions {
 
 struct RestartsReport {
   int tried = 0;
-  int improved = 0;             // restarts that found a higher maximum than the best before them
+  int improved = 0;             // restarts that scored higher than the best before them
   std::vector<double> energies; // each run's converged energy, the first run's first
+  std::vector<double> scores;   // each run's score, where the runs are scored other than by energy
   int bestRun = 0;              // index into energies of the mesh kept
   double seconds = 0.0;
 };
@@ -65,19 +66,25 @@ inline std::uint64_t restartSeed(std::uint64_t seed, int k) {
 }
 
 // Runs options.count restarts of an optimiser that has converged, leaving it
-// on the best mesh. A run replaces the best only with a higher energy and,
-// under the never-worse rule, a mesh that meets the input's floor (unless
-// the best does not either: in 3D a flip can break it). Held to the first
-// run's worst element instead, the 3D restarts found nothing on cube-shell
-// (every higher maximum had a flip-made tet below it) and ascended slower.
-template <class Optimizer, class Ascend>
-RestartsReport runRestarts(Optimizer& optimizer, const RestartOptions& options, Ascend&& ascend) {
+// on the best mesh: the one of highest score(optimizer), by default its
+// energy (2D --polish scores a run by its polished smallest angle instead,
+// cmd_optimize2.cpp: the polish is what is delivered). A run replaces the
+// best only with a higher score and, under the never-worse rule, a mesh
+// that meets the input's floor (unless the best does not either: in 3D a
+// flip can break it). Held to the first run's worst element instead, the 3D
+// restarts found nothing on cube-shell (every higher maximum had a
+// flip-made tet below it) and ascended slower.
+template <class Optimizer, class Ascend, class Score>
+RestartsReport runRestarts(Optimizer& optimizer, const RestartOptions& options, Ascend&& ascend,
+                           Score&& score, bool scoresReported) {
   RestartsReport report;
   report.energies.push_back(optimizer.energy());
   if (options.count <= 0)
     return report;
   auto best = optimizer.mesh();
-  double bestEnergy = optimizer.energy();
+  double bestScore = score(optimizer);
+  if (scoresReported)
+    report.scores.push_back(bestScore);
   bool bestMeetsFloor = optimizer.meetsFloor();
   bool onBest = true;
   for (int k = 1; k <= options.count; ++k) {
@@ -86,13 +93,15 @@ RestartsReport runRestarts(Optimizer& optimizer, const RestartOptions& options, 
     optimizer.perturb(options.fraction, restartSeed(options.seed, k));
     ascend(optimizer);
     ++report.tried;
-    const double e = optimizer.energy();
-    report.energies.push_back(e);
+    report.energies.push_back(optimizer.energy());
+    const double s = score(optimizer);
+    if (scoresReported)
+      report.scores.push_back(s);
     const bool meets = optimizer.meetsFloor();
-    onBest = e > bestEnergy && (meets || !bestMeetsFloor);
+    onBest = s > bestScore && (meets || !bestMeetsFloor);
     if (onBest) {
       best = optimizer.mesh();
-      bestEnergy = e;
+      bestScore = s;
       bestMeetsFloor = meets;
       report.bestRun = k;
       ++report.improved;
@@ -101,6 +110,12 @@ RestartsReport runRestarts(Optimizer& optimizer, const RestartOptions& options, 
   if (!onBest)
     optimizer.restoreMesh(best);
   return report;
+}
+
+template <class Optimizer, class Ascend>
+RestartsReport runRestarts(Optimizer& optimizer, const RestartOptions& options, Ascend&& ascend) {
+  return runRestarts(
+      optimizer, options, ascend, [](const Optimizer& o) { return o.energy(); }, false);
 }
 
 } // namespace vdt
