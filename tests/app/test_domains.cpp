@@ -6,6 +6,7 @@
 // counted. --retriangulate gives back the convex hull of the points.
 #include "cli_test_util.h"
 #include "core/io/mesh_io2.h"
+#include "core/io/mesh_io3.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -15,6 +16,8 @@
 #include <cmath>
 #include <cstdint>
 #include <iomanip>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -90,6 +93,49 @@ TEST_F(Domains, PlanarDomainsKeepTheirBoundaryAndHolesAndEndConstrainedDelaunay)
   }
 }
 
+// The largest distance from a boundary chord's midpoint to the circle it
+// approximates, over the chords whose ends lie within 0.02 of it.
+double chordsFromCircle(const vdt::Mesh2& mesh, const glm::dvec2& centre, double radius) {
+  double worst = 0.0;
+  for (auto e : mesh.edges()) {
+    if (!mesh.is_boundary(e))
+      continue;
+    const auto h = mesh.halfedge_handle(e, 0);
+    const auto& a = mesh.point(mesh.from_vertex_handle(h));
+    const auto& b = mesh.point(mesh.to_vertex_handle(h));
+    const glm::dvec2 pa(a[0], a[1]), pb(b[0], b[1]);
+    if (std::abs(glm::length(pa - centre) - radius) < 0.02 &&
+        std::abs(glm::length(pb - centre) - radius) < 0.02)
+      worst = std::max(worst, std::abs(glm::length(0.5 * (pa + pb) - centre) - radius));
+  }
+  return worst;
+}
+
+// The same for the boundary faces of a tet mesh on a sphere about the origin
+// (their centroids).
+double facesFromSphere(const vdt::TetMesh& mesh, double radius) {
+  std::map<std::array<std::uint32_t, 3>, int> count;
+  for (const auto& t : mesh.tets)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<std::uint32_t, 3> f;
+      int k = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != skip)
+          f[std::size_t(k++)] = t[std::size_t(i)];
+      std::sort(f.begin(), f.end());
+      ++count[f];
+    }
+  double worst = 0.0;
+  for (const auto& [f, c] : count) {
+    if (c != 1)
+      continue;
+    const glm::dvec3 g = (mesh.points[f[0]] + mesh.points[f[1]] + mesh.points[f[2]]) / 3.0;
+    if (glm::length(mesh.points[f[0]]) < radius + 0.02)
+      worst = std::max(worst, std::abs(glm::length(g) - radius));
+  }
+  return worst;
+}
+
 TEST_F(Domains, BoundarySlideKeepsAFlatSidedDomainExactlyAndACurvedOneClosely) {
   // The L-shape's sides are straight and axis-aligned: its vertices slide
   // along them and the area does not change at all. The plate's holes are
@@ -123,6 +169,12 @@ TEST_F(Domains, BoundarySlideKeepsAFlatSidedDomainExactlyAndACurvedOneClosely) {
       }
   }
   EXPECT_GT(onHoles, 30u);
+  // And the circles are approximated no worse than the input's chords do
+  // (without the rule, the uneven chords went 0.0041 -> 0.0058 off them).
+  const vdt::Mesh2 before = vdt::readMesh2(path("slide/before.off"));
+  for (const auto& [centre, radius] : {std::pair{glm::dvec2(0.9, 1.0), 0.4}, {glm::dvec2(2.1, 1.0), 0.3}})
+    EXPECT_LE(chordsFromCircle(after, centre, radius), chordsFromCircle(before, centre, radius) * (1 + 1e-9))
+        << "hole of radius " << radius;
   EXPECT_EQ(s["after"]["inverted"], 0);
   EXPECT_GE(s["after"]["angle_min_deg"].get<double>(), s["before"]["angle_min_deg"].get<double>());
   const RunResult thesis =
@@ -263,6 +315,14 @@ TEST_F(Domains, BoundarySlideKeepsAFlatFacedSolidExactlyAndACurvedOneClosely) {
   EXPECT_GE(s["after"]["dihedral_min_deg"].get<double>(),
             s["before"]["dihedral_min_deg"].get<double>() - 1e-9);
   EXPECT_GT(s["after"]["energy"].get<double>(), s["before"]["energy"].get<double>());
+  // A sphere's faces end no further from it than the input's are (without
+  // the rule: 0.003450 -> 0.003479 here, in 30 iterations).
+  const std::string sphere = gmshDomain("sphere", ".mesh", 0.12);
+  optimize(sphere, "slide_sphere", "--boundary slide --iters 30");
+  const double before = facesFromSphere(vdt::readMesh3(path("slide_sphere/before.mesh")), 1.0);
+  const double after = facesFromSphere(vdt::readMesh3(path("slide_sphere/after.mesh")), 1.0);
+  EXPECT_GT(before, 0.0);
+  EXPECT_LE(after, before * (1 + 1e-9));
 }
 
 TEST_F(Domains, PolishRaisesTheWorstTetOfAGmshSolidAndKeepsItsSurface) {

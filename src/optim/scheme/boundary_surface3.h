@@ -42,6 +42,9 @@ public:
   void settle(VertexId v, const glm::dvec3& p);
   // The unit surface normal at v's settled place (outward).
   glm::dvec3 normal(VertexId v) const;
+  // The input's boundary faces (a domain's boundary faces never flip).
+  const std::vector<std::array<VertexId, 3>>& faces() const { return face_; }
+  bool tracked(VertexId v) const { return v < placeIndex_.size() && placeIndex_[v] >= 0; }
 
 private:
   struct Place {

@@ -87,6 +87,18 @@ Optimizer2::Optimizer2(Mesh2 mesh, Optimizer2Options options) : OptimizerBase(st
       curve_ = BoundaryCurve2(mesh_);
     findSliders2(mesh_, options_.slideCurved, slide_, curve_, curved_);
     interior_.insert(interior_.end(), slide_.vertices().begin(), slide_.vertices().end());
+    chordBound_.assign(curved_.empty() ? 0 : soup_.numVertices(), 0.0);
+    for (std::uint32_t v : curved_)
+      for (auto h : mesh_.voh_range(Mesh2::VertexHandle(static_cast<int>(v))))
+        if (mesh_.is_boundary(h)) {
+          const auto next = static_cast<std::uint32_t>(mesh_.to_vertex_handle(h).idx());
+          const auto prev =
+              static_cast<std::uint32_t>(mesh_.from_vertex_handle(mesh_.prev_halfedge_handle(h)).idx());
+          curvedNeighbours_.push_back({prev, next});
+          for (std::uint32_t w : {prev, next})
+            chordBound_[v] = std::max(chordBound_[v], chordDeviation(v, soup_.pos[v], soup_.pos[w]));
+          break;
+        }
   }
   arena_->execute([&] {
     energy_ = MeshEnergy2::energy(soup_, soup_.pos, ws_);
@@ -131,6 +143,25 @@ void Optimizer2::localScales(std::vector<double>& meanEdge, std::vector<double>&
   });
 }
 
+double Optimizer2::chordDeviation(std::uint32_t v, const glm::dvec2& a, const glm::dvec2& b) const {
+  const glm::dvec2 mid = 0.5 * (a + b);
+  return glm::length(curve_.lift(v, mid) - mid);
+}
+
+void Optimizer2::chordsTooFar(const std::vector<glm::dvec2>& q, std::vector<std::uint32_t>& out) const {
+  for (std::size_t k = 0; k < curved_.size(); ++k) {
+    const std::uint32_t v = curved_[k];
+    for (std::uint32_t w : curvedNeighbours_[k]) {
+      if (q[v] == soup_.pos[v] && q[w] == soup_.pos[w])
+        continue; // the chord as it was, within the bound
+      if (chordDeviation(v, q[v], q[w]) > std::max(chordBound_[v], chordBound_[w])) {
+        out.push_back(v);
+        out.push_back(w); // held too if it slides (a corner is fixed anyway)
+      }
+    }
+  }
+}
+
 void Optimizer2::settleCurved() {
   for (std::uint32_t v : curved_) {
     curve_.settle(v, soup_.pos[v]);
@@ -164,6 +195,7 @@ struct Optimizer2::FastHooks {
   void belowFloor(const std::vector<glm::dvec2>& q, std::vector<std::uint32_t>& out) {
     if (o.options_.keepWorst)
       o.floor_.violators(o.soup_, q, out);
+    o.chordsTooFar(q, out); // a curved boundary: its approximation too
   }
   void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
   void heldAtStart(std::vector<char>& held) { held.clear(); } // (the floor holds in the line search alone)

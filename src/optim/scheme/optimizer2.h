@@ -11,6 +11,7 @@
 #include "optim/scheme/optimizer_base.h"
 #include "optim/scheme/quality_floor.h"
 
+#include <array>
 #include <atomic>
 #include <vector>
 
@@ -60,6 +61,15 @@ private:
   BoundaryCurve2 curve_;
   std::vector<std::uint32_t> curved_;
   void settleCurved(); // after a step: each curved slider's place and tangent
+  // The curve approximated no worse than the input's, near every vertex:
+  // each curved slider's two boundary neighbours, and per vertex the input's
+  // larger distance from the midpoint of one of its two chords to the curve.
+  // A trial may leave no chord further than the larger of its ends' bounds
+  // (its vertices are held).
+  std::vector<std::array<std::uint32_t, 2>> curvedNeighbours_;
+  std::vector<double> chordBound_; // per vertex; 0 for those not on a curve
+  double chordDeviation(std::uint32_t v, const glm::dvec2& a, const glm::dvec2& b) const;
+  void chordsTooFar(const std::vector<glm::dvec2>& q, std::vector<std::uint32_t>& out) const;
 };
 
 } // namespace vdt

@@ -175,11 +175,49 @@ Optimizer3::Optimizer3(TetComplex mesh, Optimizer3Options options) : OptimizerBa
       surface_ = BoundarySurface3(mesh_);
     findSliders3(mesh_, options_.slideCurved, slide_, surface_, curved_);
     interior_.insert(interior_.end(), slide_.vertices().begin(), slide_.vertices().end());
+    if (!curved_.empty()) {
+      faceBound_.assign(mesh_.vertexCount(), 0.0);
+      for (const auto& f : surface_.faces())
+        for (VertexId v : f)
+          if (surface_.tracked(v)) {
+            curvedFaces_.push_back(f);
+            curvedFaceSlider_.push_back(v);
+            const double d = faceDeviation(curvedFaces_.size() - 1, pos_);
+            for (VertexId w : f)
+              faceBound_[w] = std::max(faceBound_[w], d);
+            break;
+          }
+    }
   }
   arena_->execute([&] {
     energy_ = MeshEnergy3::energy(soup_, pos_, ws_);
     floor_ = QualityFloor3::of(soup_, pos_);
   });
+}
+
+double Optimizer3::faceDeviation(std::size_t k, const std::vector<glm::dvec3>& q) const {
+  const auto& f = curvedFaces_[k];
+  const glm::dvec3 centroid = (q[f[0]] + q[f[1]] + q[f[2]]) / 3.0;
+  return glm::length(surface_.lift(curvedFaceSlider_[k], centroid) - centroid);
+}
+
+void Optimizer3::facesTooFar(const std::vector<glm::dvec3>& q, std::vector<std::uint32_t>& out) const {
+  if (curvedFaces_.empty())
+    return;
+  // A lift walks the input's faces: in parallel, flags gathered in order.
+  std::vector<char> far(curvedFaces_.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, curvedFaces_.size(), 256), [&](const auto& range) {
+    for (std::size_t k = range.begin(); k != range.end(); ++k) {
+      const auto& f = curvedFaces_[k];
+      if (q[f[0]] == pos_[f[0]] && q[f[1]] == pos_[f[1]] && q[f[2]] == pos_[f[2]])
+        continue; // the face as it was, within the bound
+      const double bound = std::max({faceBound_[f[0]], faceBound_[f[1]], faceBound_[f[2]]});
+      far[k] = faceDeviation(k, q) > bound ? 1 : 0;
+    }
+  });
+  for (std::size_t k = 0; k < far.size(); ++k)
+    if (far[k])
+      out.insert(out.end(), curvedFaces_[k].begin(), curvedFaces_[k].end()); // (fixed ones hold anyway)
 }
 
 void Optimizer3::checkMesh(const TetComplex& mesh) {
@@ -308,6 +346,7 @@ struct Optimizer3::FastHooks {
   // input's extremes (quality_floor.h). The flips after them are held to it
   // by repairKeepingFloor.
   void belowFloor(const std::vector<glm::dvec3>& q, std::vector<std::uint32_t>& out) {
+    o.facesTooFar(q, out); // a curved boundary: its approximation, always
     if (!keepWorst())
       return;
     o.floor_.violators(o.soup_, q, out);

@@ -147,6 +147,16 @@ private:
   BoundarySurface3 surface_;
   std::vector<VertexId> curved_;
   void settleCurved(); // after a step: each curved slider's place and tangent plane
+  // The surface approximated no worse than the input's, near every vertex:
+  // the boundary faces with a curved slider (and the slider each is lifted
+  // from), and per vertex the input's largest distance from the centroid of
+  // one of its faces to the surface. A trial may leave no face further than
+  // the largest of its vertices' bounds (its vertices are held).
+  std::vector<std::array<VertexId, 3>> curvedFaces_;
+  std::vector<VertexId> curvedFaceSlider_;
+  std::vector<double> faceBound_; // per vertex; 0 for those on no curved face
+  double faceDeviation(std::size_t k, const std::vector<glm::dvec3>& q) const;
+  void facesTooFar(const std::vector<glm::dvec3>& q, std::vector<std::uint32_t>& out) const;
   // Per vertex, the fast moves it still rests after the floor took its step
   // back (never_worse3.cpp); empty when none does.
   std::vector<std::uint8_t> floorHold_;
