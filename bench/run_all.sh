@@ -35,6 +35,7 @@ if [ $quick -eq 1 ]; then
   run memory $b/bench_memory 100000
   run growth $b/bench_growth "$out" 10000 30000 100000
   run compare_optimisers /usr/bin/python3 bench/compare_optimisers.py --quick
+  run compare_disk2 /usr/bin/python3 bench/compare_disk2.py --n 2000 --seeds 3
 else
   run delaunay2 $b/bench_delaunay2 100000 1000000
   run whole_process2 /usr/bin/python3 bench/whole_process2.py
@@ -53,6 +54,7 @@ else
   run worker_latency $b/bench_worker_latency
   run window /usr/bin/python3 bench/bench_window.py
   run compare_optimisers /usr/bin/python3 bench/compare_optimisers.py
+  run compare_disk2 /usr/bin/python3 bench/compare_disk2.py
   run compare_tetgen /usr/bin/python3 bench/compare_tetgen.py
   run race_odt /usr/bin/python3 bench/race_odt.py
   run domains /usr/bin/python3 bench/bench_domains.py --sizes 10000
