@@ -24,7 +24,7 @@ namespace {
 using vdt_test::sceneMesh2;
 using vdt_test::sceneMesh3;
 
-// The floor compares cosines; evaluate3 reports degrees through acos. A tet
+// The 3D floor compares cosines; evaluate3 reports degrees through acos. A tet
 // whose cosine equals the floor's may read a rounding lower in degrees.
 constexpr double kDegreesRounding = 1e-9;
 
@@ -64,6 +64,37 @@ TEST(NeverWorse, TheSmallestAngleNeverDropsIn2D) {
       EXPECT_GT(after.energy, before.energy) << domain << " seed " << seed;
       EXPECT_TRUE(after.delaunay);
     }
+}
+
+// Input whose worst angle is below what a cosine resolves (about 1e-8 rad,
+// where cos rounds to 1): 300 points within 1e-9 of the x axis under 300
+// random ones, worst angle 1.9e-10°. The floor compares sines, which
+// still tell such a triangle from a flatter one; with cosines the run ended
+// at 5e-21°.
+TEST(NeverWorse, TheFloorHoldsForAnglesACosineCannotResolve) {
+  std::vector<glm::dvec2> points;
+  std::uint64_t state = 12345;
+  auto uniform = [&state] { // splitmix64: the same points on every library
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  for (int k = 0; k < 300; ++k) {
+    const double x = uniform();
+    points.emplace_back(x, 1e-9 * uniform());
+  }
+  for (int k = 0; k < 300; ++k) {
+    const double x = uniform();
+    points.emplace_back(x, uniform());
+  }
+  Optimizer2 opt(delaunay2(points).mesh, {});
+  const Quality2 before = evaluate2(opt.mesh());
+  ASSERT_LT(before.angleMinDeg, 1e-9); // below what a cosine resolves
+  run(opt, 300);
+  const Quality2 after = evaluate2(opt.mesh());
+  EXPECT_GE(after.angleMinDeg, before.angleMinDeg);
+  EXPECT_TRUE(after.delaunay);
 }
 
 TEST(NeverWorse, ThePureAscentCanMakeTheWorstTriangleWorse) {

@@ -17,13 +17,18 @@ namespace {
 
 constexpr std::size_t kGrain = 4096;
 
-// The cosines of a triangle's three angles (the largest is its smallest angle's).
-double largestAngleCosine(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
-  auto cosAt = [](const glm::dvec2& p, const glm::dvec2& q, const glm::dvec2& r) {
-    const glm::dvec2 u = q - p, v = r - p;
-    return glm::dot(u, v) / std::sqrt(glm::dot(u, u) * glm::dot(v, v));
-  };
-  return std::max({cosAt(a, b, c), cosAt(b, c, a), cosAt(c, a, b)});
+// The sine of a triangle's smallest angle, the one opposite its shortest
+// side (at most 60°, where the sine grows with the angle). A cosine would
+// round to 1 for angles below about 1e-8 rad and see no difference between
+// a thin triangle and a flat one; the sine keeps its relative precision.
+double smallestAngleSine(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  const double ab = glm::dot(b - a, b - a), bc = glm::dot(c - b, c - b), ca = glm::dot(a - c, a - c);
+  // The vertex opposite the shortest side, and its two sides.
+  const glm::dvec2& p = bc <= ab && bc <= ca ? a : (ca <= ab ? b : c);
+  const glm::dvec2& q = &p == &a ? b : (&p == &b ? c : a);
+  const glm::dvec2& r = &p == &a ? c : (&p == &b ? a : b);
+  const glm::dvec2 u = q - p, v = r - p;
+  return std::abs(u.x * v.y - u.y * v.x) / std::sqrt(glm::dot(u, u) * glm::dot(v, v));
 }
 
 // The cosines of a tet's dihedral angles, smallest and largest. The angle at
@@ -93,13 +98,13 @@ void collectViolators(const Elements& elements, Ok&& ok, std::vector<std::uint32
 
 QualityFloor2 QualityFloor2::of(const TriangleSoup& soup, std::span<const glm::dvec2> pos) {
   QualityFloor2 floor;
-  floor.cosMinAngle = reduce(
-      soup.tris.size(), -1.0,
+  floor.sinMinAngle = reduce(
+      soup.tris.size(), 1.0,
       [&](std::size_t t) {
         const auto& v = soup.tris[t];
-        return largestAngleCosine(pos[v[0]], pos[v[1]], pos[v[2]]);
+        return smallestAngleSine(pos[v[0]], pos[v[1]], pos[v[2]]);
       },
-      [](double a, double b) { return std::max(a, b); });
+      [](double a, double b) { return std::min(a, b); });
   return floor;
 }
 
@@ -120,13 +125,13 @@ void QualityFloor2::violators(const TriangleSoup& soup, std::span<const glm::dve
       soup.tris,
       [&](std::size_t t) {
         const auto& v = soup.tris[t];
-        return largestAngleCosine(pos[v[0]], pos[v[1]], pos[v[2]]) <= cosMinAngle;
+        return smallestAngleSine(pos[v[0]], pos[v[1]], pos[v[2]]) >= sinMinAngle;
       },
       out);
 }
 
 bool QualityFloor2::meets(const std::array<glm::dvec2, 3>& p) const {
-  return largestAngleCosine(p[0], p[1], p[2]) <= cosMinAngle;
+  return smallestAngleSine(p[0], p[1], p[2]) >= sinMinAngle;
 }
 
 bool QualityFloor3::meets(const std::array<glm::dvec3, 4>& p) const {

@@ -2,9 +2,11 @@
 // The fast scheme's never-worse rule: no iteration may leave the worst
 // element worse than the input's. In 2D the worst element is the smallest
 // angle; in 3D the smallest and the largest dihedral angle. The floor is
-// read off the mesh the optimiser starts from. Cosines are compared, not
-// angles (no acos in the line search): an angle θ is at least the floor φ
-// when cos θ <= cos φ.
+// read off the mesh the optimiser starts from. No acos in the line search:
+// in 2D the sines of the smallest angles are compared (at most 60°, where
+// the sine grows with the angle, and unlike a cosine it still tells a
+// 1e-13° triangle from a flatter one); in 3D the dihedral angles' cosines
+// (an angle θ is at least the floor φ when cos θ <= cos φ).
 //
 // In the line search an element a trial step would leave below the floor
 // holds its vertices where they are (fast_ascent.h). That is the whole rule
@@ -26,7 +28,7 @@
 namespace vdt {
 
 struct QualityFloor2 {
-  double cosMinAngle = 1.0; // the input's smallest angle, as its cosine
+  double sinMinAngle = 0.0; // the input's smallest angle, as its sine
   static QualityFloor2 of(const TriangleSoup& soup, std::span<const glm::dvec2> pos);
   // Appends the vertices of the triangles with an angle below it at
   // positions pos (in triangle order).
