@@ -5,6 +5,7 @@
 // held to it too (never_worse3.cpp): on a convex scene by taking moves back,
 // on a domain by undoing the flips.
 #include "core/points/scenes.h"
+#include "core/tet/delaunay3.h"
 #include "core/tri/delaunay2.h"
 #include "optim/report/evaluate2.h"
 #include "optim/report/evaluate3.h"
@@ -95,6 +96,34 @@ TEST(NeverWorse, TheFloorHoldsForAnglesACosineCannotResolve) {
   const Quality2 after = evaluate2(opt.mesh());
   EXPECT_GE(after.angleMinDeg, before.angleMinDeg);
   EXPECT_TRUE(after.delaunay);
+}
+
+// The same in 3D: 150 points within 1e-9 of the plane z = 0 under 150
+// random ones make tets whose smallest dihedral angle (3.1e-10°) a cosine
+// rounds to 1; the floor measures such extremes by atan2 of sine and cosine
+// (with cosines the run ended at 7.9e-25°).
+TEST(NeverWorse, TheDihedralFloorHoldsForAnglesACosineCannotResolve) {
+  std::vector<glm::dvec3> points;
+  std::uint64_t state = 777;
+  auto uniform = [&state] {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  for (int k = 0; k < 300; ++k) {
+    const double x = uniform(), y = uniform(), z = uniform();
+    points.emplace_back(x, y, k < 150 ? 1e-9 * z : z);
+  }
+  const TetComplex mesh = delaunay3(points).mesh;
+  const Quality3 before = evaluate3(mesh);
+  ASSERT_LT(before.dihedralMinDeg, 1e-6); // below what a cosine resolves
+  Optimizer3 opt(mesh, {});
+  run(opt, 200);
+  const Quality3 after = evaluate3(opt.mesh());
+  EXPECT_GE(after.dihedralMinDeg, before.dihedralMinDeg);
+  EXPECT_LE(after.dihedralMaxDeg, before.dihedralMaxDeg);
+  EXPECT_EQ(after.inverted, 0u);
 }
 
 TEST(NeverWorse, ThePureAscentCanMakeTheWorstTriangleWorse) {

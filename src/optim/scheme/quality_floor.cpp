@@ -52,6 +52,31 @@ std::array<double, 2> dihedralCosineRange(const std::array<glm::dvec3, 4>& p) {
   return {lo, hi};
 }
 
+constexpr double kPi = 3.14159265358979323846;
+// The cosine of about 2e-4 rad: closer to ±1, a dihedral angle's cosine no
+// longer resolves it well (below about 1e-8 rad it rounds to ±1).
+constexpr double kNearOne = 1.0 - 2e-8;
+
+// f(cos θ, n_i, n_j) for each of a tet's six dihedral angles, between the
+// outward normals of faces kEdgeFace[k].
+template <class F> void forEachDihedral(const std::array<glm::dvec3, 4>& p, F&& f) {
+  std::array<glm::dvec3, 4> n;
+  for (int i = 0; i < 4; ++i) {
+    const auto& fv = kFaceVertex[i];
+    n[static_cast<std::size_t>(i)] =
+        glm::cross(p[static_cast<std::size_t>(fv[1])] - p[static_cast<std::size_t>(fv[0])],
+                   p[static_cast<std::size_t>(fv[2])] - p[static_cast<std::size_t>(fv[0])]);
+  }
+  for (const auto& e : kEdgeFace) {
+    const glm::dvec3 &u = n[static_cast<std::size_t>(e[0])], &v = n[static_cast<std::size_t>(e[1])];
+    f(-glm::dot(u, v) / std::sqrt(glm::dot(u, u) * glm::dot(v, v)), u, v);
+  }
+}
+
+double sineOf(const glm::dvec3& u, const glm::dvec3& v) {
+  return glm::length(glm::cross(u, v)) / std::sqrt(glm::dot(u, u) * glm::dot(v, v));
+}
+
 std::array<glm::dvec3, 4> corners(const std::array<std::uint32_t, 4>& t, std::span<const glm::dvec3> pos) {
   return {pos[t[0]], pos[t[1]], pos[t[2]], pos[t[3]]};
 }
@@ -116,7 +141,32 @@ QualityFloor3 QualityFloor3::of(const TetSoup& soup, std::span<const glm::dvec3>
         return std::array<double, 2>{std::min(a[0], b[0]), std::max(a[1], b[1])};
       });
   // The largest cosine belongs to the smallest angle.
-  return {range[1], range[0]};
+  QualityFloor3 floor{range[1], range[0]};
+  // Extremes a cosine no longer resolves: measured by atan2 of the sine and
+  // cosine, the angle itself near 0 and its supplement near 180°.
+  floor.preciseMin = floor.cosMinDihedral > kNearOne;
+  floor.preciseMax = floor.cosMaxDihedral < -kNearOne;
+  if (floor.preciseMin || floor.preciseMax) {
+    const auto extremes = reduce(
+        soup.tets.size(), std::array<double, 2>{kPi, kPi},
+        [&](std::size_t t) {
+          std::array<double, 2> e{kPi, kPi};
+          forEachDihedral(corners(soup.tets[t], pos),
+                          [&](double c, const glm::dvec3& u, const glm::dvec3& v) {
+                            if (c > kNearOne)
+                              e[0] = std::min(e[0], std::atan2(sineOf(u, v), c));
+                            if (c < -kNearOne)
+                              e[1] = std::min(e[1], std::atan2(sineOf(u, v), -c));
+                          });
+          return e;
+        },
+        [](const std::array<double, 2>& a, const std::array<double, 2>& b) {
+          return std::array<double, 2>{std::min(a[0], b[0]), std::min(a[1], b[1])};
+        });
+    floor.minRad = extremes[0];
+    floor.supplementOfMaxRad = extremes[1];
+  }
+  return floor;
 }
 
 void QualityFloor2::violators(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
@@ -135,8 +185,18 @@ bool QualityFloor2::meets(const std::array<glm::dvec2, 3>& p) const {
 }
 
 bool QualityFloor3::meets(const std::array<glm::dvec3, 4>& p) const {
-  const auto c = dihedralCosineRange(p);
-  return c[1] <= cosMinDihedral && c[0] >= cosMaxDihedral;
+  if (!preciseMin && !preciseMax) {
+    const auto c = dihedralCosineRange(p);
+    return c[1] <= cosMinDihedral && c[0] >= cosMaxDihedral;
+  }
+  bool ok = true;
+  forEachDihedral(p, [&](double c, const glm::dvec3& u, const glm::dvec3& v) {
+    if (preciseMin ? c > kNearOne && std::atan2(sineOf(u, v), c) < minRad : c > cosMinDihedral)
+      ok = false;
+    if (preciseMax ? c < -kNearOne && std::atan2(sineOf(u, v), -c) < supplementOfMaxRad : c < cosMaxDihedral)
+      ok = false;
+  });
+  return ok;
 }
 
 void QualityFloor3::violators(const TetSoup& soup, std::span<const glm::dvec3> pos,

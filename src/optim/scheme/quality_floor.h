@@ -40,6 +40,11 @@ struct QualityFloor2 {
 struct QualityFloor3 {
   double cosMinDihedral = 1.0;  // the input's smallest dihedral angle, as its cosine
   double cosMaxDihedral = -1.0; // and its largest
+  // Where an extreme is within about 2e-4 rad of 0° or 180° (a cosine rounds
+  // to ±1 below 1e-8 rad), it is compared as an angle instead: the smallest
+  // one, and the supplement of the largest, from atan2 of sine and cosine.
+  bool preciseMin = false, preciseMax = false;
+  double minRad = 0.0, supplementOfMaxRad = 0.0;
   static QualityFloor3 of(const TetSoup& soup, std::span<const glm::dvec3> pos);
   // Appends the vertices of the tets with a dihedral angle outside
   // [min, max] at positions pos (in tet order).
