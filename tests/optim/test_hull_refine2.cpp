@@ -19,19 +19,8 @@
 namespace vdt {
 namespace {
 
+using vdt_test::meshArea;
 using vdt_test::sceneMesh2;
-
-double area(const Mesh2& mesh) {
-  double a = 0.0;
-  for (auto f : mesh.faces()) {
-    std::array<glm::dvec2, 3> p;
-    int k = 0;
-    for (auto v : mesh.fv_range(f))
-      p[std::size_t(k++)] = pos2(mesh, v);
-    a += 0.5 * ((p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[1].y - p[0].y) * (p[2].x - p[0].x));
-  }
-  return a;
-}
 
 // The boundary loop as vertex indices, in the boundary halfedges' order.
 std::vector<int> hullLoop(const Mesh2& mesh) {
@@ -87,8 +76,8 @@ void expectRefinedHull(const Mesh2& before, const Mesh2& after, const HullRefine
   EXPECT_EQ(boundaryAfter, boundaryBefore + moved) << what;
   // The moved vertices lie on or just outside the old edges: the area grows
   // (up to the rounding of the sums), by under 1e-9 of itself.
-  EXPECT_GE(area(after), area(before) * (1.0 - 1e-14)) << what;
-  EXPECT_LE(area(after) - area(before), 1e-9 * area(before)) << what;
+  EXPECT_GE(meshArea(after), meshArea(before) * (1.0 - 1e-14)) << what;
+  EXPECT_LE(meshArea(after) - meshArea(before), 1e-9 * meshArea(before)) << what;
   // Convex at every hull vertex (exact): each turn the same way or none (a
   // straight side); moved vertices bulged out or exactly on their edge.
   const std::vector<int> loop = hullLoop(after);
@@ -128,7 +117,7 @@ TEST(HullRefine2, AxisAlignedSidesAndCollinearHullPoints) {
   const HullRefineReport2 r = refineHull2(after);
   EXPECT_EQ(r.edgesSplit, 4u);
   expectRefinedHull(square, after, r, "square");
-  EXPECT_NEAR(area(after), area(square), 1e-14); // exactly on the sides: nothing bulges
+  EXPECT_NEAR(meshArea(after), meshArea(square), 1e-14); // exactly on the sides: nothing bulges
   for (auto v : after.vertices()) {
     const glm::dvec2 p = pos2(after, v);
     EXPECT_TRUE(p.x >= -1e-9 && p.x <= 1 + 1e-9 && p.y >= -1e-9 && p.y <= 1 + 1e-9) << p.x << " " << p.y;

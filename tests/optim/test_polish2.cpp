@@ -21,6 +21,7 @@
 namespace vdt {
 namespace {
 
+using vdt_test::meshArea;
 using vdt_test::sceneMesh2;
 
 Mesh2 optimised(const std::string& domain, std::size_t n, std::uint64_t seed) {
@@ -28,18 +29,6 @@ Mesh2 optimised(const std::string& domain, std::size_t n, std::uint64_t seed) {
   for (int k = 0; k < 300 && !opt.converged(); ++k)
     opt.iterate();
   return opt.mesh();
-}
-
-double area(const Mesh2& mesh) {
-  double a = 0.0;
-  for (auto f : mesh.faces()) {
-    std::array<glm::dvec2, 3> p;
-    int k = 0;
-    for (auto v : mesh.fv_range(f))
-      p[std::size_t(k++)] = pos2(mesh, v);
-    a += 0.5 * ((p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[1].y - p[0].y) * (p[2].x - p[0].x));
-  }
-  return a;
 }
 
 TEST(Polish2, RaisesTheSmallestAngleAndStaysDelaunay) {
@@ -61,7 +50,7 @@ TEST(Polish2, RaisesTheSmallestAngleAndStaysDelaunay) {
         if (isFixedVertex(before, w)) {
           ASSERT_EQ(pos2(after, w), pos2(before, w)) << what << ": fixed vertex " << w.idx() << " moved";
         }
-      EXPECT_NEAR(area(after), area(before), 1e-12 * area(before)) << what;
+      EXPECT_NEAR(meshArea(after), meshArea(before), 1e-12 * meshArea(before)) << what;
     }
 }
 

@@ -31,34 +31,14 @@ double smallestAngleSine(const glm::dvec2& a, const glm::dvec2& b, const glm::dv
   return std::abs(u.x * v.y - u.y * v.x) / std::sqrt(glm::dot(u, u) * glm::dot(v, v));
 }
 
-// The cosines of a tet's dihedral angles, smallest and largest. The angle at
-// edge k lies between the faces kEdgeFace[k], whose outward normals n make
-// cos θ = -n_i·n_j / (|n_i| |n_j|).
-std::array<double, 2> dihedralCosineRange(const std::array<glm::dvec3, 4>& p) {
-  std::array<glm::dvec3, 4> n;
-  for (int i = 0; i < 4; ++i) {
-    const auto& f = kFaceVertex[i];
-    n[static_cast<std::size_t>(i)] =
-        glm::cross(p[static_cast<std::size_t>(f[1])] - p[static_cast<std::size_t>(f[0])],
-                   p[static_cast<std::size_t>(f[2])] - p[static_cast<std::size_t>(f[0])]);
-  }
-  double lo = 1.0, hi = -1.0;
-  for (const auto& e : kEdgeFace) {
-    const glm::dvec3 &u = n[static_cast<std::size_t>(e[0])], &v = n[static_cast<std::size_t>(e[1])];
-    const double c = -glm::dot(u, v) / std::sqrt(glm::dot(u, u) * glm::dot(v, v));
-    lo = std::min(lo, c);
-    hi = std::max(hi, c);
-  }
-  return {lo, hi};
-}
-
 constexpr double kPi = 3.14159265358979323846;
 // The cosine of about 2e-4 rad: closer to ±1, a dihedral angle's cosine no
 // longer resolves it well (below about 1e-8 rad it rounds to ±1).
 constexpr double kNearOne = 1.0 - 2e-8;
 
-// f(cos θ, n_i, n_j) for each of a tet's six dihedral angles, between the
-// outward normals of faces kEdgeFace[k].
+// f(cos θ, n_i, n_j) for each of a tet's six dihedral angles. The angle at
+// edge k lies between the faces kEdgeFace[k], whose outward normals n make
+// cos θ = -n_i·n_j / (|n_i| |n_j|).
 template <class F> void forEachDihedral(const std::array<glm::dvec3, 4>& p, F&& f) {
   std::array<glm::dvec3, 4> n;
   for (int i = 0; i < 4; ++i) {
@@ -71,6 +51,16 @@ template <class F> void forEachDihedral(const std::array<glm::dvec3, 4>& p, F&& 
     const glm::dvec3 &u = n[static_cast<std::size_t>(e[0])], &v = n[static_cast<std::size_t>(e[1])];
     f(-glm::dot(u, v) / std::sqrt(glm::dot(u, u) * glm::dot(v, v)), u, v);
   }
+}
+
+// The cosines of a tet's dihedral angles, smallest and largest.
+std::array<double, 2> dihedralCosineRange(const std::array<glm::dvec3, 4>& p) {
+  double lo = 1.0, hi = -1.0;
+  forEachDihedral(p, [&](double c, const glm::dvec3&, const glm::dvec3&) {
+    lo = std::min(lo, c);
+    hi = std::max(hi, c);
+  });
+  return {lo, hi};
 }
 
 double sineOf(const glm::dvec3& u, const glm::dvec3& v) {
