@@ -19,16 +19,7 @@ import sys
 import tempfile
 import time
 
-
-def cgal_tool(build_dir):
-    src = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tools", "cgal_lloyd_disk2.cpp")
-    exe = os.path.join(build_dir, "cgal_lloyd_disk2")
-    if not os.path.exists(exe) or os.path.getmtime(exe) < os.path.getmtime(src):
-        r = subprocess.run(["g++", "-O2", "-std=c++17", "-DNDEBUG", src, "-o", exe, "-lgmp", "-lmpfr"],
-                           capture_output=True, text=True)
-        if r.returncode != 0:
-            sys.exit("cannot compile %s:\n%s" % (src, r.stderr))
-    return exe
+from cgal_tool import cgal_tool
 
 
 def run(cmd):
@@ -57,7 +48,7 @@ def main():
     ap.add_argument("--seeds", type=int, default=12)
     args = ap.parse_args()
     vdt = os.path.abspath(args.vdt)
-    cgal = cgal_tool(os.path.dirname(vdt))
+    cgal = cgal_tool(os.path.dirname(vdt), "cgal_lloyd_disk2")
     print("| run | vertices | min angle before | min angle after | % below 30° | seconds |")
     print("|---|---:|---:|---:|---:|---:|")
     best = []

@@ -22,18 +22,7 @@ import subprocess
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def cgal_tool(build_dir):
-    exe = os.path.join(build_dir, "cgal_odt_cube")
-    src = os.path.join(HERE, "tools", "cgal_odt_cube.cpp")
-    if not os.path.exists(exe) or os.path.getmtime(exe) < os.path.getmtime(src):
-        r = subprocess.run(["g++", "-O2", "-std=c++17", "-DNDEBUG", src, "-o", exe, "-lgmp", "-lmpfr"],
-                           capture_output=True, text=True)
-        if r.returncode != 0:
-            sys.exit("compiling cgal_odt_cube failed:\n" + r.stderr[-3000:])
-    return exe
+from cgal_tool import cgal_tool
 
 
 def evaluate(vdt, mesh):
@@ -52,7 +41,7 @@ def main():
     ap.add_argument("--cell-size", type=float, default=0.19)
     ap.add_argument("--threads", type=int, default=0)
     a = ap.parse_args()
-    tool = cgal_tool(os.path.dirname(os.path.abspath(a.vdt)))
+    tool = cgal_tool(os.path.dirname(os.path.abspath(a.vdt)), "cgal_odt_cube")
     with tempfile.TemporaryDirectory() as tmp:
         raw, odt, out = (os.path.join(tmp, n) for n in ("raw.mesh", "cgal_odt.mesh", "vdt"))
         r = subprocess.run([tool, str(a.cell_size), raw, odt], capture_output=True, text=True, check=True)

@@ -17,16 +17,7 @@ import subprocess
 import sys
 import time
 
-
-def cgal_tool(build_dir):
-    src = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tools", "cgal_triangulate2.cpp")
-    exe = os.path.join(build_dir, "cgal_triangulate2")
-    if not os.path.exists(exe) or os.path.getmtime(exe) < os.path.getmtime(src):
-        r = subprocess.run(["g++", "-O2", "-std=c++17", "-DNDEBUG", src, "-o", exe, "-lgmp", "-lmpfr"],
-                           capture_output=True, text=True)
-        if r.returncode != 0:
-            sys.exit("cannot compile %s:\n%s" % (src, r.stderr))
-    return exe
+from cgal_tool import cgal_tool
 
 
 def write_points(path, n, seed):
@@ -69,7 +60,7 @@ def main():
     ap.add_argument("--dir", default="build/bench_whole_process2")
     a = ap.parse_args()
     os.makedirs(a.dir, exist_ok=True)
-    cgal = cgal_tool(os.path.dirname(os.path.abspath(a.vdt)))
+    cgal = cgal_tool(os.path.dirname(os.path.abspath(a.vdt)), "cgal_triangulate2")
     points = os.path.join(a.dir, "points_%d.xyz" % a.n)
     if not os.path.exists(points):
         write_points(points, a.n, 1)
