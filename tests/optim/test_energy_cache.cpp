@@ -92,6 +92,34 @@ TEST(EnergyCache2, EqualsAFullPassAfterMovesAndFlips) {
   EXPECT_EQ((checkAgainstFullPass<EnergyCache2, MeshEnergy2>(cache, soup, soup.pos)), soup.tris.size());
 }
 
+// The same positions with other connectivity: a flip alone, no vertex
+// moved. The cache must see the rebuilt soup (its connectivity stamp) and not
+// hand back its last result, and a copy of a soup is the same soup to it.
+TEST(EnergyCache2, SeesAFlipAtUnchangedPositions) {
+  Mesh2 mesh = delaunay2(randomPoints2(500, 11)).mesh;
+  TriangleSoup soup = TriangleSoup::fromMesh(mesh);
+  EnergyCache2 cache;
+  checkAgainstFullPass<EnergyCache2, MeshEnergy2>(cache, soup, soup.pos);
+  const TriangleSoup copy = soup;
+  EXPECT_EQ(copy.connectivityStamp, soup.connectivityStamp);
+  EXPECT_EQ((checkAgainstFullPass<EnergyCache2, MeshEnergy2>(cache, copy, copy.pos)), 0u);
+
+  // Flip one interior edge whose quadrilateral is strictly convex (the mesh
+  // is no longer Delaunay there, which the energy does not mind).
+  bool flipped = false;
+  for (auto e : mesh.edges())
+    if (!mesh.is_boundary(e) && isFlipConvex(mesh, e)) {
+      flipEdge(mesh, e);
+      flipped = true;
+      break;
+    }
+  ASSERT_TRUE(flipped);
+  const std::uint64_t before = soup.connectivityStamp;
+  soup.updateConnectivity(mesh);
+  EXPECT_NE(soup.connectivityStamp, before);
+  EXPECT_EQ((checkAgainstFullPass<EnergyCache2, MeshEnergy2>(cache, soup, soup.pos)), 2u);
+}
+
 TEST(EnergyCache3, EqualsAFullPassAfterMovesFlipsAndARestoredCopy) {
   TetComplex complex = delaunay3(testing::randomPoints(1500, 7)).mesh;
   TetSoup soup = TetSoup::fromComplex(complex);

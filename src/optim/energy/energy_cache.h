@@ -19,7 +19,9 @@
 // dragged vertex, a restart, a complex restored from a copy) is found.
 //
 // The Kernel (mesh_energy.h) also gives key(soup, e): strictly increasing
-// in e, below 2^32.
+// in e, below 2^32. A call with the soup of the last call (the same
+// connectivityStamp: its connectivity was not rebuilt since) at the same
+// positions returns the last result without comparing the elements.
 #include "optim/energy/mesh_energy.h"
 
 #include <atomic>
@@ -68,6 +70,7 @@ private:
   std::vector<std::uint32_t> stamp_;
   std::vector<double> energy_;
   std::vector<Vec> corner_;
+  std::vector<char> staleFlag_;      // per soup index, this call: to compute again
   std::vector<std::uint32_t> stale_; // soup indices to compute in this call
   std::vector<double> ordered_;      // energies in element order, for the sum
   // The last result and the element count it was for: an unchanged soup
@@ -77,6 +80,7 @@ private:
   std::vector<Vec> grad0_;
   std::vector<std::uint32_t> degree0_; // each vertex's element count in that soup
   std::size_t count0_ = 0;
+  std::uint64_t stamp0_ = 0; // that soup's connectivityStamp
   std::size_t recomputed_ = 0;
 };
 

@@ -5,8 +5,12 @@
 #include "optim/energy/energy_cache.h"
 #include "optim/energy/parallel_blocks.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <algorithm>
 #include <cstring>
+#include <functional>
 
 namespace vdt {
 
@@ -18,18 +22,33 @@ double EnergyGradientCache<Kernel>::energyGradient(const Soup& soup, std::span<c
     return fullPass(soup, pos, grad, cancel);
   // The vertices that moved since the last call, compared bit for bit (the
   // values are a function of the bits).
-  moved_.assign(n, 0);
-  std::size_t movedCount = 0;
-  for (std::size_t v = 0; v < n; ++v)
-    if (std::memcmp(&pos[v], &pos_[v], sizeof(Vec)) != 0) {
-      moved_[v] = 1;
-      pos_[v] = pos[v];
-      ++movedCount;
-    }
+  moved_.resize(n);
+  const std::size_t movedCount = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, Kernel::kVertexGrain), std::size_t{0},
+      [&](const tbb::blocked_range<std::size_t>& r, std::size_t count) {
+        for (std::size_t v = r.begin(); v != r.end(); ++v) {
+          const bool moved = std::memcmp(&pos[v], &pos_[v], sizeof(Vec)) != 0;
+          moved_[v] = moved ? 1 : 0;
+          if (moved) {
+            pos_[v] = pos[v];
+            ++count;
+          }
+        }
+        return count;
+      },
+      std::plus<>());
   if (static_cast<double>(movedCount) > kFullPassFraction * static_cast<double>(n))
     return fullPass(soup, pos, grad, cancel);
 
   const auto& elements = Kernel::elements(soup);
+  // The soup of the last call (its stamp) at the same positions: the last
+  // result. The fast scheme asks this at the start of every iteration, after
+  // the repair's call at the same positions.
+  if (movedCount == 0 && soup.connectivityStamp == stamp0_ && elements.size() == count0_) {
+    recomputed_ = 0;
+    grad = grad0_;
+    return energy0_;
+  }
   const std::uint32_t previous = call_++;
   if (!elements.empty()) {
     const std::size_t keys = std::size_t{Kernel::key(soup, elements.size() - 1)} + 1;
@@ -40,22 +59,28 @@ double EnergyGradientCache<Kernel>::energyGradient(const Soup& soup, std::span<c
       corner_.resize(Kernel::kCorners * keys);
     }
   }
-  stale_.clear();
-  affected_.assign(n, 0);
-  for (std::size_t e = 0; e < elements.size(); ++e) {
+  // Which elements to compute again, in parallel (each element writes its
+  // own key's entries and its own flag), then listed in element order.
+  staleFlag_.resize(elements.size());
+  forEachInBlocks(elements.size(), Kernel::kElementGrain, nullptr, [&](std::size_t e) {
     const std::uint32_t key = Kernel::key(soup, e);
     const Element& t = elements[e];
     bool same = stamp_[key] == previous && tuple_[key] == t;
     for (std::size_t k = 0; same && k < Kernel::kCorners; ++k)
       same = !moved_[t[k]];
-    if (!same) {
-      stale_.push_back(static_cast<std::uint32_t>(e));
+    staleFlag_[e] = same ? 0 : 1;
+    if (!same)
       tuple_[key] = t;
-      for (std::uint32_t v : t)
+    stamp_[key] = call_;
+  });
+  stale_.clear();
+  affected_.assign(n, 0);
+  for (std::size_t e = 0; e < elements.size(); ++e)
+    if (staleFlag_[e]) {
+      stale_.push_back(static_cast<std::uint32_t>(e));
+      for (std::uint32_t v : elements[e])
         affected_[v] = 1;
     }
-    stamp_[key] = call_;
-  }
   forEachInBlocks(stale_.size(), Kernel::kElementGrain, cancel, [&](std::size_t i) {
     const std::size_t e = stale_[i];
     const std::size_t key = Kernel::key(soup, e);
@@ -66,6 +91,7 @@ double EnergyGradientCache<Kernel>::energyGradient(const Soup& soup, std::span<c
   });
   recomputed_ = stale_.size();
   if (stale_.empty() && elements.size() == count0_ && !(cancel && cancel->load(std::memory_order_relaxed))) {
+    stamp0_ = soup.connectivityStamp;
     grad = grad0_;
     return energy0_;
   }
@@ -117,8 +143,8 @@ double EnergyGradientCache<Kernel>::finish(const Soup& soup, std::vector<Vec>& g
   const auto& elements = Kernel::elements(soup);
   const std::size_t n = soup.numVertices();
   ordered_.resize(elements.size());
-  for (std::size_t e = 0; e < elements.size(); ++e)
-    ordered_[e] = energy_[Kernel::key(soup, e)];
+  forEachInBlocks(elements.size(), Kernel::kElementGrain, nullptr,
+                  [&](std::size_t e) { ordered_[e] = energy_[Kernel::key(soup, e)]; });
   if (all) {
     grad0_.assign(n, Vec(0.0));
     degree0_.assign(n, 0);
@@ -142,6 +168,7 @@ double EnergyGradientCache<Kernel>::finish(const Soup& soup, std::vector<Vec>& g
   energy0_ = compensatedSum(ordered_);
   grad = grad0_;
   count0_ = elements.size();
+  stamp0_ = soup.connectivityStamp;
   return energy0_;
 }
 

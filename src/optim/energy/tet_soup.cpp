@@ -46,6 +46,7 @@ void TetSoup::buildIncidence(std::size_t vertexCount) {
   if (tets.size() > (std::size_t{1} << 30))
     throw InputError(std::to_string(tets.size()) + " tets: more than the 2^30 this build supports");
   buildCornerIncidence<4>(vertexCount, tets, incStart, incCorner);
+  connectivityStamp = freshConnectivityStamp();
 }
 
 } // namespace vdt

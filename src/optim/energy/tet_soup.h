@@ -23,6 +23,10 @@ struct TetSoup {
   // order.
   std::vector<std::uint32_t> incStart;
   std::vector<std::uint32_t> incCorner;
+  // New each time the tets and the incidence are built (fromComplex,
+  // fromTets, updateConnectivity), kept by copies: the energy cache's sign
+  // of an unchanged soup. The connectivity changes only through those.
+  std::uint64_t connectivityStamp = 0;
 
   // The complex's finite tets, in slot order.
   static TetSoup fromComplex(const TetComplex& complex);
