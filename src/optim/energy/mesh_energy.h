@@ -66,6 +66,9 @@ template <class Kernel> struct MeshEnergy {
   // flag makes it return false.
   static bool allPositive(const Soup& soup, std::span<const Vec> pos,
                           const std::atomic<bool>* cancel = nullptr);
+  // The same for the listed elements only (indices into the soup).
+  static bool positiveAmong(const Soup& soup, std::span<const Vec> pos,
+                            std::span<const std::uint32_t> elements);
 };
 
 } // namespace vdt

@@ -4,6 +4,7 @@
 #include "optim/energy/mesh_energy.h"
 #include "optim/energy/parallel_blocks.h"
 
+#include <algorithm>
 #include <cstddef>
 
 namespace vdt {
@@ -40,6 +41,14 @@ bool MeshEnergy<Kernel>::allPositive(const Soup& soup, std::span<const Vec> pos,
   const auto& elements = Kernel::elements(soup);
   return allInBlocks(elements.size(), Kernel::kElementGrain, cancel,
                      [&](std::size_t e) { return Kernel::positive(pos, elements[e]); });
+}
+
+template <class Kernel>
+bool MeshEnergy<Kernel>::positiveAmong(const Soup& soup, std::span<const Vec> pos,
+                                       std::span<const std::uint32_t> elements) {
+  const auto& all = Kernel::elements(soup);
+  return std::all_of(elements.begin(), elements.end(),
+                     [&](std::uint32_t e) { return Kernel::positive(pos, all[e]); });
 }
 
 } // namespace vdt

@@ -49,7 +49,11 @@ public:
   // lists in `out` the vertices of elements the trial leaves worse than the
   // never-worse floor (quality_floor.h): those vertices are held where they
   // are for this move and the trial is made again at the same length, so
-  // one bad element holds back its own vertices, not the whole mesh.
+  // one bad element holds back its own vertices, not the whole mesh;
+  // recheck(trial, vertices, out) tests only the elements around the
+  // vertices just held: false when one is not positive, else it appends
+  // their vertices below the floor (and those of the curved boundary's
+  // constraint, as belowFloor does).
   // heldAtStart (per interior index, or empty): vertices held from the
   // start, left out of the step's scaling too (the 3D repair took their
   // last steps back; without this, the step they are not allowed to take
@@ -57,12 +61,12 @@ public:
   // constrain(trial, pos) puts the trial positions back on the constraints
   // a vertex moves on (a curved boundary, boundary_slide.h) before they are
   // tested.
-  template <class Constrain, class Positive, class BelowFloor, class Energy, class Cancelled>
+  template <class Constrain, class Positive, class BelowFloor, class Recheck, class Energy, class Cancelled>
   AscentStep<Vec> move(double e0, std::span<const std::uint32_t> interior, const std::vector<Vec>& g,
                        const std::vector<double>& h, const std::vector<double>& reach,
                        const std::vector<Vec>& pos, std::vector<Vec>& trial, double firstStep,
                        std::span<const char> heldAtStart, Constrain&& constrain, Positive&& positive,
-                       BelowFloor&& belowFloor, Energy&& energy, Cancelled&& cancelled) {
+                       BelowFloor&& belowFloor, Recheck&& recheck, Energy&& energy, Cancelled&& cancelled) {
     using Clock = std::chrono::steady_clock;
     AscentStep<Vec> out;
     out.energy = e0;
@@ -73,7 +77,7 @@ public:
     std::vector<char> held(m, 0);
     if (heldAtStart.size() == m)
       std::copy(heldAtStart.begin(), heldAtStart.end(), held.begin());
-    std::vector<std::uint32_t> bad;
+    std::vector<std::uint32_t> bad, newlyHeld;
     // f = −E is minimised, as in the textbook L-BFGS.
     std::vector<Vec> gf(m);
     for (std::size_t i = 0; i < m; ++i)
@@ -137,17 +141,41 @@ public:
           continue;
         bad.clear();
         belowFloor(trial, bad);
-        bool newlyHeld = false;
-        for (std::uint32_t v : bad)
-          if (slot[v] >= 0 && !held[static_cast<std::size_t>(slot[v])]) {
-            held[static_cast<std::size_t>(slot[v])] = 1;
-            newlyHeld = true;
+        // Again at this length without the vertices listed, until none is
+        // new (m vertices at most). Only the elements around the newly held
+        // vertices can change their verdict: any other keeps its positions,
+        // and one below the floor had all its vertices held.
+        bool positiveStill = true;
+        for (;;) {
+          newlyHeld.clear();
+          for (std::uint32_t v : bad)
+            if (slot[v] >= 0 && !held[static_cast<std::size_t>(slot[v])]) {
+              held[static_cast<std::size_t>(slot[v])] = 1;
+              newlyHeld.push_back(v);
+            }
+          if (newlyHeld.empty())
+            break;
+          if (cancelled()) {
+            out.cancelled = true;
+            return out;
           }
-        if (newlyHeld) { // again at this length without them (ends: m vertices at most)
-          alpha *= 2.0;
-          --t;
-          continue;
+          ++out.trials;
+          for (std::uint32_t v : newlyHeld) {
+            const auto i = static_cast<std::size_t>(slot[v]);
+            step[i] = Vec(0.0);
+            trial[v] = pos[v] + step[i];
+          }
+          stepSlope = 0.0;
+          for (std::size_t i = 0; i < m; ++i)
+            stepSlope += glm::dot(step[i], g[i]);
+          bad.clear();
+          if (!recheck(trial, std::span<const std::uint32_t>(newlyHeld), bad)) {
+            positiveStill = false;
+            break;
+          }
         }
+        if (!positiveStill)
+          continue;
         // Every vertex listed is held or fixed now: their elements are as
         // they were, at or above the floor.
         const auto te = Clock::now();
@@ -221,6 +249,10 @@ private:
 //   bool positive(const std::vector<Vec>& pos)     no simplex inverted (exact)
 //   void belowFloor(const std::vector<Vec>& pos, std::vector<std::uint32_t>& out)
 //                                                  vertices of elements below the never-worse floor
+//   bool recheckAround(const std::vector<Vec>& pos, std::span<const std::uint32_t> vertices,
+//                      std::vector<std::uint32_t>& out)
+//                                                  the same two tests for the elements around
+//                                                  `vertices` only (FastAscent::move's recheck)
 //   void scales(std::vector<double>& h, std::vector<double>& reach)  per interior vertex
 //   std::vector<Vec>& positions()                  all vertices' positions now
 //   bool repair(Record& rec, const std::vector<Vec>& before)
@@ -265,6 +297,8 @@ Record fastIteration(FastAscent<Vec>& ascent, Mesh& mesh, std::span<const std::u
       [&](std::vector<Vec>& q, const std::vector<Vec>& p) { mesh.constrain(q, p); },
       [&](const std::vector<Vec>& q) { return mesh.positive(q); },
       [&](const std::vector<Vec>& q, std::vector<std::uint32_t>& out) { mesh.belowFloor(q, out); },
+      [&](const std::vector<Vec>& q, std::span<const std::uint32_t> vertices,
+          std::vector<std::uint32_t>& out) { return mesh.recheckAround(q, vertices, out); },
       [&](const std::vector<Vec>& q) { return mesh.energy(q); }, [&] { return mesh.cancelled(); });
   rec.lineSearchTrials = step.trials;
   rec.secondsMove = since(tick) - step.energySeconds;

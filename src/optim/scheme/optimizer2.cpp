@@ -6,6 +6,7 @@
 #include "core/exact/predicates.h"
 #include "core/tri/constraints2.h"
 #include "core/tri/flips2.h"
+#include "optim/energy/corner_incidence.h"
 #include "optim/energy/triangle_energy.h"
 #include "optim/scheme/boundary_curve2.h"
 
@@ -120,7 +121,21 @@ Optimizer2::~Optimizer2() = default;
 
 void Optimizer2::localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const {
   // Per interior vertex (index into interior_), as FastAscent wants them.
-  // Each vertex writes only its own entries: parallel and deterministic.
+  // First per triangle its side lengths and smallest altitude (each
+  // triangle's points read once, not once per corner), then per vertex over
+  // its corners in incidence order: the same expressions in the same order
+  // as per corner, so the same values bit for bit. Each entry is written by
+  // one task: parallel and deterministic.
+  scaleScratch_.resize(soup_.tris.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, soup_.tris.size(), 2048), [&](const auto& range) {
+    for (std::size_t t = range.begin(); t != range.end(); ++t) {
+      const auto& tri = soup_.tris[t];
+      const glm::dvec2 &a = soup_.pos[tri[0]], &b = soup_.pos[tri[1]], &c = soup_.pos[tri[2]];
+      const double lab = glm::length(b - a), lbc = glm::length(c - b), lca = glm::length(a - c);
+      const double area2 = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+      scaleScratch_[t] = {lab, lbc, lca, area2 / std::max({lab, lbc, lca})};
+    }
+  });
   meanEdge.assign(interior_.size(), 0.0);
   reach.assign(interior_.size(), 0.0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, interior_.size(), 2048), [&](const auto& range) {
@@ -129,11 +144,8 @@ void Optimizer2::localScales(std::vector<double>& meanEdge, std::vector<double>&
       double sum = 0.0, minAltitude = std::numeric_limits<double>::infinity();
       const std::uint32_t n = soup_.incStart[v + 1] - soup_.incStart[v];
       for (std::uint32_t i = soup_.incStart[v]; i < soup_.incStart[v + 1]; ++i) {
-        const auto& tri = soup_.tris[soup_.incCorner[i] / 3];
-        const glm::dvec2 &a = soup_.pos[tri[0]], &b = soup_.pos[tri[1]], &c = soup_.pos[tri[2]];
-        const double lab = glm::length(b - a), lbc = glm::length(c - b), lca = glm::length(a - c);
-        const double area2 = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-        minAltitude = std::min(minAltitude, area2 / std::max({lab, lbc, lca}));
+        const auto& [lab, lbc, lca, altitude] = scaleScratch_[soup_.incCorner[i] / 3];
+        minAltitude = std::min(minAltitude, altitude);
         const std::uint32_t k = soup_.incCorner[i] % 3;
         sum += k == 0 ? lab + lca : k == 1 ? lab + lbc : lbc + lca; // the two edges at v
       }
@@ -197,6 +209,16 @@ struct Optimizer2::FastHooks {
       o.floor_.violators(o.soup_, q, out);
     o.chordsTooFar(q, out); // a curved boundary: its approximation too
   }
+  bool recheckAround(const std::vector<glm::dvec2>& q, std::span<const std::uint32_t> vertices,
+                     std::vector<std::uint32_t>& out) {
+    elementsAround<3>(o.soup_, vertices, o.around_);
+    if (!MeshEnergy2::positiveAmong(o.soup_, q, o.around_))
+      return false;
+    if (o.options_.keepWorst)
+      o.floor_.violatorsAmong(o.soup_, q, o.around_, out);
+    o.chordsTooFar(q, out);
+    return true;
+  }
   void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
   void heldAtStart(std::vector<char>& held) { held.clear(); } // (the floor holds in the line search alone)
   // A vertex sliding on a curved part moved along its tangent: back onto
@@ -212,12 +234,14 @@ struct Optimizer2::FastHooks {
   bool repair(IterationRecord2& rec, const std::vector<glm::dvec2>& /*before*/) {
     o.settleCurved();
     o.writeBack();
-    const std::vector<Mesh2::EdgeHandle> illegal = illegalEdges(o.mesh_, o.cancel_);
+    // The scan on the soup's arrays (it matches the mesh), the flips on the
+    // mesh, and only the triangles around the flips read back.
+    const std::vector<Mesh2::EdgeHandle> illegal = illegalEdges(o.soup_, o.mesh_, o.cancel_);
     if (o.cancelRequested())
       return false;
     Repair2Stats flips = lawsonRepair2(o.mesh_, illegal);
     if (flips.flips > 0)
-      o.soup_.updateConnectivity(o.mesh_);
+      o.soup_.updateAfterFlips(o.mesh_, flips.flippedEdges);
     rec.flips = flips.flips;
     rec.flippedEdges = std::move(flips.flippedEdges);
     return flips.flips > 0;

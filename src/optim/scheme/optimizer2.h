@@ -55,6 +55,10 @@ private:
   // date after the repair's flips by the triangles they changed alone.
   EnergyCache2 cache_;
   std::vector<glm::dvec2> trialGrad_;
+  std::vector<std::uint32_t> around_; // the line search's recheck: triangles around held vertices
+  // localScales' per-triangle values: its three side lengths and its
+  // smallest altitude.
+  mutable std::vector<std::array<double, 4>> scaleScratch_;
   QualityFloor2 floor_; // the input's worst element (options().keepWorst)
   // --boundary slide on curved parts of the boundary: the smooth curve the
   // vertices in curved_ are lifted onto (boundary_curve2.h).

@@ -6,6 +6,7 @@
 #include "core/exact/predicates.h"
 #include "core/tet/delaunay3.h"
 #include "core/tet/tet_flips.h"
+#include "optim/energy/corner_incidence.h"
 #include "optim/energy/flip_energy3.h"
 #include "optim/energy/tet_energy.h"
 
@@ -350,6 +351,16 @@ struct Optimizer3::FastHooks {
     if (!keepWorst())
       return;
     o.floor_.violators(o.soup_, q, out);
+  }
+  bool recheckAround(const std::vector<glm::dvec3>& q, std::span<const std::uint32_t> vertices,
+                     std::vector<std::uint32_t>& out) {
+    elementsAround<4>(o.soup_, vertices, o.around_);
+    if (!MeshEnergy3::positiveAmong(o.soup_, q, o.around_))
+      return false;
+    o.facesTooFar(q, out);
+    if (keepWorst())
+      o.floor_.violatorsAmong(o.soup_, q, o.around_, out);
+    return true;
   }
   void scales(std::vector<double>& h, std::vector<double>& reach) { o.localScales(h, reach); }
   // Curved sliders' trial positions back onto the smooth boundary surface.

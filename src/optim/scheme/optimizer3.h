@@ -137,8 +137,9 @@ private:
   // date after the repair by the tets it changed alone.
   EnergyCache3 cache_;
   std::vector<glm::dvec3> trialGrad_;
-  QualityFloor3 floor_;         // the input's worst element (options().keepWorst)
-  std::vector<glm::dvec3> pos_; // the complex's points, mirrored for the line search's trial copies
+  std::vector<std::uint32_t> around_; // the line search's recheck: tets around held vertices
+  QualityFloor3 floor_;               // the input's worst element (options().keepWorst)
+  std::vector<glm::dvec3> pos_;       // the complex's points, mirrored for the line search's trial copies
   RepairCounts3 counts_;
   std::vector<TetId> thesisStar_;    // thesis: scratch for a vertex's star
   std::vector<FlipMark3> flipMarks_; // the last repair's (at most kFlipMarksKept3)

@@ -170,6 +170,14 @@ void QualityFloor2::violators(const TriangleSoup& soup, std::span<const glm::dve
       out);
 }
 
+void QualityFloor2::violatorsAmong(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
+                                   std::span<const std::uint32_t> tris,
+                                   std::vector<std::uint32_t>& out) const {
+  for (std::uint32_t t : tris)
+    if (const auto& v = soup.tris[t]; !meets({pos[v[0]], pos[v[1]], pos[v[2]]}))
+      out.insert(out.end(), v.begin(), v.end());
+}
+
 bool QualityFloor2::meets(const std::array<glm::dvec2, 3>& p) const {
   return smallestAngleSine(p[0], p[1], p[2]) >= sinMinAngle;
 }
@@ -193,6 +201,14 @@ void QualityFloor3::violators(const TetSoup& soup, std::span<const glm::dvec3> p
                               std::vector<std::uint32_t>& out) const {
   collectViolators(
       soup.tets, [&](std::size_t t) { return meets(corners(soup.tets[t], pos)); }, out);
+}
+
+void QualityFloor3::violatorsAmong(const TetSoup& soup, std::span<const glm::dvec3> pos,
+                                   std::span<const std::uint32_t> tets,
+                                   std::vector<std::uint32_t>& out) const {
+  for (std::uint32_t t : tets)
+    if (!meets(corners(soup.tets[t], pos)))
+      out.insert(out.end(), soup.tets[t].begin(), soup.tets[t].end());
 }
 
 void QualityFloor3::violatingTets(const TetSoup& soup, std::span<const glm::dvec3> pos,

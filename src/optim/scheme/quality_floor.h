@@ -34,6 +34,9 @@ struct QualityFloor2 {
   // positions pos (in triangle order).
   void violators(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
                  std::vector<std::uint32_t>& out) const;
+  // The same among the listed triangles only (indices into soup.tris).
+  void violatorsAmong(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
+                      std::span<const std::uint32_t> tris, std::vector<std::uint32_t>& out) const;
   bool meets(const std::array<glm::dvec2, 3>& corners) const; // every angle at least the smallest
 };
 
@@ -49,6 +52,9 @@ struct QualityFloor3 {
   // Appends the vertices of the tets with a dihedral angle outside
   // [min, max] at positions pos (in tet order).
   void violators(const TetSoup& soup, std::span<const glm::dvec3> pos, std::vector<std::uint32_t>& out) const;
+  // The same among the listed tets only (indices into soup.tets).
+  void violatorsAmong(const TetSoup& soup, std::span<const glm::dvec3> pos,
+                      std::span<const std::uint32_t> tets, std::vector<std::uint32_t>& out) const;
   // Appends the indices (into soup.tets) of those tets.
   void violatingTets(const TetSoup& soup, std::span<const glm::dvec3> pos,
                      std::vector<std::uint32_t>& out) const;
