@@ -28,8 +28,13 @@ int main(int argc, char** argv) {
               "trials");
   double sum = 0, sumE = 0, sumM = 0, sumR = 0;
   std::vector<double> seconds;
+  vdt_bench::AlternatingPass pass(o.threads);
+  vdt::EnergyWorkspace2 ws;
+  std::vector<glm::dvec2> grad;
   for (int k = 0; k < iters; ++k) {
     const vdt::IterationRecord2 r = opt.iterate();
+    const vdt::TriangleSoup soup = vdt::TriangleSoup::fromMesh(opt.mesh());
+    pass.measure([&] { vdt::MeshEnergy2::energyGradient(soup, soup.pos, ws, grad); });
     std::printf("%5d %10.2f %10.2f %10.2f %10.2f %8zu %7d\n", r.iteration, 1e3 * r.seconds,
                 1e3 * r.secondsEnergy, 1e3 * r.secondsMove, 1e3 * r.secondsRepair, r.flips,
                 r.lineSearchTrials);
@@ -41,10 +46,6 @@ int main(int argc, char** argv) {
   }
   std::printf("mean  %10.2f %10.2f %10.2f %10.2f\n", 1e3 * sum / iters, 1e3 * sumE / iters,
               1e3 * sumM / iters, 1e3 * sumR / iters);
-  const vdt::TriangleSoup soup = vdt::TriangleSoup::fromMesh(opt.mesh());
-  vdt::EnergyWorkspace2 ws;
-  std::vector<glm::dvec2> grad;
-  vdt_bench::printIterationAgainstPass(seconds, o.threads,
-                                       [&] { vdt::MeshEnergy2::energyGradient(soup, soup.pos, ws, grad); });
+  pass.print(seconds);
   return 0;
 }

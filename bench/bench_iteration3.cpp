@@ -32,8 +32,13 @@ int main(int argc, char** argv) {
               "flips", "trials", "stuck");
   double sum = 0, sumE = 0, sumM = 0, sumR = 0;
   std::vector<double> seconds;
+  vdt_bench::AlternatingPass pass(o.threads);
+  vdt::EnergyWorkspace3 ws;
+  std::vector<glm::dvec3> grad;
   for (int k = 0; k < iters; ++k) {
     const vdt::IterationRecord3 r = opt.iterate();
+    const vdt::TetSoup soup = vdt::TetSoup::fromComplex(opt.mesh());
+    pass.measure([&] { vdt::MeshEnergy3::energyGradient(soup, opt.mesh().points(), ws, grad); });
     std::printf("%5d %10.2f %10.2f %10.2f %10.2f %8zu %7d %7zu\n", r.iteration, 1e3 * r.seconds,
                 1e3 * r.secondsEnergy, 1e3 * r.secondsMove, 1e3 * r.secondsRepair, r.flips,
                 r.lineSearchTrials, r.stuckRepairs);
@@ -45,10 +50,6 @@ int main(int argc, char** argv) {
   }
   std::printf("mean  %10.2f %10.2f %10.2f %10.2f\n", 1e3 * sum / iters, 1e3 * sumE / iters,
               1e3 * sumM / iters, 1e3 * sumR / iters);
-  const vdt::TetSoup soup = vdt::TetSoup::fromComplex(opt.mesh());
-  vdt::EnergyWorkspace3 ws;
-  std::vector<glm::dvec3> grad;
-  vdt_bench::printIterationAgainstPass(
-      seconds, o.threads, [&] { vdt::MeshEnergy3::energyGradient(soup, opt.mesh().points(), ws, grad); });
+  pass.print(seconds);
   return 0;
 }

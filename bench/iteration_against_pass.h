@@ -1,9 +1,12 @@
 #pragma once
 // Issue 14's target "one fast iteration <= 2.5x its energy + gradient pass",
-// measured in the same run as the iterations (bench_iteration2/3): the pass
-// over the optimiser's final mesh with as many threads, the median of five,
-// against the mean iteration (the first one included: it evaluates one pass
-// more than the others, the energy cache being empty) and the median one.
+// measured in the same run as the iterations (bench_iteration2/3): after
+// each iteration, one energy + gradient pass over the optimiser's mesh of
+// that moment with as many threads, so that iterations and passes alternate
+// and a machine that slows down for a while slows both. Printed: the mean
+// and the median iteration (the first one included: it evaluates one pass
+// more than the others, the energy cache being empty) against the median
+// pass.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -12,26 +15,37 @@
 
 namespace vdt_bench {
 
-template <class Pass>
-void printIterationAgainstPass(std::vector<double> iterationSeconds, int threads, Pass&& pass) {
-  tbb::task_arena arena = threads > 0 ? tbb::task_arena(threads) : tbb::task_arena();
-  std::vector<double> passSeconds;
-  for (int k = 0; k < 5; ++k) {
+class AlternatingPass {
+public:
+  explicit AlternatingPass(int threads)
+      : arena_(threads > 0 ? tbb::task_arena(threads) : tbb::task_arena()) {}
+
+  // Times one pass (the first call also runs it once untimed, to warm up).
+  template <class Pass> void measure(Pass&& pass) {
+    if (passSeconds_.empty())
+      arena_.execute([&] { pass(); });
     const auto t0 = std::chrono::steady_clock::now();
-    arena.execute([&] { pass(); });
-    passSeconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    arena_.execute([&] { pass(); });
+    passSeconds_.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
-  auto median = [](std::vector<double> v) {
+
+  void print(const std::vector<double>& iterationSeconds) const {
+    double mean = 0.0;
+    for (double s : iterationSeconds)
+      mean += s / static_cast<double>(iterationSeconds.size());
+    const double p = median(passSeconds_), m = median(iterationSeconds);
+    std::printf("energy + gradient pass %.2f ms (median of %zu, one after each iteration); iteration mean "
+                "%.2f ms = %.2fx the pass, median %.2f ms = %.2fx (target <= 2.5x)\n",
+                1e3 * p, passSeconds_.size(), 1e3 * mean, mean / p, 1e3 * m, m / p);
+  }
+
+private:
+  static double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v.empty() ? 0.0 : v[v.size() / 2];
-  };
-  double mean = 0.0;
-  for (double s : iterationSeconds)
-    mean += s / static_cast<double>(iterationSeconds.size());
-  const double p = median(passSeconds), m = median(iterationSeconds);
-  std::printf("energy + gradient pass %.2f ms; iteration mean %.2f ms = %.2fx the pass, median %.2f ms = "
-              "%.2fx (target <= 2.5x)\n",
-              1e3 * p, 1e3 * mean, mean / p, 1e3 * m, m / p);
-}
+  }
+  tbb::task_arena arena_;
+  std::vector<double> passSeconds_;
+};
 
 } // namespace vdt_bench
