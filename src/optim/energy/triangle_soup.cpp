@@ -67,9 +67,75 @@ void TriangleSoup::updateAfterFlips(const Mesh2& mesh, std::span<const int> flip
     }
   std::sort(changed.begin(), changed.end());
   changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+  // The corners of the changed triangles, before and after.
+  std::vector<std::uint32_t> affected;
+  affected.reserve(6 * changed.size());
+  for (std::uint32_t t : changed)
+    affected.insert(affected.end(), tris[t].begin(), tris[t].end());
   for (std::uint32_t t : changed)
     readTriangle(mesh, t);
-  finishConnectivity();
+  for (std::uint32_t t : changed)
+    affected.insert(affected.end(), tris[t].begin(), tris[t].end());
+  std::sort(affected.begin(), affected.end());
+  affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+  patchIncidence(changed, affected);
+  connectivityStamp = freshConnectivityStamp();
+}
+
+void TriangleSoup::patchIncidence(std::span<const std::uint32_t> changed,
+                                  std::span<const std::uint32_t> affected) {
+  // Only the rows of the affected vertices change: each keeps its corners
+  // in unchanged triangles and gains those in changed ones, in increasing
+  // order as buildCornerIncidence makes them. The other rows move as whole
+  // runs (the triangle count, so the corner count, is the same).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> gained; // (vertex, corner)
+  gained.reserve(3 * changed.size());
+  for (std::uint32_t t : changed)
+    for (std::uint32_t k = 0; k < 3; ++k)
+      gained.push_back({tris[t][k], 3 * t + k});
+  std::sort(gained.begin(), gained.end());
+  std::vector<char> changedFlag(tris.size(), 0);
+  for (std::uint32_t t : changed)
+    changedFlag[t] = 1;
+  auto isChanged = [&](std::uint32_t corner) { return changedFlag[corner / 3] != 0; };
+  std::vector<std::uint32_t> start(incStart.size()), corner(incCorner.size());
+  std::size_t next = 0; // into affected
+  std::size_t g = 0;    // into gained
+  std::uint32_t out = 0;
+  const std::size_t n = pos.size();
+  for (std::size_t v = 0; v < n;) {
+    if (next < affected.size() && affected[next] == v) {
+      start[v] = out;
+      // The kept corners and the gained ones, merged in increasing order.
+      std::uint32_t i = incStart[v];
+      const std::uint32_t end = incStart[v + 1];
+      for (;;) {
+        while (i < end && isChanged(incCorner[i]))
+          ++i;
+        const bool haveKept = i < end, haveGained = g < gained.size() && gained[g].first == v;
+        if (!haveKept && !haveGained)
+          break;
+        if (haveKept && (!haveGained || incCorner[i] < gained[g].second))
+          corner[out++] = incCorner[i++];
+        else
+          corner[out++] = gained[g++].second;
+      }
+      ++next, ++v;
+      continue;
+    }
+    // A run of unaffected vertices up to the next affected one: copied whole.
+    const std::size_t runEnd = next < affected.size() ? affected[next] : n;
+    const std::uint32_t from = incStart[v], to = incStart[runEnd];
+    const std::uint32_t shift = out - from; // modulo 2^32: rows may move either way
+    for (std::size_t w = v; w < runEnd; ++w)
+      start[w] = incStart[w] + shift;
+    std::copy(incCorner.begin() + from, incCorner.begin() + to, corner.begin() + out);
+    out += to - from;
+    v = runEnd;
+  }
+  start[n] = out;
+  incStart.swap(start);
+  incCorner.swap(corner);
 }
 
 void TriangleSoup::finishConnectivity() {

@@ -51,6 +51,7 @@ struct TriangleSoup {
 private:
   void readTriangle(const Mesh2& mesh, std::size_t t);
   void finishConnectivity();
+  void patchIncidence(std::span<const std::uint32_t> changed, std::span<const std::uint32_t> affected);
 };
 
 // The mesh's edges that fail the Delaunay test at the soup's positions

@@ -44,16 +44,15 @@ public:
   // vertex (index i into interior) the energy gradient, the local length and
   // the displacement cap; pos: all positions now; trial: scratch of pos's
   // size, left holding the accepted positions when accepted. firstStep: the
-  // plain gradient step's largest move, as a fraction of h. positive(trial),
-  // energy(trial) and cancelled() are the caller's; belowFloor(trial, out)
-  // lists in `out` the vertices of elements the trial leaves worse than the
-  // never-worse floor (quality_floor.h): those vertices are held where they
-  // are for this move and the trial is made again at the same length, so
-  // one bad element holds back its own vertices, not the whole mesh;
-  // recheck(trial, vertices, out) tests only the elements around the
-  // vertices just held: false when one is not positive, else it appends
-  // their vertices below the floor (and those of the curved boundary's
-  // constraint, as belowFloor does).
+  // plain gradient step's largest move, as a fraction of h. energy(trial)
+  // and cancelled() are the caller's; screen(trial, out) is false when an
+  // element is not strictly positive (exact test), else it lists in `out`
+  // the vertices of elements the trial leaves worse than the never-worse
+  // floor (quality_floor.h): those vertices are held where they are for
+  // this move and the trial is made again at the same length, so one bad
+  // element holds back its own vertices, not the whole mesh;
+  // recheck(trial, vertices, out) is the same screen for the elements
+  // around the vertices just held only.
   // heldAtStart (per interior index, or empty): vertices held from the
   // start, left out of the step's scaling too (the 3D repair took their
   // last steps back; without this, the step they are not allowed to take
@@ -61,12 +60,12 @@ public:
   // constrain(trial, pos) puts the trial positions back on the constraints
   // a vertex moves on (a curved boundary, boundary_slide.h) before they are
   // tested.
-  template <class Constrain, class Positive, class BelowFloor, class Recheck, class Energy, class Cancelled>
+  template <class Constrain, class Screen, class Recheck, class Energy, class Cancelled>
   AscentStep<Vec> move(double e0, std::span<const std::uint32_t> interior, const std::vector<Vec>& g,
                        const std::vector<double>& h, const std::vector<double>& reach,
                        const std::vector<Vec>& pos, std::vector<Vec>& trial, double firstStep,
-                       std::span<const char> heldAtStart, Constrain&& constrain, Positive&& positive,
-                       BelowFloor&& belowFloor, Recheck&& recheck, Energy&& energy, Cancelled&& cancelled) {
+                       std::span<const char> heldAtStart, Constrain&& constrain, Screen&& screen,
+                       Recheck&& recheck, Energy&& energy, Cancelled&& cancelled) {
     using Clock = std::chrono::steady_clock;
     AscentStep<Vec> out;
     out.energy = e0;
@@ -137,10 +136,9 @@ public:
           trial[interior[i]] = pos[interior[i]] + si;
         }
         constrain(trial, pos);
-        if (!positive(trial))
-          continue;
         bad.clear();
-        belowFloor(trial, bad);
+        if (!screen(trial, bad))
+          continue;
         // Again at this length without the vertices listed, until none is
         // new (m vertices at most). Only the elements around the newly held
         // vertices can change their verdict: any other keeps its positions,
@@ -246,13 +244,14 @@ private:
 // the repair changed the connectivity. `Mesh` supplies
 //   double energyGradient(std::vector<Vec>& grad)  E and ∇E (all vertices) now
 //   double energy(const std::vector<Vec>& pos)     E at trial positions
-//   bool positive(const std::vector<Vec>& pos)     no simplex inverted (exact)
-//   void belowFloor(const std::vector<Vec>& pos, std::vector<std::uint32_t>& out)
-//                                                  vertices of elements below the never-worse floor
+//   bool screen(const std::vector<Vec>& pos, std::vector<std::uint32_t>& out)
+//                                                  no simplex inverted (exact), and if so the
+//                                                  vertices of elements below the never-worse
+//                                                  floor (and off a curved boundary's bound)
 //   bool recheckAround(const std::vector<Vec>& pos, std::span<const std::uint32_t> vertices,
 //                      std::vector<std::uint32_t>& out)
-//                                                  the same two tests for the elements around
-//                                                  `vertices` only (FastAscent::move's recheck)
+//                                                  the same for the elements around `vertices`
+//                                                  only (FastAscent::move's recheck)
 //   void scales(std::vector<double>& h, std::vector<double>& reach)  per interior vertex
 //   std::vector<Vec>& positions()                  all vertices' positions now
 //   bool repair(Record& rec, const std::vector<Vec>& before)
@@ -295,8 +294,7 @@ Record fastIteration(FastAscent<Vec>& ascent, Mesh& mesh, std::span<const std::u
   const AscentStep<Vec> step = ascent.move(
       e0, interior, g, h, reach, mesh.positions(), trial, firstStep, held,
       [&](std::vector<Vec>& q, const std::vector<Vec>& p) { mesh.constrain(q, p); },
-      [&](const std::vector<Vec>& q) { return mesh.positive(q); },
-      [&](const std::vector<Vec>& q, std::vector<std::uint32_t>& out) { mesh.belowFloor(q, out); },
+      [&](const std::vector<Vec>& q, std::vector<std::uint32_t>& out) { return mesh.screen(q, out); },
       [&](const std::vector<Vec>& q, std::span<const std::uint32_t> vertices,
           std::vector<std::uint32_t>& out) { return mesh.recheckAround(q, vertices, out); },
       [&](const std::vector<Vec>& q) { return mesh.energy(q); }, [&] { return mesh.cancelled(); });

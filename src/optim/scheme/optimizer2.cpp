@@ -209,6 +209,18 @@ struct Optimizer2::FastHooks {
       o.floor_.violators(o.soup_, q, out);
     o.chordsTooFar(q, out); // a curved boundary: its approximation too
   }
+  // The line search's screen: positive, then belowFloor's list, the
+  // positivity and the floor in one pass over the triangles.
+  bool screen(const std::vector<glm::dvec2>& q, std::vector<std::uint32_t>& out) {
+    if (o.options_.keepWorst) {
+      if (!o.floor_.positiveWithViolators(o.soup_, q, out, o.cancel_))
+        return false;
+    } else if (!positive(q)) {
+      return false;
+    }
+    o.chordsTooFar(q, out);
+    return true;
+  }
   bool recheckAround(const std::vector<glm::dvec2>& q, std::span<const std::uint32_t> vertices,
                      std::vector<std::uint32_t>& out) {
     elementsAround<3>(o.soup_, vertices, o.around_);

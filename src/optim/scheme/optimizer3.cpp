@@ -352,6 +352,22 @@ struct Optimizer3::FastHooks {
       return;
     o.floor_.violators(o.soup_, q, out);
   }
+  // The line search's screen: positive, then belowFloor's list, the
+  // positivity and the floor in one pass over the tets.
+  bool screen(const std::vector<glm::dvec3>& q, std::vector<std::uint32_t>& out) {
+    if (!keepWorst()) {
+      if (!positive(q))
+        return false;
+      o.facesTooFar(q, out);
+      return true;
+    }
+    std::vector<std::uint32_t> violators;
+    if (!o.floor_.positiveWithViolators(o.soup_, q, violators, o.cancel_))
+      return false;
+    o.facesTooFar(q, out);
+    out.insert(out.end(), violators.begin(), violators.end());
+    return true;
+  }
   bool recheckAround(const std::vector<glm::dvec3>& q, std::span<const std::uint32_t> vertices,
                      std::vector<std::uint32_t>& out) {
     elementsAround<4>(o.soup_, vertices, o.around_);

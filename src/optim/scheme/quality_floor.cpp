@@ -1,5 +1,6 @@
 #include "optim/scheme/quality_floor.h"
 
+#include "core/exact/predicates.h"
 #include "core/tet/tet_numbering.h"
 
 #include <glm/geometric.hpp>
@@ -109,6 +110,37 @@ void collectViolators(const Elements& elements, Ok&& ok, std::vector<std::uint32
   out.insert(out.end(), found.begin(), found.end());
 }
 
+// collectViolators' pass that first requires every element to be positive:
+// false (and nothing appended) when one is not or *cancel is raised. One
+// read of each element's points serves both tests.
+template <class Elements, class Positive, class Ok>
+bool collectViolatorsIfPositive(const Elements& elements, Positive&& positive, Ok&& ok,
+                                std::vector<std::uint32_t>& out, const std::atomic<bool>* cancel) {
+  using List = std::vector<std::uint32_t>;
+  std::atomic<bool> allPositive{true};
+  const List found = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, elements.size(), kGrain), List{},
+      [&](const tbb::blocked_range<std::size_t>& r, List acc) {
+        if (cancel && cancel->load(std::memory_order_relaxed))
+          allPositive.store(false, std::memory_order_relaxed);
+        for (std::size_t e = r.begin(); e != r.end() && allPositive.load(std::memory_order_relaxed); ++e) {
+          if (!positive(e))
+            allPositive.store(false, std::memory_order_relaxed);
+          else if (!ok(e))
+            acc.insert(acc.end(), elements[e].begin(), elements[e].end());
+        }
+        return acc;
+      },
+      [](List a, const List& b) {
+        a.insert(a.end(), b.begin(), b.end());
+        return a;
+      });
+  if (!allPositive.load())
+    return false;
+  out.insert(out.end(), found.begin(), found.end());
+  return true;
+}
+
 } // namespace
 
 QualityFloor2 QualityFloor2::of(const TriangleSoup& soup, std::span<const glm::dvec2> pos) {
@@ -178,6 +210,22 @@ void QualityFloor2::violatorsAmong(const TriangleSoup& soup, std::span<const glm
       out.insert(out.end(), v.begin(), v.end());
 }
 
+bool QualityFloor2::positiveWithViolators(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
+                                          std::vector<std::uint32_t>& out,
+                                          const std::atomic<bool>* cancel) const {
+  return collectViolatorsIfPositive(
+      soup.tris,
+      [&](std::size_t t) {
+        const auto& v = soup.tris[t];
+        return predicates::orient2d(pos[v[0]], pos[v[1]], pos[v[2]]) > 0;
+      },
+      [&](std::size_t t) {
+        const auto& v = soup.tris[t];
+        return smallestAngleSine(pos[v[0]], pos[v[1]], pos[v[2]]) >= sinMinAngle;
+      },
+      out, cancel);
+}
+
 bool QualityFloor2::meets(const std::array<glm::dvec2, 3>& p) const {
   return smallestAngleSine(p[0], p[1], p[2]) >= sinMinAngle;
 }
@@ -209,6 +257,18 @@ void QualityFloor3::violatorsAmong(const TetSoup& soup, std::span<const glm::dve
   for (std::uint32_t t : tets)
     if (!meets(corners(soup.tets[t], pos)))
       out.insert(out.end(), soup.tets[t].begin(), soup.tets[t].end());
+}
+
+bool QualityFloor3::positiveWithViolators(const TetSoup& soup, std::span<const glm::dvec3> pos,
+                                          std::vector<std::uint32_t>& out,
+                                          const std::atomic<bool>* cancel) const {
+  return collectViolatorsIfPositive(
+      soup.tets,
+      [&](std::size_t t) {
+        const auto& v = soup.tets[t];
+        return predicates::orient3d(pos[v[0]], pos[v[1]], pos[v[2]], pos[v[3]]) > 0;
+      },
+      [&](std::size_t t) { return meets(corners(soup.tets[t], pos)); }, out, cancel);
 }
 
 void QualityFloor3::violatingTets(const TetSoup& soup, std::span<const glm::dvec3> pos,

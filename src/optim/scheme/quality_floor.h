@@ -19,6 +19,7 @@
 #include "optim/energy/triangle_soup.h"
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -34,6 +35,11 @@ struct QualityFloor2 {
   // positions pos (in triangle order).
   void violators(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
                  std::vector<std::uint32_t>& out) const;
+  // The line search's screen of a trial, in one pass: false when a triangle
+  // is not strictly positive (exact orient2d) or *cancel is raised, else
+  // true with the violators appended as above.
+  bool positiveWithViolators(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
+                             std::vector<std::uint32_t>& out, const std::atomic<bool>* cancel) const;
   // The same among the listed triangles only (indices into soup.tris).
   void violatorsAmong(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
                       std::span<const std::uint32_t> tris, std::vector<std::uint32_t>& out) const;
@@ -52,6 +58,11 @@ struct QualityFloor3 {
   // Appends the vertices of the tets with a dihedral angle outside
   // [min, max] at positions pos (in tet order).
   void violators(const TetSoup& soup, std::span<const glm::dvec3> pos, std::vector<std::uint32_t>& out) const;
+  // The line search's screen of a trial, in one pass: false when a tet is
+  // not strictly positive (exact orient3d) or *cancel is raised, else true
+  // with the violators appended as above.
+  bool positiveWithViolators(const TetSoup& soup, std::span<const glm::dvec3> pos,
+                             std::vector<std::uint32_t>& out, const std::atomic<bool>* cancel) const;
   // The same among the listed tets only (indices into soup.tets).
   void violatorsAmong(const TetSoup& soup, std::span<const glm::dvec3> pos,
                       std::span<const std::uint32_t> tets, std::vector<std::uint32_t>& out) const;
