@@ -47,25 +47,34 @@ void expectSameConnectivity(const TriangleSoup& a, const TriangleSoup& b) {
   EXPECT_EQ(a.incCorner, b.incCorner);
 }
 
+// Rounds of moves, scan and repair. Large moves make many flips (the
+// update rebuilds everything), small ones few (it patches the soup around
+// them): both must give the soup built again from the mesh.
 void checkScanAndUpdate(Mesh2& mesh, std::uint64_t seed) {
   TriangleSoup soup = TriangleSoup::fromMesh(mesh);
-  std::size_t illegalSeen = 0;
-  for (int round = 0; round < 6; ++round) {
-    jiggle(mesh, soup, 0.02, seed + static_cast<std::uint64_t>(round));
+  std::size_t illegalSeen = 0, fewFlipRounds = 0, manyFlipRounds = 0;
+  int round = 0;
+  for (double amount : {0.02, 0.0005, 0.002, 0.0001, 0.01, 0.00003}) {
+    jiggle(mesh, soup, amount, seed + static_cast<std::uint64_t>(round));
     const std::vector<Mesh2::EdgeHandle> fromSoup = illegalEdges(soup, mesh);
     EXPECT_EQ(fromSoup, illegalEdges(mesh)) << "round " << round;
     illegalSeen += fromSoup.size();
     for (auto e : fromSoup)
       EXPECT_FALSE(mesh.is_boundary(e) || isConstrained(mesh, e));
     const Repair2Stats flips = lawsonRepair2(mesh, fromSoup);
+    if (flips.flips > 0)
+      ++(200 * flips.flips > soup.tris.size() ? manyFlipRounds : fewFlipRounds);
     const std::uint64_t stamp = soup.connectivityStamp;
     soup.updateAfterFlips(mesh, flips.flippedEdges);
     EXPECT_NE(soup.connectivityStamp, stamp);
     TriangleSoup fresh = TriangleSoup::fromMesh(mesh);
     expectSameConnectivity(soup, fresh);
     EXPECT_TRUE(illegalEdges(soup, mesh).empty()) << "round " << round;
+    ++round;
   }
   EXPECT_GT(illegalSeen, 0u); // the moves made the repair work
+  EXPECT_GT(fewFlipRounds, 0u);
+  EXPECT_GT(manyFlipRounds, 0u);
 }
 
 TEST(TriangleSoup, ScanAndUpdateAfterFlipsMatchTheMesh) {

@@ -54,6 +54,13 @@ void TriangleSoup::updateConnectivity(const Mesh2& mesh) {
 }
 
 void TriangleSoup::updateAfterFlips(const Mesh2& mesh, std::span<const int> flipped) {
+  // Each flip costs a few microseconds here (the mesh's half-edges read at
+  // random); past about one flip per 200 triangles the whole parallel
+  // rebuild is cheaper (10^5 vertices: 5 ms, the cost of ~1000 flips).
+  if (200 * flipped.size() > tris.size()) {
+    updateConnectivity(mesh);
+    return;
+  }
   // A flip rewrites its two faces and the links of the four around them
   // (their sides' opposite half-edges now belong to the other face).
   std::vector<std::uint32_t> changed;

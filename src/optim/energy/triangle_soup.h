@@ -44,7 +44,8 @@ struct TriangleSoup {
   void updateConnectivity(const Mesh2& mesh); // after any change of it; keeps pos/fixed
   // After flips of the mesh's edges `flipped` (edge indices, repeats
   // allowed) and nothing else since the soup last matched the mesh: only
-  // the triangles beside those edges and their neighbours are read again.
+  // the triangles beside those edges and their neighbours are read again
+  // (or, after many flips, all of them, as updateConnectivity does).
   void updateAfterFlips(const Mesh2& mesh, std::span<const int> flipped);
   std::size_t numVertices() const { return pos.size(); }
 
