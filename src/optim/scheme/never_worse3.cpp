@@ -72,6 +72,23 @@ std::vector<VertexId> movedNear(const TetSoup& soup, std::span<const std::uint32
 
 } // namespace
 
+void Optimizer3::createdViolators(std::vector<std::uint32_t>& bad) const {
+  // The soup holds the finite tets in slot order: a slot's tet is found by
+  // binary search. Slots a later flip freed or gave to a ghost are skipped.
+  std::vector<TetId> slots = createdSlots_;
+  std::sort(slots.begin(), slots.end());
+  slots.erase(std::unique(slots.begin(), slots.end()), slots.end());
+  for (TetId slot : slots) {
+    const auto it = std::lower_bound(soup_.slots.begin(), soup_.slots.end(), slot);
+    if (it == soup_.slots.end() || *it != slot)
+      continue;
+    const auto t = static_cast<std::uint32_t>(it - soup_.slots.begin());
+    const auto& v = soup_.tets[t];
+    if (!floor_.meets({pos_[v[0]], pos_[v[1]], pos_[v[2]], pos_[v[3]]}))
+      bad.push_back(t);
+  }
+}
+
 bool Optimizer3::repairKeepingFloor(const std::vector<glm::dvec3>& before, IterationRecord3& rec) {
   const TetComplex saved = mesh_; // the complex before the step, at `before`
   const IterationRecord3 recBefore = rec;
@@ -117,7 +134,13 @@ bool Optimizer3::repairKeepingFloor(const std::vector<glm::dvec3>& before, Itera
       flippedAny = true;
     }
     bad.clear();
-    floor_.violatingTets(soup_, pos_, bad);
+    // With every move kept and no rebuild, only the flips' tets can be new
+    // below the floor: every other tet is one the line search checked at
+    // these positions. After moves were sent back, all are checked.
+    if (heldBack == 0 && rec.stuckRepairs == stuckBefore)
+      createdViolators(bad);
+    else
+      floor_.violatingTets(soup_, pos_, bad);
     if (bad.empty())
       break;
     const std::vector<VertexId> culprits = movedNear(soup_, bad, moved);

@@ -246,12 +246,18 @@ void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>&
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tets, 1024), [&](const auto& range) {
     for (std::size_t t = range.begin(); t != range.end(); ++t) {
       const auto& tet = soup_.tets[t];
+      // The six edge lengths once (|q − p| and |p − q| are the same bits:
+      // a difference's rounding is symmetric), summed per corner as before.
+      std::array<std::array<double, 4>, 4> length{};
+      for (std::uint32_t i = 0; i < 4; ++i)
+        for (std::uint32_t j = i + 1; j < 4; ++j)
+          length[i][j] = length[j][i] = glm::length(pos_[tet[j]] - pos_[tet[i]]);
       for (std::uint32_t k = 0; k < 4; ++k) {
         const glm::dvec3& a = pos_[tet[k]];
         const glm::dvec3& b = pos_[tet[(k + 1) % 4]];
         const glm::dvec3& c = pos_[tet[(k + 2) % 4]];
         const glm::dvec3& d = pos_[tet[(k + 3) % 4]];
-        const double edges = glm::length(b - a) + glm::length(c - a) + glm::length(d - a);
+        const double edges = length[k][(k + 1) % 4] + length[k][(k + 2) % 4] + length[k][(k + 3) % 4];
         const double sixV = std::abs(glm::dot(b - a, glm::cross(c - a, d - a)));
         const double twiceArea = glm::length(glm::cross(c - b, d - b));
         scaleScratch_[4 * t + k] = {edges, twiceArea > 0.0 ? sixV / twiceArea
@@ -295,9 +301,11 @@ void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec, 
   }
   // Each flip's mark, with its energy gain measured before the next flip
   // changes its tets; past the cap only the counters go on.
+  createdSlots_.clear();
   const auto mark = [this](const FaceFlip& flip, const std::vector<TetId>& created) {
     if (flipMarks_.size() < kFlipMarksKept3)
       flipMarks_.push_back(flipMark3(mesh_, flip, created));
+    createdSlots_.insert(createdSlots_.end(), created.begin(), created.end());
   };
   const Repair3Stats r = lawsonRepair3(mesh_, seeds, cancel_, guard, mark);
   const std::size_t room = kFlipMarksKept3 - std::min(kFlipMarksKept3, rec.flipMarks.size());

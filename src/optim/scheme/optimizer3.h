@@ -111,6 +111,9 @@ private:
   void rebuild();
   // The repair after a fast step from `before` under the never-worse rule
   // (never_worse3.cpp): true when the connectivity or the positions changed.
+  // The soup indices of the tets the last repair's flips made that are
+  // outside the floor, in slot order (never_worse3.cpp).
+  void createdViolators(std::vector<std::uint32_t>& bad) const;
   bool repairKeepingFloor(const std::vector<glm::dvec3>& before, IterationRecord3& rec);
   // Whether the repair that took rec from these counts changed the connectivity.
   bool repairChanged(std::size_t flipsBefore, std::size_t stuckBefore, const IterationRecord3& rec) const;
@@ -143,6 +146,7 @@ private:
   RepairCounts3 counts_;
   std::vector<TetId> thesisStar_;    // thesis: scratch for a vertex's star
   std::vector<FlipMark3> flipMarks_; // the last repair's (at most kFlipMarksKept3)
+  std::vector<TetId> createdSlots_;  // the slots of the tets the last repair's flips made
   // --boundary slide on curved parts of the boundary: the smooth surface the
   // vertices in curved_ are lifted onto (boundary_surface3.h).
   BoundarySurface3 surface_;
