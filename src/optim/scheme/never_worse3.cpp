@@ -25,6 +25,9 @@
 
 #include "core/exact/predicates.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <algorithm>
 
 namespace vdt {
@@ -73,20 +76,31 @@ std::vector<VertexId> movedNear(const TetSoup& soup, std::span<const std::uint32
 } // namespace
 
 void Optimizer3::createdViolators(std::vector<std::uint32_t>& bad) const {
-  // The soup holds the finite tets in slot order: a slot's tet is found by
-  // binary search. Slots a later flip freed or gave to a ghost are skipped.
-  std::vector<TetId> slots = createdSlots_;
-  std::sort(slots.begin(), slots.end());
-  slots.erase(std::unique(slots.begin(), slots.end()), slots.end());
-  for (TetId slot : slots) {
-    const auto it = std::lower_bound(soup_.slots.begin(), soup_.slots.end(), slot);
-    if (it == soup_.slots.end() || *it != slot)
-      continue;
-    const auto t = static_cast<std::uint32_t>(it - soup_.slots.begin());
-    const auto& v = soup_.tets[t];
-    if (!floor_.meets({pos_[v[0]], pos_[v[1]], pos_[v[2]], pos_[v[3]]}))
-      bad.push_back(t);
-  }
+  // The created slots marked, then one parallel pass over the soup (its
+  // tets in slot order, so the marks are read in sequence) that measures
+  // only the marked tets. Slots a later flip freed or gave to a ghost are
+  // not in the soup.
+  std::vector<char> created(mesh_.tetSlots(), 0);
+  for (TetId slot : createdSlots_)
+    if (slot < created.size())
+      created[slot] = 1;
+  using List = std::vector<std::uint32_t>;
+  const List found = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, soup_.tets.size(), 4096), List{},
+      [&](const tbb::blocked_range<std::size_t>& r, List acc) {
+        for (std::size_t t = r.begin(); t != r.end(); ++t)
+          if (created[soup_.slots[t]]) {
+            const auto& v = soup_.tets[t];
+            if (!floor_.meets({pos_[v[0]], pos_[v[1]], pos_[v[2]], pos_[v[3]]}))
+              acc.push_back(static_cast<std::uint32_t>(t));
+          }
+        return acc;
+      },
+      [](List a, const List& b) {
+        a.insert(a.end(), b.begin(), b.end());
+        return a;
+      });
+  bad.insert(bad.end(), found.begin(), found.end());
 }
 
 bool Optimizer3::repairKeepingFloor(const std::vector<glm::dvec3>& before, IterationRecord3& rec) {
