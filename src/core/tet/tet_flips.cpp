@@ -296,6 +296,9 @@ bool scanFaceIllegal(const TetComplex& mesh, TetId t, const Tet& tv, bool ghost,
 // Appends the illegal faces to `out` in slot order. Parallel and read-only:
 // on a mesh that is nearly Delaunay this scan is most of the repair's time.
 // Returns false when cancelled.
+// How many slots ahead the scan asks for its neighbours' rows.
+constexpr std::size_t kScanPrefetch = 8;
+
 bool scanIllegalFaces(const TetComplex& mesh, std::vector<FaceRef>& out, const std::atomic<bool>* cancel) {
   thread_local std::vector<std::uint8_t> scratch;
   // A plain reference: inside the worker lambda the thread_local's own name
@@ -311,6 +314,12 @@ bool scanIllegalFaces(const TetComplex& mesh, std::vector<FaceRef>& out, const s
     }
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
       const TetId t = static_cast<TetId>(k);
+      // The neighbours' vertex rows a few slots ahead: they lie anywhere in
+      // the complex, and waiting for them was half of this scan's time.
+      if (k + kScanPrefetch < slots)
+        for (TetId n : mesh.tetNeighbors(static_cast<TetId>(k + kScanPrefetch)))
+          if (n < slots)
+            __builtin_prefetch(&mesh.tetVertices(n));
       const Tet& tv = mesh.tetVertices(t);
       if (tv[0] == kNoVertex)
         continue; // a free slot

@@ -53,6 +53,8 @@ private:
   // When more than this fraction of the vertices moved, a plain pass is
   // cheaper than the comparison.
   static constexpr double kFullPassFraction = 0.25;
+  // How many vertices ahead the gather asks for their corner values.
+  static constexpr std::size_t kGatherPrefetch = 4;
 
   double fullPass(const Soup& soup, std::span<const Vec> pos, std::vector<Vec>& grad,
                   const std::atomic<bool>* cancel);

@@ -150,6 +150,14 @@ double EnergyGradientCache<Kernel>::finish(const Soup& soup, std::vector<Vec>& g
     degree0_.assign(n, 0);
   }
   forEachInBlocks(n, Kernel::kVertexGrain, cancel, [&](std::size_t v) {
+    // The corner values a few vertices ahead, which lie anywhere in corner_
+    // (their keys, in 3D, are read at random too): asked for now, they are
+    // in cache when that vertex's turn comes.
+    if (const std::size_t ahead = v + kGatherPrefetch; ahead < n)
+      for (std::uint32_t i = soup.incStart[ahead]; i < soup.incStart[ahead + 1]; ++i) {
+        const std::uint32_t c = soup.incCorner[i];
+        __builtin_prefetch(&corner_[K * Kernel::key(soup, c / K) + c % K]);
+      }
     const std::uint32_t degree = soup.incStart[v + 1] - soup.incStart[v];
     if (!all && !affected_[v] && degree == degree0_[v])
       return;
