@@ -43,6 +43,15 @@ void gatherCornerGradients(const Soup& soup, const std::vector<Vec>& cornerGrad,
   });
 }
 
+// Asks for the positions of element e's corners: per-element loops read
+// them at random (vertex ids need not follow the elements' order), and a
+// loop that asks a few elements ahead finds them in cache.
+template <class Element, class Vec> inline void prefetchCorners(const Element& element, const Vec* pos) {
+  for (std::uint32_t v : element)
+    __builtin_prefetch(pos + v);
+}
+inline constexpr std::size_t kCornerPrefetch = 8; // elements ahead
+
 // Whether test(i) holds for every i in [0, n); false, early, once one fails
 // or *cancel is raised.
 template <class Test>

@@ -7,6 +7,7 @@
 #include "core/tri/constraints2.h"
 #include "core/tri/flips2.h"
 #include "optim/energy/corner_incidence.h"
+#include "optim/energy/parallel_blocks.h"
 #include "optim/energy/triangle_energy.h"
 #include "optim/scheme/boundary_curve2.h"
 
@@ -119,6 +120,9 @@ void Optimizer2::checkMesh(const Mesh2& mesh) {
 
 Optimizer2::~Optimizer2() = default;
 
+// How many interior vertices ahead localScales asks for their triangles' values.
+constexpr std::size_t kScalePrefetch = 4;
+
 void Optimizer2::localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const {
   // Per interior vertex (index into interior_), as FastAscent wants them.
   // First per triangle its side lengths and smallest altitude (each
@@ -129,6 +133,8 @@ void Optimizer2::localScales(std::vector<double>& meanEdge, std::vector<double>&
   scaleScratch_.resize(soup_.tris.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, soup_.tris.size(), 2048), [&](const auto& range) {
     for (std::size_t t = range.begin(); t != range.end(); ++t) {
+      if (t + kCornerPrefetch < soup_.tris.size())
+        prefetchCorners(soup_.tris[t + kCornerPrefetch], soup_.pos.data());
       const auto& tri = soup_.tris[t];
       const glm::dvec2 &a = soup_.pos[tri[0]], &b = soup_.pos[tri[1]], &c = soup_.pos[tri[2]];
       const double lab = glm::length(b - a), lbc = glm::length(c - b), lca = glm::length(a - c);
@@ -140,6 +146,11 @@ void Optimizer2::localScales(std::vector<double>& meanEdge, std::vector<double>&
   reach.assign(interior_.size(), 0.0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, interior_.size(), 2048), [&](const auto& range) {
     for (std::size_t j = range.begin(); j != range.end(); ++j) {
+      if (j + kScalePrefetch < interior_.size()) { // its triangles' values lie anywhere in the scratch
+        const std::uint32_t ahead = interior_[j + kScalePrefetch];
+        for (std::uint32_t i = soup_.incStart[ahead]; i < soup_.incStart[ahead + 1]; ++i)
+          __builtin_prefetch(&scaleScratch_[soup_.incCorner[i] / 3]);
+      }
       const std::uint32_t v = interior_[j];
       double sum = 0.0, minAltitude = std::numeric_limits<double>::infinity();
       const std::uint32_t n = soup_.incStart[v + 1] - soup_.incStart[v];

@@ -8,6 +8,7 @@
 #include "core/tet/tet_flips.h"
 #include "optim/energy/corner_incidence.h"
 #include "optim/energy/flip_energy3.h"
+#include "optim/energy/parallel_blocks.h"
 #include "optim/energy/tet_energy.h"
 
 #include <algorithm>
@@ -233,6 +234,9 @@ void Optimizer3::checkMesh(const TetComplex& mesh) {
 
 Optimizer3::~Optimizer3() = default;
 
+// How many interior vertices ahead localScales asks for their corners' values.
+constexpr std::size_t kScalePrefetch = 4;
+
 void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>& reach) const {
   // Per interior vertex (index into interior_), as FastAscent wants them.
   // First per tet, for each of its corners, the three edges at it and its
@@ -245,6 +249,8 @@ void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>&
   scaleScratch_.resize(4 * tets);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tets, 1024), [&](const auto& range) {
     for (std::size_t t = range.begin(); t != range.end(); ++t) {
+      if (t + kCornerPrefetch < tets)
+        prefetchCorners(soup_.tets[t + kCornerPrefetch], pos_.data());
       const auto& tet = soup_.tets[t];
       // The six edge lengths once (|q − p| and |p − q| are the same bits:
       // a difference's rounding is symmetric), summed per corner as before.
@@ -269,6 +275,11 @@ void Optimizer3::localScales(std::vector<double>& meanEdge, std::vector<double>&
   reach.assign(interior_.size(), 0.0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, interior_.size(), 1024), [&](const auto& range) {
     for (std::size_t j = range.begin(); j != range.end(); ++j) {
+      if (j + kScalePrefetch < interior_.size()) { // its corners' values lie anywhere in the scratch
+        const VertexId ahead = interior_[j + kScalePrefetch];
+        for (std::uint32_t i = soup_.incStart[ahead]; i < soup_.incStart[ahead + 1]; ++i)
+          __builtin_prefetch(&scaleScratch_[soup_.incCorner[i]]);
+      }
       const VertexId v = interior_[j];
       double sum = 0.0, minAltitude = std::numeric_limits<double>::infinity();
       const std::uint32_t n = soup_.incStart[v + 1] - soup_.incStart[v];

@@ -2,6 +2,7 @@
 
 #include "core/exact/predicates.h"
 #include "core/tet/tet_numbering.h"
+#include "optim/energy/parallel_blocks.h"
 
 #include <glm/geometric.hpp>
 #include <tbb/blocked_range.h>
@@ -113,8 +114,8 @@ void collectViolators(const Elements& elements, Ok&& ok, std::vector<std::uint32
 // collectViolators' pass that first requires every element to be positive:
 // false (and nothing appended) when one is not or *cancel is raised. One
 // read of each element's points serves both tests.
-template <class Elements, class Positive, class Ok>
-bool collectViolatorsIfPositive(const Elements& elements, Positive&& positive, Ok&& ok,
+template <class Elements, class Vec, class Positive, class Ok>
+bool collectViolatorsIfPositive(const Elements& elements, const Vec* pos, Positive&& positive, Ok&& ok,
                                 std::vector<std::uint32_t>& out, const std::atomic<bool>* cancel) {
   using List = std::vector<std::uint32_t>;
   std::atomic<bool> allPositive{true};
@@ -124,6 +125,8 @@ bool collectViolatorsIfPositive(const Elements& elements, Positive&& positive, O
         if (cancel && cancel->load(std::memory_order_relaxed))
           allPositive.store(false, std::memory_order_relaxed);
         for (std::size_t e = r.begin(); e != r.end() && allPositive.load(std::memory_order_relaxed); ++e) {
+          if (e + kCornerPrefetch < elements.size())
+            prefetchCorners(elements[e + kCornerPrefetch], pos);
           if (!positive(e))
             allPositive.store(false, std::memory_order_relaxed);
           else if (!ok(e))
@@ -214,7 +217,7 @@ bool QualityFloor2::positiveWithViolators(const TriangleSoup& soup, std::span<co
                                           std::vector<std::uint32_t>& out,
                                           const std::atomic<bool>* cancel) const {
   return collectViolatorsIfPositive(
-      soup.tris,
+      soup.tris, pos.data(),
       [&](std::size_t t) {
         const auto& v = soup.tris[t];
         return predicates::orient2d(pos[v[0]], pos[v[1]], pos[v[2]]) > 0;
@@ -263,7 +266,7 @@ bool QualityFloor3::positiveWithViolators(const TetSoup& soup, std::span<const g
                                           std::vector<std::uint32_t>& out,
                                           const std::atomic<bool>* cancel) const {
   return collectViolatorsIfPositive(
-      soup.tets,
+      soup.tets, pos.data(),
       [&](std::size_t t) {
         const auto& v = soup.tets[t];
         return predicates::orient3d(pos[v[0]], pos[v[1]], pos[v[2]], pos[v[3]]) > 0;
