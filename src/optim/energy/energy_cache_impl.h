@@ -142,12 +142,18 @@ double EnergyGradientCache<Kernel>::finish(const Soup& soup, std::vector<Vec>& g
   constexpr std::size_t K = Kernel::kCorners;
   const auto& elements = Kernel::elements(soup);
   const std::size_t n = soup.numVertices();
-  ordered_.resize(elements.size());
-  forEachInBlocks(elements.size(), Kernel::kElementGrain, nullptr,
-                  [&](std::size_t e) { ordered_[e] = energy_[Kernel::key(soup, e)]; });
+  // The energies in element order: where the key is the element's index
+  // (2D), energy_ itself.
+  std::span<const double> ordered(energy_.data(), elements.size());
+  if constexpr (!Kernel::kKeyIsIndex) {
+    ordered_.resize(elements.size());
+    forEachInBlocks(elements.size(), Kernel::kElementGrain, nullptr,
+                    [&](std::size_t e) { ordered_[e] = energy_[Kernel::key(soup, e)]; });
+    ordered = ordered_;
+  }
   if (all) {
-    grad0_.assign(n, Vec(0.0));
-    degree0_.assign(n, 0);
+    grad0_.resize(n); // every entry is written below
+    degree0_.resize(n);
   }
   forEachInBlocks(n, Kernel::kVertexGrain, cancel, [&](std::size_t v) {
     // The corner values a few vertices ahead, which lie anywhere in corner_
@@ -173,7 +179,7 @@ double EnergyGradientCache<Kernel>::finish(const Soup& soup, std::vector<Vec>& g
     valid_ = false; // some values were skipped
     return 0.0;
   }
-  energy0_ = compensatedSum(ordered_);
+  energy0_ = compensatedSum(ordered);
   grad = grad0_;
   count0_ = elements.size();
   stamp0_ = soup.connectivityStamp;

@@ -18,6 +18,7 @@ struct TriangleKernel : SimplexKernel<TriangleSoup, glm::dvec2, 3> {
 
   static const std::vector<Element>& elements(const TriangleSoup& soup) { return soup.tris; }
   // A triangle's face index: flips keep it (EnergyGradientCache).
+  static constexpr bool kKeyIsIndex = true; // key(soup, e) == e
   static std::uint32_t key(const TriangleSoup&, std::size_t e) { return static_cast<std::uint32_t>(e); }
   static double energy(std::span<const Vec> p, const Element& t) {
     return triangleEnergy(p[t[0]], p[t[1]], p[t[2]]);
