@@ -44,7 +44,9 @@ double EnergyGradientCache<Kernel>::energyGradient(const Soup& soup, std::span<c
   // The soup of the last call (its stamp) at the same positions: the last
   // result. The fast scheme asks this at the start of every iteration, after
   // the repair's call at the same positions.
-  if (movedCount == 0 && soup.connectivityStamp == stamp0_ && elements.size() == count0_) {
+  // (A soup filled by hand, never built, has stamp 0 and is always compared.)
+  if (movedCount == 0 && soup.connectivityStamp != 0 && soup.connectivityStamp == stamp0_ &&
+      elements.size() == count0_) {
     recomputed_ = 0;
     grad = grad0_;
     return energy0_;
