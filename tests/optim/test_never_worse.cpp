@@ -211,6 +211,18 @@ TEST(NeverWorse, ThePureAscentCanMakeTheWorstTetWorse) {
   EXPECT_GE(evaluate3(kept.mesh()).dihedralMinDeg, before - kDegreesRounding);
 }
 
+TEST(NeverWorse, AComplexRebuiltEveryIterationIsHeldToTheFloorToo) {
+  // The same scene with the complex rebuilt after every step instead of
+  // flipped: every tet is new then, and all of them are checked.
+  Optimizer3Options rebuild;
+  rebuild.alwaysRebuild = true;
+  Optimizer3 kept(sceneMesh3("cube-shell", 3000, 1), rebuild);
+  const double before = evaluate3(kept.mesh()).dihedralMinDeg;
+  run(kept, 100);
+  EXPECT_GT(kept.repairCounts().heldBack, 0u);
+  EXPECT_GE(evaluate3(kept.mesh()).dihedralMinDeg, before - kDegreesRounding);
+}
+
 TEST(NeverWorse, TheFlipsAfterAStepAreHeldToTheFloorToo) {
   // Here the line search lets every move through, yet the Delaunay repair
   // after one step makes a tet flatter than the input's worst (0.088° ->

@@ -150,8 +150,9 @@ bool Optimizer3::repairKeepingFloor(const std::vector<glm::dvec3>& before, Itera
     bad.clear();
     // With every move kept and no rebuild, only the flips' tets can be new
     // below the floor: every other tet is one the line search checked at
-    // these positions. After moves were sent back, all are checked.
-    if (heldBack == 0 && rec.stuckRepairs == stuckBefore)
+    // these positions. After moves were sent back, or a rebuild, all are
+    // checked.
+    if (heldBack == 0 && !rebuiltLast_)
       createdViolators(bad);
     else
       floor_.violatingTets(soup_, pos_, bad);

@@ -305,14 +305,16 @@ void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec, 
   // knows nothing of a domain's boundary: never for a domain.
   const bool mayRebuild = !mesh_.isDomain();
   flipMarks_.clear();
+  createdSlots_.clear();
+  rebuiltLast_ = false;
   if (options_.alwaysRebuild && mayRebuild) {
     ++counts_.rebuilds;
     rebuild();
+    rebuiltLast_ = true;
     return;
   }
   // Each flip's mark, with its energy gain measured before the next flip
   // changes its tets; past the cap only the counters go on.
-  createdSlots_.clear();
   const auto mark = [this](const FaceFlip& flip, const std::vector<TetId>& created) {
     if (flipMarks_.size() < kFlipMarksKept3)
       flipMarks_.push_back(flipMark3(mesh_, flip, created));
@@ -343,6 +345,7 @@ void Optimizer3::repair(const std::vector<TetId>& seeds, IterationRecord3& rec, 
     if (mayRebuild) {
       ++counts_.rebuilds;
       rebuild();
+      rebuiltLast_ = true;
     }
   }
 }

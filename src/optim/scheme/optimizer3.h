@@ -147,6 +147,7 @@ private:
   std::vector<TetId> thesisStar_;    // thesis: scratch for a vertex's star
   std::vector<FlipMark3> flipMarks_; // the last repair's (at most kFlipMarksKept3)
   std::vector<TetId> createdSlots_;  // the slots of the tets the last repair's flips made
+  bool rebuiltLast_ = false;         // the last repair rebuilt the complex (every tet is new)
   // --boundary slide on curved parts of the boundary: the smooth surface the
   // vertices in curved_ are lifted onto (boundary_surface3.h).
   BoundarySurface3 surface_;
