@@ -5,6 +5,7 @@
 // so results do not depend on the number of threads.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <atomic>
 #include <cstddef>
@@ -41,6 +42,25 @@ void gatherCornerGradients(const Soup& soup, const std::vector<Vec>& cornerGrad,
       g += cornerGrad[soup.incCorner[i]];
     grad[v] = g;
   });
+}
+
+// What body(i, list) appends to `list` for each i in [0, n), in index
+// order: in parallel blocks of `grain`, the blocks' lists joined in order
+// (tbb's reduction joins a range's left part with its right part).
+template <class Body>
+std::vector<std::uint32_t> collectInOrder(std::size_t n, std::size_t grain, const Body& body) {
+  using List = std::vector<std::uint32_t>;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, grain), List{},
+      [&](const tbb::blocked_range<std::size_t>& r, List acc) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i)
+          body(i, acc);
+        return acc;
+      },
+      [](List a, const List& b) {
+        a.insert(a.end(), b.begin(), b.end());
+        return a;
+      });
 }
 
 // Asks for the positions of element e's corners: per-element loops read

@@ -24,9 +24,7 @@
 #include "optim/scheme/optimizer3.h"
 
 #include "core/exact/predicates.h"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
+#include "optim/energy/parallel_blocks.h"
 
 #include <algorithm>
 
@@ -84,21 +82,13 @@ void Optimizer3::createdViolators(std::vector<std::uint32_t>& bad) const {
   for (TetId slot : createdSlots_)
     if (slot < created.size())
       created[slot] = 1;
-  using List = std::vector<std::uint32_t>;
-  const List found = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, soup_.tets.size(), 4096), List{},
-      [&](const tbb::blocked_range<std::size_t>& r, List acc) {
-        for (std::size_t t = r.begin(); t != r.end(); ++t)
-          if (created[soup_.slots[t]]) {
-            const auto& v = soup_.tets[t];
-            if (!floor_.meets({pos_[v[0]], pos_[v[1]], pos_[v[2]], pos_[v[3]]}))
-              acc.push_back(static_cast<std::uint32_t>(t));
-          }
-        return acc;
-      },
-      [](List a, const List& b) {
-        a.insert(a.end(), b.begin(), b.end());
-        return a;
+  const std::vector<std::uint32_t> found =
+      collectInOrder(soup_.tets.size(), 4096, [&](std::size_t t, std::vector<std::uint32_t>& acc) {
+        if (!created[soup_.slots[t]])
+          return;
+        const auto& v = soup_.tets[t];
+        if (!floor_.meets({pos_[v[0]], pos_[v[1]], pos_[v[2]], pos_[v[3]]}))
+          acc.push_back(static_cast<std::uint32_t>(t));
       });
   bad.insert(bad.end(), found.begin(), found.end());
 }

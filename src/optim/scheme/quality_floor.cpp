@@ -91,52 +91,41 @@ template <class T, class F, class Combine> T reduce(std::size_t n, T init, F&& f
 template <class Elements, class Ok>
 void collectViolators(const Elements& elements, Ok&& ok, std::vector<std::uint32_t>& out,
                       bool elementIds = false) {
-  using List = std::vector<std::uint32_t>;
-  const List found = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, elements.size(), kGrain), List{},
-      [&](const tbb::blocked_range<std::size_t>& r, List acc) {
-        for (std::size_t e = r.begin(); e != r.end(); ++e)
-          if (!ok(e)) {
-            if (elementIds)
-              acc.push_back(static_cast<std::uint32_t>(e));
-            else
-              acc.insert(acc.end(), elements[e].begin(), elements[e].end());
-          }
-        return acc;
-      },
-      [](List a, const List& b) {
-        a.insert(a.end(), b.begin(), b.end());
-        return a;
+  const std::vector<std::uint32_t> found =
+      collectInOrder(elements.size(), kGrain, [&](std::size_t e, std::vector<std::uint32_t>& acc) {
+        if (ok(e)) {
+          return;
+        }
+        if (elementIds)
+          acc.push_back(static_cast<std::uint32_t>(e));
+        else
+          acc.insert(acc.end(), elements[e].begin(), elements[e].end());
       });
   out.insert(out.end(), found.begin(), found.end());
 }
 
 // collectViolators' pass that first requires every element to be positive:
 // false (and nothing appended) when one is not or *cancel is raised. One
-// read of each element's points serves both tests.
+// read of each element's points serves both tests; once an element is
+// found not positive the others are passed over.
 template <class Elements, class Vec, class Positive, class Ok>
 bool collectViolatorsIfPositive(const Elements& elements, const Vec* pos, Positive&& positive, Ok&& ok,
                                 std::vector<std::uint32_t>& out, const std::atomic<bool>* cancel) {
-  using List = std::vector<std::uint32_t>;
   std::atomic<bool> allPositive{true};
-  const List found = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, elements.size(), kGrain), List{},
-      [&](const tbb::blocked_range<std::size_t>& r, List acc) {
-        if (cancel && cancel->load(std::memory_order_relaxed))
+  const std::vector<std::uint32_t> found =
+      collectInOrder(elements.size(), kGrain, [&](std::size_t e, std::vector<std::uint32_t>& acc) {
+        if (!allPositive.load(std::memory_order_relaxed))
+          return;
+        if (e % kGrain == 0 && cancel && cancel->load(std::memory_order_relaxed)) {
           allPositive.store(false, std::memory_order_relaxed);
-        for (std::size_t e = r.begin(); e != r.end() && allPositive.load(std::memory_order_relaxed); ++e) {
-          if (e + kCornerPrefetch < elements.size())
-            prefetchCorners(elements[e + kCornerPrefetch], pos);
-          if (!positive(e))
-            allPositive.store(false, std::memory_order_relaxed);
-          else if (!ok(e))
-            acc.insert(acc.end(), elements[e].begin(), elements[e].end());
+          return;
         }
-        return acc;
-      },
-      [](List a, const List& b) {
-        a.insert(a.end(), b.begin(), b.end());
-        return a;
+        if (e + kCornerPrefetch < elements.size())
+          prefetchCorners(elements[e + kCornerPrefetch], pos);
+        if (!positive(e))
+          allPositive.store(false, std::memory_order_relaxed);
+        else if (!ok(e))
+          acc.insert(acc.end(), elements[e].begin(), elements[e].end());
       });
   if (!allPositive.load())
     return false;
