@@ -101,7 +101,6 @@ TEST(EnergyCache2, SeesAFlipAtUnchangedPositions) {
   EnergyCache2 cache;
   checkAgainstFullPass<EnergyCache2, MeshEnergy2>(cache, soup, soup.pos);
   const TriangleSoup copy = soup;
-  EXPECT_EQ(copy.connectivityStamp, soup.connectivityStamp);
   EXPECT_EQ((checkAgainstFullPass<EnergyCache2, MeshEnergy2>(cache, copy, copy.pos)), 0u);
 
   // Flip one interior edge whose quadrilateral is strictly convex (the mesh

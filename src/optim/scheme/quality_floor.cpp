@@ -1,7 +1,8 @@
 #include "optim/scheme/quality_floor.h"
 
-#include "core/exact/predicates.h"
 #include "core/tet/tet_numbering.h"
+#include "optim/energy/mesh_energy2.h"
+#include "optim/energy/mesh_energy3.h"
 #include "optim/energy/parallel_blocks.h"
 
 #include <glm/geometric.hpp>
@@ -205,15 +206,12 @@ void QualityFloor2::violatorsAmong(const TriangleSoup& soup, std::span<const glm
 bool QualityFloor2::positiveWithViolators(const TriangleSoup& soup, std::span<const glm::dvec2> pos,
                                           std::vector<std::uint32_t>& out,
                                           const std::atomic<bool>* cancel) const {
+  // Positive as the energy's kernel tests it (MeshEnergy2::allPositive).
   return collectViolatorsIfPositive(
-      soup.tris, pos.data(),
+      soup.tris, pos.data(), [&](std::size_t t) { return TriangleKernel::positive(pos, soup.tris[t]); },
       [&](std::size_t t) {
         const auto& v = soup.tris[t];
-        return predicates::orient2d(pos[v[0]], pos[v[1]], pos[v[2]]) > 0;
-      },
-      [&](std::size_t t) {
-        const auto& v = soup.tris[t];
-        return smallestAngleSine(pos[v[0]], pos[v[1]], pos[v[2]]) >= sinMinAngle;
+        return meets({pos[v[0]], pos[v[1]], pos[v[2]]});
       },
       out, cancel);
 }
@@ -254,12 +252,9 @@ void QualityFloor3::violatorsAmong(const TetSoup& soup, std::span<const glm::dve
 bool QualityFloor3::positiveWithViolators(const TetSoup& soup, std::span<const glm::dvec3> pos,
                                           std::vector<std::uint32_t>& out,
                                           const std::atomic<bool>* cancel) const {
+  // Positive as the energy's kernel tests it (MeshEnergy3::allPositive).
   return collectViolatorsIfPositive(
-      soup.tets, pos.data(),
-      [&](std::size_t t) {
-        const auto& v = soup.tets[t];
-        return predicates::orient3d(pos[v[0]], pos[v[1]], pos[v[2]], pos[v[3]]) > 0;
-      },
+      soup.tets, pos.data(), [&](std::size_t t) { return TetKernel::positive(pos, soup.tets[t]); },
       [&](std::size_t t) { return meets(corners(soup.tets[t], pos)); }, out, cancel);
 }
 
