@@ -285,31 +285,54 @@ TEST(LawsonRepair2, RestoreDelaunayAfterVerticesMove) {
   expectValid(mesh);
 }
 
-// The half-edge mesh is filled in parallel blocks of faces (issue 14); it
-// must be the one a single thread makes, handle for handle, since the
-// handles fix the order every circulator and so every later sum follows.
+void expectSameMesh(const Mesh2& a, const Mesh2& b) {
+  ASSERT_EQ(a.n_halfedges(), b.n_halfedges());
+  ASSERT_EQ(a.n_vertices(), b.n_vertices());
+  ASSERT_EQ(a.n_faces(), b.n_faces());
+  for (auto v : b.vertices()) {
+    ASSERT_EQ(a.halfedge_handle(v), b.halfedge_handle(v)) << "vertex " << v.idx();
+    ASSERT_EQ(a.point(v), b.point(v)) << "vertex " << v.idx();
+    ASSERT_EQ(a.status(v).bits(), b.status(v).bits()) << "vertex " << v.idx();
+  }
+  for (auto f : b.faces()) {
+    ASSERT_EQ(a.halfedge_handle(f), b.halfedge_handle(f)) << "face " << f.idx();
+    ASSERT_EQ(a.status(f).bits(), b.status(f).bits()) << "face " << f.idx();
+  }
+  for (auto e : b.edges())
+    ASSERT_EQ(a.status(e).bits(), b.status(e).bits()) << "edge " << e.idx();
+  for (auto h : b.halfedges()) {
+    ASSERT_EQ(a.next_halfedge_handle(h), b.next_halfedge_handle(h)) << "half-edge " << h.idx();
+    ASSERT_EQ(a.prev_halfedge_handle(h), b.prev_halfedge_handle(h)) << "half-edge " << h.idx();
+    ASSERT_EQ(a.to_vertex_handle(h), b.to_vertex_handle(h)) << "half-edge " << h.idx();
+    ASSERT_EQ(a.face_handle(h), b.face_handle(h)) << "half-edge " << h.idx();
+    ASSERT_EQ(a.status(h).bits(), b.status(h).bits()) << "half-edge " << h.idx();
+  }
+}
+
+// The half-edge mesh is filled in parallel blocks of faces, and with more
+// than one thread its arrays are sized for the most the points can need
+// while the insertion runs, then cut to the real counts (issue 14). It must
+// be the mesh a single thread makes, handle for handle and flag for flag,
+// since the handles fix the order every circulator and so every later sum
+// follows. So must a mesh built into one that held a larger triangulation
+// before (the arrays then shrink from their old contents, cleaned).
 TEST(Delaunay2, TheHalfedgeMeshIsTheSameOnAnyNumberOfThreads) {
-  std::vector<glm::dvec2> pts;
+  std::vector<glm::dvec2> pts, larger;
   for (const auto& p : makeScene({"disk", 20000, 3}))
     pts.emplace_back(p.x, p.y);
+  for (const auto& p : makeScene({"square", 30000, 5}))
+    larger.emplace_back(p.x, p.y);
   const Mesh2 parallel = delaunay2(pts).mesh;
+  Mesh2 reused;
+  delaunay2Into(larger, reused);
+  delaunay2Into(pts, reused);
   Mesh2 single;
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     single = delaunay2(pts).mesh;
   }
-  ASSERT_EQ(parallel.n_halfedges(), single.n_halfedges());
-  ASSERT_EQ(parallel.n_vertices(), single.n_vertices());
-  for (auto v : single.vertices())
-    ASSERT_EQ(parallel.halfedge_handle(v), single.halfedge_handle(v)) << "vertex " << v.idx();
-  for (auto f : single.faces())
-    ASSERT_EQ(parallel.halfedge_handle(f), single.halfedge_handle(f)) << "face " << f.idx();
-  for (auto h : single.halfedges()) {
-    ASSERT_EQ(parallel.next_halfedge_handle(h), single.next_halfedge_handle(h)) << "half-edge " << h.idx();
-    ASSERT_EQ(parallel.prev_halfedge_handle(h), single.prev_halfedge_handle(h)) << "half-edge " << h.idx();
-    ASSERT_EQ(parallel.to_vertex_handle(h), single.to_vertex_handle(h)) << "half-edge " << h.idx();
-    ASSERT_EQ(parallel.face_handle(h), single.face_handle(h)) << "half-edge " << h.idx();
-  }
+  expectSameMesh(parallel, single);
+  expectSameMesh(reused, single);
   EXPECT_TRUE(validate2(parallel).ok);
 }
 

@@ -7,6 +7,9 @@
 #include "core/tri/mesh2_from_triangulation.h"
 #include "core/tri/triangulation2.h"
 
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
+
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -56,11 +59,30 @@ Delaunay2Stats delaunay2Into(std::span<const glm::dvec2> input, Mesh2& mesh,
   // triangles around the vertex at infinity are left out, which leaves the
   // triangulated convex hull, its boundary vertices the hull's.
   // Vertex k of the construction is input point order[k].
-  std::vector<glm::dvec2> sorted(input.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
-    sorted[k] = input[order[k]];
-  Triangulation2 tri = triangulate2(sorted, stats);
-  sorted = {};
+  //
+  // The insertion is sequential. Meanwhile another thread sizes the mesh's
+  // arrays for n points at most (3n edges, 2n faces): touching that much
+  // fresh memory the first time is page faults, a tenth of the whole
+  // construction at 10^6 points, which then cost no time of their own. The
+  // fill's resize to the real counts only shrinks them, which keeps the
+  // elements' default values: the mesh is the same as one sized after.
+  if (mesh.n_vertices() > 0)
+    mesh.clean();
+  tbb::task_group presizing;
+  const bool presize = tbb::this_task_arena::max_concurrency() > 1;
+  if (presize)
+    presizing.run([&] { mesh.resize(input.size(), 3 * input.size(), 2 * input.size()); });
+  Triangulation2 tri;
+  try {
+    std::vector<glm::dvec2> sorted(input.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+      sorted[k] = input[order[k]];
+    tri = triangulate2(sorted, stats);
+  } catch (...) {
+    presizing.wait();
+    throw;
+  }
+  presizing.wait(); // rethrows the resize's bad_alloc, if any
   // Back to the contract's numbering (Delaunay2Result): vertex v is input
   // point v when there are no duplicates.
   InsertionNumbering<glm::dvec2> numbering = numberInserted(input, order, tri.duplicates);
@@ -73,8 +95,6 @@ Delaunay2Stats delaunay2Into(std::span<const glm::dvec2> input, Mesh2& mesh,
   if (vertexOfInput)
     *vertexOfInput = std::move(numbering.merged.indexOf);
   const auto built = std::chrono::steady_clock::now();
-  if (mesh.n_vertices() > 0)
-    mesh.clean();
   meshFromTriangulation(tri, numbering.merged.points, mesh);
   stats.secondsBuild = std::chrono::duration<double>(built - start).count();
   stats.secondsFill = std::chrono::duration<double>(std::chrono::steady_clock::now() - built).count();

@@ -13,9 +13,10 @@
 
 namespace vdt {
 
-// Fills `mesh`, which must be empty, in place: OpenMesh 9's meshes have no
-// move (a "move" copies every array), so a mesh returned and assigned would
-// be built twice.
+// Fills `mesh` in place: OpenMesh 9's meshes have no move (a "move" copies
+// every array), so a mesh returned and assigned would be built twice. The
+// mesh must be empty, or only sized (resize) to at least the counts needed,
+// its elements untouched since (delaunay2Into sizes it in advance).
 void meshFromTriangulation(const Triangulation2& tri, std::span<const glm::dvec2> points, Mesh2& mesh);
 
 } // namespace vdt
