@@ -2,6 +2,9 @@
 
 #include "core/base/errors.h"
 
+#include <tbb/task_arena.h>
+
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <string>
@@ -23,6 +26,12 @@ std::unique_ptr<tbb::global_control> threadLimitFromEnvironment() {
                      ": expected a whole number of threads from 1 to " + std::to_string(kMaxThreadLimit));
   return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                static_cast<std::size_t>(n));
+}
+
+std::size_t usableThreads() {
+  const auto arena = static_cast<std::size_t>(tbb::this_task_arena::max_concurrency());
+  const std::size_t global = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  return std::max<std::size_t>(1, std::min(arena, global));
 }
 
 } // namespace vdt

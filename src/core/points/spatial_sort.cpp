@@ -1,5 +1,8 @@
 #include "core/points/spatial_sort.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <glm/common.hpp>
@@ -18,6 +21,15 @@ template <class Vec> std::pair<Vec, Vec> boundsOf(std::span<const Vec> points) {
     hi = glm::max(hi, p);
   }
   return {lo, hi};
+}
+
+// f(i) for every point index, in parallel: the Hilbert keys are independent
+// (the 3D ones, bit by bit, were a twentieth of the 3D construction).
+template <class F> void forEachPoint(std::size_t n, F&& f) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i)
+      f(i);
+  });
 }
 
 // A stable LSD radix sort of (key, index) pairs by key, 11 bits a pass,
@@ -156,11 +168,11 @@ std::vector<std::uint32_t> brioHilbertOrder2(std::span<const glm::dvec2> points,
   const double span = std::max(hi.x - lo.x, hi.y - lo.y);
   const double scale = span > 0 ? cells / span : 0.0;
   std::vector<std::uint64_t> key(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  forEachPoint(n, [&](std::size_t i) {
     const auto qx = static_cast<std::uint32_t>((points[i].x - lo.x) * scale);
     const auto qy = static_cast<std::uint32_t>((points[i].y - lo.y) * scale);
     key[i] = hilbertIndex2(qx, qy, kOrder);
-  }
+  });
 
   sortRoundsByKey(order, key, seed);
   return order;
@@ -215,12 +227,12 @@ std::vector<std::uint32_t> brioHilbertOrder3(std::span<const glm::dvec3> points,
   const double span = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
   const double scale = span > 0 ? cells / span : 0.0;
   std::vector<std::uint64_t> key(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  forEachPoint(n, [&](std::size_t i) {
     const auto qx = static_cast<std::uint32_t>((points[i].x - lo.x) * scale);
     const auto qy = static_cast<std::uint32_t>((points[i].y - lo.y) * scale);
     const auto qz = static_cast<std::uint32_t>((points[i].z - lo.z) * scale);
     key[i] = hilbertIndex3(qx, qy, qz, kOrder);
-  }
+  });
   sortRoundsByKey(order, key, seed);
   return order;
 }

@@ -1,5 +1,6 @@
 #include "core/tet/delaunay3.h"
 
+#include "core/base/background_prefault.h"
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/exact/predicates_sos.h"
@@ -444,6 +445,8 @@ Delaunay3Result delaunay3(std::span<const glm::dvec3> input, Delaunay3Method met
   // A Delaunay tetrahedralisation of uniform points has about 6.8 tets per
   // vertex; reserving that avoids the doubling growth of the tet arrays.
   mesh.reserveTets(n * 7 + 64);
+  BackgroundPrefault prefault;
+  mesh.prefaultReservedTets(prefault);
 
   InsertScratch scratch;
   scratch.cavity.reserve(64);

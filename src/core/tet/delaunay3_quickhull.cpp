@@ -10,6 +10,7 @@
 // point), so the lower hull is the Delaunay complex as soon as the loop ends.
 #include "core/tet/delaunay3_quickhull.h"
 
+#include "core/base/background_prefault.h"
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/exact/predicates_sos.h"
@@ -589,6 +590,8 @@ TetComplex quickhullDelaunay3(std::span<const glm::dvec3> points, Delaunay3Stats
   TetComplex mesh(std::move(distinct));
   // About 6.7 tets per point for random points, plus the ghosts.
   mesh.reserveTets(m * 7 + 16);
+  BackgroundPrefault prefault;
+  mesh.prefaultReservedTets(prefault);
   std::vector<VertexId> ids(m);
   std::iota(ids.begin(), ids.end(), VertexId{0});
 

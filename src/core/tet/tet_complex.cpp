@@ -1,5 +1,6 @@
 #include "core/tet/tet_complex.h"
 
+#include "core/base/background_prefault.h"
 #include "core/base/errors.h"
 #include "core/exact/predicates.h"
 #include "core/tet/validate3.h"
@@ -8,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace vdt {
@@ -213,6 +215,17 @@ void TetComplex::adoptTets(TetComplex&& rebuilt) {
 void TetComplex::reserveTets(std::size_t slots) {
   tetVertices_.reserve(slots);
   tetNeighbors_.reserve(slots);
+}
+
+void TetComplex::prefaultReservedTets(BackgroundPrefault& prefault) const {
+  // Past size() lies allocated, unconstructed room: only its address is
+  // handed on, to the kernel.
+  const auto spare = [&](const auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    prefault.add(v.data() + v.size(), (v.capacity() - v.size()) * sizeof(T));
+  };
+  spare(tetVertices_);
+  spare(tetNeighbors_);
 }
 
 std::vector<std::array<VertexId, 4>> TetComplex::finiteTets() const {

@@ -40,6 +40,8 @@
 
 namespace vdt {
 
+class BackgroundPrefault;
+
 using VertexId = std::uint32_t;
 using TetId = std::uint32_t;
 
@@ -145,6 +147,9 @@ public:
   // Room for `slots` tets without reallocating, and how many there is.
   void reserveTets(std::size_t slots);
   std::size_t tetCapacity() const { return tetVertices_.capacity(); }
+  // Has the reserved room past the slots in use mapped on another thread
+  // (background_prefault.h), for a construction about to fill it.
+  void prefaultReservedTets(BackgroundPrefault& prefault) const;
   // A new slot (reused from freed ones first) with the given vertices and
   // neighbours; updates vertexTet of its finite vertices.
   TetId allocateTet(const std::array<VertexId, 4>& v,

@@ -1,13 +1,13 @@
 #include "core/tri/delaunay2.h"
 
 #include "core/base/errors.h"
+#include "core/base/thread_limit.h"
 #include "core/exact/predicates.h"
 #include "core/points/merge_duplicates.h"
 #include "core/points/spatial_sort.h"
 #include "core/tri/mesh2_from_triangulation.h"
 #include "core/tri/triangulation2.h"
 
-#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include <chrono>
@@ -69,7 +69,7 @@ Delaunay2Stats delaunay2Into(std::span<const glm::dvec2> input, Mesh2& mesh,
   if (mesh.n_vertices() > 0)
     mesh.clean();
   tbb::task_group presizing;
-  const bool presize = tbb::this_task_arena::max_concurrency() > 1;
+  const bool presize = usableThreads() > 1;
   if (presize)
     presizing.run([&] { mesh.resize(input.size(), 3 * input.size(), 2 * input.size()); });
   Triangulation2 tri;
