@@ -178,24 +178,38 @@ std::vector<std::uint32_t> brioHilbertOrder2(std::span<const glm::dvec2> points,
   return order;
 }
 
+namespace {
+
+// Bits 0..20 of x moved to bits 0, 3, 6, ..., 60 (the Morton spread).
+std::uint64_t spreadBy3(std::uint32_t x) {
+  std::uint64_t v = x & 0x1fffffu;
+  v = (v | v << 32) & 0x1f00000000ffffull;
+  v = (v | v << 16) & 0x1f0000ff0000ffull;
+  v = (v | v << 8) & 0x100f00f00f00f00full;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+  v = (v | v << 2) & 0x1249249249249249ull;
+  return v;
+}
+
+} // namespace
+
 std::uint64_t hilbertIndex3(std::uint32_t x, std::uint32_t y, std::uint32_t z, int order) {
   // Skilling's method ("Programming the Hilbert curve", 2004): turn the
   // coordinates into the "transposed" Hilbert index in place, then
   // interleave its bits. Level by level from the top, each coordinate whose
   // bit is set inverts the lower bits of x; otherwise x and it exchange their
   // lower bits. That undoes the rotation of the sub-cube the point is in.
+  // Written with masks, not branches: the bits are random for random points,
+  // and the mispredicted branches made a key cost about 180 ns.
   std::uint32_t c[3] = {x, y, z};
   const std::uint32_t top = 1u << (order - 1);
   for (std::uint32_t q = top; q > 1; q >>= 1) {
     const std::uint32_t low = q - 1;
     for (int i = 0; i < 3; ++i) {
-      if (c[i] & q) {
-        c[0] ^= low;
-      } else {
-        const std::uint32_t t = (c[0] ^ c[i]) & low;
-        c[0] ^= t;
-        c[i] ^= t;
-      }
+      const std::uint32_t set = 0u - ((c[i] & q) != 0); // all ones when the bit is set
+      const std::uint32_t t = (c[0] ^ c[i]) & low & ~set;
+      c[0] ^= (low & set) | t;
+      c[i] ^= t;
     }
   }
   // Gray code.
@@ -203,15 +217,11 @@ std::uint64_t hilbertIndex3(std::uint32_t x, std::uint32_t y, std::uint32_t z, i
   c[2] ^= c[1];
   std::uint32_t t = 0;
   for (std::uint32_t q = top; q > 1; q >>= 1)
-    if (c[2] & q)
-      t ^= q - 1;
+    t ^= (q - 1) & (0u - ((c[2] & q) != 0));
   for (auto& ci : c)
     ci ^= t;
-  std::uint64_t d = 0;
-  for (int b = order - 1; b >= 0; --b)
-    for (int i = 0; i < 3; ++i)
-      d = (d << 1) | ((c[i] >> b) & 1u);
-  return d;
+  // Bit b of c[0], c[1], c[2] at bits 3b + 2, 3b + 1, 3b.
+  return spreadBy3(c[0]) << 2 | spreadBy3(c[1]) << 1 | spreadBy3(c[2]);
 }
 
 std::vector<std::uint32_t> brioHilbertOrder3(std::span<const glm::dvec3> points, std::uint64_t seed) {
