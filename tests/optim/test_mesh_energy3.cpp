@@ -64,6 +64,32 @@ TEST(TetSoup, IncidenceListsEveryCornerOnceInOrder) {
   EXPECT_THROW(TetSoup::fromTets(3, std::vector<Tet>{{0, 1, 2, 3}}), InputError);
 }
 
+// Large enough for the parallel blocks (corner_incidence.h): the rows must
+// be the ones a single pass over the tets makes, since the gradient is
+// summed in their order.
+TEST(TetSoup, IncidenceBuiltInBlocksIsTheOnePassOne) {
+  const TetComplex c = kuhnGrid(24, 0.1, 3);
+  const TetSoup s = TetSoup::fromComplex(c);
+  ASSERT_GT(s.tets.size(), 80000u);
+  std::vector<std::vector<std::uint32_t>> rows(s.numVertices());
+  for (std::uint32_t e = 0; e < s.tets.size(); ++e)
+    for (std::uint32_t k = 0; k < 4; ++k)
+      rows[s.tets[e][k]].push_back(4 * e + k);
+  ASSERT_EQ(s.incStart.size(), s.numVertices() + 1);
+  for (std::uint32_t v = 0; v < s.numVertices(); ++v) {
+    const std::vector<std::uint32_t> row(s.incCorner.begin() + s.incStart[v],
+                                         s.incCorner.begin() + s.incStart[v + 1]);
+    ASSERT_EQ(row, rows[v]) << "vertex " << v;
+  }
+  TetSoup single;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    single = TetSoup::fromComplex(c);
+  }
+  EXPECT_EQ(single.incStart, s.incStart);
+  EXPECT_EQ(single.incCorner, s.incCorner);
+}
+
 TEST(MeshEnergy3, EnergyIsTheSumOfTetEnergies) {
   const TetComplex c = kuhnGrid(4, 0.2, 2);
   const TetSoup s = TetSoup::fromComplex(c);

@@ -4,12 +4,17 @@
 // each element e whose corner k is v, in increasing order. The energy's
 // gradient is gathered per vertex in this order (mesh_energy.h), so the order
 // is part of the result, not only of the speed.
+#include "core/base/thread_limit.h"
+
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace vdt {
@@ -24,20 +29,42 @@ inline std::uint64_t freshConnectivityStamp() {
 
 // Every vertex id is below vertexCount and K · elements.size() ≤ 2^32 (the
 // callers check what their input can break).
+//
+// Built in parallel blocks of consecutive elements, each counted and filled
+// by one task: a vertex's row holds block 0's corners, then block 1's, and
+// so on, each block's in element order, which is the order one pass makes.
+// (The 3D soup is rebuilt after every iteration's flips: 10^5 vertices,
+// 2.7 million corners.)
 template <std::size_t K>
 void buildCornerIncidence(std::size_t vertexCount, std::span<const std::array<std::uint32_t, K>> elements,
                           std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& corner) {
-  start.assign(vertexCount + 1, 0);
-  for (const auto& e : elements)
-    for (std::uint32_t v : e)
-      ++start[v + 1];
-  for (std::size_t v = 0; v < vertexCount; ++v)
-    start[v + 1] += start[v];
-  corner.resize(K * elements.size());
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t e = 0; e < elements.size(); ++e)
-    for (std::uint32_t k = 0; k < K; ++k)
-      corner[fill[elements[e][k]]++] = static_cast<std::uint32_t>(K * e + k);
+  constexpr std::size_t kMinBlock = 32768; // elements: smaller blocks cost more than they save
+  const std::size_t n = elements.size();
+  const std::size_t blocks = std::clamp<std::size_t>(std::min(usableThreads(), n / kMinBlock), 1, 4);
+  const auto first = [&](std::size_t b) { return n * b / blocks; };
+  // count[b][v]: how many corners block b has at v; then where its next one goes.
+  std::vector<std::vector<std::uint32_t>> count(blocks);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    count[b].assign(vertexCount, 0);
+    for (std::size_t e = first(b); e < first(b + 1); ++e)
+      for (std::uint32_t v : elements[e])
+        ++count[b][v];
+  });
+  start.resize(vertexCount + 1);
+  std::uint32_t at = 0;
+  for (std::size_t v = 0; v < vertexCount; ++v) {
+    start[v] = at;
+    for (std::size_t b = 0; b < blocks; ++b)
+      at += std::exchange(count[b][v], at);
+  }
+  start[vertexCount] = at;
+  corner.resize(K * n);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    std::vector<std::uint32_t>& next = count[b];
+    for (std::size_t e = first(b); e < first(b + 1); ++e)
+      for (std::uint32_t k = 0; k < K; ++k)
+        corner[next[elements[e][k]]++] = static_cast<std::uint32_t>(K * e + k);
+  });
 }
 
 // The elements with a corner at any of `vertices`, each once, in increasing

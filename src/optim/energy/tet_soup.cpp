@@ -1,9 +1,14 @@
 #include "optim/energy/tet_soup.h"
 
 #include "core/base/errors.h"
+#include "core/base/thread_limit.h"
 #include "optim/energy/corner_incidence.h"
 
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace vdt {
 
@@ -32,13 +37,29 @@ void TetSoup::updateConnectivity(const TetComplex& complex) {
   if (complex.tetSlots() > (std::size_t{1} << 32))
     throw InputError(std::to_string(complex.tetSlots()) +
                      " tet slots: more than the 2^32 this build supports");
-  tets.clear();
-  slots.clear();
-  for (TetId t = 0; t < complex.tetSlots(); ++t)
-    if (complex.isFinite(t)) {
-      tets.push_back(complex.tetVertices(t));
-      slots.push_back(static_cast<std::uint32_t>(t));
-    }
+  // The finite tets in slot order, in parallel blocks of slots: each
+  // block's count, then each block's tets from where the counts before it
+  // end.
+  const std::size_t n = complex.tetSlots();
+  const std::size_t blocks = std::clamp<std::size_t>(std::min(usableThreads(), n / 65536), 1, 8);
+  const auto first = [&](std::size_t b) { return static_cast<TetId>(n * b / blocks); };
+  std::vector<std::size_t> offset(blocks + 1, 0);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    for (TetId t = first(b); t < first(b + 1); ++t)
+      offset[b + 1] += complex.isFinite(t) ? 1 : 0;
+  });
+  for (std::size_t b = 0; b < blocks; ++b)
+    offset[b + 1] += offset[b];
+  tets.resize(offset[blocks]);
+  slots.resize(offset[blocks]);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    std::size_t at = offset[b];
+    for (TetId t = first(b); t < first(b + 1); ++t)
+      if (complex.isFinite(t)) {
+        tets[at] = complex.tetVertices(t);
+        slots[at++] = static_cast<std::uint32_t>(t);
+      }
+  });
   buildIncidence(complex.vertexCount());
 }
 
