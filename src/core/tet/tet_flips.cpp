@@ -449,6 +449,29 @@ void undoFaceFlip(TetComplex& mesh, const FaceFlip& flip, const std::vector<TetI
   undoFlip(mesh, flip.kind, created, flip.apexes, flip.edge, restored);
 }
 
+namespace {
+
+// How many entries below the top of the flips' queue its rows are asked for.
+constexpr std::size_t kQueuePrefetch = 8;
+
+// The queue's next faces, each tested by reading its tet's rows and its
+// neighbour's vertex row, all at random: a miss each, half of the flips'
+// time. Asked for a few entries ahead, in two steps (a neighbour's id must
+// be in cache before its row can be asked for). Entries may be stale (a
+// slot freed since): their reads are only skipped later, no harm.
+void prefetchQueued(const TetComplex& mesh, const std::vector<FaceRef>& queue) {
+  if (queue.size() <= kQueuePrefetch)
+    return;
+  const FaceRef& far = queue[queue.size() - 1 - kQueuePrefetch];
+  __builtin_prefetch(&mesh.tetNeighbors(far.tet));
+  __builtin_prefetch(&mesh.tetVertices(far.tet));
+  const FaceRef& near = queue[queue.size() - 1 - kQueuePrefetch / 2];
+  if (const TetId n = mesh.tetNeighbors(near.tet)[near.index]; n < mesh.tetSlots())
+    __builtin_prefetch(&mesh.tetVertices(n));
+}
+
+} // namespace
+
 Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds, const std::atomic<bool>* cancel,
                            const FlipGuard& guard, const FlipObserver& observe) {
   Repair3Stats stats;
@@ -476,6 +499,7 @@ Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds, co
     while (!queue.empty()) {
       const FaceRef f = queue.back();
       queue.pop_back();
+      prefetchQueued(mesh, queue);
       if ((++steps & 0x3ffu) == 0 && cancelled())
         return stats;
       const int i = static_cast<int>(f.index);
@@ -522,8 +546,11 @@ Repair3Stats lawsonRepair3(TetComplex& mesh, const std::vector<TetId>& seeds, co
       // its boundary faces have a new apex on one side.
       for (TetId c : created)
         for (std::uint32_t j = 0; j < 4; ++j)
-          if (std::find(created.begin(), created.end(), mesh.tetNeighbors(c)[j]) == created.end())
+          if (const TetId n = mesh.tetNeighbors(c)[j];
+              std::find(created.begin(), created.end(), n) == created.end()) {
+            __builtin_prefetch(&mesh.tetVertices(n)); // its test reads n's row
             queue.push_back({c, j});
+          }
     }
     if (deferred.empty()) {
       stats.delaunay = true;
