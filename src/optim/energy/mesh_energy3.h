@@ -22,7 +22,7 @@ struct TetKernel : SimplexKernel<TetSoup, glm::dvec3, 4> {
 
   static const std::vector<Element>& elements(const TetSoup& soup) { return soup.tets; }
   // A tet's complex slot: flips free and fill a few (EnergyGradientCache).
-  static constexpr bool kKeyIsIndex = false; // key(soup, e) == e
+  static constexpr bool kKeyIsIndex = false; // key(soup, e) is the complex's slot
   static std::uint32_t key(const TetSoup& soup, std::size_t e) { return soup.slots[e]; }
   static double energy(std::span<const Vec> p, const Element& t) {
     return tetEnergy(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
