@@ -32,6 +32,7 @@ if [ $quick -eq 1 ]; then
   run energy_floor $b/bench_energy_floor 20000 3
   run iteration2 $b/bench_iteration2 20000 3
   run iteration3 $b/bench_iteration3 20000 2
+  run lawson3 $b/bench_lawson3 20000 3
   run memory $b/bench_memory 100000
   run growth $b/bench_growth "$out" 10000 30000 100000
   run compare_optimisers /usr/bin/python3 bench/compare_optimisers.py --quick
@@ -47,6 +48,7 @@ else
   run iteration3 $b/bench_iteration3 100000 3
   run iteration2_1thread $b/bench_iteration2 100000 5 1
   run iteration3_1thread $b/bench_iteration3 100000 3 1
+  run lawson3 $b/bench_lawson3 100000 7
   run memory $b/bench_memory 1000000
   run memory2 $b/bench_memory --dim 2 1000000
   run growth $b/bench_growth "$out"
