@@ -3,8 +3,10 @@
 // from 10^4 to 10^6, with the exponent of a least-squares fit of
 // log(time) against log(N). Writes the figures with vdt's own plotting
 // (figure_plots.h): growth.png (log-log), growth.svg and growth.csv in the
-// folder given. One iteration's time is the median of three (the first has
-// the energy cache still empty). Prints figures; asserts nothing.
+// folder given. Each time is the median of three: a construction's (the
+// first in the process also starts TBB's threads, and one run on this
+// shared machine can be off by half at 10^4), and one iteration's (the
+// first has the energy cache still empty). Prints figures; asserts nothing.
 // Usage: bench_growth [OUT_DIR] [N ...]   (default bench/results, 10^4 3·10^4 10^5 3·10^5 10^6)
 #include "core/base/atomic_file.h"
 #include "core/points/scenes.h"
@@ -60,9 +62,15 @@ Row measure(std::size_t n) {
     std::vector<glm::dvec2> pts;
     for (const auto& p : vdt::makeScene({"disk", n, 1}))
       pts.push_back({p.x, p.y});
-    auto t = Clock::now();
-    vdt::Mesh2 mesh = vdt::delaunay2(pts).mesh;
-    r.build2 = since(t);
+    std::vector<double> build;
+    for (int k = 0; k < 3; ++k) { // each into fresh memory, as a program's one construction
+      const auto t = Clock::now();
+      const vdt::Delaunay2Result built = vdt::delaunay2(pts);
+      build.push_back(since(t));
+    }
+    r.build2 = median3(build);
+    vdt::Mesh2 mesh;
+    vdt::delaunay2Into(pts, mesh);
     vdt::Optimizer2 opt(std::move(mesh), vdt::Optimizer2Options{});
     std::vector<double> it;
     for (int k = 0; k < 3; ++k)
@@ -71,9 +79,15 @@ Row measure(std::size_t n) {
   }
   {
     const auto pts = vdt::makeScene({"cube", n, 1});
-    auto t = Clock::now();
-    vdt::TetComplex mesh = vdt::delaunay3(pts).mesh;
-    r.build3 = since(t);
+    std::vector<double> build;
+    vdt::TetComplex mesh;
+    for (int k = 0; k < 3; ++k) {
+      const auto t = Clock::now();
+      vdt::Delaunay3Result built = vdt::delaunay3(pts);
+      build.push_back(since(t));
+      mesh = std::move(built.mesh);
+    }
+    r.build3 = median3(build);
     vdt::Optimizer3 opt(std::move(mesh), vdt::Optimizer3Options{});
     std::vector<double> it;
     for (int k = 0; k < 3; ++k)
@@ -92,8 +106,8 @@ int main(int argc, char** argv) {
     sizes.push_back(std::strtoull(argv[i], nullptr, 10));
   if (sizes.empty())
     sizes = {10000, 30000, 100000, 300000, 1000000};
-  std::printf("%9s %12s %12s %12s %12s   (seconds; iteration: median of 3)\n", "points", "2D Delaunay",
-              "2D iteration", "3D Delaunay", "3D iteration");
+  std::printf("%9s %12s %12s %12s %12s   (seconds, medians of 3)\n", "points", "2D Delaunay", "2D iteration",
+              "3D Delaunay", "3D iteration");
   std::vector<Row> rows;
   for (std::size_t n : sizes) {
     rows.push_back(measure(n));
