@@ -162,7 +162,9 @@ std::vector<std::uint32_t> brioHilbertOrder2(std::span<const glm::dvec2> points,
   if (n < 2)
     return order;
 
-  const auto [lo, hi] = boundsOf(points);
+  // Plain variables, not a structured binding: clang 14 cannot capture one.
+  const auto bounds = boundsOf(points);
+  const auto lo = bounds.first, hi = bounds.second;
   constexpr int kOrder = 20; // 2^20 cells per axis: finer than any realistic point spacing
   const double cells = double(1u << kOrder) - 1.0;
   const double span = std::max(hi.x - lo.x, hi.y - lo.y);
@@ -231,7 +233,9 @@ std::vector<std::uint32_t> brioHilbertOrder3(std::span<const glm::dvec3> points,
   if (n < 2)
     return order;
 
-  const auto [lo, hi] = boundsOf(points);
+  // Plain variables, not a structured binding: clang 14 cannot capture one.
+  const auto bounds = boundsOf(points);
+  const auto lo = bounds.first, hi = bounds.second;
   constexpr int kOrder = 21; // 63 bits of index: 2^21 cells per axis
   const double cells = double(1u << kOrder) - 1.0;
   const double span = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
