@@ -2,6 +2,7 @@
 // keep every byte there (the construction writes the same pages meanwhile)
 // and, where the kernel knows MADV_POPULATE_WRITE, leave the pages resident.
 #include "core/base/background_prefault.h"
+#include "core/base/thread_limit.h"
 
 #include <gtest/gtest.h>
 #include <sys/mman.h>
@@ -67,6 +68,8 @@ TEST(BackgroundPrefault, LeavesThePagesResidentWhereTheKernelCan) {
   if (!kernelPopulates())
     GTEST_SKIP() << "this kernel has no MADV_POPULATE_WRITE";
   tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
+  if (usableThreads() < 2)
+    GTEST_SKIP() << "one usable thread: the prefault is off";
   FreshPages mem;
   ASSERT_NE(mem.base, MAP_FAILED);
   const std::size_t pages = kBytes / static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
