@@ -94,7 +94,8 @@ void Optimizer3::createdViolators(std::vector<std::uint32_t>& bad) const {
 }
 
 bool Optimizer3::repairKeepingFloor(const std::vector<glm::dvec3>& before, IterationRecord3& rec) {
-  const TetComplex saved = mesh_; // the complex before the step, at `before`
+  floorSaved_ = mesh_; // the complex before the step, at `before`
+  const TetComplex& saved = floorSaved_;
   const IterationRecord3 recBefore = rec;
   const RepairCounts3 countsBefore = counts_;
   std::vector<char> moved(pos_.size(), 0);

@@ -147,7 +147,13 @@ private:
   std::vector<TetId> thesisStar_;    // thesis: scratch for a vertex's star
   std::vector<FlipMark3> flipMarks_; // the last repair's (at most kFlipMarksKept3)
   std::vector<TetId> createdSlots_;  // the slots of the tets the last repair's flips made
-  bool rebuiltLast_ = false;         // the last repair rebuilt the complex (every tet is new)
+  // The complex before the step, copied by repairKeepingFloor for its take-
+  // back. A member, so that each iteration's copy lands in the arrays of the
+  // last instead of 25 MB of fresh pages (10^5 vertices: 6-8 ms an
+  // iteration -> 3-4 ms). The peak memory is the same; between iterations
+  // the copy stays.
+  TetComplex floorSaved_;
+  bool rebuiltLast_ = false; // the last repair rebuilt the complex (every tet is new)
   // --boundary slide on curved parts of the boundary: the smooth surface the
   // vertices in curved_ are lifted onto (boundary_surface3.h).
   BoundarySurface3 surface_;
