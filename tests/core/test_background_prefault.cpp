@@ -9,9 +9,7 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 namespace vdt {

@@ -24,7 +24,7 @@ template <class Vec> std::pair<Vec, Vec> boundsOf(std::span<const Vec> points) {
 }
 
 // f(i) for every point index, in parallel: the Hilbert keys are independent
-// (the 3D ones, bit by bit, were a twentieth of the 3D construction).
+// (the 3D ones were about 4 % of the 3D construction, on one thread).
 template <class F> void forEachPoint(std::size_t n, F&& f) {
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i)

@@ -42,11 +42,11 @@ void TetSoup::updateConnectivity(const TetComplex& complex) {
   // end.
   const std::size_t n = complex.tetSlots();
   const std::size_t blocks = std::clamp<std::size_t>(std::min(usableThreads(), n / 65536), 1, 8);
-  const auto first = [&](std::size_t b) { return static_cast<TetId>(n * b / blocks); };
+  const auto first = [&](std::size_t b) { return n * b / blocks; };
   std::vector<std::size_t> offset(blocks + 1, 0);
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    for (TetId t = first(b); t < first(b + 1); ++t)
-      offset[b + 1] += complex.isFinite(t) ? 1 : 0;
+    for (std::size_t t = first(b); t < first(b + 1); ++t)
+      offset[b + 1] += complex.isFinite(static_cast<TetId>(t)) ? 1 : 0;
   });
   for (std::size_t b = 0; b < blocks; ++b)
     offset[b + 1] += offset[b];
@@ -54,9 +54,9 @@ void TetSoup::updateConnectivity(const TetComplex& complex) {
   slots.resize(offset[blocks]);
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
     std::size_t at = offset[b];
-    for (TetId t = first(b); t < first(b + 1); ++t)
-      if (complex.isFinite(t)) {
-        tets[at] = complex.tetVertices(t);
+    for (std::size_t t = first(b); t < first(b + 1); ++t)
+      if (complex.isFinite(static_cast<TetId>(t))) {
+        tets[at] = complex.tetVertices(static_cast<TetId>(t));
         slots[at++] = static_cast<std::uint32_t>(t);
       }
   });
