@@ -4,9 +4,7 @@
 // each element e whose corner k is v, in increasing order. The energy's
 // gradient is gathered per vertex in this order (mesh_energy.h), so the order
 // is part of the result, not only of the speed.
-#include "core/base/thread_limit.h"
-
-#include <tbb/parallel_for.h>
+#include "optim/energy/parallel_blocks.h"
 
 #include <algorithm>
 #include <array>
@@ -38,15 +36,14 @@ inline std::uint64_t freshConnectivityStamp() {
 template <std::size_t K>
 void buildCornerIncidence(std::size_t vertexCount, std::span<const std::array<std::uint32_t, K>> elements,
                           std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& corner) {
-  constexpr std::size_t kMinBlock = 32768; // elements: smaller blocks cost more than they save
   const std::size_t n = elements.size();
-  const std::size_t blocks = std::clamp<std::size_t>(std::min(usableThreads(), n / kMinBlock), 1, 4);
-  const auto first = [&](std::size_t b) { return n * b / blocks; };
+  // At least 32768 elements a block: smaller ones cost more than they save.
+  const IndexBlocks blocks(n, 32768, 4);
   // count[b][v]: how many corners block b has at v; then where its next one goes.
-  std::vector<std::vector<std::uint32_t>> count(blocks);
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+  std::vector<std::vector<std::uint32_t>> count(blocks.count);
+  blocks.forEach([&](std::size_t b) {
     count[b].assign(vertexCount, 0);
-    for (std::size_t e = first(b); e < first(b + 1); ++e)
+    for (std::size_t e = blocks.begin(b); e < blocks.end(b); ++e)
       for (std::uint32_t v : elements[e])
         ++count[b][v];
   });
@@ -54,14 +51,14 @@ void buildCornerIncidence(std::size_t vertexCount, std::span<const std::array<st
   std::uint32_t at = 0;
   for (std::size_t v = 0; v < vertexCount; ++v) {
     start[v] = at;
-    for (std::size_t b = 0; b < blocks; ++b)
+    for (std::size_t b = 0; b < blocks.count; ++b)
       at += std::exchange(count[b][v], at);
   }
   start[vertexCount] = at;
   corner.resize(K * n);
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+  blocks.forEach([&](std::size_t b) {
     std::vector<std::uint32_t>& next = count[b];
-    for (std::size_t e = first(b); e < first(b + 1); ++e)
+    for (std::size_t e = blocks.begin(b); e < blocks.end(b); ++e)
       for (std::uint32_t k = 0; k < K; ++k)
         corner[next[elements[e][k]]++] = static_cast<std::uint32_t>(K * e + k);
   });

@@ -3,16 +3,36 @@
 // blocks that a raised cancel flag skips, the corner gradients gathered per
 // vertex, and an all-of test that stops early. Work goes to per-index slots,
 // so results do not depend on the number of threads.
+#include "core/base/thread_limit.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace vdt {
+
+// [0, n) cut into consecutive blocks, one per usable thread (at most
+// `most`, none shorter than `least` unless there is one block), for
+// two-pass work: count per block, then fill each block from where the
+// blocks before it end. The blocks' results joined in order are one pass's,
+// however many there are.
+struct IndexBlocks {
+  std::size_t n, count;
+  IndexBlocks(std::size_t size, std::size_t least, std::size_t most)
+      : n(size), count(std::clamp<std::size_t>(std::min(usableThreads(), size / least), 1, most)) {}
+  std::size_t begin(std::size_t b) const { return n * b / count; }
+  std::size_t end(std::size_t b) const { return n * (b + 1) / count; }
+  // body(b) for every block, in parallel.
+  template <class Body> void forEach(const Body& body) const {
+    tbb::parallel_for(std::size_t{0}, count, [&](std::size_t b) { body(b); });
+  }
+};
 
 inline bool raised(const std::atomic<bool>* cancel) {
   return cancel && cancel->load(std::memory_order_relaxed);

@@ -1,12 +1,9 @@
 #include "optim/energy/tet_soup.h"
 
 #include "core/base/errors.h"
-#include "core/base/thread_limit.h"
 #include "optim/energy/corner_incidence.h"
+#include "optim/energy/parallel_blocks.h"
 
-#include <tbb/parallel_for.h>
-
-#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -40,21 +37,21 @@ void TetSoup::updateConnectivity(const TetComplex& complex) {
   // The finite tets in slot order, in parallel blocks of slots: each
   // block's count, then each block's tets from where the counts before it
   // end.
-  const std::size_t n = complex.tetSlots();
-  const std::size_t blocks = std::clamp<std::size_t>(std::min(usableThreads(), n / 65536), 1, 8);
-  const auto first = [&](std::size_t b) { return n * b / blocks; };
-  std::vector<std::size_t> offset(blocks + 1, 0);
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    for (std::size_t t = first(b); t < first(b + 1); ++t)
-      offset[b + 1] += complex.isFinite(static_cast<TetId>(t)) ? 1 : 0;
+  const IndexBlocks blocks(complex.tetSlots(), 65536, 8);
+  std::vector<std::size_t> offset(blocks.count + 1, 0);
+  blocks.forEach([&](std::size_t b) {
+    std::size_t finite = 0; // counted here, not in offset: its entries share a cache line
+    for (std::size_t t = blocks.begin(b); t < blocks.end(b); ++t)
+      finite += complex.isFinite(static_cast<TetId>(t)) ? 1 : 0;
+    offset[b + 1] = finite;
   });
-  for (std::size_t b = 0; b < blocks; ++b)
+  for (std::size_t b = 0; b < blocks.count; ++b)
     offset[b + 1] += offset[b];
-  tets.resize(offset[blocks]);
-  slots.resize(offset[blocks]);
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+  tets.resize(offset[blocks.count]);
+  slots.resize(offset[blocks.count]);
+  blocks.forEach([&](std::size_t b) {
     std::size_t at = offset[b];
-    for (std::size_t t = first(b); t < first(b + 1); ++t)
+    for (std::size_t t = blocks.begin(b); t < blocks.end(b); ++t)
       if (complex.isFinite(static_cast<TetId>(t))) {
         tets[at] = complex.tetVertices(static_cast<TetId>(t));
         slots[at++] = static_cast<std::uint32_t>(t);
