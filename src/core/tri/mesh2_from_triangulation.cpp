@@ -1,8 +1,9 @@
 #include "core/tri/mesh2_from_triangulation.h"
 
+#include "core/base/thread_limit.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -71,8 +72,7 @@ void meshFromTriangulation(const Triangulation2& tri, std::span<const glm::dvec2
   };
   // Each vertex's outgoing half-edge in the last face of each block that has
   // it: the blocks are consecutive runs of faces, so the last block's wins.
-  const std::size_t blocks =
-      std::clamp<std::size_t>(static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()), 1, 4);
+  const std::size_t blocks = std::clamp<std::size_t>(usableThreads(), 1, 4);
   std::vector<std::vector<Id>> outgoing(blocks, std::vector<Id>(points.size(), kNone));
   std::vector<Id> boundaryOut(points.size(), kNone); // per hull vertex, its outgoing boundary half-edge
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& blockRange) {
